@@ -1,0 +1,41 @@
+"""Configure and build the generated CMake project (host), and run its ctest."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+from . import resources
+
+
+def _run(cmd: list[str], what: str) -> None:
+    from .cli import UserError
+
+    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if proc.returncode != 0:
+        tail = "\n".join(proc.stdout.strip().splitlines()[-25:])
+        raise UserError(f"{what} failed ({' '.join(cmd[:3])} ...):\n{tail}")
+
+
+def build(gen: Path, build_dir: Path, run_tests: bool = True, progress=print, extra: list[str] | None = None) -> Path:
+    """cmake -S gen -B build_dir; cmake --build; ctest. Returns the build folder."""
+    from .cli import UserError
+
+    if not (gen / "CMakeLists.txt").exists():
+        raise UserError(f"{gen}/CMakeLists.txt not found: run `pmpm-codegen generate --out {gen}` first")
+    if shutil.which("cmake") is None:
+        raise UserError("cmake not found on PATH (install cmake >= 3.20)")
+    cmd = ["cmake", "-S", str(gen), "-B", str(build_dir), f"-DPMPM_CMAKE_DIR={resources.path('cmake')}"]
+    if shutil.which("ninja"):
+        cmd += ["-G", "Ninja"] if not (build_dir / "CMakeCache.txt").exists() else []
+    cmd += extra or []
+    progress(f"configure: {' '.join(cmd)}")
+    _run(cmd, "cmake configure")
+    progress(f"build: cmake --build {build_dir}")
+    _run(["cmake", "--build", str(build_dir), "--parallel", "2"], "build")
+    if run_tests:
+        progress(f"test: ctest --test-dir {build_dir}")
+        _run(["ctest", "--test-dir", str(build_dir), "--output-on-failure"], "ctest")
+        progress("ctest: passed")
+    return build_dir

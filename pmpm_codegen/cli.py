@@ -1,0 +1,150 @@
+"""Command line: ``pmpm-codegen <command>`` (also ``python -m pmpm_codegen``).
+
+Exit status: 0 success, 1 a check failed or a tool failed, 2 bad input (config or arguments).
+Input errors print one line naming the field and the reason, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from .config import ConfigError
+
+
+class UserError(Exception):
+    """An expected failure with a one-line explanation (exit 1)."""
+
+
+def _say(msg: str) -> None:
+    print(msg, flush=True)
+
+
+def _default_config() -> str:
+    from .pipeline import default_config_path
+
+    return str(default_config_path())
+
+
+# --- commands ---------------------------------------------------------------------------------
+
+
+def cmd_generate(a) -> int:
+    from .pipeline import generate
+
+    t0 = time.perf_counter()
+    g = generate(a.config, a.out, a.precision, progress=_say)
+    m = g.manifest
+    _say(f"wrote {g.out}  (config sha256 {m['config_sha256'][:12]}, precision {a.precision}, casadi {m['casadi']}, sympy {m['sympy']})")
+    _say(f"  {'function':24s} {'ops':>6s}  {'defs':>5s}  inputs -> outputs")
+    for f in m["functions"]:
+        ins = ", ".join(f"{p['name']}[{p['size']}]" for p in f["inputs"])
+        outs = ", ".join(f"{p['name']}[{p['size']}]" for p in f["outputs"])
+        _say(f"  {f['name']:24s} {f['operations']:6d}  {f['definitions']:5d}  {ins} -> {outs}")
+    t = g.timings
+    _say(
+        "  time: check+design {check_and_design:.2f} s, derive {derive:.2f} s, cse+translate {cse_translate:.2f} s,"
+        " casadi codegen {casadi_codegen:.2f} s, render+write {render_write:.2f} s, total {total:.2f} s".format(**t)
+    )
+    d = m["config"]["design"]
+    _say(f"  gains: Kc {d['kc']}, K2 {[round(x, 2) for x in d['k2']]}, K3 {[round(x, 2) for x in d['k3']]}")
+    _say(f"  poles at rest: z2 {d['poles']['z2'][0]}, z3 {d['poles']['z3'][0]}, observer {d['poles']['observer']}")
+    for w in g.warnings:
+        _say(f"  warning: {w}")
+    _ = t0
+    return 0
+
+
+def cmd_build(a) -> int:
+    from .build import build
+
+    build(Path(a.gen), Path(a.build_dir), run_tests=not a.no_ctest, progress=_say)
+    return 0
+
+
+def cmd_check(a) -> int:
+    from .check import run_check
+
+    ok = run_check(Path(a.gen), Path(a.build_dir), n=a.n, seed=a.seed, progress=_say, json_path=a.json)
+    return 0 if ok else 1
+
+
+def cmd_all(a) -> int:
+    for step in (cmd_generate, cmd_build, cmd_check):
+        if step is cmd_build or step is cmd_check:
+            a.gen = a.out
+        rc = step(a)
+        if rc:
+            return rc
+    return 0
+
+
+def _add_gen_build(p) -> None:
+    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
+    p.add_argument("--build-dir", default="build", help="CMake build folder (default: build)")
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="pmpm-codegen",
+        description="Generate, build and verify the adaptive robust controller of a pneumatic-muscle parallel manipulator.",
+    )
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
+
+    def gen_args(p):
+        p.add_argument("--config", default=None, help="TOML configuration (default: configs/default.toml)")
+        p.add_argument("--out", default="generated", help="output folder (default: generated)")
+        p.add_argument("--precision", choices=("double", "float"), default="double", help="default precision of the C (default: double)")
+
+    p = sub.add_parser("generate", help="regenerate the controller code from a config", description="Derive the model with SymPy, export it through CasADi, render the C controller and CMake project, write a manifest. Writes atomically.")
+    gen_args(p)
+    p.set_defaults(fn=cmd_generate)
+
+    p = sub.add_parser("build", help="configure and build the generated CMake project (host), run its ctest", description="Configure and build the generated CMake project for the host: static and shared libraries (double and float) and the ctest unit test, which it runs.")
+    _add_gen_build(p)
+    p.add_argument("--no-ctest", action="store_true", help="do not run ctest after building")
+    p.set_defaults(fn=cmd_build)
+
+    p = sub.add_parser("check", help="numeric equivalence of the built C against the numpy reference", description="Evaluate every exported function of the built C (double) and the numpy reference at random states over the workspace, and the float build against the double; print the worst errors per function; exit 1 when a tolerance is missed.")
+    _add_gen_build(p)
+    p.add_argument("--n", type=int, default=1000, help="random states per function (default: 1000)")
+    p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
+    p.add_argument("--json", default=None, help="also write the results as JSON to this file")
+    p.set_defaults(fn=cmd_check)
+
+    p = sub.add_parser("all", help="generate, build and check in one go", description="generate, then build, then check, with the options of each.")
+    gen_args(p)
+    p.add_argument("--build-dir", default="build", help="CMake build folder (default: build)")
+    p.add_argument("--no-ctest", action="store_true", help="do not run ctest after building")
+    p.add_argument("--n", type=int, default=1000, help="random states per function (default: 1000)")
+    p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
+    p.add_argument("--json", default=None, help="also write the check results as JSON")
+    p.set_defaults(fn=cmd_all)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.fn(args)
+    except ConfigError as e:
+        print(f"pmpm-codegen: config error: {e}", file=sys.stderr)
+        return 2
+    except UserError as e:
+        print(f"pmpm-codegen: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("pmpm-codegen: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
+
+
+def _json_dump(obj, path) -> None:  # shared by the commands that write --json
+    Path(path).write_text(json.dumps(obj, indent=1, sort_keys=True) + "\n")

@@ -1,0 +1,445 @@
+"""Load and validate a pmpm-codegen TOML configuration.
+
+The configuration is read strictly: an unknown section or key, a missing key, a wrong type or
+shape, a non-finite number or a value outside its physical range raises `ConfigError`, whose
+message names the field (``section.key``) and the reason. Nothing is written by this module.
+
+`load_config` returns a `Config`: the validated values in the file's units (``raw``, what the
+user wrote, with the fixed keys of the issue such as ``geometry.base_angles_deg``) and the
+resolved SI dictionary (``si``) that the model, the manifest and the numpy reference read.
+Model-dependent checks (contraction range and conditioning of the actuation map over the
+workspace) and the gain design live in `pmpm_codegen.design`, after the model is built.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
+
+
+class ConfigError(Exception):
+    """A configuration problem; ``str(err)`` is one line naming the field and the reason."""
+
+    def __init__(self, field: str, reason: str):
+        super().__init__(f"{field}: {reason}")
+        self.field = field
+        self.reason = reason
+
+
+# --- field kinds -------------------------------------------------------------------------------
+
+
+def _num(field: str, v: Any) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise ConfigError(field, f"expected a number, got {type(v).__name__} {v!r}")
+    x = float(v)
+    if not math.isfinite(x):
+        raise ConfigError(field, f"must be finite, got {v!r}")
+    return x
+
+
+def _vec(field: str, v: Any, n: int) -> list[float]:
+    if not isinstance(v, list):
+        raise ConfigError(field, f"expected a list of {n} numbers, got {type(v).__name__}")
+    if len(v) != n:
+        raise ConfigError(field, f"expected {n} values, got {len(v)}")
+    return [_num(f"{field}[{i}]", x) for i, x in enumerate(v)]
+
+
+def _mat(field: str, v: Any, n: int, m: int) -> list[list[float]]:
+    if not isinstance(v, list) or len(v) != n:
+        raise ConfigError(field, f"expected a {n}x{m} matrix (list of {n} rows)")
+    return [_vec(f"{field}[{i}]", row, m) for i, row in enumerate(v)]
+
+
+def _range(field: str, v: Any) -> list[float]:
+    lo, hi = _vec(field, v, 2)
+    if not lo < hi:
+        raise ConfigError(field, f"lower bound {lo:g} must be below upper bound {hi:g}")
+    return [lo, hi]
+
+
+@dataclass(frozen=True)
+class Field:
+    """One configuration key: how to parse it, its unit, an optional check, optionality."""
+
+    parse: Callable[[str, Any, int], Any]  # (field, value, n_q) -> parsed
+    unit: str
+    check: Callable[[Any], str | None] | None = None  # returns a reason when invalid
+    optional: bool = False
+
+
+def number(unit: str, check=None, optional=False) -> Field:
+    return Field(lambda f, v, nq: _num(f, v), unit, check, optional)
+
+
+def integer(unit: str, check=None) -> Field:
+    def parse(f, v, nq):
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise ConfigError(f, f"expected an integer, got {type(v).__name__} {v!r}")
+        return v
+
+    return Field(parse, unit, check)
+
+
+def vector(n: int | str, unit: str, check=None, optional=False) -> Field:
+    """A vector of ``n`` numbers; ``n`` may be 'nq' (number of task channels) or 'nch' (3)."""
+
+    def parse(f, v, nq):
+        size = {"nq": nq, "nch": 3}.get(n, n) if isinstance(n, str) else n
+        return _vec(f, v, size)
+
+    return Field(parse, unit, check, optional)
+
+
+def matrix(n: int, m: int, unit: str, check=None) -> Field:
+    return Field(lambda f, v, nq: _mat(f, v, n, m), unit, check)
+
+
+def interval(unit: str, check=None) -> Field:
+    return Field(lambda f, v, nq: _range(f, v), unit, check)
+
+
+def intervals(n: int, unit: str, check=None) -> Field:
+    def parse(f, v, nq):
+        if not isinstance(v, list) or len(v) != n:
+            raise ConfigError(f, f"expected {n} [lower, upper] pairs")
+        return [_range(f"{f}[{i}]", x) for i, x in enumerate(v)]
+
+    return Field(parse, unit, check)
+
+
+def choice(options: tuple[str, ...]) -> Field:
+    def parse(f, v, nq):
+        if not isinstance(v, str):
+            raise ConfigError(f, f"expected a string, got {type(v).__name__}")
+        if v not in options:
+            raise ConfigError(f, f"must be one of {', '.join(options)}, got {v!r}")
+        return v
+
+    return Field(parse, "-")
+
+
+def positive(x):
+    vals = x if isinstance(x, list) else [x]
+    flat = [y for v in vals for y in (v if isinstance(v, list) else [v])]
+    return None if all(y > 0 for y in flat) else "must be positive"
+
+
+def non_negative(x):
+    vals = x if isinstance(x, list) else [x]
+    return None if all(y >= 0 for y in vals) else "must not be negative"
+
+
+def between(lo: float, hi: float, *, closed: bool = False):
+    def check(x):
+        vals = x if isinstance(x, list) else [x]
+        ok = all((lo <= y <= hi) if closed else (lo < y < hi) for y in vals)
+        br = "[]" if closed else "()"
+        return None if ok else f"must lie in {br[0]}{lo:g}, {hi:g}{br[1]}"
+
+    return check
+
+
+def _symmetric_pd(m):
+    n = len(m)
+    for i in range(n):
+        for j in range(i + 1, n):
+            if abs(m[i][j] - m[j][i]) > 1e-12 * max(1.0, abs(m[i][j])):
+                return f"must be symmetric (entry [{i}][{j}] = {m[i][j]:g}, [{j}][{i}] = {m[j][i]:g})"
+    # Cholesky by hand (3x3) to avoid importing numpy for validation
+    L = [[0.0] * n for _ in range(n)]
+    for i in range(n):
+        for j in range(i + 1):
+            s = m[i][j] - sum(L[i][k] * L[j][k] for k in range(j))
+            if i == j:
+                if s <= 0:
+                    return "must be positive definite"
+                L[i][i] = math.sqrt(s)
+            else:
+                L[i][j] = s / L[j][j]
+    return None
+
+
+def _ws_check(ranges):
+    for i, (lo, hi) in enumerate(ranges):
+        if not (-60.0 <= lo and hi <= 60.0):
+            return f"axis {i} range [{lo:g}, {hi:g}] deg leaves the +-60 deg the kinematics supports"
+    return None
+
+
+SCHEMA: dict[str, dict[str, Field]] = {
+    "geometry": {
+        "base_radius": number("m", positive),
+        "platform_radius": number("m", positive),
+        "pole_height": number("m", positive),
+        "base_angles_deg": vector(3, "deg"),
+        "platform_angles_deg": vector(3, "deg"),
+    },
+    "platform": {
+        "inertia": matrix(3, 3, "kg m^2", _symmetric_pd),
+        "joint_damping": vector(3, "N m s/rad", positive),
+        "unit_mass": number("kg", non_negative),
+        "yaw_stiffness": number("N m/rad", non_negative),
+        "yaw_preload": number("N m"),
+    },
+    "muscle": {
+        "nominal_length": number("m", positive),
+        "fitting_length": number("m", non_negative),
+        "inner_radius": number("m", positive),
+        "braid_angle_deg": number("deg", between(0.0, 90.0)),
+        "force_a": number("m^2", positive),
+        "force_b": number("m^2", positive),
+        "force_k": number("-", positive),
+        "rubber_force": vector(3, "N"),
+        "contraction_range": interval("-", between(-0.5, 1.0, closed=True)),
+        "dead_volume": number("m^3", non_negative),
+    },
+    "valve": {
+        "effective_area": number("m^2", positive),
+        "pwm_frequency": number("Hz", positive),
+        "opening_time": number("s", non_negative),
+        "flow_gain_floor": number("-", between(0.0, 1.0)),
+    },
+    "air": {
+        "gas_constant": number("J/(kg K)", positive),
+        "temperature": number("K", positive),
+        "kappa": number("-", lambda x: None if x > 1.0 else "must exceed 1"),
+        "supply_pressure": number("Pa gauge", positive),
+        "atmospheric_pressure": number("Pa", positive),
+    },
+    "control": {
+        "sample_time": number("s", between(0.0, 1.0)),
+        "channels": choice(CHANNELS),
+        "pretension": number("N", positive),
+        "workspace_deg": intervals(3, "deg", _ws_check),
+        "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),
+        "smooth_abs": number("-", positive),
+    },
+    "gains": {
+        "tracking_bandwidth": number("rad/s", positive),
+        "task_bandwidth": number("rad/s", positive),
+        "actuator_bandwidth": number("rad/s", positive),
+        "parameter_rate_ratio": number("-", positive),
+        "reference_speed": number("rad/s", positive),
+        "reference_flow": number("kg/s", positive),
+        "kc": vector("nq", "1/s", positive, optional=True),
+        "k2": vector("nq", "1/s", positive, optional=True),
+        "k3": vector("nch", "1/s", positive, optional=True),
+        "gamma_p": Field(lambda f, v, nq: _vec(f, v, 3 + nq), "mixed", positive, optional=True),
+        "gamma_tau": vector(9, "mixed", positive, optional=True),
+    },
+    "robust": {
+        "gain_ratio": number("-", positive),
+        "d_p_max": vector("nq", "N m", non_negative),
+        "d_3_max": vector("nch", "channel units/s", non_negative),
+        "eps2": vector("nq", "rad^2/s^3", positive, optional=True),
+        "eps3": vector("nch", "channel units^2/s", positive, optional=True),
+    },
+    "bounds": {
+        "joint_damping": interval("N m s/rad", lambda r: None if r[0] > 0 else "lower bound must be positive"),
+        "task_disturbance": interval("N m"),
+        "lambda_a": interval("-", positive),
+        "lambda_b": interval("-", positive),
+        "muscle_disturbance": intervals(3, "channel units/s"),
+    },
+    "nominal": {
+        "lambda_a": number("-", positive),
+        "lambda_b": number("-", positive),
+    },
+    "observer": {
+        "bandwidth": number("rad/s", positive),
+        "reset_after": integer("samples", lambda x: None if x >= 1 else "must be at least 1"),
+    },
+    "limits": {
+        "angle_reject_deg": number("deg", between(0.0, 180.0)),
+        "pressure_reject": interval("Pa gauge"),
+        "reference_rate_max": number("rad/s", positive),
+        "reference_accel_max": number("rad/s^2", positive),
+        "reference_jerk_max": number("rad/s^3", positive),
+    },
+}
+
+@dataclass(frozen=True)
+class Config:
+    """A validated configuration: ``raw`` in file units, ``si`` resolved to SI, and its source."""
+
+    raw: dict
+    si: dict
+    source: str
+
+    @property
+    def n_q(self) -> int:
+        return self.si["derived"]["n_q"]
+
+    @property
+    def sha256(self) -> str:
+        return config_hash(self.si)
+
+
+def canonical_json(obj: Any) -> str:
+    """JSON with sorted keys and fixed float formatting: the hashed, committed form."""
+    return json.dumps(obj, sort_keys=True, indent=1, allow_nan=False)
+
+
+def config_hash(si: dict) -> str:
+    return hashlib.sha256(canonical_json(si).encode()).hexdigest()
+
+
+def parse_toml_text(text: bytes | str, source: str = "<config>") -> dict:
+    if isinstance(text, bytes):
+        try:
+            text = text.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise ConfigError(source, f"not UTF-8 text (byte {e.start}: {e.reason})") from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise ConfigError(source, f"not valid TOML: {e}") from None
+
+
+def validate(doc: dict) -> dict:
+    """Check ``doc`` against `SCHEMA`; return the parsed values in file units."""
+    if not isinstance(doc, dict):
+        raise ConfigError("<config>", "top level must be a table")
+    for sec in doc:
+        if sec not in SCHEMA:
+            raise ConfigError(sec, f"unknown section (known: {', '.join(SCHEMA)})")
+    # the number of task channels decides the shape of several vectors: read it first
+    channels = doc.get("control", {}).get("channels") if isinstance(doc.get("control"), dict) else None
+    n_q = 3 if channels == "roll_pitch_yaw" else 2
+    out: dict[str, dict] = {}
+    for sec, fields in SCHEMA.items():
+        if sec not in doc:
+            raise ConfigError(sec, "missing section")
+        table = doc[sec]
+        if not isinstance(table, dict):
+            raise ConfigError(sec, f"must be a table, got {type(table).__name__}")
+        for key in table:
+            if key not in fields:
+                raise ConfigError(f"{sec}.{key}", f"unknown key (known: {', '.join(fields)})")
+        out[sec] = {}
+        for key, fld in fields.items():
+            name = f"{sec}.{key}"
+            if key not in table:
+                if fld.optional:
+                    continue
+                raise ConfigError(name, f"missing key ({fld.unit})")
+            val = fld.parse(name, table[key], n_q)
+            if fld.check is not None:
+                reason = fld.check(val)
+                if reason:
+                    raise ConfigError(name, reason)
+            out[sec][key] = val
+    _cross_checks(out)
+    return out
+
+
+def _cross_checks(c: dict) -> None:
+    m = c["muscle"]
+    g = c["geometry"]
+    lo, hi = m["contraction_range"]
+    if hi >= 1.0:
+        raise ConfigError("muscle.contraction_range", "upper contraction must be below 1")
+    # the effective area a (1 - k eps)^2 - b must stay positive over the contraction range
+    for eps in (lo, hi):
+        area = m["force_a"] * (1 - m["force_k"] * eps) ** 2 - m["force_b"]
+        if area <= 0:
+            raise ConfigError(
+                "muscle.force_b",
+                f"effective area a(1-k eps)^2 - b = {area:.3g} m^2 is not positive at eps = {eps:g}",
+            )
+    if m["nominal_length"] + m["fitting_length"] <= 0:
+        raise ConfigError("muscle.nominal_length", "muscle plus fittings must have positive length")
+    if len(set(round(a % 360.0, 9) for a in g["base_angles_deg"])) < 3:
+        raise ConfigError("geometry.base_angles_deg", "the three base joints must be distinct")
+    if len(set(round(a % 360.0, 9) for a in g["platform_angles_deg"])) < 3:
+        raise ConfigError("geometry.platform_angles_deg", "the three platform joints must be distinct")
+    b = c["bounds"]
+    cs_lo, cs_hi = b["joint_damping"]
+    for i, cs in enumerate(c["platform"]["joint_damping"]):
+        if not cs_lo <= cs <= cs_hi:
+            raise ConfigError(
+                f"platform.joint_damping[{i}]",
+                f"nominal {cs:g} lies outside bounds.joint_damping [{cs_lo:g}, {cs_hi:g}]",
+            )
+    for key in ("lambda_a", "lambda_b"):
+        lo_, hi_ = b[key]
+        if not lo_ <= c["nominal"][key] <= hi_:
+            raise ConfigError(
+                f"nominal.{key}", f"nominal {c['nominal'][key]:g} lies outside bounds.{key} [{lo_:g}, {hi_:g}]"
+            )
+    lo_, hi_ = b["task_disturbance"]
+    if not lo_ <= 0.0 <= hi_:
+        raise ConfigError("bounds.task_disturbance", "must contain the nominal value 0")
+    for i, (lo_, hi_) in enumerate(b["muscle_disturbance"]):
+        if not lo_ <= 0.0 <= hi_:
+            raise ConfigError(f"bounds.muscle_disturbance[{i}]", "must contain the nominal value 0")
+    pr_lo, pr_hi = c["limits"]["pressure_reject"]
+    if not (pr_lo <= 0.0 and pr_hi >= c["air"]["supply_pressure"]):
+        raise ConfigError(
+            "limits.pressure_reject", "must contain the physical range [0, supply_pressure] (Pa gauge)"
+        )
+    if pr_lo <= -c["air"]["atmospheric_pressure"]:
+        raise ConfigError("limits.pressure_reject", "lower limit is below vacuum")
+    ws = c["control"]["workspace_deg"]
+    rej = c["limits"]["angle_reject_deg"]
+    if any(max(abs(lo_), abs(hi_)) >= rej for lo_, hi_ in ws):
+        raise ConfigError("limits.angle_reject_deg", "must exceed every workspace limit")
+    if any(not lo_ <= 0.0 <= hi_ for lo_, hi_ in ws):
+        raise ConfigError("control.workspace_deg", "every range must contain the home posture 0")
+
+
+def resolve(raw: dict) -> dict:
+    """The SI dictionary: file values with angles converted, plus derived quantities."""
+    si = json.loads(json.dumps(raw))  # deep copy, plain types
+    n_q = 3 if raw["control"]["channels"] == "roll_pitch_yaw" else 2
+    rad = math.pi / 180.0
+    g = raw["geometry"]
+    b = raw["bounds"]
+    p_atm = raw["air"]["atmospheric_pressure"]
+    beta_p_min = [b["joint_damping"][0]] * 3 + [b["task_disturbance"][0]] * n_q
+    beta_p_max = [b["joint_damping"][1]] * 3 + [b["task_disturbance"][1]] * n_q
+    beta_p_nom = list(raw["platform"]["joint_damping"]) + [0.0] * n_q
+    beta_t_min = [b["lambda_a"][0]] * 3 + [b["lambda_b"][0]] * 3 + [r[0] for r in b["muscle_disturbance"]]
+    beta_t_max = [b["lambda_a"][1]] * 3 + [b["lambda_b"][1]] * 3 + [r[1] for r in b["muscle_disturbance"]]
+    beta_t_nom = [raw["nominal"]["lambda_a"]] * 3 + [raw["nominal"]["lambda_b"]] * 3 + [0.0] * 3
+    si["derived"] = {
+        "n_q": n_q,
+        "base_angles": [a * rad for a in g["base_angles_deg"]],
+        "platform_angles": [a * rad for a in g["platform_angles_deg"]],
+        "braid_angle": raw["muscle"]["braid_angle_deg"] * rad,
+        "workspace": [[lo * rad, hi * rad] for lo, hi in raw["control"]["workspace_deg"]],
+        "angle_reject": raw["limits"]["angle_reject_deg"] * rad,
+        "supply_pressure_abs": raw["air"]["supply_pressure"] + p_atm,
+        "beta_p_min": beta_p_min,
+        "beta_p_max": beta_p_max,
+        "beta_p_nominal": beta_p_nom,
+        "beta_tau_min": beta_t_min,
+        "beta_tau_max": beta_t_max,
+        "beta_tau_nominal": beta_t_nom,
+    }
+    return si
+
+
+def load_config(path: str | Path) -> Config:
+    """Read, validate and resolve the TOML file at ``path``; raise `ConfigError` on any problem."""
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        raise ConfigError(str(path), f"cannot read ({e.strerror})") from None
+    raw = validate(parse_toml_text(data, str(path)))
+    return Config(raw=raw, si=resolve(raw), source=str(path))
+
+
+def load_config_text(text: str | bytes, source: str = "<config>") -> Config:
+    raw = validate(parse_toml_text(text, source))
+    return Config(raw=raw, si=resolve(raw), source=source)

@@ -1,0 +1,118 @@
+"""Build the exported functions as CasADi SX and write their C code.
+
+Stages (timed separately): derive (SymPy model, block by block), translate (CSE + SymPy -> SX),
+codegen (CasADi C). The C is post-processed so that one source serves float and double: every
+floating literal is cast to ``pmpm_real`` and every libm call goes through a ``pmpm_`` macro that
+maps to the float (``sinf``) or double (``sin``) function, chosen in ``pmpm_config.h``; ``fmin`` and
+``fmax`` become plain comparisons. Without this, CasADi's output promotes float code to double.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from dataclasses import dataclass, field
+
+import casadi as ca
+
+from .functions import Exported, flat_colmajor
+from .translate import translate_program
+
+_NON_OPS = {ca.OP_INPUT, ca.OP_OUTPUT, ca.OP_CONST, ca.OP_PARAMETER}
+
+
+def operation_count(f: ca.Function) -> int:
+    """Arithmetic and math operations in an SX function (inputs, outputs, constants excluded)."""
+    return sum(1 for k in range(f.n_instructions()) if f.instruction_id(k) not in _NON_OPS)
+
+
+@dataclass
+class Built:
+    spec: Exported
+    function: ca.Function
+    operations: int
+    derive_s: float
+    translate_s: float
+    definitions: int
+
+
+@dataclass
+class Timings:
+    derive_s: float = 0.0
+    translate_s: float = 0.0
+    codegen_s: float = 0.0
+    per_function: dict = field(default_factory=dict)
+
+
+def build_function(spec: Exported, si: dict, use_cse: bool = True) -> Built:
+    """Derive one table entry with SymPy and translate it to a dense CasADi SX function."""
+    t0 = time.perf_counter()
+    graph, inputs, outputs = spec.build(si)
+    for port, m in zip(spec.inputs, inputs):
+        if m.shape != port.shape:
+            raise AssertionError(f"{spec.name}: input {port.name} is {m.shape}, table says {port.shape}")
+    for port, m in zip(spec.outputs, outputs):
+        if m.shape != port.shape:
+            raise AssertionError(f"{spec.name}: output {port.name} is {m.shape}, table says {port.shape}")
+    out_flat = [e for m in outputs for e in flat_colmajor(m)]
+    defs = graph.closure(out_flat)
+    t1 = time.perf_counter()
+    sx_in = [ca.SX.sym(port.name, port.rows, port.cols) for port in spec.inputs]
+    env = {}
+    for m, x in zip(inputs, sx_in):
+        for k, s in enumerate(flat_colmajor(m)):
+            env[s] = x[k]
+    sx_flat = translate_program(defs, out_flat, env, use_cse=use_cse)
+    sx_out, k = [], 0
+    for port in spec.outputs:
+        sx_out.append(ca.densify(ca.reshape(ca.vertcat(*sx_flat[k : k + port.size]), port.rows, port.cols)))
+        k += port.size
+    f = ca.Function(spec.name, sx_in, sx_out, [p.name for p in spec.inputs], [p.name for p in spec.outputs])
+    t2 = time.perf_counter()
+    return Built(spec, f, operation_count(f), t1 - t0, t2 - t1, len(defs))
+
+
+_MATH = r"\b(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|log|sqrt|pow|fabs|floor|ceil|fmax|fmin|fmod|erf)\("
+_LITERAL = re.compile(r"(?<![\w.])(\d+\.\d*(?:[eE][+-]?\d+)?|\d+[eE][+-]?\d+)(?![\w.])")
+
+
+def portable_c(src: str) -> str:
+    """Make CasADi's C precision-neutral and self-contained (see the module docstring)."""
+    src = src.replace("#include <math.h>", '#include "pmpm_config.h"')
+    # helper functions CasADi defines (casadi_sq, casadi_fmax, ...) become file-local
+    src = re.sub(r"^casadi_real casadi_", "static casadi_real casadi_", src, flags=re.M)
+    src = re.sub(_MATH, r"pmpm_\1(", src)
+    out_lines = []
+    for line in src.split("\n"):
+        stripped = line.lstrip()
+        if stripped.startswith(("#", "/*", "*")):
+            out_lines.append(line)
+        else:
+            out_lines.append(_LITERAL.sub(r"PMPM_R(\1)", line))
+    return "\n".join(out_lines)
+
+
+def generate_c(built: list[Built], name: str = "pmpm_model") -> tuple[str, str]:
+    """One C file and header holding every function (one copy of CasADi's helpers)."""
+    opts = {"with_header": True, "casadi_int": "int", "casadi_real": "pmpm_real", "prefix": "pmpm_model_", "verbose": False}
+    cg = ca.CodeGenerator(f"{name}.c", opts)
+    for b in built:
+        cg.add(b.function)
+    return portable_c(cg.dump()), _header(cg, name)
+
+
+def _header(cg: ca.CodeGenerator, name: str) -> str:
+    import os
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        cwd = os.getcwd()
+        try:
+            os.chdir(tmp)
+            cg.generate()
+            with open(f"{name}.h") as fh:
+                hdr = fh.read()
+        finally:
+            os.chdir(cwd)
+    hdr = hdr.replace("#ifdef __cplusplus\nextern", '#include "pmpm_config.h"\n\n#ifdef __cplusplus\nextern', 1)
+    return hdr

@@ -1,0 +1,314 @@
+"""The one table of exported functions.
+
+Every generated C function is declared here once: its name, the equations it implements, its
+inputs and outputs (names, shapes, units) and how to build it from the SymPy model. The CasADi
+export, the generated header, the manifest, the C controller template and the Python bindings all
+read this table. Layout is CasADi's: every port dense, matrices column-major.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import sympy as sp
+
+from ..model import actuator, arc, kinematics, observer, platform
+from ..model.graph import Graph, vec
+
+
+@dataclass(frozen=True)
+class Port:
+    name: str
+    rows: int
+    cols: int = 1
+    doc: str = ""
+
+    @property
+    def size(self) -> int:
+        return self.rows * self.cols
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (self.rows, self.cols)
+
+
+@dataclass(frozen=True)
+class Exported:
+    name: str
+    doc: str
+    inputs: tuple[Port, ...]
+    outputs: tuple[Port, ...]
+    build: Callable[[dict], tuple[Graph, list, list]]
+    #: "controller": used by pmpm_ctrl_step (linked into the firmware); "model": checks and tools
+    group: str = "model"
+
+
+def _ports(si: dict):
+    nq = si["derived"]["n_q"]
+    return nq, 3 + nq
+
+
+# --- builders: (si) -> (graph, [input matrices], [output matrices]) ---------------------------
+
+
+def _kinematics(si):
+    g = Graph()
+    th = vec("theta", 3)
+    kin = kinematics.kinematics(g, th, si)
+    return g, [th], [kin.x_m, kin.J_p, kin.J, kin.G]
+
+
+def _inertia(si):
+    g = Graph()
+    th = vec("theta", 3)
+    kin = kinematics.kinematics(g, th, si)
+    return g, [th], [platform.inertia_p(g, kin, si)]
+
+
+def _muscle_force(si):
+    g = Graph()
+    xm, p = vec("x_m", 3), vec("p", 3)
+    eps = xm / si["muscle"]["nominal_length"]
+    mus = actuator.muscle_force(g, eps, p, si)
+    return g, [xm, p], [mus.F, mus.dF_dx, mus.A_m]
+
+
+def _volume(si):
+    g = Graph()
+    xm = vec("x_m", 3)
+    V, dV = actuator.volume(g, xm / si["muscle"]["nominal_length"], si)
+    return g, [xm], [V, dV]
+
+
+def _flow_gain(si):
+    g = Graph()
+    p = vec("p", 3)
+    k_in, k_out = actuator.flow_gains(g, p, si)
+    return g, [p], [k_in, k_out]
+
+
+def _actuator_common(g, si, th, thd, p, q):
+    kin = kinematics.kinematics(g, th, si)
+    Jpd = kinematics.jacobian_rate(g, kin, thd)
+    return kin, Jpd, actuator.actuator_dynamics(g, kin, Jpd, thd, p, q, si)
+
+
+def _actuator(si):
+    g = Graph()
+    th, thd, p, q, bt = vec("theta", 3), vec("theta_dot", 3), vec("p", 3), vec("q_m", 3), vec("beta_tau", 9)
+    kin, Jpd, act = _actuator_common(g, si, th, thd, p, q)
+    f_tau = act.f_tau0 + act.phi3T[:, 0:3] * bt[0:3, :]
+    return g, [th, thd, p, q, bt], [act.x3, f_tau, actuator.g_tau(act, bt[3:6, :]), act.f_tau0, act.phi3T, act.T, Jpd]
+
+
+def _pressure_rate(si):
+    g = Graph()
+    th, thd, p, q = vec("theta", 3), vec("theta_dot", 3), vec("p", 3), vec("q_m", 3)
+    la, lb = vec("lambda_a", 3), vec("lambda_b", 3)
+    kin, Jpd, act = _actuator_common(g, si, th, thd, p, q)
+    return g, [th, thd, p, q, la, lb], [actuator.pressure_rate(p, act.V, act.V_dot, q, la, lb, si)]
+
+
+def _pressure_inverse(si):
+    g = Graph()
+    th, x3 = vec("theta", 3), vec("x3", 3)
+    kin = kinematics.kinematics(g, th, si)
+    return g, [th, x3], [actuator.pressure_from_channels(g, kin, x3, si)]
+
+
+def _refs(nq):
+    return [vec("yd", nq), vec("yd_dot", nq), vec("yd_ddot", nq), vec("yd_dddot", nq)]
+
+
+def _tau_d(si):
+    g = Graph()
+    nq, nbp = _ports(si)
+    th, x2, bp = vec("theta", 3), vec("theta_dot", 3), vec("beta_p", nbp)
+    ref = _refs(nq)
+    kin = kinematics.kinematics(g, th, si)
+    Ip = platform.inertia_p(g, kin, si)
+    law = arc.task_law(g, kin, Ip, x2, bp, ref, si)
+    d1, d2, db, dt = arc.tau_d_partials(g, law, th, x2, bp, ref)
+    return g, [th, x2, bp] + ref, [law.tau_d, d1, d2, db, dt, law.z2, law.sigma2, law.phi2T]
+
+
+def _bounds(si):
+    d = si["derived"]
+    return d["beta_p_min"], d["beta_p_max"], d["beta_tau_min"], d["beta_tau_max"]
+
+
+def _adapt(si):
+    g = Graph()
+    nq, nbp = _ports(si)
+    bp, s2, bt, s3 = vec("beta_p", nbp), vec("sigma2", nbp), vec("beta_tau", 9), vec("sigma3", 9)
+    lo_p, hi_p, lo_t, hi_t = _bounds(si)
+    Ts, des = si["control"]["sample_time"], si["design"]
+    rp, np_ = arc.adaptation(g, "bp", bp, s2, des["gamma_p"], lo_p, hi_p, Ts)
+    rt, nt = arc.adaptation(g, "bt", bt, s3, des["gamma_tau"], lo_t, hi_t, Ts)
+    return g, [bp, s2, bt, s3], [rp, np_, rt, nt]
+
+
+def _observer(si):
+    g = Graph()
+    xe, y = vec("xe", 9), vec("y", 3)
+    return g, [xe, y], [observer.observer_update(xe, y, si)]
+
+
+def _arc_step(si):
+    """The whole control law of one sample (the observer aside), one CasADi function for CSE."""
+    g = Graph()
+    nq, nbp = _ports(si)
+    th, x2, x2d, p = vec("theta", 3), vec("theta_dot", 3), vec("theta_ddot", 3), vec("p", 3)
+    ref = _refs(nq)
+    bp, bt, qprev = vec("beta_p", nbp), vec("beta_tau", 9), vec("q_prev", 3)
+    lo_p, hi_p, lo_t, hi_t = _bounds(si)
+    Ts, des = si["control"]["sample_time"], si["design"]
+    kin = kinematics.kinematics(g, th, si)
+    Ip = platform.inertia_p(g, kin, si)
+    law = arc.task_law(g, kin, Ip, x2, bp, ref, si)
+    rate_p, next_p = arc.adaptation(g, "bp", bp, law.sigma2, des["gamma_p"], lo_p, hi_p, Ts)
+    taudc = arc.tau_dot_dc(g, law, th, x2, x2d, bp, rate_p, ref)
+    Jpd = kinematics.jacobian_rate(g, kin, x2)
+    act = actuator.actuator_dynamics(g, kin, Jpd, x2, p, qprev, si)
+    mlaw = arc.muscle_law(g, act, law, taudc, bt, si)
+    _, next_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts)
+    k_in, k_out = actuator.flow_gains(g, p, si)
+    u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, k_in, k_out)
+    outs = [u_in, u_out, next_p, next_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc]
+    return g, [th, x2, x2d, p] + ref + [bp, bt, qprev], outs
+
+
+def table(si: dict) -> list[Exported]:
+    """The exported functions for a resolved config (shapes depend on the number of task channels)."""
+    nq, nbp = _ports(si)
+    P = Port
+    theta = P("theta", 3, 1, "rad, (roll, pitch, yaw)")
+    theta_dot = P("theta_dot", 3, 1, "rad/s")
+    p = P("p", 3, 1, "Pa gauge, muscle pressures")
+    refs = (
+        P("yd", nq, 1, "rad, reference y_d"),
+        P("yd_dot", nq, 1, "rad/s"),
+        P("yd_ddot", nq, 1, "rad/s^2"),
+        P("yd_dddot", nq, 1, "rad/s^3"),
+    )
+    return [
+        Exported(
+            "pmpm_kinematics",
+            "Muscle contractions and influence coefficients (Fig. 1, Eq. 1): x_m, J_p = dx_m/dtheta, J, G",
+            (theta,),
+            (P("x_m", 3, 1, "m"), P("J_p", 3, 3, "m/rad"), P("J", 3, 3, "m/rad"), P("G", 3, 3, "-")),
+            _kinematics,
+        ),
+        Exported("pmpm_inertia", "I_p = G^T (I + J^T M J) G of Eq. 1", (theta,), (P("I_p", 3, 3, "kg m^2"),), _inertia),
+        Exported(
+            "pmpm_muscle_force",
+            "Eq. 2: F_m = p (a (1 - k eps)^2 - b) + F_r(eps), and its partials",
+            (P("x_m", 3, 1, "m"), p),
+            (P("F_m", 3, 1, "N"), P("dF_dxm", 3, 1, "N/m"), P("dF_dp", 3, 1, "m^2")),
+            _muscle_force,
+        ),
+        Exported(
+            "pmpm_volume",
+            "Muscle inner volume plus dead volume, and dV/dx_m (Eq. 4)",
+            (P("x_m", 3, 1, "m"),),
+            (P("V", 3, 1, "m^3"), P("dV_dxm", 3, 1, "m^2")),
+            _volume,
+        ),
+        Exported(
+            "pmpm_flow_gain",
+            "Eq. 3: mass flow per unit duty, inlet from the supply and outlet to atmosphere (floored)",
+            (p,),
+            (P("Kq_in", 3, 1, "kg/s"), P("Kq_out", 3, 1, "kg/s")),
+            _flow_gain,
+        ),
+        Exported(
+            "pmpm_pressure_rate",
+            "Eq. 4: p' = lambda_b R T q_m / V - lambda_a p_abs V' / V",
+            (theta, theta_dot, p, P("q_m", 3, 1, "kg/s"), P("lambda_a", 3, 1, "-"), P("lambda_b", 3, 1, "-")),
+            (P("p_dot", 3, 1, "Pa/s"),),
+            _pressure_rate,
+        ),
+        Exported(
+            "pmpm_actuator",
+            "Eq. 5 and Eq. 19 in the channels x3 = T F_m: f_tau, g_tau, f_tau0, phi3^T",
+            (theta, theta_dot, p, P("q_m", 3, 1, "kg/s"), P("beta_tau", 9, 1, "(lambda_a, lambda_b, d_taun)")),
+            (
+                P("x3", 3, 1, "channel units (N m, N m, N or N m)"),
+                P("f_tau", 3, 1, "channel units/s"),
+                P("g_tau", 3, 3, "channel units/kg"),
+                P("f_tau0", 3, 1, "channel units/s"),
+                P("phi3T", 3, 9, "mixed"),
+                P("T", 3, 3, "m or -"),
+                P("Jp_dot", 3, 3, "m/s"),
+            ),
+            _actuator,
+        ),
+        Exported(
+            "pmpm_pressure_inverse",
+            "p = f_p(x1, x3), the inverse of x3 = T F_m(x_m, p)",
+            (theta, P("x3", 3, 1, "channel units")),
+            (P("p", 3, 1, "Pa gauge"),),
+            _pressure_inverse,
+        ),
+        Exported(
+            "pmpm_tau_d",
+            "Step 1 (Eq. 9-15): tau_d and its partial derivatives (Eq. 18), z2, sigma2, phi2^T (Eq. 11)",
+            (theta, theta_dot, P("beta_p", nbp, 1, "(c_s, d_pn)")) + refs,
+            (
+                P("tau_d", 3, 1, "channel units"),
+                P("dtau_dx1", 3, 3),
+                P("dtau_dx2", 3, 3),
+                P("dtau_dbeta", 3, nbp),
+                P("dtau_dt", 3, 1),
+                P("z2", nq, 1, "rad/s"),
+                P("sigma2", nbp, 1),
+                P("phi2T", nq, nbp),
+            ),
+            _tau_d,
+        ),
+        Exported(
+            "pmpm_adapt",
+            "Eq. 7-8: projected adaptation rates and the clamped discrete update",
+            (P("beta_p", nbp), P("sigma2", nbp), P("beta_tau", 9), P("sigma3", 9)),
+            (P("beta_p_rate", nbp), P("beta_p_next", nbp), P("beta_tau_rate", 9), P("beta_tau_next", 9)),
+            _adapt,
+        ),
+        Exported(
+            "pmpm_observer",
+            "Eq. 26 discretised (current estimator): xe = (theta^, theta_dot^, theta_ddot^)",
+            (P("xe", 9, 1, "rad, rad/s, rad/s^2"), P("y", 3, 1, "rad, measured posture")),
+            (P("xe_next", 9, 1),),
+            _observer,
+            group="controller",
+        ),
+        Exported(
+            "pmpm_arc_step",
+            "One sample of the ARC law (Eq. 7-25): duties, adaptation, and the internal signals",
+            (theta, theta_dot, P("theta_ddot", 3, 1, "rad/s^2"), p)
+            + refs
+            + (P("beta_p", nbp), P("beta_tau", 9), P("q_prev", 3, 1, "kg/s, flow applied last sample")),
+            (
+                P("u_in", 3, 1, "inlet duties [0, 1]"),
+                P("u_out", 3, 1, "outlet duties [0, 1]"),
+                P("beta_p_next", nbp),
+                P("beta_tau_next", 9),
+                P("q_md", 3, 1, "kg/s"),
+                P("q_applied", 3, 1, "kg/s"),
+                P("z1", nq, 1, "rad"),
+                P("z2", nq, 1, "rad/s"),
+                P("z3", 3, 1, "channel units"),
+                P("tau_d", 3, 1, "channel units"),
+                P("x3", 3, 1, "channel units"),
+                P("tau_dot_dc", 3, 1, "channel units/s"),
+            ),
+            _arc_step,
+            group="controller",
+        ),
+    ]
+
+
+def flat_colmajor(m) -> list:
+    """Entries of a SymPy matrix in CasADi's (column-major) order."""
+    m = sp.Matrix(m)
+    return [m[i, j] for j in range(m.shape[1]) for i in range(m.shape[0])]

@@ -1,0 +1,179 @@
+"""The adaptive robust controller (the paper's Sec. 3, Eq. 7-25).
+
+Channels: the first n_q entries of x1 = theta (roll, pitch; and yaw when channels =
+"roll_pitch_yaw") are the task channels of step 1; step 2 acts on the three channels
+x3 = T F_m of `pmpm_codegen.model.actuator` (task torques, and the pretension force). With S the
+selection of the task entries, I_c = S I_p S^T is the task-space inertia the law uses; the yaw
+coupling it leaves out is part of the lumped disturbance d_p (yaw is passive and near zero).
+
+Parameters: beta_p = (c_s1, c_s2, c_s3, d_pn) (3 + n_q), beta_tau = (lambda_a, lambda_b, d_taun)
+(9). Design constants (gains, bounds, eps) are folded in from ``si['design']``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .actuator import ActuatorDynamics
+from .graph import Graph, sabs
+from .kinematics import Kinematics
+from .platform import restoring_torque
+
+
+def projection(beta, x, lo, hi):
+    """Eq. 7, one entry: 0 if beta is at its upper bound and x > 0, or at its lower bound and x < 0.
+
+    'At the bound' is tested with >= and <= so that the discrete clamp below keeps P1 exactly.
+    """
+    return sp.Piecewise((0, sp.And(beta >= hi, x > 0)), (0, sp.And(beta <= lo, x < 0)), (x, True))
+
+
+def adaptation(g: Graph, name: str, beta, sigma, gamma, lo, hi, Ts):
+    """Eq. 8 discretised: rate = Proj(Gamma sigma); beta_next = clamp(beta + Ts rate, lo, hi)."""
+    n = len(beta)
+    rate = sp.Matrix([g.define(f"{name}rate{i}", projection(beta[i], gamma[i] * sigma[i], lo[i], hi[i])) for i in range(n)])
+    nxt = sp.Matrix([g.define(f"{name}next{i}", sp.Min(sp.Max(beta[i] + Ts * rate[i], lo[i]), hi[i])) for i in range(n)])
+    return rate, nxt
+
+
+@dataclass
+class TaskLaw:
+    tau_d: sp.Matrix  # 3, virtual control of Eq. 12 (task rows) and the pretension (force row)
+    z1: sp.Matrix  # n_q
+    z2: sp.Matrix  # n_q, Eq. 9
+    w: sp.Matrix  # n_q, I_c^-1 z2 (the term coupling step 2 to step 1)
+    phi2T: sp.Matrix  # n_q x (3 + n_q), Eq. 11
+    sigma2: sp.Matrix  # 3 + n_q, adaptation function phi2 I_c^-T z2
+
+
+def regressor_phi2(kin: Kinematics, x2, n_q: int) -> sp.Matrix:
+    """phi2^T of Eq. 11 with B_p x2 + d_pn = -phi2^T beta_p, exact for any G:
+
+    B_p x2 = G^T C_s G x2 = G^T diag(G x2) c_s, so phi2^T = [-S G^T diag(G x2), -1].
+    (The paper writes -diag(G^T G x2), which equals this only where G is diagonal, e.g. theta = 0.)
+    """
+    w = kin.G * x2
+    Bc = kin.G.T * sp.diag(*w)
+    return (-Bc[:n_q, :]).row_join(-sp.eye(n_q))
+
+
+def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict) -> TaskLaw:
+    """Step 1 (Eq. 9-15): tau_d = tau_da + tau_ds1 + tau_ds2 for the task channels.
+
+    z1 = S x1 - y_d, z2 = z1' + K_c z1 (Eq. 9), with z1' = S x2 - y_d'.
+    tau_da = I_c (y_d'' - K_c z1') + S K_psi x1 - phi2^T beta_p (Eq. 13; K_psi: optional yaw spring).
+    tau_ds1 = -I_c K2 z2 (Eq. 14).
+    tau_ds2,j = -(h_j^2 / (4 eps2_j)) w_j, w = I_c^-1 z2, h_j = sum_k sabs(phi2^T_jk) (beta_max -
+    beta_min)_k + d_pmax,j: since |(phi2^T beta~ + d~)_j| <= h_j, each channel contributes at most
+    eps2_j to z2^T I_c^-1 (tau_ds2 - phi2^T beta~ - d~), so Eq. 15 holds with eps2 = sum_j eps2_j.
+    The pretension channel (roll_pitch_pretension) has tau_d = pretension, a constant.
+    """
+    d = si["design"]
+    nq = si["derived"]["n_q"]
+    y_d, yd1, yd2 = ref[0], ref[1], ref[2]
+    x1 = kin.theta
+    Ic = Ip[:nq, :nq]
+    Icinv = g.inverse("Icinv", Ic)
+    z1 = g.define_matrix("z1_", sp.Matrix(x1[:nq]) - y_d)
+    z1d = g.define_matrix("z1d_", sp.Matrix(x2[:nq]) - yd1)
+    Kc = sp.diag(*d["kc"])
+    K2 = sp.diag(*d["k2"])
+    z2 = g.define_matrix("z2_", z1d + Kc * z1)
+    w = g.define_matrix("w_", Icinv * z2)
+    raw_phi2T = regressor_phi2(kin, x2, nq)
+    phi2T = sp.Matrix(*raw_phi2T.shape, lambda j, k: g.define(f"phi2T{j}{k}", raw_phi2T[j, k]))
+    dbeta = [hi - lo for lo, hi in zip(si["derived"]["beta_p_min"], si["derived"]["beta_p_max"])]
+    smooth = si["control"]["smooth_abs"]
+    tau_da = Ic * (yd2 - Kc * z1d) + restoring_torque(si, x1)[:nq, :] - phi2T * beta_p
+    tau_ds1 = -Ic * K2 * z2
+    tau = []
+    for j in range(nq):
+        h = g.define(f"h2_{j}", sum(sabs(phi2T[j, k], smooth) * dbeta[k] for k in range(len(dbeta))) + d["d_p_max"][j])
+        tau_ds2 = -(h**2 / (4 * d["eps2"][j])) * w[j]
+        tau.append(g.define(f"taud{j}", tau_da[j] + tau_ds1[j] + tau_ds2))
+    if nq == 2:
+        tau.append(sp.Float(si["control"]["pretension"]))
+    sigma2 = g.define_matrix("sigma2_", phi2T.T * w)
+    return TaskLaw(sp.Matrix(tau), z1, z2, w, phi2T, sigma2)
+
+
+def tau_d_partials(g: Graph, law: TaskLaw, x1, x2, beta_p, ref):
+    """d tau_d / d x1, d x2, d beta_p and the explicit time derivative (Eq. 18).
+
+    d tau_d/dt = sum_r (d tau_d / d y_d^(r)) y_d^(r+1), r = 0..2 (the reference's derivatives up
+    to third order enter here).
+    """
+    tau = law.tau_d
+    d1 = g.jacobian(tau, x1)
+    d2 = g.jacobian(tau, x2)
+    db = g.jacobian(tau, beta_p)
+    seed = {ref[r][j]: ref[r + 1][j] for r in range(3) for j in range(ref[0].shape[0])}
+    dt = sp.Matrix([g.tangent(tau[j], seed, tag="dt") for j in range(3)])
+    return d1, d2, db, dt
+
+
+def tau_dot_dc(g: Graph, law: TaskLaw, x1, x2, x2_dot, beta_p, beta_p_rate, ref) -> sp.Matrix:
+    """tau_dc' of Eq. 18 as one tangent: d/dt tau_d along x1' = x2^, x2' = x2'^, beta' = Proj(..), t.
+
+    Equal to d tau_d/dt + (d tau_d/dx1) x2^ + (d tau_d/dx2) x2'^ + (d tau_d/d beta) beta' (the
+    tests check it against the four partials), computed in one forward pass instead of four.
+    """
+    seed = {x1[k]: x2[k] for k in range(3)}
+    seed.update({x2[k]: x2_dot[k] for k in range(3)})
+    seed.update({beta_p[k]: beta_p_rate[k] for k in range(len(beta_p))})
+    seed.update({ref[r][j]: ref[r + 1][j] for r in range(3) for j in range(ref[0].shape[0])})
+    return sp.Matrix([g.define(f"taudc{j}", g.tangent(law.tau_d[j], seed, tag="tdc")) for j in range(3)])
+
+
+@dataclass
+class MuscleLaw:
+    z3: sp.Matrix  # 3, Eq. 18's z3 = x3 - tau_d
+    q_md: sp.Matrix  # 3, desired mass flows (Eq. 20-22), kg/s
+    sigma3: sp.Matrix  # 9, adaptation function phi3 z3
+
+
+def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, si: dict) -> MuscleLaw:
+    """Step 2 (Eq. 18-23): q_md = g_tau^-1 (-I_c^-T z2 - f_tau^ - d_taun^ + tau_dc' - K3 z3 + q_mds2).
+
+    Here q_mds2 (in channel-rate units) is taken inside g_tau^-1, as required for Eq. 23 to
+    hold in z3' = ... + g_tau q_m. Per channel, q_mds2,j = -(h_j^2/(4 eps3_j)) z3_j with
+    h_j = sum_k sabs(phi3^T_jk) (beta_max - beta_min)_k + d_3max,j, which meets both conditions of
+    Eq. 23 with eps3 = sum_j eps3_j. g_tau^-1 v is solved through its structure
+    g_tau = T diag(A_m A_g lambda_b): q_md = diag(1/(A_m A_g lambda_b)) T^-1 v.
+    phi3 uses the flow applied during the last sample (``act`` built with q_m = q_prev).
+    """
+    d = si["design"]
+    nq = si["derived"]["n_q"]
+    lam_a, lam_b, d_tn = beta_tau[0:3, :], beta_tau[3:6, :], beta_tau[6:9, :]
+    z3 = g.define_matrix("z3_", act.x3 - law.tau_d)
+    coupling = sp.Matrix(list(law.w) + [0] * (3 - nq))
+    f_hat = act.f_tau0 + act.phi3T[:, 0:3] * lam_a
+    dbeta = [hi - lo for lo, hi in zip(si["derived"]["beta_tau_min"], si["derived"]["beta_tau_max"])]
+    smooth = si["control"]["smooth_abs"]
+    v = []
+    for j in range(3):
+        h = g.define(f"h3_{j}", sum(sabs(act.phi3T[j, k], smooth) * dbeta[k] for k in range(9)) + d["d_3_max"][j])
+        k_total = d["k3"][j] + h**2 / (4 * d["eps3"][j])
+        v.append(g.define(f"v{j}", -coupling[j] - f_hat[j] - d_tn[j] + taudc[j] - k_total * z3[j]))
+    Tinv = g.inverse("Tinv", act.T)
+    Fdot = g.define_matrix("Fd_", Tinv * sp.Matrix(v))
+    q_md = sp.Matrix(
+        [g.define(f"qmd{i}", Fdot[i] / (act.muscle.A_m[i] * act.A_g[i] * lam_b[i])) for i in range(3)]
+    )
+    sigma3 = g.define_matrix("sigma3_", act.phi3T.T * z3)
+    return MuscleLaw(z3, q_md, sigma3)
+
+
+def duty_cycles(g: Graph, q_md, k_in, k_out):
+    """Eq. 25, sign-dependent: the inlet valve realises q_md > 0, the outlet valve q_md < 0.
+
+    u_in = sat(q_md / K_in), u_out = sat(-q_md / K_out), sat = clamp to [0, 1]: for each muscle at
+    most one of the two is non-zero. Returns (u_in, u_out, q_applied) where q_applied =
+    K_in u_in - K_out u_out is the flow the saturated command delivers (used by phi3 next sample).
+    """
+    u_in = sp.Matrix([g.define(f"uin{i}", sp.Min(sp.Max(q_md[i] / k_in[i], 0), 1)) for i in range(3)])
+    u_out = sp.Matrix([g.define(f"uout{i}", sp.Min(sp.Max(-q_md[i] / k_out[i], 0), 1)) for i in range(3)])
+    q_app = sp.Matrix([g.define(f"qapp{i}", k_in[i] * u_in[i] - k_out[i] * u_out[i]) for i in range(3)])
+    return u_in, u_out, q_app

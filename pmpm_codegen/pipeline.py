@@ -1,0 +1,176 @@
+"""The generation pipeline: config -> checks and design -> model -> CasADi C -> templates -> files.
+
+Every stage reads the resolved SI dictionary ``si`` and the table of exported functions; the output
+folder is written atomically (a temporary sibling folder renamed into place), so a failed run leaves
+an existing output untouched.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import design, resources
+from .config import Config, load_config
+
+
+@dataclass
+class Resolved:
+    config: Config
+    si: dict  # config.si completed with "design" and "checks"
+    warnings: list[str] = field(default_factory=list)
+    check_s: float = 0.0
+
+
+def resolve(path: str | Path | None = None, cfg: Config | None = None) -> Resolved:
+    """Load (unless given), check over the workspace and design the gains; raise ConfigError."""
+    t0 = time.perf_counter()
+    if cfg is None:
+        cfg = load_config(path or default_config_path())
+    checks = design.check_workspace(cfg)
+    model = checks.pop("model")
+    si = dict(cfg.si)
+    si["design"] = design.design_gains(cfg, model)
+    si["checks"] = checks
+    return Resolved(cfg, si, list(si["design"]["warnings"]), time.perf_counter() - t0)
+
+
+def default_config_path() -> Path:
+    """configs/default.toml of a source checkout, else the copy shipped inside the package."""
+    return resources.path("configs") / "default.toml"
+
+
+@dataclass
+class Generated:
+    out: Path
+    manifest: dict
+    timings: dict  # stage -> seconds
+    warnings: list[str]
+
+
+def build_all(si: dict, use_cse: bool = True):
+    """Derive and translate every exported function (the table decides which)."""
+    from .export import codegen, functions
+
+    return [codegen.build_function(spec, si, use_cse=use_cse) for spec in functions.table(si)]
+
+
+def manifest_for(si: dict, built, precision: str) -> dict:
+    import casadi
+    import sympy
+
+    from . import __version__
+    from .config import config_hash
+
+    def port(p):
+        return {"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.size, "doc": p.doc}
+
+    return {
+        "generator": {"name": "pmpm-codegen", "version": __version__},
+        "casadi": casadi.__version__,
+        "sympy": sympy.__version__,
+        "precision_default": precision,
+        "config": si,
+        "config_sha256": config_hash(si),
+        "layout": "dense, column-major (CasADi)",
+        "functions": [
+            {
+                "name": b.spec.name,
+                "doc": b.spec.doc,
+                "group": b.spec.group,
+                "inputs": [port(p) for p in b.spec.inputs],
+                "outputs": [port(p) for p in b.spec.outputs],
+                "operations": b.operations,
+                "definitions": b.definitions,
+            }
+            for b in built
+        ],
+    }
+
+
+def generate(
+    config: str | Path | None = None,
+    out: str | Path = "generated",
+    precision: str = "double",
+    progress=None,
+) -> Generated:
+    """Regenerate the controller code into ``out`` (atomically); raise ConfigError on a bad config."""
+    import hashlib
+    import json
+
+    from .config import canonical_json
+    from .export import codegen, render
+
+    say = progress or (lambda msg: None)
+    timings: dict[str, float] = {}
+    t0 = time.perf_counter()
+    res = resolve(config)
+    timings["check_and_design"] = time.perf_counter() - t0
+    say(f"config {res.config.source}: checked over {res.si['checks']['grid_points']} workspace points")
+    built = build_all(res.si)
+    timings["derive"] = sum(b.derive_s for b in built)
+    timings["cse_translate"] = sum(b.translate_s for b in built)
+    t1 = time.perf_counter()
+    c_src, c_hdr = codegen.generate_c(built, "pmpm_model_casadi")
+    timings["casadi_codegen"] = time.perf_counter() - t1
+    manifest = manifest_for(res.si, built, precision)
+    t2 = time.perf_counter()
+    out = Path(out)
+    with _staging(out) as stage:
+        (stage / "src").mkdir(parents=True)
+        (stage / "include").mkdir(parents=True)
+        (stage / "src" / "pmpm_model_casadi.c").write_text(c_src)
+        (stage / "include" / "pmpm_model_casadi.h").write_text(c_hdr)
+        render.render_all(manifest, precision, stage)
+        files = sorted(p for p in stage.rglob("*") if p.is_file())
+        manifest["files"] = {str(p.relative_to(stage)): hashlib.sha256(p.read_bytes()).hexdigest() for p in files}
+        (stage / "manifest.json").write_text(canonical_json(manifest) + "\n")
+        json.loads((stage / "manifest.json").read_text())  # it must read back
+    timings["render_write"] = time.perf_counter() - t2
+    timings["total"] = time.perf_counter() - t0
+    return Generated(out, manifest, timings, res.warnings)
+
+
+class _staging:
+    """Write into a sibling temporary folder, then swap it into place under a lock.
+
+    A failure before the swap removes the temporary folder and leaves ``out`` as it was; two
+    concurrent runs each stage their own folder and the lock serialises the swaps, so ``out`` is
+    always one complete generation.
+    """
+
+    def __init__(self, out: Path):
+        self.out = out.resolve()
+
+    def __enter__(self) -> Path:
+        import tempfile
+
+        self.out.parent.mkdir(parents=True, exist_ok=True)
+        self.tmp = Path(tempfile.mkdtemp(prefix=f".{self.out.name}.tmp-", dir=self.out.parent))
+        return self.tmp
+
+    def __exit__(self, exc_type, exc, tb):
+        import fcntl
+        import os
+        import shutil
+
+        if exc_type is not None:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            return False
+        lock_path = self.out.parent / f".{self.out.name}.lock"
+        with open(lock_path, "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            old = None
+            if self.out.exists():
+                old = self.out.parent / f".{self.out.name}.old-{os.getpid()}-{time.monotonic_ns()}"
+                os.rename(self.out, old)
+            os.rename(self.tmp, self.out)
+            fcntl.flock(lock, fcntl.LOCK_UN)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+        try:
+            lock_path.unlink()
+        except FileNotFoundError:
+            pass
+        return False
