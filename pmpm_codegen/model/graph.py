@@ -146,7 +146,9 @@ def numpy_function(g: Graph, inputs: list[sp.Symbol], outputs: list[sp.Expr]):
         lines.append(f"    {names[s]} = {printer.doprint(e.xreplace(rename))}")
     outs = ", ".join(printer.doprint(sp.sympify(o).xreplace(rename)) for o in outputs)
     src = "def _f({}):\n{}\n    return ({},)\n".format(", ".join(names[s] for s in inputs), "\n".join(lines), outs)
-    env = {"numpy": np}
+    import functools
+
+    env = {"numpy": np, "functools": functools}
     exec(compile(src, "<pmpm-graph>", "exec"), env)
     return env["_f"]
 

@@ -1,0 +1,48 @@
+"""Shared fixtures: the committed generated/ folder, built once per session in a temporary folder."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+GENERATED = ROOT / "generated"
+
+
+@pytest.fixture(scope="session")
+def si():
+    from pmpm_codegen.pipeline import resolve
+
+    return resolve().si
+
+
+@pytest.fixture(scope="session")
+def build_dir(tmp_path_factory):
+    """generated/ configured and built for the host (static, shared double and float, ctest run)."""
+    from pmpm_codegen.build import build
+
+    out = tmp_path_factory.mktemp("build")
+    build(GENERATED, out, run_tests=True, progress=lambda m: None)
+    return out
+
+
+@pytest.fixture(scope="session")
+def lib(build_dir):
+    from pmpm_codegen.bindings import Library
+
+    return Library.open(GENERATED, build_dir, "double")
+
+
+@pytest.fixture(scope="session")
+def lib_float(build_dir):
+    from pmpm_codegen.bindings import Library
+
+    return Library.open(GENERATED, build_dir, "float")
+
+
+@pytest.fixture(scope="session")
+def ref(lib):
+    from pmpm_codegen.reference import Reference
+
+    return Reference(lib.manifest["config"])
