@@ -1,4 +1,4 @@
-"""Identities the model must satisfy, checked on the built C (double) at random states.
+"""Identities the model must satisfy, checked on the built C (double) at 1000 random states each.
 
 Each test names the identity and its tolerance. Derivatives are checked against central finite
 differences (step h, truncation error O(h^2)), so their tolerances are looser than the algebraic
@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-N = 200
+N = 1000
 
 
 @pytest.fixture()
@@ -80,7 +80,7 @@ def test_Jp_is_J_G_and_dxm_dtheta(lib, si, rng):
 def test_Jp_dot(lib, si, rng):
     """dJ_p/dt along theta_dot against central differences of J_p; 1e-6."""
     h = 1e-6
-    for _ in range(50):
+    for _ in range(N):
         th, thd = _theta(si, rng), rng.uniform(-0.5, 0.5, 3)
         a = lib.call("pmpm_actuator", th, thd, np.full(3, 2e5), np.zeros(3), np.ones(9))
         fd = (lib.call("pmpm_kinematics", th + h * thd)["J_p"] - lib.call("pmpm_kinematics", th - h * thd)["J_p"]) / (2 * h)
@@ -128,7 +128,7 @@ def test_eq19_regressor(lib, si, rng):
 def test_eq5_is_the_derivative_of_x3(lib, si, rng):
     """Eq. 5: d/dt (T F) along theta_dot and p_dot of Eq. 4 equals f_tau + g_tau q_m; 1e-6."""
     h = 1e-6
-    for _ in range(100):
+    for _ in range(N):
         th, thd, p = _theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(0.5e5, 4e5, 3)
         q, lam = rng.uniform(-3e-3, 3e-3, 3), rng.uniform(1.0, 1.4, 6)
         bt = np.concatenate([lam, np.zeros(3)])
@@ -152,7 +152,7 @@ def test_tau_d_partials(lib, si, rng):
     nq = si["derived"]["n_q"]
     d = si["derived"]
     h = 1e-6
-    for _ in range(40):
+    for _ in range(N):
         th, x2 = _theta(si, rng), rng.uniform(-0.5, 0.5, 3)
         bp = rng.uniform(d["beta_p_min"], d["beta_p_max"])
         refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
