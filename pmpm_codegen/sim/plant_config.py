@@ -1,0 +1,108 @@
+"""The simulator's plant configuration (configs/plant.toml), validated as strictly as the main config."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from .. import resources
+from ..config import ConfigError, Field, integer, interval, non_negative, number, parse_toml_text, positive, validate_tables, vector
+from ..model.plant import PARAMS
+
+
+def _boolean(f, v, nq):
+    if not isinstance(v, bool):
+        raise ConfigError(f, f"expected true or false, got {v!r}")
+    return v
+
+
+def _at_least_one(x):
+    return None if x >= 1.0 else "must be at least 1"
+
+
+SCHEMA: dict[str, dict[str, Field]] = {
+    "truth": {
+        "inertia_scale": number("-", positive),
+        "joint_damping": vector(3, "N m s/rad", positive),
+        "gravity_moment": number("N m", non_negative),
+        "friction_coulomb": number("N", non_negative),
+        "friction_speed": number("m/s", positive),
+        "friction_viscous": number("N s/m", non_negative),
+        "force_scale": number("-", positive),
+        "rubber_scale": number("-", positive),
+        "alpha_in": number("-", _at_least_one),
+        "alpha_out": number("-", _at_least_one),
+        "alpha_volume": number("-", _at_least_one),
+        "dead_volume": number("m^3", positive),
+        "area_scale": number("-", positive),
+        "spool_time": number("s", positive),
+        "temperature": number("K", positive),
+        "unit_mass_scale": number("-", positive),
+    },
+    "valves": {
+        "resolution": number("s", positive),
+        "min_pulse": number("s", non_negative),
+        "dt_max": number("s", positive),
+    },
+    "sensors": {
+        "angle_resolution_deg": number("deg", non_negative),
+        "angle_noise_deg": number("deg", non_negative),
+        "pressure_resolution": number("Pa", non_negative),
+        "pressure_noise": number("Pa", non_negative),
+        "yaw_measured": Field(_boolean, "-"),
+        "seed": integer("-"),
+    },
+    "montecarlo": {k: interval("-") for k in (
+        "inertia_scale", "joint_damping", "gravity_moment", "friction_coulomb", "friction_viscous", "force_scale",
+        "rubber_scale", "alpha_in", "alpha_out", "alpha_volume", "dead_volume", "area_scale", "unit_mass_scale")},
+}
+
+
+@dataclass(frozen=True)
+class PlantConfig:
+    truth: dict
+    valves: dict
+    sensors: dict
+    montecarlo: dict
+    source: str
+
+    def params(self) -> np.ndarray:
+        """The plant's parameter vector in the order of pmpm_codegen.model.plant.PARAMS."""
+        t = dict(self.truth)
+        cs = t.pop("joint_damping")
+        t.update({"c_s0": cs[0], "c_s1": cs[1], "c_s2": cs[2]})
+        return np.array([float(t[name]) for name, _, _ in PARAMS])
+
+    def with_truth(self, **changes) -> "PlantConfig":
+        return replace(self, truth={**self.truth, **changes})
+
+    def draw(self, rng: np.random.Generator) -> "PlantConfig":
+        """True parameters drawn uniformly from the [montecarlo] ranges (c_s per joint)."""
+        changes = {}
+        for key, (lo, hi) in self.montecarlo.items():
+            if key == "joint_damping":
+                changes[key] = [float(v) for v in rng.uniform(lo, hi, 3)]
+            else:
+                changes[key] = float(rng.uniform(lo, hi))
+        return self.with_truth(**changes)
+
+
+def load_plant_config(path: str | Path | None = None, si: dict | None = None) -> PlantConfig:
+    """Read and validate a plant TOML (default configs/plant.toml); raise ConfigError naming the field."""
+    path = Path(path) if path else resources.path("configs") / "plant.toml"
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        raise ConfigError(str(path), f"cannot read ({e.strerror})") from None
+    out = validate_tables(parse_toml_text(data, str(path)), SCHEMA)
+    if si is not None:
+        lo, hi = si["bounds"]["joint_damping"]
+        for rng_key, (a, b) in (("truth.joint_damping", (min(out["truth"]["joint_damping"]), max(out["truth"]["joint_damping"]))),
+                                ("montecarlo.joint_damping", tuple(out["montecarlo"]["joint_damping"]))):
+            if a < lo or b > hi:
+                raise ConfigError(rng_key, f"outside the controller's bounds.joint_damping [{lo:g}, {hi:g}]")
+        if out["valves"]["min_pulse"] >= si["control"]["sample_time"] / 2:
+            raise ConfigError("valves.min_pulse", "must be below half the PWM period")
+    return PlantConfig(out["truth"], out["valves"], out["sensors"], out["montecarlo"], str(path))

@@ -1,0 +1,74 @@
+"""The experiments of the paper's Sec. 4, plus a torque disturbance.
+
+Angles are (roll, pitch); every scenario starts from rest at (0, 0) after a 2 s pre-roll in which the
+controller holds the home posture (the rig settles before a test; the pre-roll is not scored).
+
+- ``step``: smooth step from (0, 0) to (6, -4) deg with a 5 s rise time (the paper's Fig. 3),
+  starting at t = 1 s, 12 s in all.
+- ``sine``: roll 6 sin(2 pi t / P) deg, pitch -4 sin(2 pi t / P) deg (the step's amplitudes), period
+  P = 20 s (the paper's Fig. 5) or ``--period``, two periods.
+- ``dither``: hold (3, -2) deg (reached by a 2 s smooth step); from t = 6 s, for 0.5 s, the position
+  transducer reads the posture plus a +-1.5 deg square dither at 10 Hz (the paper's Fig. 4), then
+  recovers; 12 s.
+- ``disturbance``: hold (3, -2) deg; a torque step d_p = (1.0, -0.5, 0) N m at t = 5 s; 12 s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from .trajectory import sinusoid, smooth_step
+
+RAD = math.pi / 180.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    duration: float
+    reference: Callable[[float], np.ndarray]  # t -> (4, 2): y_d and three derivatives
+    disturbance: Callable[[float], np.ndarray] = field(default=lambda t: np.zeros(3))  # t -> d_p[3], N m
+    dither: Callable[[float], np.ndarray] = field(default=lambda t: np.zeros(3))  # t -> added to the angles, rad
+    dither_window: tuple[float, float] | None = None
+    description: str = ""
+
+
+HOLD = np.array([3.0, -2.0]) * RAD
+STEP_GOAL = np.array([6.0, -4.0]) * RAD
+
+
+def _hold(t: float) -> np.ndarray:
+    return smooth_step(t, np.zeros(2), HOLD, 2.0, 0.5)
+
+
+def scenario(name: str, period: float = 20.0) -> Scenario:
+    if name == "step":
+        return Scenario("step", 12.0, lambda t: smooth_step(t, np.zeros(2), STEP_GOAL, 5.0, 1.0),
+                        description="smooth step (0, 0) -> (6, -4) deg, rise time 5 s")
+    if name == "sine":
+        amp = np.array([6.0, -4.0]) * RAD
+        return Scenario("sine", 2 * period, lambda t: sinusoid(t, amp, period),
+                        description=f"sinusoid, amplitudes (6, -4) deg, period {period:g} s")
+    if name == "dither":
+        t0, t1 = 6.0, 6.5
+
+        def dither(t):
+            if not t0 <= t < t1:
+                return np.zeros(3)
+            s = 1.0 if math.floor((t - t0) * 20.0) % 2 == 0 else -1.0  # 10 Hz square wave
+            return np.array([1.5, -1.5, 0.0]) * RAD * s
+
+        return Scenario("dither", 12.0, _hold, dither=dither, dither_window=(t0, t1),
+                        description="hold (3, -2) deg; +-1.5 deg 10 Hz transducer dither for 0.5 s at 6 s")
+    if name == "disturbance":
+        return Scenario("disturbance", 12.0, _hold,
+                        disturbance=lambda t: np.array([1.0, -0.5, 0.0]) if t >= 5.0 else np.zeros(3),
+                        description="hold (3, -2) deg; torque step (1.0, -0.5, 0) N m at 5 s")
+    raise KeyError(name)
+
+
+NAMES = ("step", "sine", "dither", "disturbance")
