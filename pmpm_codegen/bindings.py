@@ -30,7 +30,7 @@ class BindingError(RuntimeError):
 def cdef_from_headers(gen_dir: Path, real: str) -> str:
     """The cffi declarations: the generated headers with the preprocessor lines removed."""
     out = [f"typedef {real} pmpm_real;"]
-    for name in ("pmpm_model.h", "pmpm_controller.h"):
+    for name in ("pmpm_model.h", "pmpm_controller.h", "pmpm_plant.h", "pmpm_trajectory.h"):
         text = (gen_dir / "include" / name).read_text()
         text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
         skip_brace = False

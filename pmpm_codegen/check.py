@@ -5,6 +5,10 @@ declared workspace, rates, pressures between 0.02 and 4.6 bar gauge, flows, para
 bounds with some exactly on a bound, references within the limits). For each output the error is
 normwise: max |C - reference| over the samples divided by max |reference| (floored at 1e-12).
 
+The reference covers the model and the controller; the PID baseline and the simulator's plant have
+no counterpart there (tests/test_plant.py checks the plant by identities) and are compared float
+against double only.
+
 Tolerances (stated, per comparison):
   C double vs reference .............. 1e-9 relative (the same equations in double precision)
   C float vs C double ................ 2e-5 relative for the model functions, 5e-4 for the
@@ -23,7 +27,9 @@ import numpy as np
 TOL_DOUBLE = 1e-9
 TOL_FLOAT = 2e-5
 TOL_FLOAT_LAW = 5e-4
-LAW_FUNCTIONS = ("pmpm_arc_step", "pmpm_tau_d", "pmpm_adapt")
+LAW_FUNCTIONS = ("pmpm_arc_step", "pmpm_tau_d", "pmpm_adapt", "pmpm_pid_law")
+#: not in the reference: the PID baseline and the simulator's plant (checked by identities in tests/)
+NO_REFERENCE = ("pmpm_pid_law", "pmpm_plant_rhs")
 
 
 @dataclass
@@ -47,6 +53,9 @@ def sampler(si: dict, rng: np.random.Generator):
     ws = np.array(d["workspace"])
     L0 = si["muscle"]["nominal_length"]
     lo_e, hi_e = si["muscle"]["contraction_range"]
+    from .sim.plant_config import load_plant_config
+
+    plant_params = load_plant_config().params()
 
     def beta(lo, hi):
         lo, hi = np.asarray(lo), np.asarray(hi)
@@ -62,6 +71,14 @@ def sampler(si: dict, rng: np.random.Generator):
         "p": lambda: rng.uniform(0.02e5, 4.6e5, 3),
         "q_m": lambda: rng.uniform(-3e-3, 3e-3, 3),
         "q_prev": lambda: rng.uniform(-3e-3, 3e-3, 3),
+        "adapt": lambda: np.array([float(rng.random() < 0.8)]),
+        "integ": lambda: rng.uniform(-0.02, 0.02, nq),
+        "gains": lambda: np.array([si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")]),
+        "x": lambda: np.concatenate([rng.uniform(ws[:, 0], ws[:, 1]), rng.uniform(-0.5, 0.5, 3),
+                                     rng.uniform(0.02e5, 4.6e5, 3), rng.uniform(0.0, 1.0, 6)]),
+        "cmd": lambda: (rng.random(6) < 0.5).astype(float),
+        "d_p": lambda: rng.uniform(-1.0, 1.0, 3),
+        "params": lambda: plant_params * rng.uniform(0.9, 1.1, plant_params.size),
         "x_m": lambda: rng.uniform(lo_e, hi_e, 3) * L0,
         "lambda_a": lambda: rng.uniform(1.0, 1.4, 3),
         "lambda_b": lambda: rng.uniform(1.0, 1.4, 3),
@@ -99,6 +116,8 @@ def compare(lib, other, si: dict, n: int, seed: int, comparison: str, functions=
             continue
         if comparison == "double-vs-reference":
             tol = TOL_DOUBLE
+            if name in NO_REFERENCE:
+                continue
             meth = getattr(other, name[len("pmpm_"):])
         else:
             tol = TOL_FLOAT_LAW if name in LAW_FUNCTIONS else TOL_FLOAT

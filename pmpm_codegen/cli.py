@@ -46,7 +46,7 @@ def cmd_generate(a) -> int:
         _say(f"  {f['name']:24s} {f['operations']:6d}  {f['definitions']:5d}  {ins} -> {outs}")
     t = g.timings
     _say(
-        "  time: check+design {check_and_design:.2f} s, derive {derive:.2f} s, cse+translate {cse_translate:.2f} s,"
+        "  time: check+design {check_and_design:.2f} s, derive {derive:.2f} s, cse {cse:.2f} s, translate {translate:.2f} s,"
         " casadi codegen {casadi_codegen:.2f} s, render+write {render_write:.2f} s, total {total:.2f} s".format(**t)
     )
     d = m["config"]["design"]
@@ -79,6 +79,36 @@ def cmd_all(a) -> int:
         rc = step(a)
         if rc:
             return rc
+    return 0
+
+
+def cmd_simulate(a) -> int:
+    from .sim.experiments import simulate
+
+    simulate(a.gen, a.build_dir, a.scenario, a.controller, a.plant, a.json, a.plot, a.period, a.precision, progress=_say)
+    return 0
+
+
+def cmd_montecarlo(a) -> int:
+    from .sim.experiments import montecarlo
+
+    montecarlo(a.gen, a.build_dir, a.n, tuple(a.scenarios.split(",")), tuple(a.controllers.split(",")), a.plant,
+               a.seed, a.workers, a.json, progress=_say)
+    return 0
+
+
+def cmd_firmware(a) -> int:
+    from .firmware import run_firmware
+
+    report = run_firmware(Path(a.gen), Path(a.build_dir), Path(a.host_build_dir) if a.host_build_dir else None,
+                          json_path=a.json, progress=_say)
+    return 0 if report["ok"] else 1
+
+
+def cmd_bench(a) -> int:
+    from .bench import run_bench
+
+    run_bench(a.gen, a.build_dir, a.n, a.json, a.markdown, firmware=not a.no_firmware, progress=_say)
     return 0
 
 
@@ -124,6 +154,49 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
     p.add_argument("--json", default=None, help="also write the check results as JSON")
     p.set_defaults(fn=cmd_all)
+    from .sim.scenarios import NAMES as SCENARIOS
+
+    p = sub.add_parser("simulate", help="closed-loop run of the generated C controller on the simulated rig", description="Run one experiment (the paper's smooth step, sinusoid, transducer dither, or a torque disturbance) with the generated C controller (ARC, DRC or PID) in the loop on the generated C plant of configs/plant.toml; print the indexes, optionally write JSON and a PNG.")
+    _add_gen_build(p)
+    p.add_argument("--scenario", choices=SCENARIOS, default="step", help="experiment (default: step)")
+    p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="control law (default: arc)")
+    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--period", type=float, default=20.0, help="period of the sine scenario, s (default: 20)")
+    p.add_argument("--precision", choices=("double", "float"), default="double", help="controller build in the loop (default: double)")
+    p.add_argument("--json", default=None, help="write the results as JSON")
+    p.add_argument("--plot", default=None, help="write a PNG of the run")
+    p.set_defaults(fn=cmd_simulate)
+
+    p = sub.add_parser("montecarlo", help="the scenarios over randomly drawn true parameters, percentiles of every index", description="Draw N true parameter sets from the [montecarlo] ranges of the plant config, run the scenarios on both cores, and report the 5th, 50th and 95th percentiles of every index.")
+    _add_gen_build(p)
+    p.add_argument("--n", type=int, default=20, help="parameter draws (default: 20)")
+    p.add_argument("--scenarios", default="step,sine", help="comma-separated scenarios (default: step,sine)")
+    p.add_argument("--controllers", default="arc", help="comma-separated controllers (default: arc)")
+    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
+    p.add_argument("--workers", type=int, default=2, help="processes (default: 2, the machine's cores)")
+    p.add_argument("--json", default=None, help="write the percentiles as JSON")
+    p.set_defaults(fn=cmd_montecarlo)
+    p = sub.add_parser("firmware", help="build for the Cortex-M4F, run under QEMU, compare with the host and measure",
+                       description="Cross-build the generated controller and firmware (cmake/arm-none-eabi-cortex-m4f.cmake), "
+                       "record a closed-loop input sequence on the host, replay it on QEMU's mps2-an386 (Cortex-M4), compare "
+                       "the commands with the host double build, and report flash, static RAM, worst-case stack, "
+                       "instructions per control step (QEMU instruction counting) and any soft-double or double-libm "
+                       "symbol. Exit 1 when the comparison fails or the toolchain is missing. Needs gcc-arm-none-eabi, "
+                       "libnewlib-arm-none-eabi and qemu-system-arm.")
+    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
+    p.add_argument("--build-dir", default="build-firmware", help="firmware build folder (default: build-firmware)")
+    p.add_argument("--host-build-dir", default=None, help="host build for the comparison (default: BUILD_DIR/host)")
+    p.add_argument("--json", default=None, help="also write the report as JSON to this file")
+    p.set_defaults(fn=cmd_firmware)
+
+    p = sub.add_parser("bench", help="measured speed against numpy, CasADi's VM and lambdify; ops; stage times", description="Time one controller step of the generated C (double, float) against the numpy reference, CasADi's virtual machine and SymPy lambdify through the same Python call path, the whole step against the bare generated code in a C loop, operation counts against lambdify and CasADi AD, generation time by stage, the simulator's real-time factor and (when the toolchain is installed) firmware instructions per step. All in one run, side by side.")
+    _add_gen_build(p)
+    p.add_argument("--n", type=int, default=20000, help="calls per timing of the C step (default: 20000)")
+    p.add_argument("--no-firmware", action="store_true", help="skip the QEMU firmware run")
+    p.add_argument("--json", default=None, help="write the figures as JSON")
+    p.add_argument("--markdown", default=None, help="write them as a Markdown page (BENCHMARKS.md)")
+    p.set_defaults(fn=cmd_bench)
     return ap
 
 
@@ -140,6 +213,8 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("pmpm-codegen: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into head and the like
+        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -258,6 +258,13 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "bandwidth": number("rad/s", positive),
         "reset_after": integer("samples", lambda x: None if x >= 1 else "must be at least 1"),
     },
+    "pid": {
+        "kp": number("N m/rad", positive),
+        "ki": number("N m/(rad s)", non_negative),
+        "kd": number("N m s/rad", non_negative),
+        "integral_limit": number("rad s", positive),
+        "pressure_gain": number("1/Pa", positive),
+    },
     "limits": {
         "angle_reject_deg": number("deg", between(0.0, 180.0)),
         "pressure_reject": interval("Pa gauge"),
@@ -305,18 +312,15 @@ def parse_toml_text(text: bytes | str, source: str = "<config>") -> dict:
         raise ConfigError(source, f"not valid TOML: {e}") from None
 
 
-def validate(doc: dict) -> dict:
-    """Check ``doc`` against `SCHEMA`; return the parsed values in file units."""
+def validate_tables(doc: dict, schema: dict[str, dict[str, Field]], n_q: int = 2) -> dict:
+    """Check every section and key of ``doc`` against ``schema``; return the parsed values."""
     if not isinstance(doc, dict):
         raise ConfigError("<config>", "top level must be a table")
     for sec in doc:
-        if sec not in SCHEMA:
-            raise ConfigError(sec, f"unknown section (known: {', '.join(SCHEMA)})")
-    # the number of task channels decides the shape of several vectors: read it first
-    channels = doc.get("control", {}).get("channels") if isinstance(doc.get("control"), dict) else None
-    n_q = 3 if channels == "roll_pitch_yaw" else 2
+        if sec not in schema:
+            raise ConfigError(sec, f"unknown section (known: {', '.join(schema)})")
     out: dict[str, dict] = {}
-    for sec, fields in SCHEMA.items():
+    for sec, fields in schema.items():
         if sec not in doc:
             raise ConfigError(sec, "missing section")
         table = doc[sec]
@@ -338,6 +342,15 @@ def validate(doc: dict) -> dict:
                 if reason:
                     raise ConfigError(name, reason)
             out[sec][key] = val
+    return out
+
+
+def validate(doc: dict) -> dict:
+    """Check ``doc`` against `SCHEMA` and the cross-field rules; return the values in file units."""
+    # the number of task channels decides the shape of several vectors: read it first
+    control = doc.get("control") if isinstance(doc, dict) else None
+    channels = control.get("channels") if isinstance(control, dict) else None
+    out = validate_tables(doc, SCHEMA, 3 if channels == "roll_pitch_yaw" else 2)
     _cross_checks(out)
     return out
 

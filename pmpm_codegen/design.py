@@ -182,9 +182,11 @@ def design_gains(cfg: Config, model) -> dict:
     dbt = np.subtract(d["beta_tau_max"], d["beta_tau_min"])
     sab = lambda x: np.sqrt(np.asarray(x, float) ** 2 + smooth**2)  # noqa: E731
     phi2_rest = np.hstack([np.zeros((nq, 3)), -np.eye(nq)])
-    phi3_rest = np.hstack([np.zeros((3, 6)), np.eye(3)])
+    phi3_rest = np.hstack([np.zeros((3, 3)), np.eye(3)])  # lambda_a and d_taun columns at rest
+    dbt_ad = np.concatenate([dbt[0:3], dbt[6:9]])
+    col_b = np.abs(T * (A_m * rt / V * actuator.max_flow(si)))  # lambda_b column bounded with q_max
     h2 = sab(phi2_rest) @ dbp + np.asarray(rob["d_p_max"])
-    h3 = sab(phi3_rest) @ dbt + np.asarray(rob["d_3_max"])
+    h3 = sab(phi3_rest) @ dbt_ad + sab(col_b) @ dbt[3:6] + np.asarray(rob["d_3_max"])
     eps2 = rob.get("eps2", [float(h2[j] ** 2 / (4 * r * k2[j] * I_task[j] ** 2)) for j in range(nq)])
     eps3 = rob.get("eps3", [float(h3[j] ** 2 / (4 * r * k3[j])) for j in range(3)])
     # resulting poles at rest: z2 loop s^2 + K2 (1 + r2) s + Gamma_dpn / I^2, z3 loop likewise

@@ -110,7 +110,8 @@ def generate(
     say(f"config {res.config.source}: checked over {res.si['checks']['grid_points']} workspace points")
     built = build_all(res.si)
     timings["derive"] = sum(b.derive_s for b in built)
-    timings["cse_translate"] = sum(b.translate_s for b in built)
+    timings["cse"] = sum(b.cse_s for b in built)
+    timings["translate"] = sum(b.translate_s - b.cse_s for b in built)
     t1 = time.perf_counter()
     c_src, c_hdr = codegen.generate_c(built, "pmpm_model_casadi")
     timings["casadi_codegen"] = time.perf_counter() - t1

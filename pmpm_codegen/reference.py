@@ -473,11 +473,13 @@ class Reference:
         x[(beta <= beta_min) & (x < 0)] = 0.0
         return x
 
-    def adapt(self, beta_p, sigma2, beta_tau, sigma3) -> dict:
-        """``rate = Proj(Gamma sigma)`` (Eq. 8); ``beta_next = clamp(beta + Ts rate, beta_min, beta_max)``."""
+    def adapt(self, beta_p, sigma2, beta_tau, sigma3, adapt=1.0) -> dict:
+        """``rate = Proj(Gamma sigma)`` (Eq. 8); ``beta_next = clamp(beta + Ts rate, beta_min, beta_max)``.
+
+        ``adapt`` = 0 sets Gamma to zero (the DRC comparison controller)."""
         bp, bt = _f(beta_p), _f(beta_tau)
-        rp = self.proj(bp, self.gamma_p * _f(sigma2), self.beta_p_min, self.beta_p_max)
-        rt = self.proj(bt, self.gamma_tau * _f(sigma3), self.beta_tau_min, self.beta_tau_max)
+        rp = self.proj(bp, adapt * self.gamma_p * _f(sigma2), self.beta_p_min, self.beta_p_max)
+        rt = self.proj(bt, adapt * self.gamma_tau * _f(sigma3), self.beta_tau_min, self.beta_tau_max)
         return {
             "beta_p_rate": rp,
             "beta_p_next": np.minimum(np.maximum(bp + self.Ts * rp, self.beta_p_min), self.beta_p_max),
@@ -519,14 +521,15 @@ class Reference:
 
     # ------------------------------------------------------------------ the law (Eq. 18-25)
 
-    def arc_step(self, theta, theta_dot, theta_ddot, p, yd, yd_dot, yd_ddot, yd_dddot, beta_p, beta_tau, q_prev) -> dict:
+    def arc_step(self, theta, theta_dot, theta_ddot, p, yd, yd_dot, yd_ddot, yd_dddot, beta_p, beta_tau, q_prev, adapt=1.0) -> dict:
         """One evaluation of the ARC law: steps 1-3 of Sec. 3.2 (Eq. 9-25) as in docs/model.md."""
         x1, x2, x2d, p = _f(theta), _f(theta_dot), _f(theta_ddot), _f(p)
         bp, bt, q_prev = _f(beta_p), _f(beta_tau), _f(q_prev)
         nq = self.n_q
         # step 1
         td = self.tau_d(x1, x2, bp, yd, yd_dot, yd_ddot, yd_dddot)
-        rp = self.proj(bp, self.gamma_p * td["sigma2"], self.beta_p_min, self.beta_p_max)
+        adapt = float(np.asarray(adapt).ravel()[0])
+        rp = self.proj(bp, adapt * self.gamma_p * td["sigma2"], self.beta_p_min, self.beta_p_max)
         tau_dot_dc = td["dtau_dt"] + td["dtau_dx1"] @ x2 + td["dtau_dx2"] @ x2d + td["dtau_dbeta"] @ rp  # Eq. 18
         # step 2
         act = self.actuator(x1, x2, p, q_prev, bt)
@@ -535,13 +538,23 @@ class Reference:
         T = act["T"]
         f_hat = act["f_tau0"] - T @ (act["A_m"] * act["A_f"] * lam_a)
         phi3T = act["phi3T"]
-        h3 = np.sum(sabs(phi3T, self.smooth) * (self.beta_tau_max - self.beta_tau_min), axis=1) + self.d_3_max
+        # docs/model.md: the lambda_b column is bounded with the largest valve flow q_max (choked
+        # inlet, full duty), the lambda_a and d_taun columns use phi3 itself
+        dbt = self.beta_tau_max - self.beta_tau_min
+        q_max = self.A_e * self.p_s_abs * self.C1 / math.sqrt(self.T_air)
+        col_b = T * (act["A_m"] * act["A_g"] * q_max)[None, :]
+        h3 = (
+            sabs(phi3T[:, 0:3], self.smooth) @ dbt[0:3]
+            + sabs(col_b, self.smooth) @ dbt[3:6]
+            + sabs(phi3T[:, 6:9], self.smooth) @ dbt[6:9]
+            + self.d_3_max
+        )
         c = np.zeros(3)
         c[:nq] = td["w"]
         v = -c - f_hat - d_taun + tau_dot_dc - (self.k3 + h3 * h3 / (4.0 * self.eps3)) * z3  # Eq. 21-22
         q_md = np.linalg.solve(T, v) / (act["A_m"] * act["A_g"] * lam_b)  # g_hat^-1 v
         sigma3 = phi3T.T @ z3
-        ad = self.adapt(bp, td["sigma2"], bt, sigma3)
+        ad = self.adapt(bp, td["sigma2"], bt, sigma3, adapt)
         # step 3 (Eq. 25)
         fg = self.flow_gain(p)
         K_in, K_out = fg["Kq_in"], fg["Kq_out"]
@@ -599,8 +612,9 @@ class Reference:
 class ReferenceController:
     """Mirrors pmpm_ctrl_step of docs/model.md ("The controller step")."""
 
-    def __init__(self, si: dict):
+    def __init__(self, si: dict, adapt: bool = True):
         self.ref = Reference(si)
+        self.adapt = 1.0 if adapt else 0.0
         r = self.ref
         d = si["derived"]
         lim = si["limits"]
@@ -684,7 +698,7 @@ class ReferenceController:
         try:
             with np.errstate(all="ignore"):
                 law = r.arc_step(
-                    theta, self.xe[3:6], self.xe[6:9], pc, *refs_c, self.beta_p, self.beta_tau, self.q_prev
+                    theta, self.xe[3:6], self.xe[6:9], pc, *refs_c, self.beta_p, self.beta_tau, self.q_prev, self.adapt
                 )
             finite = all(np.all(np.isfinite(np.asarray(v))) for v in law.values())
         except np.linalg.LinAlgError:

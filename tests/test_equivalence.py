@@ -26,7 +26,11 @@ def test_c_matches(lib, lib_float, ref, comparison):
         rows = check.compare(lib_float, lib, si, 1000, 12, comparison)
     bad = [f"{r.function}.{r.output}: {r.max_rel:.3g} > {r.tol:g}" for r in rows if not r.ok]
     assert not bad, bad
-    assert len(rows) == sum(len(f["outputs"]) for f in lib.manifest["functions"])
+    checked = {r.function for r in rows}
+    expected = {f["name"] for f in lib.manifest["functions"]}
+    if comparison == "double-vs-reference":
+        expected -= set(check.NO_REFERENCE)
+    assert checked == expected
 
 
 def test_check_command_fails_on_a_wrong_reference(lib, ref, monkeypatch):

@@ -92,7 +92,7 @@ def test_manifest(fresh):
     # the summary names every function with its operation count and the stage times
     for f in m["functions"]:
         assert f["name"] in stdout and str(f["operations"]) in stdout
-    assert "derive" in stdout and "cse+translate" in stdout and "casadi codegen" in stdout
+    assert "derive" in stdout and "cse" in stdout and "translate" in stdout and "casadi codegen" in stdout
 
 
 def test_failed_generation_leaves_the_old_output(tmp_path, monkeypatch, capsys):

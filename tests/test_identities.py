@@ -181,7 +181,7 @@ def test_tau_dot_dc_composes_the_partials(lib, si, rng):
         t = lib.call("pmpm_tau_d", th, x2, bp, *refs)
         rate = lib.call("pmpm_adapt", bp, t["sigma2"], bt, np.zeros(9))["beta_p_rate"]
         want = t["dtau_dt"] + t["dtau_dx1"] @ x2 + t["dtau_dx2"] @ x2d + t["dtau_dbeta"] @ rate
-        got = lib.call("pmpm_arc_step", th, x2, x2d, p, *refs, bp, bt, q)["tau_dot_dc"]
+        got = lib.call("pmpm_arc_step", th, x2, x2d, p, *refs, bp, bt, q, [1.0])["tau_dot_dc"]
         assert rel(got, want) < 1e-10
 
 
@@ -217,7 +217,7 @@ def test_duties_sign_dependent_and_saturated(lib, si, rng):
         refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
         r = lib.call(
             "pmpm_arc_step", th, x2, x2d, p, *refs, rng.uniform(d["beta_p_min"], d["beta_p_max"]),
-            rng.uniform(d["beta_tau_min"], d["beta_tau_max"]), rng.uniform(-1e-3, 1e-3, 3),
+            rng.uniform(d["beta_tau_min"], d["beta_tau_max"]), rng.uniform(-1e-3, 1e-3, 3), [1.0],
         )
         u_in, u_out, q = r["u_in"], r["u_out"], r["q_md"]
         assert np.all((u_in >= 0) & (u_in <= 1) & (u_out >= 0) & (u_out <= 1))

@@ -156,7 +156,8 @@ def test_observer_poles(ref):
     # eigenvalues of a triple (defective) root are only accurate to ~eps^(1/3); the nilpotency of
     # (M - z0 I) is the precise statement that every eigenvalue equals z0
     A = M - z0 * np.eye(3)
-    assert np.max(np.abs(A @ A @ A)) < 1e-12
+    # relative to the size of the products that cancel (the entries of A grow with w Ts)
+    assert np.max(np.abs(A @ A @ A) / (np.abs(A) @ np.abs(A) @ np.abs(A))) < 1e-10
     assert np.max(np.abs(np.linalg.eigvals(M) - z0)) < 1e-4
 
 

@@ -231,10 +231,46 @@ const casadi_int* pmpm_arc_step_sparsity_in(casadi_int i);
 const casadi_int* pmpm_arc_step_sparsity_out(casadi_int i);
 int pmpm_arc_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int pmpm_arc_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define pmpm_arc_step_SZ_ARG 11
+#define pmpm_arc_step_SZ_ARG 12
 #define pmpm_arc_step_SZ_RES 12
 #define pmpm_arc_step_SZ_IW 0
 #define pmpm_arc_step_SZ_W 0
+int pmpm_pid_law(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int pmpm_pid_law_checkout(void);
+void pmpm_pid_law_release(int mem);
+void pmpm_pid_law_incref(void);
+void pmpm_pid_law_decref(void);
+casadi_int pmpm_pid_law_n_in(void);
+casadi_int pmpm_pid_law_n_out(void);
+casadi_real pmpm_pid_law_default_in(casadi_int i);
+const char* pmpm_pid_law_name_in(casadi_int i);
+const char* pmpm_pid_law_name_out(casadi_int i);
+const casadi_int* pmpm_pid_law_sparsity_in(casadi_int i);
+const casadi_int* pmpm_pid_law_sparsity_out(casadi_int i);
+int pmpm_pid_law_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int pmpm_pid_law_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define pmpm_pid_law_SZ_ARG 7
+#define pmpm_pid_law_SZ_RES 4
+#define pmpm_pid_law_SZ_IW 0
+#define pmpm_pid_law_SZ_W 0
+int pmpm_plant_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int pmpm_plant_rhs_checkout(void);
+void pmpm_plant_rhs_release(int mem);
+void pmpm_plant_rhs_incref(void);
+void pmpm_plant_rhs_decref(void);
+casadi_int pmpm_plant_rhs_n_in(void);
+casadi_int pmpm_plant_rhs_n_out(void);
+casadi_real pmpm_plant_rhs_default_in(casadi_int i);
+const char* pmpm_plant_rhs_name_in(casadi_int i);
+const char* pmpm_plant_rhs_name_out(casadi_int i);
+const casadi_int* pmpm_plant_rhs_sparsity_in(casadi_int i);
+const casadi_int* pmpm_plant_rhs_sparsity_out(casadi_int i);
+int pmpm_plant_rhs_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int pmpm_plant_rhs_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define pmpm_plant_rhs_SZ_ARG 4
+#define pmpm_plant_rhs_SZ_RES 1
+#define pmpm_plant_rhs_SZ_IW 0
+#define pmpm_plant_rhs_SZ_W 0
 void pmpm_model__casadi_version(int* major, int* minor, int* patch);
 int pmpm_model__casadi_int_size(void);
 int pmpm_model__casadi_real_size(void);

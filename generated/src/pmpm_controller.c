@@ -18,6 +18,7 @@
 
 static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
+static const pmpm_real pid_gains_default[5] = { PMPM_R(340.0), PMPM_R(3190.0), PMPM_R(1.82), PMPM_R(0.02), PMPM_R(9.1e-05) };
 static const pmpm_real beta_p_nominal[PMPM_NBETA_P] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.0), PMPM_R(0.0) };
 static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-2.0), PMPM_R(-2.0) };
 static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(2.0), PMPM_R(2.0) };
@@ -84,6 +85,8 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
     copy(ctrl->beta_tau, beta_tau_nominal, PMPM_NBETA_TAU);
     zero(ctrl->q_prev, 3);
     zero(ctrl->duty, PMPM_NDUTY);
+    zero(ctrl->integ, PMPM_NQ);
+    copy(ctrl->pid_gains, pid_gains_default, 5);
     zero(ctrl->z1, PMPM_NQ);
     zero(ctrl->z2, PMPM_NQ);
     zero(ctrl->z3, 3);
@@ -94,6 +97,20 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
     ctrl->status = 0u;
     ctrl->invalid_count = 0u;
     ctrl->initialised = 0u;
+    ctrl->mode = PMPM_MODE_ARC;
+}
+
+void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
+{
+    ctrl->mode = (mode == PMPM_MODE_DRC || mode == PMPM_MODE_PID) ? mode : PMPM_MODE_ARC;
+    copy(ctrl->beta_p, beta_p_nominal, PMPM_NBETA_P);
+    copy(ctrl->beta_tau, beta_tau_nominal, PMPM_NBETA_TAU);
+    zero(ctrl->integ, PMPM_NQ);
+}
+
+void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5])
+{
+    copy(ctrl->pid_gains, gains, 5);
 }
 
 /* The safe command: every valve closed, so each muscle keeps its air and the platform its posture. */
@@ -173,10 +190,25 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
     ctrl->invalid_count = 0u;
 
-    /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25) */
-    (void)pmpm_arc_step_eval(in->theta, ctrl->xe + 3, ctrl->xe + 6, p, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
-                             ctrl->beta_tau, ctrl->q_prev, u_in, u_out, beta_p_next, beta_tau_next, ctrl->q_md,
-                             q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, ctrl->x3, ctrl->tau_dot_dc);
+    /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline */
+    if (ctrl->mode == PMPM_MODE_PID) {
+        pmpm_real integ_next[PMPM_NQ];
+        pmpm_real p_target[3];
+        (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, p, yd, yd_dot, ctrl->integ, ctrl->pid_gains, u_in, u_out,
+                                integ_next, p_target);
+        copy(beta_p_next, ctrl->beta_p, PMPM_NBETA_P);
+        copy(beta_tau_next, ctrl->beta_tau, PMPM_NBETA_TAU);
+        zero(q_applied, 3);
+        if (all_finite(integ_next, PMPM_NQ)) {
+            copy(ctrl->integ, integ_next, PMPM_NQ);
+        }
+    } else {
+        const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
+        (void)pmpm_arc_step_eval(in->theta, ctrl->xe + 3, ctrl->xe + 6, p, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
+                                 ctrl->beta_tau, ctrl->q_prev, adapt, u_in, u_out, beta_p_next, beta_tau_next,
+                                 ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, ctrl->x3,
+                                 ctrl->tau_dot_dc);
+    }
 
     /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open */
     if (!all_finite(u_in, 3) || !all_finite(u_out, 3) || !all_finite(beta_p_next, PMPM_NBETA_P) ||

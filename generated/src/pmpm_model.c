@@ -170,7 +170,7 @@ int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], pmpm_real xe
     return pmpm_observer(arg, res, iw, w, 0);
 }
 
-int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3])
+int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3])
 {
     const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
     pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
@@ -187,6 +187,7 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     arg[8] = beta_p;
     arg[9] = beta_tau;
     arg[10] = q_prev;
+    arg[11] = adapt;
     res[0] = u_in;
     res[1] = u_out;
     res[2] = beta_p_next;
@@ -200,4 +201,38 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     res[10] = x3;
     res[11] = tau_dot_dc;
     return pmpm_arc_step(arg, res, iw, w, 0);
+}
+
+int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real integ[2], const pmpm_real gains[5], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real integ_next[2], pmpm_real p_target[3])
+{
+    const pmpm_real *arg[pmpm_pid_law_SZ_ARG + 1];
+    pmpm_real *res[pmpm_pid_law_SZ_RES + 1];
+    int iw[pmpm_pid_law_SZ_IW + 1];
+    pmpm_real w[pmpm_pid_law_SZ_W + 1];
+    arg[0] = theta;
+    arg[1] = theta_dot;
+    arg[2] = p;
+    arg[3] = yd;
+    arg[4] = yd_dot;
+    arg[5] = integ;
+    arg[6] = gains;
+    res[0] = u_in;
+    res[1] = u_out;
+    res[2] = integ_next;
+    res[3] = p_target;
+    return pmpm_pid_law(arg, res, iw, w, 0);
+}
+
+int pmpm_plant_rhs_eval(const pmpm_real x[15], const pmpm_real cmd[6], const pmpm_real d_p[3], const pmpm_real params[18], pmpm_real x_dot[15])
+{
+    const pmpm_real *arg[pmpm_plant_rhs_SZ_ARG + 1];
+    pmpm_real *res[pmpm_plant_rhs_SZ_RES + 1];
+    int iw[pmpm_plant_rhs_SZ_IW + 1];
+    pmpm_real w[pmpm_plant_rhs_SZ_W + 1];
+    arg[0] = x;
+    arg[1] = cmd;
+    arg[2] = d_p;
+    arg[3] = params;
+    res[0] = x_dot;
+    return pmpm_plant_rhs(arg, res, iw, w, 0);
 }

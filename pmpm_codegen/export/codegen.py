@@ -4,14 +4,15 @@ Stages (timed separately): derive (SymPy model, block by block), translate (CSE 
 codegen (CasADi C). The C is post-processed so that one source serves float and double: every
 floating literal is cast to ``pmpm_real`` and every libm call goes through a ``pmpm_`` macro that
 maps to the float (``sinf``) or double (``sin``) function, chosen in ``pmpm_config.h``; ``fmin`` and
-``fmax`` become plain comparisons. Without this, CasADi's output promotes float code to double.
+``fmax`` become plain comparisons; CasADi's null-pointer tests of the arguments and results go (the
+wrappers always pass them all). Without this, CasADi's output promotes float code to double.
 """
 
 from __future__ import annotations
 
 import re
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import casadi as ca
 
@@ -32,16 +33,9 @@ class Built:
     function: ca.Function
     operations: int
     derive_s: float
-    translate_s: float
+    translate_s: float  # CSE + translation
     definitions: int
-
-
-@dataclass
-class Timings:
-    derive_s: float = 0.0
-    translate_s: float = 0.0
-    codegen_s: float = 0.0
-    per_function: dict = field(default_factory=dict)
+    cse_s: float = 0.0
 
 
 def build_function(spec: Exported, si: dict, use_cse: bool = True) -> Built:
@@ -62,14 +56,15 @@ def build_function(spec: Exported, si: dict, use_cse: bool = True) -> Built:
     for m, x in zip(inputs, sx_in):
         for k, s in enumerate(flat_colmajor(m)):
             env[s] = x[k]
-    sx_flat = translate_program(defs, out_flat, env, use_cse=use_cse)
+    timing: dict = {}
+    sx_flat = translate_program(defs, out_flat, env, use_cse=use_cse, timing=timing)
     sx_out, k = [], 0
     for port in spec.outputs:
         sx_out.append(ca.densify(ca.reshape(ca.vertcat(*sx_flat[k : k + port.size]), port.rows, port.cols)))
         k += port.size
     f = ca.Function(spec.name, sx_in, sx_out, [p.name for p in spec.inputs], [p.name for p in spec.outputs])
     t2 = time.perf_counter()
-    return Built(spec, f, operation_count(f), t1 - t0, t2 - t1, len(defs))
+    return Built(spec, f, operation_count(f), t1 - t0, t2 - t1, len(defs), timing["cse_s"])
 
 
 _MATH = r"\b(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|log|sqrt|pow|fabs|floor|ceil|fmax|fmin|fmod|erf)\("
@@ -82,6 +77,10 @@ def portable_c(src: str) -> str:
     # helper functions CasADi defines (casadi_sq, casadi_fmax, ...) become file-local
     src = re.sub(r"^casadi_real casadi_", "static casadi_real casadi_", src, flags=re.M)
     src = re.sub(_MATH, r"pmpm_\1(", src)
+    # every caller (the pmpm_<name>_eval wrappers of pmpm_model.c) passes all arguments and results:
+    # CasADi's tests for null pointers go (on the Cortex-M4F: 2 KiB of flash, ~90 instructions a step)
+    src = re.sub(r"\barg\[(\d+)\]\? arg\[\1\]\[(\d+)\] : 0", r"arg[\1][\2]", src)
+    src = re.sub(r"\bif \(res\[(\d+)\]!=0\) (res\[\1\])", r"\2", src)
     out_lines = []
     for line in src.split("\n"):
         stripped = line.lstrip()

@@ -13,7 +13,7 @@ from typing import Callable
 
 import sympy as sp
 
-from ..model import actuator, arc, kinematics, observer, platform
+from ..model import actuator, arc, baseline, kinematics, observer, plant, platform
 from ..model.graph import Graph, vec
 
 
@@ -161,22 +161,36 @@ def _arc_step(si):
     nq, nbp = _ports(si)
     th, x2, x2d, p = vec("theta", 3), vec("theta_dot", 3), vec("theta_ddot", 3), vec("p", 3)
     ref = _refs(nq)
-    bp, bt, qprev = vec("beta_p", nbp), vec("beta_tau", 9), vec("q_prev", 3)
+    bp, bt, qprev, on = vec("beta_p", nbp), vec("beta_tau", 9), vec("q_prev", 3), vec("adapt", 1)
     lo_p, hi_p, lo_t, hi_t = _bounds(si)
     Ts, des = si["control"]["sample_time"], si["design"]
     kin = kinematics.kinematics(g, th, si)
     Ip = platform.inertia_p(g, kin, si)
     law = arc.task_law(g, kin, Ip, x2, bp, ref, si)
-    rate_p, next_p = arc.adaptation(g, "bp", bp, law.sigma2, des["gamma_p"], lo_p, hi_p, Ts)
+    rate_p, next_p = arc.adaptation(g, "bp", bp, law.sigma2, des["gamma_p"], lo_p, hi_p, Ts, on[0])
     taudc = arc.tau_dot_dc(g, law, th, x2, x2d, bp, rate_p, ref)
     Jpd = kinematics.jacobian_rate(g, kin, x2)
     act = actuator.actuator_dynamics(g, kin, Jpd, x2, p, qprev, si)
     mlaw = arc.muscle_law(g, act, law, taudc, bt, si)
-    _, next_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts)
+    _, next_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts, on[0])
     k_in, k_out = actuator.flow_gains(g, p, si)
     u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, k_in, k_out)
     outs = [u_in, u_out, next_p, next_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc]
-    return g, [th, x2, x2d, p] + ref + [bp, bt, qprev], outs
+    return g, [th, x2, x2d, p] + ref + [bp, bt, qprev, on], outs
+
+
+def _pid_law(si):
+    g = Graph()
+    nq, _ = _ports(si)
+    th, x2, p = vec("theta", 3), vec("theta_dot", 3), vec("p", 3)
+    yd, ydd, integ, gains = vec("yd", nq), vec("yd_dot", nq), vec("integ", nq), vec("gains", len(baseline.GAIN_NAMES))
+    return g, [th, x2, p, yd, ydd, integ, gains], list(baseline.pid_law(g, th, x2, p, yd, ydd, integ, gains, si))
+
+
+def _plant_rhs(si):
+    g = Graph()
+    x, cmd, d_p, prm = vec("x", plant.N_STATE), vec("cmd", 6), vec("d_p", 3), vec("params", plant.N_PARAMS)
+    return g, [x, cmd, d_p, prm], [plant.plant_rhs(g, x, cmd, d_p, prm, si)]
 
 
 def table(si: dict) -> list[Exported]:
@@ -287,7 +301,12 @@ def table(si: dict) -> list[Exported]:
             "One sample of the ARC law (Eq. 7-25): duties, adaptation, and the internal signals",
             (theta, theta_dot, P("theta_ddot", 3, 1, "rad/s^2"), p)
             + refs
-            + (P("beta_p", nbp), P("beta_tau", 9), P("q_prev", 3, 1, "kg/s, flow applied last sample")),
+            + (
+                P("beta_p", nbp),
+                P("beta_tau", 9),
+                P("q_prev", 3, 1, "kg/s, flow applied last sample"),
+                P("adapt", 1, 1, "1: ARC, 0: adaptation off (DRC)"),
+            ),
             (
                 P("u_in", 3, 1, "inlet duties [0, 1]"),
                 P("u_out", 3, 1, "outlet duties [0, 1]"),
@@ -304,6 +323,40 @@ def table(si: dict) -> list[Exported]:
             ),
             _arc_step,
             group="controller",
+        ),
+        Exported(
+            "pmpm_pid_law",
+            "PID baseline: posture PID -> force allocation T^-1 -> pressure targets -> proportional valve duties",
+            (
+                theta,
+                theta_dot,
+                p,
+                refs[0],
+                refs[1],
+                P("integ", nq, 1, "rad s, integral of the error"),
+                P("gains", len(baseline.GAIN_NAMES), 1, "kp N m/rad, ki N m/(rad s), kd N m s/rad, integral limit rad s, pressure gain 1/Pa"),
+            ),
+            (
+                P("u_in", 3, 1, "inlet duties [0, 1]"),
+                P("u_out", 3, 1, "outlet duties [0, 1]"),
+                P("integ_next", nq, 1, "rad s"),
+                P("p_target", 3, 1, "Pa gauge"),
+            ),
+            _pid_law,
+            group="controller",
+        ),
+        Exported(
+            "pmpm_plant_rhs",
+            "Simulator truth: rigid body with Coriolis and gravity, muscle friction, bidirectional flow, spool lags",
+            (
+                P("x", plant.N_STATE, 1, "theta[3], theta_dot[3], p[3] gauge, spool_in[3], spool_out[3]"),
+                P("cmd", 6, 1, "valve commands in {0, 1}: inlet[3], outlet[3]"),
+                P("d_p", 3, 1, "N m, external disturbance torque (opposes tau)"),
+                P("params", plant.N_PARAMS, 1, "true parameters, see pmpm_codegen.model.plant.PARAMS"),
+            ),
+            (P("x_dot", plant.N_STATE, 1),),
+            _plant_rhs,
+            group="plant",
         ),
     ]
 

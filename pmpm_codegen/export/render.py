@@ -13,6 +13,7 @@ from pathlib import Path
 import jinja2
 
 from .. import resources
+from ..model import plant
 
 #: template -> output path inside the generated folder
 OUTPUTS = {
@@ -22,7 +23,18 @@ OUTPUTS = {
     "pmpm_controller.h.j2": "include/pmpm_controller.h",
     "pmpm_controller.c.j2": "src/pmpm_controller.c",
     "test_controller.c.j2": "tests/test_controller.c",
+    "pmpm_plant.h.j2": "include/pmpm_plant.h",
+    "pmpm_plant.c.j2": "src/pmpm_plant.c",
     "CMakeLists.txt.j2": "CMakeLists.txt",
+    "pmpm_math.c.j2": "src/pmpm_math.c",
+    "pmpm_trajectory.h.j2": "include/pmpm_trajectory.h",
+    "pmpm_trajectory.c.j2": "src/pmpm_trajectory.c",
+    "pmpm_hal.h.j2": "include/pmpm_hal.h",
+    "firmware/main.c.j2": "firmware/main.c",
+    "firmware/hal_qemu_replay.c.j2": "firmware/hal_qemu_replay.c",
+    "firmware/startup_cm4.c.j2": "firmware/startup_cm4.c",
+    "firmware/mps2_an386.ld.j2": "firmware/mps2_an386.ld",
+    "CMakePresets.json.j2": "CMakePresets.json",
 }
 
 
@@ -53,6 +65,27 @@ def environment() -> jinja2.Environment:
     return env
 
 
+def reference_program(si: dict) -> dict:
+    """The reference program of the firmware main (firmware/main.c): a smooth step from home to a goal
+    inside the workspace (3/4 of the roll range up, 1/2 of the pitch range down), the trajectory the
+    firmware replay of `pmpm-codegen firmware` records. Same fields as ``pmpm_traj_t``."""
+    nq = si["derived"]["n_q"]
+    ws = si["derived"]["workspace"][:nq]
+    goal = [0.75 * ws[0][1], 0.5 * ws[1][0]] + [0.0] * (nq - 2)
+    return {
+        "doc": "a smooth step from home to (%s) deg in 1.5 s from t = 0.2 s, then hold"
+        % ", ".join("%.3g" % math.degrees(g) for g in goal),
+        "kind": "smooth_step",
+        "start": [0.0] * nq,
+        "goal": goal,
+        "rise_time": 1.5,
+        "t0": 0.2,
+        "amplitude": [0.0] * nq,
+        "period": 1.0,
+        "phase": [0.0] * nq,
+    }
+
+
 def context(manifest: dict, precision: str) -> dict:
     si = manifest["config"]
     d = si["derived"]
@@ -72,14 +105,19 @@ def context(manifest: dict, precision: str) -> dict:
         "p_rest": si["design"]["operating_point"]["pressure_gauge"][0],
         "ref_max": [si["limits"]["reference_rate_max"], si["limits"]["reference_accel_max"], si["limits"]["reference_jerk_max"]],
         "reset_after": si["observer"]["reset_after"],
+        "n_state": plant.N_STATE,
+        "n_params": plant.N_PARAMS,
+        "spool_index": [name for name, _, _ in plant.PARAMS].index("spool_time"),
         "ws_lo": [lo for lo, _ in ws],
         "ws_hi": [hi for _, hi in ws],
+        "pid_gains": [si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")],
         "beta_p_nom": d["beta_p_nominal"],
         "beta_p_min": d["beta_p_min"],
         "beta_p_max": d["beta_p_max"],
         "beta_tau_nom": d["beta_tau_nominal"],
         "beta_tau_min": d["beta_tau_min"],
         "beta_tau_max": d["beta_tau_max"],
+        "program": reference_program(si),
     }
 
 

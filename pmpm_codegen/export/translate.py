@@ -8,6 +8,7 @@ node), so shared subtrees become shared SX nodes.
 from __future__ import annotations
 
 import sys
+import time
 from typing import Iterable
 
 import casadi as ca
@@ -152,6 +153,7 @@ def translate_program(
     outputs: list[sp.Expr],
     env: dict,
     use_cse: bool = True,
+    timing: dict | None = None,
 ) -> list:
     """Translate ``definitions`` and then ``outputs`` to SX, CSE first when asked.
 
@@ -161,12 +163,18 @@ def translate_program(
     sys.setrecursionlimit(max(sys.getrecursionlimit(), 20000))
     definitions = list(definitions)
     exprs = [e for _, e in definitions] + [sp.sympify(o) for o in outputs]
+    t0 = time.perf_counter()
     if use_cse:
         repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("cse", real=True), order="none")
     else:
         repl, reduced = [], exprs
+    t1 = time.perf_counter()
     nd = len(definitions)
     pending = dict(repl)
     pending.update({s: e for (s, _), e in zip(definitions, reduced[:nd])})
     tr = Translator(env, pending)
-    return [tr(e) for e in reduced[nd:]]
+    out = [tr(e) for e in reduced[nd:]]
+    if timing is not None:
+        timing["cse_s"] = t1 - t0
+        timing["translate_s"] = time.perf_counter() - t1
+    return out

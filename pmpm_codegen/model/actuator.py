@@ -90,6 +90,13 @@ def flow_function(g: Graph, sigma, si: dict, name: str):
     return g.define(f"{name}_psi", c["C2"] * r * sp.sqrt(1 - s / r))
 
 
+def max_flow(si: dict) -> float:
+    """The largest mass flow a valve passes, kg/s: choked inlet from the supply at full duty."""
+    air = si["air"]
+    c = flow_constants(air["kappa"], air["gas_constant"])
+    return si["valve"]["effective_area"] * si["derived"]["supply_pressure_abs"] * c["C1"] / math.sqrt(air["temperature"])
+
+
 def flow_gains(g: Graph, p: sp.Matrix, si: dict) -> tuple[sp.Matrix, sp.Matrix]:
     """K_q of Eq. 3/25 per unit duty (kg/s): inlet from the supply, outlet to the atmosphere.
 
@@ -101,8 +108,7 @@ def flow_gains(g: Graph, p: sp.Matrix, si: dict) -> tuple[sp.Matrix, sp.Matrix]:
     p_atm = air["atmospheric_pressure"]
     p_s = si["derived"]["supply_pressure_abs"]
     ae, rt = valve["effective_area"], 1.0 / math.sqrt(air["temperature"])
-    c = flow_constants(air["kappa"], air["gas_constant"])
-    floor = valve["flow_gain_floor"] * ae * p_s * c["C1"] * rt
+    floor = valve["flow_gain_floor"] * max_flow(si)
     k_in, k_out = [], []
     for i in range(3):
         pa = g.define(f"pabs{i}", p[i] + p_atm)

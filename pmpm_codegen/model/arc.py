@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from . import actuator
 from .actuator import ActuatorDynamics
 from .graph import Graph, sabs
 from .kinematics import Kinematics
@@ -30,10 +31,14 @@ def projection(beta, x, lo, hi):
     return sp.Piecewise((0, sp.And(beta >= hi, x > 0)), (0, sp.And(beta <= lo, x < 0)), (x, True))
 
 
-def adaptation(g: Graph, name: str, beta, sigma, gamma, lo, hi, Ts):
-    """Eq. 8 discretised: rate = Proj(Gamma sigma); beta_next = clamp(beta + Ts rate, lo, hi)."""
+def adaptation(g: Graph, name: str, beta, sigma, gamma, lo, hi, Ts, on=1):
+    """Eq. 8 discretised: rate = Proj(Gamma sigma); beta_next = clamp(beta + Ts rate, lo, hi).
+
+    ``on`` (an input, 1 or 0) multiplies Gamma: 0 turns adaptation off, which is the DRC of the
+    paper's comparison (the same law with Gamma = 0 and the parameters at their nominal values).
+    """
     n = len(beta)
-    rate = sp.Matrix([g.define(f"{name}rate{i}", projection(beta[i], gamma[i] * sigma[i], lo[i], hi[i])) for i in range(n)])
+    rate = sp.Matrix([g.define(f"{name}rate{i}", projection(beta[i], on * gamma[i] * sigma[i], lo[i], hi[i])) for i in range(n)])
     nxt = sp.Matrix([g.define(f"{name}next{i}", sp.Min(sp.Max(beta[i] + Ts * rate[i], lo[i]), hi[i])) for i in range(n)])
     return rate, nxt
 
@@ -139,8 +144,13 @@ def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, s
 
     Here q_mds2 (in channel-rate units) is taken inside g_tau^-1, as required for Eq. 23 to
     hold in z3' = ... + g_tau q_m. Per channel, q_mds2,j = -(h_j^2/(4 eps3_j)) z3_j with
-    h_j = sum_k sabs(phi3^T_jk) (beta_max - beta_min)_k + d_3max,j, which meets both conditions of
-    Eq. 23 with eps3 = sum_j eps3_j. g_tau^-1 v is solved through its structure
+    h_j = sum_{k in lambda_a, d_taun} sabs(phi3^T_jk) (beta_max - beta_min)_k
+        + sum_i sabs(T_ji A_m,i A_g,i q_max) (lambda_b,max - lambda_b,min)_i + d_3max,j,
+    which meets both conditions of Eq. 23 with eps3 = sum_j eps3_j: the lambda_b column of phi3 is
+    bounded with the largest flow a valve can pass (q_max, choked inlet at full duty) rather than
+    evaluated with the last flow. (Evaluated with the last flow, the bound grows with the command
+    itself: after the transducer dither the saturated flows kept the robust gain high and the loop in
+    a self-sustained oscillation, measured; see docs/results.md.) g_tau^-1 v is solved through its structure
     g_tau = T diag(A_m A_g lambda_b): q_md = diag(1/(A_m A_g lambda_b)) T^-1 v.
     phi3 uses the flow applied during the last sample (``act`` built with q_m = q_prev).
     """
@@ -152,9 +162,12 @@ def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, s
     f_hat = act.f_tau0 + act.phi3T[:, 0:3] * lam_a
     dbeta = [hi - lo for lo, hi in zip(si["derived"]["beta_tau_min"], si["derived"]["beta_tau_max"])]
     smooth = si["control"]["smooth_abs"]
+    q_max = actuator.max_flow(si)
     v = []
     for j in range(3):
-        h = g.define(f"h3_{j}", sum(sabs(act.phi3T[j, k], smooth) * dbeta[k] for k in range(9)) + d["d_3_max"][j])
+        h_a_d = sum(sabs(act.phi3T[j, k], smooth) * dbeta[k] for k in (0, 1, 2, 6, 7, 8))
+        h_b = sum(sabs(act.T[j, i] * act.muscle.A_m[i] * act.A_g[i] * q_max, smooth) * dbeta[3 + i] for i in range(3))
+        h = g.define(f"h3_{j}", h_a_d + h_b + d["d_3_max"][j])
         k_total = d["k3"][j] + h**2 / (4 * d["eps3"][j])
         v.append(g.define(f"v{j}", -coupling[j] - f_hat[j] - d_tn[j] + taudc[j] - k_total * z3[j]))
     Tinv = g.inverse("Tinv", act.T)

@@ -1,0 +1,45 @@
+# Firmware targets of the generated project, built when cross-compiling with
+# cmake/arm-none-eabi-cortex-m4f.cmake (the generated CMakeLists.txt calls pmpm_firmware_targets()).
+#
+#   pmpm_controller      the controller as a static library, float, for the target (-fstack-usage)
+#   pmpm_fw_qemu         firmware/main.c + startup_cm4.c + the replaying HAL for QEMU mps2-an386
+#                        (semihosting); pmpm_fw_qemu.elf, .map, and the size after linking
+#
+# A real board links its own HAL (pmpm_hal.h), startup and linker script with main.c and pmpm_controller.
+# Run the emulated board (what `pmpm-codegen firmware` does):
+#   qemu-system-arm -M mps2-an386 -cpu cortex-m4 -nographic -monitor none -serial none
+#     -icount shift=0 -semihosting-config enable=on,target=native,arg=fw,arg=<replay file> -kernel pmpm_fw_qemu.elf
+
+function(pmpm_firmware_targets)
+  if(NOT PMPM_USE_FLOAT)
+    message(FATAL_ERROR "the firmware is single precision: configure with -DPMPM_USE_FLOAT=1 (the toolchain file's default)")
+  endif()
+  set(fw "${CMAKE_CURRENT_SOURCE_DIR}/firmware")
+  set(sources "${fw}/main.c" "${fw}/startup_cm4.c" "${fw}/hal_qemu_replay.c")
+  pmpm_handwritten_warnings(${sources})
+
+  # a static library is position dependent on the target (no GOT); frames per function in *.su
+  set_target_properties(pmpm_controller PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+  target_compile_options(pmpm_controller PRIVATE -fstack-usage)
+  # Tuned by measurement (README.md, Firmware; instructions per step under QEMU): on top of -O2,
+  # partial redundancy elimination and branches instead of IT blocks for the long straight-line
+  # expression code (-8 %), and -O3 (unrolled small loops) for the step's own C.
+  set(PMPM_FIRMWARE_CONTROLLER_OPT "-ftree-partial-pre;-fno-if-conversion;-fno-if-conversion2" CACHE STRING
+      "extra optimisation flags of the controller library in the firmware")
+  set(PMPM_FIRMWARE_STEP_OPT "-O3" CACHE STRING "extra optimisation flags of src/pmpm_controller.c in the firmware")
+  target_compile_options(pmpm_controller PRIVATE ${PMPM_FIRMWARE_CONTROLLER_OPT})
+  if(PMPM_FIRMWARE_STEP_OPT)
+    set_property(SOURCE src/pmpm_controller.c APPEND PROPERTY COMPILE_OPTIONS ${PMPM_FIRMWARE_STEP_OPT})
+  endif()
+
+  add_executable(pmpm_fw_qemu ${sources})
+  set_target_properties(pmpm_fw_qemu PROPERTIES SUFFIX ".elf" C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                                LINK_DEPENDS "${fw}/mps2_an386.ld")
+  target_compile_options(pmpm_fw_qemu PRIVATE -fstack-usage)
+  target_link_libraries(pmpm_fw_qemu PRIVATE pmpm_controller m)
+  target_link_options(pmpm_fw_qemu PRIVATE "-T${fw}/mps2_an386.ld" -nostartfiles --specs=nano.specs
+                      "-Wl,-Map=$<TARGET_FILE_DIR:pmpm_fw_qemu>/pmpm_fw_qemu.map")
+  if(PMPM_ARM_SIZE)
+    add_custom_command(TARGET pmpm_fw_qemu POST_BUILD COMMAND "${PMPM_ARM_SIZE}" "$<TARGET_FILE:pmpm_fw_qemu>" VERBATIM)
+  endif()
+endfunction()

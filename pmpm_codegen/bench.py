@@ -1,0 +1,390 @@
+"""`pmpm-codegen bench`: speed against what a user would pick instead, every figure side by side.
+
+One controller step = the observer update (Eq. 26) and the ARC law (Eq. 7-25) on the same inputs,
+taken from a closed-loop run. Backends, all called from Python in the same loop:
+  c_double, c_float ...... the generated C, pmpm_ctrl_step through cffi (ABI mode), preallocated
+  numpy ................. the independent numpy reference step (ReferenceController.step)
+  casadi_vm_dm .......... the same SX blocks evaluated by CasADi's virtual machine, DM inputs
+  casadi_vm_numpy ....... the same, numpy inputs (what a user writes first)
+  lambdify_cse .......... SymPy lambdify (numpy) of the same expressions with the definitions and
+                          sympy.cse as its CSE (the strong variant)
+  lambdify_plain ........ lambdify of the expanded expressions without CSE, where the expansion is
+                          feasible (per function; the whole step does not expand in 10 minutes)
+Each figure is the best of 5 repeats (this machine is shared); speedups are ratios from this run.
+In a C loop (tests/c/bench_step.c, -O2 -fno-math-errno): the whole pmpm_ctrl_step (validation,
+observer, law, projection, guards) against the bare CasADi functions of the observer and the law.
+Operation counts: this pipeline against lambdify into CasADi without CSE and against CasADi's own
+differentiation of tau_d and x_m. Generation time by stage; the simulator's real-time factor;
+firmware instructions per step (when the Cortex-M toolchain and QEMU are installed).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+
+REPEATS = 5
+
+
+def _best(fn, n: int) -> float:
+    """Best-of-REPEATS mean time per call, microseconds."""
+    best = np.inf
+    for _ in range(REPEATS):
+        t0 = time.perf_counter()
+        for _ in range(n):
+            fn()
+        best = min(best, (time.perf_counter() - t0) / n)
+    return best * 1e6
+
+
+def _samples(lib, si, n: int = 200):
+    """Controller inputs along a closed loop (the reference's plant), for every backend alike."""
+    from .reference import Reference
+    from .sim.trajectory import smooth_step
+
+    ref = Reference(si)
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    ctrl = lib.controller()
+    x = np.concatenate([np.zeros(6), si["design"]["operating_point"]["pressure_gauge"]])
+    u = np.zeros(6)
+    out = []
+    for k in range(n):
+        r = smooth_step(k * Ts, np.zeros(nq), np.radians([6.0, -4.0, 0.0])[:nq], 0.5)
+        out.append((x[0:3].copy(), x[6:9].copy(), r))
+        duty, _ = ctrl.step(x[0:3], x[6:9], *r)
+        for _ in range(5):
+            a, b, c = ref.plant_rhs(x[0:3], x[3:6], x[6:9], u[:3], u[3:])
+            x = x + Ts / 5 * np.concatenate([a, b, c])
+        u = duty
+    return out
+
+
+def _program(graph, outputs):
+    """The definitions the outputs need and sympy.cse on top, in dependency order (for lambdify)."""
+    import sympy as sp
+
+    defs = graph.closure(outputs)
+    repl, red = sp.cse([e for _, e in defs] + list(outputs), order="none")
+    assigns = dict(repl)
+    assigns.update({s: e for (s, _), e in zip(defs, red[: len(defs)])})
+    order, seen = [], set()
+
+    def visit(s):
+        if s in seen or s not in assigns:
+            return
+        seen.add(s)
+        for t in sorted(assigns[s].free_symbols, key=lambda v: v.name):
+            visit(t)
+        order.append((s, assigns[s]))
+
+    for e in red[len(defs):]:
+        for s in sorted(e.free_symbols, key=lambda v: v.name):
+            visit(s)
+    return order, red[len(defs):]
+
+
+def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
+    import casadi as ca
+    import sympy as sp
+
+    from .bindings import Library
+    from .export import codegen, functions
+    from .export.functions import flat_colmajor
+    from .reference import ReferenceController
+
+    lib = Library.open(gen, build_dir, "double")
+    flt = Library.open(gen, build_dir, "float")
+    samples = _samples(lib, si)
+    theta, p, r = samples[len(samples) // 2]
+    res = {}
+    for name, L in (("c_double", lib), ("c_float", flt)):
+        c = L.controller()
+        for th, pp, rr in samples[:50]:
+            c.step(th, pp, *rr)
+        inp = c.inp
+        for i in range(3):
+            inp.theta[i], inp.p[i] = theta[i], p[i]
+        for j in range(si["derived"]["n_q"]):
+            inp.yd[j], inp.yd_dot[j], inp.yd_ddot[j], inp.yd_dddot[j] = r[0][j], r[1][j], r[2][j], r[3][j]
+        f, st, duty = L.lib.pmpm_ctrl_step, c.state, c.duty_c
+        res[name] = _best(lambda: f(st, inp, duty), n)
+    rc = ReferenceController(si)
+    for th, pp, rr in samples[:50]:
+        rc.step(th, pp, *rr)
+    res["numpy"] = _best(lambda: rc.step(theta, p, *r), max(50, n // 200))
+    # the same SX blocks in CasADi's virtual machine
+    table = {s.name: s for s in functions.table(si)}
+    obs = codegen.build_function(table["pmpm_observer"], si).function
+    law = codegen.build_function(table["pmpm_arc_step"], si).function
+    c = lib.controller()
+    for th, pp, rr in samples[:50]:
+        c.step(th, pp, *rr)
+    xe = c.field("xe")
+    nbp = 3 + si["derived"]["n_q"]
+    law_in = [theta, xe[3:6], xe[6:9], p, *r, c.field("beta_p"), c.field("beta_tau"), c.field("q_prev"), [1.0]]
+    law_dm = [ca.DM(np.asarray(a, float)) for a in law_in]
+    obs_dm = [ca.DM(xe), ca.DM(theta)]
+    law_np = [np.asarray(a, float) for a in law_in]
+    obs_np = [xe, np.asarray(theta, float)]
+    res["casadi_vm_dm"] = _best(lambda: (obs.call(obs_dm), law.call(law_dm)), max(100, n // 20))
+    res["casadi_vm_numpy"] = _best(lambda: (obs(*obs_np), law(*law_np)), max(100, n // 20))
+    assert nbp == len(law_in[8])
+    # lambdify of the same expressions, CSE'd (definitions + sympy.cse)
+    fns = []
+    for name in ("pmpm_observer", "pmpm_arc_step"):
+        g, ins, outs = table[name].build(si)
+        out = [e for m in outs for e in flat_colmajor(m)]
+        syms = [s for m in ins for s in flat_colmajor(m)]
+        order, red = _program(g, out)
+        fns.append(sp.lambdify(syms, red, "numpy", cse=lambda exprs, order=order: (order, exprs)))
+    obs_flat = np.concatenate([np.ravel(a) for a in obs_np]).tolist()
+    law_flat = np.concatenate([np.ravel(a) for a in law_np]).tolist()
+    res["lambdify_cse"] = _best(lambda: (fns[0](*obs_flat), fns[1](*law_flat)), max(50, n // 200))
+    return res
+
+
+def c_loop(gen: Path, tmp: Path, n: int = 200000) -> dict:
+    """ns per step in a C loop: pmpm_ctrl_step against the bare generated observer + law."""
+    src = Path(__file__).resolve().parent.parent / "tests" / "c" / "bench_step.c"
+    if not src.exists():
+        from . import resources
+
+        src = resources.path("tests_c") / "bench_step.c"
+    sources = sorted(p for p in (gen / "src").glob("*.c") if p.name not in ("pmpm_plant.c",))
+    out = {}
+    for prec, flag in (("double", "0"), ("float", "1")):
+        exe = tmp / f"bench_step_{prec}"
+        cmd = ["cc", "-O2", "-fno-math-errno", f"-DPMPM_USE_FLOAT={flag}", f"-I{gen / 'include'}", str(src),
+               *map(str, sources), "-lm", "-o", str(exe)]
+        subprocess.run(cmd, check=True, capture_output=True)
+        txt = subprocess.run([str(exe), str(n)], check=True, capture_output=True, text=True).stdout
+        vals = dict(line.split() for line in txt.strip().splitlines())
+        out[prec] = {"ctrl_step_ns": float(vals["ctrl_step_ns"]), "bare_law_ns": float(vals["bare_ns"]),
+                     "ratio": float(vals["ctrl_step_ns"]) / float(vals["bare_ns"])}
+    return out
+
+
+def operation_counts(si: dict, timeout_s: float = 60.0) -> dict:
+    """Ops per function: this pipeline, lambdify into CasADi without CSE (where it expands), CasADi AD."""
+    import casadi as ca
+    import sympy as sp
+
+    from .export import codegen, functions
+    from .export.functions import flat_colmajor
+
+    out = {}
+    for spec in functions.table(si):
+        built = codegen.build_function(spec, si)
+        row = {"pipeline": built.operations, "lambdify_casadi_no_cse": None}
+        g, ins, outs = spec.build(si)
+        flat = [e for m in outs for e in flat_colmajor(m)]
+        defs = g.closure(flat)
+        if len(defs) <= 120:  # the expansion of the larger ones does not finish in minutes
+            t0 = time.perf_counter()
+            sub = {}
+            for s, e in defs:
+                sub[s] = e.xreplace(sub)
+            expanded = [sp.sympify(e).xreplace(sub) for e in flat]
+            syms = [s for m in ins for s in flat_colmajor(m)]
+            x = ca.SX.sym("x", len(syms))
+            try:
+                f = sp.lambdify(syms, expanded, [{"Max": ca.fmax, "Min": ca.fmin}, ca])
+                vals = f(*[x[i] for i in range(len(syms))])
+                row["lambdify_casadi_no_cse"] = codegen.operation_count(ca.Function("l", [x], [ca.vertcat(*vals)]))
+                row["lambdify_s"] = round(time.perf_counter() - t0, 3)
+            except (RuntimeError, TypeError, NameError):  # Piecewise does not lambdify into CasADi
+                pass
+        out[spec.name] = row
+    out.update(casadi_ad_counts(si))
+    return out
+
+
+def casadi_ad_counts(si: dict) -> dict:
+    """The derivative blocks by CasADi's own AD of the translated primal, for comparison."""
+    import casadi as ca
+
+    from .export import codegen, functions
+    from .export.functions import Exported, Port
+    from .model import arc, kinematics, platform as plat
+    from .model.graph import Graph, vec
+
+    nq = si["derived"]["n_q"]
+
+    def primal_tau(s):
+        g = Graph()
+        th, x2, bp = vec("theta", 3), vec("theta_dot", 3), vec("beta_p", 3 + nq)
+        refs = [vec("yd", nq), vec("yd_dot", nq), vec("yd_ddot", nq), vec("yd_dddot", nq)]
+        kin = kinematics.kinematics(g, th, s)
+        law = arc.task_law(g, kin, plat.inertia_p(g, kin, s), x2, bp, refs, s)
+        return g, [th, x2, bp] + refs, [law.tau_d]
+
+    def primal_xm(s):
+        g = Graph()
+        th = vec("theta", 3)
+        return g, [th], [kinematics.kinematics(g, th, s).x_m]
+
+    out = {}
+    tau_spec = Exported("tau_primal", "", (Port("theta", 3), Port("theta_dot", 3), Port("beta_p", 3 + nq))
+                        + tuple(Port(n, nq) for n in ("yd", "yd_dot", "yd_ddot", "yd_dddot")), (Port("tau_d", 3),), primal_tau)
+    f = codegen.build_function(tau_spec, si).function
+    a = [f.sx_in(i) for i in range(f.n_in())]
+    tau = f(*a)
+    dt = ca.jtimes(tau, ca.vertcat(a[3], a[4], a[5]), ca.vertcat(a[4], a[5], a[6]))
+    fad = ca.Function("ad", a, [tau, ca.jacobian(tau, a[0]), ca.jacobian(tau, a[1]), ca.jacobian(tau, a[2]), dt])
+    ours = codegen.build_function({s.name: s for s in functions.table(si)}["pmpm_tau_d"], si).operations
+    out["pmpm_tau_d"] = {"casadi_ad": codegen.operation_count(fad), "pipeline_full_function": ours}
+    xm_spec = Exported("xm_primal", "", (Port("theta", 3),), (Port("x_m", 3),), primal_xm)
+    f = codegen.build_function(xm_spec, si).function
+    th = f.sx_in(0)
+    xm = f(th)
+    fad = ca.Function("ad", [th], [xm, ca.jacobian(xm, th)])
+    out["kinematics_xm_Jp"] = {"casadi_ad": codegen.operation_count(fad)}
+    return out
+
+
+def generation_stages(config=None) -> dict:
+    import tempfile
+
+    from .build import build
+    from .pipeline import generate
+
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        g = generate(config, Path(tmp) / "gen")
+        total = time.perf_counter() - t0
+        t1 = time.perf_counter()
+        build(Path(tmp) / "gen", Path(tmp) / "b", run_tests=False, progress=lambda m: None)
+        compile_s = time.perf_counter() - t1
+    st = {k: round(v, 3) for k, v in g.timings.items()}
+    st["compile_host_cmake"] = round(compile_s, 2)
+    st["generate_total"] = round(total, 3)
+    return st
+
+
+def sim_speed(gen: Path, build_dir: Path) -> dict:
+    from .sim.plant_config import load_plant_config
+    from .sim.runner import Simulator
+    from .sim.scenarios import scenario
+
+    sim = Simulator(gen, build_dir)
+    plant = load_plant_config(si=sim.si)
+    sc = scenario("sine", period=10.0)  # 20 s of simulated time
+    walls = [sim.run(sc, "arc", plant).wall_s for _ in range(3)]
+    return {"sim_s": sc.duration, "wall_s": round(min(walls), 3), "realtime_factor": round(sc.duration / min(walls), 1)}
+
+
+def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None, markdown=None, firmware=True,
+              progress=print) -> dict:
+    import tempfile
+
+    from .sim.experiments import ensure_built
+
+    gen, build_dir = Path(gen), Path(build_dir)
+    ensure_built(gen, build_dir, progress)
+    si = json.loads((gen / "manifest.json").read_text())["config"]
+    progress("bench: one controller step through Python, per backend ...")
+    step = step_backends(gen, build_dir, si, n)
+    progress("bench: C loop ...")
+    with tempfile.TemporaryDirectory() as tmp:
+        loop = c_loop(gen, Path(tmp))
+    progress("bench: operation counts ...")
+    ops = operation_counts(si)
+    progress("bench: generation stages ...")
+    stages = generation_stages()
+    progress("bench: simulator ...")
+    sim = sim_speed(gen, build_dir)
+    fw = None
+    if firmware:
+        from . import firmware as fwmod
+
+        if not fwmod.missing_tools():
+            progress("bench: firmware under QEMU ...")
+            with tempfile.TemporaryDirectory() as tmp:
+                r = fwmod.run_firmware(gen, Path(tmp) / "fw", build_dir, progress=lambda m: None)
+            fw = {k: r[k] for k in ("instructions_per_step", "flash_bytes", "ram_bytes", "stack_bytes") if k in r}
+    result = {
+        "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "python": platform.python_version()},
+        "step_us": {k: round(v, 3) for k, v in step.items()},
+        "speedup_vs_numpy": round(step["numpy"] / step["c_double"], 1),
+        "speedup_vs_casadi_vm": round(step["casadi_vm_dm"] / step["c_double"], 1),
+        "speedup_vs_casadi_vm_numpy_inputs": round(step["casadi_vm_numpy"] / step["c_double"], 1),
+        "speedup_vs_lambdify": round(step["lambdify_cse"] / step["c_double"], 1),
+        "c_loop_ns": loop,
+        "operations": ops,
+        "generate_s": stages["generate_total"],
+        "generation_stages_s": stages,
+        "sim_realtime_factor": sim["realtime_factor"],
+        "sim": sim,
+        "firmware": fw,
+    }
+    _print(result, progress)
+    if json_path:
+        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+        progress(f"wrote {json_path}")
+    if markdown:
+        Path(markdown).write_text(render_markdown(result))
+        progress(f"wrote {markdown}")
+    return result
+
+
+def _print(r: dict, say) -> None:
+    say("\none controller step from Python (best of 5), us:")
+    for k, v in r["step_us"].items():
+        say(f"  {k:18s} {v:10.2f}   ({v / r['step_us']['c_double']:.0f}x c_double)")
+    for prec, v in r["c_loop_ns"].items():
+        say(f"C loop ({prec}): pmpm_ctrl_step {v['ctrl_step_ns']:.0f} ns, bare observer+law {v['bare_law_ns']:.0f} ns, ratio {v['ratio']:.2f}")
+    say(f"generate: {r['generate_s']:.2f} s; simulator: {r['sim']['sim_s']:g} s in {r['sim']['wall_s']:.2f} s"
+        f" ({r['sim_realtime_factor']:.0f}x real time)")
+    if r["firmware"]:
+        say(f"firmware: {r['firmware']}")
+
+
+def render_markdown(r: dict) -> str:
+    m = r["machine"]
+    L = ["# Benchmarks\n", "Produced by `pmpm-codegen bench --json bench.json --markdown BENCHMARKS.md`; every figure below"
+         " comes from one run on one machine, side by side, so the ratios are meaningful even when the machine is"
+         f" shared and noisy. Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}.\n",
+         "## One controller step, called from Python\n",
+         "The observer update and the ARC law on the same closed-loop inputs; best of 5 repeats.\n",
+         "| backend | us per step | x the generated C (double) |", "|---|---|---|"]
+    for k, v in r["step_us"].items():
+        L.append(f"| {k} | {v:.2f} | {v / r['step_us']['c_double']:.1f} |")
+    L += ["", f"Speedups of the generated C (double): {r['speedup_vs_numpy']:g}x the numpy reference,"
+          f" {r['speedup_vs_casadi_vm']:g}x CasADi's VM with DM inputs ({r['speedup_vs_casadi_vm_numpy_inputs']:g}x with numpy"
+          f" inputs), {r['speedup_vs_lambdify']:g}x SymPy lambdify with CSE. (Aims: 20x the VM, 200x lambdify.)", ""]
+    L += ["## In a C loop\n", "`tests/c/bench_step.c`, `-O2 -fno-math-errno`, the same recorded inputs:"
+          " the whole `pmpm_ctrl_step` (validation, observer, law, projection, saturation, guards) against"
+          " the bare CasADi functions of the observer and the law. (Aim: within 2x.)\n",
+          "| precision | pmpm_ctrl_step (ns) | bare observer + law (ns) | ratio |", "|---|---|---|---|"]
+    for prec, v in r["c_loop_ns"].items():
+        L.append(f"| {prec} | {v['ctrl_step_ns']:.0f} | {v['bare_law_ns']:.0f} | {v['ratio']:.2f} |")
+    L += ["", "## Operations per exported function\n",
+          "This pipeline (block-wise SymPy, chain rule through definitions, sympy.cse, memoised translation)"
+          " against lambdify into CasADi of the expanded expressions without CSE (only where the expansion"
+          " finishes; the rest do not in minutes) and CasADi's own AD of the translated primal.\n",
+          "| function | pipeline | lambdify -> CasADi, no CSE | CasADi AD |", "|---|---|---|---|"]
+    for k, v in r["operations"].items():
+        lam = v.get("lambdify_casadi_no_cse")
+        L.append(f"| {k} | {v.get('pipeline', v.get('pipeline_full_function', ''))} | {lam if lam is not None else 'n/a'} | {v.get('casadi_ad', '')} |")
+    st = r["generation_stages_s"]
+    L += ["", "`pmpm_tau_d` AD row: CasADi's AD of tau_d gives tau_d and its four partials (x1, x2, beta, t);"
+          " the pipeline's function also outputs z2, sigma2 and phi2^T. `kinematics_xm_Jp`: x_m and J_p by AD.", "",
+          "## Generation time by stage\n", "| stage | s |", "|---|---|"]
+    for k, v in st.items():
+        L.append(f"| {k} | {v} |")
+    L += ["", f"`generate` in all: {r['generate_s']:.2f} s (aim: under 10 s on this 2-core machine).", "",
+          "## Simulator\n", f"20 s of simulated time (sine, ARC, the full plant with PWM) in {r['sim']['wall_s']:.2f} s of wall"
+          f" time: {r['sim_realtime_factor']:g}x real time (best of 3).", ""]
+    if r["firmware"]:
+        f = r["firmware"]
+        L += ["## Firmware (Cortex-M4F under QEMU)\n", f"Worst-case instructions per step: {f.get('instructions_per_step')};"
+              f" flash {f.get('flash_bytes')} B, static RAM {f.get('ram_bytes')} B, stack {f.get('stack_bytes')} B"
+              " (method: see README, Firmware).", ""]
+    return "\n".join(L) + "\n"

@@ -1,0 +1,242 @@
+"""The firmware: the generated controller cross-built for the Cortex-M4F and run under QEMU.
+
+`pmpm-codegen firmware` end to end (pmpm_codegen/firmware.py): the replayed closed-loop inputs give
+the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured about
+7e-5), the status bits that must agree do, there is no soft-double or double-libm symbol, and the
+budget holds: flash < 32 KiB, static RAM + worst-case stack < 4 KiB, at most 5000 instructions per
+pmpm_ctrl_step in the worst case measured. Skipped without arm-none-eabi-gcc, newlib and
+qemu-system-arm, unless PMPM_REQUIRE_FIRMWARE=1 (CI): then it fails.
+
+Also, on the host build: the C reference generator against pmpm_codegen/sim/trajectory.py (1e-12),
+and pmpm_powf (the float build's pow) against double pow.
+"""
+
+from __future__ import annotations
+
+import ctypes.util
+import json
+import math
+import os
+import shutil
+import re
+import subprocess
+from pathlib import Path
+
+import cffi
+import numpy as np
+import pytest
+
+from pmpm_codegen import firmware as fw
+from pmpm_codegen.cli import main
+from pmpm_codegen.export.render import reference_program
+from pmpm_codegen.sim.trajectory import sinusoid, smooth_step, smoothstep7
+
+ROOT = Path(__file__).resolve().parent.parent
+GENERATED = ROOT / "generated"
+
+REQUIRED = os.environ.get("PMPM_REQUIRE_FIRMWARE") == "1"
+
+
+def _need_toolchain():
+    missing = fw.missing_tools()
+    if missing:
+        msg = f"Cortex-M toolchain missing: {', '.join(missing)} ({fw.INSTALL})"
+        if REQUIRED:
+            pytest.fail(msg + "; PMPM_REQUIRE_FIRMWARE=1")
+        pytest.skip(msg)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory, build_dir):
+    _need_toolchain()
+    out = tmp_path_factory.mktemp("firmware")
+    rep = fw.run_firmware(GENERATED, out / "m4f", host_build_dir=build_dir, json_path=out / "firmware.json",
+                          progress=lambda m: None)
+    rep["_json"] = str(out / "firmware.json")
+    return rep
+
+
+# --- the firmware under QEMU -------------------------------------------------------------------------
+
+
+def test_commands_match_the_host_double_build(report):
+    c = report["comparison"]
+    assert report["max_abs_diff"] <= fw.DUTY_TOL, (report["max_abs_diff"], c["max_abs_diff_per_segment"])
+    assert c["status_mismatches"] == [], c["status_mismatches"]
+    assert c["rejected_samples_safe"]
+    # the limit bits may flip only rarely (a value on its limit to float precision)
+    flips = sum(len(v) for v in c["status_limit_bit_flips"].values())
+    assert flips <= 0.02 * report["replay"]["samples"], c["status_limit_bit_flips"]
+    assert report["ok"]
+
+
+def test_the_replay_covers_every_segment_and_forces_the_costly_path(report):
+    segs = report["replay"]["segments"]
+    assert segs["closed_loop"] >= 400 and segs["rejected"] >= 6 and segs["forced"] >= 20 and segs["stress"] >= 100
+    # every inlet valve active and unchoked (host double run) in at least half of the forced samples
+    assert report["replay"]["forced_all_inlets_active_unchoked"] >= segs["forced"] // 2
+    ips = report["instructions_per_step"]
+    assert ips["forced_costly_path"]["n"] == report["replay"]["forced_all_inlets_active_unchoked"]
+
+
+def test_single_precision_end_to_end(report):
+    """No __aeabi_d* (software double) and no double libm call, in the objects or the image."""
+    assert report["soft_double_symbols"] == []
+    assert report["symbols"]["undefined_in_objects"] == [] and report["symbols"]["linked_in_image"] == []
+    assert set(report["symbols"]["float_libm_used"]) <= {"sinf", "cosf", "sqrtf", "powf", "tanhf", "expf", "logf",
+                                                         "fabsf", "atan2f", "floorf", "fmodf"}
+
+
+def test_budget(report):
+    """The issue's budget; if it fails, the numbers are in the report (do not loosen it here)."""
+    assert report["flash_bytes"] < 32 * 1024, report["size"]
+    assert report["ram_total_bytes"] < 4 * 1024, (report["ram_bytes"], report["stack_bytes"])
+    ips = report["instructions_per_step"]
+    assert ips["worst_upper_bound"] <= 5000, ips
+    assert ips["typical"] <= ips["worst"]
+
+
+def test_stack_analysis_is_complete_and_bounds_the_measurement(report):
+    static = report["stack"]["static"]
+    assert static["Reset_Handler"]["complete"] and static["pmpm_ctrl_step"]["complete"], static
+    assert "pmpm_ctrl_step" in " ".join(static["Reset_Handler"]["chain"])
+    assert 0 < report["stack"]["measured_high_water_bytes"] <= report["stack_bytes"]
+
+
+def test_the_two_instruction_counts_agree(report):
+    """QEMU icount + SysTick (one tick = 40 instructions) against summed translation blocks (exact)."""
+    cc = report["instructions_per_step"]["cross_check"]
+    assert len(cc["exact"]) >= 30
+    assert cc["max_abs_difference"] <= report["instructions_per_step"]["resolution"] + 20, cc
+    assert cc["split_of_the_costliest_traced"].get("pmpm_arc_step", 0) > 0
+
+
+def test_json_report(report):
+    data = json.loads(open(report["_json"]).read())
+    for key in ("flash_bytes", "ram_bytes", "stack_bytes", "instructions_per_step", "soft_double_symbols", "max_abs_diff"):
+        assert key in data
+    assert isinstance(data["flash_bytes"], int) and isinstance(data["max_abs_diff"], float)
+    assert {"typical", "worst", "method"} <= set(data["instructions_per_step"])
+
+
+def test_cmake_presets_configure(tmp_path):
+    """generated/CMakePresets.json: the host and firmware presets configure (build folders elsewhere)."""
+    presets = json.loads((GENERATED / "CMakePresets.json").read_text())
+    assert {p["name"] for p in presets["configurePresets"]} == {"host", "firmware"}
+
+    def configure(name):
+        gen = ["-G", "Ninja"] if shutil.which("ninja") else []
+        proc = subprocess.run(["cmake", "--preset", name, "-B", str(tmp_path / name), *gen], cwd=GENERATED,
+                              capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+        return (tmp_path / name / "CMakeCache.txt").read_text()
+
+    configure("host")
+    _need_toolchain()
+    cache = configure("firmware")
+    assert "arm-none-eabi-cortex-m4f.cmake" in cache
+    assert re.search(r"^PMPM_USE_FLOAT(:\w+)?=1$", cache, re.M)
+    assert re.search(r"^CMAKE_C_COMPILER:\w+=.*arm-none-eabi-gcc$", cache, re.M)
+
+
+def test_missing_toolchain_is_one_clear_line(monkeypatch, capsys, tmp_path):
+    monkeypatch.setattr(shutil, "which", lambda name: None)
+    rc = main(["firmware", "--gen", str(GENERATED), "--build-dir", str(tmp_path / "fw")])
+    err = capsys.readouterr().err.strip()
+    assert rc == 1
+    assert len(err.splitlines()) == 1 and "gcc-arm-none-eabi" in err and "qemu-system-arm" in err
+
+
+# --- host builds: the C reference generator and pmpm_powf ---------------------------------------------
+
+
+def test_c_trajectory_matches_python(lib):
+    ffi, c = lib.ffi, lib.lib
+    nq = lib.n_q
+    out = ffi.new(f"pmpm_real[{4 * nq}]")
+    f4 = ffi.new("pmpm_real[4]")
+    start, goal, amp, phase = [0.01, -0.02, 0.0][:nq], [0.1, -0.07, 0.02][:nq], [0.05, 0.02, 0.01][:nq], [0.3, -1.0, 2.0][:nq]
+    worst = 0.0
+    for s in np.linspace(-0.2, 1.2, 141):
+        c.pmpm_traj_smoothstep7(s, f4)
+        worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(f4, 4)) - smoothstep7(s)))))
+    for t in np.linspace(-0.5, 4.0, 901):
+        c.pmpm_traj_smooth_step(t, start, goal, 1.5, 0.2, out)
+        worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - smooth_step(t, start, goal, 1.5, 0.2)))))
+        c.pmpm_traj_sinusoid(t, amp, 2.5, phase, out)
+        worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - sinusoid(t, amp, 2.5, phase)))))
+    # the programs of pmpm_traj_eval, and the firmware's own program
+    prog = reference_program(lib.manifest["config"])
+    for kind, code in (("smooth_step", 1), ("sinusoid", 2), ("hold", 0)):
+        p = dict(prog, kind=kind, start=start, goal=goal, amplitude=amp, phase=phase, period=2.5)
+        traj = ffi.new("pmpm_traj_t *", {"kind": code, "start": start, "goal": goal, "rise_time": p["rise_time"], "t0": p["t0"],
+                                         "amplitude": amp, "period": p["period"], "phase": phase})
+        for t in np.linspace(0.0, 3.0, 301):
+            c.pmpm_traj_eval(traj, t, out)
+            worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - fw.program_reference(p, t)))))
+    assert worst <= 1e-12, worst
+
+
+def _powf(build_dir):
+    ffi = cffi.FFI()
+    ffi.cdef("float pmpm_powf(float x, float y);")
+    return ffi.dlopen(str(build_dir / "libpmpm_float.so"))
+
+
+def _ulps(got: float, want: float) -> float:
+    return abs(got - want) / 2.0 ** (math.floor(math.log2(abs(want))) - 23)
+
+
+def test_pmpm_powf_accuracy(build_dir):
+    """Against double pow: the flow function's r^(1/kappa) on [P_cr, 1] and x^(-3/2) within 3 ulp;
+    (4 |y log2 m| + 4) ulp in general (m: the mantissa in [1/sqrt 2, sqrt 2])."""
+    lib = _powf(build_dir)
+    rng = np.random.default_rng(5)
+    cases = [
+        (rng.uniform(0.5, 1.0, 20000), np.full(20000, 1 / 1.4), 3.0),
+        (rng.uniform(0.01, 1.0, 20000), np.full(20000, -1.5), 3.0),
+        (np.exp(rng.uniform(-80, 80, 20000)), rng.uniform(-1, 1, 20000), None),
+        (np.exp(rng.uniform(-4, 4, 20000)), rng.uniform(-30, 30, 20000), None),
+    ]
+    for xs, ys, bound in cases:
+        for x, y in zip(xs.astype(np.float32).tolist(), ys.astype(np.float32).tolist()):
+            want = math.pow(x, y)
+            if not 1.2e-38 < want < 3.4e38:
+                continue
+            err = _ulps(lib.pmpm_powf(x, y), want)
+            if bound is None:
+                e = math.floor(math.log2(x) + 0.5)
+                limit = 4 * abs(y * (math.log2(x) - e)) + 4 + 2 ** -12 * abs(y * e)
+            else:
+                limit = bound
+            assert err <= limit, (x, y, err, limit)
+
+
+def test_pmpm_powf_special_cases(build_dir):
+    """C99 Annex F results, as the host libm's powf gives them."""
+    lib = _powf(build_dir)
+    ffi = cffi.FFI()
+    ffi.cdef("float powf(float x, float y);")
+    libm = ffi.dlopen(ctypes.util.find_library("m"))
+    vals = [0.0, -0.0, 1.0, -1.0, 2.0, -2.0, 0.5, -0.5, 3.0, -3.0, 1e-40, -1e-40, 1e30, math.inf, -math.inf, math.nan]
+    ys = vals + [0.3, -0.3, 2.5, -2.5, 4.0, -4.0, 1.5, -1.5]
+    for x in vals:
+        for y in ys:
+            got = lib.pmpm_powf(x, y)
+            want = libm.powf(x, y)
+            if math.isnan(want):
+                assert math.isnan(got), (x, y, got)
+            elif want == 0.0 or math.isinf(want):
+                assert got == want and math.copysign(1, got) == math.copysign(1, want), (x, y, got, want)
+            else:
+                assert abs(got - want) <= 3e-7 * abs(want), (x, y, got, want)
+
+
+def test_firmware_sources_are_generated():
+    for rel in ("firmware/main.c", "firmware/hal_qemu_replay.c", "firmware/startup_cm4.c", "firmware/mps2_an386.ld",
+                "include/pmpm_hal.h", "include/pmpm_trajectory.h", "src/pmpm_trajectory.c", "src/pmpm_math.c",
+                "CMakePresets.json"):
+        assert (GENERATED / rel).is_file(), rel
+    assert (ROOT / "cmake" / "arm-none-eabi-cortex-m4f.cmake").is_file()
+    tc = (ROOT / "cmake" / "arm-none-eabi-cortex-m4f.cmake").read_text()
+    assert "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard" in tc
