@@ -11,7 +11,7 @@ taken from a closed-loop run. Backends, all called from Python in the same loop:
   lambdify_plain ........ lambdify of the expanded expressions without CSE, where the expansion is
                           feasible (per function; the whole step does not expand in 10 minutes)
 Each figure is the best of 5 repeats (this machine is shared); speedups are ratios from this run.
-In a C loop (tests/c/bench_step.c, -O2 -fno-math-errno): the whole pmpm_ctrl_step (validation,
+In a C loop (pmpm_codegen/csrc/bench_step.c, -O2 -fno-math-errno): the whole pmpm_ctrl_step (validation,
 observer, law, projection, guards) against the bare CasADi functions of the observer and the law.
 Operation counts: this pipeline against lambdify into CasADi without CSE and against CasADi's own
 differentiation of tau_d and x_m. Generation time by stage; the simulator's real-time factor;
@@ -152,11 +152,7 @@ def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
 
 def c_loop(gen: Path, tmp: Path, n: int = 200000) -> dict:
     """ns per step in a C loop: pmpm_ctrl_step against the bare generated observer + law."""
-    src = Path(__file__).resolve().parent.parent / "tests" / "c" / "bench_step.c"
-    if not src.exists():
-        from . import resources
-
-        src = resources.path("tests_c") / "bench_step.c"
+    src = Path(__file__).resolve().parent / "csrc" / "bench_step.c"
     sources = sorted(p for p in (gen / "src").glob("*.c") if p.name not in ("pmpm_plant.c",))
     out = {}
     for prec, flag in (("double", "0"), ("float", "1")):
@@ -359,7 +355,7 @@ def render_markdown(r: dict) -> str:
     L += ["", f"Speedups of the generated C (double): {r['speedup_vs_numpy']:g}x the numpy reference,"
           f" {r['speedup_vs_casadi_vm']:g}x CasADi's VM with DM inputs ({r['speedup_vs_casadi_vm_numpy_inputs']:g}x with numpy"
           f" inputs), {r['speedup_vs_lambdify']:g}x SymPy lambdify with CSE. (Aims: 20x the VM, 200x lambdify.)", ""]
-    L += ["## In a C loop\n", "`tests/c/bench_step.c`, `-O2 -fno-math-errno`, the same recorded inputs:"
+    L += ["## In a C loop\n", "`pmpm_codegen/csrc/bench_step.c`, `-O2 -fno-math-errno`, the same recorded inputs:"
           " the whole `pmpm_ctrl_step` (validation, observer, law, projection, saturation, guards) against"
           " the bare CasADi functions of the observer and the law. (Aim: within 2x.)\n",
           "| precision | pmpm_ctrl_step (ns) | bare observer + law (ns) | ratio |", "|---|---|---|---|"]

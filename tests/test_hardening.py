@@ -1,10 +1,10 @@
 """Hostile inputs, sanitizers and static analysis of the generated controller.
 
-- seeded random harness (tests/c/random_inputs.c): 10^6 hostile and valid samples through
-  pmpm_ctrl_step, double and float builds; every contract of tests/c/hostile.h holds, and the
+- seeded random harness (pmpm_codegen/csrc/random_inputs.c): 10^6 hostile and valid samples through
+  pmpm_ctrl_step, double and float builds; every contract of pmpm_codegen/csrc/hostile.h holds, and the
   controller accepts valid samples again after every burst;
 - the same harness under AddressSanitizer + UndefinedBehaviorSanitizer (10^5 samples);
-- libFuzzer (tests/c/fuzz_controller.c) with ASan+UBSan, 10^6 runs, when clang's fuzzer runtime is here;
+- libFuzzer (pmpm_codegen/csrc/fuzz_controller.c) with ASan+UBSan, 10^6 runs, when clang's fuzzer runtime is here;
 - valgrind memcheck of the ctest unit test, cppcheck of the handwritten C, and the strict warning
   set (-Wconversion -Wdouble-promotion -Wshadow on top of -Wall -Wextra -Wpedantic) with -Werror.
 Tools that are missing skip their test unless PMPM_REQUIRE_TOOLS=1 (CI sets it).
@@ -23,7 +23,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated"
-CDIR = Path(__file__).resolve().parent / "c"
+CDIR = ROOT / "pmpm_codegen" / "csrc"
 #: the controller as the firmware links it (every generated source but the simulator's plant)
 SOURCES = sorted(p for p in (GEN / "src").glob("*.c") if p.name != "pmpm_plant.c")
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wconversion", "-Wdouble-promotion", "-Wshadow"]
@@ -122,3 +122,26 @@ def test_handwritten_c_is_clean_under_strict_warnings(tmp_path, use_float):
         proc = subprocess.run(["cc", *STRICT, f"-DPMPM_USE_FLOAT={use_float}", f"-I{GEN / 'include'}", "-c",
                                str(GEN / "src" / src), "-o", str(tmp_path / f"{src}.o")], capture_output=True, text=True)
         assert proc.returncode == 0, proc.stderr[-3000:]
+
+
+def test_sanitized_build_ctest_and_equivalence(tmp_path):
+    """ASan + UBSan on the ctest unit test and on the C-vs-reference check (the sanitized shared
+    library loaded into Python with the sanitizer runtimes preloaded)."""
+    from pmpm_codegen.build import build
+
+    out = tmp_path / "san"
+    build(GEN, out, run_tests=True, progress=lambda m: None, extra=["-DPMPM_SANITIZE=address;undefined", "-DCMAKE_BUILD_TYPE=Debug"])
+    runtimes = []
+    for lib in ("libasan.so", "libubsan.so"):
+        path = subprocess.run(["cc", f"-print-file-name={lib}"], capture_output=True, text=True).stdout.strip()
+        assert os.path.isabs(path), f"{lib} not found"
+        runtimes.append(path)
+    env = {**os.environ, "LD_PRELOAD": " ".join(runtimes), "ASAN_OPTIONS": "detect_leaks=0",
+           "UBSAN_OPTIONS": "halt_on_error=1:print_stacktrace=1"}
+    import sys
+
+    proc = subprocess.run([sys.executable, "-m", "pmpm_codegen", "check", "--gen", str(GEN), "--build-dir", str(out), "--n", "200"],
+                          capture_output=True, text=True, env=env, timeout=900)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    assert "check: passed" in proc.stdout
+    assert "runtime error" not in proc.stderr and "AddressSanitizer" not in proc.stderr

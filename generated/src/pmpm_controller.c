@@ -18,7 +18,7 @@
 
 static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
-static const pmpm_real pid_gains_default[5] = { PMPM_R(340.0), PMPM_R(3190.0), PMPM_R(1.82), PMPM_R(0.02), PMPM_R(9.1e-05) };
+static const pmpm_real pid_gains_default[5] = { PMPM_R(312.0), PMPM_R(6580.0), PMPM_R(1.6), PMPM_R(0.02), PMPM_R(8e-05) };
 static const pmpm_real beta_p_nominal[PMPM_NBETA_P] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.0), PMPM_R(0.0) };
 static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-2.0), PMPM_R(-2.0) };
 static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(2.0), PMPM_R(2.0) };

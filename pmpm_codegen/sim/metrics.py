@@ -1,7 +1,8 @@
 """Performance indexes (Yao 2004, as the paper uses them), per axis, in degrees.
 
 e = theta - y_d on the TRUE posture (not the measurement), over the whole scored run:
-  L2[e] = sqrt((1/T) integral e^2 dt) (RMS), e_M = max |e|, e_F = max |e| over the last 2 s.
+  L2[e] = sqrt((1/T) integral e^2 dt) (RMS), e_M = max |e|, e_F = max |e| over the last 2 s;
+  also max |e| from t = 2 s on (after the start transient).
 Control effort with u_i = u_in,i - u_out,i (signed duty of muscle i):
   L2[u] = RMS of |u| over time (vector norm over the three muscles), c[u] = L2[delta u] / L2[u]
   (delta u the sample-to-sample change; a measure of chattering).
@@ -23,6 +24,7 @@ def indexes(log: Log, si: dict, dither_window=None) -> dict:
     nq = log.yd.shape[1]
     e = np.degrees(log.theta[:, :nq] - log.yd)
     last = log.t >= log.t[-1] - 2.0
+    settled = log.t >= 2.0
     out = {}
     for j in range(nq):
         out[AXES[j]] = {
@@ -30,6 +32,7 @@ def indexes(log: Log, si: dict, dither_window=None) -> dict:
             "eM_deg": float(np.max(np.abs(e[:, j]))),
             "eF_deg": float(np.max(np.abs(e[last, j]))),
         }
+    out["eM_after_2s_deg"] = {AXES[j]: float(np.max(np.abs(e[settled, j]))) for j in range(nq)}
     u = log.duty[:, :3] - log.duty[:, 3:]
     l2u = float(np.sqrt(np.mean(np.sum(u**2, axis=1))))
     du = np.diff(u, axis=0)

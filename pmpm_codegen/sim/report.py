@@ -102,11 +102,11 @@ def render(si, plant, runs, mc) -> str:
             flag = "" if a["p95"] <= vals[j] else " (above)"
             L.append(f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(a['p50'])} | {_fmt(a['p95'])}{flag} | {_fmt(d['p95'])} | {_fmt(p['p50'])} | {_fmt(p['p95'])} |")
     L.append("")
-    L += analysis(runs, mc)
+    L += analysis(si, runs, mc)
     return "\n".join(L) + "\n"
 
 
-def analysis(runs, mc) -> list[str]:
+def analysis(si, runs, mc) -> list[str]:
     """What the tables say; the figures quoted are read from this run."""
     P = mc["percentiles"]
     a_sine = runs[("sine", "arc")]["metrics"]
@@ -116,12 +116,13 @@ def analysis(runs, mc) -> list[str]:
     pid_ratio = min(a_sine[ax]["L2_deg"] / p_sine[ax]["L2_deg"] for ax in ("roll", "pitch"))
     met = all(P[f"{s}/arc"][f"{ax}.{idx}"]["p95"] <= vals[j] for (s, idx), vals in PAPER.items() for j, ax in enumerate(("roll", "pitch")))
     dit = {c: runs[("dither", c)]["metrics"] for c in CONTROLLERS}
-    L = ["## What the figures say
-"]
-    L.append(f"- **ARC against the paper.** On the default plant every index of the paper's table is met; at the 95th"
-             f" percentile of the Monte Carlo draws {'all are met too' if met else 'some are not (marked above)'}."
+    L = ["## What the figures say\n"]
+    settle = max(a_sine["eM_after_2s_deg"][ax] / a_sine[ax]["eM_deg"] for ax in ("roll", "pitch"))
+    L.append(f"- **ARC against the paper.** On the default plant every index of the paper's table is"
+             f" {'met' if all(runs[(s, 'arc')]['metrics'][ax][idx] <= vals[j] for (s, idx), vals in PAPER.items() for j, ax in enumerate(('roll', 'pitch'))) else 'not met everywhere (marked above)'};"
+             f" at the 95th percentile of the Monte Carlo draws {'all are met too' if met else 'some are not (marked above)'}."
              " The sine's e_M occurs in the first half second: the reference starts at (0, 0) with its full"
-             " velocity while the platform is at rest; after that transient the error stays below a third of it.")
+             f" velocity while the platform is at rest; from t = 2 s on the error stays below {settle:.2f} of it.")
     L.append(f"- **ARC against DRC.** ARC's L2[e] on the sine is {ratio:.2f} of DRC's (the aim was at most half)."
              " DRC is the same law with Gamma = 0 and the parameters at nominal: it has no integral action, so"
              " the force-model errors of the plant (5 % on the pressure term, 10 % on the rubber force) leave it"
@@ -131,16 +132,21 @@ def analysis(runs, mc) -> list[str]:
              " phi3 with the last applied flow; after the dither the saturated flows kept the robust gain, and the"
              " loop, in a sustained oscillation between the duty limits. The bound now uses the valve's largest flow"
              " (docs/model.md, step 2), which is what Eq. 23 needs anyway.")
-    L.append(f"- **The PID baseline is better than the ARC on this plant** (the ARC's sine L2[e] is {pid_ratio:.1f}x the"
-             " PID's, and the PID is ahead on most indexes, at the median and at the 95th percentile). We report"
-             " it as measured and did not change the plant to reverse it. Why: the PID's inner pressure loop and"
-             " outer posture loop both run close to the limit the 5 ms sample and one-sample delay allow (its"
-             " tuned posture stiffness is about 340 N m/rad), while the ARC's backstepping layers must stay"
-             " separated in time scale and its law feeds on the observer's velocity and acceleration, so its"
-             " bandwidths hit the sample-rate limits earlier: K_c = 30, K2 + k_s = 60, K3 + k_s = 120 rad/s"
-             " (a search over the bandwidths, docs/design-notes.md, found K_c = 40 slightly better and 50"
-             " unstable on the sine). The PID also uses the same model-based force allocation (T^-1 and the"
-             " inverse muscle model); it was tuned on this simulator over five plants. The plant has no structural"
+    des, pid = si["design"], si["pid"]
+    k2e = des["k2"][0] + des["robust_gain_rest"]["task"][0]
+    k3e = des["k3"][0] + des["robust_gain_rest"]["muscle"][0]
+    better = "better" if pid_ratio > 1 else "not better"
+    L.append(f"- **The PID baseline is {better} than the ARC on this plant** (the ARC's sine L2[e] is {pid_ratio:.1f}x"
+             " the PID's; compare the medians and 95th percentiles above). We report it as measured and did not"
+             f" change the plant to reverse it. Why: the PID's posture stiffness (kp = {pid['kp']:g} N m/rad,"
+             f" ki = {pid['ki']:g} N m/(rad s)) and its inner pressure loop run close to what the 5 ms sample and"
+             " the one-sample delay allow, while the ARC's gains follow from the paper's pole placement with"
+             f" K_c = {des['kc'][0]:g}, K2 + k_s = {k2e:g} and K3 + k_s = {k3e:g} rad/s, and its law feeds on the"
+             " observer's velocity and acceleration. Faster ARC bandwidths do better on this plant but make the"
+             " ARC oscillate on its own frictionless nominal model, where the plant's muscle friction no longer"
+             " damps the muscle-stiffness mode; the defaults sit in the middle of the region stable on both"
+             " (docs/design-notes.md). The PID uses the same model-based force allocation (T^-1 and the inverse"
+             " muscle model) and was tuned on this simulator over five plants. The plant has no structural"
              " modes, tube dynamics or valve dead time beyond the spool lag; such dynamics would cost the"
              " high-gain PID more than the ARC, but we have no data to size them.")
     L.append("- **What the ARC gives that the PID does not:** a transient bound from its design (Eq. 27), estimates of"
