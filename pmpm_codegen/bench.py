@@ -226,6 +226,12 @@ def casadi_ad_counts(si: dict) -> dict:
         th = vec("theta", 3)
         return g, [th], [kinematics.kinematics(g, th, s).x_m]
 
+    def pipeline_xm_jp(s):
+        g = Graph()
+        th = vec("theta", 3)
+        kin = kinematics.kinematics(g, th, s)
+        return g, [th], [kin.x_m, kin.J_p]
+
     out = {}
     tau_spec = Exported("tau_primal", "", (Port("theta", 3), Port("theta_dot", 3), Port("beta_p", 3 + nq))
                         + tuple(Port(n, nq) for n in ("yd", "yd_dot", "yd_ddot", "yd_dddot")), (Port("tau_d", 3),), primal_tau)
@@ -235,13 +241,14 @@ def casadi_ad_counts(si: dict) -> dict:
     dt = ca.jtimes(tau, ca.vertcat(a[3], a[4], a[5]), ca.vertcat(a[4], a[5], a[6]))
     fad = ca.Function("ad", a, [tau, ca.jacobian(tau, a[0]), ca.jacobian(tau, a[1]), ca.jacobian(tau, a[2]), dt])
     ours = codegen.build_function({s.name: s for s in functions.table(si)}["pmpm_tau_d"], si).operations
-    out["pmpm_tau_d"] = {"casadi_ad": codegen.operation_count(fad), "pipeline_full_function": ours}
+    out["pmpm_tau_d (AD)"] = {"casadi_ad": codegen.operation_count(fad), "pipeline_full_function": ours}
     xm_spec = Exported("xm_primal", "", (Port("theta", 3),), (Port("x_m", 3),), primal_xm)
     f = codegen.build_function(xm_spec, si).function
     th = f.sx_in(0)
     xm = f(th)
     fad = ca.Function("ad", [th], [xm, ca.jacobian(xm, th)])
-    out["kinematics_xm_Jp"] = {"casadi_ad": codegen.operation_count(fad)}
+    ours = Exported("xm_jp", "", (Port("theta", 3),), (Port("x_m", 3), Port("J_p", 3, 3)), pipeline_xm_jp)
+    out["kinematics_xm_Jp"] = {"casadi_ad": codegen.operation_count(fad), "pipeline": codegen.build_function(ours, si).operations}
     return out
 
 
@@ -339,7 +346,10 @@ def _print(r: dict, say) -> None:
     say(f"generate: {r['generate_s']:.2f} s; simulator: {r['sim']['sim_s']:g} s in {r['sim']['wall_s']:.2f} s"
         f" ({r['sim_realtime_factor']:.0f}x real time)")
     if r["firmware"]:
-        say(f"firmware: {r['firmware']}")
+        f = r["firmware"]
+        ips = f["instructions_per_step"]
+        say(f"firmware: {ips['typical']} instructions per step typical, {ips['worst']} worst; flash {f['flash_bytes']} B,"
+            f" static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B")
 
 
 def render_markdown(r: dict) -> str:
@@ -368,9 +378,9 @@ def render_markdown(r: dict) -> str:
           "| function | pipeline | lambdify -> CasADi, no CSE | CasADi AD |", "|---|---|---|---|"]
     for k, v in r["operations"].items():
         lam = v.get("lambdify_casadi_no_cse")
-        L.append(f"| {k} | {v.get('pipeline', v.get('pipeline_full_function', ''))} | {lam if lam is not None else 'n/a'} | {v.get('casadi_ad', '')} |")
+        L.append(f"| {k} | {v.get('pipeline', v.get('pipeline_full_function', ''))} | {lam if lam is not None else 'n/a'} | {v.get('casadi_ad', '-')} |")
     st = r["generation_stages_s"]
-    L += ["", "`pmpm_tau_d` AD row: CasADi's AD of tau_d gives tau_d and its four partials (x1, x2, beta, t);"
+    L += ["", "`pmpm_tau_d (AD)` row: CasADi's AD of tau_d gives tau_d and its four partials (x1, x2, beta, t);"
           " the pipeline's function also outputs z2, sigma2 and phi2^T. `kinematics_xm_Jp`: x_m and J_p by AD.", "",
           "## Generation time by stage\n", "| stage | s |", "|---|---|"]
     for k, v in st.items():
@@ -380,7 +390,9 @@ def render_markdown(r: dict) -> str:
           f" time: {r['sim_realtime_factor']:g}x real time (best of 3).", ""]
     if r["firmware"]:
         f = r["firmware"]
-        L += ["## Firmware (Cortex-M4F under QEMU)\n", f"Worst-case instructions per step: {f.get('instructions_per_step')};"
-              f" flash {f.get('flash_bytes')} B, static RAM {f.get('ram_bytes')} B, stack {f.get('stack_bytes')} B"
-              " (method: see README, Firmware).", ""]
+        ips = f["instructions_per_step"]
+        L += ["## Firmware (Cortex-M4F under QEMU)\n", f"Instructions per `pmpm_ctrl_step`: {ips['typical']} typical,"
+              f" {ips['worst']} worst (QEMU `-icount shift=0` with SysTick, cross-checked by block traces); flash"
+              f" {f['flash_bytes']} B, static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B worst case"
+              " (method: README, Firmware).", ""]
     return "\n".join(L) + "\n"
