@@ -45,7 +45,7 @@ def _best(fn, n: int) -> float:
 
 def _samples(lib, si, n: int = 200):
     """Controller inputs along a closed loop (the reference's plant), for every backend alike."""
-    from .reference import Reference
+    from .reference import Reference, plant_rk4
     from .sim.trajectory import smooth_step
 
     ref = Reference(si)
@@ -60,8 +60,7 @@ def _samples(lib, si, n: int = 200):
         out.append((x[0:3].copy(), x[6:9].copy(), r))
         duty, _ = ctrl.step(x[0:3], x[6:9], *r)
         for _ in range(5):
-            a, b, c = ref.plant_rhs(x[0:3], x[3:6], x[6:9], u[:3], u[3:])
-            x = x + Ts / 5 * np.concatenate([a, b, c])
+            x = plant_rk4(ref, x, u, Ts / 5)
         u = duty
     return out
 

@@ -7,9 +7,7 @@ Input errors print one line naming the field and the reason, never a traceback.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
-import time
 from pathlib import Path
 
 from .config import ConfigError
@@ -23,19 +21,12 @@ def _say(msg: str) -> None:
     print(msg, flush=True)
 
 
-def _default_config() -> str:
-    from .pipeline import default_config_path
-
-    return str(default_config_path())
-
-
 # --- commands ---------------------------------------------------------------------------------
 
 
 def cmd_generate(a) -> int:
     from .pipeline import generate
 
-    t0 = time.perf_counter()
     g = generate(a.config, a.out, a.precision, progress=_say)
     m = g.manifest
     _say(f"wrote {g.out}  (config sha256 {m['config_sha256'][:12]}, precision {a.precision}, casadi {m['casadi']}, sympy {m['sympy']})")
@@ -54,7 +45,6 @@ def cmd_generate(a) -> int:
     _say(f"  poles at rest: z2 {d['poles']['z2'][0]}, z3 {d['poles']['z3'][0]}, observer {d['poles']['observer']}")
     for w in g.warnings:
         _say(f"  warning: {w}")
-    _ = t0
     return 0
 
 
@@ -219,7 +209,3 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(main())
-
-
-def _json_dump(obj, path) -> None:  # shared by the commands that write --json
-    Path(path).write_text(json.dumps(obj, indent=1, sort_keys=True) + "\n")

@@ -134,18 +134,6 @@ def critical_ratio(si: dict) -> float:
     return (2.0 / (k + 1.0)) ** (k / (k - 1.0))
 
 
-def _rk4(ref, x, u, h):
-    def f(s):
-        a, b, c = ref.plant_rhs(s[0:3], s[3:6], s[6:9], u[:3], u[3:])
-        return np.concatenate([a, b, c])
-
-    k1 = f(x)
-    k2 = f(x + h / 2 * k1)
-    k3 = f(x + h / 2 * k2)
-    k4 = f(x + h * k3)
-    return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-
-
 def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_at: int = 300, n_stress: int = 150,
                   seed: int = 7) -> Replay:
     """The input sequence the firmware replays (see the module docstring, step 2).
@@ -163,7 +151,7 @@ def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_
     saturation) for the worst-case count.
     """
     from .export.render import reference_program
-    from .reference import Reference
+    from .reference import Reference, plant_rk4
 
     ref = Reference(si)
     prog = reference_program(si)
@@ -208,7 +196,7 @@ def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_
         else:
             duty = sample(th_k, p_k, "closed_loop", k)
         for _ in range(10):  # the command of sample k acts from k + 1
-            x = _rk4(ref, x, u, Ts / 10)
+            x = plant_rk4(ref, x, u, Ts / 10)
         u = duty
     rng = np.random.default_rng(seed)
     ws = np.asarray(si["derived"]["workspace"], float)

@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-__all__ = ["STATUS", "Reference", "ReferenceController", "sabs"]
+__all__ = ["STATUS", "Reference", "ReferenceController", "plant_rk4", "sabs"]
 
 STATUS = {
     "THETA_INVALID": 1,
@@ -607,6 +607,24 @@ class Reference:
         q_m = fg["Kq_in"] * _f(u_in) - fg["Kq_out"] * _f(u_out)
         p_dot = self.pressure_rate(theta, theta_dot, p, q_m, bt[0:3], bt[3:6])
         return theta_dot.copy(), theta_ddot, p_dot
+
+
+def plant_rk4(ref: "Reference", x, duty, h: float) -> np.ndarray:
+    """One RK4 step of length h of the nominal plant (plant_rhs) for x = (theta, theta_dot, p), duty[6] held.
+
+    Used by the closed-loop tests, the firmware's recorded input sequence and the benchmark.
+    """
+    x, duty = _f(x), _f(duty)
+
+    def f(s):
+        a, b, c = ref.plant_rhs(s[0:3], s[3:6], s[6:9], duty[:3], duty[3:])
+        return np.concatenate([a, b, c])
+
+    k1 = f(x)
+    k2 = f(x + h / 2 * k1)
+    k3 = f(x + h / 2 * k2)
+    k4 = f(x + h * k3)
+    return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
 class ReferenceController:

@@ -11,20 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from pmpm_codegen.reference import ReferenceController
+from pmpm_codegen.reference import ReferenceController, plant_rk4
 from pmpm_codegen.sim.trajectory import smooth_step
-
-
-def _rk4(ref, x, u, h):
-    def f(s):
-        a, b, c = ref.plant_rhs(s[0:3], s[3:6], s[6:9], u[:3], u[3:])
-        return np.concatenate([a, b, c])
-
-    k1 = f(x)
-    k2 = f(x + h / 2 * k1)
-    k3 = f(x + h / 2 * k2)
-    k4 = f(x + h * k3)
-    return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
 def test_c_step_matches_reference_step_in_closed_loop(lib, ref):
@@ -51,7 +39,7 @@ def test_c_step_matches_reference_step_in_closed_loop(lib, ref):
         assert st_c == out_r["status"], (k, st_c, out_r["status"])
         worst = max(worst, float(np.max(np.abs(duty_c - out_r["duty"]))))
         for _ in range(10):  # the command of sample k acts from k+1 (one-sample delay)
-            x = _rk4(ref, x, u, Ts / 10)
+            x = plant_rk4(ref, x, u, Ts / 10)
         u = duty_c
     assert worst < 1e-9, worst
     # and the loop did what a controller should: it tracked the step

@@ -139,7 +139,7 @@ def numpy_function(g: Graph, inputs: list[sp.Symbol], outputs: list[sp.Expr]):
     printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
     names = {s: f"_v{i}" for i, s in enumerate(inputs)}
     lines = []
-    for k, (s, e) in enumerate(g.closure(outputs)):
+    for k, (s, _) in enumerate(g.closure(outputs)):
         names[s] = f"_d{k}"
     rename = {s: sp.Symbol(n) for s, n in names.items()}
     for s, e in g.closure(outputs):

@@ -79,7 +79,7 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     seed = {th[k]: thd[k] for k in range(3)}
     Mdot = sp.Matrix(3, 3, lambda i, j: g.tangent(M[i, j], seed, tag="Md"))
     kinetic2 = (thd.T * M * thd)[0, 0]
-    grad = sp.Matrix([g.diff(g.define(f"T2", kinetic2), th[k]) for k in range(3)])
+    grad = sp.Matrix([g.diff(g.define("T2", kinetic2), th[k]) for k in range(3)])
     coriolis = Mdot * thd - grad / 2
     # gravity: U = m g l_c cos(theta_x) cos(theta_y) for the centre of mass on the platform z axis
     mgl = P["gravity_moment"]

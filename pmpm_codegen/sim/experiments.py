@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import sys
 import time
 from pathlib import Path
@@ -160,7 +159,3 @@ def _progress_bar(done: int, total: int, elapsed: float) -> None:
     bar = "#" * int(width * frac) + "." * (width - int(width * frac))
     sys.stderr.write(f"{start}  [{bar}] {done}/{total} runs, {elapsed:.0f} s elapsed, ~{eta:.0f} s left " + end)
     sys.stderr.flush()
-
-
-def cpu_count() -> int:
-    return max(1, min(2, os.cpu_count() or 1))

@@ -38,12 +38,9 @@ def plot_run(log: Log, m: dict, title: str, path: str | Path) -> Path:
     a = ax[1, 0]
     for j in range(nq):
         a.plot(t, log.beta_p[:, 3 + j], color=colors[j], label=f"d_pn^ {names[j]} (N m)")
-    a.set_ylabel("task-space lumped\nuncertainty d_pn^ (N m)")
+    a.set_ylabel("estimated task-space\nuncertainty d_pn^ (N m)")
+    a.set_title("as the paper's Fig. 6", fontsize=8)
     a.legend(fontsize=7)
-    b = a.twinx()
-    for k in range(3):
-        b.plot(t, log.beta_tau[:, 6 + k], ":", lw=0.8, color=f"C{k + 3}", label=f"d_taun^ {k}")
-    b.set_ylabel("d_taun^ (N m/s, N/s)", fontsize=8)
     a = ax[1, 1]
     for k in range(3):
         a.plot(t, log.beta_p[:, k], color=f"C{k}", label=f"c_s^ {k} (N m s/rad)")
@@ -53,7 +50,7 @@ def plot_run(log: Log, m: dict, title: str, path: str | Path) -> Path:
         b.plot(t, log.beta_tau[:, k], "--", lw=0.8, color=f"C{k}", label=f"lambda_a^ {k}")
         b.plot(t, log.beta_tau[:, 3 + k], ":", lw=0.8, color=f"C{k}", label=f"lambda_b^ {k}")
     b.set_ylabel("lambda_a^ (--), lambda_b^ (:)", fontsize=8)
-    a.legend(fontsize=7, loc="upper left")
+    a.legend(fontsize=7, loc="lower left")
     a = ax[2, 0]
     for k in range(3):
         a.plot(t, log.p[:, k] / 1e5, color=f"C{k}", label=f"muscle {k}")
@@ -66,7 +63,8 @@ def plot_run(log: Log, m: dict, title: str, path: str | Path) -> Path:
         a.plot(t, u[:, k], color=f"C{k}", lw=0.6, label=f"muscle {k}")
     a.set_ylabel("duty: inlet + / outlet -")
     a.set_xlabel("t (s)")
-    a.set_ylim(-1.05, 1.05)
+    lim = max(0.05, 1.15 * float(np.max(np.abs(u))))
+    a.set_ylim(-min(lim, 1.05), min(lim, 1.05))
     a.legend(fontsize=7)
     fig.suptitle(f"{title}   (valve switchings {m['valve_switchings']}, yaw excursion {m['yaw_excursion_deg']:.3f} deg)")
     fig.tight_layout()
