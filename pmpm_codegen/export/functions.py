@@ -173,8 +173,7 @@ def _arc_step(si):
     act = actuator.actuator_dynamics(g, kin, Jpd, x2, p, qprev, si)
     mlaw = arc.muscle_law(g, act, law, taudc, bt, si)
     _, next_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts, on[0])
-    k_in, k_out = actuator.flow_gains(g, p, si)
-    u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, k_in, k_out)
+    u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, p, si)
     outs = [u_in, u_out, next_p, next_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc]
     return g, [th, x2, x2d, p] + ref + [bp, bt, qprev, on], outs
 

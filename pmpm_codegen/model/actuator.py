@@ -97,6 +97,14 @@ def max_flow(si: dict) -> float:
     return si["valve"]["effective_area"] * si["derived"]["supply_pressure_abs"] * c["C1"] / math.sqrt(air["temperature"])
 
 
+def _valve_gain(g: Graph, p_up, p_dn, si: dict, name: str):
+    """max(A_e p_up Psi(p_dn / p_up) / sqrt(T), floor): one valve's mass flow per unit duty."""
+    air, valve = si["air"], si["valve"]
+    psi = flow_function(g, p_dn / p_up, si, name)
+    floor = valve["flow_gain_floor"] * max_flow(si)
+    return sp.Max(valve["effective_area"] / math.sqrt(air["temperature"]) * p_up * psi, floor)
+
+
 def flow_gains(g: Graph, p: sp.Matrix, si: dict) -> tuple[sp.Matrix, sp.Matrix]:
     """K_q of Eq. 3/25 per unit duty (kg/s): inlet from the supply, outlet to the atmosphere.
 
@@ -104,19 +112,31 @@ def flow_gains(g: Graph, p: sp.Matrix, si: dict) -> tuple[sp.Matrix, sp.Matrix]:
     pressures), each floored at ``flow_gain_floor`` x the choked inlet gain so that the duty
     u = q / K_q of Eq. 25 stays finite where a valve has no pressure difference across it.
     """
-    air, valve = si["air"], si["valve"]
-    p_atm = air["atmospheric_pressure"]
+    p_atm = si["air"]["atmospheric_pressure"]
     p_s = si["derived"]["supply_pressure_abs"]
-    ae, rt = valve["effective_area"], 1.0 / math.sqrt(air["temperature"])
-    floor = valve["flow_gain_floor"] * max_flow(si)
     k_in, k_out = [], []
     for i in range(3):
         pa = g.define(f"pabs{i}", p[i] + p_atm)
-        psi_in = flow_function(g, pa / p_s, si, f"fin{i}")
-        psi_out = flow_function(g, p_atm / pa, si, f"fout{i}")
-        k_in.append(g.define(f"Kin{i}", sp.Max(ae * p_s * rt * psi_in, floor)))
-        k_out.append(g.define(f"Kout{i}", sp.Max(ae * rt * pa * psi_out, floor)))
+        k_in.append(g.define(f"Kin{i}", _valve_gain(g, p_s, pa, si, f"fin{i}")))
+        k_out.append(g.define(f"Kout{i}", _valve_gain(g, pa, p_atm, si, f"fout{i}")))
     return sp.Matrix(k_in), sp.Matrix(k_out)
+
+
+def active_valve_gains(g: Graph, p: sp.Matrix, charging, si: dict) -> sp.Matrix:
+    """The gain of the valve that acts (Eq. 25): K_in,i where charging[i], else K_out,i.
+
+    The same values as `flow_gains`, with one flow-function evaluation (one power) per muscle
+    instead of two: the pressures across the active valve are chosen first.
+    """
+    p_atm = si["air"]["atmospheric_pressure"]
+    p_s = si["derived"]["supply_pressure_abs"]
+    k = []
+    for i in range(3):
+        pa = g.define(f"pabs{i}", p[i] + p_atm)
+        up = g.define(f"pup{i}", sp.Piecewise((p_s, charging[i]), (pa, True)))
+        dn = g.define(f"pdn{i}", sp.Piecewise((pa, charging[i]), (p_atm, True)))
+        k.append(g.define(f"Kact{i}", _valve_gain(g, up, dn, si, f"fact{i}")))
+    return sp.Matrix(k)
 
 
 def pressure_rate(p, V, V_dot, q_m, lam_a, lam_b, si: dict) -> sp.Matrix:

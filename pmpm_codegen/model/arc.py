@@ -179,14 +179,17 @@ def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, s
     return MuscleLaw(z3, q_md, sigma3)
 
 
-def duty_cycles(g: Graph, q_md, k_in, k_out):
+def duty_cycles(g: Graph, q_md, p, si: dict):
     """Eq. 25, sign-dependent: the inlet valve realises q_md > 0, the outlet valve q_md < 0.
 
     u_in = sat(q_md / K_in), u_out = sat(-q_md / K_out), sat = clamp to [0, 1]: for each muscle at
-    most one of the two is non-zero. Returns (u_in, u_out, q_applied) where q_applied =
-    K_in u_in - K_out u_out is the flow the saturated command delivers (used by phi3 next sample).
+    most one of the two is non-zero, so only the active valve's gain K is evaluated. Returns
+    (u_in, u_out, q_applied) where q_applied = K_in u_in - K_out u_out is the flow the saturated
+    command delivers (used by phi3 next sample).
     """
-    u_in = sp.Matrix([g.define(f"uin{i}", sp.Min(sp.Max(q_md[i] / k_in[i], 0), 1)) for i in range(3)])
-    u_out = sp.Matrix([g.define(f"uout{i}", sp.Min(sp.Max(-q_md[i] / k_out[i], 0), 1)) for i in range(3)])
-    q_app = sp.Matrix([g.define(f"qapp{i}", k_in[i] * u_in[i] - k_out[i] * u_out[i]) for i in range(3)])
+    charging = [q_md[i] > 0 for i in range(3)]
+    k = actuator.active_valve_gains(g, p, charging, si)
+    u_in = sp.Matrix([g.define(f"uin{i}", sp.Min(sp.Max(q_md[i] / k[i], 0), 1)) for i in range(3)])
+    u_out = sp.Matrix([g.define(f"uout{i}", sp.Min(sp.Max(-q_md[i] / k[i], 0), 1)) for i in range(3)])
+    q_app = sp.Matrix([g.define(f"qapp{i}", k[i] * (u_in[i] - u_out[i])) for i in range(3)])
     return u_in, u_out, q_app
