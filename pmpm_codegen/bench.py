@@ -8,8 +8,9 @@ taken from a closed-loop run. Backends, all called from Python in the same loop:
   casadi_vm_numpy ....... the same, numpy inputs (what a user writes first)
   lambdify_cse .......... SymPy lambdify (numpy) of the same expressions with the definitions and
                           sympy.cse as its CSE (the strong variant)
-  lambdify_plain ........ lambdify of the expanded expressions without CSE, where the expansion is
-                          feasible (per function; the whole step does not expand in 10 minutes)
+  lambdify_no_cse ....... lambdify of the same definitions without sympy.cse (lambdify of the fully
+                          expanded step, the plain variant, does not finish: the expansion alone ran
+                          over 10 minutes; its operation counts are given per function below)
 Each figure is the best of 5 repeats (this machine is shared); speedups are ratios from this run.
 In a C loop (pmpm_codegen/csrc/bench_step.c, -O2 -fno-math-errno): the whole pmpm_ctrl_step (validation,
 observer, law, projection, guards) against the bare CasADi functions of the observer and the law.
@@ -135,17 +136,20 @@ def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
     res["casadi_vm_dm"] = _best(lambda: (obs.call(obs_dm), law.call(law_dm)), max(100, n // 20))
     res["casadi_vm_numpy"] = _best(lambda: (obs(*obs_np), law(*law_np)), max(100, n // 20))
     assert nbp == len(law_in[8])
-    # lambdify of the same expressions, CSE'd (definitions + sympy.cse)
-    fns = []
+    # lambdify of the same expressions: the definitions with sympy.cse on top, and without it
+    fns, plain = [], []
     for name in ("pmpm_observer", "pmpm_arc_step"):
         g, ins, outs = table[name].build(si)
         out = [e for m in outs for e in flat_colmajor(m)]
         syms = [s for m in ins for s in flat_colmajor(m)]
         order, red = _program(g, out)
         fns.append(sp.lambdify(syms, red, "numpy", cse=lambda exprs, order=order: (order, exprs)))
+        defs = g.closure(out)
+        plain.append(sp.lambdify(syms, out, "numpy", cse=lambda exprs, defs=defs: (defs, exprs)))
     obs_flat = np.concatenate([np.ravel(a) for a in obs_np]).tolist()
     law_flat = np.concatenate([np.ravel(a) for a in law_np]).tolist()
     res["lambdify_cse"] = _best(lambda: (fns[0](*obs_flat), fns[1](*law_flat)), max(50, n // 200))
+    res["lambdify_no_cse"] = _best(lambda: (plain[0](*obs_flat), plain[1](*law_flat)), max(50, n // 200))
     return res
 
 
