@@ -43,7 +43,7 @@ def cmd_generate(a) -> int:
     d = m["config"]["design"]
     _say(f"  gains: Kc {d['kc']}, K2 {[round(x, 2) for x in d['k2']]}, K3 {[round(x, 2) for x in d['k3']]}")
     _say(f"  poles at rest: z2 {d['poles']['z2'][0]}, z3 {d['poles']['z3'][0]}, observer {d['poles']['observer']}")
-    for w in g.warnings:
+    for w in d["warnings"]:
         _say(f"  warning: {w}")
     return 0
 

@@ -130,8 +130,9 @@ class Replay:
 
 
 def critical_ratio(si: dict) -> float:
-    k = si["air"]["kappa"]
-    return (2.0 / (k + 1.0)) ** (k / (k - 1.0))
+    from .model.actuator import flow_constants
+
+    return flow_constants(si["air"]["kappa"], si["air"]["gas_constant"])["P_cr"]
 
 
 def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_at: int = 300, n_stress: int = 150,

@@ -8,7 +8,7 @@ an existing output untouched.
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from . import design, resources
@@ -18,14 +18,11 @@ from .config import Config, load_config
 @dataclass
 class Resolved:
     config: Config
-    si: dict  # config.si completed with "design" and "checks"
-    warnings: list[str] = field(default_factory=list)
-    check_s: float = 0.0
+    si: dict  # config.si completed with "design" (gains, poles, bandwidth warnings) and "checks"
 
 
 def resolve(path: str | Path | None = None, cfg: Config | None = None) -> Resolved:
     """Load (unless given), check over the workspace and design the gains; raise ConfigError."""
-    t0 = time.perf_counter()
     if cfg is None:
         cfg = load_config(path or default_config_path())
     checks = design.check_workspace(cfg)
@@ -33,7 +30,7 @@ def resolve(path: str | Path | None = None, cfg: Config | None = None) -> Resolv
     si = dict(cfg.si)
     si["design"] = design.design_gains(cfg, model)
     si["checks"] = checks
-    return Resolved(cfg, si, list(si["design"]["warnings"]), time.perf_counter() - t0)
+    return Resolved(cfg, si)
 
 
 def default_config_path() -> Path:
@@ -46,7 +43,6 @@ class Generated:
     out: Path
     manifest: dict
     timings: dict  # stage -> seconds
-    warnings: list[str]
 
 
 def build_all(si: dict, use_cse: bool = True):
@@ -130,7 +126,7 @@ def generate(
         json.loads((stage / "manifest.json").read_text())  # it must read back
     timings["render_write"] = time.perf_counter() - t2
     timings["total"] = time.perf_counter() - t0
-    return Generated(out, manifest, timings, res.warnings)
+    return Generated(out, manifest, timings)
 
 
 class _staging:

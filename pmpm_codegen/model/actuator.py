@@ -59,8 +59,11 @@ def muscle_force(g: Graph, eps: sp.Matrix, p: sp.Matrix, si: dict) -> Muscle:
     return Muscle(sp.Matrix(F), sp.Matrix(A), sp.Matrix(dF))
 
 
-def volume(g: Graph, eps: sp.Matrix, si: dict) -> tuple[sp.Matrix, sp.Matrix]:
-    """Inner volume V(eps) = pi r0^2 L0 (1-eps)[1 - (1-eps)^2 cos^2 a0]/sin^2 a0 + V_dead, and dV/dx_m."""
+def volume(g: Graph, eps: sp.Matrix, si: dict, dead_volume=None) -> tuple[sp.Matrix, sp.Matrix]:
+    """Inner volume V(eps) = pi r0^2 L0 (1-eps)[1 - (1-eps)^2 cos^2 a0]/sin^2 a0 + V_dead, and dV/dx_m.
+
+    ``dead_volume`` (an input or a number) replaces the config's for the simulator's plant.
+    """
     m = si["muscle"]
     L0 = m["nominal_length"]
     a0 = si["derived"]["braid_angle"]
@@ -69,7 +72,8 @@ def volume(g: Graph, eps: sp.Matrix, si: dict) -> tuple[sp.Matrix, sp.Matrix]:
     V, dV = [], []
     for i in range(3):
         s = g.define(f"ome{i}", 1 - eps[i])
-        V.append(g.define(f"V{i}", v0 * s * (1 - c2 * s**2) + m["dead_volume"]))
+        vd = m["dead_volume"] if dead_volume is None else dead_volume
+        V.append(g.define(f"V{i}", v0 * s * (1 - c2 * s**2) + vd))
         dV.append(g.define(f"dVdx{i}", v0 * (3 * c2 * s**2 - 1) / L0))
     return sp.Matrix(V), sp.Matrix(dV)
 

@@ -19,11 +19,9 @@ the controller's.
 
 from __future__ import annotations
 
-import math
-
 import sympy as sp
 
-from . import actuator, kinematics
+from . import actuator, kinematics, platform
 from .graph import Graph
 
 #: the plant's parameter vector: (name, unit, meaning)
@@ -66,16 +64,12 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     P = {name: prm[i] for i, (name, _, _) in enumerate(PARAMS)}
     th, thd, p = x[0:3, :], x[3:6, :], x[6:9, :]
     s_in, s_out = x[9:12, :], x[12:15, :]
-    air, m = si["air"], si["muscle"]
+    air = si["air"]
     p_atm = air["atmospheric_pressure"]
     p_s = si["derived"]["supply_pressure_abs"]
     kin = kinematics.kinematics(g, th, si)
     # rotational dynamics: M = I_p with the true inertia and unit mass
-    Ib = sp.Matrix(si["platform"]["inertia"]) * P["inertia_scale"]
-    mu = si["platform"]["unit_mass"] * P["unit_mass_scale"]
-    Mfull = kin.Gb.T * Ib * kin.Gb + mu * kin.J_p.T * kin.J_p
-    upper = {(i, j): g.define(f"M{i}{j}", Mfull[i, j]) for i in range(3) for j in range(i, 3)}
-    M = sp.Matrix(3, 3, lambda i, j: upper[(min(i, j), max(i, j))])
+    M = platform.inertia_p(g, kin, si, P["inertia_scale"], P["unit_mass_scale"])
     seed = {th[k]: thd[k] for k in range(3)}
     Mdot = sp.Matrix(3, 3, lambda i, j: g.tangent(M[i, j], seed, tag="Md"))
     kinetic2 = (thd.T * M * thd)[0, 0]
@@ -84,18 +78,13 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     # gravity: U = m g l_c cos(theta_x) cos(theta_y) for the centre of mass on the platform z axis
     mgl = P["gravity_moment"]
     tau_g = sp.Matrix([mgl * sp.sin(th[0]) * sp.cos(th[1]), mgl * sp.cos(th[0]) * sp.sin(th[1]), 0])
-    # muscles
-    L0 = m["nominal_length"]
-    a, b, k = m["force_a"], m["force_b"], m["force_k"]
-    c0, c1, c2 = m["rubber_force"]
+    # muscles: Eq. 2 with scaled pressure and rubber terms, minus friction
     xm_dot = g.define_matrix("xmd", kin.J_p * thd)
+    rubber = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)  # at p = 0: F = F_r, and A_m
     F = []
     for i in range(3):
-        e = kin.eps[i]
-        A = g.define(f"Am{i}", a * (1 - k * e) ** 2 - b)
-        fr = c0 + c1 * e + c2 * e**2
         fric = P["friction_coulomb"] * sp.tanh(xm_dot[i] / P["friction_speed"]) + P["friction_viscous"] * xm_dot[i]
-        F.append(g.define(f"F{i}", P["force_scale"] * p[i] * A + P["rubber_scale"] * fr - fric))
+        F.append(g.define(f"Ft{i}", P["force_scale"] * p[i] * rubber.A_m[i] + P["rubber_scale"] * rubber.F[i] - fric))
     F = sp.Matrix(F)
     c_s = sp.Matrix([P["c_s0"], P["c_s1"], P["c_s2"]])
     w = kin.G * thd
@@ -106,20 +95,16 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     Minv = g.inverse("Minv", M)
     thdd = Minv * torque
     # pressures
-    v0 = math.pi * m["inner_radius"] ** 2 * L0 / math.sin(si["derived"]["braid_angle"]) ** 2
-    cos2 = math.cos(si["derived"]["braid_angle"]) ** 2
+    V, dV = actuator.volume(g, kin.eps, si, P["dead_volume"])
     ae = si["valve"]["effective_area"] * P["area_scale"]
-    R = air["gas_constant"]
-    rt = R * P["temperature"]
+    rt = air["gas_constant"] * P["temperature"]
     pdot = []
     for i in range(3):
-        s = g.define(f"ome{i}", 1 - kin.eps[i])
-        V = g.define(f"V{i}", v0 * s * (1 - cos2 * s**2) + P["dead_volume"])
-        Vd = g.define(f"Vd{i}", v0 * (3 * cos2 * s**2 - 1) / L0 * xm_dot[i])
+        Vd = g.define(f"Vd{i}", dV[i] * xm_dot[i])
         pa = g.define(f"pabs{i}", p[i] + p_atm)
         q_in = g.define(f"qin{i}", s_in[i] * ae * _flow(g, p_s, pa, si, f"fi{i}") / sp.sqrt(P["temperature"]))
         q_out = g.define(f"qout{i}", s_out[i] * ae * _flow(g, pa, p_atm, si, f"fo{i}") / sp.sqrt(P["temperature"]))
-        pdot.append((rt * (P["alpha_in"] * q_in - P["alpha_out"] * q_out) - P["alpha_volume"] * pa * Vd) / V)
+        pdot.append((rt * (P["alpha_in"] * q_in - P["alpha_out"] * q_out) - P["alpha_volume"] * pa * Vd) / V[i])
     tv = P["spool_time"]
     sdot = [(cmd[i] - x[9 + i]) / tv for i in range(6)]
     return sp.Matrix(list(thd) + list(thdd) + pdot + sdot)
