@@ -128,11 +128,16 @@ def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
         c.step(th, pp, *rr)
     xe = c.field("xe")
     nbp = 3 + si["derived"]["n_q"]
-    law_in = [theta, xe[3:6], xe[6:9], p, *r, c.field("beta_p"), c.field("beta_tau"), c.field("q_prev"), [1.0]]
+    des = c.field("design")
+    from .model.arc import design_layout
+
+    off = {name: (o, n) for name, o, n in design_layout(si["derived"]["n_q"])}["observer_gain"]
+    obs_gain = des[off[0] : off[0] + off[1]]
+    law_in = [theta, xe[3:6], xe[6:9], p, *r, c.field("beta_p"), c.field("beta_tau"), c.field("q_prev"), [1.0], des]
     law_dm = [ca.DM(np.asarray(a, float)) for a in law_in]
-    obs_dm = [ca.DM(xe), ca.DM(theta)]
+    obs_dm = [ca.DM(xe), ca.DM(theta), ca.DM(obs_gain)]
     law_np = [np.asarray(a, float) for a in law_in]
-    obs_np = [xe, np.asarray(theta, float)]
+    obs_np = [xe, np.asarray(theta, float), obs_gain]
     res["casadi_vm_dm"] = _best(lambda: (obs.call(obs_dm), law.call(law_dm)), max(100, n // 20))
     res["casadi_vm_numpy"] = _best(lambda: (obs(*obs_np), law(*law_np)), max(100, n // 20))
     assert nbp == len(law_in[8])
@@ -156,7 +161,7 @@ def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
 def c_loop(gen: Path, tmp: Path, n: int = 200000) -> dict:
     """ns per step in a C loop: pmpm_ctrl_step against the bare generated observer + law."""
     src = Path(__file__).resolve().parent / "csrc" / "bench_step.c"
-    sources = sorted(p for p in (gen / "src").glob("*.c") if p.name not in ("pmpm_plant.c",))
+    sources = sorted(p for p in (gen / "src").glob("*.c") if p.name not in ("pmpm_plant.c", "pmpm_sim.c"))
     out = {}
     for prec, flag in (("double", "0"), ("float", "1")):
         exe = tmp / f"bench_step_{prec}"

@@ -30,7 +30,9 @@ class BindingError(RuntimeError):
 def cdef_from_headers(gen_dir: Path, real: str) -> str:
     """The cffi declarations: the generated headers with the preprocessor lines removed."""
     out = [f"typedef {real} pmpm_real;"]
-    for name in ("pmpm_model.h", "pmpm_controller.h", "pmpm_plant.h", "pmpm_trajectory.h"):
+    for name in ("pmpm_model.h", "pmpm_controller.h", "pmpm_plant.h", "pmpm_trajectory.h", "pmpm_sim.h"):
+        if not (gen_dir / "include" / name).exists() and name == "pmpm_sim.h":
+            continue  # generated before the C closed loop existed
         text = (gen_dir / "include" / name).read_text()
         text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
         skip_brace = False
@@ -154,6 +156,15 @@ class Controller:
             inp.yd_dddot[j] = yd_dddot[j]
         status = self.L.lib.pmpm_ctrl_step(self.state, inp, self.duty_c)
         return np.array(self.L.ffi.unpack(self.duty_c, 6)), int(status)
+
+    def set_design(self, design) -> None:
+        """Load a design vector (layout pmpm_codegen.model.arc.DESIGN_FIELDS); ValueError if the C refuses it."""
+        v = np.asarray(design, float).ravel()
+        n = self.L.lib.PMPM_NDESIGN
+        if v.size != n:
+            raise ValueError(f"design vector has {v.size} values, the controller takes {n}")
+        if self.L.lib.pmpm_ctrl_set_design(self.state, self.L.ffi.new("pmpm_real[]", v.tolist())) != 0:
+            raise ValueError("the controller refused the design vector (a value non-finite, negative, or a zero gain/eps)")
 
     def field(self, name: str) -> np.ndarray:
         """A field of the controller state (xe, beta_p, beta_tau, q_prev, z1, z2, z3, tau_d, ...)."""

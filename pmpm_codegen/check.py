@@ -57,6 +57,11 @@ def sampler(si: dict, rng: np.random.Generator):
 
     plant_params = load_plant_config().params()
 
+    from .model.arc import design_vector
+
+    design0 = np.array(design_vector(si["design"], nq))
+    obs_gain0 = np.array(si["design"]["observer_gain"])
+
     def beta(lo, hi):
         lo, hi = np.asarray(lo), np.asarray(hi)
         b = rng.uniform(lo, hi)
@@ -73,9 +78,12 @@ def sampler(si: dict, rng: np.random.Generator):
         "q_prev": lambda: rng.uniform(-3e-3, 3e-3, 3),
         "adapt": lambda: np.array([float(rng.random() < 0.8)]),
         "integ": lambda: rng.uniform(-0.02, 0.02, nq),
+        "design": lambda: design0 * rng.uniform(0.3, 3.0, design0.size),
+        "observer_gain": lambda: obs_gain0 * rng.uniform(0.5, 1.5, 3),
         "gains": lambda: np.array([si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")]),
         "x": lambda: np.concatenate([rng.uniform(ws[:, 0], ws[:, 1]), rng.uniform(-0.5, 0.5, 3),
-                                     rng.uniform(0.02e5, 4.6e5, 3), rng.uniform(0.0, 1.0, 6)]),
+                                     rng.uniform(0.02e5, 4.6e5, 3), rng.uniform(0.0, 1.0, 6),
+                                     rng.uniform(-1.0, 1.0, 3), rng.uniform(-0.3e5, 0.3e5, 1)]),  # Dahl z, supply droop
         "cmd": lambda: (rng.random(6) < 0.5).astype(float),
         "d_p": lambda: rng.uniform(-1.0, 1.0, 3),
         "params": lambda: plant_params * rng.uniform(0.9, 1.1, plant_params.size),

@@ -43,6 +43,11 @@ def cmd_generate(a) -> int:
     d = m["config"]["design"]
     _say(f"  gains: Kc {d['kc']}, K2 {[round(x, 2) for x in d['k2']]}, K3 {[round(x, 2) for x in d['k3']]}")
     _say(f"  poles at rest: z2 {d['poles']['z2'][0]}, z3 {d['poles']['z3'][0]}, observer {d['poles']['observer']}")
+    tb = d["transient_bound"]
+    _say(f"  Eq. 27 guarantee: lambda_v {tb['lambda_v']:.1f} 1/s, eps_v {tb['eps_v']:.4g}, V3 -> {tb['V3_inf']:.4g}:"
+         f" |z2| <= {tb['z2_max']:.4g} rad/s, |z1| <= {tb['bound_deg']:.3g} deg after transients (while the premises hold)")
+    _say(f"  a {tb['target_deg']:g} deg guarantee would need robust gains at rest of {tb['robust_gain_needed_task']:.3g} (task) and"
+         f" {tb['robust_gain_needed_muscle']:.3g} (muscle) rad/s; the sampled loop allows about {tb['sampled_loop_limit']:.3g} rad/s")
     for w in d["warnings"]:
         _say(f"  warning: {w}")
     return 0
@@ -83,7 +88,39 @@ def cmd_montecarlo(a) -> int:
     from .sim.experiments import montecarlo
 
     montecarlo(a.gen, a.build_dir, a.n, tuple(a.scenarios.split(",")), tuple(a.controllers.split(",")), a.plant,
-               a.seed, a.workers, a.json, progress=_say)
+               a.seed, a.workers, a.json, progress=_say, scheduler=a.scheduler)
+    return 0
+
+
+def cmd_tune(a) -> int:
+    from .sim.campaign import tune
+
+    if a.budget < 1:
+        raise ConfigError("--budget", "must be at least 1 evaluation")
+    stressors = None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
+    try:
+        r = tune(a.gen, a.build_dir, a.controller, a.budget, a.seed, a.scheduler, a.workers, a.draws, a.plant, a.json,
+                 a.write_config, a.config, stressors, progress=_say)
+    except ValueError as e:
+        raise ConfigError("--stressors", str(e)) from None
+    return 0 if r["best"]["feasible"] or not a.require_feasible else 1
+
+
+def cmd_robustness(a) -> int:
+    import json
+
+    from .sim.campaign import LAWS, robustness
+
+    designs = {}
+    for item in a.designs:
+        law, _, path = item.partition("=")
+        if law not in LAWS or not path:
+            raise ConfigError("--design", f"expected LAW=TUNE.json with LAW in {', '.join(LAWS)}, got {item!r}")
+        try:
+            designs[law] = json.loads(Path(path).read_text())["best"]["design"]
+        except (OSError, ValueError, KeyError) as e:
+            raise ConfigError("--design", f"{path}: not a `tune --json` result ({e})") from None
+    robustness(a.gen, a.build_dir, designs, a.plant, a.draws, a.seed, a.workers, a.scheduler, a.json, progress=_say)
     return 0
 
 
@@ -164,9 +201,45 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--controllers", default="arc", help="comma-separated controllers (default: arc)")
     p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
     p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
-    p.add_argument("--workers", type=int, default=2, help="processes (default: 2, the machine's cores)")
+    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2, the machine's cores)")
+    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
     p.add_argument("--json", default=None, help="write the percentiles as JSON")
     p.set_defaults(fn=cmd_montecarlo)
+    p = sub.add_parser("tune", help="the fair design campaign: CMA-ES over a law's design on the common plant set",
+                       description="Search the design variables of one law (ARC: bandwidths, observer bandwidth, adaptation "
+                       "rates, robust ratio; DRC: the same without adaptation; PID: gains and observer bandwidth) with CMA-ES, "
+                       "the same budget, plant set (nominal frictionless model, default plant, Monte Carlo draws, stressors), "
+                       "hard constraints (|e| < 0.5 deg on every plant, dither recovery held 1 s, no rejected sample) and "
+                       "cost (worst case over the plants of step + sine L2[e]) for every law. Runs on Dask.")
+    _add_gen_build(p)
+    p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="law to tune (default: arc)")
+    p.add_argument("--budget", type=int, default=200, help="design evaluations, each on the whole plant set (default: 200)")
+    p.add_argument("--seed", type=int, default=1, help="optimiser seed (default: 1)")
+    p.add_argument("--draws", type=int, default=3, help="Monte Carlo plants in the set (default: 3)")
+    p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
+    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--config", default=None, help="config that --write-config copies (default: configs/default.toml)")
+    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
+    p.add_argument("--json", default=None, help="write the campaign result as JSON")
+    p.add_argument("--write-config", default=None, help="write a copy of the config with the tuned design")
+    p.add_argument("--require-feasible", action="store_true", help="exit 1 when no design met every constraint")
+    p.set_defaults(fn=cmd_tune)
+
+    p = sub.add_parser("robustness", help="the robustness matrix: tuned designs on every stressor and Monte Carlo draws",
+                       description="Run each law's tuned design (from `tune --json`) on the default plant, the nominal "
+                       "frictionless model, each stressor alone and N Monte Carlo draws; write the matrix as JSON.")
+    _add_gen_build(p)
+    p.add_argument("--design", dest="designs", action="append", required=True, metavar="LAW=TUNE.json",
+                   help="a law and its tune --json result; repeat for each law")
+    p.add_argument("--draws", type=int, default=20, help="Monte Carlo draws (default: 20)")
+    p.add_argument("--seed", type=int, default=11, help="seed of the draws (default: 11)")
+    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
+    p.add_argument("--json", default=None, help="write the matrix as JSON")
+    p.set_defaults(fn=cmd_robustness)
+
     p = sub.add_parser("firmware", help="build for the Cortex-M4F, run under QEMU, compare with the host and measure",
                        description="Cross-build the generated controller and firmware (cmake/arm-none-eabi-cortex-m4f.cmake), "
                        "record a closed-loop input sequence on the host, replay it on QEMU's mps2-an386 (Cortex-M4), compare "

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
+ARC_VARIANTS = ("paper", "desired_compensation")
 
 
 class ConfigError(Exception):
@@ -116,7 +117,7 @@ def intervals(n: int, unit: str, check=None) -> Field:
     return Field(parse, unit, check)
 
 
-def choice(options: tuple[str, ...]) -> Field:
+def choice(options: tuple[str, ...], optional=False) -> Field:
     def parse(f, v, nq):
         if not isinstance(v, str):
             raise ConfigError(f, f"expected a string, got {type(v).__name__}")
@@ -124,7 +125,7 @@ def choice(options: tuple[str, ...]) -> Field:
             raise ConfigError(f, f"must be one of {', '.join(options)}, got {v!r}")
         return v
 
-    return Field(parse, "-")
+    return Field(parse, "-", optional=optional)
 
 
 def positive(x):
@@ -218,6 +219,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
     "control": {
         "sample_time": number("s", between(0.0, 1.0)),
         "channels": choice(CHANNELS),
+        "arc_variant": choice(ARC_VARIANTS, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),
@@ -228,6 +230,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "task_bandwidth": number("rad/s", positive),
         "actuator_bandwidth": number("rad/s", positive),
         "parameter_rate_ratio": number("-", positive),
+        "lumped_rate_scale": number("-", positive, optional=True),
         "reference_speed": number("rad/s", positive),
         "reference_flow": number("kg/s", positive),
         "kc": vector("nq", "1/s", positive, optional=True),
@@ -237,7 +240,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "gamma_tau": vector(9, "mixed", positive, optional=True),
     },
     "robust": {
-        "gain_ratio": number("-", positive),
+        "gain_ratio": number("-", positive, optional=True),
         "d_p_max": vector("nq", "N m", non_negative),
         "d_3_max": vector("nch", "channel units/s", non_negative),
         "eps2": vector("nq", "rad^2/s^3", positive, optional=True),
@@ -257,6 +260,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
     "observer": {
         "bandwidth": number("rad/s", positive),
         "reset_after": integer("samples", lambda x: None if x >= 1 else "must be at least 1"),
+        "pressure_filter": number("-", lambda x: None if 0 < x <= 1 else "must be in (0, 1]", optional=True),
     },
     "pid": {
         "kp": number("N m/rad", positive),
@@ -264,6 +268,8 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "kd": number("N m s/rad", non_negative),
         "integral_limit": number("rad s", positive),
         "pressure_gain": number("1/Pa", positive),
+        "observer_bandwidth": number("rad/s", positive, optional=True),
+        "pressure_filter": number("-", lambda x: None if 0 < x <= 1 else "must be in (0, 1]", optional=True),
     },
     "limits": {
         "angle_reject_deg": number("deg", between(0.0, 180.0)),

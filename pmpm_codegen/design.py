@@ -25,7 +25,7 @@ import numpy as np
 import sympy as sp
 
 from .config import Config, ConfigError
-from .model import actuator, kinematics, platform
+from .model import actuator, kinematics, observer, platform
 from .model.graph import Graph, numpy_function, vec
 
 
@@ -143,10 +143,72 @@ def check_workspace(cfg: Config) -> dict:
     }
 
 
-def design_gains(cfg: Config, model) -> dict:
-    """K_c, K2, K3, Gamma_p, Gamma_tau, eps2, eps3 (explicit config values win), poles, warnings."""
-    si = cfg.si
-    gcfg, rob = si["gains"], si["robust"]
+def transient_bound(kc, k2, k3, eps2, eps3) -> dict:
+    """The guarantee of Eq. 27 for a design: V3(t) <= exp(-lambda_v t) V3(0) + eps_v/lambda_v (1 - exp(-lambda_v t)).
+
+    lambda_v = 2 min(K2, K3), eps_v = sum eps2 + sum eps3 (one robust term per channel, each
+    contributing at most its eps). V3 = |z2|^2/2 + |z3|^2/2, so once V3 <= eps_v/lambda_v,
+    |z2| <= sqrt(2 eps_v/lambda_v) and z1' = -K_c z1 + z2 keeps |z1| <= that / min K_c: ``bound_deg``.
+    It holds while the premises hold (uncertainty inside the bounds that size h, no saturation,
+    continuous time); the simulator checks V3(t) against it.
+    """
+    lam = 2.0 * min(min(k2), min(k3))
+    eps_v = float(sum(eps2) + sum(eps3))
+    v3_inf = eps_v / lam
+    z2_max = math.sqrt(2.0 * v3_inf)
+    return {"lambda_v": lam, "eps_v": eps_v, "V3_inf": v3_inf, "z2_max": z2_max,
+            "bound_deg": math.degrees(z2_max / min(kc))}
+
+
+def needed_for_bound(kc, k2, k3, h2, h3, I_task, si, target_deg: float = 0.5) -> dict:
+    """What a useful Eq. 27 guarantee would cost: for |z1| <= target_deg after transients, eps_v <=
+    lambda_v (min K_c target)^2 / 2; with eps_v split over the channels in proportion to h_j^2 / K_j
+    (equal robust-to-linear gain ratios), the robust gain at rest of each layer, against the
+    sampled-loop limit 2 pi / (10 Ts) of design.bandwidth_warnings."""
+    lam = 2.0 * min(min(k2), min(k3))
+    eps_v = lam * (min(kc) * math.radians(target_deg)) ** 2 / 2.0
+    w2 = [h2[j] ** 2 / (k2[j] * I_task[j] ** 2) for j in range(len(k2))]
+    w3 = [h3[j] ** 2 / k3[j] for j in range(3)]
+    ratio = (sum(w2) + sum(w3)) / (4.0 * eps_v)  # k_s / K, the same in every channel
+    return {"target_deg": target_deg, "eps_v_needed": eps_v,
+            "robust_gain_needed_task": float(ratio * max(k2)), "robust_gain_needed_muscle": float(ratio * max(k3)),
+            "sampled_loop_limit": 2 * math.pi / (10 * si["control"]["sample_time"])}
+
+
+def v3_envelope(t, v3_0: float, tb: dict):
+    """The right-hand side of Eq. 27 at times t (s) from V3(0)."""
+    lam, v_inf = tb["lambda_v"], tb["V3_inf"]
+    e = np.exp(-lam * np.asarray(t, float))
+    return e * v3_0 + v_inf * (1.0 - e)
+
+
+def design_gains(cfg, model, overrides: dict | None = None) -> dict:
+    """K_c, K2, K3, Gamma_p, Gamma_tau, eps2, eps3 (explicit config values win), poles, warnings.
+
+    ``overrides``: values replacing those of [gains] / [robust] / [observer] by key (the tuner's
+    design variables: tracking_bandwidth, task_bandwidth, actuator_bandwidth, parameter_rate_ratio,
+    lumped_rate_scale, gain_ratio, observer_bandwidth); explicit gains in the config then lose.
+    """
+    si = cfg.si if isinstance(cfg, Config) else cfg
+    ov = dict(overrides or {})
+    gcfg = dict(si["gains"])
+    rob = dict(si["robust"])
+    w_obs = ov.pop("observer_bandwidth", si["observer"]["bandwidth"])
+    p_filter = ov.pop("pressure_filter", si["observer"].get("pressure_filter", 1.0))
+    lumped = ov.pop("lumped_rate_scale", gcfg.get("lumped_rate_scale", 1.0))
+    eps_scale = (ov.pop("eps2_scale", 1.0), ov.pop("eps3_scale", 1.0))
+    for k, v in ov.items():
+        if k in ("gain_ratio",):
+            rob[k] = v
+            for e in ("eps2", "eps3"):
+                rob.pop(e, None)
+        elif k in gcfg or k in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth", "parameter_rate_ratio"):
+            gcfg[k] = v
+        else:
+            raise KeyError(f"unknown design variable {k!r}")
+    if overrides:
+        for e in ("kc", "k2", "k3", "gamma_p", "gamma_tau"):
+            gcfg.pop(e, None)
     nq = si["derived"]["n_q"]
     air = si["air"]
     m = model(np.zeros((3, 1)))
@@ -160,11 +222,14 @@ def design_gains(cfg: Config, model) -> dict:
     rho, v_ref, q_ref = gcfg["parameter_rate_ratio"], gcfg["reference_speed"], gcfg["reference_flow"]
     I_task = np.diag(Ip)[:nq]
     kc = gcfg.get("kc", [w_c] * nq)
-    r = rob["gain_ratio"]
+    # eps given: K = 2 w and the robust terms add h^2/(4 eps) on top (sized by the declared bounds);
+    # else (legacy) eps from robust.gain_ratio r: k_s = r K at rest whatever h
+    explicit = "eps2" in rob and "eps3" in rob
+    r = 0.0 if explicit else rob["gain_ratio"]
     k2 = gcfg.get("k2", [2.0 * w_2 / (1.0 + r)] * nq)
     k3 = gcfg.get("k3", [2.0 * w_3 / (1.0 + r)] * 3)
     g_cs = [(rho * w_2 * Ip[k, k] / v_ref) ** 2 for k in range(3)]
-    g_dp = [(I_task[j] * w_2) ** 2 for j in range(nq)]
+    g_dp = [lumped * (I_task[j] * w_2) ** 2 for j in range(nq)]
     rt = air["gas_constant"] * air["temperature"]
     p_abs = p0 + air["atmospheric_pressure"]
     col = np.linalg.norm(T, axis=0)  # |T e_i|: how muscle i's force reaches the channels
@@ -173,7 +238,7 @@ def design_gains(cfg: Config, model) -> dict:
     phi_b = col * A_m * (rt / V) * q_ref
     g_la = [(rho * w_3 / phi_a[i]) ** 2 for i in range(3)]
     g_lb = [(rho * w_3 / phi_b[i]) ** 2 for i in range(3)]
-    g_dt = [w_3**2] * 3
+    g_dt = [lumped * w_3**2] * 3
     gamma_p = gcfg.get("gamma_p", g_cs + g_dp)
     gamma_tau = gcfg.get("gamma_tau", g_la + g_lb + g_dt)
     smooth = si["control"]["smooth_abs"]
@@ -187,8 +252,12 @@ def design_gains(cfg: Config, model) -> dict:
     col_b = np.abs(T * (A_m * rt / V * actuator.max_flow(si)))  # lambda_b column bounded with q_max
     h2 = sab(phi2_rest) @ dbp + np.asarray(rob["d_p_max"])
     h3 = sab(phi3_rest) @ dbt_ad + sab(col_b) @ dbt[3:6] + np.asarray(rob["d_3_max"])
-    eps2 = rob.get("eps2", [float(h2[j] ** 2 / (4 * r * k2[j] * I_task[j] ** 2)) for j in range(nq)])
-    eps3 = rob.get("eps3", [float(h3[j] ** 2 / (4 * r * k3[j])) for j in range(3)])
+    if explicit:
+        eps2 = [float(e) * eps_scale[0] for e in rob["eps2"]]
+        eps3 = [float(e) * eps_scale[1] for e in rob["eps3"]]
+    else:
+        eps2 = [float(h2[j] ** 2 / (4 * r * k2[j] * I_task[j] ** 2)) * eps_scale[0] for j in range(nq)]
+        eps3 = [float(h3[j] ** 2 / (4 * r * k3[j])) * eps_scale[1] for j in range(3)]
     # resulting poles at rest: z2 loop s^2 + K2 (1 + r2) s + Gamma_dpn / I^2, z3 loop likewise
     ks2 = [h2[j] ** 2 / (4 * eps2[j] * I_task[j] ** 2) for j in range(nq)]
     ks3 = [h3[j] ** 2 / (4 * eps3[j]) for j in range(3)]
@@ -196,10 +265,14 @@ def design_gains(cfg: Config, model) -> dict:
         "z1": [-kc[j] for j in range(nq)],
         "z2": [sorted(np.roots([1.0, k2[j] + ks2[j], gamma_p[3 + j] / I_task[j] ** 2]).real.tolist()) for j in range(nq)],
         "z3": [sorted(np.roots([1.0, k3[j] + ks3[j], gamma_tau[6 + j]]).real.tolist()) for j in range(3)],
-        "observer": -si["observer"]["bandwidth"],
+        "observer": -w_obs,
     }
-    warnings = bandwidth_warnings(si, kc, [k2[j] + ks2[j] for j in range(nq)], [k3[j] + ks3[j] for j in range(3)])
+    warnings = bandwidth_warnings(si, kc, [k2[j] + ks2[j] for j in range(nq)], [k3[j] + ks3[j] for j in range(3)], w_obs)
+    _, L = observer.discrete_gains(w_obs, si["control"]["sample_time"])
     return {
+        "observer_bandwidth": float(w_obs),
+        "observer_gain": [float(x) for x in L],
+        "pressure_filter": [float(p_filter)],
         "kc": [float(x) for x in kc],
         "k2": [float(x) for x in k2],
         "k3": [float(x) for x in k3],
@@ -212,16 +285,17 @@ def design_gains(cfg: Config, model) -> dict:
         "robust_gain_rest": {"task": [float(x) for x in ks2], "muscle": [float(x) for x in ks3]},
         "operating_point": {"pressure_gauge": p0.tolist(), "inertia_diag": np.diag(Ip).tolist()},
         "poles": poles,
+        "transient_bound": transient_bound(kc, k2, k3, eps2, eps3) | needed_for_bound(kc, k2, k3, h2, h3, I_task, si),
+        "robust_bounds": {"h2_rest": [float(x) for x in h2], "h3_rest": [float(x) for x in h3]},
         "warnings": warnings,
     }
 
 
-def bandwidth_warnings(si: dict, kc, k2_eff, k3_eff) -> list[str]:
+def bandwidth_warnings(si: dict, kc, k2_eff, k3_eff, w_o) -> list[str]:
     """Sec. 3.4: bandwidths are bounded by the sample rate and the valve PWM (rules of thumb)."""
     Ts = si["control"]["sample_time"]
     w_s = 2 * math.pi / Ts
     w_pwm = 2 * math.pi * si["valve"]["pwm_frequency"]
-    w_o = si["observer"]["bandwidth"]
     out = []
     if max(k3_eff) > w_s / 10:
         out.append(f"muscle-space gain K3 + robust = {max(k3_eff):.1f} rad/s exceeds 1/10 of the sample rate ({w_s / 10:.1f} rad/s)")

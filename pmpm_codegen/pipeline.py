@@ -29,6 +29,9 @@ def resolve(path: str | Path | None = None, cfg: Config | None = None) -> Resolv
     model = checks.pop("model")
     si = dict(cfg.si)
     si["design"] = design.design_gains(cfg, model)
+    # the PID mode's design vector: only its observer and pressure filter are used ([pid] may set them)
+    pid_ov = {k: v for k, v in cfg.si["pid"].items() if k in ("observer_bandwidth", "pressure_filter")}
+    si["design_pid"] = design.design_gains(cfg, model, pid_ov) if pid_ov else si["design"]
     si["checks"] = checks
     return Resolved(cfg, si)
 

@@ -82,6 +82,7 @@ class Reference:
         self.n_q = int(d["n_q"])
         self.nbp = 3 + self.n_q
         self.channels = c["channels"]
+        self.variant = c.get("arc_variant", "paper")
         self.pretension = float(c["pretension"])
         self.smooth = float(c["smooth_abs"])
         self.Ts = float(c["sample_time"])
@@ -131,7 +132,27 @@ class Reference:
         self.beta_tau_max = np.asarray(d["beta_tau_max"], float)
         self.beta_tau_nominal = np.asarray(d["beta_tau_nominal"], float)
 
-        # gains (design)
+        # gains (design): the generated defaults; a call given a ``design`` vector uses that instead
+        self._design_default = ds
+        self._set_design(ds)
+
+        # observer (Eq. 26)
+        self.w_obs = float(si["observer"]["bandwidth"])
+        self._Phi, self._L = self._observer_gains()
+
+    # the runtime design vector, as docs/model.md lists it: field, size
+    def _design_fields(self):
+        nq, nbp = self.n_q, self.nbp
+        return (("kc", nq), ("k2", nq), ("k3", 3), ("gamma_p", nbp), ("gamma_tau", 9), ("eps2", nq), ("eps3", 3),
+                ("d_p_max", nq), ("d_3_max", 3), ("observer_gain", 3), ("pressure_filter", 1))
+
+    def _set_design(self, ds):
+        """Take the design from a dict of fields or from a flat design vector."""
+        if not isinstance(ds, dict):
+            v, ds, off = np.asarray(ds, float).ravel(), {}, 0
+            for name, n in self._design_fields():
+                ds[name] = v[off : off + n]
+                off += n
         self.kc = np.asarray(ds["kc"], float)
         self.k2 = np.asarray(ds["k2"], float)
         self.k3 = np.asarray(ds["k3"], float)
@@ -141,10 +162,6 @@ class Reference:
         self.d_3_max = np.asarray(ds["d_3_max"], float)
         self.gamma_p = np.asarray(ds["gamma_p"], float)
         self.gamma_tau = np.asarray(ds["gamma_tau"], float)
-
-        # observer (Eq. 26)
-        self.w_obs = float(si["observer"]["bandwidth"])
-        self._Phi, self._L = self._observer_gains()
 
     # ------------------------------------------------------------------ kinematics (Fig. 1, Eq. 1)
 
@@ -393,10 +410,16 @@ class Reference:
         z1 = x1[..., :nq] - yd
         z1d = x2[..., :nq] - yd1
         z2 = z1d + self.kc * z1  # Eq. 9
-        phi2T = self.phi2T(x1, x2)
-        tr = self.tau_r(x1)[..., :nq]
+        if self.variant == "desired_compensation":  # compensation on the reference (docs/model.md, step 1)
+            x1c = np.concatenate([yd + 0 * x1[..., :nq], x1[..., nq:]], axis=-1)
+            x2c = np.concatenate([yd1 + 0 * x2[..., :nq], x2[..., nq:]], axis=-1)
+            I_cc = self._inertia(self._kin(x1c))[..., :nq, :nq]
+        else:
+            x1c, x2c, I_cc = x1, x2, I_c
+        phi2T = self.phi2T(x1c, x2c)
+        tr = self.tau_r(x1c)[..., :nq]
         mv = lambda A, v: np.einsum("...ij,...j->...i", A, v)  # noqa: E731
-        tau_da = mv(I_c, yd2 - self.kc * z1d) + tr - mv(phi2T, beta_p)  # Eq. 13
+        tau_da = mv(I_cc, yd2 - self.kc * z1d) + tr - mv(phi2T, beta_p)  # Eq. 13
         tau_ds1 = -mv(I_c, self.k2 * z2)  # Eq. 14
         w = _solve_vec(I_c, z2)  # I_c^-1 z2
         h2 = np.sum(sabs(phi2T, self.smooth) * (self.beta_p_max - self.beta_p_min), axis=-1) + self.d_p_max
@@ -416,6 +439,7 @@ class Reference:
             "w": w,
             "phi2T": phi2T,
             "sigma2": sigma2,
+            "tau_ds2": tau_ds2,
             "h2": h2,
             "I_c": I_c,
             "tau_da": tau_da,
@@ -423,12 +447,13 @@ class Reference:
             "tau_ds2": tau_ds2,
         }
 
-    def tau_d(self, theta, theta_dot, beta_p, yd, yd_dot, yd_ddot, yd_dddot) -> dict:
+    def tau_d(self, theta, theta_dot, beta_p, yd, yd_dot, yd_ddot, yd_dddot, design=None) -> dict:
         """tau_d (Eq. 12-15) and its partial derivatives, all by complex step (h = 1e-30).
 
         ``dtau_dt = sum_r dtau_d/dy_d^(r) y_d^(r+1)`` is the directional complex step along
         ``(y_d', y_d'', y_d''')``.
         """
+        self._set_design(self._design_default if design is None else design)
         x1, x2, bp = _f(theta), _f(theta_dot), _f(beta_p)
         yd, yd1, yd2, yd3 = _f(yd), _f(yd_dot), _f(yd_ddot), _f(yd_dddot)
         nbp = self.nbp
@@ -473,10 +498,11 @@ class Reference:
         x[(beta <= beta_min) & (x < 0)] = 0.0
         return x
 
-    def adapt(self, beta_p, sigma2, beta_tau, sigma3, adapt=1.0) -> dict:
+    def adapt(self, beta_p, sigma2, beta_tau, sigma3, design=None, adapt=1.0) -> dict:
         """``rate = Proj(Gamma sigma)`` (Eq. 8); ``beta_next = clamp(beta + Ts rate, beta_min, beta_max)``.
 
         ``adapt`` = 0 sets Gamma to zero (the DRC comparison controller)."""
+        self._set_design(self._design_default if design is None else design)
         bp, bt = _f(beta_p), _f(beta_tau)
         rp = self.proj(bp, adapt * self.gamma_p * _f(sigma2), self.beta_p_min, self.beta_p_max)
         rt = self.proj(bt, adapt * self.gamma_tau * _f(sigma3), self.beta_tau_min, self.beta_tau_max)
@@ -507,7 +533,7 @@ class Reference:
         """``(Phi, L)``: ``(I - L C) Phi`` has characteristic polynomial ``(z - exp(-w Ts))^3`` (Ackermann)."""
         return self._Phi.copy(), self._L.copy()
 
-    def observer(self, xe, y) -> np.ndarray:
+    def observer(self, xe, y, observer_gain=None) -> np.ndarray:
         """One step of the discrete output differential observer (Eq. 26), three axes.
 
         Per axis, state (angle, rate, acceleration): ``x- = Phi x``, ``x = x- + L (y - x-_1)``.
@@ -516,18 +542,22 @@ class Reference:
         X = _f(xe).reshape(3, 3)  # rows: order (angle, rate, accel); columns: axis
         Xm = self._Phi @ X
         innov = _f(y) - Xm[0]
-        Xn = Xm + np.outer(self._L, innov)
+        L = self._L if observer_gain is None else _f(observer_gain)
+        Xn = Xm + np.outer(L, innov)
         return Xn.reshape(9)
 
     # ------------------------------------------------------------------ the law (Eq. 18-25)
 
-    def arc_step(self, theta, theta_dot, theta_ddot, p, yd, yd_dot, yd_ddot, yd_dddot, beta_p, beta_tau, q_prev, adapt=1.0) -> dict:
+    def arc_step(self, theta, theta_dot, theta_ddot, p, yd, yd_dot, yd_ddot, yd_dddot, beta_p, beta_tau, q_prev, adapt=1.0,
+                 design=None) -> dict:
         """One evaluation of the ARC law: steps 1-3 of Sec. 3.2 (Eq. 9-25) as in docs/model.md."""
+        design = self._design_default if design is None else design
+        self._set_design(design)
         x1, x2, x2d, p = _f(theta), _f(theta_dot), _f(theta_ddot), _f(p)
         bp, bt, q_prev = _f(beta_p), _f(beta_tau), _f(q_prev)
         nq = self.n_q
         # step 1
-        td = self.tau_d(x1, x2, bp, yd, yd_dot, yd_ddot, yd_dddot)
+        td = self.tau_d(x1, x2, bp, yd, yd_dot, yd_ddot, yd_dddot, design)
         adapt = float(np.asarray(adapt).ravel()[0])
         rp = self.proj(bp, adapt * self.gamma_p * td["sigma2"], self.beta_p_min, self.beta_p_max)
         tau_dot_dc = td["dtau_dt"] + td["dtau_dx1"] @ x2 + td["dtau_dx2"] @ x2d + td["dtau_dbeta"] @ rp  # Eq. 18
@@ -551,10 +581,11 @@ class Reference:
         )
         c = np.zeros(3)
         c[:nq] = td["w"]
-        v = -c - f_hat - d_taun + tau_dot_dc - (self.k3 + h3 * h3 / (4.0 * self.eps3)) * z3  # Eq. 21-22
+        q_mds2 = -(h3 * h3 / (4.0 * self.eps3)) * z3  # Eq. 22-23, per channel
+        v = -c - f_hat - d_taun + tau_dot_dc - self.k3 * z3 + q_mds2  # Eq. 21-22
         q_md = np.linalg.solve(T, v) / (act["A_m"] * act["A_g"] * lam_b)  # g_hat^-1 v
         sigma3 = phi3T.T @ z3
-        ad = self.adapt(bp, td["sigma2"], bt, sigma3, adapt)
+        ad = self.adapt(bp, td["sigma2"], bt, sigma3, design, adapt)
         # step 3 (Eq. 25)
         fg = self.flow_gain(p)
         K_in, K_out = fg["Kq_in"], fg["Kq_out"]
@@ -574,6 +605,8 @@ class Reference:
             "tau_d": td["tau_d"],
             "x3": act["x3"],
             "tau_dot_dc": tau_dot_dc,
+            "tau_ds2": td["tau_ds2"],
+            "q_mds2": q_mds2,
             # extras
             "beta_p_rate": ad["beta_p_rate"],
             "beta_tau_rate": ad["beta_tau_rate"],
@@ -630,9 +663,12 @@ def plant_rk4(ref: "Reference", x, duty, h: float) -> np.ndarray:
 class ReferenceController:
     """Mirrors pmpm_ctrl_step of docs/model.md ("The controller step")."""
 
-    def __init__(self, si: dict, adapt: bool = True):
+    def __init__(self, si: dict, adapt: bool = True, design=None):
         self.ref = Reference(si)
         self.adapt = 1.0 if adapt else 0.0
+        self.design = None if design is None else _f(design)  # flat design vector; None: the generated one
+        self.observer_gain = None if design is None else self.design[-4:-1]
+        self.p_filter = float(si["design"]["pressure_filter"][0] if design is None else self.design[-1])
         r = self.ref
         d = si["derived"]
         lim = si["limits"]
@@ -653,6 +689,7 @@ class ReferenceController:
         self.beta_p = r.beta_p_nominal.copy()
         self.beta_tau = r.beta_tau_nominal.copy()
         self.q_prev = np.zeros(3)
+        self.p_f = np.zeros(3)
         self.xe = np.zeros(9)
         self.duty = np.zeros(6)
         self.status = 0
@@ -710,13 +747,20 @@ class ReferenceController:
             self.initialised = True
             status |= STATUS["OBSERVER_RESET"]
         else:
-            self.xe = r.observer(self.xe, theta)
+            self.xe = r.observer(self.xe, theta, self.observer_gain)
         self.invalid_count = 0
+        # the pressure filter, restarted with the observer
+        if status & STATUS["OBSERVER_RESET"]:
+            self.p_f = pc.copy()
+        else:
+            self.p_f = self.p_f + self.p_filter * (pc - self.p_f)
+        pc = self.p_f.copy()
         # 4. law
         try:
             with np.errstate(all="ignore"):
                 law = r.arc_step(
-                    theta, self.xe[3:6], self.xe[6:9], pc, *refs_c, self.beta_p, self.beta_tau, self.q_prev, self.adapt
+                    theta, self.xe[3:6], self.xe[6:9], pc, *refs_c, self.beta_p, self.beta_tau, self.q_prev, self.adapt,
+                    self.design,
                 )
             finite = all(np.all(np.isfinite(np.asarray(v))) for v in law.values())
         except np.linalg.LinAlgError:

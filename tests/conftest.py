@@ -1,13 +1,17 @@
-"""Shared fixtures: the committed generated/ folder, built once per session in a temporary folder."""
+"""Shared fixtures: the committed generated/ folder, built once per session in a temporary folder.
+
+PMPM_GENERATED=DIR points the tests at another generated folder (a scratch regeneration).
+"""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-GENERATED = ROOT / "generated"
+GENERATED = Path(os.environ.get("PMPM_GENERATED", ROOT / "generated")).resolve()
 
 
 @pytest.fixture(scope="session")

@@ -25,7 +25,7 @@ ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated"
 CDIR = ROOT / "pmpm_codegen" / "csrc"
 #: the controller as the firmware links it (every generated source but the simulator's plant)
-SOURCES = sorted(p for p in (GEN / "src").glob("*.c") if p.name != "pmpm_plant.c")
+SOURCES = sorted(p for p in (GEN / "src").glob("*.c") if p.name not in ("pmpm_plant.c", "pmpm_sim.c"))
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wconversion", "-Wdouble-promotion", "-Wshadow"]
 
 

@@ -36,6 +36,13 @@ def rel(a, b, floor=1e-12):
     return float(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), floor))
 
 
+def _design(si):
+    """The generated design vector (the runtime input of the law functions)."""
+    from pmpm_codegen.model.arc import design_vector
+
+    return design_vector(si["design"], si["derived"]["n_q"])
+
+
 def test_torque_is_Jp_transpose_F_and_channels(lib, si, rng):
     """x3 = T F: rows roll/pitch are (J_p^T F), the third the mean force (pretension channel); 1e-12."""
     for _ in range(N):
@@ -108,7 +115,7 @@ def test_eq11_regressor(lib, si, rng):
     lo, hi = np.array(si["derived"]["beta_p_min"]), np.array(si["derived"]["beta_p_max"])
     for _ in range(N):
         th, x2, bp = _theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(lo, hi)
-        r = lib.call("pmpm_tau_d", th, x2, bp, np.zeros(nq), np.zeros(nq), np.zeros(nq), np.zeros(nq))
+        r = lib.call("pmpm_tau_d", th, x2, bp, np.zeros(nq), np.zeros(nq), np.zeros(nq), np.zeros(nq), _design(si))
         G = lib.call("pmpm_kinematics", th)["G"]
         Bp = G.T @ np.diag(bp[:3]) @ G
         assert rel(-r["phi2T"] @ bp, (Bp @ x2)[:nq] + bp[3:]) < 1e-12
@@ -156,8 +163,8 @@ def test_tau_d_partials(lib, si, rng):
         th, x2 = _theta(si, rng), rng.uniform(-0.5, 0.5, 3)
         bp = rng.uniform(d["beta_p_min"], d["beta_p_max"])
         refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
-        r = lib.call("pmpm_tau_d", th, x2, bp, *refs)
-        f = lambda a, b, c, rr: lib.call("pmpm_tau_d", a, b, c, *rr)["tau_d"]  # noqa: E731
+        r = lib.call("pmpm_tau_d", th, x2, bp, *refs, _design(si))
+        f = lambda a, b, c, rr: lib.call("pmpm_tau_d", a, b, c, *rr, _design(si))["tau_d"]  # noqa: E731
         fd1 = np.column_stack([(f(th + h * e, x2, bp, refs) - f(th - h * e, x2, bp, refs)) / (2 * h) for e in np.eye(3)])
         fd2 = np.column_stack([(f(th, x2 + h * e, bp, refs) - f(th, x2 - h * e, bp, refs)) / (2 * h) for e in np.eye(3)])
         fdb = np.column_stack([(f(th, x2, bp + h * e, refs) - f(th, x2, bp - h * e, refs)) / (2 * h) for e in np.eye(3 + nq)])
@@ -178,10 +185,10 @@ def test_tau_dot_dc_composes_the_partials(lib, si, rng):
         p, bp = rng.uniform(0.5e5, 4e5, 3), rng.uniform(d["beta_p_min"], d["beta_p_max"])
         bt, q = rng.uniform(d["beta_tau_min"], d["beta_tau_max"]), rng.uniform(-1e-3, 1e-3, 3)
         refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
-        t = lib.call("pmpm_tau_d", th, x2, bp, *refs)
-        rate = lib.call("pmpm_adapt", bp, t["sigma2"], bt, np.zeros(9))["beta_p_rate"]
+        t = lib.call("pmpm_tau_d", th, x2, bp, *refs, _design(si))
+        rate = lib.call("pmpm_adapt", bp, t["sigma2"], bt, np.zeros(9), _design(si))["beta_p_rate"]
         want = t["dtau_dt"] + t["dtau_dx1"] @ x2 + t["dtau_dx2"] @ x2d + t["dtau_dbeta"] @ rate
-        got = lib.call("pmpm_arc_step", th, x2, x2d, p, *refs, bp, bt, q, [1.0])["tau_dot_dc"]
+        got = lib.call("pmpm_arc_step", th, x2, x2d, p, *refs, bp, bt, q, [1.0], _design(si))["tau_dot_dc"]
         assert rel(got, want) < 1e-10
 
 
@@ -195,7 +202,7 @@ def test_projection_P1_P2(lib, si, rng):
     for _ in range(2000):
         s2 = rng.normal(0, 1e3, bp.size) / gp
         s3 = rng.normal(0, 1e3, bt.size) / gt
-        r = lib.call("pmpm_adapt", bp, s2, bt, s3)
+        r = lib.call("pmpm_adapt", bp, s2, bt, s3, _design(si))
         for beta, lo, hi, rate, sigma, gam in ((bp, lo_p, hi_p, r["beta_p_rate"], s2, gp), (bt, lo_t, hi_t, r["beta_tau_rate"], s3, gt)):
             true = rng.uniform(lo, hi)
             tilde = beta - true
@@ -217,7 +224,7 @@ def test_duties_sign_dependent_and_saturated(lib, si, rng):
         refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
         r = lib.call(
             "pmpm_arc_step", th, x2, x2d, p, *refs, rng.uniform(d["beta_p_min"], d["beta_p_max"]),
-            rng.uniform(d["beta_tau_min"], d["beta_tau_max"]), rng.uniform(-1e-3, 1e-3, 3), [1.0],
+            rng.uniform(d["beta_tau_min"], d["beta_tau_max"]), rng.uniform(-1e-3, 1e-3, 3), [1.0], _design(si),
         )
         u_in, u_out, q = r["u_in"], r["u_out"], r["q_md"]
         assert np.all((u_in >= 0) & (u_in <= 1) & (u_out >= 0) & (u_out <= 1))
@@ -225,9 +232,15 @@ def test_duties_sign_dependent_and_saturated(lib, si, rng):
         assert np.all((u_in > 0) == (q > 0)) and np.all((u_out > 0) == (q < 0))
 
 
-def test_robust_terms_meet_eq15_and_eq23(ref, si, rng):
-    """Eq. 15 and 23 with the per-channel smooth robust terms: for any beta~, d~ within the bounds,
-    z2^T I_c^-1 (tau_ds2 - phi2^T beta~ - d~) <= eps2 and z3^T (q_mds2 - phi3^T beta~ + d~) <= eps3."""
+def test_robust_terms_meet_eq15_and_eq23(lib, ref, si, rng):
+    """Eq. 15 and 23 for the robust terms the generated law computes (pmpm_arc_step's tau_ds2, q_mds2).
+
+    At random states, for the worst beta~ and d~ inside the bounds (each entry at the end of its
+    range that makes the term largest): z2^T I_c^-1 (tau_ds2 - phi2^T beta~ - d~) <= eps2 and
+    z3^T (q_mds2 - phi3^T beta~ + d~) <= eps3 (eps = sum over the channels), and z3^T q_mds2 <= 0.
+    The lambda_b column of phi3 takes the flow the last sample applied (q_prev), which the bound
+    covers with the largest valve flow. 1e-9 relative slack for rounding.
+    """
     d, des = si["derived"], si["design"]
     nq = d["n_q"]
     dbp = np.subtract(d["beta_p_max"], d["beta_p_min"])
@@ -235,23 +248,22 @@ def test_robust_terms_meet_eq15_and_eq23(ref, si, rng):
     eps2, eps3 = sum(des["eps2"]), sum(des["eps3"])
     worst2 = worst3 = -np.inf
     for _ in range(N):
-        th, x2 = _theta(si, rng), rng.uniform(-0.5, 0.5, 3)
-        bp = rng.uniform(d["beta_p_min"], d["beta_p_max"])
-        phi2T = ref.tau_d(th, x2, bp, *[rng.uniform(-0.1, 0.1, nq) for _ in range(4)])["phi2T"]
-        Ic = ref.inertia(th)[:nq, :nq]
-        z2 = rng.normal(0, 10 ** rng.uniform(-4, 1), nq)
-        w = np.linalg.solve(Ic, z2)
-        h2 = np.sqrt(phi2T**2 + si["control"]["smooth_abs"] ** 2) @ dbp + np.array(des["d_p_max"])
-        tau_ds2 = -(h2**2 / (4 * np.array(des["eps2"]))) * w
-        bt_ = rng.uniform(-dbp, dbp)
-        dt_ = rng.uniform(-1, 1, nq) * np.array(des["d_p_max"])
-        worst2 = max(worst2, w @ (tau_ds2 - phi2T @ bt_ - dt_))
-        a = ref.actuator(th, x2, rng.uniform(0.1e5, 4.5e5, 3), rng.uniform(-3e-3, 3e-3, 3), np.ones(9))
-        h3 = np.sqrt(a["phi3T"] ** 2 + si["control"]["smooth_abs"] ** 2) @ dbt + np.array(des["d_3_max"])
-        z3 = rng.normal(0, 10 ** rng.uniform(-3, 2), 3)
-        q_s2 = -(h3**2 / (4 * np.array(des["eps3"]))) * z3
-        btt = rng.uniform(-dbt, dbt)
-        d3 = rng.uniform(-1, 1, 3) * np.array(des["d_3_max"])
-        worst3 = max(worst3, z3 @ (q_s2 - a["phi3T"] @ btt + d3))
-        assert z3 @ q_s2 <= 0
-    assert worst2 <= eps2 and worst3 <= eps3
+        th, x2, x2d = _theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3)
+        p = rng.uniform(0.1e5, 4.5e5, 3)
+        refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
+        bp, bt = rng.uniform(d["beta_p_min"], d["beta_p_max"]), rng.uniform(d["beta_tau_min"], d["beta_tau_max"])
+        q = rng.uniform(-3e-3, 3e-3, 3)
+        r = lib.call("pmpm_arc_step", th, x2, x2d, p, *refs, bp, bt, q, [1.0], _design(si))
+        phi2T = ref.tau_d(th, x2, bp, *refs)["phi2T"]
+        w = np.linalg.solve(ref.inertia(th)[:nq, :nq], r["z2"])
+        # the adversary: beta~ and d~ at the ends of their ranges that oppose the robust term
+        bt_ = -np.sign(w @ phi2T) * dbp
+        dt_ = -np.sign(w) * np.array(des["d_p_max"])
+        worst2 = max(worst2, (w @ (r["tau_ds2"] - phi2T @ bt_ - dt_)) / eps2)
+        phi3T = ref.actuator(th, x2, p, q, bt)["phi3T"]
+        z3 = r["z3"]
+        btt = np.sign(z3 @ phi3T) * dbt * -1.0
+        d3 = np.sign(z3) * np.array(des["d_3_max"])
+        worst3 = max(worst3, (z3 @ (r["q_mds2"] - phi3T @ btt + d3)) / eps3)
+        assert z3 @ r["q_mds2"] <= 0
+    assert worst2 <= 1 + 1e-9 and worst3 <= 1 + 1e-9, (worst2, worst3)

@@ -26,7 +26,7 @@ def test_indexes_on_a_known_signal(si):
     duty[:, 0] = 0.5
     L0 = si["muscle"]["nominal_length"]
     log = Log(t, theta, yd, theta, np.full((t.size, 3), 2e5), np.full((10, 3), 0.1 * L0), duty,
-              np.zeros(t.size, int), np.zeros((t.size, 5)), np.zeros((t.size, 9)), 7, 0.1, 10.0)
+              np.zeros(t.size, int), np.zeros((t.size, 5)), np.zeros((t.size, 9)), np.zeros((t.size, 5)), 7, 0.1, 10.0)
     m = metrics.indexes(log, si)
     assert m["roll"]["L2_deg"] == pytest.approx(0.1 / np.sqrt(2), rel=1e-3)
     assert m["roll"]["eM_deg"] == pytest.approx(0.1, rel=1e-3)

@@ -61,7 +61,7 @@ int main(int argc, char **argv)
     }
     for (rep = 0; rep < 5; ++rep) {
         pmpm_real xe[9], xe_next[9], u_in[3], u_out[3], bp[PMPM_NBETA_P], bt[PMPM_NBETA_TAU], q_md[3], q_app[3];
-        pmpm_real z1[PMPM_NQ], z2[PMPM_NQ], z3[3], tau_d[3], x3[3], tdc[3];
+        pmpm_real z1[PMPM_NQ], z2[PMPM_NQ], z3[3], tau_d[3], x3[3], tdc[3], tds2[PMPM_NQ], qs2[3];
         const pmpm_real adapt[1] = {PMPM_R(1.0)};
         double t0;
         for (i = 0; i < 9; ++i) {
@@ -70,10 +70,10 @@ int main(int argc, char **argv)
         t0 = now();
         for (j = 0; j < n; ++j) {
             const pmpm_ctrl_input_t *x = &in[j % NIN];
-            (void)pmpm_observer_eval(xe, x->theta, xe_next);
+            (void)pmpm_observer_eval(xe, x->theta, c.design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
             (void)pmpm_arc_step_eval(x->theta, xe_next + 3, xe_next + 6, x->p, x->yd, x->yd_dot, x->yd_ddot, x->yd_dddot,
-                                     c.beta_p, c.beta_tau, c.q_prev, adapt, u_in, u_out, bp, bt, q_md, q_app, z1, z2, z3,
-                                     tau_d, x3, tdc);
+                                     c.beta_p, c.beta_tau, c.q_prev, adapt, c.design, u_in, u_out, bp, bt, q_md, q_app, z1, z2, z3,
+                                     tau_d, x3, tdc, tds2, qs2);
             sink += (double)u_in[j % 3] + (double)xe_next[0];
         }
         t0 = (now() - t0) / (double)n;

@@ -121,16 +121,23 @@ def _refs(nq):
     return [vec("yd", nq), vec("yd_dot", nq), vec("yd_ddot", nq), vec("yd_dddot", nq)]
 
 
+def _design(nq):
+    """The runtime design vector (arc.DESIGN_FIELDS) and its fields."""
+    dv = vec("design", arc.design_size(nq))
+    return dv, arc.design_inputs(dv, nq)
+
+
 def _tau_d(si):
     g = Graph()
     nq, nbp = _ports(si)
     th, x2, bp = vec("theta", 3), vec("theta_dot", 3), vec("beta_p", nbp)
     ref = _refs(nq)
+    dv, des = _design(nq)
     kin = kinematics.kinematics(g, th, si)
     Ip = platform.inertia_p(g, kin, si)
-    law = arc.task_law(g, kin, Ip, x2, bp, ref, si)
+    law = arc.task_law(g, kin, Ip, x2, bp, ref, si, des)
     d1, d2, db, dt = arc.tau_d_partials(g, law, th, x2, bp, ref)
-    return g, [th, x2, bp] + ref, [law.tau_d, d1, d2, db, dt, law.z2, law.sigma2, law.phi2T]
+    return g, [th, x2, bp] + ref + [dv], [law.tau_d, d1, d2, db, dt, law.z2, law.sigma2, law.phi2T]
 
 
 def _bounds(si):
@@ -142,17 +149,18 @@ def _adapt(si):
     g = Graph()
     nq, nbp = _ports(si)
     bp, s2, bt, s3 = vec("beta_p", nbp), vec("sigma2", nbp), vec("beta_tau", 9), vec("sigma3", 9)
+    dv, des = _design(nq)
     lo_p, hi_p, lo_t, hi_t = _bounds(si)
-    Ts, des = si["control"]["sample_time"], si["design"]
+    Ts = si["control"]["sample_time"]
     rp, np_ = arc.adaptation(g, "bp", bp, s2, des["gamma_p"], lo_p, hi_p, Ts)
     rt, nt = arc.adaptation(g, "bt", bt, s3, des["gamma_tau"], lo_t, hi_t, Ts)
-    return g, [bp, s2, bt, s3], [rp, np_, rt, nt]
+    return g, [bp, s2, bt, s3, dv], [rp, np_, rt, nt]
 
 
 def _observer(si):
     g = Graph()
-    xe, y = vec("xe", 9), vec("y", 3)
-    return g, [xe, y], [observer.observer_update(xe, y, si)]
+    xe, y, L = vec("xe", 9), vec("y", 3), vec("observer_gain", 3)
+    return g, [xe, y, L], [observer.observer_update(xe, y, si, L)]
 
 
 def _arc_step(si):
@@ -162,20 +170,22 @@ def _arc_step(si):
     th, x2, x2d, p = vec("theta", 3), vec("theta_dot", 3), vec("theta_ddot", 3), vec("p", 3)
     ref = _refs(nq)
     bp, bt, qprev, on = vec("beta_p", nbp), vec("beta_tau", 9), vec("q_prev", 3), vec("adapt", 1)
+    dv, des = _design(nq)
     lo_p, hi_p, lo_t, hi_t = _bounds(si)
-    Ts, des = si["control"]["sample_time"], si["design"]
+    Ts = si["control"]["sample_time"]
     kin = kinematics.kinematics(g, th, si)
     Ip = platform.inertia_p(g, kin, si)
-    law = arc.task_law(g, kin, Ip, x2, bp, ref, si)
+    law = arc.task_law(g, kin, Ip, x2, bp, ref, si, des)
     rate_p, next_p = arc.adaptation(g, "bp", bp, law.sigma2, des["gamma_p"], lo_p, hi_p, Ts, on[0])
     taudc = arc.tau_dot_dc(g, law, th, x2, x2d, bp, rate_p, ref)
     Jpd = kinematics.jacobian_rate(g, kin, x2)
     act = actuator.actuator_dynamics(g, kin, Jpd, x2, p, qprev, si)
-    mlaw = arc.muscle_law(g, act, law, taudc, bt, si)
+    mlaw = arc.muscle_law(g, act, law, taudc, bt, si, des)
     _, next_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts, on[0])
     u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, p, si)
-    outs = [u_in, u_out, next_p, next_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc]
-    return g, [th, x2, x2d, p] + ref + [bp, bt, qprev, on], outs
+    outs = [u_in, u_out, next_p, next_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc,
+            law.tau_ds2, mlaw.q_mds2]
+    return g, [th, x2, x2d, p] + ref + [bp, bt, qprev, on, dv], outs
 
 
 def _pid_law(si):
@@ -196,6 +206,7 @@ def table(si: dict) -> list[Exported]:
     """The exported functions for a resolved config (shapes depend on the number of task channels)."""
     nq, nbp = _ports(si)
     P = Port
+    design = P("design", arc.design_size(nq), 1, "runtime design vector, layout arc.DESIGN_FIELDS (PMPM_DESIGN_* offsets)")
     theta = P("theta", 3, 1, "rad, (roll, pitch, yaw)")
     theta_dot = P("theta_dot", 3, 1, "rad/s")
     p = P("p", 3, 1, "Pa gauge, muscle pressures")
@@ -267,7 +278,7 @@ def table(si: dict) -> list[Exported]:
         Exported(
             "pmpm_tau_d",
             "Step 1 (Eq. 9-15): tau_d and its partial derivatives (Eq. 18), z2, sigma2, phi2^T (Eq. 11)",
-            (theta, theta_dot, P("beta_p", nbp, 1, "(c_s, d_pn)")) + refs,
+            (theta, theta_dot, P("beta_p", nbp, 1, "(c_s, d_pn)")) + refs + (design,),
             (
                 P("tau_d", 3, 1, "channel units"),
                 P("dtau_dx1", 3, 3),
@@ -283,14 +294,15 @@ def table(si: dict) -> list[Exported]:
         Exported(
             "pmpm_adapt",
             "Eq. 7-8: projected adaptation rates and the clamped discrete update",
-            (P("beta_p", nbp), P("sigma2", nbp), P("beta_tau", 9), P("sigma3", 9)),
+            (P("beta_p", nbp), P("sigma2", nbp), P("beta_tau", 9), P("sigma3", 9), design),
             (P("beta_p_rate", nbp), P("beta_p_next", nbp), P("beta_tau_rate", 9), P("beta_tau_next", 9)),
             _adapt,
         ),
         Exported(
             "pmpm_observer",
             "Eq. 26 discretised (current estimator): xe = (theta^, theta_dot^, theta_ddot^)",
-            (P("xe", 9, 1, "rad, rad/s, rad/s^2"), P("y", 3, 1, "rad, measured posture")),
+            (P("xe", 9, 1, "rad, rad/s, rad/s^2"), P("y", 3, 1, "rad, measured posture"),
+             P("observer_gain", 3, 1, "-, current-estimator gain L (design vector field)")),
             (P("xe_next", 9, 1),),
             _observer,
             group="controller",
@@ -305,6 +317,7 @@ def table(si: dict) -> list[Exported]:
                 P("beta_tau", 9),
                 P("q_prev", 3, 1, "kg/s, flow applied last sample"),
                 P("adapt", 1, 1, "1: ARC, 0: adaptation off (DRC)"),
+                design,
             ),
             (
                 P("u_in", 3, 1, "inlet duties [0, 1]"),
@@ -319,6 +332,8 @@ def table(si: dict) -> list[Exported]:
                 P("tau_d", 3, 1, "channel units"),
                 P("x3", 3, 1, "channel units"),
                 P("tau_dot_dc", 3, 1, "channel units/s"),
+                P("tau_ds2", nq, 1, "N m, robust term of Eq. 14-15"),
+                P("q_mds2", 3, 1, "channel units/s, robust term of Eq. 22-23 (before g_tau^-1)"),
             ),
             _arc_step,
             group="controller",

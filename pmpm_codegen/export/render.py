@@ -13,7 +13,7 @@ from pathlib import Path
 import jinja2
 
 from .. import resources
-from ..model import plant
+from ..model import arc, plant
 
 #: template -> output path inside the generated folder
 OUTPUTS = {
@@ -25,6 +25,8 @@ OUTPUTS = {
     "test_controller.c.j2": "tests/test_controller.c",
     "pmpm_plant.h.j2": "include/pmpm_plant.h",
     "pmpm_plant.c.j2": "src/pmpm_plant.c",
+    "pmpm_sim.h.j2": "include/pmpm_sim.h",
+    "pmpm_sim.c.j2": "src/pmpm_sim.c",
     "CMakeLists.txt.j2": "CMakeLists.txt",
     "pmpm_math.c.j2": "src/pmpm_math.c",
     "pmpm_trajectory.h.j2": "include/pmpm_trajectory.h",
@@ -107,10 +109,14 @@ def context(manifest: dict, precision: str) -> dict:
         "reset_after": si["observer"]["reset_after"],
         "n_state": plant.N_STATE,
         "n_params": plant.N_PARAMS,
-        "spool_index": [name for name, _, _ in plant.PARAMS].index("spool_time"),
+        "plant_index": {"spools": plant.I_SPOOL, **{name: i for i, (name, _, _) in enumerate(plant.PARAMS)}},
         "ws_lo": [lo for lo, _ in ws],
         "ws_hi": [hi for _, hi in ws],
         "pid_gains": [si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")],
+        "design_layout": arc.design_layout(nq),
+        "n_design": arc.design_size(nq),
+        "design_default": arc.design_vector(si["design"], nq),
+        "design_pid_default": arc.design_vector(si.get("design_pid", si["design"]), nq),
         "beta_p_nom": d["beta_p_nominal"],
         "beta_p_min": d["beta_p_min"],
         "beta_p_max": d["beta_p_max"],

@@ -7,7 +7,10 @@ selection of the task entries, I_c = S I_p S^T is the task-space inertia the law
 coupling it leaves out is part of the lumped disturbance d_p (yaw is passive and near zero).
 
 Parameters: beta_p = (c_s1, c_s2, c_s3, d_pn) (3 + n_q), beta_tau = (lambda_a, lambda_b, d_taun)
-(9). Design constants (gains, bounds, eps) are folded in from ``si['design']``.
+(9). The projection bounds are folded in from the config; the design values (gains, adaptation
+rates, eps, the uncertainty bounds d_p_max and d_3_max, the observer gain) are one runtime input
+vector, ``design`` (layout: ``DESIGN_FIELDS``), so that a design can be changed on the board or by
+the tuner without regenerating: the structure of the law is generated, its values are data.
 """
 
 from __future__ import annotations
@@ -16,11 +19,58 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from . import actuator
+from . import actuator, kinematics, platform
 from .actuator import ActuatorDynamics
 from .graph import Graph, sabs
 from .kinematics import Kinematics
 from .platform import restoring_torque
+
+
+#: the runtime design vector: (name, size, unit, meaning); size "nq" = task channels, "nbp" = 3 + n_q
+DESIGN_FIELDS = (
+    ("kc", "nq", "1/s", "K_c of Eq. 9"),
+    ("k2", "nq", "1/s", "K2 of Eq. 14"),
+    ("k3", 3, "1/s", "K3 of Eq. 22"),
+    ("gamma_p", "nbp", "mixed", "Gamma_2 of Eq. 8 for beta_p = (c_s, d_pn)"),
+    ("gamma_tau", 9, "mixed", "Gamma_3 of Eq. 8 for beta_tau = (lambda_a, lambda_b, d_taun)"),
+    ("eps2", "nq", "rad N m/s", "eps2 of Eq. 15, per task channel"),
+    ("eps3", 3, "channel units^2/s", "eps3 of Eq. 23, per channel"),
+    ("d_p_max", "nq", "N m", "bound of the fast task disturbance d_p~ (Sec. 3.1)"),
+    ("d_3_max", 3, "channel units/s", "bound of the muscle-space uncertainty d_3~ (Sec. 3.1)"),
+    ("observer_gain", 3, "-", "current-estimator gain L of the discretised Eq. 26"),
+    ("pressure_filter", 1, "-", "a in (0, 1]: p_f += a (p - p_f) on the measured pressures (1: no filter)"),
+)
+
+
+def design_layout(nq: int) -> list[tuple[str, int, int]]:
+    """(name, offset, size) of each field of the design vector."""
+    out, off = [], 0
+    for name, size, _, _ in DESIGN_FIELDS:
+        n = {"nq": nq, "nbp": 3 + nq}.get(size, size)
+        out.append((name, off, n))
+        off += n
+    return out
+
+
+def design_size(nq: int) -> int:
+    name, off, n = design_layout(nq)[-1]
+    return off + n
+
+
+def design_vector(design: dict, nq: int) -> list[float]:
+    """The design vector from a dict of its fields (e.g. si['design'])."""
+    out = []
+    for name, _, n in design_layout(nq):
+        v = [float(x) for x in design[name]]
+        if len(v) != n:
+            raise ValueError(f"design field {name} has {len(v)} values, expected {n}")
+        out += v
+    return out
+
+
+def design_inputs(vec, nq: int) -> dict:
+    """Split a symbolic design vector into its fields (lists of symbols)."""
+    return {name: [vec[off + i] for i in range(n)] for name, off, n in design_layout(nq)}
 
 
 def projection(beta, x, lo, hi):
@@ -51,6 +101,7 @@ class TaskLaw:
     w: sp.Matrix  # n_q, I_c^-1 z2 (the term coupling step 2 to step 1)
     phi2T: sp.Matrix  # n_q x (3 + n_q), Eq. 11
     sigma2: sp.Matrix  # 3 + n_q, adaptation function phi2 I_c^-T z2
+    tau_ds2: sp.Matrix  # n_q, the robust term of Eq. 14-15
 
 
 def regressor_phi2(kin: Kinematics, x2, n_q: int) -> sp.Matrix:
@@ -64,7 +115,7 @@ def regressor_phi2(kin: Kinematics, x2, n_q: int) -> sp.Matrix:
     return (-Bc[:n_q, :]).row_join(-sp.eye(n_q))
 
 
-def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict) -> TaskLaw:
+def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict, d: dict) -> TaskLaw:
     """Step 1 (Eq. 9-15): tau_d = tau_da + tau_ds1 + tau_ds2 for the task channels.
 
     z1 = S x1 - y_d, z2 = z1' + K_c z1 (Eq. 9), with z1' = S x2 - y_d'.
@@ -74,8 +125,14 @@ def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict) -> TaskLa
     beta_min)_k + d_pmax,j: since |(phi2^T beta~ + d~)_j| <= h_j, each channel contributes at most
     eps2_j to z2^T I_c^-1 (tau_ds2 - phi2^T beta~ - d~), so Eq. 15 holds with eps2 = sum_j eps2_j.
     The pretension channel (roll_pitch_pretension) has tau_d = pretension, a constant.
+    ``d``: the design fields (``design_inputs``).
+
+    Variant ``control.arc_variant = "desired_compensation"`` (Yao's DCARC): the model compensation
+    tau_da takes I_c, phi2 and the restoring torque on the reference (x1d = (y_d, yaw), x2d = (y_d',
+    yaw rate)) instead of the measured posture and the observer's velocity, so the noisy estimates
+    enter tau_d only through the feedback terms; sigma2 = phi2(x1d, x2d) I_c^-1 z2 and h2 bound
+    phi2(x1d, x2d). The mismatch (phi2(x) - phi2(x_d))^T beta, of order |z|, is left to K2.
     """
-    d = si["design"]
     nq = si["derived"]["n_q"]
     y_d, yd1, yd2 = ref[0], ref[1], ref[2]
     x1 = kin.theta
@@ -87,21 +144,28 @@ def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict) -> TaskLa
     K2 = sp.diag(*d["k2"])
     z2 = g.define_matrix("z2_", z1d + Kc * z1)
     w = g.define_matrix("w_", Icinv * z2)
-    raw_phi2T = regressor_phi2(kin, x2, nq)
+    if si["control"].get("arc_variant", "paper") == "desired_compensation":
+        x1c = sp.Matrix(list(y_d) + list(x1[nq:]))
+        x2c = sp.Matrix(list(yd1) + list(x2[nq:]))
+        kin_c = kinematics.kinematics(g, x1c, si)
+        Ic_c = platform.inertia_p(g, kin_c, si)[:nq, :nq]
+    else:
+        x1c, x2c, kin_c, Ic_c = x1, x2, kin, Ic
+    raw_phi2T = regressor_phi2(kin_c, x2c, nq)
     phi2T = sp.Matrix(*raw_phi2T.shape, lambda j, k: g.define(f"phi2T{j}{k}", raw_phi2T[j, k]))
     dbeta = [hi - lo for lo, hi in zip(si["derived"]["beta_p_min"], si["derived"]["beta_p_max"])]
     smooth = si["control"]["smooth_abs"]
-    tau_da = Ic * (yd2 - Kc * z1d) + restoring_torque(si, x1)[:nq, :] - phi2T * beta_p
+    tau_da = Ic_c * (yd2 - Kc * z1d) + restoring_torque(si, x1c)[:nq, :] - phi2T * beta_p
     tau_ds1 = -Ic * K2 * z2
-    tau = []
+    tau, robust = [], []
     for j in range(nq):
         h = g.define(f"h2_{j}", sum(sabs(phi2T[j, k], smooth) * dbeta[k] for k in range(len(dbeta))) + d["d_p_max"][j])
-        tau_ds2 = -(h**2 / (4 * d["eps2"][j])) * w[j]
-        tau.append(g.define(f"taud{j}", tau_da[j] + tau_ds1[j] + tau_ds2))
+        robust.append(g.define(f"tauds2_{j}", -(h**2 / (4 * d["eps2"][j])) * w[j]))
+        tau.append(g.define(f"taud{j}", tau_da[j] + tau_ds1[j] + robust[j]))
     if nq == 2:
         tau.append(sp.Float(si["control"]["pretension"]))
     sigma2 = g.define_matrix("sigma2_", phi2T.T * w)
-    return TaskLaw(sp.Matrix(tau), z1, z2, w, phi2T, sigma2)
+    return TaskLaw(sp.Matrix(tau), z1, z2, w, phi2T, sigma2, sp.Matrix(robust))
 
 
 def tau_d_partials(g: Graph, law: TaskLaw, x1, x2, beta_p, ref):
@@ -137,9 +201,10 @@ class MuscleLaw:
     z3: sp.Matrix  # 3, Eq. 18's z3 = x3 - tau_d
     q_md: sp.Matrix  # 3, desired mass flows (Eq. 20-22), kg/s
     sigma3: sp.Matrix  # 9, adaptation function phi3 z3
+    q_mds2: sp.Matrix  # 3, the robust term of Eq. 22-23 in channel-rate units (before g_tau^-1)
 
 
-def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, si: dict) -> MuscleLaw:
+def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, si: dict, d: dict) -> MuscleLaw:
     """Step 2 (Eq. 18-23): q_md = g_tau^-1 (-I_c^-T z2 - f_tau^ - d_taun^ + tau_dc' - K3 z3 + q_mds2).
 
     Here q_mds2 (in channel-rate units) is taken inside g_tau^-1, as required for Eq. 23 to
@@ -154,7 +219,6 @@ def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, s
     g_tau = T diag(A_m A_g lambda_b): q_md = diag(1/(A_m A_g lambda_b)) T^-1 v.
     phi3 uses the flow applied during the last sample (``act`` built with q_m = q_prev).
     """
-    d = si["design"]
     nq = si["derived"]["n_q"]
     lam_a, lam_b, d_tn = beta_tau[0:3, :], beta_tau[3:6, :], beta_tau[6:9, :]
     z3 = g.define_matrix("z3_", act.x3 - law.tau_d)
@@ -163,20 +227,20 @@ def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, s
     dbeta = [hi - lo for lo, hi in zip(si["derived"]["beta_tau_min"], si["derived"]["beta_tau_max"])]
     smooth = si["control"]["smooth_abs"]
     q_max = actuator.max_flow(si)
-    v = []
+    v, robust = [], []
     for j in range(3):
         h_a_d = sum(sabs(act.phi3T[j, k], smooth) * dbeta[k] for k in (0, 1, 2, 6, 7, 8))
         h_b = sum(sabs(act.T[j, i] * act.muscle.A_m[i] * act.A_g[i] * q_max, smooth) * dbeta[3 + i] for i in range(3))
         h = g.define(f"h3_{j}", h_a_d + h_b + d["d_3_max"][j])
-        k_total = d["k3"][j] + h**2 / (4 * d["eps3"][j])
-        v.append(g.define(f"v{j}", -coupling[j] - f_hat[j] - d_tn[j] + taudc[j] - k_total * z3[j]))
+        robust.append(g.define(f"qmds2_{j}", -(h**2 / (4 * d["eps3"][j])) * z3[j]))
+        v.append(g.define(f"v{j}", -coupling[j] - f_hat[j] - d_tn[j] + taudc[j] - d["k3"][j] * z3[j] + robust[j]))
     Tinv = g.inverse("Tinv", act.T)
     Fdot = g.define_matrix("Fd_", Tinv * sp.Matrix(v))
     q_md = sp.Matrix(
         [g.define(f"qmd{i}", Fdot[i] / (act.muscle.A_m[i] * act.A_g[i] * lam_b[i])) for i in range(3)]
     )
     sigma3 = g.define_matrix("sigma3_", act.phi3T.T * z3)
-    return MuscleLaw(z3, q_md, sigma3)
+    return MuscleLaw(z3, q_md, sigma3, sp.Matrix(robust))
 
 
 def duty_cycles(g: Graph, q_md, p, si: dict):

@@ -43,14 +43,19 @@ def discrete_gains(w: float, Ts: float) -> tuple[np.ndarray, np.ndarray]:
     return Phi, L
 
 
-def observer_update(xe: sp.Matrix, y: sp.Matrix, si: dict) -> sp.Matrix:
-    """x_e,k from x_e,k-1 and y_k for the three axes; xe = (x^1[3], x^2[3], x^3[3])."""
-    Phi, L = discrete_gains(si["observer"]["bandwidth"], si["control"]["sample_time"])
+def observer_update(xe: sp.Matrix, y: sp.Matrix, si: dict, L=None) -> sp.Matrix:
+    """x_e,k from x_e,k-1 and y_k for the three axes; xe = (x^1[3], x^2[3], x^3[3]).
+
+    ``L``: the gain (3 symbols, a runtime input: ``discrete_gains(w, Ts)[1]`` places the poles);
+    default: the config's observer bandwidth, folded in.
+    """
+    Phi, L0 = discrete_gains(si["observer"]["bandwidth"], si["control"]["sample_time"])
+    L = L0.tolist() if L is None else list(L)
     out = [None] * 9
     for i in range(3):
         xi = sp.Matrix([xe[i], xe[3 + i], xe[6 + i]])
         pred = sp.Matrix(Phi.tolist()) * xi
         innov = y[i] - pred[0]
         for r in range(3):
-            out[3 * r + i] = pred[r] + float(L[r]) * innov
+            out[3 * r + i] = pred[r] + L[r] * innov
     return sp.Matrix(out)

@@ -6,15 +6,32 @@ Differences from the model the controller is designed on (Eq. 1-5):
   C(theta, theta') theta' = M' theta' - 1/2 grad_theta(theta'^T M theta');
 - yaw is a state, restored only by the muscle tensions through the geometry (J_p^T F_m);
 - gravity of the moving arm, centre of mass above the ball joint (destabilising);
-- muscles with smooth Coulomb and viscous friction, F = p A_m + F_r - F_c tanh(x_m'/v_s) - c_v x_m',
-  and force-model errors (scales on the pressure term and on F_r);
+- muscles with smooth Coulomb and viscous friction and a Dahl hysteresis force (below),
+  F = p A_m + F_r - F_c tanh(x_m'/v_s) - c_v x_m' - F_h z, and force-model errors (scales on the
+  pressure term and on F_r);
 - pressures fed by bidirectional orifice flow (supply -> muscle, muscle -> atmosphere), with
   different polytropic exponents for charging, venting and the volume change (Richer & Hurmuzlu),
   true dead volume and valve area;
-- valve spools as first-order lags of their on/off command (the PWM itself is applied by the
-  integrator, templates/pmpm_plant.c.j2).
+- valve spools as first-order lags of their on/off command, s' = (c(t - t_d) - s)/tau_v, behind a
+  pure dead time t_d (``dead_time``): the PWM and the delayed command edges are applied by the
+  integrator, templates/pmpm_plant.c.j2, which integrates the spools exactly between the edges;
+- muscle force hysteresis with shape (Dahl), one state z_i in [-1, 1] per muscle:
+    z_i' = (x_m,i' - |x_m,i'| z_i) / delta_h,    F_i -= F_h z_i,
+  rate-independent; after a reversal z moves from -+1 to +-1 as 1 - 2 exp(-|dx_m| / delta_h), so
+  a cycle of contraction amplitude A (x_m in [x0 - A, x0 + A]) has the steady loop
+  z = +-tanh(A/delta_h) at the ends, a band of at most 2 F_h between the extending and contracting
+  branches and dissipates 4 F_h (A - delta_h tanh(A/delta_h)) per cycle. With F_h = 0 the force is
+  the one without hysteresis exactly (z still evolves, bounded, unused);
+- supply pressure droop under flow, a first-order supply line/reservoir: the inlet valves see
+  p_sup = p_s - dp_sup with
+    dp_sup' = (R_sup Q_in - dp_sup) / tau_sup,   Q_in = sum_i q_in,i (kg/s, signed),
+  i.e. a line of resistance R_sup (Pa s/kg, the regulator's droop line) feeding a volume V_sup,
+  tau_sup = R_sup V_sup / (n R T); quasi-static it is p_sup = p_s - R_sup Q_in. With R_sup = 0 and
+  dp_sup(0) = 0 the supply is stiff (dp_sup stays 0 exactly).
+The state is x = (theta[3], theta_dot[3], p[3] gauge, s_in[3], s_out[3], z[3], dp_sup): the layout
+of the first 15 entries is unchanged, the new states start at 0 (the runner's initial state).
 True parameters are inputs (``PARAMS``), so Monte Carlo draws need no regeneration; the geometry is
-the controller's.
+the controller's. Sensor offsets and noise are applied by the runner (pmpm_codegen/sim/runner.py).
 """
 
 from __future__ import annotations
@@ -44,10 +61,17 @@ PARAMS = (
     ("spool_time", "s", "valve spool time constant"),
     ("temperature", "K", "true air temperature"),
     ("unit_mass_scale", "-", "true / nominal driving-unit mass"),
+    ("dead_time", "s", "valve dead time t_d before the spool responds to a command edge (integrator only)"),
+    ("hysteresis_force", "N", "Dahl hysteresis amplitude F_h (half the band)"),
+    ("hysteresis_length", "m", "Dahl characteristic contraction delta_h"),
+    ("supply_resistance", "Pa s/kg", "supply droop R_sup per total inlet mass flow"),
+    ("supply_time", "s", "supply line/reservoir time constant tau_sup"),
 )
 N_PARAMS = len(PARAMS)
-#: state: theta[3], theta_dot[3], p[3] (gauge), spool_in[3], spool_out[3]
-N_STATE = 15
+#: state: theta[3], theta_dot[3], p[3] (gauge), spool_in[3], spool_out[3], z[3] (Dahl), dp_sup (Pa)
+N_STATE = 19
+#: where the states start (the C integrator reads these)
+I_SPOOL, I_HYST, I_SUPPLY = 9, 15, 18
 
 
 def _flow(g: Graph, p_hi_abs, p_lo_abs, si: dict, name: str):
@@ -63,7 +87,7 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     """x' of the truth model for the state x, valve commands cmd[6] in {0, 1}, torque d_p[3]."""
     P = {name: prm[i] for i, (name, _, _) in enumerate(PARAMS)}
     th, thd, p = x[0:3, :], x[3:6, :], x[6:9, :]
-    s_in, s_out = x[9:12, :], x[12:15, :]
+    s_in, s_out = x[I_SPOOL:I_SPOOL + 3, :], x[I_SPOOL + 3:I_SPOOL + 6, :]
     air = si["air"]
     p_atm = air["atmospheric_pressure"]
     p_s = si["derived"]["supply_pressure_abs"]
@@ -82,9 +106,13 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     xm_dot = g.define_matrix("xmd", kin.J_p * thd)
     rubber = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)  # at p = 0: F = F_r, and A_m
     F = []
+    z = x[I_HYST:I_HYST + 3, :]
+    zdot = []
     for i in range(3):
         fric = P["friction_coulomb"] * sp.tanh(xm_dot[i] / P["friction_speed"]) + P["friction_viscous"] * xm_dot[i]
+        fric = fric + P["hysteresis_force"] * z[i]
         F.append(g.define(f"Ft{i}", P["force_scale"] * p[i] * rubber.A_m[i] + P["rubber_scale"] * rubber.F[i] - fric))
+        zdot.append((xm_dot[i] - sp.Abs(xm_dot[i]) * z[i]) / P["hysteresis_length"])
     F = sp.Matrix(F)
     c_s = sp.Matrix([P["c_s0"], P["c_s1"], P["c_s2"]])
     w = kin.G * thd
@@ -98,13 +126,17 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     V, dV = actuator.volume(g, kin.eps, si, P["dead_volume"])
     ae = si["valve"]["effective_area"] * P["area_scale"]
     rt = air["gas_constant"] * P["temperature"]
-    pdot = []
+    dp_sup = x[I_SUPPLY]
+    p_sup = g.define("psup", p_s - dp_sup)  # absolute supply pressure at the inlet valves
+    pdot, q_ins = [], []
     for i in range(3):
         Vd = g.define(f"Vd{i}", dV[i] * xm_dot[i])
         pa = g.define(f"pabs{i}", p[i] + p_atm)
-        q_in = g.define(f"qin{i}", s_in[i] * ae * _flow(g, p_s, pa, si, f"fi{i}") / sp.sqrt(P["temperature"]))
+        q_in = g.define(f"qin{i}", s_in[i] * ae * _flow(g, p_sup, pa, si, f"fi{i}") / sp.sqrt(P["temperature"]))
         q_out = g.define(f"qout{i}", s_out[i] * ae * _flow(g, pa, p_atm, si, f"fo{i}") / sp.sqrt(P["temperature"]))
         pdot.append((rt * (P["alpha_in"] * q_in - P["alpha_out"] * q_out) - P["alpha_volume"] * pa * Vd) / V[i])
+        q_ins.append(q_in)
     tv = P["spool_time"]
-    sdot = [(cmd[i] - x[9 + i]) / tv for i in range(6)]
-    return sp.Matrix(list(thd) + list(thdd) + pdot + sdot)
+    sdot = [(cmd[i] - x[I_SPOOL + i]) / tv for i in range(6)]
+    supply_dot = (P["supply_resistance"] * (q_ins[0] + q_ins[1] + q_ins[2]) - dp_sup) / P["supply_time"]
+    return sp.Matrix(list(thd) + list(thdd) + pdot + sdot + zdot + [supply_dot])

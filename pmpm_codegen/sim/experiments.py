@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import sys
 import time
 from pathlib import Path
 
@@ -13,7 +12,6 @@ from .metrics import indexes
 from .plant_config import PlantConfig, load_plant_config
 from .scenarios import scenario
 
-_WORKER: dict = {}
 
 
 def ensure_built(gen: Path, build_dir: Path, progress=print) -> None:
@@ -29,10 +27,19 @@ def ensure_built(gen: Path, build_dir: Path, progress=print) -> None:
     build(gen, build_dir, run_tests=False, progress=lambda m: None)
 
 
-def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: float = 20.0, seed=None) -> tuple[dict, object]:
+def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: float = 20.0, seed=None, design=None,
+            pid_gains=None, abort_deg=None) -> tuple[dict, object]:
+    """One scenario; ``design``: a dict of design fields (design.design_gains) for the ARC/DRC and the
+    observer, default the generated one; ``pid_gains`` for the PID. The ARC/DRC runs are checked against
+    the Eq. 27 envelope of the design that ran."""
+    from ..model.arc import design_vector
+
     sc = scenario(scen_name, period)
-    log = sim.run(sc, controller, plant, seed)
-    m = indexes(log, sim.si, sc.dither_window)
+    des = design if design is not None else sim.si.get("design_pid" if controller == "pid" else "design", sim.si["design"])
+    vec = design_vector(des, sim.si["derived"]["n_q"]) if design is not None else None
+    log = sim.run(sc, controller, plant, seed, pid_gains=pid_gains, design=vec, abort_deg=abort_deg)
+    tb = des["transient_bound"] if controller in ("arc", "drc") else None
+    m = indexes(log, sim.si, sc.dither_window, tb)
     result = {
         "scenario": scen_name,
         "controller": controller,
@@ -64,8 +71,13 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
              f" pressures {m['pressure_bar']['min']:.2f} - {m['pressure_bar']['max']:.2f} bar, contraction"
              f" {m['contraction']['min']:.3f} - {m['contraction']['max']:.3f}, switchings {m['valve_switchings']}")
     if "recovery_s" in m:
-        progress(f"  dither: e_M {m['dither_eM_deg']:.3f} deg, back within {m['recovery_threshold_deg']:.3f} deg"
-                 f" {m['recovery_s']:.2f} s after it ends" + ("" if m["recovered"] else " (not recovered)"))
+        back = f"{m['recovery_s']:.2f} s after it ends" if m["recovered"] else "never (not recovered)"
+        progress(f"  dither: e_M {m['dither_eM_deg']:.3f} deg, back within {m['recovery_threshold_deg']:.3f} deg for"
+                 f" {m['recovery_hold_s']:g} s: {back}")
+    if "transient_bound" in m:
+        tb = m["transient_bound"]
+        progress(f"  Eq. 27: guaranteed |z1| <= {tb['bound_deg']:.3g} deg after transients; max |e| {tb['max_deg']:.3g} deg;"
+                 f" V3 {'VIOLATED' if tb['violated'] else 'within'} its envelope (max ratio {tb['v3_over_envelope_max']:.3g})")
     if json_path:
         Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
         progress(f"  wrote {json_path}")
@@ -77,15 +89,13 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
     return result
 
 
-def _init_worker(gen, build_dir):
-    from .runner import Simulator
+def _mc_task(gen: str, build_dir: str, args):
+    """One Monte Carlo run on a Dask worker (the worker keeps its Simulator)."""
+    from .campaign import _simulator
 
-    _WORKER["sim"] = Simulator(gen, build_dir)
-
-
-def _mc_task(args):
-    scen_name, controller, plant, seed = args
-    res, _ = run_one(_WORKER["sim"], scen_name, controller, plant, seed=seed)
+    scen_name, controller, plant, seed, cand = args
+    kw = {} if cand is None else {"design": cand.design, "pid_gains": cand.pid_gains}
+    res, _ = run_one(_simulator(gen, build_dir), scen_name, controller, plant, seed=seed, **kw)
     return scen_name, controller, res["metrics"]
 
 
@@ -101,27 +111,34 @@ def _flatten(d: dict, prefix: str = "") -> dict:
 
 
 def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=("arc",), plant_path=None,
-               seed: int = 1, workers: int = 2, json_path=None, progress=print) -> dict:
-    """Draw n true parameter sets from the plant's [montecarlo] ranges; run every scenario x controller."""
-    from multiprocessing import get_context
+               seed: int = 1, workers: int = 2, json_path=None, progress=print, candidates=None, scheduler=None) -> dict:
+    """Draw n true parameter sets from the plant's [montecarlo] ranges; run every scenario x controller.
 
-    from .runner import Simulator
+    ``candidates``: {controller: campaign.Candidate} designs to run instead of the generated ones."""
+    from tqdm import tqdm
 
-    gen, build_dir = Path(gen), Path(build_dir)
+    from .campaign import _client
+
+    gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)
-    si = Simulator(gen, build_dir).si
+    si = json.loads((gen / "manifest.json").read_text())["config"]
     base = load_plant_config(plant_path, si)
     rng = np.random.default_rng(seed)
     draws = [base.draw(rng) for _ in range(n)]
-    tasks = [(s, c, d, seed + i) for i, d in enumerate(draws) for s in scenarios for c in controllers]
+    cands = candidates or {}
+    tasks = [(s, c, d, seed + i, cands.get(c)) for i, d in enumerate(draws) for s in scenarios for c in controllers]
     results: dict[tuple, list] = {}
     t0 = time.perf_counter()
-    with get_context("fork").Pool(workers, initializer=_init_worker, initargs=(gen, build_dir)) as pool:
-        for k, (s, c, m) in enumerate(pool.imap_unordered(_mc_task, tasks), 1):
+    client, cluster = _client(scheduler, workers)
+    try:
+        futs = [client.submit(_mc_task, str(gen), str(build_dir), t, pure=False) for t in tasks]
+        for f in tqdm(futs, desc="montecarlo", unit="run", disable=None):  # in submission order: deterministic
+            s, c, m = f.result()
             results.setdefault((s, c), []).append(_flatten(m))
-            _progress_bar(k, len(tasks), time.perf_counter() - t0)
-    if sys.stderr.isatty():
-        sys.stderr.write("\n")
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
     summary = {"n": n, "seed": seed, "workers": workers, "wall_s": round(time.perf_counter() - t0, 2), "plant": base.source,
                "ranges": base.montecarlo, "percentiles": {}}
     for (s, c), rows in sorted(results.items()):
@@ -137,25 +154,3 @@ def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=(
         Path(json_path).write_text(json.dumps(summary, indent=1) + "\n")
         progress(f"wrote {json_path}")
     return summary
-
-
-_LAST_BAR = [0.0]
-
-
-def _progress_bar(done: int, total: int, elapsed: float) -> None:
-    """One updating line on a terminal; on a pipe, a line every 10 %."""
-    if sys.stderr.isatty():
-        if done < total and elapsed - _LAST_BAR[0] < 0.2:
-            return
-        _LAST_BAR[0] = elapsed
-        start, end = "\r", ""
-    else:
-        if done < total and done % max(1, total // 10):
-            return
-        start, end = "", "\n"
-    width = 30
-    frac = done / total
-    eta = elapsed / done * (total - done) if done else 0.0
-    bar = "#" * int(width * frac) + "." * (width - int(width * frac))
-    sys.stderr.write(f"{start}  [{bar}] {done}/{total} runs, {elapsed:.0f} s elapsed, ~{eta:.0f} s left " + end)
-    sys.stderr.flush()

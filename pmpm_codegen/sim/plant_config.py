@@ -40,6 +40,11 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "spool_time": number("s", positive),
         "temperature": number("K", positive),
         "unit_mass_scale": number("-", positive),
+        "dead_time": number("s", non_negative),
+        "hysteresis_force": number("N", non_negative),
+        "hysteresis_length": number("m", positive),
+        "supply_resistance": number("Pa s/kg", non_negative),
+        "supply_time": number("s", positive),
     },
     "valves": {
         "resolution": number("s", positive),
@@ -51,13 +56,32 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "angle_noise_deg": number("deg", non_negative),
         "pressure_resolution": number("Pa", non_negative),
         "pressure_noise": number("Pa", non_negative),
+        "angle_offset_deg": vector(2, "deg"),
+        "pressure_offset": vector(3, "Pa"),
         "yaw_measured": Field(_boolean, "-"),
         "seed": integer("-"),
     },
-    "montecarlo": {k: interval("-") for k in (
-        "inertia_scale", "joint_damping", "gravity_moment", "friction_coulomb", "friction_viscous", "force_scale",
-        "rubber_scale", "alpha_in", "alpha_out", "alpha_volume", "dead_volume", "area_scale", "unit_mass_scale")},
 }
+#: [montecarlo] keys: the [truth] keys drawn, then the [sensors] ones (SENSOR_DRAWN); a range takes the
+#: unit and check of its key, and a vector key is drawn per component from the one range
+MONTECARLO_KEYS = (
+    "inertia_scale", "joint_damping", "gravity_moment", "friction_coulomb", "friction_viscous", "force_scale",
+    "rubber_scale", "alpha_in", "alpha_out", "alpha_volume", "dead_volume", "area_scale", "unit_mass_scale",
+    "spool_time", "dead_time", "hysteresis_force", "hysteresis_length", "supply_resistance", "supply_time",
+    "angle_noise_deg", "pressure_noise", "angle_offset_deg", "pressure_offset")
+SENSOR_DRAWN = ("angle_noise_deg", "pressure_noise", "angle_offset_deg", "pressure_offset")
+
+
+def _range_of(f: Field) -> Field:
+    """A [lower, upper] range for the key of Field f: both bounds pass f's check."""
+    check = f.check
+    if check is None:
+        return interval(f.unit)
+    return interval(f.unit, lambda r: next((f"{what} bound {reason}" for what, v in zip(("lower", "upper"), r)
+                                             if (reason := check(v))), None))
+
+
+SCHEMA["montecarlo"] = {k: _range_of(SCHEMA["sensors" if k in SENSOR_DRAWN else "truth"][k]) for k in MONTECARLO_KEYS}
 
 
 @dataclass(frozen=True)
@@ -78,15 +102,20 @@ class PlantConfig:
     def with_truth(self, **changes) -> "PlantConfig":
         return replace(self, truth={**self.truth, **changes})
 
+    def with_sensors(self, **changes) -> "PlantConfig":
+        return replace(self, sensors={**self.sensors, **changes})
+
     def draw(self, rng: np.random.Generator) -> "PlantConfig":
-        """True parameters drawn uniformly from the [montecarlo] ranges (c_s per joint)."""
-        changes = {}
+        """True parameters and sensor noise/offsets drawn uniformly from the [montecarlo] ranges (a vector
+        such as c_s or the offsets per component); the sensor keys go to [sensors]."""
+        truth, sensors = {}, {}
         for key, (lo, hi) in self.montecarlo.items():
-            if key == "joint_damping":
-                changes[key] = [float(v) for v in rng.uniform(lo, hi, 3)]
+            target, current = (sensors, self.sensors[key]) if key in SENSOR_DRAWN else (truth, self.truth[key])
+            if isinstance(current, list):
+                target[key] = [float(v) for v in rng.uniform(lo, hi, len(current))]
             else:
-                changes[key] = float(rng.uniform(lo, hi))
-        return self.with_truth(**changes)
+                target[key] = float(rng.uniform(lo, hi))
+        return replace(self, truth={**self.truth, **truth}, sensors={**self.sensors, **sensors})
 
 
 def load_plant_config(path: str | Path | None = None, si: dict | None = None) -> PlantConfig:
@@ -105,4 +134,14 @@ def load_plant_config(path: str | Path | None = None, si: dict | None = None) ->
                 raise ConfigError(rng_key, f"outside the controller's bounds.joint_damping [{lo:g}, {hi:g}]")
         if out["valves"]["min_pulse"] >= si["control"]["sample_time"] / 2:
             raise ConfigError("valves.min_pulse", "must be below half the PWM period")
+        Ts = si["control"]["sample_time"]
+        for key, v in (("truth.dead_time", out["truth"]["dead_time"]),
+                       ("montecarlo.dead_time", out["montecarlo"]["dead_time"][1])):
+            if v >= Ts:
+                raise ConfigError(key, f"must be below the PWM period control.sample_time = {Ts:g} s")
+    dt = out["valves"]["dt_max"]
+    for key, v in (("truth.supply_time", out["truth"]["supply_time"]),
+                   ("montecarlo.supply_time", out["montecarlo"]["supply_time"][0])):
+        if v < dt:
+            raise ConfigError(key, f"must be at least valves.dt_max = {dt:g} s (the RK4 step of the supply state)")
     return PlantConfig(out["truth"], out["valves"], out["sensors"], out["montecarlo"], str(path))

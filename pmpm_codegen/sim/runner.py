@@ -36,9 +36,11 @@ class Log:
     status: np.ndarray  # (N,)
     beta_p: np.ndarray  # (N, 3 + n_q)
     beta_tau: np.ndarray  # (N, 9)
+    z: np.ndarray  # (N, n_q + 3): the controller's z2 and z3 (Eq. 9, 18), for V3 of Eq. 27
     switches: int
     wall_s: float
     sim_s: float
+    aborted: bool = False  # stopped early: the error passed abort_deg
 
 
 class Simulator:
@@ -49,7 +51,10 @@ class Simulator:
         self.plant_lib = self.ctrl_lib if precision == "double" else Library.open(gen_dir, build_dir, "double")
         self.si = self.ctrl_lib.manifest["config"]
 
-    def run(self, sc: Scenario, controller: str, plant: PlantConfig, seed: int | None = None, pid_gains=None) -> Log:
+    def run(self, sc: Scenario, controller: str, plant: PlantConfig, seed: int | None = None, pid_gains=None,
+            design=None, abort_deg: float | None = None) -> Log:
+        """Run one scenario; ``design``: a design vector for the ARC/DRC and the observer (default: the
+        generated one); ``abort_deg``: stop once the true error passes it (a run the tuner rejects)."""
         si = self.si
         nq = si["derived"]["n_q"]
         Ts = si["control"]["sample_time"]
@@ -58,20 +63,18 @@ class Simulator:
         self.ctrl_lib.lib.pmpm_ctrl_set_mode(ctrl.state, MODES[controller])
         if pid_gains is not None:
             self.ctrl_lib.lib.pmpm_ctrl_set_pid_gains(ctrl.state, self.ctrl_lib.ffi.new("pmpm_real[5]", list(pid_gains)))
+        if design is not None:
+            ctrl.set_design(design)
+        abort = np.inf if abort_deg is None else np.radians(abort_deg)
         sens = plant.sensors
         rng = np.random.default_rng(sens["seed"] if seed is None else seed)
         q_th = np.radians(sens["angle_resolution_deg"])
-        n_th = np.radians(sens["angle_noise_deg"])
-        q_p, n_p = sens["pressure_resolution"], sens["pressure_noise"]
+        q_p = sens["pressure_resolution"]
         yaw_measured = sens["yaw_measured"]
-
-        x = ffi.new("pmpm_real[]", 15)
+        x = ffi.new("pmpm_real[]", lib.PMPM_PLANT_NX)
         p0 = si["design"]["operating_point"]["pressure_gauge"]
         for i in range(3):
             x[6 + i] = p0[i]
-        level = ffi.new("pmpm_real[6]")
-        duty_applied = ffi.new("pmpm_real[6]")
-        d_p = ffi.new("pmpm_real[3]")
         params = ffi.new("pmpm_real[]", list(plant.params()))
         pwm = ffi.new("pmpm_pwm_t *")
         pwm.period = Ts
@@ -79,52 +82,101 @@ class Simulator:
         pwm.min_pulse = plant.valves["min_pulse"]
         pwm.dt_max = plant.valves["dt_max"]
 
+        # every sample's reference, sensor errors (offset + noise + dither) and disturbance, up front
         n_pre = int(round(PREROLL_S / Ts))
         n = int(round(sc.duration / Ts)) + 1
-        log = {k: [] for k in ("t", "theta", "yd", "y", "p", "duty", "status", "beta_p", "beta_tau")}
-        switches = 0
-        unpack = ffi.unpack
+        t_all = np.arange(-n_pre, n) * Ts
+        r0 = sc.reference(0.0)
+        ref = np.empty((n_pre + n, 4, nq))
+        ref[:n_pre] = r0 * np.array([[1.0], [0.0], [0.0], [0.0]])
+        many = np.asarray(sc.reference(t_all[n_pre:]))  # the trajectories take an array of times
+        ref[n_pre:] = np.moveaxis(many, 1, 0) if many.shape == (4, n, nq) else [sc.reference(t) for t in t_all[n_pre:]]
+        noise = rng.standard_normal((n_pre + n, 6))  # per sample: 3 angle, then 3 pressure draws
+        sensor = np.empty((n_pre + n, 6))
+        off_th = np.radians(list(sens["angle_offset_deg"]) + [0.0])  # roll, pitch offsets; yaw none
+        sensor[:, :3] = off_th + np.radians(sens["angle_noise_deg"]) * noise[:, :3]
+        sensor[n_pre:, :3] += [sc.dither(t) for t in t_all[n_pre:]]
+        sensor[:, 3:] = np.array(sens["pressure_offset"], float) + sens["pressure_noise"] * noise[:, 3:]
+        dist = np.zeros((n_pre + n, 3))
+        dist[n_pre:] = [sc.disturbance(t) for t in t_all[n_pre:]]
         t_wall = time.perf_counter()
-        for k in range(-n_pre, n):
-            t = k * Ts
-            tr = max(t, 0.0)
-            r = sc.reference(tr) if k >= 0 else sc.reference(0.0) * np.array([[1.0], [0.0], [0.0], [0.0]])
+        if self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run"):
+            logs, switches, aborted = self._run_c(ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured,
+                                                  abort)
+        else:
+            logs, switches, aborted = self._run_py(ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p,
+                                                   yaw_measured, abort)
+        logs["t"] = t_all[n_pre:][: len(logs["duty"])]
+        logs["yd"] = ref[n_pre:, 0, :][: len(logs["duty"])]
+        wall = time.perf_counter() - t_wall
+        arr = logs
+        xm = np.array([self.plant_lib.call("pmpm_kinematics", th)["x_m"] for th in arr["theta"][:: max(1, len(arr["t"]) // 400)]])
+        return Log(
+            t=arr["t"], theta=arr["theta"], yd=arr["yd"], y=arr["y"], p=arr["p"], x_m=xm, duty=arr["duty"],
+            status=arr["status"], beta_p=arr["beta_p"], beta_tau=arr["beta_tau"], z=arr["z"], switches=switches,
+            wall_s=wall, sim_s=sc.duration, aborted=aborted,
+        )
+
+    def _run_c(self, ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort):
+        """The loop in C (pmpm_sim_run): the same sequence as _run_py."""
+        ffi, lib = self.plant_lib.ffi, self.plant_lib.lib
+        nq = self.si["derived"]["n_q"]
+        m = len(ref) - n_pre
+        out = {"theta": np.zeros((m, 3)), "p": np.zeros((m, 3)), "y": np.zeros((m, 3)), "duty": np.zeros((m, 6)),
+               "status": np.zeros(m, np.uint32), "beta_p": np.zeros((m, 3 + nq)), "beta_tau": np.zeros((m, 9)),
+               "z": np.zeros((m, nq + 3))}
+        keep = [np.ascontiguousarray(ref.reshape(len(ref), -1)), np.ascontiguousarray(sensor), np.ascontiguousarray(dist)]
+        run = ffi.new("pmpm_sim_run_t *")
+        run.n, run.n_pre = len(ref), n_pre
+        run.ref, run.sensor, run.d_p = (ffi.from_buffer("pmpm_real[]", a) for a in keep)
+        run.q_theta, run.q_p, run.yaw_measured = q_th, q_p, int(bool(yaw_measured))
+        run.abort = abort if np.isfinite(abort) else 0.0
+        for k in ("theta", "p", "y", "duty", "beta_p", "beta_tau", "z"):
+            setattr(run, k, ffi.from_buffer("pmpm_real[]", out[k]))
+        run.status = ffi.from_buffer("uint32_t[]", out["status"])
+        if lib.pmpm_sim_run(ctrl.state, x, params, pwm, run) != 0:
+            raise RuntimeError("pmpm_sim_run refused the run description")
+        k = run.logged
+        logs = {name: a[:k] for name, a in out.items()}
+        logs["status"] = logs["status"].astype(int)
+        return logs, int(run.switches), bool(run.aborted)
+
+    def _run_py(self, ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort):
+        """The loop in Python (for a float controller on the double plant)."""
+        ffi, lib = self.plant_lib.ffi, self.plant_lib.lib
+        nq = self.si["derived"]["n_q"]
+        level = ffi.new("pmpm_real[6]")
+        duty_applied = ffi.new("pmpm_real[6]")
+        d_p = ffi.new("pmpm_real[3]")
+        log = {k: [] for k in ("theta", "y", "p", "duty", "status", "beta_p", "beta_tau", "z")}
+        switches, aborted = 0, False
+        unpack = ffi.unpack
+        for k in range(len(ref)):
+            r = ref[k]
             theta = np.array(unpack(x, 3))
             pres = np.array(unpack(x + 6, 3))
-            y = theta + rng.normal(0.0, n_th, 3)
-            if k >= 0:
-                y = y + sc.dither(t)
+            y = theta + sensor[k, :3]
             if q_th > 0:
                 y = np.round(y / q_th) * q_th
             if not yaw_measured:
                 y[2] = 0.0
-            pm = pres + rng.normal(0.0, n_p, 3)
+            pm = pres + sensor[k, 3:]
             if q_p > 0:
                 pm = np.round(pm / q_p) * q_p
             duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
-            if k >= 0:
-                log["t"].append(t)
-                log["theta"].append(theta)
-                log["yd"].append(r[0][:nq])
-                log["y"].append(y)
-                log["p"].append(pres)
-                log["duty"].append(duty)
-                log["status"].append(status)
-                log["beta_p"].append(ctrl.field("beta_p"))
-                log["beta_tau"].append(ctrl.field("beta_tau"))
-            dist = sc.disturbance(tr) if k >= 0 else np.zeros(3)
+            if k >= n_pre:
+                for name, v in (("theta", theta), ("y", y), ("p", pres), ("duty", duty), ("status", status),
+                                ("beta_p", ctrl.field("beta_p")), ("beta_tau", ctrl.field("beta_tau")),
+                                ("z", np.concatenate([ctrl.field("z2"), ctrl.field("z3")]))):
+                    log[name].append(v)
+                if np.max(np.abs(theta[:nq] - r[0])) > abort:
+                    aborted = True
+                    break
             for i in range(3):
-                d_p[i] = dist[i]
+                d_p[i] = dist[k, i]
             s = lib.pmpm_plant_period(x, level, duty_applied, d_p, params, pwm)
-            if k >= 0:
+            if k >= n_pre:
                 switches += s
             for i in range(6):
                 duty_applied[i] = duty[i]
-        wall = time.perf_counter() - t_wall
-        arr = {k: np.array(v) for k, v in log.items()}
-        xm = np.array([self.plant_lib.call("pmpm_kinematics", th)["x_m"] for th in arr["theta"][:: max(1, len(arr["t"]) // 400)]])
-        return Log(
-            t=arr["t"], theta=arr["theta"], yd=arr["yd"], y=arr["y"], p=arr["p"], x_m=xm, duty=arr["duty"],
-            status=arr["status"], beta_p=arr["beta_p"], beta_tau=arr["beta_tau"], switches=switches,
-            wall_s=wall, sim_s=sc.duration,
-        )
+        return {k: np.array(v) for k, v in log.items()}, switches, aborted

@@ -11,16 +11,14 @@ import math
 import numpy as np
 
 
-def smoothstep7(s: float) -> tuple[float, float, float, float]:
-    """35 s^4 - 84 s^5 + 70 s^6 - 20 s^7 on [0, 1] and its first three derivatives in s.
+def smoothstep7(s):
+    """35 s^4 - 84 s^5 + 70 s^6 - 20 s^7 on [0, 1] and its first three derivatives in s (s a number
+    or an array; held at 0 and 1 outside, where the formulas give exactly those values).
 
     Zero velocity, acceleration and jerk at both ends: the reference of Eq. 18 has a continuous third
     derivative, as tau_d's time derivative needs.
     """
-    if s <= 0.0:
-        return 0.0, 0.0, 0.0, 0.0
-    if s >= 1.0:
-        return 1.0, 0.0, 0.0, 0.0
+    s = np.clip(s, 0.0, 1.0)
     s2, s3 = s * s, s * s * s
     f = s3 * s * (35 - 84 * s + 70 * s2 - 20 * s3)
     f1 = 140 * s3 * (1 - s) ** 3
@@ -29,19 +27,20 @@ def smoothstep7(s: float) -> tuple[float, float, float, float]:
     return f, f1, f2, f3
 
 
-def smooth_step(t: float, start, goal, rise_time: float, t0: float = 0.0) -> np.ndarray:
-    """(4, n) array: y_d, y_d', y_d'', y_d''' of a smooth step from ``start`` to ``goal``."""
+def smooth_step(t, start, goal, rise_time: float, t0: float = 0.0) -> np.ndarray:
+    """(4, n) array: y_d, y_d', y_d'', y_d''' of a smooth step from ``start`` to ``goal``;
+    (4, N, n) for an array of N times."""
     start, goal = np.asarray(start, float), np.asarray(goal, float)
-    f, f1, f2, f3 = smoothstep7((t - t0) / rise_time)
+    f, f1, f2, f3 = smoothstep7((np.asarray(t, float)[..., None] - t0) / rise_time)
     d = goal - start
     return np.array([start + d * f, d * f1 / rise_time, d * f2 / rise_time**2, d * f3 / rise_time**3])
 
 
-def sinusoid(t: float, amplitude, period: float, phase=None) -> np.ndarray:
-    """(4, n): y_d = A sin(w t + phase) and three derivatives."""
+def sinusoid(t, amplitude, period: float, phase=None) -> np.ndarray:
+    """(4, n): y_d = A sin(w t + phase) and three derivatives; (4, N, n) for N times."""
     a = np.asarray(amplitude, float)
     ph = np.zeros_like(a) if phase is None else np.asarray(phase, float)
     w = 2 * math.pi / period
-    x = w * t + ph
+    x = w * np.asarray(t, float)[..., None] + ph
     s, c = np.sin(x), np.cos(x)
     return np.array([a * s, a * w * c, -a * w * w * s, -a * w**3 * c])

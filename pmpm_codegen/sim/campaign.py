@@ -1,0 +1,492 @@
+"""The fair design campaign: one optimiser, budget, plant set, constraints and cost for every law.
+
+`pmpm-codegen tune --controller arc|drc|pid` searches each law's design variables (``LAWS``) with
+CMA-ES (the ``cma`` package) in a normalised log box, the same way for every law:
+
+- **plant set** (``plant_set``): the controller's own nominal model without friction or noise, the
+  default plant of configs/plant.toml, Monte Carlo draws of its [montecarlo] ranges, and the
+  robustness stressors of ``STRESSORS`` applied alone to the default plant;
+- **hard constraints** on every plant: |e| < ``E_MAX_DEG`` on the step and the sine (true posture,
+  whole run), recovery from the transducer dither (the error back under
+  metrics.RECOVERY_DEG and held there for metrics.RECOVERY_HOLD_S), no rejected sample;
+- **cost**: the worst case over the plants of step + sine L2[e] (roll + pitch, deg). An infeasible
+  design costs ``INFEASIBLE`` + the number of plants it did not pass + its largest error / 10 (so
+  the optimiser still sees a slope), and its evaluation stops at the first violation.
+
+An evaluation is one design on the whole plant set. The designs of a CMA-ES generation are
+evaluated in parallel on a Dask cluster (a local one by default, any running one by ``--scheduler``);
+the sensor noise of every run is seeded by its plant, so the same seed gives the same result
+whatever the number of workers. `robustness` runs each law's tuned design on every stressor and
+the Monte Carlo draws (the robustness matrix of docs/results.md).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from .plant_config import PlantConfig
+
+E_MAX_DEG = 0.5
+INFEASIBLE = 100.0
+SINE_PERIOD = 20.0
+
+
+@dataclass(frozen=True)
+class Var:
+    name: str
+    lo: float
+    hi: float
+    unit: str
+
+
+#: the design variables of each law, searched in log space between lo and hi
+LAWS = {
+    "arc": (
+        Var("tracking_bandwidth", 5.0, 80.0, "rad/s"),
+        Var("task_bandwidth", 5.0, 120.0, "rad/s"),
+        Var("actuator_bandwidth", 10.0, 250.0, "rad/s"),
+        Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
+        Var("parameter_rate_ratio", 0.01, 1.0, "-"),
+        Var("lumped_rate_scale", 0.05, 20.0, "-"),
+        Var("eps2_scale", 1e-3, 1e2, "-"),
+        Var("eps3_scale", 1e-3, 1e2, "-"),
+        Var("pressure_filter", 0.05, 1.0, "-"),
+    ),
+    "drc": (
+        Var("tracking_bandwidth", 5.0, 80.0, "rad/s"),
+        Var("task_bandwidth", 5.0, 120.0, "rad/s"),
+        Var("actuator_bandwidth", 10.0, 250.0, "rad/s"),
+        Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
+        Var("eps2_scale", 1e-3, 1e2, "-"),
+        Var("eps3_scale", 1e-3, 1e2, "-"),
+        Var("pressure_filter", 0.05, 1.0, "-"),
+    ),
+    "pid": (
+        Var("kp", 10.0, 3000.0, "N m/rad"),
+        Var("ki", 10.0, 60000.0, "N m/(rad s)"),
+        Var("kd", 0.02, 30.0, "N m s/rad"),
+        Var("integral_limit", 0.002, 0.2, "rad s"),
+        Var("pressure_gain", 1e-6, 1e-3, "1/Pa"),
+        Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
+        Var("pressure_filter", 0.05, 1.0, "-"),
+    ),
+}
+
+#: robustness stressors, each applied alone to the default plant: (name, description, changes)
+STRESSORS = (
+    ("no_friction", "no muscle friction or hysteresis",
+     {"truth": {"friction_coulomb": 0.0, "friction_viscous": 0.0, "hysteresis_force": 0.0}}),
+    ("friction_x2.5", "muscle friction and hysteresis x 2.5",
+     {"truth_scale": {"friction_coulomb": 2.5, "friction_viscous": 2.5, "hysteresis_force": 2.5}}),
+    ("force_-15%", "pressure term of Eq. 2 15 % below the model", {"truth": {"force_scale": 0.85}}),
+    ("inertia_+60%", "platform inertia +60 %", {"truth": {"inertia_scale": 1.6}}),
+    ("p_noise_x5", "pressure noise x 5", {"sensors_scale": {"pressure_noise": 5.0}}),
+    ("angle_noise_x4", "angle noise x 4", {"sensors_scale": {"angle_noise_deg": 4.0}}),
+    ("slow_valves", "valve spool 3x slower", {"truth_scale": {"spool_time": 3.0}}),
+    ("dead_time", "valve dead time 2 ms", {"truth": {"dead_time": 2e-3}}),
+)
+
+
+def stressed(plant: PlantConfig, changes: dict) -> PlantConfig | None:
+    """The plant with one stressor applied; None when the plant has no such parameter."""
+    truth, sensors = dict(plant.truth), dict(plant.sensors)
+    for k, v in changes.get("truth", {}).items():
+        if k not in truth:
+            return None
+        truth[k] = v
+    for k, f in changes.get("truth_scale", {}).items():
+        truth[k] = truth[k] * f
+    for k, f in changes.get("sensors_scale", {}).items():
+        sensors[k] = sensors[k] * f
+    return replace(plant, truth=truth, sensors=sensors)
+
+
+def nominal_plant(plant: PlantConfig, si: dict) -> PlantConfig:
+    """The controller's own model in the simulator: nominal parameters, no friction, gravity, noise."""
+    lam_a, lam_b = si["nominal"]["lambda_a"], si["nominal"]["lambda_b"]
+    truth = dict(plant.truth)
+    truth.update(inertia_scale=1.0, joint_damping=list(si["platform"]["joint_damping"]), gravity_moment=0.0,
+                 friction_coulomb=0.0, friction_viscous=0.0, force_scale=1.0, rubber_scale=1.0, alpha_in=lam_b,
+                 alpha_out=lam_b, alpha_volume=lam_a, dead_volume=si["muscle"]["dead_volume"], area_scale=1.0,
+                 temperature=si["air"]["temperature"], unit_mass_scale=1.0)
+    for k in ("hysteresis_force", "supply_resistance", "dead_time"):
+        if k in truth:
+            truth[k] = 0.0
+    sensors = dict(plant.sensors)
+    for k in ("angle_noise_deg", "pressure_noise", "angle_offset_deg", "pressure_offset"):
+        if k in sensors:
+            sensors[k] = 0.0 if not isinstance(sensors[k], list) else [0.0] * len(sensors[k])
+    return replace(plant, truth=truth, sensors=sensors, source=plant.source + " [nominal model]")
+
+
+def plant_set(base: PlantConfig, si: dict, n_draws: int = 3, seed: int = 7, stressors=None) -> list[tuple[str, PlantConfig]]:
+    """The tuning plant set: nominal frictionless model, default plant, draws, stressors (names; None: all)."""
+    rng = np.random.default_rng(seed)
+    out = [("nominal_model", nominal_plant(base, si)), ("default", base)]
+    out += [(f"draw_{i}", base.draw(rng)) for i in range(n_draws)]
+    known = [n for n, _, _ in STRESSORS]
+    for s in stressors or ():
+        if s not in known:
+            raise ValueError(f"unknown stressor {s!r} (known: {', '.join(known)})")
+    for name, _, ch in STRESSORS:
+        if stressors is not None and name not in stressors:
+            continue
+        p = stressed(base, ch)
+        if p is not None:
+            out.append((name, p))
+    return out
+
+
+# --- designs ----------------------------------------------------------------------------------
+
+
+def decode(law: str, x) -> dict:
+    """Normalised x in [0, 1]^n -> design variables (log scale between lo and hi)."""
+    return {v.name: float(v.lo * (v.hi / v.lo) ** float(np.clip(xi, 0.0, 1.0))) for v, xi in zip(LAWS[law], x)}
+
+
+def encode(law: str, values: dict) -> np.ndarray:
+    return np.array([np.clip(math.log(values[v.name] / v.lo) / math.log(v.hi / v.lo), 0.0, 1.0) for v in LAWS[law]])
+
+
+def start_values(law: str, si: dict) -> dict:
+    """The shipped design of a law (the config's values) as the common kind of starting point."""
+    g, out = si["gains"], {}
+    if law == "pid":
+        out = {k: si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")}
+    else:
+        out = {k: g[k] for k in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth")}
+        out.update(eps2_scale=1.0, eps3_scale=1.0)
+        if law == "arc":
+            out.update(parameter_rate_ratio=g["parameter_rate_ratio"], lumped_rate_scale=1.0)
+    out["observer_bandwidth"] = si["observer"]["bandwidth"]
+    out["pressure_filter"] = si["observer"].get("pressure_filter", 1.0)
+    return out
+
+
+@dataclass
+class Candidate:
+    """What a worker needs to run one design: the controller mode, the ARC/DRC design dict, PID gains."""
+    law: str
+    values: dict
+    design: dict  # design.design_gains output (also for the PID: the observer gain)
+    pid_gains: list | None
+
+
+def candidate(law: str, values: dict, si: dict, model) -> Candidate:
+    from ..design import design_gains
+
+    ov = {k: v for k, v in values.items() if k not in ("kp", "ki", "kd", "integral_limit", "pressure_gain")}
+    des = design_gains(si, model, ov)
+    pid = [values[k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")] if law == "pid" else None
+    return Candidate(law, dict(values), des, pid)
+
+
+# --- evaluation (runs on the workers) ----------------------------------------------------------
+
+_SIMS: dict = {}
+
+
+def _simulator(gen: str, build_dir: str):
+    key = (gen, build_dir)
+    if key not in _SIMS:
+        from .runner import Simulator
+
+        _SIMS[key] = Simulator(gen, build_dir)
+    return _SIMS[key]
+
+
+def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine", "dither"), abort=True) -> dict:
+    """The three runs of one plant; stops at the first violated constraint when ``abort``."""
+    from .experiments import run_one
+
+    out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "runs": {}, "violations": []}
+    for s in scenarios:
+        lim = E_MAX_DEG if s != "dither" else 10.0
+        res, _ = run_one(sim, s, cand.law, plant, period=SINE_PERIOD, design=cand.design, pid_gains=cand.pid_gains,
+                         abort_deg=lim if abort else None)
+        m = res["metrics"]
+        nq = sim.si["derived"]["n_q"]
+        axes = ("roll", "pitch", "yaw")[:nq]
+        em = max(m[a]["eM_deg"] for a in axes)
+        row = {a: {k: m[a][k] for k in ("L2_deg", "eM_deg", "eF_deg")} for a in axes}
+        row["c_u"] = m["c_u"]
+        if "transient_bound" in m:
+            row["transient_bound"] = m["transient_bound"]
+        if s == "dither":
+            row["recovery_s"] = m["recovery_s"]
+        out["runs"][s] = row
+        bad = []
+        if s != "dither" and (em >= E_MAX_DEG or m["aborted"]):
+            bad.append(f"{s}: |e| {em:.3g} deg >= {E_MAX_DEG}")
+        if s == "dither" and not m["recovered"]:
+            bad.append("dither: not recovered")
+        if m["rejected_samples"]:
+            bad.append(f"{s}: {m['rejected_samples']} rejected samples")
+        if s != "dither":
+            out["cost"] += sum(m[a]["L2_deg"] for a in axes)
+            out["max_deg"] = max(out["max_deg"], em)
+        if bad:
+            out["ok"] = False
+            out["violations"] += bad
+            if abort:
+                break
+    return out
+
+
+def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True) -> dict:
+    """One design on the plant set: feasibility, cost, and the figures per plant."""
+    sim = _simulator(gen, build_dir)
+    per, passed = {}, 0
+    worst = 0.0
+    for name, plant in plants:
+        r = run_plant(sim, cand, plant, abort=abort)
+        per[name] = r
+        if not r["ok"]:
+            if abort:
+                break
+            continue
+        passed += 1
+        worst = max(worst, r["cost"])
+    feasible = passed == len(plants)
+    if feasible:
+        cost = worst
+    else:
+        worst_err = max((r["max_deg"] for r in per.values()), default=0.0)
+        cost = INFEASIBLE + (len(plants) - passed) + min(worst_err, 100.0) / 10.0
+    return {"cost": float(cost), "feasible": feasible, "passed": passed, "per_plant": per}
+
+
+# --- the campaign -------------------------------------------------------------------------------
+
+
+def _client(scheduler: str | None, workers: int):
+    from dask.distributed import Client, LocalCluster
+
+    if scheduler:
+        return Client(scheduler), None
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
+                           silence_logs=40)
+    return Client(cluster), cluster
+
+
+def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: str | None = None, workers: int = 2,
+         n_draws: int = 3, plant_path=None, json_path=None, write_config=None, config_path=None, stressors=None,
+         progress=print) -> dict:
+    import cma
+    from tqdm import tqdm
+
+    from ..design import _model_at
+    from ..pipeline import default_config_path
+    from .experiments import ensure_built
+    from .plant_config import load_plant_config
+
+    if law not in LAWS:
+        raise ValueError(f"--controller must be one of {', '.join(LAWS)}, got {law!r}")
+    gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
+    ensure_built(Path(gen), Path(build_dir), progress)
+    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    model = _model_at(si)
+    base = load_plant_config(plant_path, si)
+    plants = plant_set(base, si, n_draws, stressors=stressors)
+    x0 = encode(law, start_values(law, si))
+    es = cma.CMAEvolutionStrategy(x0.tolist(), 0.2, {"bounds": [0.0, 1.0], "seed": seed, "verbose": -9,
+                                                    "maxfevals": budget})
+    client, cluster = _client(scheduler, workers)
+    n_workers = len(client.scheduler_info()["workers"])
+    progress(f"tune {law}: CMA-ES over {len(LAWS[law])} variables, budget {budget} evaluations, {len(plants)} plants"
+             f" x (step, sine, dither), {n_workers} Dask workers")
+    t0 = time.perf_counter()
+    history, best = [], None
+    bar = tqdm(total=budget, desc=f"tune {law}", unit="eval", disable=None)
+    try:
+        first = True
+        while not es.stop() and len(history) < budget:
+            xs = es.ask()
+            if first:  # the shipped design is the first candidate of every law's campaign
+                xs[0], first = x0.copy(), False
+            xs = xs[: budget - len(history)]
+            cands = [candidate(law, decode(law, x), si, model) for x in xs]
+            futs = client.map(evaluate, [gen] * len(cands), [build_dir] * len(cands), cands, [plants] * len(cands),
+                              pure=False)
+            outs = client.gather(futs)
+            for x, c, o in zip(xs, cands, outs):
+                history.append({"values": c.values, "cost": o["cost"], "feasible": o["feasible"], "passed": o["passed"]})
+                if best is None or o["cost"] < best[1]["cost"]:
+                    best = (c, o)
+            bar.update(len(xs))
+            bar.set_postfix(best=f"{best[1]['cost']:.4g}", feasible=sum(h["feasible"] for h in history))
+            if len(xs) == es.popsize:
+                es.tell(xs, [o["cost"] for o in outs])
+    finally:
+        bar.close()
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    wall = time.perf_counter() - t0
+    c, o = best
+    # the best design once more on every plant without stopping early: the full per-plant record
+    full = evaluate(gen, build_dir, c, plants, abort=False)
+    result = summary(law, c, full, si, len(history), wall, n_workers, seed, budget, plants)
+    result["history"] = history
+    _report(result, progress)
+    if json_path:
+        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+        progress(f"wrote {json_path}")
+    if write_config:
+        write_design_config(config_path or default_config_path(), law, c, write_config)
+        progress(f"wrote {write_config} (the config with the tuned {law} design)")
+    return result
+
+
+def constraints_of(full: dict) -> dict:
+    per = full["per_plant"]
+    em = all(all(r[a]["eM_deg"] < E_MAX_DEG for a in r if a in ("roll", "pitch", "yaw"))
+             for p in per.values() for s, r in p["runs"].items() if s != "dither")
+    rec = all(p["runs"].get("dither", {}).get("recovery_s") is not None for p in per.values())
+    rej = all(not any("rejected" in v for v in p["violations"]) for p in per.values())
+    return {f"error_below_{E_MAX_DEG}_deg": bool(em), "dither_recovered": bool(rec), "no_rejected_sample": bool(rej)}
+
+
+def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed, budget, plants) -> dict:
+    from ..model.arc import design_vector
+
+    from .report import sources
+
+    return {
+        "controller": law,
+        "sources": sources(),
+        "evaluations": evaluations,
+        "budget": budget,
+        "seed": seed,
+        "wall_s": round(wall, 2),
+        "workers": workers,
+        "plants": [n for n, _ in plants],
+        "optimiser": "CMA-ES (cma), normalised log box, sigma0 0.2",
+        "best": {
+            "cost": full["cost"],
+            "feasible": full["feasible"],
+            "design": c.values,
+            "design_vector": design_vector(c.design, si["derived"]["n_q"]),
+            "pid_gains": c.pid_gains,
+            "transient_bound_deg": c.design["transient_bound"]["bound_deg"] if law != "pid" else None,
+        },
+        "constraints": constraints_of(full),
+        "per_plant": full["per_plant"],
+    }
+
+
+def _report(r: dict, progress) -> None:
+    b = r["best"]
+    progress(f"{r['controller']}: {r['evaluations']} evaluations in {r['wall_s']:.0f} s on {r['workers']} workers;"
+             f" best cost {b['cost']:.4f} ({'feasible' if b['feasible'] else 'INFEASIBLE'})")
+    progress("  design: " + ", ".join(f"{k} {v:.4g}" for k, v in b["design"].items()))
+    for k, v in r["constraints"].items():
+        progress(f"  constraint {k}: {'held' if v else 'VIOLATED'}")
+    for name, p in r["per_plant"].items():
+        st, si_ = p["runs"].get("step", {}), p["runs"].get("sine", {})
+        cells = []
+        for s, row in (("step", st), ("sine", si_)):
+            if row:
+                cells.append(f"{s} L2 {row['roll']['L2_deg']:.4f}/{row['pitch']['L2_deg']:.4f} e_M {max(row['roll']['eM_deg'], row['pitch']['eM_deg']):.3f}")
+        rec = p["runs"].get("dither", {}).get("recovery_s")
+        cells.append("dither " + (f"back in {rec:.2f} s" if rec is not None else "NOT recovered"))
+        progress(f"  {name:16s} " + "; ".join(cells) + ("" if p["ok"] else "   <- " + "; ".join(p["violations"])))
+
+
+def write_design_config(src, law: str, cand: Candidate, out) -> None:
+    """A copy of the config with the tuned design: [gains], [robust] eps and [observer] for the ARC/DRC,
+    [pid] (with its own observer bandwidth and pressure filter) for the PID. Lines are replaced in place,
+    so the comments and sources of the other keys stay."""
+    import re
+
+    v = cand.values
+    if law == "pid":
+        items = [("pid", k, v[k]) for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain", "observer_bandwidth",
+                                            "pressure_filter")]
+    else:
+        items = [("gains", k, v[k]) for k in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth") if k in v]
+        items += [("gains", k, v[k]) for k in ("parameter_rate_ratio", "lumped_rate_scale") if k in v]
+        items += [("robust", "eps2", cand.design["eps2"]), ("robust", "eps3", cand.design["eps3"]),
+                  ("observer", "bandwidth", v["observer_bandwidth"]), ("observer", "pressure_filter", v["pressure_filter"])]
+    text = Path(src).read_text()
+    for section, key, val in items:
+        lit = "[" + ", ".join(f"{x:.6g}" for x in val) + "]" if isinstance(val, list) else f"{val:.6g}"
+        head = re.search(rf"^\[{section}\]\s*$", text, re.M)
+        nxt = re.search(r"^\[", text[head.end():], re.M)
+        end = head.end() + (nxt.start() if nxt else len(text) - head.end())
+        body = text[head.end():end]
+        line = re.compile(rf"^{key}\s*=\s*(\[[^\]]*\]|[^#\n]*?)(\s*#.*)?$", re.M)
+        tag = f"  # tuned: pmpm-codegen tune --controller {law}"
+        if line.search(body):
+            body = line.sub(lambda m: f"{key} = {lit}" + (m.group(2) or tag), body, count=1)
+        else:
+            body = f"\n{key} = {lit}{tag}" + body
+        text = text[:head.end()] + body + text[end:]
+    Path(out).write_text(text)
+
+
+def robustness(gen, build_dir, designs: dict, plant_path=None, n_draws: int = 20, seed: int = 11, workers: int = 2,
+               scheduler=None, json_path=None, progress=print) -> dict:
+    """Each law's design on each stressor alone and on Monte Carlo draws: the robustness matrix."""
+    from tqdm import tqdm
+
+    from ..design import _model_at
+    from .experiments import ensure_built
+    from .plant_config import load_plant_config
+
+    gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
+    ensure_built(Path(gen), Path(build_dir), progress)
+    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    model = _model_at(si)
+    base = load_plant_config(plant_path, si)
+    cells = [("nominal_model", nominal_plant(base, si)), ("default", base)]
+    cells += [(n, p) for n, _, ch in STRESSORS if (p := stressed(base, ch)) is not None]
+    rng = np.random.default_rng(seed)
+    draws = [(f"mc_{i}", base.draw(rng)) for i in range(n_draws)]
+    cands = {law: candidate(law, vals, si, model) for law, vals in designs.items()}
+    jobs = [(law, name, p) for law in cands for name, p in cells + draws]
+    client, cluster = _client(scheduler, workers)
+    t0 = time.perf_counter()
+    try:
+        futs = [client.submit(evaluate, gen, build_dir, cands[law], [(name, p)], False, pure=False) for law, name, p in jobs]
+        outs = []
+        for f in tqdm(futs, desc="robustness", unit="plant", disable=None):
+            outs.append(f.result())
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    matrix: dict = {}
+    for (law, name, _), o in zip(jobs, outs):
+        matrix.setdefault(name, {})[law] = o["per_plant"][name]
+    from .report import sources
+
+    out = {"sources": sources(), "designs": designs, "stressors": {n: d for n, d, _ in STRESSORS}, "matrix": {k: v for k, v in matrix.items() if not k.startswith("mc_")},
+           "montecarlo": _mc_summary({k: v for k, v in matrix.items() if k.startswith("mc_")}, list(cands)),
+           "wall_s": round(time.perf_counter() - t0, 1), "n_draws": n_draws, "seed": seed}
+    if json_path:
+        Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+        progress(f"wrote {json_path}")
+    return out
+
+
+def _mc_summary(runs: dict, laws) -> dict:
+    out = {}
+    for law in laws:
+        rows = [r[law] for r in runs.values()]
+        d = {"feasible": sum(r["ok"] for r in rows), "n": len(rows)}
+        for s in ("step", "sine"):
+            for ax in ("roll", "pitch"):
+                for k in ("L2_deg", "eM_deg", "eF_deg"):
+                    v = [r["runs"][s][ax][k] for r in rows if s in r["runs"]]
+                    if v:
+                        d[f"{s}.{ax}.{k}"] = {f"p{q}": float(np.percentile(v, q)) for q in (50, 95)}
+        out[law] = d
+    return out

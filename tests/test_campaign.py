@@ -1,0 +1,162 @@
+"""The fair design campaign (pmpm_codegen/sim/campaign.py) and the Eq. 27 check of the simulator.
+
+- The runtime design vector: the C controller refuses a bad one and keeps the old; a design given at
+  runtime gives exactly the duties of the generated default when it equals it, other duties when not.
+- Eq. 27: the envelope solves V' = -lambda_v V + eps_v (finite differences, 1e-6), and the check
+  flags a V3 that leaves it (a synthetic log) and passes one that stays inside.
+- The plant set: each stressor changes only what it names; the nominal model has no friction or noise.
+- A small campaign per law through the CLI (Dask, CMA-ES): same seed, same result with 1 or 2 workers;
+  the JSON has the keys the issue asks for.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from pmpm_codegen.design import transient_bound, v3_envelope
+from pmpm_codegen.model.arc import design_vector
+from pmpm_codegen.sim import campaign
+from pmpm_codegen.sim.metrics import recovery, transient_check
+from pmpm_codegen.sim.plant_config import load_plant_config
+from pmpm_codegen.sim.runner import Log
+
+
+def test_set_design_refuses_bad_vectors_and_keeps_the_old(lib, si):
+    ctrl = lib.controller()
+    good = np.array(design_vector(si["design"], si["derived"]["n_q"]))
+    for bad in (np.full_like(good, np.nan), -good, np.zeros_like(good)):
+        with pytest.raises(ValueError):
+            ctrl.set_design(bad)
+        assert np.array_equal(ctrl.field("design"), good)
+    with pytest.raises(ValueError):  # a pressure filter above 1
+        ctrl.set_design(np.concatenate([good[:-1], [1.5]]))
+    scaled = np.concatenate([good[:-1] * 1.5, [0.5]])
+    ctrl.set_design(scaled)
+    assert np.allclose(ctrl.field("design"), scaled)
+
+
+def test_runtime_design_equals_generated_and_changes_the_law(lib, si):
+    nq = si["derived"]["n_q"]
+    good = design_vector(si["design"], nq)
+    p0 = si["design"]["operating_point"]["pressure_gauge"]
+    refs = [np.full(nq, 0.01), np.full(nq, 0.02), np.zeros(nq), np.zeros(nq)]
+    a, b, c = lib.controller(), lib.controller(), lib.controller()
+    b.set_design(good)
+    c.set_design(np.concatenate([np.array(good[:-1]) * 2.0, good[-1:]]))
+    for k in range(20):
+        th = np.array([0.001 * k, -0.001 * k, 0.0])
+        da, _ = a.step(th, p0, *refs)
+        db, _ = b.step(th, p0, *refs)
+        dc, _ = c.step(th, p0, *refs)
+        assert np.array_equal(da, db)
+    assert np.max(np.abs(dc - da)) > 1e-3
+
+
+def test_eq27_envelope_solves_its_ode():
+    tb = transient_bound([20.0, 20.0], [40.0, 40.0], [70.0] * 3, [0.1, 0.1], [1.0, 1.0, 5.0])
+    assert tb["lambda_v"] == 80.0 and tb["eps_v"] == pytest.approx(7.2)
+    t, h = np.linspace(0.0, 0.2, 41), 1e-6
+    v = v3_envelope(t, 3.0, tb)
+    dv = (v3_envelope(t + h, 3.0, tb) - v3_envelope(t - h, 3.0, tb)) / (2 * h)
+    assert np.max(np.abs(dv - (-tb["lambda_v"] * v + tb["eps_v"]))) < 1e-6 * np.max(np.abs(dv))
+    assert v[0] == pytest.approx(3.0) and v3_envelope(100.0, 3.0, tb) == pytest.approx(tb["V3_inf"])
+    # |z1| bound: |z2| <= sqrt(2 V3_inf), divided by the slowest K_c
+    assert tb["bound_deg"] == pytest.approx(np.degrees(np.sqrt(2 * 7.2 / 80.0) / 20.0))
+
+
+def _log(z, t):
+    n = len(t)
+    return Log(t=t, theta=np.zeros((n, 3)), yd=np.zeros((n, 2)), y=np.zeros((n, 3)), p=np.zeros((n, 3)),
+               x_m=np.zeros((2, 3)), duty=np.zeros((n, 6)), status=np.zeros(n, int), beta_p=np.zeros((n, 5)),
+               beta_tau=np.zeros((n, 9)), z=z, switches=0, wall_s=0.0, sim_s=float(t[-1]))
+
+
+def test_eq27_check_flags_a_violation_and_passes_a_decay():
+    tb = transient_bound([20.0, 20.0], [40.0, 40.0], [70.0] * 3, [1e-3, 1e-3], [1e-3] * 3)
+    t = np.arange(0, 1.0, 0.005)
+    decay = np.exp(-50.0 * t)[:, None] * np.ones(5)  # V3 decays at 100 1/s > lambda_v = 80: inside
+    assert not transient_check(_log(decay, t), tb)["violated"]
+    bump = decay.copy()
+    bump[100] += 0.5  # a kick well above the envelope half way
+    r = transient_check(_log(bump, t), tb)
+    assert r["violated"] and r["v3_over_envelope_max"] > 10
+
+
+def test_recovery_needs_the_hold_window():
+    t = np.arange(0, 5.0, 0.005)
+    e = np.where((t > 1.0) & (t < 1.5), 0.05, 0.5)[:, None]  # under the threshold only 0.5 s
+    assert recovery(t, e, 0.5, threshold=0.1, hold=1.0) is None
+    e2 = np.where(t > 2.0, 0.05, 0.5)[:, None]
+    assert recovery(t, e2, 0.5, threshold=0.1, hold=1.0) == pytest.approx(1.5, abs=0.006)
+
+
+def test_plant_set_and_stressors(si):
+    base = load_plant_config(si=si)
+    names = dict(campaign.plant_set(base, si, n_draws=2))
+    assert {"nominal_model", "default", "draw_0", "draw_1", "no_friction", "force_-15%"} <= set(names)
+    nom = names["nominal_model"]
+    assert nom.truth["friction_coulomb"] == 0 and nom.truth["friction_viscous"] == 0
+    assert nom.sensors["angle_noise_deg"] == 0 and nom.sensors["pressure_noise"] == 0
+    assert nom.truth["force_scale"] == 1.0 and nom.truth["gravity_moment"] == 0.0
+    for name, _, ch in campaign.STRESSORS:
+        p = campaign.stressed(base, ch)
+        if p is None:
+            continue
+        changed = {k for k in base.truth if p.truth[k] != base.truth[k]} | {k for k in base.sensors if p.sensors[k] != base.sensors[k]}
+        named = set(ch.get("truth", {})) | set(ch.get("truth_scale", {})) | set(ch.get("sensors_scale", {}))
+        assert changed == named, name
+
+
+def test_encode_decode_round_trip(si):
+    for law in campaign.LAWS:
+        v = campaign.start_values(law, si)
+        back = campaign.decode(law, campaign.encode(law, v))
+        for var in campaign.LAWS[law]:
+            assert back[var.name] == pytest.approx(min(max(v[var.name], var.lo), var.hi), rel=1e-12)
+
+
+@pytest.mark.parametrize("law", ["arc", "pid"])
+def test_small_campaign_is_deterministic_across_workers(build_dir, si, tmp_path, law):
+    """The same seed gives the same campaign whatever the number of Dask workers (a CI-sized budget)."""
+    from pmpm_codegen.cli import main
+    from tests.conftest import GENERATED
+
+    outs = []
+    for w in (1, 2):
+        js = tmp_path / f"{law}_{w}.json"
+        rc = main(["tune", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--controller", law, "--budget", "3",
+                   "--draws", "0", "--stressors", "no_friction", "--workers", str(w), "--seed", "5", "--json", str(js)])
+        assert rc == 0
+        outs.append(json.loads(js.read_text()))
+    a, b = outs
+    assert {"controller", "evaluations", "wall_s", "workers", "best", "constraints", "per_plant"} <= set(a)
+    assert {"cost", "design"} <= set(a["best"])
+    assert a["workers"] == 1 and b["workers"] == 2 and a["evaluations"] == 3
+    assert a["best"]["cost"] == b["best"]["cost"] and a["best"]["design"] == b["best"]["design"]
+    assert [h["cost"] for h in a["history"]] == [h["cost"] for h in b["history"]]
+    assert set(a["per_plant"]) == {"nominal_model", "default", "no_friction"}
+    # the shipped design is evaluated first, the same way for every law
+    assert a["history"][0]["values"] == pytest.approx(campaign.start_values(law, si))
+
+
+def test_robustness_matrix_command(build_dir, tmp_path):
+    """`robustness` runs a tuned design (here: a 2-evaluation campaign's) on every stressor and draws."""
+    from pmpm_codegen.cli import main
+    from tests.conftest import GENERATED
+
+    tj, rj = tmp_path / "tune.json", tmp_path / "rob.json"
+    args = ["--gen", str(GENERATED), "--build-dir", str(build_dir)]
+    assert main(["tune", *args, "--controller", "pid", "--budget", "2", "--draws", "0", "--stressors", "none",
+                 "--json", str(tj)]) == 0
+    assert main(["robustness", *args, "--design", f"pid={tj}", "--draws", "1", "--json", str(rj)]) == 0
+    r = json.loads(rj.read_text())
+    names = {"nominal_model", "default"} | {n for n, _, ch in campaign.STRESSORS}
+    assert set(r["matrix"]) <= names and {"nominal_model", "default", "no_friction"} <= set(r["matrix"])
+    for row in r["matrix"].values():
+        assert {"step", "sine", "dither"} == set(row["pid"]["runs"])
+    assert r["montecarlo"]["pid"]["n"] == 1
+    # a bad --design names the option and exits 2
+    assert main(["robustness", *args, "--design", "xyz=nothing.json"]) == 2
