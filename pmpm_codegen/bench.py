@@ -225,9 +225,10 @@ def casadi_ad_counts(si: dict) -> dict:
         g = Graph()
         th, x2, bp = vec("theta", 3), vec("theta_dot", 3), vec("beta_p", 3 + nq)
         refs = [vec("yd", nq), vec("yd_dot", nq), vec("yd_ddot", nq), vec("yd_dddot", nq)]
+        dv = vec("design", arc.design_size(nq))
         kin = kinematics.kinematics(g, th, s)
-        law = arc.task_law(g, kin, plat.inertia_p(g, kin, s), x2, bp, refs, s)
-        return g, [th, x2, bp] + refs, [law.tau_d]
+        law = arc.task_law(g, kin, plat.inertia_p(g, kin, s), x2, bp, refs, s, arc.design_inputs(dv, nq))
+        return g, [th, x2, bp] + refs + [dv], [law.tau_d]
 
     def primal_xm(s):
         g = Graph()
@@ -242,7 +243,8 @@ def casadi_ad_counts(si: dict) -> dict:
 
     out = {}
     tau_spec = Exported("tau_primal", "", (Port("theta", 3), Port("theta_dot", 3), Port("beta_p", 3 + nq))
-                        + tuple(Port(n, nq) for n in ("yd", "yd_dot", "yd_ddot", "yd_dddot")), (Port("tau_d", 3),), primal_tau)
+                        + tuple(Port(n, nq) for n in ("yd", "yd_dot", "yd_ddot", "yd_dddot"))
+                        + (Port("design", arc.design_size(nq)),), (Port("tau_d", 3),), primal_tau)
     f = codegen.build_function(tau_spec, si).function
     a = [f.sx_in(i) for i in range(f.n_in())]
     tau = f(*a)
@@ -288,7 +290,41 @@ def sim_speed(gen: Path, build_dir: Path) -> dict:
     plant = load_plant_config(si=sim.si)
     sc = scenario("sine", period=10.0)  # 20 s of simulated time
     walls = [sim.run(sc, "arc", plant).wall_s for _ in range(3)]
-    return {"sim_s": sc.duration, "wall_s": round(min(walls), 3), "realtime_factor": round(sc.duration / min(walls), 1)}
+    # the same runs with the loop in Python (what a float controller uses): the C loop's gain
+    lib = sim.plant_lib.lib
+    sim.plant_lib.lib = _Without(lib, "pmpm_sim_run")
+    try:
+        py = [sim.run(sc, "arc", plant).wall_s for _ in range(3)]
+    finally:
+        sim.plant_lib.lib = lib
+    return {"sim_s": sc.duration, "wall_s": round(min(walls), 3), "realtime_factor": round(sc.duration / min(walls), 1),
+            "python_loop_wall_s": round(min(py), 3), "c_loop_speedup": round(min(py) / min(walls), 2)}
+
+
+class _Without:
+    """A library proxy that hides one symbol (to time the fallback path)."""
+
+    def __init__(self, lib, name):
+        self._lib, self._name = lib, name
+
+    def __getattr__(self, k):
+        if k == self._name:
+            raise AttributeError(k)
+        return getattr(self._lib, k)
+
+
+def campaign_scaling(gen: Path, build_dir: Path, budget: int = 20) -> dict:
+    """Wall time of the same small `tune` campaign (same seed, same result) on 1 and on 2 Dask workers."""
+    from .sim.campaign import tune
+
+    out = {}
+    for w in (1, 2):
+        r = tune(gen, build_dir, "arc", budget=budget, seed=3, workers=w, n_draws=1, progress=lambda m: None)
+        out[f"workers_{w}"] = {"wall_s": r["wall_s"], "best_cost": r["best"]["cost"]}
+    out["speedup_2_over_1"] = round(out["workers_1"]["wall_s"] / out["workers_2"]["wall_s"], 2)
+    out["same_result"] = out["workers_1"]["best_cost"] == out["workers_2"]["best_cost"]
+    out["evaluations"] = budget
+    return out
 
 
 def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None, markdown=None, firmware=True,
@@ -311,6 +347,8 @@ def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None
     stages = generation_stages()
     progress("bench: simulator ...")
     sim = sim_speed(gen, build_dir)
+    progress("bench: campaign on 1 and 2 Dask workers ...")
+    scaling = campaign_scaling(gen, build_dir)
     fw = None
     if firmware:
         from . import firmware as fwmod
@@ -333,6 +371,7 @@ def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None
         "generation_stages_s": stages,
         "sim_realtime_factor": sim["realtime_factor"],
         "sim": sim,
+        "campaign_scaling": scaling,
         "firmware": fw,
     }
     _print(result, progress)
@@ -352,7 +391,10 @@ def _print(r: dict, say) -> None:
     for prec, v in r["c_loop_ns"].items():
         say(f"C loop ({prec}): pmpm_ctrl_step {v['ctrl_step_ns']:.0f} ns, bare observer+law {v['bare_law_ns']:.0f} ns, ratio {v['ratio']:.2f}")
     say(f"generate: {r['generate_s']:.2f} s; simulator: {r['sim']['sim_s']:g} s in {r['sim']['wall_s']:.2f} s"
-        f" ({r['sim_realtime_factor']:.0f}x real time)")
+        f" ({r['sim_realtime_factor']:.0f}x real time; the C loop {r['sim']['c_loop_speedup']:g}x the Python loop)")
+    cs = r["campaign_scaling"]
+    say(f"campaign ({cs['evaluations']} evaluations): 1 worker {cs['workers_1']['wall_s']:.1f} s, 2 workers"
+        f" {cs['workers_2']['wall_s']:.1f} s: {cs['speedup_2_over_1']:g}x, same result: {cs['same_result']}")
     if r["firmware"]:
         f = r["firmware"]
         ips = f["instructions_per_step"]
@@ -395,7 +437,17 @@ def render_markdown(r: dict) -> str:
         L.append(f"| {k} | {v} |")
     L += ["", f"`generate` in all: {r['generate_s']:.2f} s (aim: under 10 s on this 2-core machine).", "",
           "## Simulator\n", f"20 s of simulated time (sine, ARC, the full plant with PWM) in {r['sim']['wall_s']:.2f} s of wall"
-          f" time: {r['sim_realtime_factor']:g}x real time (best of 3).", ""]
+          f" time: {r['sim_realtime_factor']:g}x real time (best of 3), the loop in generated C (`pmpm_sim_run`);"
+          f" the same runs with the loop in Python: {r['sim']['python_loop_wall_s']:.2f} s"
+          f" ({r['sim']['c_loop_speedup']:g}x slower).", ""]
+    cs = r["campaign_scaling"]
+    L += ["## Design campaign on Dask\n",
+          f"`tune --controller arc --budget {cs['evaluations']} --draws 1 --seed 3` (each evaluation: one design on the"
+          " 11-plant set x step, sine, dither) on a local Dask cluster of 1 and of 2 workers:\n",
+          "| workers | wall (s) | best cost |", "|---|---|---|",
+          f"| 1 | {cs['workers_1']['wall_s']:.1f} | {cs['workers_1']['best_cost']:.5f} |",
+          f"| 2 | {cs['workers_2']['wall_s']:.1f} | {cs['workers_2']['best_cost']:.5f} |", "",
+          f"2 workers: {cs['speedup_2_over_1']:g}x one (aim >= 1.8x); the same result: {cs['same_result']}.", ""]
     if r["firmware"]:
         f = r["firmware"]
         ips = f["instructions_per_step"]

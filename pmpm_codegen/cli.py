@@ -100,7 +100,7 @@ def cmd_tune(a) -> int:
     stressors = None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
     try:
         r = tune(a.gen, a.build_dir, a.controller, a.budget, a.seed, a.scheduler, a.workers, a.draws, a.plant, a.json,
-                 a.write_config, a.config, stressors, progress=_say)
+                 a.write_config, a.config, stressors, a.max_cu, progress=_say)
     except ValueError as e:
         raise ConfigError("--stressors", str(e)) from None
     return 0 if r["best"]["feasible"] or not a.require_feasible else 1
@@ -117,8 +117,9 @@ def cmd_robustness(a) -> int:
         if law not in LAWS or not path:
             raise ConfigError("--design", f"expected LAW=TUNE.json with LAW in {', '.join(LAWS)}, got {item!r}")
         try:
-            designs[law] = json.loads(Path(path).read_text())["best"]["design"]
-        except (OSError, ValueError, KeyError) as e:
+            designs[law] = json.loads(Path(path).read_text())
+            designs[law]["best"]["design_fields"]
+        except (OSError, ValueError, KeyError, TypeError) as e:
             raise ConfigError("--design", f"{path}: not a `tune --json` result ({e})") from None
     robustness(a.gen, a.build_dir, designs, a.plant, a.draws, a.seed, a.workers, a.scheduler, a.json, progress=_say)
     return 0
@@ -223,6 +224,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
     p.add_argument("--json", default=None, help="write the campaign result as JSON")
     p.add_argument("--write-config", default=None, help="write a copy of the config with the tuned design")
+    p.add_argument("--max-cu", type=float, default=None, help="also require c[u] <= this on every step and sine (duty chatter)")
     p.add_argument("--require-feasible", action="store_true", help="exit 1 when no design met every constraint")
     p.set_defaults(fn=cmd_tune)
 

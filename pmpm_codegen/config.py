@@ -23,6 +23,7 @@ from typing import Any, Callable
 
 CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
+ACCELERATIONS = ("observer", "model")
 
 
 class ConfigError(Exception):
@@ -220,6 +221,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "sample_time": number("s", between(0.0, 1.0)),
         "channels": choice(CHANNELS),
         "arc_variant": choice(ARC_VARIANTS, optional=True),
+        "acceleration": choice(ACCELERATIONS, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),

@@ -6,14 +6,17 @@ whose I_p is not positive definite, or whose pretension cannot be held within th
 
 `design_gains` places the poles of the quasi-stationary loops of Sec. 3.4 (c):
   z1 <- z2:  z1' = -K_c z1 + z2                       pole at -w_c           (K_c = w_c)
-  z2 loop:   s^2 + (K2 + k_s2) s + Gamma_dpn / I^2    double pole at -w_2    (K2 + k_s2 = 2 w_2, Gamma_dpn = I^2 w_2^2)
-  z3 loop:   s^2 + (K3 + k_s3) s + Gamma_dtaun        double pole at -w_3    (K3 + k_s3 = 2 w_3, Gamma_dtaun = w_3^2)
-where k_s2, k_s3 are the gains of the smooth robust terms at rest.
-The physical parameters (c_s, lambda_a, lambda_b) adapt ``parameter_rate_ratio`` times slower: their
-loop gain Gamma phi^2 / I^2 equals (ratio w)^2 at the reference regressor magnitude (speed
-``reference_speed`` for c_s, flow ``reference_flow`` for lambda_b, the same speed for lambda_a).
-The robust terms' eps follow from ``robust.gain_ratio`` r: at rest k_s = r K, so K2 = 2 w_2/(1 + r)
-and K3 = 2 w_3/(1 + r) (Sec. 3.4 (b)); away from rest the robust gain grows with the regressors. Explicit gains in the config override the design.
+  z2 loop:   s^2 + (K2 + k_s2) s + Gamma_dpn / I^2    K2 = 2 w_2, Gamma_dpn = s_l I^2 w_2^2
+  z3 loop:   s^2 + (K3 + k_s3) s + Gamma_dtaun        K3 = 2 w_3, Gamma_dtaun = s_l w_3^2
+where k_s2, k_s3 are the gains of the smooth robust terms at rest, h^2 / (4 eps) with h from the
+declared bounds (so a wider bound is a stronger robust term at the same eps), and s_l is
+``lumped_rate_scale`` (1: a double pole when k_s = 0). The physical parameters (c_s, lambda_a,
+lambda_b) adapt ``parameter_rate_ratio`` times slower: their loop gain Gamma phi^2 / I^2 equals
+(ratio w)^2 at the reference regressor magnitude (speed ``reference_speed`` for c_s, flow
+``reference_flow`` for lambda_b, the same speed for lambda_a). Without explicit eps2/eps3 (legacy
+configs) eps follows from ``robust.gain_ratio`` r: k_s = r K at rest, K = 2 w / (1 + r). Explicit
+gains in the config override the design; ``overrides`` are the tuner's design variables.
+`transient_bound` is Eq. 27 for the design, `needed_for_bound` what a useful bound would cost.
 """
 
 from __future__ import annotations
@@ -29,7 +32,7 @@ from .model import actuator, kinematics, observer, platform
 from .model.graph import Graph, numpy_function, vec
 
 
-def _model_at(si: dict):
+def model_at(si: dict):
     """A numpy function theta(3, N) -> kinematics, I_p, T, and the muscle blocks at p = 0."""
     g = Graph()
     th = vec("th", 3)
@@ -88,7 +91,7 @@ def equilibrium_forces(si: dict, m: dict, theta: np.ndarray) -> np.ndarray:
 def check_workspace(cfg: Config) -> dict:
     """Refuse a config the controller cannot work with; return figures for the manifest."""
     si = cfg.si
-    evaluate = _model_at(si)
+    evaluate = model_at(si)
     theta = workspace_grid(si)
     m = evaluate(theta)
     lo, hi = si["muscle"]["contraction_range"]

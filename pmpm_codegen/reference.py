@@ -83,6 +83,7 @@ class Reference:
         self.nbp = 3 + self.n_q
         self.channels = c["channels"]
         self.variant = c.get("arc_variant", "paper")
+        self.acceleration = c.get("acceleration", "observer")
         self.pretension = float(c["pretension"])
         self.smooth = float(c["smooth_abs"])
         self.Ts = float(c["sample_time"])
@@ -560,6 +561,14 @@ class Reference:
         td = self.tau_d(x1, x2, bp, yd, yd_dot, yd_ddot, yd_dddot, design)
         adapt = float(np.asarray(adapt).ravel()[0])
         rp = self.proj(bp, adapt * self.gamma_p * td["sigma2"], self.beta_p_min, self.beta_p_max)
+        if self.acceleration == "model":  # Eq. 1 from the measured pressures and the estimates
+            kin = self.kinematics(x1)
+            F = self.muscle_force(kin["x_m"], p)["F_m"]
+            G = kin["G"]
+            d_pn = np.zeros(3)
+            d_pn[:nq] = bp[3:]
+            torque = kin["J_p"].T @ F - G.T @ (bp[:3] * (G @ x2)) - d_pn - self.tau_r(x1)
+            x2d = np.linalg.solve(self.inertia(x1), torque)
         tau_dot_dc = td["dtau_dt"] + td["dtau_dx1"] @ x2 + td["dtau_dx2"] @ x2d + td["dtau_dbeta"] @ rp  # Eq. 18
         # step 2
         act = self.actuator(x1, x2, p, q_prev, bt)

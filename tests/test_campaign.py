@@ -160,3 +160,24 @@ def test_robustness_matrix_command(build_dir, tmp_path):
     assert r["montecarlo"]["pid"]["n"] == 1
     # a bad --design names the option and exits 2
     assert main(["robustness", *args, "--design", "xyz=nothing.json"]) == 2
+
+
+@pytest.mark.parametrize("law", ["arc", "pid"])
+def test_write_config_round_trip(si, tmp_path, law):
+    """--write-config: the written config loads, and its design is the one written (to 6 digits)."""
+    from pmpm_codegen.config import load_config
+    from pmpm_codegen.design import model_at
+    from pmpm_codegen.pipeline import default_config_path
+
+    values = {k: v * 0.7 if k != "pressure_filter" else 0.5 for k, v in campaign.start_values(law, si).items()}
+    cand = campaign.candidate(law, values, si, model_at(si))
+    out = tmp_path / "tuned.toml"
+    campaign.write_design_config(default_config_path(), law, cand, out)
+    back = load_config(out).si
+    got = campaign.start_values(law, back)
+    for k in values:
+        if k in ("eps2_scale", "eps3_scale"):
+            continue  # written as the absolute eps
+        assert got[k] == pytest.approx(values[k], rel=1e-5), k
+    if law == "arc":
+        assert back["robust"]["eps2"] == pytest.approx(cand.design["eps2"], rel=1e-5)

@@ -30,6 +30,13 @@ def test_committed_results_match_the_committed_config_and_plant(path):
         assert rec[k] == now[k], f"{path.relative_to(DOCS.parent)}: {k} differs: produced from another config or plant; rerun it"
 
 
+def test_results_come_from_the_committed_generated_code():
+    """docs/results.json names the config sha256 of generated/manifest.json (the code that ran)."""
+    manifest = json.loads((DOCS.parent / "generated" / "manifest.json").read_text())
+    rec = json.loads((DOCS / "results.json").read_text())["sources"]
+    assert rec.get("generated_config_sha256") == manifest["config_sha256"]
+
+
 def test_the_campaign_results_exist_for_every_law():
     names = {p.name for p in RESULTS}
     assert {"tune_arc.json", "tune_pid.json", "tune_drc.json", "robustness.json"} <= names

@@ -177,9 +177,11 @@ def _arc_step(si):
     Ip = platform.inertia_p(g, kin, si)
     law = arc.task_law(g, kin, Ip, x2, bp, ref, si, des)
     rate_p, next_p = arc.adaptation(g, "bp", bp, law.sigma2, des["gamma_p"], lo_p, hi_p, Ts, on[0])
-    taudc = arc.tau_dot_dc(g, law, th, x2, x2d, bp, rate_p, ref)
     Jpd = kinematics.jacobian_rate(g, kin, x2)
     act = actuator.actuator_dynamics(g, kin, Jpd, x2, p, qprev, si)
+    # x2' in tau_dc': the observer's estimate (the paper), or Eq. 1 from the pressures (control.acceleration)
+    acc = arc.model_acceleration(g, kin, Ip, act, x2, bp, si) if si["control"].get("acceleration") == "model" else x2d
+    taudc = arc.tau_dot_dc(g, law, th, x2, acc, bp, rate_p, ref)
     mlaw = arc.muscle_law(g, act, law, taudc, bt, si, des)
     _, next_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts, on[0])
     u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, p, si)

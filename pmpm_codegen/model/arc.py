@@ -183,6 +183,19 @@ def tau_d_partials(g: Graph, law: TaskLaw, x1, x2, beta_p, ref):
     return d1, d2, db, dt
 
 
+def model_acceleration(g: Graph, kin: Kinematics, Ip, act: ActuatorDynamics, x2, beta_p, si: dict) -> sp.Matrix:
+    """theta'' of Eq. 1 from the measured pressures and the estimates (``control.acceleration =
+    "model"``): I_p^-1 (J_p^T F_m(p) - G^T diag(G x2) c_s^ - (d_pn^, 0) - tau_r), the calculable part
+    of x2' for tau_dc' (Eq. 18), in place of the observer's acceleration estimate."""
+    nq = si["derived"]["n_q"]
+    w = kin.G * x2
+    Bx2 = kin.G.T * sp.Matrix([w[i] * beta_p[i] for i in range(3)])
+    d_pn = sp.Matrix([beta_p[3 + j] if j < nq else 0 for j in range(3)])
+    torque = kin.J_p.T * act.muscle.F - Bx2 - d_pn - restoring_torque(si, kin.theta)
+    Ipinv = g.inverse("Ipinv", Ip)
+    return g.define_matrix("thdd_m", Ipinv * torque)
+
+
 def tau_dot_dc(g: Graph, law: TaskLaw, x1, x2, x2_dot, beta_p, beta_p_rate, ref) -> sp.Matrix:
     """tau_dc' of Eq. 18 as one tangent: d/dt tau_d along x1' = x2^, x2' = x2'^, beta' = Proj(..), t.
 

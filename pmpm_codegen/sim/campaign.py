@@ -10,8 +10,9 @@ CMA-ES (the ``cma`` package) in a normalised log box, the same way for every law
   whole run), recovery from the transducer dither (the error back under
   metrics.RECOVERY_DEG and held there for metrics.RECOVERY_HOLD_S), no rejected sample;
 - **cost**: the worst case over the plants of step + sine L2[e] (roll + pitch, deg). An infeasible
-  design costs ``INFEASIBLE`` + the number of plants it did not pass + its largest error / 10 (so
-  the optimiser still sees a slope), and its evaluation stops at the first violation.
+  design costs ``INFEASIBLE`` + the number of plants it did not pass + the fraction of the failing
+  run left when its error passed the limit (so the optimiser still sees a slope towards designs
+  that hold longer), and its evaluation stops at the first violation.
 
 An evaluation is one design on the whole plant set. The designs of a CMA-ES generation are
 evaluated in parallel on a Dask cluster (a local one by default, any running one by ``--scheduler``);
@@ -45,33 +46,23 @@ class Var:
     unit: str
 
 
-#: the design variables of each law, searched in log space between lo and hi
+#: the design variables of each law, searched in log space between lo and hi (bounds wide enough that
+#: no tuned value of either law sits on one: a bound that binds would weaken that law)
+_BACKSTEPPING = (
+    Var("tracking_bandwidth", 5.0, 80.0, "rad/s"),
+    Var("task_bandwidth", 5.0, 120.0, "rad/s"),
+    Var("actuator_bandwidth", 3.0, 250.0, "rad/s"),
+    Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
+)
+_ROBUST = (Var("eps2_scale", 1e-3, 1e2, "-"), Var("eps3_scale", 1e-3, 1e2, "-"), Var("pressure_filter", 0.05, 1.0, "-"))
 LAWS = {
-    "arc": (
-        Var("tracking_bandwidth", 5.0, 80.0, "rad/s"),
-        Var("task_bandwidth", 5.0, 120.0, "rad/s"),
-        Var("actuator_bandwidth", 10.0, 250.0, "rad/s"),
-        Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
-        Var("parameter_rate_ratio", 0.01, 1.0, "-"),
-        Var("lumped_rate_scale", 0.05, 20.0, "-"),
-        Var("eps2_scale", 1e-3, 1e2, "-"),
-        Var("eps3_scale", 1e-3, 1e2, "-"),
-        Var("pressure_filter", 0.05, 1.0, "-"),
-    ),
-    "drc": (
-        Var("tracking_bandwidth", 5.0, 80.0, "rad/s"),
-        Var("task_bandwidth", 5.0, 120.0, "rad/s"),
-        Var("actuator_bandwidth", 10.0, 250.0, "rad/s"),
-        Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
-        Var("eps2_scale", 1e-3, 1e2, "-"),
-        Var("eps3_scale", 1e-3, 1e2, "-"),
-        Var("pressure_filter", 0.05, 1.0, "-"),
-    ),
+    "arc": _BACKSTEPPING + (Var("parameter_rate_ratio", 0.01, 1.0, "-"), Var("lumped_rate_scale", 0.05, 20.0, "-")) + _ROBUST,
+    "drc": _BACKSTEPPING + _ROBUST,
     "pid": (
         Var("kp", 10.0, 3000.0, "N m/rad"),
         Var("ki", 10.0, 60000.0, "N m/(rad s)"),
-        Var("kd", 0.02, 30.0, "N m s/rad"),
-        Var("integral_limit", 0.002, 0.2, "rad s"),
+        Var("kd", 1e-4, 30.0, "N m s/rad"),
+        Var("integral_limit", 0.002, 0.5, "rad s"),
         Var("pressure_gain", 1e-6, 1e-3, "1/Pa"),
         Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
         Var("pressure_filter", 0.05, 1.0, "-"),
@@ -157,16 +148,19 @@ def encode(law: str, values: dict) -> np.ndarray:
 
 def start_values(law: str, si: dict) -> dict:
     """The shipped design of a law (the config's values) as the common kind of starting point."""
-    g, out = si["gains"], {}
+    g, obs = si["gains"], si["observer"]
     if law == "pid":
-        out = {k: si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")}
-    else:
-        out = {k: g[k] for k in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth")}
-        out.update(eps2_scale=1.0, eps3_scale=1.0)
-        if law == "arc":
-            out.update(parameter_rate_ratio=g["parameter_rate_ratio"], lumped_rate_scale=1.0)
-    out["observer_bandwidth"] = si["observer"]["bandwidth"]
-    out["pressure_filter"] = si["observer"].get("pressure_filter", 1.0)
+        pid = si["pid"]
+        out = {k: pid[k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")}
+        out["observer_bandwidth"] = pid.get("observer_bandwidth", obs["bandwidth"])
+        out["pressure_filter"] = pid.get("pressure_filter", obs.get("pressure_filter", 1.0))
+        return out
+    out = {k: g[k] for k in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth")}
+    out.update(eps2_scale=1.0, eps3_scale=1.0)
+    if law == "arc":
+        out.update(parameter_rate_ratio=g["parameter_rate_ratio"], lumped_rate_scale=g.get("lumped_rate_scale", 1.0))
+    out["observer_bandwidth"] = obs["bandwidth"]
+    out["pressure_filter"] = obs.get("pressure_filter", 1.0)
     return out
 
 
@@ -177,6 +171,12 @@ class Candidate:
     values: dict
     design: dict  # design.design_gains output (also for the PID: the observer gain)
     pid_gains: list | None
+
+
+def from_result(result: dict) -> Candidate:
+    """The best design of a `tune --json` result, as it ran (its absolute design fields)."""
+    b = result["best"]
+    return Candidate(result["controller"], dict(b["design"]), b["design_fields"], b.get("pid_gains"))
 
 
 def candidate(law: str, values: dict, si: dict, model) -> Candidate:
@@ -202,11 +202,13 @@ def _simulator(gen: str, build_dir: str):
     return _SIMS[key]
 
 
-def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine", "dither"), abort=True) -> dict:
-    """The three runs of one plant; stops at the first violated constraint when ``abort``."""
+def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine", "dither"), abort=True,
+              max_cu: float | None = None) -> dict:
+    """The three runs of one plant; stops at the first violated constraint when ``abort``.
+    ``max_cu``: also require c[u] <= max_cu on the step and the sine (duty chatter, valve wear)."""
     from .experiments import run_one
 
-    out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "runs": {}, "violations": []}
+    out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "survived": 1.0, "runs": {}, "violations": []}
     for s in scenarios:
         lim = E_MAX_DEG if s != "dither" else 10.0
         res, _ = run_one(sim, s, cand.law, plant, period=SINE_PERIOD, design=cand.design, pid_gains=cand.pid_gains,
@@ -225,8 +227,11 @@ def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine
         bad = []
         if s != "dither" and (em >= E_MAX_DEG or m["aborted"]):
             bad.append(f"{s}: |e| {em:.3g} deg >= {E_MAX_DEG}")
+            out["survived"] = min(out["survived"], res["scored_s"] / res["sim_s"])
         if s == "dither" and not m["recovered"]:
             bad.append("dither: not recovered")
+        if max_cu is not None and s != "dither" and m["c_u"] > max_cu:
+            bad.append(f"{s}: c[u] {m['c_u']:.3g} > {max_cu:g}")
         if m["rejected_samples"]:
             bad.append(f"{s}: {m['rejected_samples']} rejected samples")
         if s != "dither":
@@ -240,13 +245,13 @@ def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine
     return out
 
 
-def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True) -> dict:
+def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True, max_cu: float | None = None) -> dict:
     """One design on the plant set: feasibility, cost, and the figures per plant."""
     sim = _simulator(gen, build_dir)
     per, passed = {}, 0
     worst = 0.0
     for name, plant in plants:
-        r = run_plant(sim, cand, plant, abort=abort)
+        r = run_plant(sim, cand, plant, abort=abort, max_cu=max_cu)
         per[name] = r
         if not r["ok"]:
             if abort:
@@ -257,9 +262,9 @@ def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True
     feasible = passed == len(plants)
     if feasible:
         cost = worst
-    else:
-        worst_err = max((r["max_deg"] for r in per.values()), default=0.0)
-        cost = INFEASIBLE + (len(plants) - passed) + min(worst_err, 100.0) / 10.0
+    else:  # graded: plants not passed, then how early the failing run broke the limit
+        failing = [r for r in per.values() if not r["ok"]]
+        cost = INFEASIBLE + (len(plants) - passed) + min(1.0 - r["survived"] for r in failing)
     return {"cost": float(cost), "feasible": feasible, "passed": passed, "per_plant": per}
 
 
@@ -278,11 +283,11 @@ def _client(scheduler: str | None, workers: int):
 
 def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: str | None = None, workers: int = 2,
          n_draws: int = 3, plant_path=None, json_path=None, write_config=None, config_path=None, stressors=None,
-         progress=print) -> dict:
+         max_cu: float | None = None, progress=print) -> dict:
     import cma
     from tqdm import tqdm
 
-    from ..design import _model_at
+    from ..design import model_at
     from ..pipeline import default_config_path
     from .experiments import ensure_built
     from .plant_config import load_plant_config
@@ -292,7 +297,7 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
     si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
-    model = _model_at(si)
+    model = model_at(si)
     base = load_plant_config(plant_path, si)
     plants = plant_set(base, si, n_draws, stressors=stressors)
     x0 = encode(law, start_values(law, si))
@@ -313,8 +318,7 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
                 xs[0], first = x0.copy(), False
             xs = xs[: budget - len(history)]
             cands = [candidate(law, decode(law, x), si, model) for x in xs]
-            futs = client.map(evaluate, [gen] * len(cands), [build_dir] * len(cands), cands, [plants] * len(cands),
-                              pure=False)
+            futs = [client.submit(evaluate, gen, build_dir, c, plants, True, max_cu, pure=False) for c in cands]
             outs = client.gather(futs)
             for x, c, o in zip(xs, cands, outs):
                 history.append({"values": c.values, "cost": o["cost"], "feasible": o["feasible"], "passed": o["passed"]})
@@ -332,8 +336,9 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
     wall = time.perf_counter() - t0
     c, o = best
     # the best design once more on every plant without stopping early: the full per-plant record
-    full = evaluate(gen, build_dir, c, plants, abort=False)
+    full = evaluate(gen, build_dir, c, plants, abort=False, max_cu=max_cu)
     result = summary(law, c, full, si, len(history), wall, n_workers, seed, budget, plants)
+    result["max_cu"] = max_cu
     result["history"] = history
     _report(result, progress)
     if json_path:
@@ -351,7 +356,10 @@ def constraints_of(full: dict) -> dict:
              for p in per.values() for s, r in p["runs"].items() if s != "dither")
     rec = all(p["runs"].get("dither", {}).get("recovery_s") is not None for p in per.values())
     rej = all(not any("rejected" in v for v in p["violations"]) for p in per.values())
-    return {f"error_below_{E_MAX_DEG}_deg": bool(em), "dither_recovered": bool(rec), "no_rejected_sample": bool(rej)}
+    out = {f"error_below_{E_MAX_DEG}_deg": bool(em), "dither_recovered": bool(rec), "no_rejected_sample": bool(rej)}
+    if any("c[u]" in v for p in per.values() for v in p["violations"]):
+        out["c_u_limit"] = False
+    return out
 
 
 def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed, budget, plants) -> dict:
@@ -374,6 +382,7 @@ def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed,
             "feasible": full["feasible"],
             "design": c.values,
             "design_vector": design_vector(c.design, si["derived"]["n_q"]),
+            "design_fields": c.design,
             "pid_gains": c.pid_gains,
             "transient_bound_deg": c.design["transient_bound"]["bound_deg"] if law != "pid" else None,
         },
@@ -423,34 +432,39 @@ def write_design_config(src, law: str, cand: Candidate, out) -> None:
         end = head.end() + (nxt.start() if nxt else len(text) - head.end())
         body = text[head.end():end]
         line = re.compile(rf"^{key}\s*=\s*(\[[^\]]*\]|[^#\n]*?)(\s*#.*)?$", re.M)
-        tag = f"  # tuned: pmpm-codegen tune --controller {law}"
+        tag = f"tuned by `pmpm-codegen tune --controller {law}`"
         if line.search(body):
-            body = line.sub(lambda m: f"{key} = {lit}" + (m.group(2) or tag), body, count=1)
+            def sub(m):
+                old = (m.group(2) or "").strip()
+                old = re.sub(r";? ?tuned by `pmpm-codegen tune[^`]*`", "", old)
+                new = f"{key} = {lit}"
+                return new.ljust(44) + " " + (f"{old}; {tag}" if old and old != "#" else f"# {tag}")
+            body = line.sub(sub, body, count=1)
         else:
-            body = f"\n{key} = {lit}{tag}" + body
+            trail = len(body) - len(body.rstrip("\n"))
+            body = body.rstrip("\n") + f"\n{f'{key} = {lit}'.ljust(44)} # {tag}" + "\n" * max(trail, 1)
         text = text[:head.end()] + body + text[end:]
     Path(out).write_text(text)
 
 
-def robustness(gen, build_dir, designs: dict, plant_path=None, n_draws: int = 20, seed: int = 11, workers: int = 2,
+def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20, seed: int = 11, workers: int = 2,
                scheduler=None, json_path=None, progress=print) -> dict:
-    """Each law's design on each stressor alone and on Monte Carlo draws: the robustness matrix."""
+    """Each law's design ({law: tune result}) on each stressor alone and on Monte Carlo draws."""
     from tqdm import tqdm
 
-    from ..design import _model_at
     from .experiments import ensure_built
     from .plant_config import load_plant_config
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
     si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
-    model = _model_at(si)
     base = load_plant_config(plant_path, si)
     cells = [("nominal_model", nominal_plant(base, si)), ("default", base)]
     cells += [(n, p) for n, _, ch in STRESSORS if (p := stressed(base, ch)) is not None]
     rng = np.random.default_rng(seed)
     draws = [(f"mc_{i}", base.draw(rng)) for i in range(n_draws)]
-    cands = {law: candidate(law, vals, si, model) for law, vals in designs.items()}
+    cands = {law: from_result(r) for law, r in results.items()}
+    designs = {law: c.values for law, c in cands.items()}
     jobs = [(law, name, p) for law in cands for name, p in cells + draws]
     client, cluster = _client(scheduler, workers)
     t0 = time.perf_counter()

@@ -45,6 +45,7 @@ def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: fl
         "controller": controller,
         "description": sc.description,
         "sim_s": sc.duration,
+        "scored_s": float(log.t[-1] - log.t[0]) if len(log.t) > 1 else 0.0,
         "wall_s": round(log.wall_s, 4),
         "realtime_factor": round(sc.duration / log.wall_s, 2),
         "metrics": m,
@@ -107,6 +108,8 @@ def _flatten(d: dict, prefix: str = "") -> dict:
             out.update(_flatten(v, key + "."))
         elif isinstance(v, (int, float)) and not isinstance(v, bool):
             out[key] = float(v)
+        elif key.endswith("transient_bound.violated"):
+            out[key] = float(v)
     return out
 
 
@@ -141,11 +144,14 @@ def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=(
             cluster.close()
     summary = {"n": n, "seed": seed, "workers": workers, "wall_s": round(time.perf_counter() - t0, 2), "plant": base.source,
                "ranges": base.montecarlo, "percentiles": {}}
+    summary["eq27_violations"] = {}
     for (s, c), rows in sorted(results.items()):
-        keys = rows[0].keys()
+        keys = [k for k in rows[0] if k != "transient_bound.violated"]
         summary["percentiles"][f"{s}/{c}"] = {
             k: {f"p{q}": float(np.percentile([r[k] for r in rows], q)) for q in (5, 50, 95)} for k in keys
         }
+        if "transient_bound.violated" in rows[0]:  # runs whose V3 left the Eq. 27 envelope
+            summary["eq27_violations"][f"{s}/{c}"] = int(sum(r["transient_bound.violated"] for r in rows))
     for name, table in summary["percentiles"].items():
         progress(f"\n{name}: percentiles over {n} draws (p5 / p50 / p95)")
         for k, v in table.items():

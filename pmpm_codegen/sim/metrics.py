@@ -40,6 +40,8 @@ def transient_check(log: Log, tb: dict) -> dict:
         "violated": bool(np.any(v3 > env * (1.0 + 1e-9))),
         "v3_over_envelope_max": float(ratio.max()),
         "V3_inf": float(tb["V3_inf"]),
+        "eps_v": float(tb["eps_v"]),
+        "lambda_v": float(tb["lambda_v"]),
     }
 
 

@@ -58,20 +58,17 @@ def sources() -> dict:
 
 def load_campaign(out: Path, si) -> tuple[dict, dict, dict | None]:
     """The tuned designs ({law: Candidate}), the tune summaries and the robustness matrix, where present."""
-    from ..design import _model_at
-    from .campaign import candidate
+    from .campaign import from_result
 
     folder = out / "campaign"
     cands, tunes = {}, {}
-    model = None
-    for law in CONTROLLERS:
-        f = folder / f"tune_{law}.json"
-        if f.exists():
-            t = json.loads(f.read_text())
-            t.pop("history", None)
-            tunes[law] = t
-            model = model or _model_at(si)
-            cands[law] = candidate(law, t["best"]["design"], si, model)
+    for f in sorted(folder.glob("tune_*.json")):
+        t = json.loads(f.read_text())
+        t.pop("history", None)
+        name = f.stem[len("tune_"):]
+        tunes[name] = t
+        if name in CONTROLLERS:
+            cands[name] = from_result(t)
     rob = folder / "robustness.json"
     return cands, tunes, (json.loads(rob.read_text()) if rob.exists() else None)
 
@@ -95,7 +92,9 @@ def build_report(gen, build_dir, out: Path, n_mc: int, progress=print) -> dict:
     mc = montecarlo(gen, build_dir, n_mc, ("step", "sine"), CONTROLLERS, seed=1, progress=lambda m: None, candidates=cands)
     text = render(sim.si, plant, runs, mc, tunes, rob)
     (out / "results.md").write_text(text)
-    (out / "results.json").write_text(json.dumps({"sources": sources(), "designs": {law: t["best"] for law, t in tunes.items()},
+    src = sources()
+    src["generated_config_sha256"] = json.loads((gen / "manifest.json").read_text())["config_sha256"]
+    (out / "results.json").write_text(json.dumps({"sources": src, "designs": {law: t["best"] for law, t in tunes.items()},
                                                   "runs": {f"{s}/{c}": r for (s, c), r in runs.items()}, "montecarlo": mc},
                                                  indent=1) + "\n")
     progress(f"wrote {out / 'results.md'}")
@@ -168,20 +167,23 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
     if not tunes:
         return []
     L = ["## The fair design campaign\n",
-         "`pmpm-codegen tune --controller LAW --budget 60 --draws 2 --seed 1 --json docs/campaign/tune_LAW.json` for every",
-         "law: CMA-ES over the law's design variables in a normalised log box, starting from the shipped design, the",
-         "same budget, plant set (the controller's own nominal model without friction or noise, the default plant,",
-         "2 Monte Carlo draws and every stressor below), hard constraints (|e| < 0.5 deg on every plant's step and",
-         "sine, dither recovery to 0.1 deg held for 1 s, no rejected sample) and cost (worst case over the plants of",
-         "step + sine L2[e], roll + pitch). An infeasible design costs 100 + the plants it failed.\n",
-         "| law | evaluations | wall (s) | best cost | feasible | constraints held | Eq. 27 bound (deg) | design |",
-         "|---|---|---|---|---|---|---|---|"]
+         "`pmpm-codegen tune --controller LAW --budget 150 --draws 2 --seed S --json docs/campaign/tune_LAW.json` for every",
+         "law: CMA-ES over the law's design variables in a normalised log box, starting from the law's shipped design,",
+         "the same budget, plant set (the controller's own nominal model without friction or noise, the default plant,",
+         "2 Monte Carlo draws and every stressor below), hard constraints (|e| < 0.5 deg on every plant's step and sine,",
+         "dither recovery to 0.1 deg held for 1 s, no rejected sample) and cost (worst case over the plants of step + sine",
+         "L2[e], roll + pitch). The campaign ran in rounds of 150 evaluations, each from the previous round's best",
+         "(docs/design-notes.md, \"The fair design campaign\"; earlier rounds in docs/campaign/round*/): ARC and PID",
+         "3 rounds (seeds 1, 2, 3), the DRC and the ARC variants `arc_desired_compensation` and `arc_model_acceleration`",
+         "one (seed 2, from the paper ARC's round-1 best).\n",
+         "| law | seed | evaluations | wall (s) | best cost | feasible | constraints held | Eq. 27 bound (deg) | design |",
+         "|---|---|---|---|---|---|---|---|---|"]
     for law, t in tunes.items():
         b = t["best"]
         held = ", ".join(k for k, v in t["constraints"].items() if v) or "none"
         tb = f"{b['transient_bound_deg']:.3g}" if b.get("transient_bound_deg") is not None else "-"
         des = ", ".join(f"{k} {v:.3g}" for k, v in b["design"].items())
-        L.append(f"| {law.upper()} | {t['evaluations']} | {t['wall_s']:.0f} | {b['cost']:.4f} | {'yes' if b['feasible'] else 'no'} | {held} | {tb} | {des} |")
+        L.append(f"| {law.upper()} | {t['seed']} | {t['evaluations']} | {t['wall_s']:.0f} | {b['cost']:.4f} | {'yes' if b['feasible'] else 'no'} | {held} | {tb} | {des} |")
     L.append("")
     L.append("Per plant, the best design of each law (sum of step + sine L2[e] over roll and pitch, deg; `x` marks a violated constraint):\n")
     laws = list(tunes)
@@ -227,15 +229,21 @@ def analysis(si, runs, mc, tunes, rob) -> list[str]:
     d_sine = runs[("sine", "drc")]["metrics"]
     p_sine = runs[("sine", "pid")]["metrics"]
     ratio = max(a_sine[ax]["L2_deg"] / d_sine[ax]["L2_deg"] for ax in ("roll", "pitch"))
-    pid_ratio = min(a_sine[ax]["L2_deg"] / p_sine[ax]["L2_deg"] for ax in ("roll", "pitch"))
     met = all(P[f"{s}/arc"][f"{ax}.{idx}"]["p95"] <= vals[j] for (s, idx), vals in PAPER.items() for j, ax in enumerate(("roll", "pitch")))
     dit = {c: runs[("dither", c)]["metrics"] for c in CONTROLLERS}
     L = ["## What the figures say\n"]
     settle = max(a_sine["eM_after_2s_deg"][ax] / a_sine[ax]["eM_deg"] for ax in ("roll", "pitch"))
-    L.append(f"- **ARC against the paper.** On the default plant every index of the paper's table is"
-             f" {'met' if all(runs[(s, 'arc')]['metrics'][ax][idx] <= vals[j] for (s, idx), vals in PAPER.items() for j, ax in enumerate(('roll', 'pitch'))) else 'not met everywhere (marked above)'};"
-             f" at the 95th percentile of the Monte Carlo draws {'all are met too' if met else 'some are not (marked above)'}."
-             " The sine's e_M occurs in the first half second: the reference starts at (0, 0) with its full"
+    missed = [f"{s} {idx.replace('_deg', '')} {ax}" for (s, idx), vals in PAPER.items() for j, ax in enumerate(("roll", "pitch"))
+              if runs[(s, "arc")]["metrics"][ax][idx] > vals[j]]
+    missed95 = [f"{s} {idx.replace('_deg', '')} {ax}" for (s, idx), vals in PAPER.items() for j, ax in enumerate(("roll", "pitch"))
+                if P[f"{s}/arc"][f"{ax}.{idx}"]["p95"] > vals[j]]
+    L.append("- **ARC against the paper.** On the default plant the ARC meets "
+             + ("every index of the paper's table" if not missed else f"every index of the paper's table but {', '.join(missed)}")
+             + "; at the Monte Carlo 95th percentile "
+             + ("all are met too" if not missed95 else f"all but {', '.join(missed95)}") + "."
+             " e_F, the largest error over the last 2 s of the step, sits at the level of the simulated sensor chain"
+             " (0.003 deg RMS angle noise, 0.0055 deg quantisation, a 0.01 deg encoder offset that no law can see)."
+             f" The sine's e_M occurs in the first half second: the reference starts at (0, 0) with its full"
              f" velocity while the platform is at rest; from t = 2 s on the error stays below {settle:.2f} of it.")
     L.append(f"- **ARC against DRC.** ARC's L2[e] on the sine is {ratio:.2f} of DRC's (the aim was at most half)."
              " DRC is the same law with Gamma = 0 and the parameters at nominal: it has no integral action, so"
@@ -244,9 +252,9 @@ def analysis(si, runs, mc, tunes, rob) -> list[str]:
     rec = lambda c: f"{dit[c]['recovery_s']:.2f} s" if dit[c]["recovered"] else "never"  # noqa: E731
     L.append(f"- **The transducer dither.** Back under {dit['arc']['recovery_threshold_deg']:g} deg and held there for"
              f" {dit['arc']['recovery_hold_s']:g} s after the dither ends: ARC {rec('arc')}, DRC {rec('drc')}, PID {rec('pid')}.")
-    better = "better" if pid_ratio > 1 else "not better"
-    L.append(f"- **ARC against PID on the default plant:** the ARC is {better} on the sine (its L2[e] is"
-             f" {pid_ratio:.2f}x the PID's on the better axis), both with the designs of the same campaign.")
+    r_ax = {ax: a_sine[ax]["L2_deg"] / p_sine[ax]["L2_deg"] for ax in ("roll", "pitch")}
+    L.append("- **ARC against PID on the default plant**, both with the designs of the same campaign: ARC/PID sine"
+             f" L2[e] {r_ax['roll']:.2f} (roll), {r_ax['pitch']:.2f} (pitch); below 1 the ARC tracks better.")
     if tunes:
         cost = {law: t["best"]["cost"] for law, t in tunes.items()}
         feas = {law: t["best"]["feasible"] for law, t in tunes.items()}
@@ -260,14 +268,18 @@ def analysis(si, runs, mc, tunes, rob) -> list[str]:
                  + (f" ({', '.join(wins)})" if wins else "") + "; elsewhere the PID tracks better.")
     tb = runs[("sine", "arc")]["metrics"].get("transient_bound")
     if tb:
+        viol = mc.get("eq27_violations", {})
+        n_viol = sum(v for k, v in viol.items() if k.endswith("/arc"))
+        n_runs = mc["n"] * sum(1 for k in viol if k.endswith("/arc"))
         L.append(f"- **Eq. 27 with the ARC's design:** the guaranteed final bound on |z1| is {tb['bound_deg']:.3g} deg"
                  f" (eps_v / lambda_v = {tb['V3_inf']:.3g}); the largest error on the sine was {tb['max_deg']:.3g} deg and V3"
-                 f" {'left' if tb['violated'] else 'stayed inside'} its envelope. The bound is computed, and checked in every"
-                 " simulation, but it is far from the errors: V3 = |z2|^2/2 + |z3|^2/2 adds the pretension channel's z3 in"
-                 " newtons to z2 in rad/s, so eps3 of that channel (whose h3 carries the muscle-space uncertainty in N/s)"
-                 " dominates eps_v. A bound in degrees that is useful would need robust gains the 5 ms sampled loop does not"
-                 " tolerate.")
-    L.append("- **The gains are a search result**, for every law: the ARC's bandwidths, adaptation rates and robust ratio"
+                 f" {'left' if tb['violated'] else 'stayed inside'} its envelope; over the Monte Carlo draws V3 left it in"
+                 f" {n_viol} of {n_runs} ARC runs. The bound holds but is far from the errors: with h sized by the declared"
+                 f" uncertainty (d_pn over +-6 N m, friction, force-model error) the robust gains h^2/(4 eps) stay"
+                 f" within what the 5 ms loop tolerates only for eps_v = {tb['eps_v']:.3g};"
+                 " a 0.5 deg bound would need robust gains of the order of 1e5 rad/s where the sampled loop allows about"
+                 " 126 rad/s (`generate` prints both).")
+    L.append("- **The gains are a search result**, for every law: the ARC's bandwidths, adaptation rates, eps and pressure filter"
              " come from the same CMA-ES campaign as the PID's gains (the pole placement of Sec. 3.4 maps the searched"
              " bandwidths to gains).")
     L.append("")
