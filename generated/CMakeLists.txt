@@ -20,8 +20,8 @@ endif()
 
 set(PMPM_GENERATED_SOURCES src/pmpm_model_casadi.c)
 set(PMPM_HANDWRITTEN_SOURCES src/pmpm_model.c src/pmpm_controller.c src/pmpm_trajectory.c src/pmpm_math.c)
-# the simulator's plant integrator: host libraries only, never in the firmware
-set(PMPM_HOST_SOURCES src/pmpm_plant.c)
+# the simulator's plant integrator and closed loop: host libraries only, never in the firmware
+set(PMPM_HOST_SOURCES src/pmpm_plant.c src/pmpm_sim.c)
 pmpm_handwritten_warnings(${PMPM_HOST_SOURCES})
 pmpm_generated_warnings(${PMPM_GENERATED_SOURCES})
 pmpm_handwritten_warnings(${PMPM_HANDWRITTEN_SOURCES})

@@ -177,7 +177,7 @@ const casadi_int* pmpm_tau_d_sparsity_in(casadi_int i);
 const casadi_int* pmpm_tau_d_sparsity_out(casadi_int i);
 int pmpm_tau_d_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int pmpm_tau_d_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define pmpm_tau_d_SZ_ARG 7
+#define pmpm_tau_d_SZ_ARG 8
 #define pmpm_tau_d_SZ_RES 8
 #define pmpm_tau_d_SZ_IW 0
 #define pmpm_tau_d_SZ_W 0
@@ -195,7 +195,7 @@ const casadi_int* pmpm_adapt_sparsity_in(casadi_int i);
 const casadi_int* pmpm_adapt_sparsity_out(casadi_int i);
 int pmpm_adapt_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int pmpm_adapt_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define pmpm_adapt_SZ_ARG 4
+#define pmpm_adapt_SZ_ARG 5
 #define pmpm_adapt_SZ_RES 4
 #define pmpm_adapt_SZ_IW 0
 #define pmpm_adapt_SZ_W 0
@@ -213,7 +213,7 @@ const casadi_int* pmpm_observer_sparsity_in(casadi_int i);
 const casadi_int* pmpm_observer_sparsity_out(casadi_int i);
 int pmpm_observer_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int pmpm_observer_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define pmpm_observer_SZ_ARG 2
+#define pmpm_observer_SZ_ARG 3
 #define pmpm_observer_SZ_RES 1
 #define pmpm_observer_SZ_IW 0
 #define pmpm_observer_SZ_W 0
@@ -231,8 +231,8 @@ const casadi_int* pmpm_arc_step_sparsity_in(casadi_int i);
 const casadi_int* pmpm_arc_step_sparsity_out(casadi_int i);
 int pmpm_arc_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int pmpm_arc_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
-#define pmpm_arc_step_SZ_ARG 12
-#define pmpm_arc_step_SZ_RES 12
+#define pmpm_arc_step_SZ_ARG 13
+#define pmpm_arc_step_SZ_RES 14
 #define pmpm_arc_step_SZ_IW 0
 #define pmpm_arc_step_SZ_W 0
 int pmpm_pid_law(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);

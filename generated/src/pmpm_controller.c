@@ -18,10 +18,12 @@
 
 static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
-static const pmpm_real pid_gains_default[5] = { PMPM_R(312.0), PMPM_R(6580.0), PMPM_R(1.6), PMPM_R(0.02), PMPM_R(8e-05) };
+static const pmpm_real pid_gains_default[5] = { PMPM_R(179.875), PMPM_R(4551.12), PMPM_R(0.0234498), PMPM_R(0.0596618), PMPM_R(2.39628e-05) };
+static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(47.816), PMPM_R(47.816), PMPM_R(48.2406), PMPM_R(48.2406), PMPM_R(27.7716), PMPM_R(27.7716), PMPM_R(27.7716), PMPM_R(2.788906731142801), PMPM_R(2.788906731142801), PMPM_R(1.1242758301407112), PMPM_R(1.669753560097876), PMPM_R(1.669753560097876), PMPM_R(0.017292995445304875), PMPM_R(0.017292995445304875), PMPM_R(0.0172929954453049), PMPM_R(0.00011288524014271935), PMPM_R(0.00011288524014271935), PMPM_R(0.00011288524014271943), PMPM_R(557.709024171618), PMPM_R(557.709024171618), PMPM_R(557.709024171618), PMPM_R(119464.0), PMPM_R(119464.0), PMPM_R(3349.62), PMPM_R(2660.37), PMPM_R(117215.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.47955366550569), PMPM_R(20.71553185827655), PMPM_R(299.4552842717781), PMPM_R(0.678038) };
+static const pmpm_real design_pid_default[PMPM_NDESIGN] = { PMPM_R(47.816), PMPM_R(47.816), PMPM_R(48.2406), PMPM_R(48.2406), PMPM_R(27.7716), PMPM_R(27.7716), PMPM_R(27.7716), PMPM_R(2.788906731142801), PMPM_R(2.788906731142801), PMPM_R(1.1242758301407112), PMPM_R(1.669753560097876), PMPM_R(1.669753560097876), PMPM_R(0.017292995445304875), PMPM_R(0.017292995445304875), PMPM_R(0.0172929954453049), PMPM_R(0.00011288524014271935), PMPM_R(0.00011288524014271935), PMPM_R(0.00011288524014271943), PMPM_R(557.709024171618), PMPM_R(557.709024171618), PMPM_R(557.709024171618), PMPM_R(119464.0), PMPM_R(119464.0), PMPM_R(3349.62), PMPM_R(2660.37), PMPM_R(117215.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.7267790580661982), PMPM_R(60.98155880702936), PMPM_R(1731.363348897367), PMPM_R(0.509632) };  /* its observer, filter */
 static const pmpm_real beta_p_nominal[PMPM_NBETA_P] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.0), PMPM_R(0.0) };
-static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-2.0), PMPM_R(-2.0) };
-static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(2.0), PMPM_R(2.0) };
+static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-6.0), PMPM_R(-6.0) };
+static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(6.0), PMPM_R(6.0) };
 static const pmpm_real beta_tau_nominal[PMPM_NBETA_TAU] = { PMPM_R(1.2), PMPM_R(1.2), PMPM_R(1.2), PMPM_R(1.2), PMPM_R(1.2), PMPM_R(1.2), PMPM_R(0.0), PMPM_R(0.0), PMPM_R(0.0) };
 static const pmpm_real beta_tau_min[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(-30.0), PMPM_R(-30.0), PMPM_R(-300.0) };
 static const pmpm_real beta_tau_max[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
@@ -84,9 +86,11 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
     copy(ctrl->beta_p, beta_p_nominal, PMPM_NBETA_P);
     copy(ctrl->beta_tau, beta_tau_nominal, PMPM_NBETA_TAU);
     zero(ctrl->q_prev, 3);
+    zero(ctrl->p_f, 3);
     zero(ctrl->duty, PMPM_NDUTY);
     zero(ctrl->integ, PMPM_NQ);
     copy(ctrl->pid_gains, pid_gains_default, 5);
+    copy(ctrl->design, design_default, PMPM_NDESIGN);
     zero(ctrl->z1, PMPM_NQ);
     zero(ctrl->z2, PMPM_NQ);
     zero(ctrl->z3, 3);
@@ -103,6 +107,7 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
 void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
 {
     ctrl->mode = (mode == PMPM_MODE_DRC || mode == PMPM_MODE_PID) ? mode : PMPM_MODE_ARC;
+    copy(ctrl->design, ctrl->mode == PMPM_MODE_PID ? design_pid_default : design_default, PMPM_NDESIGN);
     copy(ctrl->beta_p, beta_p_nominal, PMPM_NBETA_P);
     copy(ctrl->beta_tau, beta_tau_nominal, PMPM_NBETA_TAU);
     zero(ctrl->integ, PMPM_NQ);
@@ -111,6 +116,33 @@ void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
 void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5])
 {
     copy(ctrl->pid_gains, gains, 5);
+}
+
+int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN])
+{
+    int i;
+    for (i = 0; i < PMPM_NDESIGN; ++i) {
+        /* every field is a gain, a rate, an eps or a bound: finite and >= 0; eps and K strictly > 0 */
+        if (!isfinite(design[i]) || design[i] < PMPM_R(0.0)) {
+            return 1;
+        }
+    }
+    for (i = 0; i < PMPM_NQ; ++i) {
+        if (design[PMPM_DESIGN_KC + i] <= PMPM_R(0.0) || design[PMPM_DESIGN_K2 + i] <= PMPM_R(0.0) ||
+            design[PMPM_DESIGN_EPS2 + i] <= PMPM_R(0.0)) {
+            return 1;
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        if (design[PMPM_DESIGN_K3 + i] <= PMPM_R(0.0) || design[PMPM_DESIGN_EPS3 + i] <= PMPM_R(0.0)) {
+            return 1;
+        }
+    }
+    if (design[PMPM_DESIGN_PRESSURE_FILTER] <= PMPM_R(0.0) || design[PMPM_DESIGN_PRESSURE_FILTER] > PMPM_R(1.0)) {
+        return 1;
+    }
+    copy(ctrl->design, design, PMPM_NDESIGN);
+    return 0;
 }
 
 /* The safe command: every valve closed, so each muscle keeps its air and the platform its posture. */
@@ -185,10 +217,20 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         status |= PMPM_STATUS_OBSERVER_RESET;
     } else {
         pmpm_real xe_next[9];
-        (void)pmpm_observer_eval(ctrl->xe, in->theta, xe_next);
+        (void)pmpm_observer_eval(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
         copy(ctrl->xe, xe_next, 9);
     }
     ctrl->invalid_count = 0u;
+    /* the pressure filter p_f += a (p - p_f) (a = 1: none), restarted with the observer */
+    if ((status & PMPM_STATUS_OBSERVER_RESET) != 0u) {
+        copy(ctrl->p_f, p, 3);
+    } else {
+        const pmpm_real a = ctrl->design[PMPM_DESIGN_PRESSURE_FILTER];
+        for (i = 0; i < 3; ++i) {
+            ctrl->p_f[i] += a * (p[i] - ctrl->p_f[i]);
+        }
+    }
+    copy(p, ctrl->p_f, 3);
 
     /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline */
     if (ctrl->mode == PMPM_MODE_PID) {
@@ -204,10 +246,12 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         }
     } else {
         const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
+        pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
+        pmpm_real q_mds2[3];
         (void)pmpm_arc_step_eval(in->theta, ctrl->xe + 3, ctrl->xe + 6, p, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
-                                 ctrl->beta_tau, ctrl->q_prev, adapt, u_in, u_out, beta_p_next, beta_tau_next,
+                                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
                                  ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, ctrl->x3,
-                                 ctrl->tau_dot_dc);
+                                 ctrl->tau_dot_dc, tau_ds2, q_mds2);
     }
 
     /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open */

@@ -117,7 +117,7 @@ int pmpm_pressure_inverse_eval(const pmpm_real theta[3], const pmpm_real x3[3], 
     return pmpm_pressure_inverse(arg, res, iw, w, 0);
 }
 
-int pmpm_tau_d_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real beta_p[5], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], pmpm_real tau_d[3], pmpm_real dtau_dx1[9], pmpm_real dtau_dx2[9], pmpm_real dtau_dbeta[15], pmpm_real dtau_dt[3], pmpm_real z2[2], pmpm_real sigma2[5], pmpm_real phi2T[10])
+int pmpm_tau_d_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real beta_p[5], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real design[35], pmpm_real tau_d[3], pmpm_real dtau_dx1[9], pmpm_real dtau_dx2[9], pmpm_real dtau_dbeta[15], pmpm_real dtau_dt[3], pmpm_real z2[2], pmpm_real sigma2[5], pmpm_real phi2T[10])
 {
     const pmpm_real *arg[pmpm_tau_d_SZ_ARG + 1];
     pmpm_real *res[pmpm_tau_d_SZ_RES + 1];
@@ -130,6 +130,7 @@ int pmpm_tau_d_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], cons
     arg[4] = yd_dot;
     arg[5] = yd_ddot;
     arg[6] = yd_dddot;
+    arg[7] = design;
     res[0] = tau_d;
     res[1] = dtau_dx1;
     res[2] = dtau_dx2;
@@ -141,7 +142,7 @@ int pmpm_tau_d_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], cons
     return pmpm_tau_d(arg, res, iw, w, 0);
 }
 
-int pmpm_adapt_eval(const pmpm_real beta_p[5], const pmpm_real sigma2[5], const pmpm_real beta_tau[9], const pmpm_real sigma3[9], pmpm_real beta_p_rate[5], pmpm_real beta_p_next[5], pmpm_real beta_tau_rate[9], pmpm_real beta_tau_next[9])
+int pmpm_adapt_eval(const pmpm_real beta_p[5], const pmpm_real sigma2[5], const pmpm_real beta_tau[9], const pmpm_real sigma3[9], const pmpm_real design[35], pmpm_real beta_p_rate[5], pmpm_real beta_p_next[5], pmpm_real beta_tau_rate[9], pmpm_real beta_tau_next[9])
 {
     const pmpm_real *arg[pmpm_adapt_SZ_ARG + 1];
     pmpm_real *res[pmpm_adapt_SZ_RES + 1];
@@ -151,6 +152,7 @@ int pmpm_adapt_eval(const pmpm_real beta_p[5], const pmpm_real sigma2[5], const 
     arg[1] = sigma2;
     arg[2] = beta_tau;
     arg[3] = sigma3;
+    arg[4] = design;
     res[0] = beta_p_rate;
     res[1] = beta_p_next;
     res[2] = beta_tau_rate;
@@ -158,7 +160,7 @@ int pmpm_adapt_eval(const pmpm_real beta_p[5], const pmpm_real sigma2[5], const 
     return pmpm_adapt(arg, res, iw, w, 0);
 }
 
-int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], pmpm_real xe_next[9])
+int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_real observer_gain[3], pmpm_real xe_next[9])
 {
     const pmpm_real *arg[pmpm_observer_SZ_ARG + 1];
     pmpm_real *res[pmpm_observer_SZ_RES + 1];
@@ -166,11 +168,12 @@ int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], pmpm_real xe
     pmpm_real w[pmpm_observer_SZ_W + 1];
     arg[0] = xe;
     arg[1] = y;
+    arg[2] = observer_gain;
     res[0] = xe_next;
     return pmpm_observer(arg, res, iw, w, 0);
 }
 
-int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3])
+int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
 {
     const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
     pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
@@ -188,6 +191,7 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     arg[9] = beta_tau;
     arg[10] = q_prev;
     arg[11] = adapt;
+    arg[12] = design;
     res[0] = u_in;
     res[1] = u_out;
     res[2] = beta_p_next;
@@ -200,6 +204,8 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     res[9] = tau_d;
     res[10] = x3;
     res[11] = tau_dot_dc;
+    res[12] = tau_ds2;
+    res[13] = q_mds2;
     return pmpm_arc_step(arg, res, iw, w, 0);
 }
 
@@ -223,7 +229,7 @@ int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], co
     return pmpm_pid_law(arg, res, iw, w, 0);
 }
 
-int pmpm_plant_rhs_eval(const pmpm_real x[15], const pmpm_real cmd[6], const pmpm_real d_p[3], const pmpm_real params[18], pmpm_real x_dot[15])
+int pmpm_plant_rhs_eval(const pmpm_real x[19], const pmpm_real cmd[6], const pmpm_real d_p[3], const pmpm_real params[23], pmpm_real x_dot[19])
 {
     const pmpm_real *arg[pmpm_plant_rhs_SZ_ARG + 1];
     pmpm_real *res[pmpm_plant_rhs_SZ_RES + 1];

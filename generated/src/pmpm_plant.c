@@ -3,8 +3,10 @@
  */
 #include "pmpm_plant.h"
 
-#define NV 9 /* states integrated by RK4: theta, theta_dot, p; the 6 spools are exact */
+#define NX PMPM_PLANT_NX
+#define SPOOL0 9 /* x[SPOOL0 .. SPOOL0+5]: the 6 spools, integrated exactly; the others by RK4 */
 #define SPOOL_TIME_INDEX 15
+#define DEAD_TIME_INDEX 18
 
 pmpm_real pmpm_pwm_on_time(pmpm_real duty, const pmpm_pwm_t *pwm)
 {
@@ -26,23 +28,19 @@ pmpm_real pmpm_pwm_on_time(pmpm_real duty, const pmpm_pwm_t *pwm)
     return t_on;
 }
 
-/* derivative of the 9 integrated states at spool positions s[6] */
-static void rhs(const pmpm_real xv[NV], const pmpm_real s[6], const pmpm_real cmd[6], const pmpm_real d_p[3],
-                const pmpm_real params[PMPM_PLANT_NP], pmpm_real dx[NV])
+/* derivative of the state at spool positions s[6] (the spool entries of dx are not used) */
+static void rhs(const pmpm_real xv[NX], const pmpm_real s[6], const pmpm_real cmd[6], const pmpm_real d_p[3],
+                const pmpm_real params[PMPM_PLANT_NP], pmpm_real dx[NX])
 {
-    pmpm_real x[PMPM_PLANT_NX];
-    pmpm_real xd[PMPM_PLANT_NX];
+    pmpm_real x[NX];
     int i;
-    for (i = 0; i < NV; ++i) {
+    for (i = 0; i < NX; ++i) {
         x[i] = xv[i];
     }
     for (i = 0; i < 6; ++i) {
-        x[NV + i] = s[i];
+        x[SPOOL0 + i] = s[i];
     }
-    (void)pmpm_plant_rhs_eval(x, cmd, d_p, params, xd);
-    for (i = 0; i < NV; ++i) {
-        dx[i] = xd[i];
-    }
+    (void)pmpm_plant_rhs_eval(x, cmd, d_p, params, dx);
 }
 
 /* spool positions a time t after s0 under constant commands (first-order lag, exact) */
@@ -54,7 +52,18 @@ static void spools_at(const pmpm_real s0[6], const pmpm_real cmd[6], pmpm_real d
     }
 }
 
-static void advance(pmpm_real x[PMPM_PLANT_NX], const pmpm_real cmd[6], pmpm_real duration, const pmpm_real d_p[3],
+/* x + c dx on the RK4 states (the spools are set exactly, not here) */
+static void axpy(const pmpm_real x[NX], pmpm_real c, const pmpm_real dx[NX], pmpm_real out[NX])
+{
+    int i;
+    for (i = 0; i < NX; ++i) {
+        out[i] = (i >= SPOOL0 && i < SPOOL0 + 6) ? x[i] : x[i] + c * dx[i];
+    }
+}
+
+/* advance x over `duration` with the (effective) valve commands held: RK4 in steps of at most
+ * dt_max for the body, pressures, hysteresis and supply; the spools exactly */
+static void advance(pmpm_real x[NX], const pmpm_real cmd[6], pmpm_real duration, const pmpm_real d_p[3],
                     const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
 {
     const pmpm_real tau = params[SPOOL_TIME_INDEX];
@@ -67,68 +76,104 @@ static void advance(pmpm_real x[PMPM_PLANT_NX], const pmpm_real cmd[6], pmpm_rea
     h = duration / (pmpm_real)n;
     for (k = 0; k < n; ++k) {
         pmpm_real s0[6], s_half[6], s_end[6];
-        pmpm_real k1[NV], k2[NV], k3[NV], k4[NV], tmp[NV];
+        pmpm_real k1[NX], k2[NX], k3[NX], k4[NX], tmp[NX];
         for (i = 0; i < 6; ++i) {
-            s0[i] = x[NV + i];
+            s0[i] = x[SPOOL0 + i];
         }
         spools_at(s0, cmd, pmpm_exp(-PMPM_R(0.5) * h / tau), s_half);
         spools_at(s0, cmd, pmpm_exp(-h / tau), s_end);
         rhs(x, s0, cmd, d_p, params, k1);
-        for (i = 0; i < NV; ++i) {
-            tmp[i] = x[i] + PMPM_R(0.5) * h * k1[i];
-        }
+        axpy(x, PMPM_R(0.5) * h, k1, tmp);
         rhs(tmp, s_half, cmd, d_p, params, k2);
-        for (i = 0; i < NV; ++i) {
-            tmp[i] = x[i] + PMPM_R(0.5) * h * k2[i];
-        }
+        axpy(x, PMPM_R(0.5) * h, k2, tmp);
         rhs(tmp, s_half, cmd, d_p, params, k3);
-        for (i = 0; i < NV; ++i) {
-            tmp[i] = x[i] + h * k3[i];
-        }
+        axpy(x, h, k3, tmp);
         rhs(tmp, s_end, cmd, d_p, params, k4);
-        for (i = 0; i < NV; ++i) {
+        for (i = 0; i < NX; ++i) {
+            if (i >= SPOOL0 && i < SPOOL0 + 6) {
+                continue;
+            }
             x[i] += h / PMPM_R(6.0) * (k1[i] + PMPM_R(2.0) * k2[i] + PMPM_R(2.0) * k3[i] + k4[i]);
         }
         for (i = 0; i < 6; ++i) {
-            x[NV + i] = s_end[i];
+            x[SPOOL0 + i] = s_end[i];
         }
     }
+}
+
+/* Whether the spool of one valve is commanded open at time t of this period, behind the dead time
+ * d: before d by the previous period's pulse (open until e_prev = t_on,prev - T + d), from d on by
+ * this period's (open until e_off = d + t_on). */
+static int delayed_open(pmpm_real t, pmpm_real d, pmpm_real e_prev, pmpm_real e_off)
+{
+    if (t < d) {
+        return t < e_prev;
+    }
+    return t < e_off;
+}
+
+/* the first instant in (t, T) at which that command differs from `open` (T if none) */
+static pmpm_real next_edge(pmpm_real t, pmpm_real T, pmpm_real d, pmpm_real e_prev, pmpm_real e_off, int open)
+{
+    pmpm_real cand[3]; /* ascending: e_prev <= d <= e_off */
+    int k;
+    cand[0] = e_prev;
+    cand[1] = d;
+    cand[2] = e_off;
+    for (k = 0; k < 3; ++k) {
+        if (cand[k] > t && cand[k] < T && delayed_open(cand[k], d, e_prev, e_off) != open) {
+            return cand[k];
+        }
+    }
+    return T;
 }
 
 int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[6], const pmpm_real duty[6], const pmpm_real d_p[3],
                       const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
 {
-    pmpm_real t_on[6];
+    const pmpm_real T = pwm->period;
+    pmpm_real d = params[DEAD_TIME_INDEX];
+    pmpm_real t_on[6], e_prev[6], e_off[6];
     pmpm_real cmd[6];
     pmpm_real t = PMPM_R(0.0);
     int switches = 0;
     int i;
+    if (!(d > PMPM_R(0.0))) {
+        d = PMPM_R(0.0);
+    }
+    if (d > T) {
+        d = T;
+    }
     for (i = 0; i < 6; ++i) {
+        /* level: the previous period's on-time / T (1: on at its end, 0: off all period) */
+        pmpm_real prev = level[i] >= PMPM_R(1.0) ? T : (level[i] > PMPM_R(0.0) ? level[i] * T : PMPM_R(0.0));
         t_on[i] = pmpm_pwm_on_time(duty[i], pwm);
-        cmd[i] = t_on[i] > PMPM_R(0.0) ? PMPM_R(1.0) : PMPM_R(0.0);
-        if (cmd[i] != level[i]) {
+        e_prev[i] = prev - T + d;
+        e_off[i] = d + t_on[i];
+        /* commanded edges (the spool follows them d later): at the start, and the closing */
+        if ((t_on[i] > PMPM_R(0.0)) != (prev >= T)) {
+            switches++;
+        }
+        if (t_on[i] > PMPM_R(0.0) && t_on[i] < T) {
             switches++;
         }
     }
-    while (t < pwm->period) {
-        /* next switching instant: the earliest on-time still ahead */
-        pmpm_real t_next = pwm->period;
+    while (t < T) {
+        /* next switching instant of the delayed commands */
+        pmpm_real t_next = T;
         for (i = 0; i < 6; ++i) {
-            if (cmd[i] > PMPM_R(0.0) && t_on[i] > t && t_on[i] < t_next) {
-                t_next = t_on[i];
+            const int open = delayed_open(t, d, e_prev[i], e_off[i]);
+            const pmpm_real te = next_edge(t, T, d, e_prev[i], e_off[i], open);
+            cmd[i] = open ? PMPM_R(1.0) : PMPM_R(0.0);
+            if (te < t_next) {
+                t_next = te;
             }
         }
         advance(x, cmd, t_next - t, d_p, params, pwm);
         t = t_next;
-        for (i = 0; i < 6; ++i) {
-            if (cmd[i] > PMPM_R(0.0) && t_on[i] <= t && t_on[i] < pwm->period) {
-                cmd[i] = PMPM_R(0.0);
-                switches++;
-            }
-        }
     }
     for (i = 0; i < 6; ++i) {
-        level[i] = cmd[i];
+        level[i] = t_on[i] >= T ? PMPM_R(1.0) : t_on[i] / T;
     }
     return switches;
 }
