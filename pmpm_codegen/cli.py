@@ -97,22 +97,25 @@ def cmd_tune(a) -> int:
 
     if a.budget < 1:
         raise ConfigError("--budget", "must be at least 1 evaluation")
+    from .sim.campaign import StressorError
+
     stressors = None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
     try:
         r = tune(a.gen, a.build_dir, a.controller, a.budget, a.seed, a.scheduler, a.workers, a.draws, a.plant, a.json,
                  a.write_config, a.config, stressors, a.max_cu, progress=_say)
-    except ValueError as e:
+    except StressorError as e:
         raise ConfigError("--stressors", str(e)) from None
     return 0 if r["best"]["feasible"] or not a.require_feasible else 1
 
 
-def cmd_robustness(a) -> int:
+def _tune_results(items) -> dict:
+    """--design LAW=TUNE.json options: {law: tune result}; ConfigError naming the option when bad."""
     import json
 
-    from .sim.campaign import LAWS, robustness
+    from .sim.campaign import LAWS
 
     designs = {}
-    for item in a.designs:
+    for item in items:
         law, _, path = item.partition("=")
         if law not in LAWS or not path:
             raise ConfigError("--design", f"expected LAW=TUNE.json with LAW in {', '.join(LAWS)}, got {item!r}")
@@ -121,7 +124,32 @@ def cmd_robustness(a) -> int:
             designs[law]["best"]["design_fields"]
         except (OSError, ValueError, KeyError, TypeError) as e:
             raise ConfigError("--design", f"{path}: not a `tune --json` result ({e})") from None
-    robustness(a.gen, a.build_dir, designs, a.plant, a.draws, a.seed, a.workers, a.scheduler, a.json, progress=_say)
+    return designs
+
+
+def cmd_robustness(a) -> int:
+    from .sim.campaign import robustness
+
+    robustness(a.gen, a.build_dir, _tune_results(a.designs), a.plant, a.draws, a.seed, a.workers, a.scheduler, a.json,
+               progress=_say)
+    return 0
+
+
+def cmd_sensitivity(a) -> int:
+    from .sim.campaign import sensitivity
+
+    try:
+        factors = tuple(float(f) for f in a.factors.split(","))
+    except ValueError:
+        raise ConfigError("--factors", f"expected comma-separated numbers, got {a.factors!r}") from None
+    from .sim.campaign import StressorError
+
+    stressors = None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
+    try:
+        sensitivity(a.gen, a.build_dir, _tune_results(a.designs), factors, a.draws, a.workers, a.scheduler, a.json,
+                    stressors, progress=_say)
+    except StressorError as e:
+        raise ConfigError("--stressors", str(e)) from None
     return 0
 
 
@@ -138,6 +166,16 @@ def cmd_bench(a) -> int:
 
     run_bench(a.gen, a.build_dir, a.n, a.json, a.markdown, firmware=not a.no_firmware, progress=_say)
     return 0
+
+
+def _add_dask(p) -> None:
+    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2, the machine's cores)")
+
+
+def _add_designs(p) -> None:
+    p.add_argument("--design", dest="designs", action="append", required=True, metavar="LAW=TUNE.json",
+                   help="a law and its tune --json result; repeat for each law")
 
 
 def _add_gen_build(p) -> None:
@@ -202,8 +240,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--controllers", default="arc", help="comma-separated controllers (default: arc)")
     p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
     p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
-    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2, the machine's cores)")
-    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    _add_dask(p)
     p.add_argument("--json", default=None, help="write the percentiles as JSON")
     p.set_defaults(fn=cmd_montecarlo)
     p = sub.add_parser("tune", help="the fair design campaign: CMA-ES over a law's design on the common plant set",
@@ -220,8 +257,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
     p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
     p.add_argument("--config", default=None, help="config that --write-config copies (default: configs/default.toml)")
-    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
+    _add_dask(p)
     p.add_argument("--json", default=None, help="write the campaign result as JSON")
     p.add_argument("--write-config", default=None, help="write a copy of the config with the tuned design")
     p.add_argument("--max-cu", type=float, default=None, help="also require c[u] <= this on every step and sine (duty chatter)")
@@ -232,15 +268,26 @@ def parser() -> argparse.ArgumentParser:
                        description="Run each law's tuned design (from `tune --json`) on the default plant, the nominal "
                        "frictionless model, each stressor alone and N Monte Carlo draws; write the matrix as JSON.")
     _add_gen_build(p)
-    p.add_argument("--design", dest="designs", action="append", required=True, metavar="LAW=TUNE.json",
-                   help="a law and its tune --json result; repeat for each law")
+    _add_designs(p)
     p.add_argument("--draws", type=int, default=20, help="Monte Carlo draws (default: 20)")
     p.add_argument("--seed", type=int, default=11, help="seed of the draws (default: 11)")
     p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
+    _add_dask(p)
     p.add_argument("--json", default=None, help="write the matrix as JSON")
     p.set_defaults(fn=cmd_robustness)
+
+    p = sub.add_parser("sensitivity", help="one design variable at a time around the tuned designs: what limits each law",
+                       description="Multiply each design variable of each law's tuned design (from `tune --json`) by each "
+                       "factor, one at a time, and evaluate it on the campaign's plant set without early stops: the cost, "
+                       "feasibility, worst plant and the plants that break a constraint.")
+    _add_gen_build(p)
+    _add_designs(p)
+    p.add_argument("--factors", default="0.67,1.5", help="comma-separated factors (default: 0.67,1.5)")
+    p.add_argument("--draws", type=int, default=2, help="Monte Carlo plants in the set, as in tune (default: 2)")
+    p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
+    _add_dask(p)
+    p.add_argument("--json", default=None, help="write the table as JSON")
+    p.set_defaults(fn=cmd_sensitivity)
 
     p = sub.add_parser("firmware", help="build for the Cortex-M4F, run under QEMU, compare with the host and measure",
                        description="Cross-build the generated controller and firmware (cmake/arm-none-eabi-cortex-m4f.cmake), "

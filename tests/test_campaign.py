@@ -181,3 +181,21 @@ def test_write_config_round_trip(si, tmp_path, law):
         assert got[k] == pytest.approx(values[k], rel=1e-5), k
     if law == "arc":
         assert back["robust"]["eps2"] == pytest.approx(cand.design["eps2"], rel=1e-5)
+
+
+def test_sensitivity_command(build_dir, tmp_path):
+    """`sensitivity`: every variable of the law at each factor, on the plant set without early stops."""
+    from pmpm_codegen.cli import main
+    from tests.conftest import GENERATED
+
+    tj, sj = tmp_path / "tune.json", tmp_path / "sens.json"
+    args = ["--gen", str(GENERATED), "--build-dir", str(build_dir)]
+    assert main(["tune", *args, "--controller", "pid", "--budget", "1", "--draws", "0", "--stressors", "none",
+                 "--json", str(tj)]) == 0
+    assert main(["sensitivity", *args, "--design", f"pid={tj}", "--factors", "1.5", "--draws", "0", "--stressors",
+                 "none", "--json", str(sj)]) == 0
+    rows = json.loads(sj.read_text())["table"]["pid"]
+    assert rows[0]["variable"] == "tuned" and {r["variable"] for r in rows[1:]} == {v.name for v in campaign.LAWS["pid"]}
+    tuned = json.loads(tj.read_text())["best"]["cost"]
+    assert rows[0]["cost"] == pytest.approx(tuned, rel=1e-12)  # the same design, the same plants: the same cost
+    assert main(["sensitivity", *args, "--design", f"pid={tj}", "--factors", "x"]) == 2

@@ -84,6 +84,10 @@ STRESSORS = (
 )
 
 
+class StressorError(ValueError):
+    """A stressor name that STRESSORS does not have."""
+
+
 def stressed(plant: PlantConfig, changes: dict) -> PlantConfig | None:
     """The plant with one stressor applied; None when the plant has no such parameter."""
     truth, sensors = dict(plant.truth), dict(plant.sensors)
@@ -124,7 +128,7 @@ def plant_set(base: PlantConfig, si: dict, n_draws: int = 3, seed: int = 7, stre
     known = [n for n, _, _ in STRESSORS]
     for s in stressors or ():
         if s not in known:
-            raise ValueError(f"unknown stressor {s!r} (known: {', '.join(known)})")
+            raise StressorError(f"unknown stressor {s!r} (known: {', '.join(known)})")
     for name, _, ch in STRESSORS:
         if stressors is not None and name not in stressors:
             continue
@@ -485,6 +489,59 @@ def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20
     out = {"sources": sources(), "designs": designs, "stressors": {n: d for n, d, _ in STRESSORS}, "matrix": {k: v for k, v in matrix.items() if not k.startswith("mc_")},
            "montecarlo": _mc_summary({k: v for k, v in matrix.items() if k.startswith("mc_")}, list(cands)),
            "wall_s": round(time.perf_counter() - t0, 1), "n_draws": n_draws, "seed": seed}
+    if json_path:
+        Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+        progress(f"wrote {json_path}")
+    return out
+
+
+def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int = 2, workers: int = 2, scheduler=None,
+                json_path=None, stressors=None, progress=print) -> dict:
+    """One design variable at a time times each factor, around each law's tuned design ({law: tune result}),
+    on the campaign's plant set without early stops: which plants limit each variable, and whether
+    the tuned point is a local optimum of the campaign's cost."""
+    from tqdm import tqdm
+
+    from ..design import model_at
+    from .experiments import ensure_built
+    from .plant_config import load_plant_config
+
+    gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
+    ensure_built(Path(gen), Path(build_dir), progress)
+    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    model = model_at(si)
+    plants = plant_set(load_plant_config(None, si), si, n_draws, stressors=stressors)
+    jobs = []
+    for law, r in results.items():
+        base = from_result(r)
+        jobs.append((law, "tuned", 1.0, base))
+        for v in LAWS[law]:
+            for f in factors:
+                vals = dict(base.values)
+                vals[v.name] = min(max(vals[v.name] * f, v.lo), v.hi)  # inside the law's box, as the campaign
+                jobs.append((law, v.name, f, candidate(law, vals, si, model)))
+    client, cluster = _client(scheduler, workers)
+    try:
+        futs = [client.submit(evaluate, gen, build_dir, c, plants, False, pure=False) for *_, c in jobs]
+        outs = [f.result() for f in tqdm(futs, desc="sensitivity", unit="design", disable=None)]
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    table: dict = {}
+    for (law, name, f, _), o in zip(jobs, outs):
+        worst = max(o["per_plant"], key=lambda n: o["per_plant"][n]["cost"])
+        table.setdefault(law, []).append({"variable": name, "factor": f, "cost": o["cost"], "feasible": o["feasible"],
+                                          "worst_plant": worst,
+                                          "failing": [n for n, p in o["per_plant"].items() if not p["ok"]]})
+    from .report import sources
+
+    out = {"sources": sources(), "factors": list(factors), "plants": [n for n, _ in plants], "table": table}
+    for law, rows in table.items():
+        progress(f"{law}: tuned cost {rows[0]['cost']:.4f}")
+        for row in rows[1:]:
+            progress(f"  {row['variable']:22s} x{row['factor']:<5g} cost {row['cost']:9.4f}  worst {row['worst_plant']:15s}"
+                     + (f"  fails {', '.join(row['failing'])}" if row["failing"] else ""))
     if json_path:
         Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
