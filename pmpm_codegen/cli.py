@@ -260,7 +260,7 @@ def parser() -> argparse.ArgumentParser:
     _add_dask(p)
     p.add_argument("--json", default=None, help="write the campaign result as JSON")
     p.add_argument("--write-config", default=None, help="write a copy of the config with the tuned design")
-    p.add_argument("--max-cu", type=float, default=None, help="also require c[u] <= this on every step and sine (duty chatter)")
+    p.add_argument("--max-cu", type=float, default=None, help="also require c[u] <= this on the default plant's step and sine (duty chatter)")
     p.add_argument("--require-feasible", action="store_true", help="exit 1 when no design met every constraint")
     p.set_defaults(fn=cmd_tune)
 

@@ -52,7 +52,7 @@ _BACKSTEPPING = (
     Var("tracking_bandwidth", 5.0, 80.0, "rad/s"),
     Var("task_bandwidth", 5.0, 120.0, "rad/s"),
     Var("actuator_bandwidth", 3.0, 250.0, "rad/s"),
-    Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
+    Var("observer_bandwidth", 10.0, 280.0, "rad/s"),
 )
 _ROBUST = (Var("eps2_scale", 1e-3, 1e2, "-"), Var("eps3_scale", 1e-3, 1e2, "-"), Var("pressure_filter", 0.05, 1.0, "-"))
 LAWS = {
@@ -64,7 +64,7 @@ LAWS = {
         Var("kd", 1e-4, 30.0, "N m s/rad"),
         Var("integral_limit", 0.002, 0.5, "rad s"),
         Var("pressure_gain", 1e-6, 1e-3, "1/Pa"),
-        Var("observer_bandwidth", 30.0, 280.0, "rad/s"),
+        Var("observer_bandwidth", 10.0, 280.0, "rad/s"),
         Var("pressure_filter", 0.05, 1.0, "-"),
     ),
 }
@@ -209,7 +209,8 @@ def _simulator(gen: str, build_dir: str):
 def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine", "dither"), abort=True,
               max_cu: float | None = None) -> dict:
     """The three runs of one plant; stops at the first violated constraint when ``abort``.
-    ``max_cu``: also require c[u] <= max_cu on the step and the sine (duty chatter, valve wear)."""
+    ``max_cu``: also require c[u] <= max_cu on the step and the sine (duty chatter, valve wear; the
+    campaign applies it to the default plant, where the rig normally runs)."""
     from .experiments import run_one
 
     out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "survived": 1.0, "runs": {}, "violations": []}
@@ -255,7 +256,7 @@ def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True
     per, passed = {}, 0
     worst = 0.0
     for name, plant in plants:
-        r = run_plant(sim, cand, plant, abort=abort, max_cu=max_cu)
+        r = run_plant(sim, cand, plant, abort=abort, max_cu=max_cu if name == "default" else None)
         per[name] = r
         if not r["ok"]:
             if abort:

@@ -175,8 +175,9 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
          "2 Monte Carlo draws and every stressor below), hard constraints (|e| < 0.5 deg on every plant's step and sine,",
          "dither recovery to 0.1 deg held for 1 s, no rejected sample) and cost (worst case over the plants of step + sine",
          "L2[e], roll + pitch). The campaign ran in rounds, each from the previous round's best (docs/design-notes.md,",
-         "\"The fair design campaign\"; earlier rounds in docs/campaign/round*/): ARC and PID 5 rounds (seeds 1 to 5,",
-         "150 + 150 + 150 + 300 + 300 evaluations; the table shows the last), the DRC and the ARC variants",
+         "\"The fair design campaign\"; earlier rounds in docs/campaign/round*/): ARC and PID 6 rounds (seeds 1 to 6,",
+         "150 + 150 + 150 + 300 + 300 + 300 evaluations, the last with c[u] <= 0.5 on the default plant too; the table",
+         "shows the last), the DRC and the ARC variants",
          "`arc_desired_compensation` and `arc_model_acceleration` one of 150 (seed 2, from the paper ARC's round-1 best).\n",
          "| law | seed | evaluations | wall (s) | best cost | feasible | constraints held | Eq. 27 bound (deg) | design |",
          "|---|---|---|---|---|---|---|---|---|"]
