@@ -245,15 +245,16 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(fn=cmd_montecarlo)
     p = sub.add_parser("tune", help="the fair design campaign: CMA-ES over a law's design on the common plant set",
                        description="Search the design variables of one law (ARC: bandwidths, observer bandwidth, adaptation "
-                       "rates, robust ratio; DRC: the same without adaptation; PID: gains and observer bandwidth) with CMA-ES, "
-                       "the same budget, plant set (nominal frictionless model, default plant, Monte Carlo draws, stressors), "
-                       "hard constraints (|e| < 0.5 deg on every plant, dither recovery held 1 s, no rejected sample) and "
-                       "cost (worst case over the plants of step + sine L2[e]) for every law. Runs on Dask.")
+                       "rates, eps scales, pressure filter; DRC: the same without adaptation; PID: gains, observer bandwidth, "
+                       "pressure filter) with CMA-ES, the same budget, plant set (nominal frictionless model, default plant, "
+                       "Monte Carlo draws, stressors), hard constraints (|e| < 0.5 deg on every plant, dither recovery held "
+                       "1 s, no rejected sample, optionally c[u] on the default plant) and cost (worst case over the plants "
+                       "of step + sine L2[e]) for every law. Runs on Dask.")
     _add_gen_build(p)
     p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="law to tune (default: arc)")
     p.add_argument("--budget", type=int, default=200, help="design evaluations, each on the whole plant set (default: 200)")
     p.add_argument("--seed", type=int, default=1, help="optimiser seed (default: 1)")
-    p.add_argument("--draws", type=int, default=3, help="Monte Carlo plants in the set (default: 3)")
+    p.add_argument("--draws", type=int, default=2, help="Monte Carlo plants in the set (default: 2, as docs/campaign)")
     p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
     p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
     p.add_argument("--config", default=None, help="config that --write-config copies (default: configs/default.toml)")

@@ -120,7 +120,7 @@ def nominal_plant(plant: PlantConfig, si: dict) -> PlantConfig:
     return replace(plant, truth=truth, sensors=sensors, source=plant.source + " [nominal model]")
 
 
-def plant_set(base: PlantConfig, si: dict, n_draws: int = 3, seed: int = 7, stressors=None) -> list[tuple[str, PlantConfig]]:
+def plant_set(base: PlantConfig, si: dict, n_draws: int = 2, seed: int = 7, stressors=None) -> list[tuple[str, PlantConfig]]:
     """The tuning plant set: nominal frictionless model, default plant, draws, stressors (names; None: all)."""
     rng = np.random.default_rng(seed)
     out = [("nominal_model", nominal_plant(base, si)), ("default", base)]
@@ -287,7 +287,7 @@ def _client(scheduler: str | None, workers: int):
 
 
 def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: str | None = None, workers: int = 2,
-         n_draws: int = 3, plant_path=None, json_path=None, write_config=None, config_path=None, stressors=None,
+         n_draws: int = 2, plant_path=None, json_path=None, write_config=None, config_path=None, stressors=None,
          max_cu: float | None = None, progress=print) -> dict:
     import cma
     from tqdm import tqdm
