@@ -99,7 +99,7 @@ def cmd_tune(a) -> int:
         raise ConfigError("--budget", "must be at least 1 evaluation")
     from .sim.campaign import StressorError
 
-    stressors = None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
+    stressors = _stressors(a)
     try:
         r = tune(a.gen, a.build_dir, a.controller, a.budget, a.seed, a.scheduler, a.workers, a.draws, a.plant, a.json,
                  a.write_config, a.config, stressors, a.max_cu, progress=_say)
@@ -144,7 +144,7 @@ def cmd_sensitivity(a) -> int:
         raise ConfigError("--factors", f"expected comma-separated numbers, got {a.factors!r}") from None
     from .sim.campaign import StressorError
 
-    stressors = None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
+    stressors = _stressors(a)
     try:
         sensitivity(a.gen, a.build_dir, _tune_results(a.designs), factors, a.draws, a.workers, a.scheduler, a.json,
                     stressors, progress=_say)
@@ -171,6 +171,16 @@ def cmd_bench(a) -> int:
 def _add_dask(p) -> None:
     p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
     p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2, the machine's cores)")
+
+
+def _add_plant_set(p) -> None:
+    """The campaign's plant set: Monte Carlo draws and stressors beside the nominal and default plants."""
+    p.add_argument("--draws", type=int, default=2, help="Monte Carlo plants in the set (default: 2, as docs/campaign)")
+    p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
+
+
+def _stressors(a):
+    return None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
 
 
 def _add_designs(p) -> None:
@@ -254,8 +264,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="law to tune (default: arc)")
     p.add_argument("--budget", type=int, default=200, help="design evaluations, each on the whole plant set (default: 200)")
     p.add_argument("--seed", type=int, default=1, help="optimiser seed (default: 1)")
-    p.add_argument("--draws", type=int, default=2, help="Monte Carlo plants in the set (default: 2, as docs/campaign)")
-    p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
+    _add_plant_set(p)
     p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
     p.add_argument("--config", default=None, help="config that --write-config copies (default: configs/default.toml)")
     _add_dask(p)
@@ -284,8 +293,7 @@ def parser() -> argparse.ArgumentParser:
     _add_gen_build(p)
     _add_designs(p)
     p.add_argument("--factors", default="0.67,1.5", help="comma-separated factors (default: 0.67,1.5)")
-    p.add_argument("--draws", type=int, default=2, help="Monte Carlo plants in the set, as in tune (default: 2)")
-    p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
+    _add_plant_set(p)
     _add_dask(p)
     p.add_argument("--json", default=None, help="write the table as JSON")
     p.set_defaults(fn=cmd_sensitivity)

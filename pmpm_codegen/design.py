@@ -188,27 +188,23 @@ def v3_envelope(t, v3_0: float, tb: dict):
 def design_gains(cfg, model, overrides: dict | None = None) -> dict:
     """K_c, K2, K3, Gamma_p, Gamma_tau, eps2, eps3 (explicit config values win), poles, warnings.
 
-    ``overrides``: values replacing those of [gains] / [robust] / [observer] by key (the tuner's
-    design variables: tracking_bandwidth, task_bandwidth, actuator_bandwidth, parameter_rate_ratio,
-    lumped_rate_scale, gain_ratio, observer_bandwidth); explicit gains in the config then lose.
+    ``overrides``: the tuner's design variables (sim/campaign.py LAWS), replacing the config's:
+    tracking_bandwidth, task_bandwidth, actuator_bandwidth, parameter_rate_ratio, lumped_rate_scale,
+    eps2_scale and eps3_scale (factors on the config's eps), observer_bandwidth, pressure_filter;
+    explicit gains in the config then lose.
     """
     si = cfg.si if isinstance(cfg, Config) else cfg
     ov = dict(overrides or {})
     gcfg = dict(si["gains"])
-    rob = dict(si["robust"])
+    rob = si["robust"]
     w_obs = ov.pop("observer_bandwidth", si["observer"]["bandwidth"])
     p_filter = ov.pop("pressure_filter", si["observer"].get("pressure_filter", 1.0))
     lumped = ov.pop("lumped_rate_scale", gcfg.get("lumped_rate_scale", 1.0))
     eps_scale = (ov.pop("eps2_scale", 1.0), ov.pop("eps3_scale", 1.0))
     for k, v in ov.items():
-        if k in ("gain_ratio",):
-            rob[k] = v
-            for e in ("eps2", "eps3"):
-                rob.pop(e, None)
-        elif k in gcfg or k in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth", "parameter_rate_ratio"):
-            gcfg[k] = v
-        else:
+        if k not in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth", "parameter_rate_ratio"):
             raise KeyError(f"unknown design variable {k!r}")
+        gcfg[k] = v
     if overrides:
         for e in ("kc", "k2", "k3", "gamma_p", "gamma_tau"):
             gcfg.pop(e, None)

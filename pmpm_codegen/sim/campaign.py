@@ -26,6 +26,7 @@ from __future__ import annotations
 import json
 import math
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -276,14 +277,19 @@ def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True
 # --- the campaign -------------------------------------------------------------------------------
 
 
-def _client(scheduler: str | None, workers: int):
+@contextmanager
+def dask_client(scheduler: str | None, workers: int):
+    """A client of the running cluster at ``scheduler``, or of a local one with ``workers`` processes
+    (closed, with its cluster, on exit)."""
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
-        return Client(scheduler), None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
-                           silence_logs=40)
-    return Client(cluster), cluster
+        with Client(scheduler) as client:
+            yield client
+        return
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
+                      silence_logs=40) as cluster, Client(cluster) as client:
+        yield client
 
 
 def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: str | None = None, workers: int = 2,
@@ -308,14 +314,12 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
     x0 = encode(law, start_values(law, si))
     es = cma.CMAEvolutionStrategy(x0.tolist(), 0.2, {"bounds": [0.0, 1.0], "seed": seed, "verbose": -9,
                                                     "maxfevals": budget})
-    client, cluster = _client(scheduler, workers)
-    n_workers = len(client.scheduler_info()["workers"])
-    progress(f"tune {law}: CMA-ES over {len(LAWS[law])} variables, budget {budget} evaluations, {len(plants)} plants"
-             f" x (step, sine, dither), {n_workers} Dask workers")
-    t0 = time.perf_counter()
     history, best = [], None
-    bar = tqdm(total=budget, desc=f"tune {law}", unit="eval", disable=None)
-    try:
+    with dask_client(scheduler, workers) as client, tqdm(total=budget, desc=f"tune {law}", unit="eval", disable=None) as bar:
+        n_workers = len(client.scheduler_info()["workers"])
+        progress(f"tune {law}: CMA-ES over {len(LAWS[law])} variables, budget {budget} evaluations, {len(plants)} plants"
+                 f" x (step, sine, dither), {n_workers} Dask workers")
+        t0 = time.perf_counter()
         first = True
         while not es.stop() and len(history) < budget:
             xs = es.ask()
@@ -333,12 +337,7 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
             bar.set_postfix(best=f"{best[1]['cost']:.4g}", feasible=sum(h["feasible"] for h in history))
             if len(xs) == es.popsize:
                 es.tell(xs, [o["cost"] for o in outs])
-    finally:
-        bar.close()
-        client.close()
-        if cluster is not None:
-            cluster.close()
-    wall = time.perf_counter() - t0
+        wall = time.perf_counter() - t0
     c, o = best
     # the best design once more on every plant without stopping early: the full per-plant record
     full = evaluate(gen, build_dir, c, plants, abort=False, max_cu=max_cu)
@@ -471,17 +470,10 @@ def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20
     cands = {law: from_result(r) for law, r in results.items()}
     designs = {law: c.values for law, c in cands.items()}
     jobs = [(law, name, p) for law in cands for name, p in cells + draws]
-    client, cluster = _client(scheduler, workers)
     t0 = time.perf_counter()
-    try:
+    with dask_client(scheduler, workers) as client:
         futs = [client.submit(evaluate, gen, build_dir, cands[law], [(name, p)], False, pure=False) for law, name, p in jobs]
-        outs = []
-        for f in tqdm(futs, desc="robustness", unit="plant", disable=None):
-            outs.append(f.result())
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        outs = [f.result() for f in tqdm(futs, desc="robustness", unit="plant", disable=None)]
     matrix: dict = {}
     for (law, name, _), o in zip(jobs, outs):
         matrix.setdefault(name, {})[law] = o["per_plant"][name]
@@ -521,14 +513,9 @@ def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int
                 vals = dict(base.values)
                 vals[v.name] = min(max(vals[v.name] * f, v.lo), v.hi)  # inside the law's box, as the campaign
                 jobs.append((law, v.name, f, candidate(law, vals, si, model)))
-    client, cluster = _client(scheduler, workers)
-    try:
+    with dask_client(scheduler, workers) as client:
         futs = [client.submit(evaluate, gen, build_dir, c, plants, False, pure=False) for *_, c in jobs]
         outs = [f.result() for f in tqdm(futs, desc="sensitivity", unit="design", disable=None)]
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
     table: dict = {}
     for (law, name, f, _), o in zip(jobs, outs):
         worst = max(o["per_plant"], key=lambda n: o["per_plant"][n]["cost"])

@@ -120,7 +120,7 @@ def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=(
     ``candidates``: {controller: campaign.Candidate} designs to run instead of the generated ones."""
     from tqdm import tqdm
 
-    from .campaign import _client
+    from .campaign import dask_client
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)
@@ -132,16 +132,11 @@ def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=(
     tasks = [(s, c, d, seed + i, cands.get(c)) for i, d in enumerate(draws) for s in scenarios for c in controllers]
     results: dict[tuple, list] = {}
     t0 = time.perf_counter()
-    client, cluster = _client(scheduler, workers)
-    try:
+    with dask_client(scheduler, workers) as client:
         futs = [client.submit(_mc_task, str(gen), str(build_dir), t, pure=False) for t in tasks]
         for f in tqdm(futs, desc="montecarlo", unit="run", disable=None):  # in submission order: deterministic
             s, c, m = f.result()
             results.setdefault((s, c), []).append(_flatten(m))
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
     summary = {"n": n, "seed": seed, "workers": workers, "wall_s": round(time.perf_counter() - t0, 2), "plant": base.source,
                "ranges": base.montecarlo, "percentiles": {}}
     summary["eq27_violations"] = {}

@@ -256,7 +256,6 @@ def analysis(si, runs, mc, tunes, rob, sens=None) -> list[str]:
     d_sine = runs[("sine", "drc")]["metrics"]
     p_sine = runs[("sine", "pid")]["metrics"]
     ratio = max(a_sine[ax]["L2_deg"] / d_sine[ax]["L2_deg"] for ax in ("roll", "pitch"))
-    met = all(P[f"{s}/arc"][f"{ax}.{idx}"]["p95"] <= vals[j] for (s, idx), vals in PAPER.items() for j, ax in enumerate(("roll", "pitch")))
     dit = {c: runs[("dither", c)]["metrics"] for c in CONTROLLERS}
     L = ["## What the figures say\n"]
     settle = max(a_sine["eM_after_2s_deg"][ax] / a_sine[ax]["eM_deg"] for ax in ("roll", "pitch"))
