@@ -3,7 +3,7 @@
 # The host build makes a static and a shared library (double, and a float variant) and a ctest
 # unit test. For the valve board (Cortex-M4F): `cmake --preset firmware` (CMakePresets.json beside this
 # file; toolchain cmake/arm-none-eabi-cortex-m4f.cmake, firmware targets in cmake/PmpmFirmware.cmake).
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(pmpm_controller VERSION 0.1.0 LANGUAGES C)
 
 # the CMake modules (warnings, options) live beside this folder in a checkout, or are passed in

@@ -7,10 +7,10 @@ import subprocess
 from pathlib import Path
 
 from . import resources
+from .errors import UserError
 
 
 def _run(cmd: list[str], what: str) -> None:
-    from .cli import UserError
 
     proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if proc.returncode != 0:
@@ -20,12 +20,11 @@ def _run(cmd: list[str], what: str) -> None:
 
 def build(gen: Path, build_dir: Path, run_tests: bool = True, progress=print, extra: list[str] | None = None) -> Path:
     """cmake -S gen -B build_dir; cmake --build; ctest. Returns the build folder."""
-    from .cli import UserError
 
     if not (gen / "CMakeLists.txt").exists():
         raise UserError(f"{gen}/CMakeLists.txt not found: run `pmpm-codegen generate --out {gen}` first")
     if shutil.which("cmake") is None:
-        raise UserError("cmake not found on PATH (install cmake >= 3.20)")
+        raise UserError("cmake not found on PATH (install cmake >= {}.{})".format(*resources.CMAKE_MINIMUM))
     cmd = ["cmake", "-S", str(gen), "-B", str(build_dir), f"-DPMPM_CMAKE_DIR={resources.path('cmake')}"]
     if shutil.which("ninja"):
         cmd += ["-G", "Ninja"] if not (build_dir / "CMakeCache.txt").exists() else []

@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .errors import UserError
+
 TOL_DOUBLE = 1e-9
 TOL_FLOAT = 2e-5
 TOL_FLOAT_LAW = 5e-4
@@ -148,7 +150,6 @@ def compare(lib, other, si: dict, n: int, seed: int, comparison: str, functions=
 
 def run_check(gen: Path, build_dir: Path, n: int = 1000, seed: int = 1, progress=print, json_path=None) -> bool:
     from .bindings import BindingError, Library
-    from .cli import UserError
     from .reference import Reference
 
     try:

@@ -10,11 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from .config import ConfigError
-
-
-class UserError(Exception):
-    """An expected failure with a one-line explanation (exit 1)."""
+from .errors import ConfigError, InputError, UserError
 
 
 def _say(msg: str) -> None:
@@ -327,6 +323,9 @@ def main(argv: list[str] | None = None) -> int:
         return args.fn(args)
     except ConfigError as e:
         print(f"pmpm-codegen: config error: {e}", file=sys.stderr)
+        return 2
+    except InputError as e:
+        print(f"pmpm-codegen: {e}", file=sys.stderr)
         return 2
     except UserError as e:
         print(f"pmpm-codegen: {e}", file=sys.stderr)

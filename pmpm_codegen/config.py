@@ -21,18 +21,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
+from .errors import ConfigError  # noqa: F401  (re-exported: config.ConfigError)
+
 CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
 ACCELERATIONS = ("observer", "model")
 
 
-class ConfigError(Exception):
-    """A configuration problem; ``str(err)`` is one line naming the field and the reason."""
-
-    def __init__(self, field: str, reason: str):
-        super().__init__(f"{field}: {reason}")
-        self.field = field
-        self.reason = reason
 
 
 # --- field kinds -------------------------------------------------------------------------------

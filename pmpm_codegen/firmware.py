@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from . import resources
+from .errors import UserError
 
 #: the tools the command needs, and the Debian packages that provide them
 TOOLS = {
@@ -68,7 +69,6 @@ STATUS_EXACT = 0x001 | 0x002 | 0x004 | 0x020 | 0x040
 
 
 def _user_error(msg: str):
-    from .cli import UserError
 
     return UserError(msg)
 

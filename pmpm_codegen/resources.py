@@ -10,6 +10,11 @@ from pathlib import Path
 
 _PKG = Path(__file__).resolve().parent
 
+#: The one CMake minimum of the project: generated CMakeLists.txt (cmake_minimum_required), the
+#: presets (cmakeMinimumRequired; presets version 3, whose toolchainFile needs 3.21), build.py's
+#: message and the README all say this (tests/test_package.py checks it).
+CMAKE_MINIMUM = (3, 21)
+
 
 def path(name: str) -> Path:
     """The folder ``name`` (templates, cmake, configs)."""

@@ -37,3 +37,36 @@ def test_wheel_install_generates_and_builds(tmp_path):
         proc = subprocess.run([sys.executable, "-m", "pmpm_codegen", *cmd], cwd=work, env=env, capture_output=True, text=True)
         assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert (work / "b" / "libpmpm_double.so").exists()
+
+
+def test_one_cmake_minimum_everywhere():
+    """CMakeLists.txt, the presets, build.py's message and the README state the same CMake minimum."""
+    import json
+    import re
+
+    from pmpm_codegen import resources
+
+    want = "{}.{}".format(*resources.CMAKE_MINIMUM)
+    gen = ROOT / "generated"
+    (lists,) = re.findall(r"cmake_minimum_required\(VERSION ([0-9.]+)\)", (gen / "CMakeLists.txt").read_text())
+    assert lists == want
+    req = json.loads((gen / "CMakePresets.json").read_text())["cmakeMinimumRequired"]
+    assert f"{req['major']}.{req['minor']}" == want
+    stated = set(re.findall(r"[Cc][Mm]ake\s*>=\s*([0-9.]+)", (ROOT / "README.md").read_text()))
+    assert stated == {want}, stated
+    for f in (ROOT / "cmake").glob("*.cmake"):
+        assert "cmake_minimum_required" not in f.read_text(), f
+
+
+def test_errors_module_is_the_floor():
+    """The errors live in a module that imports nothing of the package, and no lower layer imports the CLI."""
+    import ast
+
+    tree = ast.parse((ROOT / "pmpm_codegen" / "errors.py").read_text())
+    assert not [n for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and (n.level or 0) > 0]
+    for f in (ROOT / "pmpm_codegen").rglob("*.py"):
+        if f.name in ("cli.py", "__main__.py"):
+            continue
+        for n in ast.walk(ast.parse(f.read_text())):
+            if isinstance(n, ast.ImportFrom):
+                assert not (n.module or "").endswith("cli"), f"{f} imports the CLI"

@@ -95,6 +95,7 @@ def context(manifest: dict, precision: str) -> dict:
     ws = d["workspace"][:nq]
     return {
         "version": manifest["generator"]["version"],
+        "cmake_minimum": resources.CMAKE_MINIMUM,
         "sha256": manifest["config_sha256"],
         "precision": precision,
         "functions": manifest["functions"],
