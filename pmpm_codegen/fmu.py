@@ -1,0 +1,432 @@
+"""FMI 2.0 co-simulation FMUs of the generated controller, the simulator's plant and the closed loop.
+
+``pmpm-codegen fmu --what controller|plant|closed-loop --out F.fmu`` packs the generated C (the same
+files the CMake build compiles) with a wrapper rendered from ``templates/fmu/fmu.c.j2`` into an FMU:
+
+    modelDescription.xml            rendered from templates/fmu/modelDescription.xml.j2
+    sources/                        the wrapper, the generated C it needs, the FMI 2.0 headers (copied
+                                    from fmpy's c-code/ folder)
+    binaries/linux64/<id>.so        those sources compiled with the host cc (double, -O2, -fPIC)
+
+One table of variables (:func:`variables`) feeds both templates: the XML and the wrapper's value
+references, names, kinds and start values cannot disagree. Every FMU is a sampled system: a doStep
+advances by whole controller samples (control.sample_time), inputs held over the step.
+
+- controller: inputs theta[3], p[3] and the reference (yd, yd_dot, yd_ddot, yd_dddot per controlled
+  angle); outputs duty[6] and status of the last sample; parameters mode (0 ARC, 1 DRC, 2 PID; it
+  loads that law's generated design vector, as pmpm_ctrl_set_mode does), the design vector (one
+  variable per entry, refused values rejected by pmpm_ctrl_set_design) and the five PID gains.
+- plant: inputs duty[6], d_p[3]; outputs theta, theta_dot, p (gauge); parameters the plant vector
+  (model.plant.PARAMS, start values from configs/plant.toml), the PWM driver and the initial pressures.
+- closed-loop: the simulator's loop of templates/pmpm_sim.c.j2 sample for sample (sensors read the
+  plant plus the offset inputs, quantised; pmpm_ctrl_step; the plant advances one period with the
+  previous sample's duties), the reference from inputs or the firmware's reference program.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import html
+import json
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import uuid
+import zipfile
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from . import __version__ as _version
+from .errors import InputError, UserError
+
+KINDS = ("controller", "plant", "closed-loop")
+#: model identifier (name of the shared library) of each kind
+IDENTIFIERS = {"controller": "pmpm_controller_fmu", "plant": "pmpm_plant_fmu", "closed-loop": "pmpm_closed_loop_fmu"}
+FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
+#: the generated C each kind compiles (pmpm_math.c is the float build's pow; compiled for completeness)
+_COMMON = ("pmpm_model_casadi.c", "pmpm_model.c", "pmpm_math.c")
+GENERATED_SOURCES = {
+    "controller": _COMMON + ("pmpm_controller.c",),
+    "plant": _COMMON + ("pmpm_plant.c",),
+    "closed-loop": _COMMON + ("pmpm_controller.c", "pmpm_plant.c", "pmpm_trajectory.c"),
+}
+GENERATED_HEADERS = ("pmpm_config.h", "pmpm_model.h", "pmpm_model_casadi.h", "pmpm_controller.h", "pmpm_plant.h",
+                     "pmpm_trajectory.h")
+WRAPPER = "fmu_wrapper.c"
+#: flags of every object (double precision; never -ffast-math: the controller's input checks use isfinite)
+CFLAGS = ["-std=c99", "-O2", "-fPIC", "-fvisibility=hidden", "-DPMPM_USE_FLOAT=0"]
+WARNINGS = {
+    "wrapper": ["-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Wconversion", "-Werror"],
+    "pmpm_model_casadi.c": ["-Wall", "-Wextra", "-Wno-unused-parameter"],  # CasADi's unused iw, w, mem
+    "other": ["-Wall", "-Wextra"],
+}
+
+#: FMI unit name -> SI base-unit exponents (UnitDefinitions); the project's unit strings map onto them
+UNITS = {
+    "1": {}, "rad": {"rad": 1}, "rad/s": {"rad": 1, "s": -1}, "rad/s2": {"rad": 1, "s": -2},
+    "rad/s3": {"rad": 1, "s": -3}, "Pa": {"kg": 1, "m": -1, "s": -2}, "N.m": {"kg": 1, "m": 2, "s": -2},
+    "N": {"kg": 1, "m": 1, "s": -2}, "s": {"s": 1}, "1/s": {"s": -1}, "m": {"m": 1}, "m/s": {"m": 1, "s": -1},
+    "m3": {"m": 3}, "K": {"K": 1}, "N.s/m": {"kg": 1, "s": -1}, "Pa.s/kg": {"m": -1, "s": -1},
+    "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1}, "N.m/rad": {"kg": 1, "m": 2, "s": -2, "rad": -1},
+    "N.m/(rad.s)": {"kg": 1, "m": 2, "s": -3, "rad": -1}, "rad.s": {"rad": 1, "s": 1}, "1/Pa": {"kg": -1, "m": 1, "s": 2},
+    "rad.N.m/s": {"kg": 1, "m": 2, "s": -3, "rad": 1},
+}
+#: always defined (the units of the interface), whatever a kind uses
+BASE_UNITS = ("rad", "Pa", "N.m", "s", "1")
+_PROJECT_UNITS = {"-": "1", "N m": "N.m", "N m s/rad": "N.m.s/rad", "N s/m": "N.s/m", "m^3": "m3", "Pa s/kg": "Pa.s/kg",
+                  "rad N m/s": "rad.N.m/s"}
+ANGLES = ("roll", "pitch", "yaw")
+DESCRIPTIONS = {
+    "controller": "pmpm-codegen valve-board controller (ARC, DRC or PID, pmpm_ctrl_step), one sample per control.sample_time",
+    "plant": "pmpm-codegen simulator plant (truth model, PWM applied pulse by pulse, pmpm_plant_period)",
+    "closed-loop": "pmpm-codegen closed loop of pmpm-codegen simulate: sensors, controller, plant, one-sample computation delay",
+}
+
+
+@dataclass
+class Var:
+    """One scalar FMI variable; ``group`` and ``index`` tie it to the wrapper's VR_<GROUP> + index."""
+
+    name: str
+    type: str  # "Real" or "Integer"
+    causality: str  # parameter, input, output
+    variability: str  # fixed, tunable, discrete, continuous
+    start: float | int | None
+    unit: str | None
+    description: str
+    group: str
+    index: int = 0
+    vr: int = 0
+
+    @property
+    def initial(self) -> str | None:
+        return "calculated" if self.causality == "output" else ("exact" if self.causality == "parameter" else None)
+
+    @property
+    def kind(self) -> str:
+        """The wrapper's access class: o output, i input, f fixed parameter, t tunable parameter."""
+        return {"output": "o", "input": "i"}.get(self.causality) or ("f" if self.variability == "fixed" else "t")
+
+    @property
+    def start_xml(self) -> str:
+        return repr(float(self.start)) if self.type == "Real" else str(int(self.start))
+
+
+def _unit(u: str) -> str | None:
+    """The FMI unit for a project unit string, or None for 'mixed' and channel-dependent units."""
+    u = _PROJECT_UNITS.get(u, u)
+    return u if u in UNITS else None
+
+
+def _controller_vars(si: dict, closed: bool) -> list[Var]:
+    """mode, the design vector, the PID gains; then (controller only) the measured inputs."""
+    from .model import arc
+
+    nq = si["derived"]["n_q"]
+    v: list[Var] = [Var("mode", "Integer", "parameter", "fixed", 0, None,
+                        "control law: 0 ARC, 1 DRC (ARC without adaptation), 2 PID; setting it loads that law's generated "
+                        "design vector (pmpm_ctrl_set_mode): set design.* after it", "mode")]
+    dflt = arc.design_vector(si["design"], nq)
+    units = {name: (unit, doc) for name, _, unit, doc in arc.DESIGN_FIELDS}
+    for name, off, n in arc.design_layout(nq):
+        unit, doc = units[name]
+        fu = _unit(unit)
+        for i in range(n):
+            v.append(Var(f"design.{name}[{i + 1}]", "Real", "parameter", "tunable", dflt[off + i], fu,
+                         f"{doc}, entry {i + 1} (PMPM_DESIGN_{name.upper()} + {i})" + ("" if fu else f" [{unit}]"),
+                         "design", off + i))
+    pid = si["pid"]
+    for i, (key, unit, doc) in enumerate((("kp", "N.m/rad", "PID proportional gain"), ("ki", "N.m/(rad.s)", "PID integral gain"),
+                                          ("kd", "N.m.s/rad", "PID derivative gain"), ("integral_limit", "rad.s", "PID integral limit"),
+                                          ("pressure_gain", "1/Pa", "PID mean-pressure (pretension) gain"))):
+        v.append(Var(f"pid.{key}", "Real", "parameter", "tunable", pid[key], unit, doc + " (pmpm_ctrl_set_pid_gains)", "pid", i))
+    if not closed:
+        p0 = si["design"]["operating_point"]["pressure_gauge"]
+        for i in range(3):
+            v.append(Var(f"theta[{i + 1}]", "Real", "input", "discrete", 0.0, "rad", f"measured {ANGLES[i]} angle", "theta", i))
+        for i in range(3):
+            v.append(Var(f"p[{i + 1}]", "Real", "input", "discrete", p0[i], "Pa", f"measured gauge pressure of muscle {i + 1}", "p", i))
+    pre = "ref." if closed else ""
+    for g, unit, what in (("yd", "rad", "reference"), ("yd_dot", "rad/s", "reference rate"),
+                          ("yd_ddot", "rad/s2", "reference acceleration"), ("yd_dddot", "rad/s3", "reference jerk")):
+        for i in range(nq):
+            v.append(Var(f"{pre}{g}[{i + 1}]", "Real", "input", "discrete", 0.0, unit,
+                         f"{what}, {ANGLES[i]}" + (" (used when reference_source = 0)" if closed else ""), g, i))
+    return v
+
+
+def _plant_vars(si: dict, plant_cfg, closed: bool) -> list[Var]:
+    """The plant parameter vector, the PWM driver, the initial pressures; (plant only) the duty inputs."""
+    from .model import plant
+
+    v: list[Var] = []
+    values = plant_cfg.params()
+    for i, (name, unit, doc) in enumerate(plant.PARAMS):
+        v.append(Var(f"plant.{name}", "Real", "parameter", "tunable", float(values[i]), _unit(unit),
+                     f"{doc} (truth; plant.toml [truth])", "params", i))
+    for i, (key, doc) in enumerate((("resolution", "PWM timer resolution: on-times are multiples of it"),
+                                    ("min_pulse", "shortest pulse or gap the valve driver emits"),
+                                    ("dt_max", "largest RK4 step of the plant integrator"))):
+        v.append(Var(f"pwm.{key}", "Real", "parameter", "fixed", plant_cfg.valves[key], "s", doc, "pwm", i))
+    p0 = si["design"]["operating_point"]["pressure_gauge"]
+    for i in range(3):
+        v.append(Var(f"p_start[{i + 1}]", "Real", "parameter", "fixed", p0[i], "Pa",
+                     f"initial gauge pressure of muscle {i + 1} (the design operating point; the rest of the state starts at 0)",
+                     "p_start", i))
+    if not closed:
+        for i in range(6):
+            what = "inlet (supply -> muscle" if i < 3 else "outlet (muscle -> atmosphere"
+            v.append(Var(f"duty[{i + 1}]", "Real", "input", "discrete", 0.0, "1",
+                         f"{what} {i % 3 + 1}) valve duty in [0, 1], held over the step", "duty", i))
+    for i in range(3):
+        v.append(Var(f"d_p[{i + 1}]", "Real", "input", "discrete", 0.0, "N.m", f"disturbance torque, {ANGLES[i]}", "d_p", i))
+    return v
+
+
+def _sensor_vars(plant_cfg) -> list[Var]:
+    s = plant_cfg.sensors
+    v = [Var("sensor.q_theta", "Real", "parameter", "fixed", math.radians(s["angle_resolution_deg"]), "rad",
+             "angle quantisation step (0: none)", "q_theta"),
+         Var("sensor.q_p", "Real", "parameter", "fixed", s["pressure_resolution"], "Pa", "pressure quantisation step (0: none)", "q_p"),
+         Var("sensor.yaw_measured", "Integer", "parameter", "fixed", int(bool(s["yaw_measured"])), None,
+             "1: the controller reads the yaw angle; 0: it reads 0 (the rig)", "yaw_measured"),
+         Var("reference_source", "Integer", "parameter", "fixed", 1, None,
+             "1: the firmware's reference program (pmpm_trajectory, at t = startTime + k Ts); 0: the ref.* inputs",
+             "reference_source")]
+    for i in range(3):
+        v.append(Var(f"sensor.theta_offset[{i + 1}]", "Real", "input", "discrete", 0.0, "rad",
+                     f"added to the {ANGLES[i]} reading before quantising (offset + noise + dither of the sample)", "theta_offset", i))
+    for i in range(3):
+        v.append(Var(f"sensor.p_offset[{i + 1}]", "Real", "input", "discrete", 0.0, "Pa",
+                     f"added to the pressure reading of muscle {i + 1} before quantising", "p_offset", i))
+    return v
+
+
+def _outputs(kind: str, nq: int) -> list[Var]:
+    v: list[Var] = []
+    if kind in ("plant", "closed-loop"):
+        var = "continuous" if kind == "plant" else "discrete"
+        for i in range(3):
+            v.append(Var(f"theta[{i + 1}]", "Real", "output", var, None, "rad", f"true {ANGLES[i]} angle", "theta", i))
+        if kind == "plant":
+            for i in range(3):
+                v.append(Var(f"theta_dot[{i + 1}]", "Real", "output", var, None, "rad/s", f"true {ANGLES[i]} rate", "theta_dot", i))
+        for i in range(3):
+            v.append(Var(f"p[{i + 1}]", "Real", "output", var, None, "Pa", f"true gauge pressure of muscle {i + 1}", "p", i))
+    if kind == "closed-loop":
+        for i in range(3):
+            v.append(Var(f"theta_measured[{i + 1}]", "Real", "output", "discrete", None, "rad",
+                         f"{ANGLES[i]} as the controller read it at the last sample", "theta_measured", i))
+        for i in range(nq):
+            v.append(Var(f"yd[{i + 1}]", "Real", "output", "discrete", None, "rad", f"reference of the last sample, {ANGLES[i]}", "yd_out", i))
+    if kind in ("controller", "closed-loop"):
+        for i in range(6):
+            what = "inlet (supply -> muscle" if i < 3 else "outlet (muscle -> atmosphere"
+            v.append(Var(f"duty[{i + 1}]", "Real", "output", "discrete", None, "1",
+                         f"{what} {i % 3 + 1}) valve duty in [0, 1] computed at the last sample", "duty", i))
+        v.append(Var("status", "Integer", "output", "discrete", None, None,
+                     "status bits of the last sample (PMPM_STATUS_*, pmpm_controller.h; 0 nominal)", "status"))
+    return v
+
+
+def variables(kind: str, si: dict, plant_cfg=None) -> list[Var]:
+    """The FMU's variables in order (parameters, inputs, outputs), with value references 0, 1, ..."""
+    nq = si["derived"]["n_q"]
+    v: list[Var] = []
+    if kind in ("controller", "closed-loop"):
+        v += _controller_vars(si, closed=kind == "closed-loop")
+    if kind in ("plant", "closed-loop"):
+        v += _plant_vars(si, plant_cfg, closed=kind == "closed-loop")
+    if kind == "closed-loop":
+        v += _sensor_vars(plant_cfg)
+    v += _outputs(kind, nq)
+    for i, var in enumerate(v):
+        var.vr = i
+    return v
+
+
+def _groups(vs: list[Var]) -> list[dict]:
+    """VR_<GROUP> first value reference and size of each group (contiguous by construction)."""
+    out: dict[str, dict] = {}
+    for var in vs:
+        g = out.setdefault(var.group, {"name": var.group, "first": var.vr, "size": 0})
+        if var.vr != g["first"] + g["size"] or var.index != g["size"]:
+            raise AssertionError(f"group {var.group} is not contiguous")
+        g["size"] += 1
+    return list(out.values())
+
+
+def _c_string(s: str) -> str:
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def render(kind: str, manifest: dict, plant_cfg) -> tuple[str, str, list[Var]]:
+    """(modelDescription.xml, wrapper C, variables) for one kind."""
+    from .export.render import c_literal, context, environment
+
+    si = manifest["config"]
+    ctx = context(manifest, "double")
+    vs = variables(kind, si, plant_cfg)
+    ident = IDENTIFIERS[kind]
+    guid = "{%s}" % uuid.uuid5(uuid.NAMESPACE_URL, "pmpm-codegen-fmu:%s:%s:%s" % (
+        kind, _version, hashlib.sha256(json.dumps(manifest, sort_keys=True).encode()).hexdigest()))
+    used_units = sorted({v.unit for v in vs if v.unit} | set(BASE_UNITS))
+    env = environment()
+    env.filters["cstr"] = _c_string
+    env.filters["x"] = lambda t: html.escape(str(t), quote=True)
+    fmu_ctx = {
+        **ctx,
+        "kind": kind,
+        "description": DESCRIPTIONS[kind],
+        "ident": ident,
+        "guid": guid,
+        "variables": vs,
+        "groups": _groups(vs),
+        "units": [(u, UNITS[u]) for u in used_units],
+        "sources": [WRAPPER] + list(GENERATED_SOURCES[kind]),
+        "has_controller": kind in ("controller", "closed-loop"),
+        "has_plant": kind in ("plant", "closed-loop"),
+        "closed": kind == "closed-loop",
+        "stop_time": 10.0,
+        "real_start": [c_literal(v.start) if v.type == "Real" and v.start is not None else "0.0" for v in vs],
+        "int_start": [str(int(v.start)) if v.type == "Integer" and v.start is not None else "0" for v in vs],
+        "outputs": [i + 1 for i, v in enumerate(vs) if v.causality == "output"],
+    }
+    xml = env.get_template("fmu/modelDescription.xml.j2").render(**fmu_ctx)
+    c = env.get_template("fmu/fmu.c.j2").render(**fmu_ctx)
+    return xml, c, vs
+
+
+def _compile(cc: str, src: Path, obj: Path, inc: Path) -> tuple[Path, subprocess.CompletedProcess]:
+    warn = WARNINGS["wrapper"] if src.name == WRAPPER else WARNINGS.get(src.name, WARNINGS["other"])
+    cmd = [cc, *CFLAGS, *warn, "-I", str(inc), "-c", str(src), "-o", str(obj)]
+    return src, subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def _first_error(text: str) -> str:
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+    for ln in lines:
+        if "error" in ln:
+            return ln
+    return lines[0] if lines else "no output"
+
+
+def build_fmu(what: str, out: Path, gen_dir="generated", work_dir=None, progress=print, plant_config=None) -> Path:
+    """Write the FMI 2.0 co-simulation FMU ``what`` (controller, plant, closed-loop) to ``out``.
+
+    Renders modelDescription.xml and the wrapper, copies the generated C and the FMI headers (from
+    fmpy's c-code/ folder) into sources/, compiles them with the host cc into
+    binaries/linux64/<id>.so and zips the tree. The tree is built in ``work_dir`` (kept) or a temporary
+    folder; the zip is written beside ``out`` and renamed onto it, so a failure leaves nothing at out.
+    ``plant_config``: plant TOML for the plant's start values (default configs/plant.toml).
+    """
+    if what not in KINDS:
+        raise InputError(f"--what: expected one of {', '.join(KINDS)}, got {what!r}")
+    gen, out = Path(gen_dir), Path(out)
+    mf = gen / "manifest.json"
+    if not mf.is_file():
+        raise UserError(f"{mf} not found: run `pmpm-codegen generate --out {gen}` first")
+    missing = [f"src/{s}" for s in GENERATED_SOURCES[what] if not (gen / "src" / s).is_file()]
+    missing += [f"include/{h}" for h in GENERATED_HEADERS if not (gen / "include" / h).is_file()]
+    if missing:
+        raise UserError(f"{gen} lacks {', '.join(missing)}: regenerate it with `pmpm-codegen generate --out {gen}`")
+    cc = shutil.which("cc")
+    if cc is None:
+        raise UserError("cc not found on PATH: the FMU's binary is compiled with the host C compiler (apt-get install gcc)")
+    try:
+        import fmpy
+    except ImportError:
+        raise UserError("fmpy is not installed (pip install fmpy): the FMI 2.0 headers are copied from it") from None
+    headers = Path(fmpy.__file__).parent / "c-code"
+    if not all((headers / h).is_file() for h in FMI_HEADERS):
+        raise UserError(f"{headers} lacks the FMI 2.0 headers {', '.join(FMI_HEADERS)}")
+    if not out.parent.is_dir():
+        raise InputError(f"--out: folder {out.parent} does not exist")
+
+    from .config import ConfigError
+    from .sim.plant_config import load_plant_config
+
+    manifest = json.loads(mf.read_text())
+    try:
+        plant_cfg = load_plant_config(plant_config, manifest["config"])
+    except ConfigError as e:
+        raise UserError(f"plant config: {e}") from None
+    xml, wrapper, vs = render(what, manifest, plant_cfg)
+    ident = IDENTIFIERS[what]
+
+    with tempfile.TemporaryDirectory(prefix="pmpm-fmu-") as tmp:
+        root = Path(work_dir) / ident if work_dir else Path(tmp) / ident
+        if root.exists():
+            shutil.rmtree(root)
+        src, obj, binary = root / "sources", root / "obj", root / "binaries" / "linux64"
+        for d in (src, obj, binary):
+            d.mkdir(parents=True)
+        (root / "modelDescription.xml").write_text(xml)
+        (src / WRAPPER).write_text(wrapper)
+        for h in FMI_HEADERS:
+            shutil.copyfile(headers / h, src / h)
+        for h in GENERATED_HEADERS:
+            shutil.copyfile(gen / "include" / h, src / h)
+        for s in GENERATED_SOURCES[what]:
+            shutil.copyfile(gen / "src" / s, src / s)
+        progress(f"fmu {what}: compiling {1 + len(GENERATED_SOURCES[what])} sources with {cc}")
+        sources = [src / WRAPPER] + [src / s for s in GENERATED_SOURCES[what]]
+        with ThreadPoolExecutor(max_workers=max(1, min(4, os.cpu_count() or 1))) as pool:
+            results = list(pool.map(lambda s: _compile(cc, s, obj / (s.stem + ".o"), src), sources))
+        for s, proc in results:
+            if proc.returncode != 0:
+                raise UserError(f"compiling {s.name} for the {what} FMU failed: {_first_error(proc.stdout)}")
+            if proc.stdout.strip() and s.name != "pmpm_model_casadi.c":
+                progress(f"  warnings in {s.name}:\n{proc.stdout.rstrip()}")
+        so = binary / f"{ident}.so"
+        link = [cc, "-shared", "-o", str(so), *(str(obj / (s.stem + ".o")) for s in sources), "-lm", "-Wl,--no-undefined"]
+        proc = subprocess.run(link, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if proc.returncode != 0:
+            raise UserError(f"linking {so.name} failed: {_first_error(proc.stdout)}")
+        fd, part = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".part", dir=out.parent)
+        os.close(fd)
+        try:
+            with zipfile.ZipFile(part, "w", zipfile.ZIP_DEFLATED) as zf:
+                zf.write(root / "modelDescription.xml", "modelDescription.xml")
+                for f in sorted(src.iterdir()):
+                    zf.write(f, f"sources/{f.name}")
+                zf.write(so, f"binaries/linux64/{so.name}")
+            os.replace(part, out)
+        except BaseException:
+            Path(part).unlink(missing_ok=True)
+            raise
+    progress(f"fmu {what}: {len(vs)} variables, {out.stat().st_size:,} B")
+    return out
+
+
+# --- command line -------------------------------------------------------------------------------
+
+def cmd_fmu(args) -> int:
+    """``pmpm-codegen fmu``: build the FMU and print one line (path, size, number of variables)."""
+    import fmpy
+
+    path = build_fmu(args.what, Path(args.out), args.gen, progress=lambda m: None, plant_config=args.plant)
+    md = fmpy.read_model_description(str(path))
+    print(f"wrote {path} ({path.stat().st_size:,} B, FMI 2.0 co-simulation {md.coSimulation.modelIdentifier},"
+          f" {len(md.modelVariables)} variables)", flush=True)
+    return 0
+
+
+def add_parser(sub) -> None:
+    """Register ``fmu`` on the CLI's subparsers object."""
+    p = sub.add_parser(
+        "fmu", help="FMI 2.0 co-simulation FMU of the controller, the plant or the closed loop",
+        description="Pack the generated C into an FMI 2.0 co-simulation FMU (modelDescription.xml, sources/, "
+                    "binaries/linux64/ compiled with the host cc, double precision): the controller (inputs theta, p and "
+                    "the reference; outputs the six duties and the status; parameters the law, its design vector and the "
+                    "PID gains), the simulator's plant (inputs duties and disturbance; outputs angles, rates and "
+                    "pressures) or the closed loop of `pmpm-codegen simulate` with sensor offset inputs. A step advances "
+                    "by whole sample times (control.sample_time).")
+    p.add_argument("--what", required=True, choices=KINDS, help="which FMU")
+    p.add_argument("--out", required=True, help="the .fmu file to write")
+    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
+    p.add_argument("--plant", default=None, help="plant TOML for the plant's start values (default: configs/plant.toml)")
+    p.set_defaults(fn=cmd_fmu)
