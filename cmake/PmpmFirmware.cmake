@@ -36,6 +36,11 @@ function(pmpm_firmware_targets)
   set_target_properties(pmpm_fw_qemu PROPERTIES SUFFIX ".elf" C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                                 LINK_DEPENDS "${fw}/mps2_an386.ld")
   target_compile_options(pmpm_fw_qemu PRIVATE -fstack-usage)
+  # another reference program (e.g. `pmpm-codegen excite --experiment rig --firmware-program F`): its absolute path
+  set(PMPM_PROGRAM_FILE "" CACHE FILEPATH "C file defining pmpm_program, compiled into main.c instead of the generated program")
+  if(PMPM_PROGRAM_FILE)
+    set_property(SOURCE "${fw}/main.c" APPEND PROPERTY COMPILE_DEFINITIONS "PMPM_PROGRAM_FILE=\"${PMPM_PROGRAM_FILE}\"")
+  endif()
   target_link_libraries(pmpm_fw_qemu PRIVATE pmpm_controller m)
   target_link_options(pmpm_fw_qemu PRIVATE "-T${fw}/mps2_an386.ld" -nostartfiles --specs=nano.specs
                       "-Wl,-Map=$<TARGET_FILE_DIR:pmpm_fw_qemu>/pmpm_fw_qemu.map")

@@ -76,7 +76,8 @@ def cmd_all(a) -> int:
 def cmd_simulate(a) -> int:
     from .sim.experiments import simulate
 
-    simulate(a.gen, a.build_dir, a.scenario, a.controller, a.plant, a.json, a.plot, a.period, a.precision, progress=_say)
+    simulate(a.gen, a.build_dir, a.scenario, a.controller, a.plant, a.json, a.plot, a.period, a.precision, progress=_say,
+             log_path=a.log)
     return 0
 
 
@@ -237,6 +238,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--precision", choices=("double", "float"), default="double", help="controller build in the loop (default: double)")
     p.add_argument("--json", default=None, help="write the results as JSON")
     p.add_argument("--plot", default=None, help="write a PNG of the run")
+    p.add_argument("--log", default=None, help="write the run as a rig log (CSV, the board's telemetry; see `identify`)")
     p.set_defaults(fn=cmd_simulate)
 
     p = sub.add_parser("montecarlo", help="the scenarios over randomly drawn true parameters, percentiles of every index", description="Draw N true parameter sets from the [montecarlo] ranges of the plant config, run the scenarios on both cores, and report the 5th, 50th and 95th percentiles of every index.")
@@ -314,6 +316,12 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--json", default=None, help="write the figures as JSON")
     p.add_argument("--markdown", default=None, help="write them as a Markdown page (BENCHMARKS.md)")
     p.set_defaults(fn=cmd_bench)
+
+    from .fmu import add_parser as add_fmu_parser
+    from .ident.commands import add_parsers as add_ident_parsers
+
+    add_ident_parsers(sub)
+    add_fmu_parser(sub)
     return ap
 
 

@@ -459,3 +459,41 @@ def load_config(path: str | Path) -> Config:
 def load_config_text(text: str | bytes, source: str = "<config>") -> Config:
     raw = validate(parse_toml_text(text, source))
     return Config(raw=raw, si=resolve(raw), source=source)
+
+
+_TOML_VALUE = r"(\[(?:[^\[\]]|\[[^\[\]]*\])*\]|[^#\n]*?)"
+
+
+def toml_literal(v) -> str:
+    """A number, a list or a list of lists as a TOML literal with 6 significant digits."""
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(toml_literal(x) for x in v) + "]"
+    return f"{float(v):.6g}"
+
+
+def replace_values(text: str, items, comment) -> str:
+    """Config text with ``items`` = [(section, key, value)] replaced in place (comments of other keys
+    kept); ``comment(section, key, old_comment) -> str`` gives each replaced line's comment. A key not
+    in its section is appended to it."""
+    import re
+
+    for section, key, val in items:
+        lit = toml_literal(val)
+        head = re.search(rf"^\[{section}\]\s*$", text, re.M)
+        if head is None:
+            text = text.rstrip("\n") + f"\n\n[{section}]\n"
+            head = re.search(rf"^\[{section}\]\s*$", text, re.M)
+        nxt = re.search(r"^\[", text[head.end():], re.M)
+        end = head.end() + (nxt.start() if nxt else len(text) - head.end())
+        body = text[head.end():end]
+        line = re.compile(rf"^{key}\s*=\s*{_TOML_VALUE}(\s*#.*)?$", re.M)
+        found = line.search(body)
+        old = (found.group(2) or "").strip().lstrip("#").strip() if found else ""
+        new = f"{key} = {lit}".ljust(44) + " # " + comment(section, key, old)
+        if found:
+            body = body[:found.start()] + new + body[found.end():]
+        else:
+            trail = len(body) - len(body.rstrip("\n"))
+            body = body.rstrip("\n") + "\n" + new + "\n" * max(trail, 1)
+        text = text[:head.end()] + body + text[end:]
+    return text

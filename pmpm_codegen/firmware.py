@@ -93,7 +93,7 @@ def require_tools() -> None:
 
 def program_reference(prog: dict, t: float) -> np.ndarray:
     """(4, n_q): the reference of the firmware's program at t, as pmpm_traj_eval computes it."""
-    from .sim.trajectory import sinusoid, smooth_step
+    from .sim.trajectory import faded_multisine, sinusoid, smooth_step
 
     start = np.asarray(prog["start"], float)
     if prog["kind"] == "smooth_step":
@@ -101,6 +101,8 @@ def program_reference(prog: dict, t: float) -> np.ndarray:
     r = np.zeros((4, start.size))
     if prog["kind"] == "sinusoid":
         r = sinusoid(t, prog["amplitude"], prog["period"], prog["phase"])
+    elif prog["kind"] == "multisine":
+        r = faded_multisine(t, prog["sine_amplitude"], prog["period"], prog["harmonic"], prog["sine_phase"], prog["fade"])
     r[0] = r[0] + start
     return r
 

@@ -4,6 +4,10 @@ Every generated C function is declared here once: its name, the equations it imp
 inputs and outputs (names, shapes, units) and how to build it from the SymPy model. The CasADi
 export, the generated header, the manifest, the C controller template and the Python bindings all
 read this table. Layout is CasADi's: every port dense, matrices column-major.
+
+`identification_table` holds the identification regressors (pmpm_codegen/model/identification.py):
+built the same way, as CasADi functions that `pmpm-codegen identify` evaluates in Python; they are
+not written to C (nothing on the board fits parameters).
 """
 
 from __future__ import annotations
@@ -13,7 +17,7 @@ from typing import Callable
 
 import sympy as sp
 
-from ..model import actuator, arc, baseline, kinematics, observer, plant, platform
+from ..model import actuator, arc, baseline, identification, kinematics, observer, plant, platform
 from ..model.graph import Graph, vec
 
 
@@ -40,7 +44,8 @@ class Exported:
     inputs: tuple[Port, ...]
     outputs: tuple[Port, ...]
     build: Callable[[dict], tuple[Graph, list, list]]
-    #: "controller": used by pmpm_ctrl_step (linked into the firmware); "model": checks and tools
+    #: "controller": used by pmpm_ctrl_step (linked into the firmware); "model": checks and tools;
+    #: "plant": the simulator; "ident": identification regressors (Python only, no C)
     group: str = "model"
 
 
@@ -374,6 +379,49 @@ def table(si: dict) -> list[Exported]:
             _plant_rhs,
             group="plant",
         ),
+    ]
+
+
+def _id_force(si):
+    g = Graph()
+    eps, p, prm = vec("eps", 1), vec("p", 1), vec("prm", len(identification.FORCE_PARAMS))
+    F, dF = identification.force_regression(g, eps[0], p[0], prm)
+    return g, [eps, p, prm], [F, dF]
+
+
+def _id_flow(si):
+    g = Graph()
+    up, dn, u = vec("p_up", 1), vec("p_dn", 1), vec("u", 1)
+    return g, [up, dn, u], [identification.flow_regression(g, up[0], dn[0], u[0], si)]
+
+
+def _id_rig(si):
+    g = Graph()
+    th, thd, thdd, p, z = vec("theta", 3), vec("theta_dot", 3), vec("theta_ddot", 3), vec("p", 3), vec("z", 3)
+    prm, vs = vec("force_prm", len(identification.FORCE_PARAMS)), vec("v_s", 1)
+    tau_m, Y, dtau_dp, dtau_dprm = identification.rig_regression(g, th, thd, thdd, p, z, prm, vs[0], si)
+    return g, [th, thd, thdd, p, z, prm, vs], [tau_m, Y, dtau_dp, dtau_dprm]
+
+
+def identification_table(si: dict) -> list[Exported]:
+    """The identification regressors (model/identification.py), CasADi functions for Python only."""
+    nq, _ = _ports(si)
+    P = Port
+    nf, nr = len(identification.FORCE_PARAMS), len(identification.rig_params(nq))
+    return [
+        Exported("pmpm_id_force", "Eq. 2 with its coefficients as inputs: F and dF/d(a, b, k, c0, c1, c2)",
+                 (P("eps", 1, 1, "-, contraction x_m / L0"), P("p", 1, 1, "Pa gauge"), P("prm", nf, 1, "FORCE_PARAMS")),
+                 (P("F", 1, 1, "N"), P("dF_dprm", 1, nf, "mixed")), _id_force, group="ident"),
+        Exported("pmpm_id_flow", "Eq. 3: dq/dA_e = u p_u Psi(p_d / p_u) / sqrt(T) (q = A_e times it)",
+                 (P("p_up", 1, 1, "Pa absolute"), P("p_dn", 1, 1, "Pa absolute"), P("u", 1, 1, "duty [0, 1]")),
+                 (P("dq_dAe", 1, 1, "kg/(s m^2)"),), _id_flow, group="ident"),
+        Exported("pmpm_id_rig", "Eq. 1 with friction and gravity: muscle torque J_p^T F_m and its regressor",
+                 (P("theta", 3, 1, "rad"), P("theta_dot", 3, 1, "rad/s"), P("theta_ddot", 3, 1, "rad/s^2"),
+                  P("p", 3, 1, "Pa gauge"), P("z", 3, 1, "-, Dahl hysteresis states in [-1, 1]"),
+                  P("force_prm", nf, 1, "FORCE_PARAMS"), P("v_s", 1, 1, "m/s, friction speed")),
+                 (P("tau_m", nq, 1, "N m"), P("Y", nq, nr, "rig_params columns"), P("dtau_dp", nq, 3, "N m/Pa"),
+                  P("dtau_dprm", nq, nf, "mixed")),
+                 _id_rig, group="ident"),
     ]
 
 

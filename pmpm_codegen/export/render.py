@@ -67,6 +67,10 @@ def environment() -> jinja2.Environment:
     return env
 
 
+#: sines a multisine reference program holds (PMPM_TRAJ_MAX_SINES)
+MULTISINE_MAX = 12
+
+
 def reference_program(si: dict) -> dict:
     """The reference program of the firmware main (firmware/main.c): a smooth step from home to a goal
     inside the workspace (3/4 of the roll range up, 1/2 of the pitch range down), the trajectory the
@@ -125,6 +129,7 @@ def context(manifest: dict, precision: str) -> dict:
         "beta_tau_min": d["beta_tau_min"],
         "beta_tau_max": d["beta_tau_max"],
         "program": reference_program(si),
+        "multisine_max": MULTISINE_MAX,
     }
 
 

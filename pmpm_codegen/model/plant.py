@@ -83,6 +83,17 @@ def _flow(g: Graph, p_hi_abs, p_lo_abs, si: dict, name: str):
     return g.define(f"{name}_q", sign * up * psi)
 
 
+def gravity_torque(th, mgl) -> sp.Matrix:
+    """Torque of the arm's weight, U = m g l_c cos(theta_x) cos(theta_y): centre of mass on the
+    platform z axis, l_c above the ball joint (destabilising: it adds to J_p^T F_m)."""
+    return sp.Matrix([mgl * sp.sin(th[0]) * sp.cos(th[1]), mgl * sp.cos(th[0]) * sp.sin(th[1]), 0])
+
+
+def muscle_friction(xm_dot, f_c, v_s, c_v):
+    """Friction force of one muscle against its contraction rate: smooth Coulomb plus viscous, N."""
+    return f_c * sp.tanh(xm_dot / v_s) + c_v * xm_dot
+
+
 def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Matrix, si: dict) -> sp.Matrix:
     """x' of the truth model for the state x, valve commands cmd[6] in {0, 1}, torque d_p[3]."""
     P = {name: prm[i] for i, (name, _, _) in enumerate(PARAMS)}
@@ -100,8 +111,7 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     grad = sp.Matrix([g.diff(g.define("T2", kinetic2), th[k]) for k in range(3)])
     coriolis = Mdot * thd - grad / 2
     # gravity: U = m g l_c cos(theta_x) cos(theta_y) for the centre of mass on the platform z axis
-    mgl = P["gravity_moment"]
-    tau_g = sp.Matrix([mgl * sp.sin(th[0]) * sp.cos(th[1]), mgl * sp.cos(th[0]) * sp.sin(th[1]), 0])
+    tau_g = gravity_torque(th, P["gravity_moment"])
     # muscles: Eq. 2 with scaled pressure and rubber terms, minus friction
     xm_dot = g.define_matrix("xmd", kin.J_p * thd)
     rubber = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)  # at p = 0: F = F_r, and A_m
@@ -109,7 +119,7 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     z = x[I_HYST:I_HYST + 3, :]
     zdot = []
     for i in range(3):
-        fric = P["friction_coulomb"] * sp.tanh(xm_dot[i] / P["friction_speed"]) + P["friction_viscous"] * xm_dot[i]
+        fric = muscle_friction(xm_dot[i], P["friction_coulomb"], P["friction_speed"], P["friction_viscous"])
         fric = fric + P["hysteresis_force"] * z[i]
         F.append(g.define(f"Ft{i}", P["force_scale"] * p[i] * rubber.A_m[i] + P["rubber_scale"] * rubber.F[i] - fric))
         zdot.append((xm_dot[i] - sp.Abs(xm_dot[i]) * z[i]) / P["hysteresis_length"])

@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..config import replace_values
 from .plant_config import PlantConfig
 
 E_MAX_DEG = 0.5
@@ -428,26 +429,13 @@ def write_design_config(src, law: str, cand: Candidate, out) -> None:
         items += [("gains", k, v[k]) for k in ("parameter_rate_ratio", "lumped_rate_scale") if k in v]
         items += [("robust", "eps2", cand.design["eps2"]), ("robust", "eps3", cand.design["eps3"]),
                   ("observer", "bandwidth", v["observer_bandwidth"]), ("observer", "pressure_filter", v["pressure_filter"])]
-    text = Path(src).read_text()
-    for section, key, val in items:
-        lit = "[" + ", ".join(f"{x:.6g}" for x in val) + "]" if isinstance(val, list) else f"{val:.6g}"
-        head = re.search(rf"^\[{section}\]\s*$", text, re.M)
-        nxt = re.search(r"^\[", text[head.end():], re.M)
-        end = head.end() + (nxt.start() if nxt else len(text) - head.end())
-        body = text[head.end():end]
-        line = re.compile(rf"^{key}\s*=\s*(\[[^\]]*\]|[^#\n]*?)(\s*#.*)?$", re.M)
-        tag = f"tuned by `pmpm-codegen tune --controller {law}`"
-        if line.search(body):
-            def sub(m):
-                old = (m.group(2) or "").strip()
-                old = re.sub(r";? ?tuned by `pmpm-codegen tune[^`]*`", "", old)
-                new = f"{key} = {lit}"
-                return new.ljust(44) + " " + (f"{old}; {tag}" if old and old != "#" else f"# {tag}")
-            body = line.sub(sub, body, count=1)
-        else:
-            trail = len(body) - len(body.rstrip("\n"))
-            body = body.rstrip("\n") + f"\n{f'{key} = {lit}'.ljust(44)} # {tag}" + "\n" * max(trail, 1)
-        text = text[:head.end()] + body + text[end:]
+    tag = f"tuned by `pmpm-codegen tune --controller {law}`"
+
+    def comment(section, key, old):
+        old = re.sub(r";? ?tuned by `pmpm-codegen tune[^`]*`", "", old).strip()
+        return f"{old}; {tag}" if old else tag
+
+    text = replace_values(Path(src).read_text(), items, comment)
     Path(out).write_text(text)
 
 

@@ -55,7 +55,7 @@ def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: fl
 
 
 def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=None, plot_path=None,
-             period=20.0, precision="double", progress=print) -> dict:
+             period=20.0, precision="double", progress=print, log_path=None) -> dict:
     from .runner import Simulator
 
     gen, build_dir = Path(gen), Path(build_dir)
@@ -82,6 +82,14 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
     if json_path:
         Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
         progress(f"  wrote {json_path}")
+    if log_path:
+        from ..ident import logs
+        from ..ident.experiments import rig_log_columns
+
+        logs.write(log_path, "rig", rig_log_columns(log),
+                   [f"pmpm-codegen simulate --scenario {scen_name} --controller {controller}: {result['description']}; "
+                    f"plant {plant.source}"])
+        progress(f"  wrote {log_path} (rig log, {len(log.t)} samples)")
     if plot_path:
         from .plots import plot_run
 

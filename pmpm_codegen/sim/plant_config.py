@@ -91,6 +91,8 @@ class PlantConfig:
     sensors: dict
     montecarlo: dict
     source: str
+    #: the controller's bounds.joint_damping, when loaded for a controller: draws must stay inside them
+    cs_bounds: tuple | None = None
 
     def params(self) -> np.ndarray:
         """The plant's parameter vector in the order of pmpm_codegen.model.plant.PARAMS."""
@@ -107,7 +109,13 @@ class PlantConfig:
 
     def draw(self, rng: np.random.Generator) -> "PlantConfig":
         """True parameters and sensor noise/offsets drawn uniformly from the [montecarlo] ranges (a vector
-        such as c_s or the offsets per component); the sensor keys go to [sensors]."""
+        such as c_s or the offsets per component); the sensor keys go to [sensors]. ConfigError when the
+        c_s range is not inside the controller's projection bounds (the draw would be unfair to it)."""
+        if self.cs_bounds is not None:
+            lo, hi = self.cs_bounds
+            a, b = self.montecarlo["joint_damping"]
+            if a < lo or b > hi:
+                raise ConfigError("montecarlo.joint_damping", f"outside the controller's bounds.joint_damping [{lo:g}, {hi:g}]")
         truth, sensors = {}, {}
         for key, (lo, hi) in self.montecarlo.items():
             target, current = (sensors, self.sensors[key]) if key in SENSOR_DRAWN else (truth, self.truth[key])
@@ -128,10 +136,9 @@ def load_plant_config(path: str | Path | None = None, si: dict | None = None) ->
     out = validate_tables(parse_toml_text(data, str(path)), SCHEMA)
     if si is not None:
         lo, hi = si["bounds"]["joint_damping"]
-        for rng_key, (a, b) in (("truth.joint_damping", (min(out["truth"]["joint_damping"]), max(out["truth"]["joint_damping"]))),
-                                ("montecarlo.joint_damping", tuple(out["montecarlo"]["joint_damping"]))):
-            if a < lo or b > hi:
-                raise ConfigError(rng_key, f"outside the controller's bounds.joint_damping [{lo:g}, {hi:g}]")
+        a, b = min(out["truth"]["joint_damping"]), max(out["truth"]["joint_damping"])
+        if a < lo or b > hi:
+            raise ConfigError("truth.joint_damping", f"outside the controller's bounds.joint_damping [{lo:g}, {hi:g}]")
         if out["valves"]["min_pulse"] >= si["control"]["sample_time"] / 2:
             raise ConfigError("valves.min_pulse", "must be below half the PWM period")
         Ts = si["control"]["sample_time"]
@@ -144,4 +151,5 @@ def load_plant_config(path: str | Path | None = None, si: dict | None = None) ->
                    ("montecarlo.supply_time", out["montecarlo"]["supply_time"][0])):
         if v < dt:
             raise ConfigError(key, f"must be at least valves.dt_max = {dt:g} s (the RK4 step of the supply state)")
-    return PlantConfig(out["truth"], out["valves"], out["sensors"], out["montecarlo"], str(path))
+    cs = tuple(si["bounds"]["joint_damping"]) if si is not None else None
+    return PlantConfig(out["truth"], out["valves"], out["sensors"], out["montecarlo"], str(path), cs)

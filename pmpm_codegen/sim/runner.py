@@ -31,6 +31,7 @@ class Log:
     yd: np.ndarray  # (N, n_q) reference, rad
     y: np.ndarray  # (N, 3) measured posture, rad
     p: np.ndarray  # (N, 3) true gauge pressures, Pa
+    p_meas: np.ndarray  # (N, 3) measured gauge pressures (what the controller read), Pa
     x_m: np.ndarray  # (N, 3) contractions, m
     duty: np.ndarray  # (N, 6) command computed at t_k
     status: np.ndarray  # (N,)
@@ -110,9 +111,13 @@ class Simulator:
         logs["yd"] = ref[n_pre:, 0, :][: len(logs["duty"])]
         wall = time.perf_counter() - t_wall
         arr = logs
+        m = len(arr["t"])
+        p_meas = arr["p"] + sensor[n_pre:n_pre + m, 3:]  # the controller's reading, as the loops compute it
+        if q_p > 0:
+            p_meas = np.round(p_meas / q_p) * q_p
         xm = np.array([self.plant_lib.call("pmpm_kinematics", th)["x_m"] for th in arr["theta"][:: max(1, len(arr["t"]) // 400)]])
         return Log(
-            t=arr["t"], theta=arr["theta"], yd=arr["yd"], y=arr["y"], p=arr["p"], x_m=xm, duty=arr["duty"],
+            t=arr["t"], theta=arr["theta"], yd=arr["yd"], y=arr["y"], p=arr["p"], p_meas=p_meas, x_m=xm, duty=arr["duty"],
             status=arr["status"], beta_p=arr["beta_p"], beta_tau=arr["beta_tau"], z=arr["z"], switches=switches,
             wall_s=wall, sim_s=sc.duration, aborted=aborted,
         )

@@ -44,3 +44,31 @@ def sinusoid(t, amplitude, period: float, phase=None) -> np.ndarray:
     x = w * np.asarray(t, float)[..., None] + ph
     s, c = np.sin(x), np.cos(x)
     return np.array([a * s, a * w * c, -a * w * w * s, -a * w**3 * c])
+
+
+def multisine(t, amplitude, period: float, harmonics, phase) -> np.ndarray:
+    """(4, n): sum_h A_hj sin(2 pi k_h t / period + phi_hj) and three derivatives; (4, N, n) for N times.
+
+    ``amplitude`` and ``phase`` are (H, n) arrays (rad, rad), ``harmonics`` the H integers k_h: the
+    signal repeats with ``period``, so a whole number of periods has a line spectrum.
+    """
+    a = np.asarray(amplitude, float)
+    ph = np.asarray(phase, float)
+    w = 2 * math.pi * np.asarray(harmonics, float) / period  # (H,)
+    tt = np.asarray(t, float)
+    x = w[:, None] * tt[..., None, None] + ph if tt.ndim else w[:, None] * tt + ph  # (..., H, n)
+    s, c = np.sin(x), np.cos(x)
+    wc = w[:, None]
+    out = [(a * s).sum(-2), (a * wc * c).sum(-2), (-a * wc**2 * s).sum(-2), (-a * wc**3 * c).sum(-2)]
+    return np.array(out)
+
+
+def faded_multisine(t, amplitude, period: float, harmonics, phase, fade: float) -> np.ndarray:
+    """multisine(...) times w(t) = smoothstep7(t / fade), with the product rule for the derivatives
+    (so the reference starts from rest); the same as pmpm_traj_multisine in C."""
+    s = multisine(t, amplitude, period, harmonics, phase)
+    f = np.array(smoothstep7(np.asarray(t, float) / fade))
+    f = f / np.array([1.0, fade, fade**2, fade**3]).reshape((4,) + (1,) * (f.ndim - 1))
+    f = f[..., None]  # over the channels
+    return np.array([f[0] * s[0], f[1] * s[0] + f[0] * s[1], f[2] * s[0] + 2 * f[1] * s[1] + f[0] * s[2],
+                     f[3] * s[0] + 3 * f[2] * s[1] + 3 * f[1] * s[2] + f[0] * s[3]])

@@ -1,0 +1,144 @@
+"""The identification round trip, measured: logs simulated on the truth plant -> identify -> the
+truth against the intervals -> generate -> the ARC on the truth plant with the identified config
+against the default one. ``python -m pmpm_codegen.ident.roundtrip --json F`` (docs/ident/roundtrip.json);
+tests/test_ident.py asserts on the same function.
+
+Two truths for the rig parameters:
+- the plant's own numbers (configs/plant.toml), where a parameter has one;
+- the model class's: the same rig fit on a noise-free run (no sensor noise, offsets or quantisation)
+  with the plant's true force map. Where the class cannot hold the plant (muscle viscous friction
+  merges into c_s, inertia and unit mass scale together, Coriolis and yaw are not in Eq. 1, the
+  sampling is PWM-synchronous) this is what a perfect log would give; the intervals are checked
+  against it, and the gap between the two truths is reported.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from . import experiments as X
+from . import fit as F
+from . import logs as L
+from ..model import identification as idm
+
+#: the rig parameters a log from `excite --experiment rig` determines (the others are named unidentifiable
+#: or not determined: c_s2 acts on yaw only, friction_viscous is collinear with c_s, d_pn is not a plant value)
+RIG_CHECKED = ("inertia_scale", "c_s0", "c_s1", "friction_coulomb", "hysteresis_force", "gravity_moment")
+
+
+def truth_force(si: dict, plant) -> list[float]:
+    m, t = si["muscle"], plant.truth
+    return [t["force_scale"] * m["force_a"], t["force_scale"] * m["force_b"], m["force_k"],
+            *[t["rubber_scale"] * c for c in m["rubber_force"]]]
+
+
+def plant_truth(si: dict, plant) -> dict:
+    """The plant's own value of each identified parameter that has one."""
+    t = plant.truth
+    out = dict(zip([n for n, _, _ in idm.FORCE_PARAMS], truth_force(si, plant)))
+    out["effective_area"] = t["area_scale"] * si["valve"]["effective_area"]
+    out.update({"c_s0": t["joint_damping"][0], "c_s1": t["joint_damping"][1], "c_s2": t["joint_damping"][2],
+                "friction_coulomb": t["friction_coulomb"], "friction_viscous": t["friction_viscous"],
+                "hysteresis_force": t["hysteresis_force"], "gravity_moment": t["gravity_moment"],
+                "inertia_scale": t["inertia_scale"], "unit_mass_scale": t["unit_mass_scale"]})
+    return out
+
+
+def arc_cost(gen, build_dir, plant_path=None) -> dict:
+    """Step + sine L2[e] over roll and pitch of the ARC on the truth plant (the campaign's cost)."""
+    from ..sim.experiments import run_one
+    from ..sim.plant_config import load_plant_config
+    from ..sim.runner import Simulator
+
+    sim = Simulator(gen, build_dir)
+    plant = load_plant_config(plant_path, sim.si)
+    out = {}
+    for sc in ("step", "sine"):
+        m = run_one(sim, sc, "arc", plant)[0]["metrics"]
+        out[sc] = {"roll_L2_deg": m["roll"]["L2_deg"], "pitch_L2_deg": m["pitch"]["L2_deg"], "c_u": m["effort"]["c_u"]}
+    out["cost"] = sum(v["roll_L2_deg"] + v["pitch_L2_deg"] for v in out.values())
+    return out
+
+
+def round_trip(gen, build_dir, work: Path, seed: int = 3, duration: float = 60.0, plant_path=None, progress=print) -> dict:
+    from ..build import build
+    from ..pipeline import generate
+    from ..sim.plant_config import load_plant_config
+    from .commands import excite, identify
+
+    quiet = lambda m: None  # noqa: E731
+    work = Path(work)
+    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    plant = load_plant_config(plant_path, si)
+    t0 = time.perf_counter()
+    logs = {}
+    for kind in ("static", "flow", "rig"):
+        logs[kind] = work / f"{kind}.csv"
+        excite(kind, plant_path=plant_path, log_path=logs[kind], gen=gen, build_dir=build_dir, duration=duration, seed=seed,
+               progress=quiet)
+    progress(f"round trip: logs simulated ({time.perf_counter() - t0:.1f} s)")
+    out = work / "identified.toml"
+    rep = identify(logs["static"], logs["flow"], logs["rig"], None, out, work / "identify.json", work / "identify.png",
+                   progress=quiet)
+    P = rep["parameters"]
+    clean = plant.with_sensors(angle_resolution_deg=0.0, angle_noise_deg=0.0, pressure_resolution=0.0, pressure_noise=0.0,
+                               angle_offset_deg=[0.0, 0.0], pressure_offset=[0.0, 0.0, 0.0])
+    cols, _ = X.rig_test(gen, build_dir, X.design_excitation(si, duration), clean, seed=seed)
+    klass = F.fit_rig(L.Log("rig", "noise-free run", cols, []), si, truth_force(si, plant)).parameters
+    own = plant_truth(si, plant)
+    rows = []
+    for name, p in P.items():
+        if p.get("fixed") or p.get("ci95") is None:
+            continue
+        rig = name in klass
+        ref = klass[name]["value"] if rig else own.get(name)
+        if ref is None:
+            continue
+        checked = (not rig) or name in RIG_CHECKED
+        rows.append({"name": name, "value": p["value"], "ci95": p["ci95"], "unit": p["unit"], "truth": ref,
+                     "truth_kind": "model class (noise-free fit)" if rig else "plant", "plant_value": own.get(name),
+                     "within_ci95": abs(p["value"] - ref) <= p["ci95"], "sigmas": abs(p["value"] - ref) / (p["ci95"] / F.Z95),
+                     "checked": checked})
+    progress(f"round trip: identified; {sum(r['within_ci95'] for r in rows if r['checked'])} of "
+             f"{sum(r['checked'] for r in rows)} checked parameters within their 95 % interval")
+    gen2, b2 = work / "generated", work / "build"
+    generate(out, gen2)
+    build(gen2, b2, run_tests=False, progress=quiet)
+    default, identified = arc_cost(gen, build_dir, plant_path), arc_cost(gen2, b2, plant_path)
+    progress(f"round trip: ARC step + sine L2[e] on the truth plant: default config {default['cost']:.4f} deg, "
+             f"identified {identified['cost']:.4f} deg")
+    return {"seed": seed, "duration_s": duration, "parameters": rows, "identify": rep,
+            "arc_cost": {"default_config": default, "identified_config": identified,
+                         "ratio": identified["cost"] / default["cost"]},
+            "wall_s": time.perf_counter() - t0}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m pmpm_codegen.ident.roundtrip", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--gen", default="generated")
+    ap.add_argument("--build-dir", default="build")
+    ap.add_argument("--seed", type=int, default=3)
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args(argv)
+    from ..sim.experiments import ensure_built
+
+    ensure_built(Path(a.gen), Path(a.build_dir))
+    with tempfile.TemporaryDirectory() as tmp:
+        r = round_trip(a.gen, a.build_dir, Path(tmp), a.seed, a.duration)
+    if a.json:
+        Path(a.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(a.json).write_text(json.dumps(r, indent=1, default=lambda o: o.item() if hasattr(o, "item") else None) + "\n")
+        print(f"wrote {a.json}")
+    return 0 if all(x["within_ci95"] for x in r["parameters"] if x["checked"]) and r["arc_cost"]["ratio"] <= 1.0 else 1
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())
