@@ -13,7 +13,8 @@ Tolerances (stated, per comparison):
   C double vs reference .............. 1e-9 relative (the same equations in double precision)
   C float vs C double ................ 2e-5 relative for the model functions, 5e-4 for the
                                        control law (its robust gains amplify float rounding);
-                                       measured worst at 2000 states: 1.5e-6 and 3.1e-5
+                                       measured worst at 1000 states, per entry: 1.4e-5 (I_p)
+                                       and 3.9e-5 (u_out); double vs reference 3.1e-14
 """
 
 from __future__ import annotations
@@ -29,6 +30,7 @@ from .errors import UserError
 TOL_DOUBLE = 1e-9
 TOL_FLOAT = 2e-5
 TOL_FLOAT_LAW = 5e-4
+FLOOR_REL = 1e-6
 LAW_FUNCTIONS = ("pmpm_arc_step", "pmpm_tau_d", "pmpm_adapt", "pmpm_pid_law")
 #: not in the reference: the PID baseline and the simulator's plant (checked by identities in tests/)
 NO_REFERENCE = ("pmpm_pid_law", "pmpm_plant_rhs")
@@ -107,6 +109,14 @@ def sampler(si: dict, rng: np.random.Generator):
     return gen
 
 
+def entry_scale(scale: np.ndarray) -> np.ndarray:
+    """The normaliser of each entry of an output: its own largest |reference| over the samples, so
+    that a block of small entries beside large ones (lambda ~ 1 beside d_taun ~ 300 in beta_tau_next,
+    theta_ddot beside p_dot in x_dot) is held to the tolerance on its own scale. Entries that are
+    structurally ~0 fall back to ``FLOOR_REL`` of the output's largest entry (and 1e-12)."""
+    return np.maximum(scale, max(FLOOR_REL * float(np.max(scale, initial=0.0)), 1e-12))
+
+
 def _as_dict(fn: dict, out) -> dict:
     if isinstance(out, dict):
         return out
@@ -131,20 +141,22 @@ def compare(lib, other, si: dict, n: int, seed: int, comparison: str, functions=
             meth = getattr(other, name[len("pmpm_"):])
         else:
             tol = TOL_FLOAT_LAW if name in LAW_FUNCTIONS else TOL_FLOAT
-        errs = {p["name"]: [0.0, 0.0] for p in fn["outputs"]}
+        # per output entry: the largest error and the largest |reference| over the samples
+        errs = {p["name"]: [np.zeros(p["size"]), np.zeros(p["size"])] for p in fn["outputs"]}
         for _ in range(n):
             args = [gen[p["name"]]() for p in fn["inputs"]]
             a = lib.call(name, *args)
             b = _as_dict(fn, meth(*args)) if comparison == "double-vs-reference" else other.call(name, *args)
             for p in fn["outputs"]:
-                x = np.asarray(a[p["name"]], float).reshape(p["rows"], p["cols"])
-                y = np.asarray(b[p["name"]], float).reshape(p["rows"], p["cols"])
+                x = np.asarray(a[p["name"]], float).reshape(-1)
+                y = np.asarray(b[p["name"]], float).reshape(-1)
                 e = errs[p["name"]]
                 diff = np.abs(x - y)
-                e[0] = max(e[0], float(np.max(diff)) if np.all(np.isfinite(diff)) else np.inf)
-                e[1] = max(e[1], float(np.max(np.abs(y))))
+                e[0] = np.maximum(e[0], np.where(np.isfinite(diff), diff, np.inf))
+                e[1] = np.maximum(e[1], np.abs(y))
         for out, (mx, scale) in errs.items():
-            rows.append(Row(name, out, comparison, mx, mx / max(scale, 1e-12), tol))
+            rel = mx / entry_scale(scale)
+            rows.append(Row(name, out, comparison, float(mx.max()), float(rel.max()), tol))
     return rows
 
 
@@ -164,7 +176,7 @@ def run_check(gen: Path, build_dir: Path, n: int = 1000, seed: int = 1, progress
     rows += compare(flt, dbl, si, n, seed + 1, "float-vs-double")
     ok = all(r.ok for r in rows)
     for comparison in ("double-vs-reference", "float-vs-double"):
-        progress(f"\n{comparison}: worst error per function (normwise, relative to the output's largest value)")
+        progress(f"\n{comparison}: worst error per function (per entry, relative to that entry's largest value)")
         progress(f"  {'function':24s} {'worst output':14s} {'max abs':>10s} {'max rel':>10s} {'tol':>8s}")
         by_fn: dict[str, Row] = {}
         for r in rows:

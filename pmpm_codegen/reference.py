@@ -691,6 +691,9 @@ class ReferenceController:
         self.accel_max = float(lim["reference_accel_max"])
         self.jerk_max = float(lim["reference_jerk_max"])
         self.reset_after = int(si["observer"]["reset_after"])
+        # the return to the reference after a rejected burst (pmpm_codegen/export/detection.py)
+        self.resume_tau = 0.5
+        self.resume_decay = float(np.exp(-si["control"]["sample_time"] / self.resume_tau))
         self.reset()
 
     def reset(self):
@@ -704,6 +707,7 @@ class ReferenceController:
         self.status = 0
         self.invalid_count = 0
         self.initialised = False
+        self.resume_off = np.zeros(self.n_q)
 
     def _out(self, extra=None):
         o = {
@@ -748,10 +752,14 @@ class ReferenceController:
             (-self.jerk_max, self.jerk_max),
         ]
         refs_c = [np.minimum(np.maximum(x, lo), hi) for x, (lo, hi) in zip(refs, lims)]
+        edge = refs_c[0] != refs[0]  # a posture held at the workspace edge: its derivatives are zero
+        refs_c[1:] = [np.where(edge, 0.0, x) for x in refs_c[1:]]
         if any(np.any(a != b) for a, b in zip(refs, refs_c)):
             status |= STATUS["REFERENCE_CLAMPED"]
         # 3. observer
         if (not self.initialised) or self.invalid_count > self.reset_after:
+            if self.initialised:  # back after a rejected burst: the reference resumes from the posture
+                self.resume_off = theta[: self.n_q] - refs_c[0]
             self.xe = np.concatenate([theta, np.zeros(6)])
             self.initialised = True
             status |= STATUS["OBSERVER_RESET"]
@@ -764,6 +772,12 @@ class ReferenceController:
         else:
             self.p_f = self.p_f + self.p_filter * (pc - self.p_f)
         pc = self.p_f.copy()
+        # the return from the resumed posture: y_d + o e^(-t/tau) and its derivatives
+        o = self.resume_off
+        if np.any(o != 0.0):
+            w = 1.0 / self.resume_tau
+            refs_c = [refs_c[0] + o, refs_c[1] - o * w, refs_c[2] + o * w**2, refs_c[3] - o * w**3]
+            self.resume_off = np.where(np.abs(o) > 1e-7, o * self.resume_decay, 0.0)
         # 4. law
         try:
             with np.errstate(all="ignore"):

@@ -31,6 +31,11 @@ extern "C" {
 #define PMPM_STATUS_OBSERVER_RESET 0x040u    /* the observer (re)started from the measurement */
 #define PMPM_STATUS_DUTY_SATURATED 0x080u    /* a valve is fully open */
 #define PMPM_STATUS_PARAM_AT_BOUND 0x100u    /* an estimate sits on its projection bound */
+/* fault detection (residuals of the model, docs/design-notes.md "Fault detection"); the safe reaction
+ * to either is the hold: every valve closed until both residuals are back in band for 40 samples */
+#define PMPM_STATUS_PRESSURE_FAULT 0x200u    /* pressure change against Eq. 4: pressure sensor, valve, supply, leak */
+#define PMPM_STATUS_POSTURE_FAULT 0x400u     /* muscle torque against the observed motion: posture sensor */
+#define PMPM_STATUS_FAULT_HOLD 0x800u        /* the fault hold is active: every valve closed (safe command) */
 /* control laws: the ARC, the same law with adaptation off (DRC), and the PID baseline */
 #define PMPM_MODE_ARC 0u
 #define PMPM_MODE_DRC 1u
@@ -65,6 +70,19 @@ typedef struct pmpm_ctrl {
     pmpm_real x3[3];
     pmpm_real q_md[3];
     pmpm_real tau_dot_dc[3];
+    /* fault detection (static, bounded: a few dozen operations per sample) */
+    pmpm_real det_p_prev[3];              /* Pa gauge, conditioned pressure of the last accepted sample */
+    pmpm_real det_q[6];                   /* kg/s, flow of the last command [0..2] and of the one before [3..5] */
+    pmpm_real det_r[3];                   /* Pa, leaky sum of the pressure residuals */
+    pmpm_real det_s[3];                   /* Pa, leaky sum of |predicted pressure change| */
+    pmpm_real det_base[PMPM_NQ];          /* channel units, slow baseline of the torque residual */
+    pmpm_real det_tau[PMPM_NQ];           /* channel units, torque residual minus its baseline */
+    pmpm_real resume_off[PMPM_NQ];        /* rad, after a hold: reference offset, from the held posture, decaying */
+    uint32_t det_n;                       /* accepted samples since the detector (re)started (saturates) */
+    uint32_t det_tau_n;                   /* consecutive samples the torque residual was out of band */
+    uint32_t hold_clear;                  /* samples of the hold with both residuals in band */
+    uint32_t holding;                     /* the fault hold is active */
+    uint32_t fault_hold;                  /* 1 (init): a detected fault starts the hold; 0: detect and report only */
     uint32_t status;                      /* status bits of the last sample */
     uint32_t invalid_count;               /* consecutive rejected samples */
     uint32_t initialised;                 /* observer started */

@@ -28,6 +28,35 @@ static const pmpm_real beta_tau_nominal[PMPM_NBETA_TAU] = { PMPM_R(1.2), PMPM_R(
 static const pmpm_real beta_tau_min[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(-30.0), PMPM_R(-30.0), PMPM_R(-300.0) };
 static const pmpm_real beta_tau_max[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
 
+/* fault detection (pmpm_codegen/export/detection.py): the model at the home posture, the thresholds */
+static const pmpm_real det_xm0[3] = { PMPM_R(0.029999999999999936), PMPM_R(0.029999999999999936), PMPM_R(0.029999999999999936) };            /* m, x_m at theta = 0 */
+static const pmpm_real det_jp0[9] = { PMPM_R(-0.1), PMPM_R(6.1232339957367694e-18), PMPM_R(-0.0), PMPM_R(0.05), PMPM_R(-0.0866025403784439), PMPM_R(-0.0), PMPM_R(0.05), PMPM_R(0.0866025403784438), PMPM_R(-0.0) };            /* m/rad, J_p at theta = 0, row-major */
+static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(-5.963111948670274e-19), PMPM_R(-5.963111948670274e-19), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
+static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };            /* N m s/rad, nominal c_s */
+#define DET_L0 PMPM_R(0.3)
+#define DET_FA PMPM_R(0.00427)
+#define DET_FB PMPM_R(0.0017)
+#define DET_FK PMPM_R(1.0)
+#define DET_C0 PMPM_R(-29.5)
+#define DET_C1 PMPM_R(-3132.0)
+#define DET_C2 PMPM_R(8473.0)
+#define DET_VK PMPM_R(0.0005880219807518965)
+#define DET_COS2 PMPM_R(0.8397206521307583)
+#define DET_VDEAD PMPM_R(1e-05)
+#define DET_RT PMPM_R(84134.04999999999)
+#define DET_PATM PMPM_R(101325.0)
+#define DET_LAMBDA_A PMPM_R(1.2)
+#define DET_LAMBDA_B PMPM_R(1.2)
+#define DET_P_LEAK PMPM_R(0.9)
+#define DET_P_ABS PMPM_R(8000.0)
+#define DET_P_REL PMPM_R(0.4)
+#define DET_TAU_ABS PMPM_R(3.0)
+#define DET_TAU_BETA PMPM_R(0.01)
+#define DET_TAU_COUNT 3u
+#define DET_HOLD_CLEAR 40u
+#define DET_RESUME_TAU PMPM_R(0.5)     /* s, time constant of the return from the held posture */
+#define DET_RESUME_DECAY PMPM_R(0.9900498337491681) /* exp(-Ts / DET_RESUME_TAU) */
+
 static int all_finite(const pmpm_real *x, int n)
 {
     int i;
@@ -98,6 +127,18 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
     zero(ctrl->x3, 3);
     zero(ctrl->q_md, 3);
     zero(ctrl->tau_dot_dc, 3);
+    zero(ctrl->det_p_prev, 3);
+    zero(ctrl->det_q, 6);
+    zero(ctrl->det_r, 3);
+    zero(ctrl->det_s, 3);
+    zero(ctrl->det_base, PMPM_NQ);
+    zero(ctrl->det_tau, PMPM_NQ);
+    zero(ctrl->resume_off, PMPM_NQ);
+    ctrl->det_n = 0u;
+    ctrl->det_tau_n = 0u;
+    ctrl->hold_clear = 0u;
+    ctrl->holding = 0u;
+    ctrl->fault_hold = 1u;
     ctrl->status = 0u;
     ctrl->invalid_count = 0u;
     ctrl->initialised = 0u;
@@ -145,14 +186,94 @@ int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN]
     return 0;
 }
 
+/* the flow history of the detector: q is the flow of the command just issued */
+static void push_flow(pmpm_ctrl_t *ctrl, const pmpm_real q[3])
+{
+    copy(ctrl->det_q + 3, ctrl->det_q, 3);
+    copy(ctrl->det_q, q, 3);
+}
+
 /* The safe command: every valve closed, so each muscle keeps its air and the platform its posture. */
 static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_NDUTY], uint32_t status)
 {
     zero(ctrl->duty, PMPM_NDUTY);
     zero(ctrl->q_prev, 3);
+    push_flow(ctrl, ctrl->q_prev);
     copy(duty, ctrl->duty, PMPM_NDUTY);
     ctrl->status = status;
     return status;
+}
+
+/* Fault detection on an accepted sample (theta measured, p the conditioned, unfiltered pressures;
+ * restart: the observer has just (re)started). Returns PMPM_STATUS_PRESSURE_FAULT / _POSTURE_FAULT.
+ * Pressure residual per muscle: the measured change over the last sample minus Ts p_dot of Eq. 4 with
+ * the flow of the command that acted in it (issued two samples ago: one-sample computation delay),
+ * in leaky sums R (residual) and S (|prediction|); a fault when |R| > P_ABS + P_REL S. Torque
+ * residual per task channel: J_p0^T F(p) - I_c0 theta_ddot^ - c_s0 theta_dot^ minus a slow baseline;
+ * a fault when beyond TAU_ABS for TAU_COUNT samples in a row. Kinematics
+ * linearised at theta = 0 (x_m = x_m0 + J_p0 theta); V(eps) and F(p, eps) are the model's. */
+static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_real p[3], int restart)
+{
+    uint32_t bits = 0u;
+    int out = 0;
+    int i, j;
+    pmpm_real F[3];
+    if (restart || ctrl->det_n == 0u) {
+        zero(ctrl->det_r, 3);
+        zero(ctrl->det_s, 3);
+    }
+    for (i = 0; i < 3; ++i) {
+        pmpm_real xm = det_xm0[i];
+        pmpm_real xm_dot = PMPM_R(0.0);
+        pmpm_real eps, one, c;
+        for (j = 0; j < 3; ++j) {
+            xm += det_jp0[3 * i + j] * theta[j];
+            xm_dot += det_jp0[3 * i + j] * ctrl->xe[3 + j];
+        }
+        eps = xm / DET_L0;
+        one = PMPM_R(1.0) - eps;
+        c = PMPM_R(1.0) - DET_FK * eps;
+        F[i] = p[i] * (DET_FA * c * c - DET_FB) + DET_C0 + DET_C1 * eps + DET_C2 * eps * eps;
+        if (ctrl->det_n > 0u && !restart) {
+            const pmpm_real V = DET_VK * one * (PMPM_R(1.0) - one * one * DET_COS2) + DET_VDEAD;
+            const pmpm_real dV = DET_VK * (PMPM_R(3.0) * one * one * DET_COS2 - PMPM_R(1.0)) / DET_L0;
+            const pmpm_real pred = PMPM_SAMPLE_TIME *
+                                   (DET_LAMBDA_B * DET_RT * ctrl->det_q[3 + i] -
+                                    DET_LAMBDA_A * (ctrl->det_p_prev[i] + DET_PATM) * dV * xm_dot) / V;
+            ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + (p[i] - ctrl->det_p_prev[i]) - pred;
+            ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + pmpm_fabs(pred);
+            if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + DET_P_REL * ctrl->det_s[i]) {
+                bits |= PMPM_STATUS_PRESSURE_FAULT;
+            }
+        }
+        ctrl->det_p_prev[i] = p[i];
+    }
+    for (j = 0; j < PMPM_NQ; ++j) {
+        pmpm_real e = -det_cs0[j] * ctrl->xe[3 + j];
+        for (i = 0; i < 3; ++i) {
+            e += det_jp0[3 * i + j] * F[i];
+        }
+        for (i = 0; i < PMPM_NQ; ++i) {
+            e -= det_ic0[PMPM_NQ * j + i] * ctrl->xe[6 + i];
+        }
+        if (restart || ctrl->det_n == 0u) {
+            ctrl->det_base[j] = e;
+        } else {
+            ctrl->det_base[j] += DET_TAU_BETA * (e - ctrl->det_base[j]);
+        }
+        ctrl->det_tau[j] = e - ctrl->det_base[j];
+        if (pmpm_fabs(ctrl->det_tau[j]) > DET_TAU_ABS) {
+            out = 1;
+        }
+    }
+    ctrl->det_tau_n = out ? (ctrl->det_tau_n < DET_TAU_COUNT ? ctrl->det_tau_n + 1u : DET_TAU_COUNT) : 0u;
+    if (ctrl->det_tau_n >= DET_TAU_COUNT) {
+        bits |= PMPM_STATUS_POSTURE_FAULT;
+    }
+    if (ctrl->det_n < 2u) {
+        ctrl->det_n++;
+    }
+    return bits;
 }
 
 uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_real duty[PMPM_NDUTY])
@@ -189,7 +310,8 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         if (ctrl->invalid_count < 0xFFFFFFFFu) {
             ctrl->invalid_count++;
         }
-        return safe_command(ctrl, duty, status);
+        ctrl->det_n = 0u; /* the detector restarts from the next accepted sample */
+        return safe_command(ctrl, duty, status | (ctrl->holding ? PMPM_STATUS_FAULT_HOLD : 0u));
     }
 
     /* 2. condition: readings to the physical range, the reference to the workspace and limits */
@@ -197,10 +319,17 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         p[i] = clamp(in->p[i], PMPM_R(0.0), PMPM_SUPPLY_GAUGE, &p_clamped);
     }
     for (i = 0; i < PMPM_NQ; ++i) {
-        yd[i] = clamp(in->yd[i], workspace_lo[i], workspace_hi[i], &r_clamped);
+        int at_edge = 0;
+        yd[i] = clamp(in->yd[i], workspace_lo[i], workspace_hi[i], &at_edge);
         yd_dot[i] = clamp(in->yd_dot[i], -PMPM_REF_RATE_MAX, PMPM_REF_RATE_MAX, &r_clamped);
         yd_ddot[i] = clamp(in->yd_ddot[i], -PMPM_REF_ACCEL_MAX, PMPM_REF_ACCEL_MAX, &r_clamped);
         yd_dddot[i] = clamp(in->yd_dddot[i], -PMPM_REF_JERK_MAX, PMPM_REF_JERK_MAX, &r_clamped);
+        if (at_edge) { /* a posture held at the workspace edge: its derivatives are zero */
+            r_clamped = 1;
+            yd_dot[i] = PMPM_R(0.0);
+            yd_ddot[i] = PMPM_R(0.0);
+            yd_dddot[i] = PMPM_R(0.0);
+        }
     }
     if (p_clamped) {
         status |= PMPM_STATUS_PRESSURE_CLAMPED;
@@ -211,6 +340,11 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
 
     /* 3. output differential observer (Eq. 26) */
     if (!ctrl->initialised || ctrl->invalid_count > PMPM_OBSERVER_RESET_AFTER) {
+        if (ctrl->initialised) { /* back after a rejected burst: resume from here, as after a hold */
+            for (i = 0; i < PMPM_NQ; ++i) {
+                ctrl->resume_off[i] = in->theta[i] - yd[i];
+            }
+        }
         copy(ctrl->xe, in->theta, 3);
         zero(ctrl->xe + 3, 6);
         ctrl->initialised = 1u;
@@ -230,6 +364,40 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
             ctrl->p_f[i] += a * (p[i] - ctrl->p_f[i]);
         }
     }
+    /* 3b. fault detection and the hold (the safe reaction: every valve closed) */
+    {
+        const uint32_t fault = detect(ctrl, in->theta, p, (status & PMPM_STATUS_OBSERVER_RESET) != 0u);
+        if (fault != 0u && ctrl->fault_hold) {
+            ctrl->holding = 1u;
+            ctrl->hold_clear = 0u;
+        } else if (ctrl->holding) {
+            ctrl->hold_clear++;
+            if (ctrl->hold_clear >= DET_HOLD_CLEAR) {
+                ctrl->holding = 0u;
+                /* resume from where the platform was held: the reference starts there and returns to
+                 * the commanded one as exp(-t / DET_RESUME_TAU), not as a step */
+                for (i = 0; i < PMPM_NQ; ++i) {
+                    ctrl->resume_off[i] = in->theta[i] - yd[i];
+                }
+            }
+        }
+        status |= fault;
+        if (ctrl->holding) {
+            zero(ctrl->resume_off, PMPM_NQ);
+            return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
+        }
+        for (i = 0; i < PMPM_NQ; ++i) {
+            const pmpm_real o = ctrl->resume_off[i];
+            if (o != PMPM_R(0.0)) {
+                const pmpm_real r = PMPM_R(1.0) / DET_RESUME_TAU;
+                yd[i] += o;
+                yd_dot[i] -= o * r;
+                yd_ddot[i] += o * r * r;
+                yd_dddot[i] -= o * r * r * r;
+                ctrl->resume_off[i] = pmpm_fabs(o) > PMPM_R(1e-7) ? o * DET_RESUME_DECAY : PMPM_R(0.0);
+            }
+        }
+    }
     copy(p, ctrl->p_f, 3);
 
     /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline */
@@ -240,7 +408,14 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
                                 integ_next, p_target);
         copy(beta_p_next, ctrl->beta_p, PMPM_NBETA_P);
         copy(beta_tau_next, ctrl->beta_tau, PMPM_NBETA_TAU);
-        zero(q_applied, 3);
+        {
+            pmpm_real k_in[3];
+            pmpm_real k_out[3];
+            (void)pmpm_flow_gain_eval(p, k_in, k_out);
+            for (i = 0; i < 3; ++i) {
+                q_applied[i] = k_in[i] * u_in[i] - k_out[i] * u_out[i];
+            }
+        }
         if (all_finite(integ_next, PMPM_NQ)) {
             copy(ctrl->integ, integ_next, PMPM_NQ);
         }
@@ -277,7 +452,12 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
     copy(ctrl->beta_p, beta_p_next, PMPM_NBETA_P);
     copy(ctrl->beta_tau, beta_tau_next, PMPM_NBETA_TAU);
-    copy(ctrl->q_prev, q_applied, 3);
+    if (ctrl->mode == PMPM_MODE_PID) {
+        zero(ctrl->q_prev, 3); /* the PID keeps no flow state; its flow goes to the detector only */
+    } else {
+        copy(ctrl->q_prev, q_applied, 3);
+    }
+    push_flow(ctrl, q_applied);
     if (any_at_bound(ctrl->beta_p, beta_p_min, beta_p_max, PMPM_NBETA_P) ||
         any_at_bound(ctrl->beta_tau, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU)) {
         status |= PMPM_STATUS_PARAM_AT_BOUND;

@@ -7,6 +7,10 @@
  *  - a reference step to the workspace edge keeps every command finite and in range;
  *  - NaN, Inf and out-of-range readings are rejected with the right status bit and all valves shut,
  *    and the controller runs nominally again on the next valid sample;
+ *  - a positive roll error opens exactly the valves that raise the roll torque: the inlets of the
+ *    muscles with d x_m / d theta_roll > 0 at home, the outlets of those with < 0, nothing else;
+ *  - pressures that do not respond to the commanded flow raise PRESSURE_FAULT within 10 samples and
+ *    the hold (FAULT_HOLD, every valve closed);
  *  - the estimates stay within their projection bounds.
  */
 #include <stdio.h>
@@ -30,6 +34,25 @@ static void check_command(const pmpm_real duty[PMPM_NDUTY])
         CHECK(duty[i] >= 0 && duty[i] <= 1, "inlet duty in [0, 1]");
         CHECK(duty[3 + i] >= 0 && duty[3 + i] <= 1, "outlet duty in [0, 1]");
         CHECK(!(duty[i] > 0 && duty[3 + i] > 0), "inlet and outlet never both open");
+    }
+}
+
+static const pmpm_real beta_p_lo[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-6.0), PMPM_R(-6.0) };
+static const pmpm_real beta_p_hi[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(6.0), PMPM_R(6.0) };
+static const pmpm_real beta_tau_lo[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(-30.0), PMPM_R(-30.0), PMPM_R(-300.0) };
+static const pmpm_real beta_tau_hi[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
+/* d x_m,i / d theta_roll at home (J_p0[i][0]): its sign says which valve raises the roll torque */
+static const pmpm_real roll_arm[3] = { PMPM_R(-0.1), PMPM_R(0.05), PMPM_R(0.05) };
+
+static void check_estimates(const pmpm_ctrl_t *c)
+{
+    int i;
+    for (i = 0; i < PMPM_NBETA_P; ++i) {
+        CHECK(c->beta_p[i] >= beta_p_lo[i] && c->beta_p[i] <= beta_p_hi[i], "beta_p within its projection bounds");
+    }
+    for (i = 0; i < PMPM_NBETA_TAU; ++i) {
+        CHECK(c->beta_tau[i] >= beta_tau_lo[i] && c->beta_tau[i] <= beta_tau_hi[i],
+              "beta_tau within its projection bounds");
     }
 }
 
@@ -65,13 +88,40 @@ int main(void)
     CHECK((st & PMPM_STATUS_REJECTED) == 0u, "nominal sample accepted");
     check_command(duty);
 
+    /* a positive roll error: the reference at the roll edge, the posture at home */
+    in.yd[0] = PMPM_R(0.13962634015954636);
+    for (k = 0; k < 2; ++k) {
+        st = pmpm_ctrl_step(&ctrl, &in, duty);
+        CHECK((st & (PMPM_STATUS_REJECTED | PMPM_STATUS_NUMERIC | PMPM_STATUS_FAULT_HOLD)) == 0u, "reference step accepted");
+        check_command(duty);
+        for (i = 0; i < 3; ++i) {
+            if (roll_arm[i] > 0) {
+                CHECK(duty[i] > 0 && duty[3 + i] == 0, "positive roll error: charge a muscle that raises roll");
+            } else if (roll_arm[i] < 0) {
+                CHECK(duty[i] == 0 && duty[3 + i] > 0, "positive roll error: vent a muscle that lowers roll");
+            }
+        }
+        check_estimates(&ctrl);
+    }
+    /* the readings stay at rest while the valves are open: the pressure residual must see it */
     for (k = 0; k < 200; ++k) {
-        in.yd[0] = PMPM_R(0.13962634015954636);
         st = pmpm_ctrl_step(&ctrl, &in, duty);
         CHECK((st & (PMPM_STATUS_REJECTED | PMPM_STATUS_NUMERIC)) == 0u, "reference step accepted");
         check_command(duty);
+        check_estimates(&ctrl);
+        if (k == 10) {
+            CHECK((st & PMPM_STATUS_FAULT_HOLD) != 0u, "unresponsive pressures: the hold within 10 samples");
+            CHECK((ctrl.status & PMPM_STATUS_FAULT_HOLD) != 0u, "the hold is kept in the state");
+        }
+        if ((st & PMPM_STATUS_FAULT_HOLD) != 0u) {
+            for (i = 0; i < PMPM_NDUTY; ++i) {
+                CHECK(duty[i] == 0, "valves shut in the hold");
+            }
+        }
     }
-    CHECK(duty[3] > 0 || duty[1] > 0 || duty[2] > 0, "a positive roll error opens valves");
+    pmpm_ctrl_init(&ctrl);
+    home_input(&in);
+    (void)pmpm_ctrl_step(&ctrl, &in, duty);
 
     in.theta[1] = nan_value;
     st = pmpm_ctrl_step(&ctrl, &in, duty);
@@ -99,12 +149,7 @@ int main(void)
     CHECK((st & PMPM_STATUS_PRESSURE_CLAMPED) != 0u, "negative pressure clamped");
     CHECK((st & PMPM_STATUS_REFERENCE_CLAMPED) != 0u, "wild reference rate clamped");
     check_command(duty);
-    for (i = 0; i < PMPM_NBETA_P; ++i) {
-        CHECK(isfinite(ctrl.beta_p[i]), "beta_p finite");
-    }
-    for (i = 0; i < PMPM_NBETA_TAU; ++i) {
-        CHECK(isfinite(ctrl.beta_tau[i]), "beta_tau finite");
-    }
+    check_estimates(&ctrl);
     if (failures == 0) {
         printf("test_controller: all checks passed\n");
     }

@@ -14,6 +14,7 @@ import jinja2
 
 from .. import resources
 from ..model import arc, plant
+from . import detection
 
 #: template -> output path inside the generated folder
 OUTPUTS = {
@@ -130,6 +131,7 @@ def context(manifest: dict, precision: str) -> dict:
         "beta_tau_max": d["beta_tau_max"],
         "program": reference_program(si),
         "multisine_max": MULTISINE_MAX,
+        **detection.context(si),
     }
 
 

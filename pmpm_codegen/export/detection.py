@@ -1,0 +1,90 @@
+"""Constants of the C controller's fault detection (templates/pmpm_controller.c.j2, docs/design-notes.md).
+
+Two residuals, each cheap enough for the valve board (no trigonometry, no power, no extra generated
+function in ARC/DRC mode):
+
+- **pressure residual** (per muscle, Eq. 4): the measured pressure change over one sample against
+  Ts * p_dot predicted by Eq. 4 with the nominal lambda_a, lambda_b, the flow the valves were
+  commanded (``q`` of the command that acted in that interval: the command of two samples ago, the
+  loop's one-sample computation delay), the volume V(eps) and V' = dV/dx_m J_p theta_dot of the
+  model. The kinematics are the model's linearised about the home posture, x_m = x_m0 + J_p0 theta
+  (the volume and force formulas are the model's, exact). Leaky sums: R = a R + r, S = a S + |Ts p_dot|;
+  a fault when |R| > P_ABS + P_REL S. Sensor noise telescopes in R (a sum of differences), model
+  errors grow with S: hence a relative and an absolute part.
+- **torque residual** (roll and pitch): the channel torque of the measured pressures at the measured
+  posture (J_p0^T F(p, eps), linearised kinematics, the model's force) minus I_c0 theta_ddot + c_s0
+  theta_dot of the observer's estimates, minus a slow baseline (time constant TAU_BASE_S) that takes
+  up the static load (gravity, friction, hysteresis, force-model error, the linearisation); a fault
+  when |r| > TAU_ABS for TAU_COUNT samples in a row. It sees a posture sensor that no longer follows
+  the platform the muscles are moving (frozen, drifting).
+
+Thresholds were set from 100 Monte Carlo draws of step and sine per law (docs/design-notes.md,
+"Fault detection") and checked on another 100 (``pmpm-codegen faults`` reports false alarms).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+#: residual filter and thresholds (see the module docstring); HOLD_CLEAR: samples with both residuals
+#: inside their bands before a hold ends
+THRESHOLDS = {
+    "p_leak": 0.9,  # -, a of the leaky sums (time constant Ts / (1 - a) = 50 ms)
+    "p_abs": 8000.0,  # Pa
+    "p_rel": 0.4,  # -
+    "tau_abs": None,  # N m; None: the config's bound of the fast task disturbance, max(robust.d_p_max)
+    "tau_count": 3,  # samples
+    "tau_base_s": 0.5,  # s
+    "hold_clear": 40,  # samples (0.2 s)
+    "resume_tau_s": 0.5,  # s, the return from the held posture to the reference after a hold
+}
+
+
+def tau_abs(si: dict) -> float:
+    """The torque residual's threshold, N m: muscle friction and hysteresis breaking away hold the
+    platform while the torque builds up, the very signature of a frozen sensor, so the band is the
+    config's declared bound of that fast disturbance (robust.d_p_max) unless THRESHOLDS sets one."""
+    v = THRESHOLDS["tau_abs"]
+    return float(v if v is not None else max(si["design"]["d_p_max"]))
+
+
+def context(si: dict) -> dict:
+    """Template values: the thresholds and the model at the home posture (theta = 0)."""
+    from ..design import model_at
+
+    m = model_at(si)(np.zeros((3, 1)))
+    L0 = si["muscle"]["nominal_length"]
+    Ts = si["control"]["sample_time"]
+    Jp = m["J_p"][0]
+    Ip = m["I_p"][0]
+    nq = si["derived"]["n_q"]
+    t = THRESHOLDS
+    mu = si["muscle"]
+    a0 = si["derived"]["braid_angle"]
+    return {
+        "det_xm0": (m["eps"][0] * L0).tolist(),
+        "det_jp0": Jp.reshape(-1).tolist(),  # row-major: J_p0[i][j] = d x_m,i / d theta_j
+        "det_ic0": Ip[:nq, :nq].reshape(-1).tolist(),  # row-major
+        "det_cs0": list(si["derived"]["beta_p_nominal"][:3]),
+        "det_lambda": [si["nominal"]["lambda_a"], si["nominal"]["lambda_b"]],
+        "det_p_leak": t["p_leak"],
+        "det_p_abs": t["p_abs"],
+        "det_p_rel": t["p_rel"],
+        "det_tau_abs": tau_abs(si),
+        "det_tau_count": int(t["tau_count"]),
+        "det_tau_beta": Ts / t["tau_base_s"],
+        "det_hold_clear": int(t["hold_clear"]),
+        "det_resume_tau": t["resume_tau_s"],
+        "det_resume_decay": math.exp(-Ts / t["resume_tau_s"]),
+        # Eq. 2 and the volume, the model's (docs/model.md): F = p (a (1 - k eps)^2 - b) + c0 + c1 eps + c2 eps^2,
+        # V = vk (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead with vk = pi r0^2 L0 / sin^2 a0
+        "det_L0": L0,
+        "det_force": [mu["force_a"], mu["force_b"], mu["force_k"], *mu["rubber_force"]],
+        "det_vk": math.pi * mu["inner_radius"] ** 2 * L0 / math.sin(a0) ** 2,
+        "det_cos2": math.cos(a0) ** 2,
+        "det_vdead": mu["dead_volume"],
+        "det_rt": si["air"]["gas_constant"] * si["air"]["temperature"],
+        "det_patm": si["air"]["atmospheric_pressure"],
+    }

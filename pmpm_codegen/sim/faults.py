@@ -1,0 +1,445 @@
+"""Faults in the loop: injection in the simulator, and the campaign of `pmpm-codegen faults`.
+
+The generated C controller (``pmpm_ctrl_step``, with its fault detection and hold) runs on the
+generated C plant in a Python loop that is the runner's sequence (pmpm_codegen/sim/runner.py,
+``_run_py``: sensors at t_k, the controller, the plant over [t_k, t_k+1] with the command of t_k-1)
+with a fault applied between the plant and the controller, each from ``onset_s`` for ``duration_s``:
+
+==================== =========================================================================
+angle_frozen         the roll reading keeps its value at the onset
+angle_drift          the roll reading drifts away at ``DRIFT_DEG_S``
+angle_dropout        the roll reading is NaN
+pressure_stuck       muscle 0's reading keeps its value at the onset
+pressure_offset      muscle 0's reading is ``OFFSET_PA`` high
+valve_stuck_open     muscle 0's inlet valve is open whatever the command
+valve_stuck_closed   muscle 0's inlet valve stays shut whatever the command
+supply_lost          the supply at the inlet valves falls to atmosphere (the plant's supply state)
+leak                 muscle 0 leaks to atmosphere through ``LEAK`` of an outlet valve's area
+                     (its outlet spool held open at least that fraction of each period)
+reference_beyond     the reference moves ``BEYOND_DEG`` further in roll (a smooth step over
+                     ``BEYOND_RISE_S``), beyond the workspace
+controller_reset     ``pmpm_ctrl_init`` at the onset (mode, design, PID gains restored), as a
+                     watchdog reset of the board would
+==================== =========================================================================
+
+Per run: **detected** (the controller raised a bit that names the fault, ``EXPECTED``, at or after
+the onset) and after how many samples; **safe**: the true posture stays inside the checked
+workspace widened by ``WORKSPACE_SLACK_DEG``, its rate below ``limits.reference_rate_max`` (no whip), the true pressures inside
+[0, supply] (1 kPa slack); the largest excursion is the largest |true posture - fault-free reference|
+after the onset, deg; **recovered** (a fault that clears before the end): in the last
+``RECOVERY_WINDOW_S`` of the run no fault bit, no hold and |e| within ``RECOVERY_DEG`` of the same
+law's error over the same window of the fault-free run. False alarms: a
+detection bit before the onset in a campaign run, and (``false_alarm_check``) in Monte Carlo runs of
+step and sine without a fault, in the C loop.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+
+FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset", "valve_stuck_open",
+          "valve_stuck_closed", "supply_lost", "leak", "reference_beyond", "controller_reset")
+LAWS = ("arc", "drc", "pid")
+DRIFT_DEG_S = 2.0
+OFFSET_PA = 3.0e4
+LEAK = 0.3
+BEYOND_DEG = 12.0
+BEYOND_RISE_S = 2.0
+ONSETS_S = (3.0, 8.0)
+DURATION_S = 1.0
+AFTER_S = 4.0  # simulated after the fault clears
+SINE_PERIOD = 20.0
+RECOVERY_WINDOW_S = 1.0
+RECOVERY_DEG = 0.1  # metrics.RECOVERY_DEG
+PRESSURE_SLACK = 1.0e3
+WORKSPACE_SLACK_DEG = 0.5  # the tracking limit of the design campaign (campaign.E_MAX_DEG)
+
+# status bits (pmpm_controller.h)
+THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = 0x1, 0x2, 0x4
+REFERENCE_CLAMPED, OBSERVER_RESET = 0x10, 0x40
+PRESSURE_FAULT, POSTURE_FAULT, FAULT_HOLD = 0x200, 0x400, 0x800
+DETECTION = PRESSURE_FAULT | POSTURE_FAULT
+SENSOR = THETA_INVALID | PRESSURE_INVALID | DETECTION
+#: the bits that count as detecting each fault
+EXPECTED = {f: SENSOR for f in FAULTS}
+EXPECTED["reference_beyond"] = REFERENCE_CLAMPED | REFERENCE_INVALID
+EXPECTED["controller_reset"] = OBSERVER_RESET
+SENSOR_FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset")
+
+
+@dataclass(frozen=True)
+class Fault:
+    name: str
+    onset_s: float
+    duration_s: float = DURATION_S
+
+    def active(self, t: float) -> bool:
+        return self.onset_s <= t < self.onset_s + self.duration_s
+
+
+def fault_scenario(duration: float):
+    """The sine of the paper's Fig. 5 (amplitudes (6, -4) deg, period 20 s) for ``duration`` s."""
+    from .scenarios import Scenario
+    from .trajectory import sinusoid
+
+    amp = np.radians([6.0, -4.0])
+    return Scenario("sine", duration, lambda t: sinusoid(t, amp, SINE_PERIOD), description="sine for the fault runs")
+
+
+def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: int = 1, hold: bool = True,
+              scenario=None) -> dict:
+    """One closed-loop run with ``fault`` injected (None: fault-free); the logs as arrays. ``hold``: the
+    controller's reaction (pmpm_ctrl_t.fault_hold; False: detect and report only); ``scenario``: another
+    reference (default: the sine of ``fault_scenario``)."""
+    from .runner import MODES, PREROLL_S
+
+    si = sim.si
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    ffi, lib = sim.plant_lib.ffi, sim.plant_lib.lib
+    cl = sim.ctrl_lib
+    ctrl = cl.controller()
+
+    def start():
+        cl.lib.pmpm_ctrl_init(ctrl.state)
+        cl.lib.pmpm_ctrl_set_mode(ctrl.state, MODES[law])
+        ctrl.state.fault_hold = int(hold)
+
+    start()
+    sc = fault_scenario(duration) if scenario is None else scenario
+    duration = sc.duration
+    sens = plant.sensors
+    rng = np.random.default_rng(seed)
+    q_th = np.radians(sens["angle_resolution_deg"])
+    q_p = sens["pressure_resolution"]
+    x = ffi.new("pmpm_real[]", lib.PMPM_PLANT_NX)
+    for i in range(3):
+        x[6 + i] = si["design"]["operating_point"]["pressure_gauge"][i]
+    pvec = plant.params()
+    params = ffi.new("pmpm_real[]", list(pvec))
+    i_supply_time = [n for n, _, _ in _params()].index("supply_time")
+    pwm = ffi.new("pmpm_pwm_t *")
+    pwm.period, pwm.resolution = Ts, plant.valves["resolution"]
+    pwm.min_pulse, pwm.dt_max = plant.valves["min_pulse"], plant.valves["dt_max"]
+    n_pre = int(round(PREROLL_S / Ts))
+    n = int(round(duration / Ts)) + 1
+    t_all = np.arange(-n_pre, n) * Ts
+    ref = np.array([sc.reference(max(t, 0.0)) for t in t_all])  # (N, 4, nq)
+    ref[:n_pre, 1:] = 0.0
+    noise = rng.standard_normal((n_pre + n, 6))
+    off_th = np.radians(list(sens["angle_offset_deg"]) + [0.0])
+    s_th = off_th + np.radians(sens["angle_noise_deg"]) * noise[:, :3]
+    s_p = np.array(sens["pressure_offset"], float) + sens["pressure_noise"] * noise[:, 3:]
+    level = ffi.new("pmpm_real[6]")
+    applied = ffi.new("pmpm_real[6]")
+    d_p = ffi.new("pmpm_real[3]")
+    p_supply = si["air"]["supply_pressure"]
+    held_y = held_p = None
+    from .trajectory import smooth_step
+
+    beyond = np.zeros(nq)
+    beyond[0] = math.radians(BEYOND_DEG)
+    logs = {k: [] for k in ("theta", "theta_dot", "p", "y", "duty", "status", "margin")}
+    from ..export.detection import THRESHOLDS as TH, tau_abs
+
+    tau_band = tau_abs(si)
+    was_active = False
+    for k in range(n_pre + n):
+        t = t_all[k]
+        act = fault is not None and fault.active(t)
+        name = fault.name if fault is not None else ""
+        theta = np.array(ffi.unpack(x, 3))
+        pres = np.array(ffi.unpack(x + 6, 3))
+        y = theta + s_th[k]
+        if q_th > 0:
+            y = np.round(y / q_th) * q_th
+        if not sens["yaw_measured"]:
+            y[2] = 0.0
+        pm = pres + s_p[k]
+        if q_p > 0:
+            pm = np.round(pm / q_p) * q_p
+        r = ref[k]
+        if act and not was_active:
+            held_y, held_p = y.copy(), pm.copy()
+            if name == "controller_reset":
+                start()
+            if name == "supply_lost":
+                x[18] = p_supply  # the supply's pressure drop: the inlet valves see atmosphere
+                params[i_supply_time] = 1e12  # and it stays there
+        if was_active and not act and name == "supply_lost":
+            x[18] = 0.0
+            params[i_supply_time] = pvec[i_supply_time]
+        if act:
+            if name == "angle_frozen":
+                y[0] = held_y[0]
+            elif name == "angle_drift":
+                y[0] += math.radians(DRIFT_DEG_S) * (t - fault.onset_s)
+            elif name == "angle_dropout":
+                y[0] = np.nan
+            elif name == "pressure_stuck":
+                pm[0] = held_p[0]
+            elif name == "pressure_offset":
+                pm[0] += OFFSET_PA
+            elif name == "reference_beyond":  # + a smooth step of BEYOND_DEG roll
+                r = r + smooth_step(t - fault.onset_s, np.zeros(nq), beyond, BEYOND_RISE_S, 0.0)
+        was_active = act
+        duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
+        if k >= n_pre:
+            logs["theta"].append(theta)
+            logs["theta_dot"].append(np.array(ffi.unpack(x + 3, 3)))
+            logs["p"].append(pres)
+            logs["y"].append(y)
+            logs["duty"].append(duty)
+            logs["status"].append(status)
+            st_ = ctrl.state  # the residuals against their thresholds (1: at the threshold)
+            logs["margin"].append((max(abs(st_.det_r[i]) / (TH["p_abs"] + TH["p_rel"] * st_.det_s[i]) for i in range(3)),
+                                   max(abs(st_.det_tau[j]) for j in range(nq)) / tau_band))
+        for i in range(3):
+            d_p[i] = 0.0
+        # the plant over [t_k, t_k+1] with the command of t_k-1 (in `applied`), the valve faults on it
+        if act and name == "valve_stuck_open":
+            applied[0] = 1.0
+        elif act and name == "valve_stuck_closed":
+            applied[0] = 0.0
+        elif act and name == "leak":
+            applied[3] = max(applied[3], LEAK)
+        lib.pmpm_plant_period(x, level, applied, d_p, params, pwm)
+        for i in range(6):
+            applied[i] = duty[i]
+    out = {k: np.array(v) for k, v in logs.items()}
+    out["t"] = t_all[n_pre:]
+    out["yd"] = ref[n_pre:, 0, :]
+    return out
+
+
+def _params():
+    from ..model.plant import PARAMS
+
+    return PARAMS
+
+
+def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: float = 0.0) -> dict:
+    """The figures of one run (see the module docstring); ``clean_tail_deg``: the same law's largest
+    error over the same tail window without a fault (recovered: back within RECOVERY_DEG of it)."""
+    Ts = si["control"]["sample_time"]
+    nq = si["derived"]["n_q"]
+    t, st = log["t"], log["status"].astype(int)
+    ws = np.asarray(si["derived"]["workspace"], float)[:nq]
+    th = log["theta"][:, :nq]
+    e = np.degrees(np.abs(th - log["yd"]))
+    onset = fault.onset_s if fault is not None else np.inf
+    pre = t < onset
+    false_alarm = bool(np.any(st[pre] & DETECTION))
+    row = {"fault": fault.name if fault else "none", "law": law, "onset_s": float(onset) if fault else None,
+           "duration_s": fault.duration_s if fault else None, "false_alarm": false_alarm}
+    post = ~pre
+    slack = math.radians(WORKSPACE_SLACK_DEG)
+    inside = bool(np.all(th >= ws[:, 0] - slack) and np.all(th <= ws[:, 1] + slack))
+    rate = float(np.max(np.abs(log["theta_dot"][:, :nq])))
+    p_ok = bool(np.all(log["p"] >= -PRESSURE_SLACK) and np.all(log["p"] <= si["air"]["supply_pressure"] + PRESSURE_SLACK))
+    mg = log["margin"][pre] if np.any(pre) else np.zeros((1, 2))
+    row.update({
+        "margin_before_onset": [round(float(v), 3) for v in mg.max(axis=0)],
+        "max_excursion_deg": float(e[post].max()) if np.any(post) else 0.0,
+        "max_rate_rad_s": rate,
+        "inside_workspace": inside,
+        "pressures_ok": p_ok,
+        "p_min_bar": float(log["p"].min() / 1e5),
+        "p_max_bar": float(log["p"].max() / 1e5),
+    })
+    row["safe"] = bool(inside and p_ok and rate <= si["limits"]["reference_rate_max"])
+    if fault is not None:
+        hit = np.nonzero(post & ((st & EXPECTED[fault.name]) != 0))[0]
+        row["detected"] = bool(hit.size)
+        k0 = int(np.argmax(post))
+        row["detect_samples"] = int(hit[0] - k0) if hit.size else None
+        row["detect_s"] = float((hit[0] - k0) * Ts) if hit.size else None
+        row["hold_s"] = float(np.sum(post & ((st & FAULT_HOLD) != 0)) * Ts)
+        clears = fault.onset_s + fault.duration_s < t[-1] - RECOVERY_WINDOW_S
+        if clears:
+            tail = t >= t[-1] - RECOVERY_WINDOW_S
+            row["recovered"] = bool(not np.any(st[tail] & (DETECTION | FAULT_HOLD)) and e[tail].max() < clean_tail_deg + RECOVERY_DEG)
+            row["tail_error_deg"] = float(e[tail].max())
+        else:
+            row["recovered"] = None
+    return row
+
+
+def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
+    from .plant_config import load_plant_config
+    from .campaign import _simulator
+
+    sim = _simulator(gen, build_dir)
+    plant = load_plant_config(plant_path, sim.si)
+    fault = Fault(fault_name, onset, duration)
+    end = onset + duration + AFTER_S
+    clean = run_fault(sim, law, plant, None, end, seed)
+    t = clean["t"]
+    tail = t >= t[-1] - RECOVERY_WINDOW_S
+    nq = sim.si["derived"]["n_q"]
+    clean_tail = float(np.degrees(np.abs(clean["theta"][tail, :nq] - clean["yd"][tail])).max())
+    return assess(run_fault(sim, law, plant, fault, end, seed), fault, sim.si, law, clean_tail)
+
+
+def _mc_one(gen, build_dir, plant_path, law, scenario, draw_seed):
+    """A fault-free Monte Carlo run in the C loop: the detection bits it raised (false alarms)."""
+    from .campaign import _simulator
+    from .plant_config import load_plant_config
+    from .scenarios import scenario as make
+
+    sim = _simulator(gen, build_dir)
+    plant = load_plant_config(plant_path, sim.si).draw(np.random.default_rng(draw_seed))
+    log = sim.run(make(scenario, SINE_PERIOD), law, plant, seed=draw_seed)
+    st = log.status.astype(int)
+    bits = int(np.bitwise_or.reduce(st & (DETECTION | FAULT_HOLD))) if len(st) else 0
+    return {"law": law, "scenario": scenario, "seed": int(draw_seed), "bits": bits,
+            "first_s": float(log.t[np.argmax((st & DETECTION) != 0)]) if bits else None}
+
+
+def false_alarm_check(gen, build_dir, plant_path, n_draws: int, seed: int, laws, client, progress) -> dict:
+    from tqdm import tqdm
+
+    seeds = np.random.default_rng(seed).integers(0, 2**31 - 1, n_draws)
+    jobs = [(law, s, int(d)) for d in seeds for law in laws for s in ("step", "sine")]
+    futs = [client.submit(_mc_one, gen, build_dir, plant_path, law, s, d, pure=False) for law, s, d in jobs]
+    rows = []
+    from dask.distributed import as_completed
+
+    for f in tqdm(as_completed(futs), total=len(futs), desc="false alarms", disable=progress is None, leave=False):
+        rows.append(f.result())
+    alarms = [r for r in rows if r["bits"]]
+    return {"draws": int(n_draws), "runs": len(rows), "seed": int(seed), "false_alarms": len(alarms),
+            "alarms": sorted(alarms, key=lambda r: (r["law"], r["scenario"], r["seed"]))}
+
+
+def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS, laws=LAWS, onsets=ONSETS_S,
+             duration=DURATION_S, n_draws: int = 100, seed: int = 1, draw_seed: int = 101, workers: int = 2,
+             scheduler=None, json_path=None, progress=print) -> dict:
+    """Every fault x onset x law, and the false-alarm check over ``n_draws`` Monte Carlo draws."""
+    from tqdm import tqdm
+    from dask.distributed import as_completed
+
+    from .campaign import dask_client
+
+    t0 = time.perf_counter()
+    jobs = [(f, o, law) for f in faults for o in onsets for law in laws]
+    with dask_client(scheduler, workers) as client:
+        futs = {client.submit(_one, gen, build_dir, plant_path, law, f, o, duration, seed, pure=False): (f, o, law)
+                for f, o, law in jobs}
+        runs = []
+        for fut in tqdm(as_completed(futs), total=len(futs), desc="faults", leave=False):
+            runs.append(fut.result())
+        fa = false_alarm_check(gen, build_dir, plant_path, n_draws, draw_seed, laws, client, progress) if n_draws else None
+    order = {f: i for i, f in enumerate(FAULTS)}
+    runs.sort(key=lambda r: (order[r["fault"]], r["onset_s"], LAWS.index(r["law"])))
+    from ..export.detection import THRESHOLDS
+
+    out = {
+        "what": "pmpm-codegen faults: every fault x onset x law on the sine (6, -4) deg, period 20 s, default plant",
+        "faults": list(faults), "laws": list(laws), "onsets_s": list(onsets), "duration_s": duration,
+        "parameters": {"drift_deg_s": DRIFT_DEG_S, "offset_pa": OFFSET_PA, "leak": LEAK, "beyond_deg": BEYOND_DEG,
+                       "recovery_deg": RECOVERY_DEG, "recovery_window_s": RECOVERY_WINDOW_S},
+        "thresholds": THRESHOLDS,
+        "runs": runs,
+        "unsafe": sum(not r["safe"] for r in runs),
+        "undetected": sum(not r["detected"] for r in runs),
+        "not_recovered": sum(r["recovered"] is False for r in runs),
+        "false_alarms": sum(r["false_alarm"] for r in runs) + (fa["false_alarms"] if fa else 0),
+        "false_alarm_runs": sum(r["false_alarm"] for r in runs),
+        "monte_carlo": fa,
+        "sensor_detect_s_max": max((r["detect_s"] for r in runs if r["fault"] in SENSOR_FAULTS and r["detected"]),
+                                   default=None),
+        "wall_s": round(time.perf_counter() - t0, 1),
+    }
+    if json_path:
+        Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+        progress(f"wrote {json_path}")
+    return out
+
+
+def summary_lines(r: dict) -> list[str]:
+    lines = [f"{'fault':20s} {'law':4s} {'onset':>5s} {'detected':>9s} {'after s':>8s} {'excursion':>9s} {'safe':>5s} {'recovered':>9s}"]
+    for x in r["runs"]:
+        det = f"{x['detect_s']:.3f}" if x["detected"] else "-"
+        rec = {None: "-", True: "yes", False: "NO"}[x["recovered"]]
+        lines.append(f"{x['fault']:20s} {x['law']:4s} {x['onset_s']:5.1f} {str(x['detected']):>9s} {det:>8s} "
+                     f"{x['max_excursion_deg']:8.2f}° {'yes' if x['safe'] else 'NO':>5s} {rec:>9s}")
+    mc = r["monte_carlo"]
+    lines.append(f"unsafe {r['unsafe']} of {len(r['runs'])}, undetected {r['undetected']}, not recovered {r['not_recovered']}, "
+                 f"false alarms {r['false_alarms']}" + (f" (Monte Carlo: {mc['false_alarms']} of {mc['runs']} runs over "
+                                                        f"{mc['draws']} draws)" if mc else ""))
+    return lines
+
+
+# --- command line (cli.py: faults.add_parser(sub)) ---------------------------------------------
+
+
+def add_parser(sub) -> argparse.ArgumentParser:
+    p = sub.add_parser("faults", help="fault campaign: every fault x onset x law, detection, safety, recovery",
+                       description="Inject each fault (angle sensor frozen, drifting, dropping out; pressure sensor stuck "
+                       "or offset; a valve stuck open or closed; supply lost; a leak; a reference beyond the workspace; a "
+                       "controller reset) at each onset into the closed loop of the generated C controller (ARC, DRC, PID) "
+                       "on the simulated rig; report per run whether and when it was detected, whether the outcome was safe "
+                       "and whether the loop recovered after the fault cleared; and count false alarms over Monte Carlo "
+                       "draws of step and sine without a fault. Exit 1 when a run is unsafe or a false alarm occurs.")
+    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
+    p.add_argument("--build-dir", default="build", help="CMake build folder (default: build)")
+    p.add_argument("--plant", default=None, help="plant config (default: configs/plant.toml)")
+    p.add_argument("--faults", default="all", help=f"comma-separated faults or 'all' ({', '.join(FAULTS)})")
+    p.add_argument("--laws", default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)")
+    p.add_argument("--onsets", default=",".join(f"{o:g}" for o in ONSETS_S), help="comma-separated onsets, s")
+    p.add_argument("--duration", type=float, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})")
+    p.add_argument("--draws", type=int, default=100, help="Monte Carlo draws of step and sine for false alarms (default: 100)")
+    p.add_argument("--quick", action="store_true", help="the CI version: ARC and PID, onset 3 s, 5 draws")
+    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
+    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--json", default=None, help="write the results as JSON")
+    p.set_defaults(fn=cmd_faults)
+    return p
+
+
+def _parse(a) -> dict:
+    faults = FAULTS if a.faults == "all" else tuple(s for s in a.faults.split(",") if s)
+    bad = [f for f in faults if f not in FAULTS]
+    if bad or not faults:
+        raise InputError(f"--faults: unknown fault {', '.join(bad) or '(none)'}; choose from {', '.join(FAULTS)}")
+    laws = tuple(s for s in a.laws.split(",") if s)
+    if not laws or any(law not in LAWS for law in laws):
+        raise InputError(f"--laws: expected a comma-separated subset of {', '.join(LAWS)}, got {a.laws!r}")
+    try:
+        onsets = tuple(float(s) for s in a.onsets.split(","))
+    except ValueError:
+        raise InputError(f"--onsets: expected comma-separated times in s, got {a.onsets!r}") from None
+    if any(not (o > 0 and math.isfinite(o)) for o in onsets):
+        raise InputError(f"--onsets: each onset must be a positive time, got {a.onsets!r}")
+    if not (a.duration > 0 and math.isfinite(a.duration)):
+        raise InputError(f"--duration: must be a positive time, got {a.duration:g}")
+    if a.draws < 0:
+        raise InputError(f"--draws: must be >= 0, got {a.draws}")
+    if a.workers < 1:
+        raise InputError(f"--workers: must be >= 1, got {a.workers}")
+    if a.quick:
+        laws, onsets, draws = tuple(law for law in laws if law in ("arc", "pid")) or ("arc",), onsets[:1], min(a.draws, 5)
+    else:
+        draws = a.draws
+    if not Path(a.gen, "manifest.json").exists():
+        raise InputError(f"--gen: {a.gen} is not a generated folder (no manifest.json)")
+    return {"faults": faults, "laws": laws, "onsets": onsets, "n_draws": draws, "duration": a.duration}
+
+
+def cmd_faults(a) -> int:
+    opts = _parse(a)
+    r = campaign(a.gen, a.build_dir, a.plant, workers=a.workers, scheduler=a.scheduler, json_path=a.json,
+                 progress=lambda m: print(m, flush=True), **opts)
+    for line in summary_lines(r):
+        print(line, flush=True)
+    return 0 if r["unsafe"] == 0 and r["false_alarms"] == 0 else 1

@@ -1,0 +1,117 @@
+"""Faults in the loop (pmpm_codegen/sim/faults.py) and the C controller's detection and hold.
+
+- the detector's volume and force constants against the model (pmpm_volume, pmpm_muscle_force
+  through design.model_at) at the home posture, 1e-12 relative;
+- the quick campaign (`faults --quick`: every fault at 3 s, ARC and PID, 5 Monte Carlo draws of
+  step and sine for false alarms): no false alarm, every sensor fault detected within 0.8 s (the
+  2 deg/s drift within 1.1 s; NaN dropout and the pressure offset at once), safe (but the PID after
+  the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace reference
+  seen by their bits, the JSON keys the issue asks for;
+- bad options: one line, InputError (exit 2 through the CLI).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+import pytest
+
+from pmpm_codegen.errors import InputError
+from pmpm_codegen.sim import faults as F
+
+from .conftest import GENERATED
+
+
+def _args(*argv):
+    ap = argparse.ArgumentParser()
+    F.add_parser(ap.add_subparsers())
+    return ap.parse_args(["faults", *argv])
+
+
+def test_detector_constants_are_the_model(si):
+    from pmpm_codegen.design import model_at
+    from pmpm_codegen.export import detection
+
+    c = detection.context(si)
+    m = model_at(si)(np.zeros((3, 1)))
+    eps = m["eps"][0]
+    one = 1.0 - eps
+    V = c["det_vk"] * one * (1.0 - one**2 * c["det_cos2"]) + c["det_vdead"]
+    dV = c["det_vk"] * (3.0 * one**2 * c["det_cos2"] - 1.0) / c["det_L0"]
+    assert np.allclose(V, m["V"][0], rtol=1e-12, atol=0)
+    assert np.allclose(dV, m["dV_dx"][0], rtol=1e-12, atol=0)
+    a, b, k, c0, c1, c2 = c["det_force"]
+    assert np.allclose(c0 + c1 * eps + c2 * eps**2, m["F_r"][0], rtol=1e-12, atol=1e-12)
+    assert np.allclose(a * (1 - k * eps) ** 2 - b, m["A_m"][0], rtol=1e-12, atol=0)
+    assert np.allclose(np.array(c["det_jp0"]).reshape(3, 3), m["J_p"][0], atol=1e-15)
+    assert c["det_tau_abs"] == max(si["design"]["d_p_max"])
+
+
+@pytest.fixture(scope="module")
+def quick(build_dir, tmp_path_factory):
+    out = tmp_path_factory.mktemp("faults") / "faults.json"
+    a = _args("--gen", str(GENERATED), "--build-dir", str(build_dir), "--quick", "--workers", "1", "--json", str(out))
+    opts = F._parse(a)
+    r = F.campaign(a.gen, a.build_dir, None, workers=1, json_path=out, progress=lambda m: None, **opts)
+    return r, json.loads(out.read_text())
+
+
+def test_quick_campaign_keys_and_false_alarms(quick):
+    r, js = quick
+    assert {"runs", "unsafe", "false_alarms"} <= set(js)
+    assert len(js["runs"]) == len(F.FAULTS) * 2  # ARC and PID, one onset
+    for row in js["runs"]:
+        assert {"fault", "law", "onset_s", "detected", "detect_s", "safe", "max_excursion_deg", "recovered"} <= set(row)
+    assert js["monte_carlo"]["runs"] == 5 * 2 * 2
+    assert js["false_alarms"] == 0, js["monte_carlo"]["alarms"]
+    assert js["unsafe"] == sum(not x["safe"] for x in js["runs"])
+
+
+def test_quick_campaign_sensor_faults_detected_and_safe(quick):
+    r, _ = quick
+    for row in r["runs"]:
+        if row["fault"] in F.SENSOR_FAULTS:
+            assert row["detected"], row
+            # a 2 deg/s drift needs about 2 deg before the torque residual leaves its 3 N m band
+            assert row["detect_s"] <= (1.1 if row["fault"] == "angle_drift" else 0.8), row
+            # the one sensor case measured unsafe: the PID's resumption after the offset's hold peaks
+            # at 1.02 rad/s against the 1 rad/s limit (docs/design-notes.md, "Fault detection")
+            assert row["safe"] or (row["fault"], row["law"]) == ("pressure_offset", "pid"), row
+            assert row["recovered"], row
+        if row["fault"] in ("angle_dropout", "pressure_offset", "controller_reset"):
+            assert row["detect_samples"] == 0, row
+        if row["fault"] == "reference_beyond":
+            assert row["detected"], row
+
+
+def test_hold_beats_no_reaction_on_a_frozen_sensor(build_dir):
+    """The reason for the hold: a frozen roll reading under the PID, with the hold and without it
+    (measured: 0.6 deg against 10.9 deg and a 4 rad/s whip)."""
+    from pmpm_codegen.sim.campaign import _simulator
+    from pmpm_codegen.sim.plant_config import load_plant_config
+
+    s = _simulator(str(GENERATED), str(build_dir))
+    plant = load_plant_config(None, s.si)
+    fault = F.Fault("angle_frozen", 3.0, 1.0)
+    rows = {hold: F.assess(F.run_fault(s, "pid", plant, fault, 8.0, hold=hold), fault, s.si, "pid") for hold in (True, False)}
+    assert rows[True]["safe"] and rows[True]["detected"]
+    assert not rows[False]["safe"]
+    assert rows[False]["max_excursion_deg"] > 3 * rows[True]["max_excursion_deg"]
+
+
+@pytest.mark.parametrize("argv, what", [
+    (("--faults", "nope"), "--faults"),
+    (("--laws", "arc,lqr"), "--laws"),
+    (("--onsets", "x"), "--onsets"),
+    (("--onsets", "-1"), "--onsets"),
+    (("--duration", "nan"), "--duration"),
+    (("--draws", "-3"), "--draws"),
+    (("--gen", "/nonexistent"), "--gen"),
+])
+def test_bad_options_one_line(argv, what):
+    with pytest.raises(InputError) as e:
+        F._parse(_args(*argv))
+    msg = str(e.value)
+    assert msg.startswith(what) and "\n" not in msg
