@@ -239,6 +239,14 @@ class QemuRun:
     ticks: np.ndarray
     stack_used: int
     stdout: str
+    sensed: np.ndarray  # (n, 6): the posture (rad) and pressures (Pa) the controller read, from the telemetry
+
+    def rig_log(self, sample_time: float) -> dict:
+        """The telemetry as rig-log columns (pmpm_codegen/ident/logs.py, FORMATS["rig"])."""
+        return {"t": self.k * sample_time, "sample": self.k, "roll": self.sensed[:, 0], "pitch": self.sensed[:, 1],
+                **{f"p{i + 1}": self.sensed[:, 3 + i] for i in range(3)},
+                **{f"u_in{i + 1}": self.duty[:, i] for i in range(3)},
+                **{f"u_out{i + 1}": self.duty[:, 3 + i] for i in range(3)}, "status": self.status}
 
     @property
     def instructions_per_tick(self) -> float:
@@ -279,7 +287,7 @@ def run_qemu(elf: Path, replay_path: Path, icount: bool = True, extra: list[str]
         tail = "\n".join((out + proc.stderr).strip().splitlines()[-10:])
         raise _user_error(f"firmware: the emulated board failed (exit {proc.returncode}):\n{tail}")
     cal, stack = None, None
-    ks, sts, duties, ticks = [], [], [], []
+    ks, sts, duties, ticks, sensed = [], [], [], [], []
     for ln in out.splitlines():
         w = ln.split()
         if not w:
@@ -291,11 +299,13 @@ def run_qemu(elf: Path, replay_path: Path, icount: bool = True, extra: list[str]
             sts.append(int(w[2], 16))
             duties.append([struct.unpack("<f", struct.pack("<I", int(h, 16)))[0] for h in w[3:9]])
             ticks.append(int(w[9]))
+            sensed.append([struct.unpack("<f", struct.pack("<I", int(h, 16)))[0] for h in w[10:16]])
         elif w[0] == "STACK":
             stack = int(w[1])
     if cal is None or stack is None:
         raise _user_error("firmware: the emulated board printed no calibration or stack line")
-    return QemuRun(cal, np.array(ks), np.array(sts), np.array(duties, float), np.array(ticks), stack, out)
+    return QemuRun(cal, np.array(ks), np.array(sts), np.array(duties, float), np.array(ticks), stack, out,
+                   np.array(sensed, float).reshape(-1, 6))
 
 
 def trace_instructions(elf: Path, replay_path: Path, log_path: Path, timeout: float = 300) -> tuple[list[int], list[dict]]:
@@ -606,6 +616,11 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     if run.k.size != replay.n or not np.array_equal(run.k, np.arange(replay.n)):
         raise _user_error(f"firmware: the board reported {run.k.size} samples of {replay.n}")
 
+    # the board's telemetry is a rig log (pmpm_codegen/ident/logs.py): what `identify --rig` reads from a real board
+    from .ident import logs as ident_logs
+
+    telemetry = ident_logs.write(build_dir / "telemetry.csv", "rig", run.rig_log(si["control"]["sample_time"]),
+                                 ["pmpm-codegen firmware: the emulated board's telemetry (pmpm_hal_report) of the replay"])
     host_duty, host_status = host_commands(lib, si, replay)
     seg = np.array(replay.segment)
     diff = np.max(np.abs(run.duty - host_duty), axis=1)
@@ -654,6 +669,7 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     report = {
         "target": "Cortex-M4F (-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard), QEMU mps2-an386",
         "elf": str(elf),
+        "telemetry_log": str(telemetry),
         "replay": {"file": str(replay_path), "samples": replay.n,
                    "segments": {s: int(np.sum(seg == s)) for s in SEGMENTS},
                    "forced_all_inlets_active_unchoked": int(np.sum(costly)), **replay.notes},

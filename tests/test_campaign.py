@@ -44,6 +44,8 @@ def test_runtime_design_equals_generated_and_changes_the_law(lib, si):
     p0 = si["design"]["operating_point"]["pressure_gauge"]
     refs = [np.full(nq, 0.01), np.full(nq, 0.02), np.zeros(nq), np.zeros(nq)]
     a, b, c = lib.controller(), lib.controller(), lib.controller()
+    for x in (a, b, c):  # the ramp below is not a physical motion: the fault detector would hold (report only)
+        x.state.fault_hold = 0
     b.set_design(good)
     c.set_design(np.concatenate([np.array(good[:-1]) * 2.0, good[-1:]]))
     for k in range(20):

@@ -19,6 +19,7 @@ import math
 import os
 import shutil
 import re
+import struct
 import subprocess
 from pathlib import Path
 
@@ -68,6 +69,22 @@ def test_commands_match_the_host_double_build(report):
     flips = sum(len(v) for v in c["status_limit_bit_flips"].values())
     assert flips <= 0.02 * report["replay"]["samples"], c["status_limit_bit_flips"]
     assert report["ok"]
+
+
+def test_telemetry_is_a_rig_log(report):
+    """The board's telemetry (pmpm_hal_report) reads back as a rig log: one row per sample, the readings the
+    controller got (the replay's float32 inputs, exactly) and its duties."""
+    from pmpm_codegen.ident import logs
+
+    log = logs.read(report["telemetry_log"], "rig")
+    raw = Path(report["replay"]["file"]).read_bytes()
+    n, size = struct.unpack("<II", raw[8:16])
+    rec = np.array([struct.unpack(fw.RECORD_FMT, raw[16 + k * size:16 + (k + 1) * size]) for k in range(n)])
+    assert len(log) == n == report["replay"]["samples"]
+    np.testing.assert_array_equal(log["sample"], rec[:, 0])
+    for col, j in (("roll", 1), ("pitch", 2), ("p1", 4), ("p3", 6)):
+        np.testing.assert_array_equal(log[col], rec[:, j])  # NaN readings included (rejected samples)
+    assert np.all((log["u_in1"] >= 0) & (log["u_in1"] <= 1))
 
 
 def test_the_replay_covers_every_segment_and_forces_the_costly_path(report):

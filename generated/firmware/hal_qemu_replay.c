@@ -42,9 +42,8 @@ static int replay_file = -1;
 static uint32_t n_samples = 0u;
 static uint32_t n_done = 0u;
 static uint8_t record[RECORD_BYTES];
-static pmpm_real duty_out[6];
 static uint32_t profile_start = 0u;
-static char line[112];
+static char line[160]; /* the longest line: an S line of 2 + 10 + 4 + 54 + 11 + 54 + 1 characters */
 
 static uint32_t semihost(uint32_t op, uint32_t arg)
 {
@@ -244,10 +243,7 @@ void pmpm_hal_read_pressures(pmpm_real p[3])
 
 void pmpm_hal_write_duties(const pmpm_real duty[6])
 {
-    int i;
-    for (i = 0; i < 6; ++i) {
-        duty_out[i] = duty[i];
-    }
+    (void)duty; /* the emulated board has no valves: pmpm_hal_report sends the duties */
 }
 
 void pmpm_hal_profile_begin(void)
@@ -260,8 +256,10 @@ uint32_t pmpm_hal_profile_end(void)
     return (profile_start - SYST_CVR) & SYST_MASK; /* SysTick counts down */
 }
 
-void pmpm_hal_report(uint32_t sample, uint32_t status, uint32_t profile)
+void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real duty[6],
+                     uint32_t status, uint32_t profile)
 {
+    /* "S sample status duty[6] profile theta[3] p[3]", floats as their IEEE bits in hex (exact) */
     char *o = line;
     int i;
     *o++ = 'S';
@@ -271,10 +269,18 @@ void pmpm_hal_report(uint32_t sample, uint32_t status, uint32_t profile)
     o = put_hex(o, status, 3);
     for (i = 0; i < 6; ++i) {
         *o++ = ' ';
-        o = put_hex(o, float_bits(duty_out[i]), 8);
+        o = put_hex(o, float_bits(duty[i]), 8);
     }
     *o++ = ' ';
     o = put_dec(o, profile);
+    for (i = 0; i < 3; ++i) {
+        *o++ = ' ';
+        o = put_hex(o, float_bits(theta[i]), 8);
+    }
+    for (i = 0; i < 3; ++i) {
+        *o++ = ' ';
+        o = put_hex(o, float_bits(p[i]), 8);
+    }
     *o++ = '\n';
     *o = '\0';
     put(line);

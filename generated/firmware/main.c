@@ -9,6 +9,12 @@
 #include "pmpm_hal.h"
 #include "pmpm_trajectory.h"
 
+#ifdef PMPM_PROGRAM_FILE
+/* A reference program from a file, e.g. the identification excitation of
+ * `pmpm-codegen excite --experiment rig --firmware-program F` (it defines pmpm_program). */
+#include PMPM_PROGRAM_FILE
+#define reference_program pmpm_program
+#else
 /* The reference program: a smooth step from home to (6, -4) deg in 1.5 s from t = 0.2 s, then hold. */
 static const pmpm_traj_t reference_program = {
     PMPM_TRAJ_SMOOTH_STEP,
@@ -19,7 +25,9 @@ static const pmpm_traj_t reference_program = {
     { PMPM_R(0.0), PMPM_R(0.0) },  /* sinusoid amplitude, rad (unused by a step) */
     PMPM_R(1.0),    /* sinusoid period, s */
     { PMPM_R(0.0), PMPM_R(0.0) },  /* sinusoid phase, rad */
+    PMPM_R(1.0), 0u, { 0 }, { { 0 } }, { { 0 } }  /* no multisine */
 };
+#endif
 
 static pmpm_ctrl_t controller;
 
@@ -41,7 +49,7 @@ int main(void)
         status = pmpm_ctrl_step(&controller, &in, duty);
         profile = pmpm_hal_profile_end();
         pmpm_hal_write_duties(duty);
-        pmpm_hal_report(k, status, profile);
+        pmpm_hal_report(k, in.theta, in.p, duty, status, profile);
         ++k;
     }
     pmpm_hal_stop();

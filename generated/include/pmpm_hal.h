@@ -33,8 +33,11 @@ void pmpm_hal_write_duties(const pmpm_real duty[6]);
  * elapsed count in the board's unit (0 when the board has no counter). */
 void pmpm_hal_profile_begin(void);
 uint32_t pmpm_hal_profile_end(void);
-/* After every sample: telemetry, watchdog (sample index, status bits, profile count). */
-void pmpm_hal_report(uint32_t sample, uint32_t status, uint32_t profile);
+/* After every sample: telemetry and watchdog. The telemetry is one rig-log row (pmpm_codegen/ident/logs.py):
+ * the sample index, the posture and pressures the controller read, its six duties, status bits, and the
+ * profile count of the step. */
+void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real duty[6],
+                     uint32_t status, uint32_t profile);
 /* The run is over: every valve closed (the emulated board also ends the emulation). */
 void pmpm_hal_stop(void);
 

@@ -19,6 +19,9 @@ extern "C" {
 #define PMPM_TRAJ_HOLD 0u        /* y_d = start */
 #define PMPM_TRAJ_SMOOTH_STEP 1u /* start -> goal in rise_time from t0 (smoothstep7) */
 #define PMPM_TRAJ_SINUSOID 2u    /* start + amplitude sin(2 pi t / period + phase) */
+#define PMPM_TRAJ_MULTISINE 3u   /* start + w(t) sum_h sine_amplitude[h] sin(2 pi harmonic[h] t / period + sine_phase[h]),
+                                    w = smoothstep7(t / fade): the identification excitation */
+#define PMPM_TRAJ_MAX_SINES 12
 
 typedef struct pmpm_traj {
     uint32_t kind;                  /* PMPM_TRAJ_* */
@@ -29,6 +32,12 @@ typedef struct pmpm_traj {
     pmpm_real amplitude[PMPM_NQ];   /* rad */
     pmpm_real period;               /* s, > 0 */
     pmpm_real phase[PMPM_NQ];       /* rad */
+    /* multisine (the fields above: start, period) */
+    pmpm_real fade;                 /* s, > 0: fade-in time */
+    uint32_t n_sines;               /* <= PMPM_TRAJ_MAX_SINES */
+    pmpm_real harmonic[PMPM_TRAJ_MAX_SINES];                 /* integer multiples of 1/period */
+    pmpm_real sine_amplitude[PMPM_TRAJ_MAX_SINES][PMPM_NQ];  /* rad */
+    pmpm_real sine_phase[PMPM_TRAJ_MAX_SINES][PMPM_NQ];      /* rad */
 } pmpm_traj_t;
 
 /* f(s) = 35 s^4 - 84 s^5 + 70 s^6 - 20 s^7 on [0, 1] (0 before, 1 after) and df/ds, d2f/ds2, d3f/ds3. */
@@ -39,6 +48,8 @@ void pmpm_traj_smooth_step(pmpm_real t, const pmpm_real start[2], const pmpm_rea
 /* amplitude sin(w t + phase), w = 2 pi / period, and three derivatives. */
 void pmpm_traj_sinusoid(pmpm_real t, const pmpm_real amplitude[2], pmpm_real period, const pmpm_real phase[2],
                         pmpm_real ref[8]);
+/* The multisine of traj (kind PMPM_TRAJ_MULTISINE) with its fade-in, and three derivatives (without start). */
+void pmpm_traj_multisine(const pmpm_traj_t *traj, pmpm_real t, pmpm_real ref[8]);
 /* The reference of traj at t, in ref[8]. */
 void pmpm_traj_eval(const pmpm_traj_t *traj, pmpm_real t, pmpm_real ref[8]);
 /* The same, written into the reference fields of a controller input (yd, yd_dot, yd_ddot, yd_dddot). */

@@ -67,6 +67,43 @@ void pmpm_traj_sinusoid(pmpm_real t, const pmpm_real amplitude[2], pmpm_real per
     }
 }
 
+void pmpm_traj_multisine(const pmpm_traj_t *traj, pmpm_real t, pmpm_real ref[8])
+{
+    pmpm_real f[4];
+    pmpm_real s[4 * PMPM_NQ];
+    const pmpm_real T = traj->fade;
+    uint32_t h;
+    uint32_t n = traj->n_sines < PMPM_TRAJ_MAX_SINES ? traj->n_sines : PMPM_TRAJ_MAX_SINES;
+    int j;
+    for (j = 0; j < 4 * PMPM_NQ; ++j) {
+        s[j] = PMPM_R(0.0);
+    }
+    for (h = 0u; h < n; ++h) {
+        const pmpm_real w = PMPM_TWO_PI * traj->harmonic[h] / traj->period;
+        for (j = 0; j < PMPM_NQ; ++j) {
+            const pmpm_real a = traj->sine_amplitude[h][j];
+            const pmpm_real x = w * t + traj->sine_phase[h][j];
+            const pmpm_real sn = pmpm_sin(x);
+            const pmpm_real cs = pmpm_cos(x);
+            s[j] += a * sn;
+            s[PMPM_NQ + j] += a * w * cs;
+            s[2 * PMPM_NQ + j] += -a * w * w * sn;
+            s[3 * PMPM_NQ + j] += -a * w * w * w * cs;
+        }
+    }
+    pmpm_traj_smoothstep7(t / T, f);
+    f[1] /= T;
+    f[2] /= T * T;
+    f[3] /= T * T * T;
+    for (j = 0; j < PMPM_NQ; ++j) {
+        const pmpm_real s0 = s[j], s1 = s[PMPM_NQ + j], s2 = s[2 * PMPM_NQ + j], s3 = s[3 * PMPM_NQ + j];
+        ref[j] = f[0] * s0;
+        ref[PMPM_NQ + j] = f[1] * s0 + f[0] * s1;
+        ref[2 * PMPM_NQ + j] = f[2] * s0 + PMPM_R(2.0) * f[1] * s1 + f[0] * s2;
+        ref[3 * PMPM_NQ + j] = f[3] * s0 + PMPM_R(3.0) * f[2] * s1 + PMPM_R(3.0) * f[1] * s2 + f[0] * s3;
+    }
+}
+
 void pmpm_traj_eval(const pmpm_traj_t *traj, pmpm_real t, pmpm_real ref[8])
 {
     int j;
@@ -76,6 +113,8 @@ void pmpm_traj_eval(const pmpm_traj_t *traj, pmpm_real t, pmpm_real ref[8])
     }
     if (traj->kind == PMPM_TRAJ_SINUSOID) {
         pmpm_traj_sinusoid(t, traj->amplitude, traj->period, traj->phase, ref);
+    } else if (traj->kind == PMPM_TRAJ_MULTISINE) {
+        pmpm_traj_multisine(traj, t, ref);
     } else {
         for (j = 0; j < 4 * PMPM_NQ; ++j) {
             ref[j] = PMPM_R(0.0);

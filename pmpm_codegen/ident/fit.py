@@ -273,8 +273,8 @@ def fit_rig(log, si: dict, force_prm=None, v_s: float = 5e-3, delta_h: float = 1
     t = log["t"]
     Ts = float(np.median(np.diff(t)))
     ok = (log["status"].astype(np.int64) & 0x7) == 0  # PMPM_STATUS_REJECTED: a rejected sample is not data
-    ang = np.column_stack([log["roll"], log["pitch"]])
-    pres = np.column_stack([log["p1"], log["p2"], log["p3"]])
+    ang = _fill(np.column_stack([log["roll"], log["pitch"]]), ok)
+    pres = _fill(np.column_stack([log["p1"], log["p2"], log["p3"]]), ok)
     # theta', theta'' by a short Savitzky-Golay filter; then both sides of the linear equation, the
     # muscle torque and every regressor column, by the same longer one: the nonlinear columns (the
     # friction's tanh, the hysteresis) see the posture as the torque does
@@ -374,6 +374,15 @@ def fit_rig(log, si: dict, force_prm=None, v_s: float = 5e-3, delta_h: float = 1
                 "torque_rms_N_m": float(np.sqrt(np.mean(rows_tau ** 2))),
                 "_data": {"t": t[use], "tau": tau, "tau_fit": (X @ beta + known).reshape(len(tau), nq),
                           "d_model": d_model, "Ts": Ts}})
+
+
+def _fill(y: np.ndarray, ok: np.ndarray) -> np.ndarray:
+    """Columns of y with the samples not ok (rejected, possibly NaN) interpolated from their neighbours: the
+    filters and the hysteresis state run through them; the fit leaves them and their windows out."""
+    if ok.all() or not ok.any():
+        return y
+    k = np.arange(len(y))
+    return np.column_stack([np.interp(k, k[ok], y[ok, j]) for j in range(y.shape[1])])
 
 
 def _hac_inflation(r: np.ndarray, lag: int) -> float:

@@ -13,14 +13,15 @@ rig log (the board's telemetry, one row per controller sample):
     and optionally roll_ref[rad], pitch_ref[rad] (the reference)
 
 `read` checks a log against its format and raises InputError with one line naming the file and the
-column, row or reason: a missing column, a wrong unit, a non-numeric or NaN entry, too few rows.
+column, row or reason: a missing column, a wrong unit, a non-numeric or NaN entry, too few rows. (In a
+rig log, a non-finite reading is accepted in a sample whose status marks it rejected: the board saw
+the sensor fault too, and the fit leaves those samples out.)
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -52,6 +53,9 @@ FORMATS = {
         "min_rows": 400,
     },
 }
+
+#: PMPM_STATUS_REJECTED of the controller (pmpm_controller.h): the sample's readings were refused
+REJECTED = 0x7
 
 _HEAD = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*\[([^\]]*)\]\s*$")
 
@@ -163,9 +167,17 @@ def read(path, kind: str) -> Log:
                 v = float(row[i])
             except ValueError:
                 raise InputError(f"{name}: line {line}, column {c}: {row[i].strip()!r} is not a number") from None
-            if not math.isfinite(v):
-                raise InputError(f"{name}: line {line}, column {c}: {row[i].strip()} (NaN or infinite values are not accepted)")
             values[c][r] = v
+    if kind == "rig" and "status" in values:  # a reading the controller rejected may be non-finite (a sensor fault)
+        rejected = (values["status"].astype(np.int64) & REJECTED) != 0
+    else:
+        rejected = np.zeros(len(data), bool)
+    for c, v in values.items():
+        bad = ~np.isfinite(v) & ~(rejected & (c not in ("t", "sample", "status")))
+        if bad.any():
+            r = int(np.argmax(bad))
+            raise InputError(f"{name}: line {k + 2 + r}, column {c}: {data[r][index[c]].strip()} (NaN or infinite values "
+                             "are accepted only in a rig log's samples its status marks rejected)")
     if len(data) < f["min_rows"]:
         raise InputError(f"{name}: {len(data)} rows, a {kind} log needs at least {f['min_rows']}")
     if kind == "rig":

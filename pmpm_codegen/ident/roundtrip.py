@@ -16,12 +16,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import tempfile
 import time
 from pathlib import Path
-
-import numpy as np
 
 from . import experiments as X
 from . import fit as F

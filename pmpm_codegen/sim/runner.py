@@ -31,7 +31,6 @@ class Log:
     yd: np.ndarray  # (N, n_q) reference, rad
     y: np.ndarray  # (N, 3) measured posture, rad
     p: np.ndarray  # (N, 3) true gauge pressures, Pa
-    p_meas: np.ndarray  # (N, 3) measured gauge pressures (what the controller read), Pa
     x_m: np.ndarray  # (N, 3) contractions, m
     duty: np.ndarray  # (N, 6) command computed at t_k
     status: np.ndarray  # (N,)
@@ -42,6 +41,7 @@ class Log:
     wall_s: float
     sim_s: float
     aborted: bool = False  # stopped early: the error passed abort_deg
+    p_meas: np.ndarray | None = None  # (N, 3) measured gauge pressures (what the controller read), Pa
 
 
 class Simulator:
