@@ -319,9 +319,11 @@ def parser() -> argparse.ArgumentParser:
 
     from .fmu import add_parser as add_fmu_parser
     from .ident.commands import add_parsers as add_ident_parsers
+    from .sim.faults import add_parser as add_faults_parser
 
     add_ident_parsers(sub)
     add_fmu_parser(sub)
+    add_faults_parser(sub)
     return ap
 
 
