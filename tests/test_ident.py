@@ -261,3 +261,14 @@ def test_simulate_writes_a_rig_log(tmp_path, build_dir):
     assert proc.returncode == 0, proc.stderr
     log = L.read(path, "rig")
     assert len(log) == int(round(12.0 / 0.005)) + 1 and np.max(np.abs(log["roll"])) > np.radians(5.0)
+
+
+def test_identification_docs_are_fresh():
+    """docs/identification.md and docs/ident/roundtrip.json were made from this config and this plant
+    (rerun `python -m pmpm_codegen.ident.roundtrip --json docs/ident/roundtrip.json --markdown
+    docs/identification.md --plot docs/img/identify.png` when this fails)."""
+    from pmpm_codegen.ident.roundtrip import markdown, sources
+
+    r = json.loads((ROOT / "docs" / "ident" / "roundtrip.json").read_text())
+    assert r["sources"] == sources(GENERATED), "docs/ident/roundtrip.json is stale"
+    assert (ROOT / "docs" / "identification.md").read_text() == markdown(r)
