@@ -250,11 +250,12 @@ def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=
     def comment(section, key, old):
         item = next(i for i in items if i[0] == section and i[1] == key)
         names, src = item[3], item[4]
+        was = f"; was: {old}" if old else ""
         if names:
-            P = {**{k: v for f in fits.values() for k, v in f.parameters.items()}}
+            P = {k: v for f in fits.values() for k, v in f.parameters.items()}
             cis = ", ".join(f"{n} +-{P[n]['ci95']:.3g}" for n in names if P[n].get("ci95") is not None)
-            return f"I: identified from {Path(src).name} by `pmpm-codegen identify` (95 % CI {cis}); was: {old}"
-        return f"I: proposed from the fit of {Path(src).name} by `pmpm-codegen identify` (margin {margin:g}); was: {old}"
+            return f"I: identified from {Path(src).name} by `pmpm-codegen identify` (95 % CI {cis}){was}"
+        return f"I: proposed from the fit of {Path(src).name} by `pmpm-codegen identify` (margin {margin:g}){was}"
 
     text = base_path.read_text()
     header = (f"# Identified by `pmpm-codegen identify` from {', '.join(str(l.path) for l in logs.values())} on the base "
@@ -269,7 +270,7 @@ def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=
         raise InputError(f"identify: the identified config is rejected ({e}); nothing written") from None
     for s, k, v, names, src in items:
         for n in names:
-            written[n] = f"{s}.{k}"
+            written[n] = f"{written[n]}, {s}.{k}" if n in written else f"{s}.{k}"
     report = {
         "parameters": {n: {**{k: v for k, v in p.items()}, "log": logs[kind].path, "written": written.get(n)}
                        for kind, f in fits.items() for n, p in f.parameters.items()},

@@ -134,7 +134,10 @@ def identifiability(Y: np.ndarray, names: list[str], priority: list[str], cond_l
 # --- the static muscle test --------------------------------------------------------------------------
 
 
-def fit_static(log, si: dict, cond_limit: float = 1e4) -> Fit:
+def fit_static(log, si: dict, cond_limit: float = 1e8) -> Fit:
+    """Eq. 2's coefficients; InputError when the data cannot separate them (a numerically rank-deficient
+    regressor: e.g. one contraction only). a and b are strongly correlated by nature (condition ~1e3
+    on a full test): their joint covariance is what the rig fit carries."""
     from scipy.optimize import least_squares
 
     m = si["muscle"]
