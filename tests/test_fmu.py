@@ -34,28 +34,10 @@ def fmus(tmp_path_factory):
 
 
 def simulator_inputs(sim, sc, plant):
-    """The per-sample reference (n, 4, nq), sensor errors (n, 6) and disturbance (n, 3) that
-    Simulator.run (pmpm_codegen/sim/runner.py) builds for this scenario and plant, pre-roll first:
-    the same draws from the same generator, in the same order."""
-    from pmpm_codegen.sim.runner import PREROLL_S
+    """The per-sample reference, sensor errors and disturbance Simulator.run uses (runner.inputs)."""
+    from pmpm_codegen.sim.runner import inputs
 
-    nq = sim.si["derived"]["n_q"]
-    sens = plant.sensors
-    rng = np.random.default_rng(sens["seed"])
-    n_pre = int(round(PREROLL_S / TS))
-    n = int(round(sc.duration / TS)) + 1
-    t_all = np.arange(-n_pre, n) * TS
-    ref = np.empty((n_pre + n, 4, nq))
-    ref[:n_pre] = sc.reference(0.0) * np.array([[1.0], [0.0], [0.0], [0.0]])
-    ref[n_pre:] = [sc.reference(t) for t in t_all[n_pre:]]
-    noise = rng.standard_normal((n_pre + n, 6))
-    sensor = np.empty((n_pre + n, 6))
-    sensor[:, :3] = np.radians(list(sens["angle_offset_deg"]) + [0.0]) + np.radians(sens["angle_noise_deg"]) * noise[:, :3]
-    sensor[n_pre:, :3] += [sc.dither(t) for t in t_all[n_pre:]]
-    sensor[:, 3:] = np.array(sens["pressure_offset"], float) + sens["pressure_noise"] * noise[:, 3:]
-    dist = np.zeros((n_pre + n, 3))
-    dist[n_pre:] = [sc.disturbance(t) for t in t_all[n_pre:]]
-    return n_pre, ref, sensor, dist
+    return inputs(sc, plant, sim.si["derived"]["n_q"], TS)
 
 
 def input_table(ref, sensor, dist):

@@ -44,6 +44,33 @@ class Log:
     p_meas: np.ndarray | None = None  # (N, 3) measured gauge pressures (what the controller read), Pa
 
 
+def inputs(sc: Scenario, plant: PlantConfig, nq: int, Ts: float, seed: int | None = None):
+    """Every sample's reference, sensor errors and disturbance of a run, up front, pre-roll first:
+    (n_pre, ref (n, 4, n_q): y_d and three derivatives, sensor (n, 6): added to the angles (rad) and
+    pressures (Pa) before quantising (offset + noise + dither), dist (n, 3): d_p in N m). The noise is
+    drawn from ``seed`` (default: the plant's [sensors] seed), 3 angle then 3 pressure draws per sample.
+    The simulator's loops, the FMU test and the processor-in-the-loop host all take them from here."""
+    sens = plant.sensors
+    rng = np.random.default_rng(sens["seed"] if seed is None else seed)
+    n_pre = int(round(PREROLL_S / Ts))
+    n = int(round(sc.duration / Ts)) + 1
+    t_all = np.arange(-n_pre, n) * Ts
+    r0 = sc.reference(0.0)
+    ref = np.empty((n_pre + n, 4, nq))
+    ref[:n_pre] = r0 * np.array([[1.0], [0.0], [0.0], [0.0]])
+    many = np.asarray(sc.reference(t_all[n_pre:]))  # the trajectories take an array of times
+    ref[n_pre:] = np.moveaxis(many, 1, 0) if many.shape == (4, n, nq) else [sc.reference(t) for t in t_all[n_pre:]]
+    noise = rng.standard_normal((n_pre + n, 6))
+    sensor = np.empty((n_pre + n, 6))
+    off_th = np.radians(list(sens["angle_offset_deg"]) + [0.0])  # roll, pitch offsets; yaw none
+    sensor[:, :3] = off_th + np.radians(sens["angle_noise_deg"]) * noise[:, :3]
+    sensor[n_pre:, :3] += [sc.dither(t) for t in t_all[n_pre:]]
+    sensor[:, 3:] = np.array(sens["pressure_offset"], float) + sens["pressure_noise"] * noise[:, 3:]
+    dist = np.zeros((n_pre + n, 3))
+    dist[n_pre:] = [sc.disturbance(t) for t in t_all[n_pre:]]
+    return n_pre, ref, sensor, dist
+
+
 class Simulator:
     """The libraries (controller and plant) opened once; `run` may be called many times."""
 
@@ -68,7 +95,6 @@ class Simulator:
             ctrl.set_design(design)
         abort = np.inf if abort_deg is None else np.radians(abort_deg)
         sens = plant.sensors
-        rng = np.random.default_rng(sens["seed"] if seed is None else seed)
         q_th = np.radians(sens["angle_resolution_deg"])
         q_p = sens["pressure_resolution"]
         yaw_measured = sens["yaw_measured"]
@@ -83,23 +109,8 @@ class Simulator:
         pwm.min_pulse = plant.valves["min_pulse"]
         pwm.dt_max = plant.valves["dt_max"]
 
-        # every sample's reference, sensor errors (offset + noise + dither) and disturbance, up front
-        n_pre = int(round(PREROLL_S / Ts))
-        n = int(round(sc.duration / Ts)) + 1
-        t_all = np.arange(-n_pre, n) * Ts
-        r0 = sc.reference(0.0)
-        ref = np.empty((n_pre + n, 4, nq))
-        ref[:n_pre] = r0 * np.array([[1.0], [0.0], [0.0], [0.0]])
-        many = np.asarray(sc.reference(t_all[n_pre:]))  # the trajectories take an array of times
-        ref[n_pre:] = np.moveaxis(many, 1, 0) if many.shape == (4, n, nq) else [sc.reference(t) for t in t_all[n_pre:]]
-        noise = rng.standard_normal((n_pre + n, 6))  # per sample: 3 angle, then 3 pressure draws
-        sensor = np.empty((n_pre + n, 6))
-        off_th = np.radians(list(sens["angle_offset_deg"]) + [0.0])  # roll, pitch offsets; yaw none
-        sensor[:, :3] = off_th + np.radians(sens["angle_noise_deg"]) * noise[:, :3]
-        sensor[n_pre:, :3] += [sc.dither(t) for t in t_all[n_pre:]]
-        sensor[:, 3:] = np.array(sens["pressure_offset"], float) + sens["pressure_noise"] * noise[:, 3:]
-        dist = np.zeros((n_pre + n, 3))
-        dist[n_pre:] = [sc.disturbance(t) for t in t_all[n_pre:]]
+        n_pre, ref, sensor, dist = inputs(sc, plant, nq, Ts, seed)
+        t_all = np.arange(-n_pre, len(ref) - n_pre) * Ts
         t_wall = time.perf_counter()
         if self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run"):
             logs, switches, aborted = self._run_c(ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured,
