@@ -4,6 +4,10 @@
 #   pmpm_controller      the controller as a static library, float, for the target (-fstack-usage)
 #   pmpm_fw_qemu         firmware/main.c + startup_cm4.c + the replaying HAL for QEMU mps2-an386
 #                        (semihosting); pmpm_fw_qemu.elf, .map, and the size after linking
+#   pmpm_fw_stm32f4      firmware/main_pil.c + the serial link (pmpm_link.c) + the STM32F405 startup,
+#                        linker script and HAL (firmware/stm32f4/): the processor-in-the-loop image, sensors
+#                        and reference over USART1 (`pmpm-codegen pil`; QEMU netduinoplus2 or a board)
+#   pmpm_fw_stm32f4_adc  the same with the pressures from ADC1 (PMPM_STM32_PRESSURE_ADC=1): the rig image
 #
 # A real board links its own HAL (pmpm_hal.h), startup and linker script with main.c and pmpm_controller.
 # Run the emulated board (what `pmpm-codegen firmware` does):
@@ -46,5 +50,29 @@ function(pmpm_firmware_targets)
                       "-Wl,-Map=$<TARGET_FILE_DIR:pmpm_fw_qemu>/pmpm_fw_qemu.map")
   if(PMPM_ARM_SIZE)
     add_custom_command(TARGET pmpm_fw_qemu POST_BUILD COMMAND "${PMPM_ARM_SIZE}" "$<TARGET_FILE:pmpm_fw_qemu>" VERBATIM)
+  endif()
+  if(EXISTS "${fw}/stm32f4/hal_stm32f4.c")
+    pmpm_stm32f4_target(pmpm_fw_stm32f4 0)
+    pmpm_stm32f4_target(pmpm_fw_stm32f4_adc 1)
+  endif()
+endfunction()
+
+# pmpm_stm32f4_target(<name> <pressures from the ADC: 0|1>): an STM32F405 image (1 MiB flash, 128 KiB SRAM)
+set(PMPM_STM32_BAUD 921600 CACHE STRING "USART1 baud rate of the STM32F4 link")
+function(pmpm_stm32f4_target name pressure_adc)
+  set(fw "${CMAKE_CURRENT_SOURCE_DIR}/firmware")
+  set(sources "${fw}/main_pil.c" "${fw}/pmpm_link.c" "${fw}/stm32f4/startup_stm32f4.c" "${fw}/stm32f4/hal_stm32f4.c")
+  pmpm_handwritten_warnings(${sources})
+  add_executable(${name} ${sources})
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf" C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+                                           LINK_DEPENDS "${fw}/stm32f4/stm32f405.ld")
+  target_include_directories(${name} PRIVATE "${fw}" "${fw}/stm32f4")
+  target_compile_definitions(${name} PRIVATE PMPM_STM32_PRESSURE_ADC=${pressure_adc} PMPM_STM32_BAUD=${PMPM_STM32_BAUD}u)
+  target_compile_options(${name} PRIVATE -fstack-usage)
+  target_link_libraries(${name} PRIVATE pmpm_controller m)
+  target_link_options(${name} PRIVATE "-T${fw}/stm32f4/stm32f405.ld" -nostartfiles --specs=nano.specs
+                      "-Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map")
+  if(PMPM_ARM_SIZE)
+    add_custom_command(TARGET ${name} POST_BUILD COMMAND "${PMPM_ARM_SIZE}" "$<TARGET_FILE:${name}>" VERBATIM)
   endif()
 endfunction()

@@ -38,6 +38,14 @@ OUTPUTS = {
     "firmware/startup_cm4.c.j2": "firmware/startup_cm4.c",
     "firmware/mps2_an386.ld.j2": "firmware/mps2_an386.ld",
     "CMakePresets.json.j2": "CMakePresets.json",
+    # the serial link (processor in the loop, pmpm_codegen/link/) and the STM32F4 board
+    "firmware/pmpm_link.h.j2": "firmware/pmpm_link.h",
+    "firmware/pmpm_link.c.j2": "firmware/pmpm_link.c",
+    "firmware/main_pil.c.j2": "firmware/main_pil.c",
+    "firmware/stm32f4/stm32f4_regs.h.j2": "firmware/stm32f4/stm32f4_regs.h",
+    "firmware/stm32f4/startup_stm32f4.c.j2": "firmware/stm32f4/startup_stm32f4.c",
+    "firmware/stm32f4/hal_stm32f4.c.j2": "firmware/stm32f4/hal_stm32f4.c",
+    "firmware/stm32f4/stm32f405.ld.j2": "firmware/stm32f4/stm32f405.ld",
 }
 
 

@@ -80,9 +80,13 @@ class Simulator:
         self.si = self.ctrl_lib.manifest["config"]
 
     def run(self, sc: Scenario, controller: str, plant: PlantConfig, seed: int | None = None, pid_gains=None,
-            design=None, abort_deg: float | None = None) -> Log:
+            design=None, abort_deg: float | None = None, step=None) -> Log:
         """Run one scenario; ``design``: a design vector for the ARC/DRC and the observer (default: the
-        generated one); ``abort_deg``: stop once the true error passes it (a run the tuner rejects)."""
+        generated one); ``abort_deg``: stop once the true error passes it (a run the tuner rejects);
+        ``step``: another controller in the same loop (the same sensors, reference, disturbance and
+        plant), ``step(k, y, p_meas, ref_k) -> (duty[6], status)`` with ref_k = (yd, yd_dot, yd_ddot,
+        yd_dddot) and k counting from the first pre-roll sample (processor in the loop: a board over the
+        link); its estimates are not logged (zeros)."""
         si = self.si
         nq = si["derived"]["n_q"]
         Ts = si["control"]["sample_time"]
@@ -112,12 +116,12 @@ class Simulator:
         n_pre, ref, sensor, dist = inputs(sc, plant, nq, Ts, seed)
         t_all = np.arange(-n_pre, len(ref) - n_pre) * Ts
         t_wall = time.perf_counter()
-        if self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run"):
+        if step is None and self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run"):
             logs, switches, aborted = self._run_c(ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured,
                                                   abort)
         else:
             logs, switches, aborted = self._run_py(ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p,
-                                                   yaw_measured, abort)
+                                                   yaw_measured, abort, step)
         logs["t"] = t_all[n_pre:][: len(logs["duty"])]
         logs["yd"] = ref[n_pre:, 0, :][: len(logs["duty"])]
         wall = time.perf_counter() - t_wall
@@ -157,8 +161,8 @@ class Simulator:
         logs["status"] = logs["status"].astype(int)
         return logs, int(run.switches), bool(run.aborted)
 
-    def _run_py(self, ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort):
-        """The loop in Python (for a float controller on the double plant)."""
+    def _run_py(self, ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort, step=None):
+        """The loop in Python (for a float controller on the double plant, or an external ``step``)."""
         ffi, lib = self.plant_lib.ffi, self.plant_lib.lib
         nq = self.si["derived"]["n_q"]
         level = ffi.new("pmpm_real[6]")
@@ -179,11 +183,15 @@ class Simulator:
             pm = pres + sensor[k, 3:]
             if q_p > 0:
                 pm = np.round(pm / q_p) * q_p
-            duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
+            if step is None:
+                duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
+                est = (ctrl.field("beta_p"), ctrl.field("beta_tau"), np.concatenate([ctrl.field("z2"), ctrl.field("z3")]))
+            else:
+                duty, status = step(k, y, pm, r)
+                est = (np.zeros(3 + nq), np.zeros(9), np.zeros(nq + 3))
             if k >= n_pre:
                 for name, v in (("theta", theta), ("y", y), ("p", pres), ("duty", duty), ("status", status),
-                                ("beta_p", ctrl.field("beta_p")), ("beta_tau", ctrl.field("beta_tau")),
-                                ("z", np.concatenate([ctrl.field("z2"), ctrl.field("z3")]))):
+                                ("beta_p", est[0]), ("beta_tau", est[1]), ("z", est[2])):
                     log[name].append(v)
                 if np.max(np.abs(theta[:nq] - r[0])) > abort:
                     aborted = True

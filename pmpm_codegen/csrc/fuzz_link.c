@@ -1,0 +1,106 @@
+/* fuzz_link.c: libFuzzer target of the link's frame parser and the board's session (firmware/pmpm_link.c).
+ *
+ * The fuzz input is a byte stream fed to one board session, as the USART would deliver it; a SENSORS
+ * event is answered (pmpm_link_board_command), a STOP too. After every event: the reply is a well-formed
+ * frame (COBS decodes, CRC holds, version 1, a board->host type); an accepted message re-framed by
+ * pmpm_link_frame parses back to the same fields; the buffers never overflow (ASan). A violation aborts.
+ *   clang -fsanitize=fuzzer,address,undefined ... ; ./fuzz_link -runs=1000000
+ */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pmpm_link.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static void check_reply(const uint8_t *f, size_t n)
+{
+    uint8_t m[PMPM_LINK_MAX_ENCODED];
+    long len;
+    uint16_t crc;
+    if (n < 2u || n > PMPM_LINK_MAX_ENCODED || f[n - 1u] != 0u || memchr(f, 0, n - 1u) != NULL) {
+        abort();
+    }
+    len = pmpm_cobs_decode(f, n - 1u, m, sizeof m);
+    if (len < (long)(PMPM_LINK_HEADER + 2u)) {
+        abort();
+    }
+    crc = (uint16_t)(m[len - 2] | (m[len - 1] << 8));
+    if (crc != pmpm_link_crc16(m, (size_t)len - 2u) || m[0] != PMPM_LINK_VERSION || (m[1] & 0x80u) == 0u) {
+        abort();
+    }
+}
+
+/* an accepted host->board message, framed again, parses to the same fields */
+static void check_roundtrip(const pmpm_link_msg_t *msg)
+{
+    uint8_t body[PMPM_LINK_MAX_MESSAGE];
+    uint8_t f[PMPM_LINK_MAX_ENCODED];
+    size_t n = 0, len, i;
+    pmpm_link_rx_t rx;
+    pmpm_link_msg_t back;
+    int r = 0;
+    if (msg->type == PMPM_LINK_HELLO) {
+        body[0] = msg->mode;
+        body[1] = msg->n_q;
+        body[2] = (uint8_t)(msg->timeout_ms & 0xFFu);
+        body[3] = (uint8_t)(msg->timeout_ms >> 8);
+        n = 4u;
+    } else if (msg->type == PMPM_LINK_SENSORS) {
+        memcpy(body, &msg->sample, 4u); /* the host and the board are little-endian */
+        memcpy(body + 4, msg->theta, 12u);
+        memcpy(body + 16, msg->p, 12u);
+        memcpy(body + 28, msg->ref, sizeof msg->ref);
+        n = PMPM_LINK_SENSORS_BODY;
+    }
+    len = pmpm_link_frame(msg->type, msg->seq, body, n, f, sizeof f);
+    if (len == 0u) {
+        abort();
+    }
+    pmpm_link_rx_init(&rx);
+    for (i = 0; i < len; ++i) {
+        r = pmpm_link_feed(&rx, f[i], &back);
+        if (r != 0 && i + 1u != len) {
+            abort();
+        }
+    }
+    if (r != 1 || memcmp(&back, msg, sizeof back) != 0) {
+        abort();
+    }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static pmpm_link_board_t b;
+    size_t i;
+    pmpm_link_board_init(&b, PMPM_LINK_BOARD_HOST, 100u);
+    for (i = 0; i < size; ++i) {
+        int ev = pmpm_link_board_byte(&b, data[i]);
+        if (ev == PMPM_LINK_EV_NONE) {
+            if (b.reply_len != 0u) {
+                abort();
+            }
+            continue;
+        }
+        if (b.restart) { /* a HELLO was accepted */
+            check_roundtrip(&b.msg);
+            b.restart = 0;
+        }
+        if (ev == PMPM_LINK_EV_SENSORS) {
+            float d[6] = { 0.f, 0.f, 0.f, 0.f, 0.f, 0.f };
+            check_roundtrip(&b.msg);
+            if (!b.running) {
+                abort();
+            }
+            pmpm_link_board_command(&b, d, 0u, 0u);
+        } else if (ev == PMPM_LINK_EV_STOP) {
+            pmpm_link_board_stop_reply(&b);
+        }
+        if (b.reply_len == 0u) {
+            abort();
+        }
+        check_reply(b.reply, b.reply_len);
+    }
+    return 0;
+}

@@ -1,0 +1,308 @@
+"""`pmpm-codegen pil`: processor in the loop. The firmware controls the simulator's plant over the link.
+
+Per sample (the loop of pmpm_codegen/sim/runner.py, the same sensor model, reference, disturbance and
+one-sample computation delay, through ``Simulator.run(step=...)``):
+  1. the host reads the plant (generated C, double) through the sensor model, sends SENSORS (sample
+     index, theta[3], p[3], and the reference yd with its three derivatives: the board runs no
+     reference program of its own here) as float32;
+  2. the board (firmware/main_pil.c + its HAL) runs pmpm_ctrl_step and answers COMMAND: six duties,
+     the status bits and the SysTick count of the step (converted to instructions with the board's
+     calibration, HELLO_REPLY);
+  3. the host advances the plant one PWM period with the duties of the previous sample.
+The same loop then runs with the host float build of the controller (``simulate --precision float``);
+the indexes of both and the largest duty difference are reported.
+
+Boards: ``netduinoplus2`` (default): the STM32F405 image pmpm_fw_stm32f4.elf under
+``qemu-system-arm -M netduinoplus2 -icount shift=0``, its USART1 on a TCP socket the host listens on;
+``--port DEV``: a real board (flashed with the same image) over pyserial at ``--baud``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError, UserError
+from ..sim.scenarios import NAMES as SCENARIOS
+from . import protocol as P
+from .transport import LinkError, SerialTransport, Session, TcpTransport
+
+BOARDS = ("netduinoplus2",)
+CONTROLLERS = {"arc": 0, "drc": 1, "pid": 2}
+ELF = "pmpm_fw_stm32f4.elf"
+
+#: the PIL against the host float build in the same loop (measured, README "Processor in the loop").
+#: Duties: absolute, over the first DUTY_WINDOW_S of the scored run; later the two closed loops part by
+#: float rounding (ARM VFMA and newlib sinf/cosf against x86 and glibc) amplified by the PWM's pulse
+#: quantisation, exactly as the host float and double builds part (measured: both reach 3e-2 in duty).
+#: Indexes: absolute in degrees or relative, whichever is larger (the float/double spread of the same
+#: loop, reported as rounding_reference, reaches 0.021 deg on the step's e_F).
+DUTY_TOL = 1e-3
+DUTY_WINDOW_S = 1.0
+METRIC_TOL_DEG = 0.03
+METRIC_TOL_REL = 0.10
+#: the board's link timeout asked for under QEMU, ms of the board's clock (see README)
+QEMU_BOARD_TIMEOUT_MS = 2000
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "pil", help="processor in the loop: the STM32F4 firmware (QEMU or a board) controls the simulated plant",
+        description="Run a scenario with the controller on the STM32F4 firmware, under QEMU netduinoplus2 (default) or "
+                    "on a board over a serial port, controlling the simulator's plant over the serial link (COBS + "
+                    "CRC-16 frames); compare its indexes and duties with the host float build in the same loop.")
+    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
+    p.add_argument("--build-dir", default="build", help="host build folder (default: build)")
+    p.add_argument("--firmware-dir", default="build-firmware", help="firmware build folder (default: build-firmware)")
+    p.add_argument("--scenario", default="step", help=f"experiment: {', '.join(SCENARIOS)} (default: step)")
+    p.add_argument("--controller", default="arc", help="control law: arc, drc, pid (default: arc)")
+    p.add_argument("--board", default="netduinoplus2", help="emulated board (default: netduinoplus2, STM32F405 in QEMU)")
+    p.add_argument("--port", default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU")
+    p.add_argument("--baud", default="921600", help="baud rate with --port (the firmware's PMPM_STM32_BAUD; default 921600)")
+    p.add_argument("--duration", default=None, help="scored seconds (default: the scenario's)")
+    p.add_argument("--period", default="20", help="period of the sine scenario, s (default: 20)")
+    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--timeout", default="0.5", help="host reply timeout per try, s (default: 0.5; 3 tries)")
+    p.add_argument("--json", default=None, help="write the results as JSON")
+    p.set_defaults(fn=cmd_pil)
+
+
+def _number(value, name: str, kind=float, positive: bool = True):
+    try:
+        v = kind(value)
+    except (TypeError, ValueError):
+        raise InputError(f"pil: --{name} {value!r}: not a number") from None
+    if positive and not (v > 0 and np.isfinite(v)):
+        raise InputError(f"pil: --{name} {value!r}: must be positive")
+    return v
+
+
+def cmd_pil(a) -> int:
+    if a.scenario not in SCENARIOS:
+        raise InputError(f"pil: --scenario {a.scenario!r}: one of {', '.join(SCENARIOS)}")
+    if a.controller not in CONTROLLERS:
+        raise InputError(f"pil: --controller {a.controller!r}: one of {', '.join(CONTROLLERS)}")
+    if a.board not in BOARDS:
+        raise InputError(f"pil: --board {a.board!r}: one of {', '.join(BOARDS)}")
+    duration = None if a.duration is None else _number(a.duration, "duration")
+    period = _number(a.period, "period")
+    timeout = _number(a.timeout, "timeout")
+    baud = _number(a.baud, "baud", int)
+    res = run_pil(Path(a.gen), Path(a.build_dir), Path(a.firmware_dir), a.scenario, a.controller, board=a.board,
+                  port=a.port, baud=baud, duration=duration, period=period, plant_path=a.plant, timeout=timeout,
+                  json_path=a.json, progress=lambda m: print(m, flush=True))
+    return 0 if res["within_tolerance"] else 1
+
+
+def missing_tools(port) -> list[str]:
+    need = ["arm-none-eabi-gcc", "arm-none-eabi-size"] + ([] if port else ["qemu-system-arm"])
+    return [t for t in need if shutil.which(t) is None]
+
+
+def build_firmware(gen: Path, fw_dir: Path, progress=print) -> Path:
+    from ..firmware import cross_build
+
+    if not (gen / "firmware" / "stm32f4" / "hal_stm32f4.c").exists():
+        raise UserError(f"pil: {gen}/firmware/stm32f4/ is missing: regenerate (`pmpm-codegen generate --out {gen}`)")
+    cross_build(gen, fw_dir, progress)
+    elf = fw_dir / ELF
+    if not elf.exists():
+        raise UserError(f"pil: {elf} was not built")
+    return elf
+
+
+def qemu_command(elf: Path, port: int, machine: str = "netduinoplus2") -> list[str]:
+    return ["qemu-system-arm", "-M", machine, "-nographic", "-monitor", "none",
+            "-serial", f"tcp:127.0.0.1:{port},nodelay=on", "-icount", "shift=0", "-kernel", str(elf)]
+
+
+class Board:
+    """A board to talk to: QEMU started here (and stopped at close), or a serial port."""
+
+    def __init__(self, elf: Path | None, port: str | None = None, baud: int = 921600, machine: str = "netduinoplus2"):
+        self.proc = None
+        self.command = None
+        if port:
+            self.transport = SerialTransport(port, baud)
+            self.name = f"serial {port} @ {baud}"
+            return
+        srv = TcpTransport.listen()
+        self.command = qemu_command(elf, srv.getsockname()[1], machine)
+        self.proc = subprocess.Popen(self.command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE)
+        try:
+            self.transport = TcpTransport.accept(srv, 20.0, alive=lambda: self.proc.poll() is None)
+        except LinkError as e:
+            self.close()
+            raise LinkError(f"QEMU did not connect its serial port: {e}; {self.stderr()}") from None
+        finally:
+            srv.close()
+        self.name = machine
+
+    def stderr(self) -> str:
+        if self.proc is None or self.proc.poll() is None:
+            return ""
+        return (self.proc.stderr.read() or b"").decode(errors="replace").strip()[-300:]
+
+    def close(self) -> None:
+        tr = getattr(self, "transport", None)
+        if tr is not None:
+            tr.close()
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(5)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
+def _axes(m: dict) -> dict:
+    return {ax: m[ax] for ax in ("roll", "pitch") if ax in m}
+
+
+def compare_metrics(pil: dict, sil: dict) -> tuple[dict, bool]:
+    diff, ok = {}, True
+    for ax, idx in pil.items():
+        diff[ax] = {}
+        for k, v in idx.items():
+            d = abs(v - sil[ax][k])
+            diff[ax][k] = d
+            ok &= d <= max(METRIC_TOL_DEG, METRIC_TOL_REL * abs(sil[ax][k]))
+    return diff, ok
+
+
+def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller: str, board: str = "netduinoplus2",
+            port: str | None = None, baud: int = 921600, duration: float | None = None, period: float = 20.0,
+            plant_path=None, timeout: float = 0.5, json_path=None, progress=print, elf: Path | None = None) -> dict:
+    from ..sim.experiments import ensure_built
+    from ..sim.metrics import indexes
+    from ..sim.plant_config import load_plant_config
+    from ..sim.runner import Simulator
+    from ..sim.scenarios import scenario
+
+    missing = missing_tools(port)
+    if missing:
+        raise UserError(f"pil: {', '.join(missing)} not found; install the Cortex-M toolchain and QEMU: apt-get install "
+                        "gcc-arm-none-eabi libnewlib-arm-none-eabi && apt-get install --no-install-recommends qemu-system-arm")
+    ensure_built(gen, build_dir, progress)
+    if elf is None:
+        elf = build_firmware(gen, fw_dir, progress)
+    sim = Simulator(gen, build_dir, "float")
+    si = sim.si
+    nq = si["derived"]["n_q"]
+    plant = load_plant_config(plant_path, si)
+    sc = scenario(scen_name, period)
+    if duration is not None:
+        sc = dataclasses.replace(sc, duration=float(duration))
+
+    b = Board(elf, port, baud, board)
+    progress(f"pil: {b.name}" + (f" ({' '.join(b.command)})" if b.command else ""))
+    ses = Session(b.transport, nq, timeout=timeout)
+    try:
+        hello = ses.hello(CONTROLLERS[controller], 0 if port else QEMU_BOARD_TIMEOUT_MS, si_sha(gen))
+        rec = {"duty": [], "status": [], "ticks": [], "link_status": 0}
+
+        def step(k, y, pm, r):
+            cmd = ses.step(k, y, pm, np.asarray(r).reshape(4, nq))
+            rec["duty"].append(cmd.duty)
+            rec["status"].append(cmd.status)
+            rec["ticks"].append(cmd.profile_ticks)
+            rec["link_status"] |= cmd.link_status
+            return np.array(cmd.duty, float), int(cmd.status)
+
+        t0 = time.perf_counter()
+        log = sim.run(sc, controller, plant, step=step)
+        wall = time.perf_counter() - t0
+        stop = ses.stop()
+    except LinkError as e:
+        raise UserError(f"pil: {e}") from None
+    finally:
+        b.close()
+    sil = sim.run(sc, controller, plant)
+    m_pil = _axes(indexes(log, si, sc.dither_window))
+    m_sil = _axes(indexes(sil, si, sc.dither_window))
+    diff, ok_metrics = compare_metrics(m_pil, m_sil)
+    n = min(len(log.duty), len(sil.duty))
+    dd = np.max(np.abs(log.duty[:n] - sil.duty[:n]), axis=1) if n else np.array([np.nan])
+    duty_diff = float(dd.max())
+    window = log.t[:n] < log.t[0] + DUTY_WINDOW_S
+    duty_diff_window = float(dd[window].max())
+    apart = np.nonzero(dd > DUTY_TOL)[0]
+    lockstep_s = float(log.t[apart[0]] - log.t[0]) if len(apart) else float(log.t[n - 1] - log.t[0])
+    # the same loop's sensitivity to rounding: the host double build against the host float build
+    dbl = Simulator(gen, build_dir, "double").run(sc, controller, plant)
+    m_dbl = _axes(indexes(dbl, si, sc.dither_window))
+    ref_diff, _ = compare_metrics(m_dbl, m_sil)
+    m = min(len(dbl.duty), len(sil.duty))
+    ticks = np.array(rec["ticks"], float)
+    insn = ticks * hello.instructions_per_tick
+    samples = len(rec["duty"])
+    link_errors = ses.link_errors + int(stop["frame_errors"])
+    status_diff = int(np.sum(log.status[:n] != sil.status[:n]))
+    result = {
+        "board": board if not port else f"serial:{port}",
+        "firmware": str(elf) if elf else None,
+        "scenario": scen_name,
+        "controller": controller,
+        "description": sc.description,
+        "metrics": m_pil,
+        "sil_metrics": m_sil,
+        "metric_diff": diff,
+        "max_duty_diff": duty_diff,
+        "max_duty_diff_window": duty_diff_window,
+        "duty_lockstep_s": lockstep_s,
+        "rounding_reference": {"what": "host double build against host float build, same loop",
+                               "max_duty_diff": float(np.max(np.abs(dbl.duty[:m] - sil.duty[:m]))), "metric_diff": ref_diff},
+        "tolerance": {"duty": DUTY_TOL, "duty_window_s": DUTY_WINDOW_S, "metric_deg": METRIC_TOL_DEG,
+                      "metric_rel": METRIC_TOL_REL},
+        "within_tolerance": bool(ok_metrics and duty_diff_window <= DUTY_TOL and not log.aborted),
+        "status_samples_differing": status_diff,
+        "instructions_per_step": {"typical": float(np.median(insn)), "worst": float(insn.max()), "min": float(insn.min()),
+                                  "ticks_typical": float(np.median(ticks)), "instructions_per_tick": hello.instructions_per_tick},
+        "samples": samples,
+        "scored_samples": int(len(log.t)),
+        "link_errors": link_errors,
+        "link_events": ses.events[:20],
+        "link_status_seen": rec["link_status"],
+        "board_info": dataclasses.asdict(hello),
+        "stack_bytes": int(stop["stack_bytes"]),
+        "wall_s": round(wall, 3),
+        "ms_per_sample": round(1e3 * wall / max(samples, 1), 3),
+    }
+    if elf is not None:
+        from ..firmware import image_sizes
+
+        result["image"] = image_sizes(elf)
+    _summary(result, progress)
+    if json_path:
+        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+        progress(f"  wrote {json_path}")
+    return result
+
+
+def si_sha(gen: Path) -> str:
+    return json.loads((gen / "manifest.json").read_text())["config_sha256"]
+
+
+def _summary(r: dict, say) -> None:
+    say(f"{r['scenario']} / {r['controller']} on {r['board']}: {r['samples']} samples over the link in {r['wall_s']:.1f} s"
+        f" ({r['ms_per_sample']:.2f} ms a sample), {r['link_errors']} link errors")
+    for ax in r["metrics"]:
+        a, s = r["metrics"][ax], r["sil_metrics"][ax]
+        say(f"  {ax:5s}  L2[e] {a['L2_deg']:.4f} (SIL {s['L2_deg']:.4f})   e_M {a['eM_deg']:.4f} ({s['eM_deg']:.4f})"
+            f"   e_F {a['eF_deg']:.4f} ({s['eF_deg']:.4f}) deg")
+    ips = r["instructions_per_step"]
+    say(f"  max |duty - SIL float| {r['max_duty_diff_window']:.2e} over the first {r['tolerance']['duty_window_s']:g} s"
+        f" (tolerance {r['tolerance']['duty']:g}), within it for {r['duty_lockstep_s']:.2f} s, {r['max_duty_diff']:.2e} over"
+        f" the run (host double against float: {r['rounding_reference']['max_duty_diff']:.2e});"
+        f" instructions per step typical {ips['typical']:.0f}, worst {ips['worst']:.0f}; stack {r['stack_bytes']} B")
+    if "image" in r:
+        say(f"  image: flash {r['image']['flash_bytes']} B, static RAM {r['image']['ram_bytes']} B")
+    say("  within tolerance" if r["within_tolerance"] else "  OUTSIDE the tolerance")

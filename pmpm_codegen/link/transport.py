@@ -1,0 +1,186 @@
+"""Byte transports and the host's session with a board.
+
+A transport moves bytes: :class:`TcpTransport` (QEMU's serial on a socket: ``-serial tcp:HOST:PORT``,
+the host listening) and :class:`SerialTransport` (a real board on a serial port through pyserial).
+:class:`Session` speaks the protocol over either: HELLO handshake (checks the protocol version, n_q
+and the config sha256 of the firmware against the host's generated code), one SENSORS -> COMMAND
+exchange per sample with a reply timeout and retries (a repeated sample is answered by the board
+without a second controller step), STOP. Every rejected or unexpected frame counts as a link error;
+a sample that gets no valid answer after ``retries`` tries raises :class:`LinkError`.
+"""
+
+from __future__ import annotations
+
+import socket
+import time
+
+from . import protocol as P
+
+
+class LinkError(RuntimeError):
+    """The board did not answer (or answered nonsense) within the retries; one line."""
+
+
+class TcpTransport:
+    """A TCP connection; ``listen()`` then ``accept()`` for QEMU connecting as a client."""
+
+    def __init__(self, sock: socket.socket):
+        self.sock = sock
+        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+
+    @staticmethod
+    def listen(host: str = "127.0.0.1") -> socket.socket:
+        srv = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        srv.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        srv.bind((host, 0))
+        srv.listen(1)
+        return srv
+
+    @classmethod
+    def accept(cls, srv: socket.socket, timeout: float, alive=lambda: True) -> "TcpTransport":
+        t_end = time.monotonic() + timeout
+        srv.settimeout(0.1)
+        while True:
+            try:
+                conn, _ = srv.accept()
+                return cls(conn)
+            except socket.timeout:
+                if time.monotonic() > t_end or not alive():
+                    raise LinkError(f"no connection on port {srv.getsockname()[1]} within {timeout:g} s") from None
+
+    @classmethod
+    def connect(cls, host: str, port: int, timeout: float = 5.0) -> "TcpTransport":
+        return cls(socket.create_connection((host, port), timeout=timeout))
+
+    def write(self, data: bytes) -> None:
+        self.sock.sendall(data)
+
+    def read(self, timeout: float) -> bytes:
+        """Whatever arrives within timeout (b"" if nothing)."""
+        self.sock.settimeout(max(timeout, 1e-4))
+        try:
+            data = self.sock.recv(4096)
+        except socket.timeout:
+            return b""
+        if not data:
+            raise LinkError("the board closed the connection")
+        return data
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+class SerialTransport:
+    """A serial port (pyserial): 8N1, no flow control, at ``baud`` (the firmware's PMPM_STM32_BAUD)."""
+
+    def __init__(self, port: str, baud: int = 921600):
+        try:
+            import serial
+        except ImportError:  # pragma: no cover - pyserial is a dependency
+            raise LinkError("pyserial is not installed: pip install pyserial") from None
+        try:
+            self.ser = serial.Serial(port, baudrate=baud, bytesize=8, parity="N", stopbits=1, timeout=0,
+                                     xonxoff=False, rtscts=False)
+        except (serial.SerialException, ValueError) as e:
+            raise LinkError(f"cannot open serial port {port}: {e}") from None
+        self.ser.reset_input_buffer()
+
+    def write(self, data: bytes) -> None:
+        self.ser.write(data)
+        self.ser.flush()
+
+    def read(self, timeout: float) -> bytes:
+        self.ser.timeout = max(timeout, 1e-4)
+        first = self.ser.read(1)
+        return first + self.ser.read(self.ser.in_waiting) if first else b""
+
+    def close(self) -> None:
+        self.ser.close()
+
+
+class Session:
+    """The host's side of the protocol over a transport."""
+
+    def __init__(self, transport, n_q: int, timeout: float = 0.5, retries: int = 3):
+        self.t = transport
+        self.n_q = n_q
+        self.timeout = timeout
+        self.retries = retries
+        self.seq = 0
+        self.dec = P.StreamDecoder()
+        self.pending: list[bytes] = []
+        self.link_errors = 0  # frames rejected on the host, ERROR replies, timeouts, stale replies
+        self.events: list[str] = []
+        self.hello_reply: P.HelloReply | None = None
+
+    def _next_seq(self) -> int:
+        self.seq = (self.seq + 1) & 0xFFFF
+        return self.seq
+
+    def _error(self, what: str) -> None:
+        self.link_errors += 1
+        if len(self.events) < 50:
+            self.events.append(what)
+
+    def _await(self, seq: int, want: int, timeout: float):
+        """The reply of type ``want`` to ``seq`` within timeout; None on timeout or after an ERROR for it."""
+        t_end = time.monotonic() + timeout
+        while True:
+            while self.pending:
+                raw = self.pending.pop(0)
+                try:
+                    typ, s, body = P.unframe(raw)
+                    msg = P.decode(typ, body, self.n_q)
+                except P.FrameError as e:
+                    self._error(f"host rejected a frame: {e}")
+                    continue
+                if typ == P.ERROR:
+                    self._error(f"board ERROR: {msg['reason']} (type 0x{msg['type']:02x}, seq {msg['seq']})")
+                    if s == seq or msg["seq"] == 0xFFFF:
+                        return None  # retry now
+                    continue
+                if s != seq or typ != want:
+                    self._error(f"stale or unexpected {P.TYPE_NAMES.get(typ, hex(typ))} seq {s} (waiting for {seq})")
+                    continue
+                return msg
+            left = t_end - time.monotonic()
+            if left <= 0:
+                return None
+            self.pending += self.dec.feed(self.t.read(left))
+
+    def request(self, make, want: int, what: str, timeout: float | None = None, retries: int | None = None):
+        """Send make(seq) and wait for the reply; retry with the same sequence number; LinkError after the last try."""
+        seq = self._next_seq()
+        tries = self.retries if retries is None else retries
+        timeout = self.timeout if timeout is None else timeout
+        for attempt in range(tries):
+            self.t.write(make(seq))
+            msg = self._await(seq, want, timeout)
+            if msg is not None:
+                return msg
+            self._error(f"{what}: no valid reply within {timeout:g} s (try {attempt + 1} of {tries})")
+        raise LinkError(f"{what}: no valid reply from the board after {tries} tries of {timeout:g} s"
+                        f" ({self.events[-1] if self.events else 'nothing received'})")
+
+    def hello(self, mode: int, board_timeout_ms: int = 0, expect_sha: str | None = None, timeout: float = 0.2,
+              retries: int = 50) -> P.HelloReply:
+        """The handshake (retried: a board still booting drops bytes); checks n_q and the config sha256."""
+        r = self.request(lambda s: P.hello(s, mode, self.n_q, board_timeout_ms), P.HELLO_REPLY, "HELLO", timeout, retries)
+        if r.n_q != self.n_q:
+            raise LinkError(f"the firmware controls {r.n_q} axes, the host {self.n_q}")
+        if expect_sha is not None and not expect_sha.startswith(r.config_sha):
+            raise LinkError(f"the firmware was generated from config {r.config_sha}, the host from {expect_sha[:16]}:"
+                            " rebuild the firmware from the same generated folder")
+        self.hello_reply = r
+        self.link_errors = 0  # the boot's dropped HELLOs are not link errors
+        self.events.clear()
+        return r
+
+    def step(self, sample: int, theta, p, ref) -> P.Command:
+        cmd = self.request(lambda s: P.sensors(s, sample, theta, p, ref), P.COMMAND, f"sample {sample}")
+        if cmd.sample != sample:
+            raise LinkError(f"sample {sample}: the board answered for sample {cmd.sample}")
+        return cmd
+
+    def stop(self) -> dict:
+        return self.request(P.stop, P.STOP_REPLY, "STOP")

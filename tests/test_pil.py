@@ -1,0 +1,338 @@
+"""The serial link and processor in the loop (pmpm_codegen/link/, firmware/pmpm_link.c, the STM32F4 image).
+
+- the Python protocol against the libraries it names (cobs, crcmod) and its own checks;
+- the generated C link code built for the host (pmpm_codegen/csrc/link_host.c): COBS and CRC equal to
+  the libraries' on random data, the board's session answering HELLO, SENSORS, repeats, STOP, and
+  rejecting corrupted, reordered and premature frames with the right ERROR;
+- the seeded random corruption test (link_random.c) and libFuzzer on the parser and session (fuzz_link.c);
+- under QEMU netduinoplus2: a 2 s step in the loop whose duties match the host float build, the
+  board's link timeout, the host's reply timeout.
+The QEMU tests skip without qemu-system-arm / arm-none-eabi-gcc unless PMPM_REQUIRE_FIRMWARE=1; the
+fuzz test skips without clang's libFuzzer unless PMPM_REQUIRE_TOOLS=1.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import re
+import shutil
+import socket
+import struct
+import subprocess
+import time
+from pathlib import Path
+
+import crcmod.predefined
+import pytest
+from cobs import cobs
+
+from pmpm_codegen.errors import InputError
+from pmpm_codegen.link import pil
+from pmpm_codegen.link import protocol as P
+from pmpm_codegen.link.transport import LinkError, Session, TcpTransport
+
+ROOT = Path(__file__).resolve().parent.parent
+CDIR = ROOT / "pmpm_codegen" / "csrc"
+REQUIRE_FW = os.environ.get("PMPM_REQUIRE_FIRMWARE") == "1"
+REQUIRE_TOOLS = os.environ.get("PMPM_REQUIRE_TOOLS") == "1"
+
+
+@pytest.fixture(scope="module")
+def gen(tmp_path_factory):
+    """The committed generated/ when it has the link code, else the templates rendered afresh."""
+    if (ROOT / "generated" / "firmware" / "stm32f4" / "hal_stm32f4.c").exists():
+        return ROOT / "generated"
+    out = tmp_path_factory.mktemp("gen")
+    proc = subprocess.run(["pmpm-codegen", "generate", "--out", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return out
+
+
+@pytest.fixture(scope="module")
+def nq(gen):
+    import json
+
+    return json.loads((gen / "manifest.json").read_text())["config"]["derived"]["n_q"]
+
+
+def cc_build(tmp: Path, gen: Path, main_c: str, cc: str = "cc", extra=()) -> Path:
+    exe = tmp / f"{Path(main_c).stem}_{cc}"
+    cmd = [cc, "-O2", "-g", "-std=c99", "-Wall", "-Wextra", "-Werror", f"-I{gen / 'firmware'}", *extra,
+           str(CDIR / main_c), str(gen / "firmware" / "pmpm_link.c"), "-o", str(exe)]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return exe
+
+
+class LinkHost:
+    """link_host.c as a coprocess: one request line, one (or, for board, several) reply lines."""
+
+    def __init__(self, exe: Path):
+        self.p = subprocess.Popen([str(exe)], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+
+    def ask(self, cmd: str, data: bytes) -> str:
+        self.p.stdin.write(f"{cmd} {data.hex()}\n")
+        self.p.stdin.flush()
+        return self.p.stdout.readline().strip()
+
+    def board(self, data: bytes) -> list[tuple[int, bytes]]:
+        self.p.stdin.write(f"board {data.hex()}\n")
+        self.p.stdin.flush()
+        out = []
+        while (line := self.p.stdout.readline().strip()) != "END":
+            _, ev, hexs = (line.split(" ") + [""])[:3]
+            out.append((int(ev), bytes.fromhex(hexs)))
+        return out
+
+    def close(self):
+        self.p.stdin.close()
+        self.p.wait(5)
+
+
+@pytest.fixture(scope="module")
+def host(tmp_path_factory, gen):
+    h = LinkHost(cc_build(tmp_path_factory.mktemp("link"), gen, "link_host.c"))
+    yield h
+    h.close()
+
+
+# --- Python protocol ------------------------------------------------------------------------------
+
+
+def test_crc_is_ccitt_false_and_frames_round_trip(nq):
+    assert P.crc16(b"123456789") == 0x29B1 == crcmod.predefined.mkCrcFun("crc-ccitt-false")(b"123456789")
+    ref = [[0.1 * i + j for j in range(nq)] for i in range(4)]
+    f = P.sensors(7, 42, [0.01, -0.02, 0.0], [2e5, 2.1e5, 1.9e5], ref)
+    assert f.endswith(b"\x00") and b"\x00" not in f[:-1]
+    typ, seq, body = P.unframe(f)
+    assert (typ, seq) == (P.SENSORS, 7)
+    v = P.sensors_body(nq).unpack(body)
+    assert v[0] == 42 and v[1:4] == struct.unpack("<3f", struct.pack("<3f", 0.01, -0.02, 0.0))
+    assert list(v[7:]) == pytest.approx([x for row in ref for x in row], rel=1e-7)
+    cmd = P.frame(P.COMMAND, 9, P.COMMAND_BODY.pack(42, *[0.5] * 6, 3, 0, 4700, 0))
+    typ, seq, body = P.unframe(cmd)
+    c = P.decode(typ, body, nq)
+    assert (c.sample, c.duty, c.status, c.profile_ticks) == (42, (0.5,) * 6, 3, 4700)
+    # a StreamDecoder splits a stream cut anywhere
+    dec = P.StreamDecoder()
+    stream = f + cmd + f
+    got = [x for i in range(0, len(stream), 5) for x in dec.feed(stream[i:i + 5])]
+    assert [P.unframe(g)[0] for g in got] == [P.SENSORS, P.COMMAND, P.SENSORS]
+
+
+def test_python_rejects_corrupted_frames(nq):
+    f = bytearray(P.hello(3, 0, nq))
+    for i in range(len(f) - 1):
+        for bit in range(8):
+            g = bytearray(f)
+            g[i] ^= 1 << bit
+            if 0 in g[:-1]:
+                continue  # a new delimiter: two frames, each rejected on length or CRC by the stream
+            with pytest.raises(P.FrameError):
+                P.unframe(bytes(g))
+    with pytest.raises(P.FrameError, match="version"):
+        P.unframe(P.frame(P.HELLO, 1, b"\x00\x02\x00\x00", version=2))
+    with pytest.raises(P.FrameError, match="shorter"):
+        P.unframe(cobs.encode(b"\x01\x02") + b"\x00")
+    with pytest.raises(P.FrameError):
+        P.decode(P.COMMAND, b"\x00" * 10, nq)
+
+
+# --- the C link code on the host -----------------------------------------------------------------
+
+
+def test_c_cobs_and_crc_equal_the_libraries(host):
+    rnd = random.Random(5)
+    cases = [b"", b"\x00", b"\x00\x00", b"\x01" * 253, b"\x01" * 254, b"\x01" * 255, b"\x01" * 254 + b"\x00",
+             b"\x01" * 600, bytes(300)]
+    for _ in range(300):
+        n = rnd.choice([1, 2, 5, 30, 66, 253, 254, 255, 256, 508, 700])
+        zeros = rnd.random()
+        cases.append(bytes(0 if rnd.random() < zeros else rnd.randrange(1, 256) for _ in range(n)))
+    for data in cases:
+        enc = cobs.encode(data)
+        assert host.ask("cobs", data) == enc.hex(), data[:20]
+        assert host.ask("uncobs", enc) == data.hex()
+        assert int(host.ask("crc", data), 16) == P.crc16(data)
+    # invalid encodings: a zero inside, a code running past the end
+    assert host.ask("uncobs", b"\x03\x01\x00\x01") == "ERR"
+    assert host.ask("uncobs", b"\x05\x01\x02") == "ERR"
+
+
+def _replies(events, nq):
+    out = []
+    for ev, raw in events:
+        typ, seq, body = P.unframe(raw)
+        out.append((ev, typ, seq, P.decode(typ, body, nq)))
+    return out
+
+
+def test_c_board_session(host, nq):
+    ref = [[0.0] * nq] * 4
+    # SENSORS before HELLO: ERROR "SENSORS before HELLO"
+    (r,) = _replies(host.board(P.sensors(1, 0, [0, 0, 0], [0, 0, 0], ref)), nq)
+    assert r[1] == P.ERROR and r[3]["code"] == 7 and r[2] == 1
+    # HELLO with a wrong n_q, an unknown law; then a good one
+    assert _replies(host.board(P.hello(2, 0, nq + 1)), nq)[0][3]["code"] == 8
+    assert _replies(host.board(P.hello(3, 7, nq)), nq)[0][3]["code"] == 9
+    (r,) = _replies(host.board(P.hello(4, 2, nq, 250)), nq)
+    assert r[1] == P.HELLO_REPLY and r[3].n_q == nq and r[3].timeout_ms == 250 and r[3].sample_us == 5000
+    # samples 0, 1: COMMAND with the frame's values (link_host.c echoes theta, p / 1e6)
+    (r,) = _replies(host.board(P.sensors(5, 0, [0.01, 0.02, 0.03], [1e5, 2e5, 3e5], ref)), nq)
+    assert r[1] == P.COMMAND and r[2] == 5 and r[3].sample == 0 and r[3].profile_ticks == 1000
+    assert r[3].duty == pytest.approx((0.01, 0.02, 0.03, 0.1, 0.2, 0.3), rel=1e-6)
+    assert r[3].link_status & P.ST_RESTART
+    first = host.board(P.sensors(6, 1, [0.04, 0, 0], [0, 0, 0], ref))
+    # a repeat of sample 1 (the host retrying): the same COMMAND bytes, no second step
+    again = host.board(P.sensors(6, 1, [0.04, 0, 0], [0, 0, 0], ref))
+    assert first[0][0] == 2 and again[0][0] == 1 and again[0][1] == first[0][1]
+    # out of order
+    assert _replies(host.board(P.sensors(7, 5, [0, 0, 0], [0, 0, 0], ref)), nq)[0][3]["code"] == 10
+    # corrupted: one bit of a data byte, a truncated frame, garbage, an over-long frame
+    good = bytearray(P.sensors(8, 2, [0.05, 0, 0], [0, 0, 0], ref))
+    bad = bytearray(good)
+    bad[10] ^= 0x04 if bad[10] ^ 0x04 else 0x08
+    (r,) = _replies(host.board(bytes(bad)), nq)
+    assert r[1] == P.ERROR and r[3]["code"] in (1, 2, 6)
+    (r,) = _replies(host.board(bytes(good[:20]) + b"\x00"), nq)
+    assert r[1] == P.ERROR and r[3]["code"] in (1, 2, 6)
+    (r,) = _replies(host.board(b"\x07" * 400 + b"\x00"), nq)
+    assert r[1] == P.ERROR and r[3]["code"] == 3
+    (r,) = _replies(host.board(P.frame(0x42, 9, b"")), nq)
+    assert r[3]["code"] == 5
+    (r,) = _replies(host.board(P.frame(P.STOP, 9, b"x")), nq)
+    assert r[3]["code"] == 6
+    # the good frame after the bad ones: accepted, and the COMMAND reports the rejected frames
+    (r,) = _replies(host.board(bytes(good)), nq)
+    assert r[1] == P.COMMAND and r[3].sample == 2 and r[3].link_status & P.ST_FRAME_ERROR and r[3].frame_errors == 5
+    (r,) = _replies(host.board(P.stop(10)), nq)
+    assert r[1] == P.STOP_REPLY and r[3] == {"frame_errors": 5, "stack_bytes": 42}
+
+
+def test_link_parser_seeded_random(tmp_path, gen):
+    exe = cc_build(tmp_path, gen, "link_random.c")
+    proc = subprocess.run([str(exe), "300000", "11"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout
+    c = {k: int(v) for k, v in re.findall(r"(\w+) (\d+)", proc.stdout)}
+    assert c["frames"] == 300000 and c["violations"] == 0 and c["resync_failures"] == 0 and c["bitflip_escapes"] == 0
+    assert c["accepted"] > 140000 and c["rejected"] > 140000
+    assert c["false_accepts"] < 0.001 * c["corrupted"]  # CRC-16: about 2^-16 of the structural corruptions
+
+
+def test_link_parser_libfuzzer(tmp_path, gen):
+    if shutil.which("clang") is None:
+        if REQUIRE_TOOLS:
+            pytest.fail("clang is required (PMPM_REQUIRE_TOOLS=1)")
+        pytest.skip("clang not installed")
+    san = ["-fsanitize=fuzzer,address,undefined", "-fno-sanitize-recover=all"]
+    probe = subprocess.run(["clang", *san, "-x", "c", "-", "-o", str(tmp_path / "probe")],
+                           input="#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t*d,size_t n){(void)d;(void)n;return 0;}\n",
+                           capture_output=True, text=True)
+    if probe.returncode != 0:
+        if REQUIRE_TOOLS:
+            pytest.fail("clang's libFuzzer runtime is required (PMPM_REQUIRE_TOOLS=1)")
+        pytest.skip("clang's libFuzzer runtime is missing")
+    exe = cc_build(tmp_path, gen, "fuzz_link.c", cc="clang", extra=san)
+    corpus = tmp_path / "corpus"
+    corpus.mkdir()
+    (corpus / "seed").write_bytes(P.hello(1, 0, 2) + P.sensors(2, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4) + P.stop(3))
+    proc = subprocess.run([str(exe), "-runs=300000", "-max_len=600", "-seed=3", str(corpus)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    m = re.search(r"Done (\d+) runs", proc.stderr)
+    assert m and int(m.group(1)) >= 300000
+
+
+# --- host timeout and options ----------------------------------------------------------------------
+
+
+def test_host_times_out_with_a_clear_error():
+    srv = TcpTransport.listen()
+    client = socket.create_connection(srv.getsockname())  # a "board" that never answers
+    tr = TcpTransport.accept(srv, 2.0)
+    ses = Session(tr, 2, timeout=0.05, retries=3)
+    t0 = time.monotonic()
+    with pytest.raises(LinkError, match="sample 0: no valid reply from the board after 3 tries"):
+        ses.step(0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
+    assert 0.14 < time.monotonic() - t0 < 1.0 and ses.link_errors == 3
+    client.sendall(b"\x05garbage\x00")  # garbage is counted, not fatal
+    with pytest.raises(LinkError):
+        ses.step(0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
+    assert ses.link_errors >= 4
+    client.close()
+    tr.close()
+    srv.close()
+
+
+@pytest.mark.parametrize("opt,value", [("scenario", "jump"), ("controller", "lqr"), ("board", "uno"),
+                                       ("duration", "-1"), ("timeout", "x")])
+def test_bad_option_is_an_input_error(opt, value):
+    import argparse
+
+    ap = argparse.ArgumentParser()
+    pil.add_parser(ap.add_subparsers())
+    a = ap.parse_args(["pil", f"--{opt}", value])
+    with pytest.raises(InputError, match=f"--{opt}"):
+        a.fn(a)
+
+
+# --- under QEMU --------------------------------------------------------------------------------------
+
+
+def need_firmware_tools():
+    missing = pil.missing_tools(None)
+    if missing:
+        if REQUIRE_FW:
+            pytest.fail(f"{', '.join(missing)} required (PMPM_REQUIRE_FIRMWARE=1)")
+        pytest.skip(f"{', '.join(missing)} not installed")
+
+
+@pytest.fixture(scope="module")
+def stm32_elf(tmp_path_factory, gen):
+    need_firmware_tools()
+    return pil.build_firmware(gen, tmp_path_factory.mktemp("fw"), progress=lambda m: None)
+
+
+@pytest.fixture(scope="module")
+def host_build(gen, request, tmp_path_factory):
+    """The session's build of generated/, or a build of the freshly rendered folder."""
+    if gen == ROOT / "generated":
+        return request.getfixturevalue("build_dir")
+    from pmpm_codegen.build import build
+
+    return build(gen, tmp_path_factory.mktemp("host"), run_tests=False, progress=lambda m: None)
+
+
+def test_pil_step_matches_the_float_sil(stm32_elf, gen, host_build, tmp_path):
+    r = pil.run_pil(gen, host_build, None, "step", "arc", duration=2.0, elf=stm32_elf, json_path=tmp_path / "pil.json",
+                    progress=lambda m: None)
+    assert r["samples"] == 801 and r["scored_samples"] == 401  # 2 s pre-roll + 2 s + 1
+    assert r["link_errors"] == 0 and r["within_tolerance"], r
+    assert r["max_duty_diff"] <= pil.DUTY_TOL
+    for ax in ("roll", "pitch"):
+        for k in ("L2_deg", "eM_deg", "eF_deg"):
+            assert abs(r["metrics"][ax][k] - r["sil_metrics"][ax][k]) <= pil.METRIC_TOL_DEG
+    ips = r["instructions_per_step"]
+    assert 1000 < ips["typical"] <= ips["worst"] < 20000
+    assert r["board_info"]["board"] == "stm32f4" and 0 < r["stack_bytes"] < 4096
+    assert r["image"]["flash_bytes"] < 64 * 1024
+    assert set(r) >= {"board", "metrics", "sil_metrics", "max_duty_diff", "instructions_per_step", "samples", "link_errors"}
+
+
+def test_board_timeout_closes_the_valves(stm32_elf, nq):
+    b = pil.Board(stm32_elf)
+    try:
+        ses = Session(b.transport, nq, timeout=1.0)
+        ses.hello(0, 20)  # 20 ms of the board's clock
+        ref = [[0.0] * nq] * 4
+        c0 = ses.step(0, [0, 0, 0], [2e5, 2e5, 2e5], ref)
+        assert not c0.link_status & P.ST_TIMEOUT
+        time.sleep(1.0)
+        c1 = ses.step(1, [0, 0, 0], [2e5, 2e5, 2e5], ref)
+        assert c1.link_status & P.ST_TIMEOUT
+        c2 = ses.step(2, [0, 0, 0], [2e5, 2e5, 2e5], ref)
+        assert not c2.link_status & P.ST_TIMEOUT  # sticky until reported once
+        assert ses.stop()["frame_errors"] == 0
+    finally:
+        b.close()
