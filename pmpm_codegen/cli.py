@@ -319,11 +319,13 @@ def parser() -> argparse.ArgumentParser:
 
     from .fmu import add_parser as add_fmu_parser
     from .ident.commands import add_parsers as add_ident_parsers
+    from .link.pil import add_parser as add_pil_parser
     from .sim.faults import add_parser as add_faults_parser
 
     add_ident_parsers(sub)
     add_fmu_parser(sub)
     add_faults_parser(sub)
+    add_pil_parser(sub)
     return ap
 
 
