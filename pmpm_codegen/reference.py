@@ -691,9 +691,13 @@ class ReferenceController:
         self.accel_max = float(lim["reference_accel_max"])
         self.jerk_max = float(lim["reference_jerk_max"])
         self.reset_after = int(si["observer"]["reset_after"])
-        # the return to the reference after a rejected burst (pmpm_codegen/export/detection.py)
-        self.resume_tau = 0.5
-        self.resume_decay = float(np.exp(-si["control"]["sample_time"] / self.resume_tau))
+        # the reference's continuity and the return to the commanded one (pmpm_codegen/export/detection.py)
+        from .export.detection import THRESHOLDS
+
+        self.Ts = float(si["control"]["sample_time"])
+        self.resume_tau = float(THRESHOLDS["resume_tau_s"])
+        self.resume_decay = float(np.exp(-self.Ts / self.resume_tau))
+        self.jump = 2.0 * self.rate_max * self.Ts
         self.reset()
 
     def reset(self):
@@ -708,6 +712,7 @@ class ReferenceController:
         self.invalid_count = 0
         self.initialised = False
         self.resume_off = np.zeros(self.n_q)
+        self.yd_prev = np.zeros(self.n_q)
 
     def _out(self, extra=None):
         o = {
@@ -754,12 +759,12 @@ class ReferenceController:
         refs_c = [np.minimum(np.maximum(x, lo), hi) for x, (lo, hi) in zip(refs, lims)]
         edge = refs_c[0] != refs[0]  # a posture held at the workspace edge: its derivatives are zero
         refs_c[1:] = [np.where(edge, 0.0, x) for x in refs_c[1:]]
-        if any(np.any(a != b) for a, b in zip(refs, refs_c)):
-            status |= STATUS["REFERENCE_CLAMPED"]
+        clamped = any(np.any(a != b) for a, b in zip(refs, refs_c))
         # 3. observer
         if (not self.initialised) or self.invalid_count > self.reset_after:
-            if self.initialised:  # back after a rejected burst: the reference resumes from the posture
-                self.resume_off = theta[: self.n_q] - refs_c[0]
+            # back after a rejected burst: the reference continues from the posture (below)
+            self.resume_off = np.zeros(self.n_q)
+            self.yd_prev = theta[: self.n_q].copy() if self.initialised else refs_c[0].copy()
             self.xe = np.concatenate([theta, np.zeros(6)])
             self.initialised = True
             status |= STATUS["OBSERVER_RESET"]
@@ -772,12 +777,22 @@ class ReferenceController:
         else:
             self.p_f = self.p_f + self.p_filter * (pc - self.p_f)
         pc = self.p_f.copy()
-        # the return from the resumed posture: y_d + o e^(-t/tau) and its derivatives
-        o = self.resume_off
-        if np.any(o != 0.0):
-            w = 1.0 / self.resume_tau
-            refs_c = [refs_c[0] + o, refs_c[1] - o * w, refs_c[2] + o * w**2, refs_c[3] - o * w**3]
-            self.resume_off = np.where(np.abs(o) > 1e-7, o * self.resume_decay, 0.0)
+        # the reference's continuity: a step beyond `jump` starts from the last reference and returns as
+        # y_d + o e^(-t/tau) with its derivatives, the rate o/tau limited to rate_max (linear there)
+        o = self.resume_off.copy()
+        step = np.abs(refs_c[0] + o - self.yd_prev) > self.jump
+        o = np.where(step, self.yd_prev - refs_c[0], o)
+        clamped = clamped or bool(np.any(step))
+        w = 1.0 / self.resume_tau
+        v = o * w
+        lin = np.abs(v) > self.rate_max
+        v = np.where(lin, np.sign(v) * self.rate_max, v)
+        vi = np.where(lin, 0.0, v)
+        refs_c = [refs_c[0] + o, refs_c[1] - v, refs_c[2] + vi * w, refs_c[3] - vi * w**2]
+        self.resume_off = np.where(lin, o - v * self.Ts, np.where(np.abs(o) > 1e-7, o * self.resume_decay, 0.0))
+        self.yd_prev = refs_c[0].copy()
+        if clamped:
+            status |= STATUS["REFERENCE_CLAMPED"]
         # 4. law
         try:
             with np.errstate(all="ignore"):

@@ -1,12 +1,13 @@
 """Faults in the loop (pmpm_codegen/sim/faults.py) and the C controller's detection and hold.
 
-- the detector's volume and force constants against the model (pmpm_volume, pmpm_muscle_force
-  through design.model_at) at the home posture, 1e-12 relative;
+- the detector's volume, kinematics and flow constants against the model (design.model_at) at the
+  home posture, 1e-12 relative;
 - the quick campaign (`faults --quick`: every fault at 3 s, ARC and PID, 5 Monte Carlo draws of
   step and sine for false alarms): no false alarm, every sensor fault detected within 0.8 s (the
   2 deg/s drift within 1.1 s; NaN dropout and the pressure offset at once), safe (but the PID after
   the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace reference
   seen by their bits, the JSON keys the issue asks for;
+- a leak keeps control (the bit, no hold); a reference step is smoothed within the rate limit;
 - bad options: one line, InputError (exit 2 through the CLI).
 """
 
@@ -36,17 +37,19 @@ def test_detector_constants_are_the_model(si):
 
     c = detection.context(si)
     m = model_at(si)(np.zeros((3, 1)))
-    eps = m["eps"][0]
-    one = 1.0 - eps
+    L0, Ts = si["muscle"]["nominal_length"], si["control"]["sample_time"]
+    one = np.array(c["det_one0"])
+    assert np.allclose(one, 1.0 - m["eps"][0], rtol=1e-12, atol=0)
     V = c["det_vk"] * one * (1.0 - one**2 * c["det_cos2"]) + c["det_vdead"]
-    dV = c["det_vk"] * (3.0 * one**2 * c["det_cos2"] - 1.0) / c["det_L0"]
     assert np.allclose(V, m["V"][0], rtol=1e-12, atol=0)
-    assert np.allclose(dV, m["dV_dx"][0], rtol=1e-12, atol=0)
-    a, b, k, c0, c1, c2 = c["det_force"]
-    assert np.allclose(c0 + c1 * eps + c2 * eps**2, m["F_r"][0], rtol=1e-12, atol=1e-12)
-    assert np.allclose(a * (1 - k * eps) ** 2 - b, m["A_m"][0], rtol=1e-12, atol=0)
-    assert np.allclose(np.array(c["det_jp0"]).reshape(3, 3), m["J_p"][0], atol=1e-15)
+    # Ts lambda_a dV/dt = DET_WORK (3 one^2 cos^2 - 1) eps_dot, eps_dot = (J_p0 / L0) theta_dot
+    dV_deps = c["det_work"] / (Ts * si["nominal"]["lambda_a"]) * (3.0 * one**2 * c["det_cos2"] - 1.0)
+    assert np.allclose(dV_deps / L0, m["dV_dx"][0], rtol=1e-12, atol=0)
+    assert np.allclose(np.array(c["det_jpl"]).reshape(3, 3) * L0, m["J_p"][0], atol=1e-15)
+    air = si["air"]
+    assert np.isclose(c["det_flow"], Ts * si["nominal"]["lambda_b"] * air["gas_constant"] * air["temperature"], rtol=1e-15)
     assert c["det_tau_abs"] == max(si["design"]["d_p_max"])
+    assert c["det_arm"] == round(detection.THRESHOLDS["arm_s"] / Ts)
 
 
 @pytest.fixture(scope="module")
@@ -115,3 +118,27 @@ def test_bad_options_one_line(argv, what):
         F._parse(_args(*argv))
     msg = str(e.value)
     assert msg.startswith(what) and "\n" not in msg
+
+
+def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
+    """A leak: PRESSURE_FAULT raised, no hold, the loop keeps the posture (measured 0.14 deg ARC, against
+    6.6 deg with the hold before); a reference that jumps back by 6 deg when the beyond-the-workspace
+    fault clears: REFERENCE_CLAMPED and a return within limits.reference_rate_max (measured 2.6 rad/s
+    before the continuity rule)."""
+    from pmpm_codegen.sim.campaign import _simulator
+    from pmpm_codegen.sim.plant_config import load_plant_config
+
+    s = _simulator(str(GENERATED), str(build_dir))
+    plant = load_plant_config(None, s.si)
+    fault = F.Fault("leak", 3.0, 1.0)
+    log = F.run_fault(s, "arc", plant, fault, 8.0)
+    row = F.assess(log, fault, s.si, "arc")
+    st = log["status"].astype(int)
+    assert row["detected"] and row["safe"] and row["max_excursion_deg"] < 0.5, row
+    assert np.any(st & F.PRESSURE_FAULT) and not np.any(st & F.FAULT_HOLD)
+    fault = F.Fault("reference_beyond", 8.0, 1.0)
+    log = F.run_fault(s, "pid", plant, fault, 13.0)
+    row = F.assess(log, fault, s.si, "pid")
+    assert row["detected"] and row["safe"], row
+    assert row["max_rate_rad_s"] <= s.si["limits"]["reference_rate_max"], row
+

@@ -1,8 +1,8 @@
 """The firmware: the generated controller cross-built for the Cortex-M4F and run under QEMU.
 
 `pmpm-codegen firmware` end to end (pmpm_codegen/firmware.py): the replayed closed-loop inputs give
-the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured about
-7e-5), the status bits that must agree do, there is no soft-double or double-libm symbol, and the
+the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured 4.4e-5
+with the fault detection reworked, 9.6e-5 before), the status bits that must agree do, there is no soft-double or double-libm symbol, and the
 budget holds: flash < 32 KiB, static RAM + worst-case stack < 4 KiB, at most 5000 instructions per
 pmpm_ctrl_step in the worst case measured. Skipped without arm-none-eabi-gcc, newlib and
 qemu-system-arm, unless PMPM_REQUIRE_FIRMWARE=1 (CI): then it fails.
@@ -90,10 +90,13 @@ def test_telemetry_is_a_rig_log(report):
 def test_the_replay_covers_every_segment_and_forces_the_costly_path(report):
     segs = report["replay"]["segments"]
     assert segs["closed_loop"] >= 400 and segs["rejected"] >= 6 and segs["forced"] >= 20 and segs["stress"] >= 100
-    # every inlet valve active and unchoked (host double run) in at least half of the forced samples
+    # every inlet valve active and unchoked (host double run) in at least half of the forced samples: the
+    # forced samples fall in the detector's arming time (DET_ARM), so the law runs and its command is out
     assert report["replay"]["forced_all_inlets_active_unchoked"] >= segs["forced"] // 2
     ips = report["instructions_per_step"]
     assert ips["forced_costly_path"]["n"] == report["replay"]["forced_all_inlets_active_unchoked"]
+    # and those samples ran the whole step (law and detection): as costly as the closed loop's median
+    assert ips["forced_costly_path"]["median"] >= 0.9 * ips["closed_loop"]["median"], ips
 
 
 def test_single_precision_end_to_end(report):

@@ -26,13 +26,15 @@ extern "C" {
 #define PMPM_STATUS_PRESSURE_INVALID 0x002u  /* pressure non-finite or outside [-50000, 650000] Pa: rejected */
 #define PMPM_STATUS_REFERENCE_INVALID 0x004u /* reference non-finite: rejected */
 #define PMPM_STATUS_PRESSURE_CLAMPED 0x008u  /* a pressure was clamped to [0, supply] */
-#define PMPM_STATUS_REFERENCE_CLAMPED 0x010u /* reference clamped to the workspace / derivative limits */
+#define PMPM_STATUS_REFERENCE_CLAMPED 0x010u /* reference clamped to the workspace / derivative limits, or a step in it smoothed */
 #define PMPM_STATUS_NUMERIC 0x020u           /* the law produced a non-finite value: safe command */
 #define PMPM_STATUS_OBSERVER_RESET 0x040u    /* the observer (re)started from the measurement */
 #define PMPM_STATUS_DUTY_SATURATED 0x080u    /* a valve is fully open */
 #define PMPM_STATUS_PARAM_AT_BOUND 0x100u    /* an estimate sits on its projection bound */
-/* fault detection (residuals of the model, docs/design-notes.md "Fault detection"); the safe reaction
- * to either is the hold: every valve closed until both residuals are back in band for 40 samples */
+/* fault detection (residuals of the model, docs/design-notes.md "Fault detection"), judged from 40 samples
+ * after a (re)start; the safe reaction is the hold: every valve closed until no fault that calls for it
+ * is seen for 40 samples. PRESSURE_FAULT without FAULT_HOLD: one muscle short of air (a leak, a
+ * blocked inlet): reported while control continues */
 #define PMPM_STATUS_PRESSURE_FAULT 0x200u    /* pressure change against Eq. 4: pressure sensor, valve, supply, leak */
 #define PMPM_STATUS_POSTURE_FAULT 0x400u     /* muscle torque against the observed motion: posture sensor */
 #define PMPM_STATUS_FAULT_HOLD 0x800u        /* the fault hold is active: every valve closed (safe command) */
@@ -77,8 +79,9 @@ typedef struct pmpm_ctrl {
     pmpm_real det_s[3];                   /* Pa, leaky sum of |predicted pressure change| */
     pmpm_real det_base[PMPM_NQ];          /* channel units, slow baseline of the torque residual */
     pmpm_real det_tau[PMPM_NQ];           /* channel units, torque residual minus its baseline */
-    pmpm_real resume_off[PMPM_NQ];        /* rad, after a hold: reference offset, from the held posture, decaying */
-    uint32_t det_n;                       /* accepted samples since the detector (re)started (saturates) */
+    pmpm_real resume_off[PMPM_NQ];        /* rad, reference offset after a step, a hold or a rejected burst, decaying */
+    pmpm_real yd_prev[PMPM_NQ];           /* rad, the reference the law got last sample (its continuity) */
+    uint32_t det_n;                       /* accepted samples since the detector (re)started (saturates at the arming time) */
     uint32_t det_tau_n;                   /* consecutive samples the torque residual was out of band */
     uint32_t hold_clear;                  /* samples of the hold with both residuals in band */
     uint32_t holding;                     /* the fault hold is active */

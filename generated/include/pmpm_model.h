@@ -285,6 +285,8 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
  *   out u_out        [3] outlet duties [0, 1]
  *   out integ_next   [2] rad s
  *   out p_target     [3] Pa gauge
+ *   out x3           [3] channel units, T F(theta, p) (for the fault detection)
+ *   out q_applied    [3] kg/s, K u_in - K u_out of the active valve (for the fault detection)
  */
 #define PMPM_PID_LAW_THETA_SIZE 3
 #define PMPM_PID_LAW_THETA_DOT_SIZE 3
@@ -297,7 +299,9 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
 #define PMPM_PID_LAW_U_OUT_SIZE 3
 #define PMPM_PID_LAW_INTEG_NEXT_SIZE 2
 #define PMPM_PID_LAW_P_TARGET_SIZE 3
-int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real integ[2], const pmpm_real gains[5], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real integ_next[2], pmpm_real p_target[3]);
+#define PMPM_PID_LAW_X3_SIZE 3
+#define PMPM_PID_LAW_Q_APPLIED_SIZE 3
+int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real integ[2], const pmpm_real gains[5], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real integ_next[2], pmpm_real p_target[3], pmpm_real x3[3], pmpm_real q_applied[3]);
 
 /* pmpm_plant_rhs: Simulator truth: rigid body with Coriolis and gravity, muscle friction, bidirectional flow, spool lags
  *   in  x            [19] theta[3], theta_dot[3], p[3] gauge, spool_in[3], spool_out[3]

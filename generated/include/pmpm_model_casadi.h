@@ -250,7 +250,7 @@ const casadi_int* pmpm_pid_law_sparsity_out(casadi_int i);
 int pmpm_pid_law_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 int pmpm_pid_law_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 #define pmpm_pid_law_SZ_ARG 7
-#define pmpm_pid_law_SZ_RES 4
+#define pmpm_pid_law_SZ_RES 6
 #define pmpm_pid_law_SZ_IW 0
 #define pmpm_pid_law_SZ_W 0
 int pmpm_plant_rhs(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);

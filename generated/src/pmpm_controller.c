@@ -7,6 +7,17 @@
  */
 #include "pmpm_controller.h"
 
+#include <string.h>
+
+/* keep a per-muscle loop rolled: on the Cortex-M4F at -O3 unrolling the longer ones (the detector, the
+ * validation, the duty guard) costs about 1.2 KiB of flash for a few instructions per step
+ * (docs/design-notes.md, "Fault detection": cost) */
+#if defined(__GNUC__) && (__GNUC__ >= 8 || defined(__clang__))
+#define PMPM_ROLLED _Pragma("GCC unroll 1")
+#else
+#define PMPM_ROLLED
+#endif
+
 #define PMPM_ANGLE_REJECT PMPM_R(0.5235987755982988)
 #define PMPM_PRESSURE_REJECT_LO PMPM_R(-50000.0)
 #define PMPM_PRESSURE_REJECT_HI PMPM_R(650000.0)
@@ -29,43 +40,38 @@ static const pmpm_real beta_tau_min[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0)
 static const pmpm_real beta_tau_max[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
 
 /* fault detection (pmpm_codegen/export/detection.py): the model at the home posture, the thresholds */
-static const pmpm_real det_xm0[3] = { PMPM_R(0.029999999999999936), PMPM_R(0.029999999999999936), PMPM_R(0.029999999999999936) };            /* m, x_m at theta = 0 */
-static const pmpm_real det_jp0[9] = { PMPM_R(-0.1), PMPM_R(6.1232339957367694e-18), PMPM_R(-0.0), PMPM_R(0.05), PMPM_R(-0.0866025403784439), PMPM_R(-0.0), PMPM_R(0.05), PMPM_R(0.0866025403784438), PMPM_R(-0.0) };            /* m/rad, J_p at theta = 0, row-major */
+static const pmpm_real det_one0[3] = { PMPM_R(0.9000000000000002), PMPM_R(0.9000000000000002), PMPM_R(0.9000000000000002) };          /* -, 1 - eps at theta = 0 */
+static const pmpm_real det_jpl[9] = { PMPM_R(-0.33333333333333337), PMPM_R(2.041077998578923e-17), PMPM_R(-0.0), PMPM_R(0.16666666666666669), PMPM_R(-0.28867513459481303), PMPM_R(-0.0), PMPM_R(0.16666666666666669), PMPM_R(0.28867513459481264), PMPM_R(-0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
 static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(-5.963111948670274e-19), PMPM_R(-5.963111948670274e-19), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
 static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };            /* N m s/rad, nominal c_s */
-#define DET_L0 PMPM_R(0.3)
-#define DET_FA PMPM_R(0.00427)
-#define DET_FB PMPM_R(0.0017)
-#define DET_FK PMPM_R(1.0)
-#define DET_C0 PMPM_R(-29.5)
-#define DET_C1 PMPM_R(-3132.0)
-#define DET_C2 PMPM_R(8473.0)
-#define DET_VK PMPM_R(0.0005880219807518965)
+#define DET_VK PMPM_R(0.0005880219807518965)             /* m^3, V = VK (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead */
 #define DET_COS2 PMPM_R(0.8397206521307583)
 #define DET_VDEAD PMPM_R(1e-05)
-#define DET_RT PMPM_R(84134.04999999999)
 #define DET_PATM PMPM_R(101325.0)
-#define DET_LAMBDA_A PMPM_R(1.2)
-#define DET_LAMBDA_B PMPM_R(1.2)
+#define DET_FLOW PMPM_R(504.80429999999996)         /* Pa m^3/kg, Ts lambda_b R T */
+#define DET_WORK PMPM_R(3.528131884511379e-06)         /* m^3, Ts lambda_a VK */
 #define DET_P_LEAK PMPM_R(0.9)
 #define DET_P_ABS PMPM_R(8000.0)
 #define DET_P_REL PMPM_R(0.4)
 #define DET_TAU_ABS PMPM_R(3.0)
 #define DET_TAU_BETA PMPM_R(0.01)
 #define DET_TAU_COUNT 3u
+#define DET_ARM 40u                    /* samples after a (re)start with residuals computed, not judged */
 #define DET_HOLD_CLEAR 40u
-#define DET_RESUME_TAU PMPM_R(0.5)     /* s, time constant of the return from the held posture */
-#define DET_RESUME_DECAY PMPM_R(0.9900498337491681) /* exp(-Ts / DET_RESUME_TAU) */
+#define DET_RESUME_RATE PMPM_R(2.0) /* 1/s, of the return from the held posture */
+#define DET_RESUME_DECAY PMPM_R(0.9900498337491681) /* exp(-Ts rate) */
+#define DET_JUMP PMPM_R(0.01)         /* rad, a reference step beyond this in one sample is smoothed */
 
-static int all_finite(const pmpm_real *x, int n)
+/* acc + sum of x[i] * 0: NaN as soon as one x[i] is NaN or infinite (x * 0 is NaN exactly then; no
+ * -ffast-math, so it is not folded), else acc. One multiply-add per value instead of a test and a branch:
+ * !isfinite(nonfinite(nonfinite(0, a, n), b, m)) says "some value of a or b is not finite". */
+static pmpm_real nonfinite(pmpm_real acc, const pmpm_real *x, int n)
 {
     int i;
     for (i = 0; i < n; ++i) {
-        if (!isfinite(x[i])) {
-            return 0;
-        }
+        acc += x[i] * PMPM_R(0.0);
     }
-    return 1;
+    return acc;
 }
 
 /* clamp x to [lo, hi]; sets *changed when it had to */
@@ -101,6 +107,7 @@ static void zero(pmpm_real *dst, int n)
 static int any_at_bound(const pmpm_real *b, const pmpm_real *lo, const pmpm_real *hi, int n)
 {
     int i;
+    PMPM_ROLLED
     for (i = 0; i < n; ++i) {
         if (b[i] <= lo[i] || b[i] >= hi[i]) {
             return 1;
@@ -111,37 +118,13 @@ static int any_at_bound(const pmpm_real *b, const pmpm_real *lo, const pmpm_real
 
 void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
 {
-    zero(ctrl->xe, 9);
+    /* every field 0 (all bits zero is 0.0 in IEEE 754 binary32/64), then the non-zero ones */
+    memset(ctrl, 0, sizeof *ctrl);
     copy(ctrl->beta_p, beta_p_nominal, PMPM_NBETA_P);
     copy(ctrl->beta_tau, beta_tau_nominal, PMPM_NBETA_TAU);
-    zero(ctrl->q_prev, 3);
-    zero(ctrl->p_f, 3);
-    zero(ctrl->duty, PMPM_NDUTY);
-    zero(ctrl->integ, PMPM_NQ);
     copy(ctrl->pid_gains, pid_gains_default, 5);
     copy(ctrl->design, design_default, PMPM_NDESIGN);
-    zero(ctrl->z1, PMPM_NQ);
-    zero(ctrl->z2, PMPM_NQ);
-    zero(ctrl->z3, 3);
-    zero(ctrl->tau_d, 3);
-    zero(ctrl->x3, 3);
-    zero(ctrl->q_md, 3);
-    zero(ctrl->tau_dot_dc, 3);
-    zero(ctrl->det_p_prev, 3);
-    zero(ctrl->det_q, 6);
-    zero(ctrl->det_r, 3);
-    zero(ctrl->det_s, 3);
-    zero(ctrl->det_base, PMPM_NQ);
-    zero(ctrl->det_tau, PMPM_NQ);
-    zero(ctrl->resume_off, PMPM_NQ);
-    ctrl->det_n = 0u;
-    ctrl->det_tau_n = 0u;
-    ctrl->hold_clear = 0u;
-    ctrl->holding = 0u;
     ctrl->fault_hold = 1u;
-    ctrl->status = 0u;
-    ctrl->invalid_count = 0u;
-    ctrl->initialised = 0u;
     ctrl->mode = PMPM_MODE_ARC;
 }
 
@@ -186,92 +169,94 @@ int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN]
     return 0;
 }
 
-/* the flow history of the detector: q is the flow of the command just issued */
-static void push_flow(pmpm_ctrl_t *ctrl, const pmpm_real q[3])
-{
-    copy(ctrl->det_q + 3, ctrl->det_q, 3);
-    copy(ctrl->det_q, q, 3);
-}
-
-/* The safe command: every valve closed, so each muscle keeps its air and the platform its posture. */
+/* The safe command: every valve closed, so each muscle keeps its air and the platform its posture.
+ * Its flow (zero) is the detector's: det_q holds the flow of the last command and of the one before. */
 static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_NDUTY], uint32_t status)
 {
     zero(ctrl->duty, PMPM_NDUTY);
     zero(ctrl->q_prev, 3);
-    push_flow(ctrl, ctrl->q_prev);
+    copy(ctrl->det_q + 3, ctrl->det_q, 3);
+    zero(ctrl->det_q, 3);
     copy(duty, ctrl->duty, PMPM_NDUTY);
     ctrl->status = status;
     return status;
 }
 
-/* Fault detection on an accepted sample (theta measured, p the conditioned, unfiltered pressures;
- * restart: the observer has just (re)started). Returns PMPM_STATUS_PRESSURE_FAULT / _POSTURE_FAULT.
+/* Fault detection on an accepted sample, after the law (theta measured, p the conditioned unfiltered
+ * pressures, x3 the law's channel outputs T F of this sample). Returns PMPM_STATUS_PRESSURE_FAULT /
+ * _POSTURE_FAULT, with PMPM_STATUS_FAULT_HOLD when the fault calls for the hold.
  * Pressure residual per muscle: the measured change over the last sample minus Ts p_dot of Eq. 4 with
  * the flow of the command that acted in it (issued two samples ago: one-sample computation delay),
- * in leaky sums R (residual) and S (|prediction|); a fault when |R| > P_ABS + P_REL S. Torque
- * residual per task channel: J_p0^T F(p) - I_c0 theta_ddot^ - c_s0 theta_dot^ minus a slow baseline;
- * a fault when beyond TAU_ABS for TAU_COUNT samples in a row. Kinematics
- * linearised at theta = 0 (x_m = x_m0 + J_p0 theta); V(eps) and F(p, eps) are the model's. */
-static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_real p[3], int restart)
+ * in leaky sums R (residual) and S (|prediction|); out of band when |R| > P_ABS + P_REL S. Torque
+ * residual per task channel: x3 - I_c0 theta_ddot^ - c_s0 theta_dot^ minus a slow baseline; out of
+ * band beyond TAU_ABS for TAU_COUNT samples in a row. Kinematics of the pressure residual linearised
+ * at theta = 0 (eps = eps0 + J_p0 theta / L0); V(eps) is the model's. For DET_ARM samples after a
+ * (re)start (the observer's and the flow history's start-up transient) the residuals run unjudged.
+ * The hold: a posture fault, a pressure above its prediction (a sensor reading high, a valve passing
+ * air it was not commanded to) or more than one muscle short. One muscle alone short of its prediction
+ * is air lost downstream of the valves (a leak, a blocked inlet): reported, and control continues. */
+static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real x3[3])
 {
+    uint32_t low = 0u;
+    uint32_t high = 0u;
     uint32_t bits = 0u;
     int out = 0;
     int i, j;
-    pmpm_real F[3];
-    if (restart || ctrl->det_n == 0u) {
-        zero(ctrl->det_r, 3);
-        zero(ctrl->det_s, 3);
-    }
+    const int start = ctrl->det_n == 0u;
+    PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
-        pmpm_real xm = det_xm0[i];
-        pmpm_real xm_dot = PMPM_R(0.0);
-        pmpm_real eps, one, c;
-        for (j = 0; j < 3; ++j) {
-            xm += det_jp0[3 * i + j] * theta[j];
-            xm_dot += det_jp0[3 * i + j] * ctrl->xe[3 + j];
-        }
-        eps = xm / DET_L0;
-        one = PMPM_R(1.0) - eps;
-        c = PMPM_R(1.0) - DET_FK * eps;
-        F[i] = p[i] * (DET_FA * c * c - DET_FB) + DET_C0 + DET_C1 * eps + DET_C2 * eps * eps;
-        if (ctrl->det_n > 0u && !restart) {
-            const pmpm_real V = DET_VK * one * (PMPM_R(1.0) - one * one * DET_COS2) + DET_VDEAD;
-            const pmpm_real dV = DET_VK * (PMPM_R(3.0) * one * one * DET_COS2 - PMPM_R(1.0)) / DET_L0;
-            const pmpm_real pred = PMPM_SAMPLE_TIME *
-                                   (DET_LAMBDA_B * DET_RT * ctrl->det_q[3 + i] -
-                                    DET_LAMBDA_A * (ctrl->det_p_prev[i] + DET_PATM) * dV * xm_dot) / V;
+        if (start) {
+            ctrl->det_r[i] = PMPM_R(0.0);
+            ctrl->det_s[i] = PMPM_R(0.0);
+        } else {
+            pmpm_real one = det_one0[i];
+            pmpm_real eps_dot = PMPM_R(0.0);
+            pmpm_real c2, pred;
+            for (j = 0; j < 3; ++j) {
+                one -= det_jpl[3 * i + j] * theta[j];
+                eps_dot += det_jpl[3 * i + j] * ctrl->xe[3 + j];
+            }
+            c2 = one * one * DET_COS2;
+            /* Ts p_dot = (Ts lambda_b R T q - Ts lambda_a p_abs dV/deps eps_dot) / V */
+            pred = (DET_FLOW * ctrl->det_q[3 + i] -
+                    DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot) /
+                   (DET_VK * one * (PMPM_R(1.0) - c2) + DET_VDEAD);
             ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + (p[i] - ctrl->det_p_prev[i]) - pred;
             ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + pmpm_fabs(pred);
             if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + DET_P_REL * ctrl->det_s[i]) {
-                bits |= PMPM_STATUS_PRESSURE_FAULT;
+                if (ctrl->det_r[i] < PMPM_R(0.0)) {
+                    low++;
+                } else {
+                    high++;
+                }
             }
         }
         ctrl->det_p_prev[i] = p[i];
     }
     for (j = 0; j < PMPM_NQ; ++j) {
-        pmpm_real e = -det_cs0[j] * ctrl->xe[3 + j];
-        for (i = 0; i < 3; ++i) {
-            e += det_jp0[3 * i + j] * F[i];
-        }
+        pmpm_real e = x3[j] - det_cs0[j] * ctrl->xe[3 + j];
         for (i = 0; i < PMPM_NQ; ++i) {
             e -= det_ic0[PMPM_NQ * j + i] * ctrl->xe[6 + i];
         }
-        if (restart || ctrl->det_n == 0u) {
-            ctrl->det_base[j] = e;
-        } else {
-            ctrl->det_base[j] += DET_TAU_BETA * (e - ctrl->det_base[j]);
-        }
+        ctrl->det_base[j] = start ? e : ctrl->det_base[j] + DET_TAU_BETA * (e - ctrl->det_base[j]);
         ctrl->det_tau[j] = e - ctrl->det_base[j];
         if (pmpm_fabs(ctrl->det_tau[j]) > DET_TAU_ABS) {
             out = 1;
         }
     }
     ctrl->det_tau_n = out ? (ctrl->det_tau_n < DET_TAU_COUNT ? ctrl->det_tau_n + 1u : DET_TAU_COUNT) : 0u;
+    if (ctrl->det_n < DET_ARM) {
+        ctrl->det_n++;
+        return 0u;
+    }
+    if (low + high != 0u) {
+        bits = PMPM_STATUS_PRESSURE_FAULT;
+    }
     if (ctrl->det_tau_n >= DET_TAU_COUNT) {
         bits |= PMPM_STATUS_POSTURE_FAULT;
     }
-    if (ctrl->det_n < 2u) {
-        ctrl->det_n++;
+    if ((bits & PMPM_STATUS_POSTURE_FAULT) != 0u || high != 0u || low > 1u) {
+        bits |= PMPM_STATUS_FAULT_HOLD;
     }
     return bits;
 }
@@ -279,6 +264,7 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
 uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_real duty[PMPM_NDUTY])
 {
     uint32_t status = 0u;
+    uint32_t fault;
     int i;
     int p_clamped = 0;
     int r_clamped = 0;
@@ -292,18 +278,22 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     pmpm_real beta_p_next[PMPM_NBETA_P];
     pmpm_real beta_tau_next[PMPM_NBETA_TAU];
     pmpm_real q_applied[3];
+    pmpm_real integ_next[PMPM_NQ];
+    pmpm_real *x3 = ctrl->x3;
 
     /* 1. validate: a sample with an impossible reading is rejected as a whole */
+    PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
-        if (!isfinite(in->theta[i]) || pmpm_fabs(in->theta[i]) > PMPM_ANGLE_REJECT) {
+        /* written so that NaN fails the comparison and Inf is out of range: one test per reading */
+        if (!(pmpm_fabs(in->theta[i]) <= PMPM_ANGLE_REJECT)) {
             status |= PMPM_STATUS_THETA_INVALID;
         }
-        if (!isfinite(in->p[i]) || in->p[i] < PMPM_PRESSURE_REJECT_LO || in->p[i] > PMPM_PRESSURE_REJECT_HI) {
+        if (!(in->p[i] >= PMPM_PRESSURE_REJECT_LO && in->p[i] <= PMPM_PRESSURE_REJECT_HI)) {
             status |= PMPM_STATUS_PRESSURE_INVALID;
         }
     }
-    if (!all_finite(in->yd, PMPM_NQ) || !all_finite(in->yd_dot, PMPM_NQ) || !all_finite(in->yd_ddot, PMPM_NQ) ||
-        !all_finite(in->yd_dddot, PMPM_NQ)) {
+    if (!isfinite(nonfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), in->yd, PMPM_NQ), in->yd_dot, PMPM_NQ),
+                                      in->yd_ddot, PMPM_NQ), in->yd_dddot, PMPM_NQ))) {
         status |= PMPM_STATUS_REFERENCE_INVALID;
     }
     if (status != 0u) {
@@ -315,6 +305,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
 
     /* 2. condition: readings to the physical range, the reference to the workspace and limits */
+    PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
         p[i] = clamp(in->p[i], PMPM_R(0.0), PMPM_SUPPLY_GAUGE, &p_clamped);
     }
@@ -334,16 +325,12 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     if (p_clamped) {
         status |= PMPM_STATUS_PRESSURE_CLAMPED;
     }
-    if (r_clamped) {
-        status |= PMPM_STATUS_REFERENCE_CLAMPED;
-    }
 
     /* 3. output differential observer (Eq. 26) */
     if (!ctrl->initialised || ctrl->invalid_count > PMPM_OBSERVER_RESET_AFTER) {
-        if (ctrl->initialised) { /* back after a rejected burst: resume from here, as after a hold */
-            for (i = 0; i < PMPM_NQ; ++i) {
-                ctrl->resume_off[i] = in->theta[i] - yd[i];
-            }
+        for (i = 0; i < PMPM_NQ; ++i) { /* after a rejected burst: resume from here (3b), as after a hold */
+            ctrl->resume_off[i] = PMPM_R(0.0);
+            ctrl->yd_prev[i] = ctrl->initialised ? in->theta[i] : yd[i];
         }
         copy(ctrl->xe, in->theta, 3);
         zero(ctrl->xe + 3, 6);
@@ -360,83 +347,96 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         copy(ctrl->p_f, p, 3);
     } else {
         const pmpm_real a = ctrl->design[PMPM_DESIGN_PRESSURE_FILTER];
+        PMPM_ROLLED
         for (i = 0; i < 3; ++i) {
             ctrl->p_f[i] += a * (p[i] - ctrl->p_f[i]);
         }
     }
-    /* 3b. fault detection and the hold (the safe reaction: every valve closed) */
-    {
-        const uint32_t fault = detect(ctrl, in->theta, p, (status & PMPM_STATUS_OBSERVER_RESET) != 0u);
-        if (fault != 0u && ctrl->fault_hold) {
-            ctrl->holding = 1u;
-            ctrl->hold_clear = 0u;
-        } else if (ctrl->holding) {
-            ctrl->hold_clear++;
-            if (ctrl->hold_clear >= DET_HOLD_CLEAR) {
-                ctrl->holding = 0u;
-                /* resume from where the platform was held: the reference starts there and returns to
-                 * the commanded one as exp(-t / DET_RESUME_TAU), not as a step */
-                for (i = 0; i < PMPM_NQ; ++i) {
-                    ctrl->resume_off[i] = in->theta[i] - yd[i];
-                }
-            }
+    /* 3b. the reference's continuity: a step beyond DET_JUMP in one sample (a reference released from
+     * the workspace edge, a new program; the held posture after a hold or a rejected burst) starts
+     * from where the last one was, and returns to the commanded one as y_d + o exp(-t r) with its
+     * derivatives, its rate o r limited to limits.reference_rate_max (linear while at the limit) */
+    for (i = 0; i < PMPM_NQ; ++i) {
+        pmpm_real o = ctrl->resume_off[i];
+        if (pmpm_fabs(yd[i] + o - ctrl->yd_prev[i]) > DET_JUMP) {
+            o = ctrl->yd_prev[i] - yd[i];
+            r_clamped = 1;
         }
-        status |= fault;
-        if (ctrl->holding) {
-            zero(ctrl->resume_off, PMPM_NQ);
-            return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
+        if (o != PMPM_R(0.0)) {
+            const pmpm_real r = DET_RESUME_RATE;
+            int lin = 0;
+            const pmpm_real v = clamp(o * r, -PMPM_REF_RATE_MAX, PMPM_REF_RATE_MAX, &lin);
+            const pmpm_real w = lin ? PMPM_R(0.0) : r;
+            yd[i] += o;
+            yd_dot[i] -= v;
+            yd_ddot[i] += v * w;
+            yd_dddot[i] -= v * w * w;
+            o = lin ? o - v * PMPM_SAMPLE_TIME : (pmpm_fabs(o) > PMPM_R(1e-7) ? o * DET_RESUME_DECAY : PMPM_R(0.0));
         }
-        for (i = 0; i < PMPM_NQ; ++i) {
-            const pmpm_real o = ctrl->resume_off[i];
-            if (o != PMPM_R(0.0)) {
-                const pmpm_real r = PMPM_R(1.0) / DET_RESUME_TAU;
-                yd[i] += o;
-                yd_dot[i] -= o * r;
-                yd_ddot[i] += o * r * r;
-                yd_dddot[i] -= o * r * r * r;
-                ctrl->resume_off[i] = pmpm_fabs(o) > PMPM_R(1e-7) ? o * DET_RESUME_DECAY : PMPM_R(0.0);
-            }
-        }
+        ctrl->resume_off[i] = o;
+        ctrl->yd_prev[i] = yd[i];
     }
-    copy(p, ctrl->p_f, 3);
+    if (r_clamped) {
+        status |= PMPM_STATUS_REFERENCE_CLAMPED;
+    }
 
     /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline */
     if (ctrl->mode == PMPM_MODE_PID) {
-        pmpm_real integ_next[PMPM_NQ];
         pmpm_real p_target[3];
-        (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, p, yd, yd_dot, ctrl->integ, ctrl->pid_gains, u_in, u_out,
-                                integ_next, p_target);
+        (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, ctrl->p_f, yd, yd_dot, ctrl->integ, ctrl->pid_gains, u_in, u_out,
+                                integ_next, p_target, x3, q_applied);
         copy(beta_p_next, ctrl->beta_p, PMPM_NBETA_P);
         copy(beta_tau_next, ctrl->beta_tau, PMPM_NBETA_TAU);
-        {
-            pmpm_real k_in[3];
-            pmpm_real k_out[3];
-            (void)pmpm_flow_gain_eval(p, k_in, k_out);
-            for (i = 0; i < 3; ++i) {
-                q_applied[i] = k_in[i] * u_in[i] - k_out[i] * u_out[i];
-            }
-        }
-        if (all_finite(integ_next, PMPM_NQ)) {
-            copy(ctrl->integ, integ_next, PMPM_NQ);
+        if (!isfinite(nonfinite(PMPM_R(0.0), integ_next, PMPM_NQ))) {
+            copy(integ_next, ctrl->integ, PMPM_NQ);
         }
     } else {
         const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
         pmpm_real q_mds2[3];
-        (void)pmpm_arc_step_eval(in->theta, ctrl->xe + 3, ctrl->xe + 6, p, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
+        (void)pmpm_arc_step_eval(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
                                  ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
-                                 ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, ctrl->x3,
+                                 ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
                                  ctrl->tau_dot_dc, tau_ds2, q_mds2);
+        copy(integ_next, ctrl->integ, PMPM_NQ);
     }
 
     /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open */
-    if (!all_finite(u_in, 3) || !all_finite(u_out, 3) || !all_finite(beta_p_next, PMPM_NBETA_P) ||
-        !all_finite(beta_tau_next, PMPM_NBETA_TAU) || !all_finite(q_applied, 3) || !all_finite(ctrl->xe, 9)) {
-        if (!all_finite(ctrl->xe, 9)) {
+    if (!isfinite(nonfinite(nonfinite(nonfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), u_in, 3), u_out, 3),
+                                                         beta_p_next, PMPM_NBETA_P), beta_tau_next, PMPM_NBETA_TAU),
+                                       q_applied, 3), x3, 3)) ||
+        !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
+        if (!isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
             ctrl->initialised = 0u; /* restart the observer from the next measurement */
         }
-        return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC);
+        ctrl->det_n = 0u; /* and the detector, which has not seen this sample */
+        return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC | (ctrl->holding ? PMPM_STATUS_FAULT_HOLD : 0u));
     }
+
+    /* 6. fault detection and the hold (the safe reaction: every valve closed) */
+    fault = detect(ctrl, in->theta, p, x3);
+    status |= fault & ~PMPM_STATUS_FAULT_HOLD;
+    if ((fault & PMPM_STATUS_FAULT_HOLD) != 0u && ctrl->fault_hold) {
+        ctrl->holding = 1u;
+        ctrl->hold_clear = 0u;
+    } else if (ctrl->holding) {
+        ctrl->hold_clear++;
+        if (ctrl->hold_clear >= DET_HOLD_CLEAR) {
+            /* this sample still holds; from the next, the law resumes from where the platform was
+             * held: the reference continues from there (3b) */
+            ctrl->holding = 0u;
+            for (i = 0; i < PMPM_NQ; ++i) {
+                ctrl->resume_off[i] = PMPM_R(0.0);
+                ctrl->yd_prev[i] = in->theta[i];
+            }
+            return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
+        }
+    }
+    if (ctrl->holding) {
+        return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
+    }
+
+    PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
         int unused = 0;
         pmpm_real a = clamp(u_in[i], PMPM_R(0.0), PMPM_R(1.0), &unused);
@@ -450,14 +450,19 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
             status |= PMPM_STATUS_DUTY_SATURATED;
         }
     }
-    copy(ctrl->beta_p, beta_p_next, PMPM_NBETA_P);
-    copy(ctrl->beta_tau, beta_tau_next, PMPM_NBETA_TAU);
+    if (fault == 0u || !ctrl->fault_hold) { /* a fault (air missing, say) is not a parameter to learn nor an
+                                             * error to integrate: no windup (fault_hold 0: report only) */
+        copy(ctrl->beta_p, beta_p_next, PMPM_NBETA_P);
+        copy(ctrl->beta_tau, beta_tau_next, PMPM_NBETA_TAU);
+        copy(ctrl->integ, integ_next, PMPM_NQ);
+    }
     if (ctrl->mode == PMPM_MODE_PID) {
         zero(ctrl->q_prev, 3); /* the PID keeps no flow state; its flow goes to the detector only */
     } else {
         copy(ctrl->q_prev, q_applied, 3);
     }
-    push_flow(ctrl, q_applied);
+    copy(ctrl->det_q + 3, ctrl->det_q, 3);
+    copy(ctrl->det_q, q_applied, 3);
     if (any_at_bound(ctrl->beta_p, beta_p_min, beta_p_max, PMPM_NBETA_P) ||
         any_at_bound(ctrl->beta_tau, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU)) {
         status |= PMPM_STATUS_PARAM_AT_BOUND;

@@ -209,7 +209,7 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     return pmpm_arc_step(arg, res, iw, w, 0);
 }
 
-int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real integ[2], const pmpm_real gains[5], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real integ_next[2], pmpm_real p_target[3])
+int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real integ[2], const pmpm_real gains[5], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real integ_next[2], pmpm_real p_target[3], pmpm_real x3[3], pmpm_real q_applied[3])
 {
     const pmpm_real *arg[pmpm_pid_law_SZ_ARG + 1];
     pmpm_real *res[pmpm_pid_law_SZ_RES + 1];
@@ -226,6 +226,8 @@ int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], co
     res[1] = u_out;
     res[2] = integ_next;
     res[3] = p_target;
+    res[4] = x3;
+    res[5] = q_applied;
     return pmpm_pid_law(arg, res, iw, w, 0);
 }
 

@@ -7,10 +7,11 @@
  *  - a reference step to the workspace edge keeps every command finite and in range;
  *  - NaN, Inf and out-of-range readings are rejected with the right status bit and all valves shut,
  *    and the controller runs nominally again on the next valid sample;
- *  - a positive roll error opens exactly the valves that raise the roll torque: the inlets of the
- *    muscles with d x_m / d theta_roll > 0 at home, the outlets of those with < 0, nothing else;
- *  - pressures that do not respond to the commanded flow raise PRESSURE_FAULT within 10 samples and
- *    the hold (FAULT_HOLD, every valve closed);
+ *  - a positive roll error opens exactly the valves that raise the roll torque alone: the inlets of
+ *    the muscles whose force a pure roll torque raises (T0^-1 e_roll > 0 at home), the outlets of those
+ *    it lowers, nothing else (a muscle without a share, as in a twisted geometry, stays shut);
+ *  - no fault is judged while the detector arms; once armed, pressures that do not respond to the
+ *    commanded flow raise PRESSURE_FAULT within 10 samples and the hold (FAULT_HOLD, every valve closed);
  *  - the estimates stay within their projection bounds.
  */
 #include <stdio.h>
@@ -41,8 +42,9 @@ static const pmpm_real beta_p_lo[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), P
 static const pmpm_real beta_p_hi[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(6.0), PMPM_R(6.0) };
 static const pmpm_real beta_tau_lo[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(-30.0), PMPM_R(-30.0), PMPM_R(-300.0) };
 static const pmpm_real beta_tau_hi[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
-/* d x_m,i / d theta_roll at home (J_p0[i][0]): its sign says which valve raises the roll torque */
-static const pmpm_real roll_arm[3] = { PMPM_R(-0.1), PMPM_R(0.05), PMPM_R(0.05) };
+/* the muscle forces of a pure roll torque at home (T0^-1 e_roll, pmpm_codegen/export/detection.py): the
+ * sign says which valve raises the roll torque and keeps the other channels; 0: a muscle without a share */
+static const pmpm_real roll_alloc[3] = { PMPM_R(-6.666666666666666), PMPM_R(3.3333333333333304), PMPM_R(3.3333333333333353) };
 
 static void check_estimates(const pmpm_ctrl_t *c)
 {
@@ -76,6 +78,7 @@ int main(void)
     pmpm_ctrl_t ctrl;
     pmpm_ctrl_input_t in;
     pmpm_real duty[PMPM_NDUTY];
+    pmpm_real dmax;
     uint32_t st;
     int k, i;
     const pmpm_real nan_value = (pmpm_real)NAN;
@@ -94,11 +97,18 @@ int main(void)
         st = pmpm_ctrl_step(&ctrl, &in, duty);
         CHECK((st & (PMPM_STATUS_REJECTED | PMPM_STATUS_NUMERIC | PMPM_STATUS_FAULT_HOLD)) == 0u, "reference step accepted");
         check_command(duty);
+        dmax = PMPM_R(0.0);
+        for (i = 0; i < PMPM_NDUTY; ++i) {
+            dmax = duty[i] > dmax ? duty[i] : dmax;
+        }
         for (i = 0; i < 3; ++i) {
-            if (roll_arm[i] > 0) {
+            if (roll_alloc[i] > 0) {
                 CHECK(duty[i] > 0 && duty[3 + i] == 0, "positive roll error: charge a muscle that raises roll");
-            } else if (roll_arm[i] < 0) {
+            } else if (roll_alloc[i] < 0) {
                 CHECK(duty[i] == 0 && duty[3 + i] > 0, "positive roll error: vent a muscle that lowers roll");
+            } else { /* float round-off of the allocation: measured 2e-5 of the largest duty (twisted_rpy) */
+                CHECK(duty[i] <= PMPM_R(1e-3) * dmax && duty[3 + i] <= PMPM_R(1e-3) * dmax,
+                      "positive roll error: leave a muscle without a roll share");
             }
         }
         check_estimates(&ctrl);
@@ -109,8 +119,12 @@ int main(void)
         CHECK((st & (PMPM_STATUS_REJECTED | PMPM_STATUS_NUMERIC)) == 0u, "reference step accepted");
         check_command(duty);
         check_estimates(&ctrl);
-        if (k == 10) {
-            CHECK((st & PMPM_STATUS_FAULT_HOLD) != 0u, "unresponsive pressures: the hold within 10 samples");
+        if (k + 3 < 40) { /* 3 samples ran before this loop */
+            CHECK((st & (PMPM_STATUS_FAULT_HOLD | PMPM_STATUS_PRESSURE_FAULT | PMPM_STATUS_POSTURE_FAULT)) == 0u,
+                  "no fault judged while the detector arms");
+        }
+        if (k == 40 + 10) {
+            CHECK((st & PMPM_STATUS_FAULT_HOLD) != 0u, "unresponsive pressures: the hold within 10 samples once armed");
             CHECK((ctrl.status & PMPM_STATUS_FAULT_HOLD) != 0u, "the hold is kept in the state");
         }
         if ((st & PMPM_STATUS_FAULT_HOLD) != 0u) {

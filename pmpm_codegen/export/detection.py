@@ -38,6 +38,7 @@ THRESHOLDS = {
     "tau_count": 3,  # samples
     "tau_base_s": 0.5,  # s
     "hold_clear": 40,  # samples (0.2 s)
+    "arm_s": 0.2,  # s, after a (re)start: residuals computed, not judged (observer and flow-history transient)
     "resume_tau_s": 0.5,  # s, the return from the held posture to the reference after a hold
 }
 
@@ -63,12 +64,23 @@ def context(si: dict) -> dict:
     t = THRESHOLDS
     mu = si["muscle"]
     a0 = si["derived"]["braid_angle"]
+    vk = math.pi * mu["inner_radius"] ** 2 * L0 / math.sin(a0) ** 2
+    # the ctest's roll check: the muscle forces of a pure roll torque at home, T0^-1 e_roll (T0 the actuation
+    # map: J_p0^T, its pretension row the mean force for roll_pitch_pretension); entries at round-off of
+    # the largest (a muscle without a roll arm, as in configs/twisted_rpy.toml) are exactly 0
+    T0 = Jp.T.copy()
+    if si["control"]["channels"] != "roll_pitch_yaw":
+        T0[2, :] = 1.0 / 3.0
+    alloc = np.linalg.solve(T0, np.eye(3)[:, 0])
+    alloc[np.abs(alloc) < 1e-9 * np.max(np.abs(alloc))] = 0.0
     return {
-        "det_xm0": (m["eps"][0] * L0).tolist(),
-        "det_jp0": Jp.reshape(-1).tolist(),  # row-major: J_p0[i][j] = d x_m,i / d theta_j
+        "roll_alloc": alloc.tolist(),
+        "det_one0": (1.0 - m["eps"][0]).tolist(),  # 1 - eps at home
+        "det_jpl": (Jp / L0).reshape(-1).tolist(),  # row-major: J_p0[i][j] / L0 = d eps_i / d theta_j
+        "det_jp0": Jp.reshape(-1).tolist(),  # row-major: J_p0[i][j] = d x_m,i / d theta_j (the ctest)
         "det_ic0": Ip[:nq, :nq].reshape(-1).tolist(),  # row-major
         "det_cs0": list(si["derived"]["beta_p_nominal"][:3]),
-        "det_lambda": [si["nominal"]["lambda_a"], si["nominal"]["lambda_b"]],
+
         "det_p_leak": t["p_leak"],
         "det_p_abs": t["p_abs"],
         "det_p_rel": t["p_rel"],
@@ -76,15 +88,18 @@ def context(si: dict) -> dict:
         "det_tau_count": int(t["tau_count"]),
         "det_tau_beta": Ts / t["tau_base_s"],
         "det_hold_clear": int(t["hold_clear"]),
+        "det_arm": int(round(t["arm_s"] / Ts)),
+        # a reference step beyond this in one sample is smoothed: twice the largest step of a reference
+        # moving at limits.reference_rate_max (the commanded reference and the return each moving at it)
+        "det_jump": 2.0 * si["limits"]["reference_rate_max"] * Ts,
         "det_resume_tau": t["resume_tau_s"],
         "det_resume_decay": math.exp(-Ts / t["resume_tau_s"]),
         # Eq. 2 and the volume, the model's (docs/model.md): F = p (a (1 - k eps)^2 - b) + c0 + c1 eps + c2 eps^2,
         # V = vk (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead with vk = pi r0^2 L0 / sin^2 a0
-        "det_L0": L0,
-        "det_force": [mu["force_a"], mu["force_b"], mu["force_k"], *mu["rubber_force"]],
-        "det_vk": math.pi * mu["inner_radius"] ** 2 * L0 / math.sin(a0) ** 2,
+        "det_vk": vk,
+        "det_flow": Ts * si["nominal"]["lambda_b"] * si["air"]["gas_constant"] * si["air"]["temperature"],
+        "det_work": Ts * si["nominal"]["lambda_a"] * vk,
         "det_cos2": math.cos(a0) ** 2,
         "det_vdead": mu["dead_volume"],
-        "det_rt": si["air"]["gas_constant"] * si["air"]["temperature"],
         "det_patm": si["air"]["atmospheric_pressure"],
     }

@@ -362,6 +362,8 @@ def table(si: dict) -> list[Exported]:
                 P("u_out", 3, 1, "outlet duties [0, 1]"),
                 P("integ_next", nq, 1, "rad s"),
                 P("p_target", 3, 1, "Pa gauge"),
+                P("x3", 3, 1, "channel units, T F(theta, p) (for the fault detection)"),
+                P("q_applied", 3, 1, "kg/s, K u_in - K u_out of the active valve (for the fault detection)"),
             ),
             _pid_law,
             group="controller",

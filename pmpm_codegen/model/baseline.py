@@ -21,7 +21,11 @@ GAIN_NAMES = ("kp", "ki", "kd", "integral_limit", "pressure_gain")
 
 
 def pid_law(g: Graph, th, x2, p, yd, yd_dot, integ, gains, si: dict):
-    """Returns (u_in[3], u_out[3], integ_next[nq], p_target[3]); gains as in GAIN_NAMES."""
+    """Returns (u_in[3], u_out[3], integ_next[nq], p_target[3], x3[3], q_applied[3]); gains as in GAIN_NAMES.
+
+    x3 = T F(theta, p) and q_applied = K u_in - K u_out (Eq. 25, the active valve's gain) are not
+    part of the law: the controller's fault detection reads them (the same quantities the ARC step
+    outputs), so that the PID needs no separate flow-gain function."""
     pid = dict(zip(GAIN_NAMES, gains))
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
@@ -36,7 +40,8 @@ def pid_law(g: Graph, th, x2, p, yd, yd_dot, integ, gains, si: dict):
     else:
         pl = si["platform"]
         target = sp.Matrix(tau) + sp.Matrix([0, 0, pl["yaw_stiffness"] * th[2] + pl["yaw_preload"]])
-    Tinv = g.inverse("Tinv", actuator.actuation_map(g, kin, si))
+    Tmap = actuator.actuation_map(g, kin, si)
+    Tinv = g.inverse("Tinv", Tmap)
     F_star = g.define_matrix("Fs", Tinv * target)
     mus = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)  # F at p = 0 is F_r
     p_s = si["air"]["supply_pressure"]
@@ -44,4 +49,8 @@ def pid_law(g: Graph, th, x2, p, yd, yd_dot, integ, gains, si: dict):
     k = pid["pressure_gain"]
     u_in = sp.Matrix([g.define(f"uin{i}", sp.Min(sp.Max(k * (p_t[i] - p[i]), 0), 1)) for i in range(3)])
     u_out = sp.Matrix([g.define(f"uout{i}", sp.Min(sp.Max(-k * (p_t[i] - p[i]), 0), 1)) for i in range(3)])
-    return u_in, u_out, integ_next, p_t
+    x3 = sp.Matrix([g.define(f"x3_{j}", sum(Tmap[j, i] * (mus.F[i] + mus.A_m[i] * p[i]) for i in range(3)))
+                    for j in range(3)])
+    k_act = actuator.active_valve_gains(g, p, [p_t[i] - p[i] > 0 for i in range(3)], si)
+    q_app = sp.Matrix([g.define(f"qapp{i}", k_act[i] * (u_in[i] - u_out[i])) for i in range(3)])
+    return u_in, u_out, integ_next, p_t, x3, q_app
