@@ -2,11 +2,15 @@
 the fair design campaign and the robustness matrix.
 
     python -m pmpm_codegen.sim.report [--gen generated] [--build-dir build] [--n 50] [--out docs]
+    python -m pmpm_codegen.sim.report --render-only [--out docs]   # results.md from the JSON, no runs
 
 Each law runs with its design from the campaign (docs/campaign/tune_<law>.json, written by
 `pmpm-codegen tune --json`) when there is one, else with the generated default; the robustness matrix
-is read from docs/campaign/robustness.json (`pmpm-codegen robustness --json`). docs/results.json
-records the sha256 of configs/default.toml and configs/plant.toml it was made from (a test compares).
+is read from docs/campaign/robustness.json (`pmpm-codegen robustness --json`), the fault campaign from
+docs/faults.json (`pmpm-codegen faults --json`). docs/results.json records the sha256 of
+configs/default.toml and configs/plant.toml it was made from (a test compares). ``--render-only``
+(`rerender`) writes results.md again from docs/results.json and the other JSON without running anything:
+after a new fault campaign, say.
 """
 
 from __future__ import annotations
@@ -91,7 +95,7 @@ def build_report(gen, build_dir, out: Path, n_mc: int, progress=print) -> dict:
             plot_run(log, res["metrics"], f"{s} / {c.upper()}: {res['description']}", img / f"{s}_{c}.png")
             progress(f"{s:12s} {c}: {json.dumps({ax: res['metrics'][ax] for ax in ('roll', 'pitch')})}")
     mc = montecarlo(gen, build_dir, n_mc, ("step", "sine"), CONTROLLERS, seed=1, progress=lambda m: None, candidates=cands)
-    text = render(sim.si, plant, runs, mc, tunes, rob, sens)
+    text = render(sim.si, plant, runs, mc, tunes, rob, sens, load_faults(out))
     (out / "results.md").write_text(text)
     src = sources()
     src["generated_config_sha256"] = json.loads((gen / "manifest.json").read_text())["config_sha256"]
@@ -102,7 +106,58 @@ def build_report(gen, build_dir, out: Path, n_mc: int, progress=print) -> dict:
     return {"runs": runs, "montecarlo": mc}
 
 
-def render(si, plant, runs, mc, tunes=None, rob=None, sens=None) -> str:
+def load_faults(out: Path) -> dict | None:
+    """The fault campaign (docs/faults.json, `pmpm-codegen faults --json`), where present."""
+    p = Path(out) / "faults.json"
+    return json.loads(p.read_text()) if p.exists() else None
+
+
+def rerender(gen, out: Path) -> Path:
+    """results.md again from docs/results.json (the runs and the Monte Carlo as they were measured), the
+    campaign's JSON and docs/faults.json: nothing is simulated, so the sources recorded in results.json
+    (and the freshness test's comparison) stay as they are."""
+    gen, out = Path(gen), Path(out)
+    res = json.loads((out / "results.json").read_text())
+    si = json.loads((gen / "manifest.json").read_text())["config"]
+    plant = load_plant_config(si=si)
+    _, tunes, rob, sens = load_campaign(out, si)
+    runs = {tuple(k.split("/")): v for k, v in res["runs"].items()}
+    (out / "results.md").write_text(render(si, plant, runs, res["montecarlo"], tunes, rob, sens, load_faults(out)))
+    return out / "results.md"
+
+
+def faults_section(f: dict | None) -> list[str]:
+    """The fault campaign's table (docs/faults.json)."""
+    if not f:
+        return []
+    mc = f.get("monte_carlo") or {}
+    runs = f["runs"]
+    L = [f"## Faults: every fault x onset x law ({len(runs)} runs)\n"]
+    L.append(f"From docs/faults.json (`pmpm-codegen faults --json`): {f['what']}; each fault lasts "
+             f"{f['duration_s']:g} s from its onset; the generated C controller (fault detection and hold) on the "
+             "generated C plant. Safe: the true posture inside the workspace + 0.5 deg, its peak rate within "
+             "limits.reference_rate_max, the pressures within [0, supply]; excursion: the largest |true posture - "
+             "fault-free reference| after the onset; recovered: back within 0.1 deg of the fault-free run's error "
+             "over the last second, no fault bit. Why each unsafe run is unsafe: docs/design-notes.md, 'Fault "
+             "detection and the safe reaction'.\n")
+    L.append(f"**{f['unsafe']} of {len(runs)} runs unsafe**, {f['undetected']} undetected, {f['not_recovered']} not "
+             f"recovered; false alarms {f['false_alarms']}"
+             + (f" (Monte Carlo: {mc['false_alarms']} of {mc['runs']} fault-free runs of step and sine over "
+                f"{mc['draws']} draws)" if mc else "")
+             + (f"; sensor faults detected within {f['sensor_detect_s_max']:.3f} s" if f.get("sensor_detect_s_max") is not None else "")
+             + ".\n")
+    L.append("| fault | law | onset s | detected after s | hold s | max excursion deg | peak rate rad/s | safe | recovered |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for r in runs:
+        det = f"{r['detect_s']:.3f}" if r["detected"] else "not detected"
+        rec = {None: "-", True: "yes", False: "no"}[r["recovered"]]
+        L.append(f"| {r['fault']} | {r['law']} | {r['onset_s']:g} | {det} | {r['hold_s']:.2f} | "
+                 f"{r['max_excursion_deg']:.2f} | {r['max_rate_rad_s']:.2f} | {'yes' if r['safe'] else '**no**'} | {rec} |")
+    L.append("")
+    return L
+
+
+def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None) -> str:
     L = []
     L.append("# Results: ARC, DRC and PID on the simulated rig, beside the paper\n")
     L.append("Generated by `python -m pmpm_codegen.sim.report` (do not edit by hand). Every run has the generated C")
@@ -156,6 +211,7 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None) -> str:
     L.append("")
     L += campaign_section(tunes or {}, rob)
     L += sensitivity_section(sens)
+    L += faults_section(faults)
     L += analysis(si, runs, mc, tunes or {}, rob, sens)
     return "\n".join(L) + "\n"
 
@@ -328,8 +384,13 @@ def main() -> None:
     ap.add_argument("--build-dir", default="build")
     ap.add_argument("--n", type=int, default=50)
     ap.add_argument("--out", default="docs")
+    ap.add_argument("--render-only", action="store_true",
+                    help="write results.md from results.json, the campaign's JSON and faults.json; run nothing")
     a = ap.parse_args()
-    build_report(a.gen, a.build_dir, Path(a.out), a.n)
+    if a.render_only:
+        print(f"wrote {rerender(a.gen, Path(a.out))}")
+    else:
+        build_report(a.gen, a.build_dir, Path(a.out), a.n)
 
 
 if __name__ == "__main__":
