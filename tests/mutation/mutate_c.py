@@ -7,8 +7,10 @@ in the scratch copy ``--work`` (outside Jinja tags and comments): a comparison f
 == !=), an arithmetic operator swapped (+ -, * /), && ||, or a numeric literal changed (0 -> 1,
 x -> x + 1). The copy regenerates into a temporary folder and the kill suite runs on it
 (PMPM_GENERATED): the build with ctest (tests/conftest.py build_dir), `pmpm-codegen check` against
-the numpy reference (tests/test_equivalence.py) and the closed loop against the reference
-controller (tests/test_controller_loop.py). A mutant that fails to render, compile or pass is killed.
+the numpy reference (tests/test_equivalence.py), the closed loop against the reference controller
+(tests/test_controller_loop.py), the fault detection and its campaign (tests/test_faults.py) and the
+C reference generator against Python (the trajectory tests of test_firmware.py and test_ident.py).
+A mutant that fails to render, compile or pass is killed.
 """
 
 from __future__ import annotations
@@ -25,7 +27,12 @@ import time
 from pathlib import Path
 
 TEMPLATES = ["templates/pmpm_controller.c.j2", "templates/pmpm_trajectory.c.j2"]
-SUITE = ["tests/test_equivalence.py", "tests/test_controller_loop.py"]
+SUITE = ["tests/test_equivalence.py", "tests/test_controller_loop.py", "tests/test_faults.py",
+         "tests/test_firmware.py::test_c_trajectory_matches_python",
+         "tests/test_ident.py::test_multisine_program_in_c_matches_python",
+         "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
+         "tests/test_mutation_kills_c.py",
+         "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence"]
 SWAP = {"<=": "<", "<": "<=", ">=": ">", ">": ">=", "==": "!=", "!=": "==", "&&": "||", "||": "&&",
         "+": "-", "-": "+", "*": "/", "/": "*"}
 TOKEN = re.compile(r"(?P<op><=|>=|==|!=|&&|\|\||(?<![<>=!&|+\-*/])[<>](?![<>=])|(?<=\s)[+\-*/](?=\s))"
