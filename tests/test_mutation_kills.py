@@ -445,3 +445,22 @@ def test_metrics_second_round(si):
     assert metrics.indexes(_log(si, np.zeros(N), duty=duty), si)["effort"]["L2_u"] == pytest.approx(0.4, rel=1e-12)
     one = _log(si, np.zeros(1), t=np.array([0.0]), duty=np.full((1, 6), 0.2) * [1, 0, 0, 0, 0, 0])
     assert metrics.indexes(one, si)["effort"] == {"L2_u": pytest.approx(0.2, rel=1e-12), "c_u": 0.0}
+
+
+def test_the_layer_warning_counts_the_robust_gain():
+    """design.py feeds K2 + k_s2 (the task loop's whole gain, robust term included) to the layer check: with
+    K2 = 2 w_2 = 4 rad/s alone well below min(K3)/1.5 = 8.7 rad/s, a tiny eps2 (a huge robust gain) must
+    still raise the warning that the backstepping layers are not separated; a large eps2 must not."""
+    from pmpm_codegen.config import load_config_text, replace_values
+    from pmpm_codegen.pipeline import default_config_path, resolve
+
+    base = default_config_path().read_text()
+
+    def warnings(eps2):
+        text = replace_values(base, [("gains", "task_bandwidth", 2.0), ("robust", "eps2", [eps2, eps2])],
+                              lambda s, k, old: "test")
+        return resolve(cfg=load_config_text(text, "test.toml")).si["design"]["warnings"]
+
+    layer = "task-space gain K2 + robust is not well below the muscle-space gain"
+    assert any(layer in w for w in warnings(1e2))
+    assert not any(layer in w for w in warnings(1e12))

@@ -110,3 +110,35 @@ def test_reference_step_returns_like_the_numpy_controller(lib, si, ref):
     assert worst < 1e-9, worst
     assert offsets[41] > 0.01 and offsets[-1] == 0.0, (offsets[41], offsets[-1])  # the step was smoothed, and ended
     assert np.all(np.abs(np.degrees(x[0:nq] - goal)) < 0.1), np.degrees(x[0:nq] - goal)
+
+
+def test_pid_mode_wires_the_law_as_exported(lib, si, ref):
+    """PID mode of pmpm_ctrl_step in closed loop on the controller's own model: every sample's duties are
+    the exported pmpm_pid_law (checked on its own by the identities) evaluated on the measured posture,
+    the observer's velocity estimate xe[3:6], the filtered pressures, the reference and the integral the
+    step started from: the step passes the law the right arrays (1e-12)."""
+    from pmpm_codegen.reference import plant_rk4
+    from pmpm_codegen.sim.trajectory import smooth_step
+
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    c = lib.controller()
+    lib.lib.pmpm_ctrl_set_mode(c.state, 2)
+    gains = np.array([si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")], float)
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    x = np.concatenate([np.zeros(6), p0])
+    u = np.zeros(6)
+    worst, moved = 0.0, 0.0
+    for k in range(int(2.0 / Ts)):
+        r = smooth_step(k * Ts, np.zeros(nq), np.radians([4.0, -3.0, 0.0][:nq]), 1.0, 0.3)
+        theta, p = x[0:3].copy(), x[6:9].copy()
+        integ = c.field("integ").copy()
+        duty, st = c.step(theta, p, *r)
+        assert st & 0xE07 == 0, (k, hex(st))
+        law = lib.call("pmpm_pid_law", theta, c.field("xe")[3:6], c.field("p_f"), r[0], r[1], integ, gains)
+        worst = max(worst, float(np.max(np.abs(duty - np.concatenate([law["u_in"], law["u_out"]])))))
+        moved = max(moved, float(np.max(np.abs(c.field("xe")[3:6]))))
+        for _ in range(10):
+            x = plant_rk4(ref, x, u, Ts / 10)
+        u = duty
+    assert moved > 0.01 and worst < 1e-12, (moved, worst)
