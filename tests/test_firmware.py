@@ -32,8 +32,9 @@ from pmpm_codegen.cli import main
 from pmpm_codegen.export.render import reference_program
 from pmpm_codegen.sim.trajectory import sinusoid, smooth_step, smoothstep7
 
+from .conftest import GENERATED  # PMPM_GENERATED honoured
+
 ROOT = Path(__file__).resolve().parent.parent
-GENERATED = ROOT / "generated"
 
 REQUIRED = os.environ.get("PMPM_REQUIRE_FIRMWARE") == "1"
 

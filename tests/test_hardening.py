@@ -21,8 +21,10 @@ from pathlib import Path
 
 import pytest
 
+from .conftest import GENERATED
+
 ROOT = Path(__file__).resolve().parent.parent
-GEN = ROOT / "generated"
+GEN = GENERATED  # PMPM_GENERATED honoured (tests/conftest.py)
 CDIR = ROOT / "pmpm_codegen" / "csrc"
 #: the controller as the firmware links it (every generated source but the simulator's plant)
 SOURCES = sorted(p for p in (GEN / "src").glob("*.c") if p.name not in ("pmpm_plant.c", "pmpm_sim.c"))
