@@ -30,7 +30,6 @@ import numpy as np
 
 from ..errors import InputError, UserError
 from ..sim.scenarios import NAMES as SCENARIOS
-from . import protocol as P
 from .transport import LinkError, SerialTransport, Session, TcpTransport
 
 BOARDS = ("netduinoplus2",)

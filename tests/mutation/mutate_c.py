@@ -40,8 +40,8 @@ TOKEN = re.compile(r"(?P<op><=|>=|==|!=|&&|\|\||(?<![<>=!&|+\-*/])[<>](?![<>=])|
 
 
 def _code_spans(line: str):
-    """Spans of a line outside Jinja tags ({{ }}, {% %}, {# #}) and C comments."""
-    out, i = [], 0
+    """The line with Jinja tags ({{ }}, {% %}, {# #}) and C comments blanked (same length), "" for an
+    #include or a comment line: only what is left can be mutated."""
     masked = re.sub(r"\{\{.*?\}\}|\{%.*?%\}|\{#.*?#\}|/\*.*?\*/|//.*$", lambda m: " " * len(m.group(0)), line)
     if masked.lstrip().startswith(("#include", "*", "/*")):
         return ""
