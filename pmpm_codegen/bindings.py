@@ -30,9 +30,9 @@ class BindingError(RuntimeError):
 def cdef_from_headers(gen_dir: Path, real: str) -> str:
     """The cffi declarations: the generated headers with the preprocessor lines removed."""
     out = [f"typedef {real} pmpm_real;"]
-    for name in ("pmpm_model.h", "pmpm_controller.h", "pmpm_plant.h", "pmpm_trajectory.h", "pmpm_sim.h"):
-        if not (gen_dir / "include" / name).exists() and name == "pmpm_sim.h":
-            continue  # generated before the C closed loop existed
+    for name in ("pmpm_model.h", "pmpm_controller.h", "pmpm_plant.h", "pmpm_trajectory.h", "pmpm_sim.h", "pmpm_params.h"):
+        if not (gen_dir / "include" / name).exists() and name in ("pmpm_sim.h", "pmpm_params.h"):
+            continue  # generated before the C closed loop (the parameter block) existed
         text = (gen_dir / "include" / name).read_text()
         text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
         skip_brace = False

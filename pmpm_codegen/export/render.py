@@ -32,6 +32,8 @@ OUTPUTS = {
     "pmpm_math.c.j2": "src/pmpm_math.c",
     "pmpm_trajectory.h.j2": "include/pmpm_trajectory.h",
     "pmpm_trajectory.c.j2": "src/pmpm_trajectory.c",
+    "pmpm_params.h.j2": "include/pmpm_params.h",
+    "pmpm_params.c.j2": "src/pmpm_params.c",
     "pmpm_hal.h.j2": "include/pmpm_hal.h",
     "firmware/main.c.j2": "firmware/main.c",
     "firmware/hal_qemu_replay.c.j2": "firmware/hal_qemu_replay.c",
@@ -78,6 +80,11 @@ def environment() -> jinja2.Environment:
 
 #: sines a multisine reference program holds (PMPM_TRAJ_MAX_SINES)
 MULTISINE_MAX = 12
+
+
+def params_size(nq: int, n_design: int) -> int:
+    """Bytes of the runtime parameter block (pmpm_params.h; pmpm_codegen/link/params.py packs it)."""
+    return 4 + 4 + 4 * n_design + 4 * 5 + 4 + 4 * (4 * nq + 4) + 4 + 4 * MULTISINE_MAX * (1 + 2 * nq) + 2
 
 
 def reference_program(si: dict) -> dict:
@@ -139,6 +146,7 @@ def context(manifest: dict, precision: str) -> dict:
         "beta_tau_max": d["beta_tau_max"],
         "program": reference_program(si),
         "multisine_max": MULTISINE_MAX,
+        "params_size": params_size(nq, arc.design_size(nq)),
         **detection.context(si),
     }
 
