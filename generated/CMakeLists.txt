@@ -19,7 +19,7 @@ if(CMAKE_CROSSCOMPILING)
 endif()
 
 set(PMPM_GENERATED_SOURCES src/pmpm_model_casadi.c)
-set(PMPM_HANDWRITTEN_SOURCES src/pmpm_model.c src/pmpm_controller.c src/pmpm_trajectory.c src/pmpm_math.c)
+set(PMPM_HANDWRITTEN_SOURCES src/pmpm_model.c src/pmpm_controller.c src/pmpm_trajectory.c src/pmpm_math.c src/pmpm_params.c)
 # the simulator's plant integrator and closed loop: host libraries only, never in the firmware
 set(PMPM_HOST_SOURCES src/pmpm_plant.c src/pmpm_sim.c)
 pmpm_handwritten_warnings(${PMPM_HOST_SOURCES})

@@ -38,6 +38,8 @@ extern "C" {
 #define PMPM_STATUS_PRESSURE_FAULT 0x200u    /* pressure change against Eq. 4: pressure sensor, valve, supply, leak */
 #define PMPM_STATUS_POSTURE_FAULT 0x400u     /* muscle torque against the observed motion: posture sensor */
 #define PMPM_STATUS_FAULT_HOLD 0x800u        /* the fault hold is active: every valve closed (safe command) */
+/* returned by pmpm_params_apply (pmpm_params.h), never by pmpm_ctrl_step */
+#define PMPM_STATUS_PARAMS_REJECTED 0x1000u  /* a runtime parameter block failed a check: nothing changed */
 /* control laws: the ARC, the same law with adaptation off (DRC), and the PID baseline */
 #define PMPM_MODE_ARC 0u
 #define PMPM_MODE_DRC 1u
