@@ -1,0 +1,256 @@
+"""The runtime parameter block (templates/pmpm_params.{h,c}.j2, pmpm_codegen/link/params.py).
+
+(a) pack / unpack round trip, the CRC against crcmod, the C accepts the host's block;
+(b) every kind of bad block is rejected with PMPM_STATUS_PARAMS_REJECTED and changes nothing;
+(c) a closed loop whose design changes at t = 1 s by a block matches, from then on, a controller
+    generated from a config with that design (the K_c of the tuned design x 0.8) to float tolerance;
+(d) a seeded random fuzz of pmpm_params_apply (10^5 blocks) under ASan + UBSan.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import struct
+import subprocess
+from pathlib import Path
+
+import crcmod.predefined
+import numpy as np
+import pytest
+
+from pmpm_codegen.link import params
+from pmpm_codegen.model import arc
+
+from .conftest import GENERATED
+
+ROOT = Path(__file__).resolve().parent.parent
+REJECTED = 0x1000
+
+
+def f32(xs):
+    return [struct.unpack("<f", struct.pack("<f", float(x)))[0] for x in xs]
+
+
+def program_step(nq, start, goal, t0):
+    return {"kind": "smooth_step", "start": list(start), "goal": list(goal), "rise_time": 1.0, "t0": t0,
+            "amplitude": [0.0] * nq, "period": 1.0, "phase": [0.0] * nq, "fade": 1.0}
+
+
+class Board:
+    """A controller and a reference program of the double library, and pmpm_params_apply on them."""
+
+    def __init__(self, lib):
+        self.lib, self.ffi = lib.lib, lib.ffi
+        self.ctrl = lib.controller()
+        self.prog = self.ffi.new("pmpm_traj_t *")
+
+    def apply(self, block: bytes) -> int:
+        return int(self.lib.pmpm_params_apply(self.ctrl.state, self.prog, self.ffi.from_buffer("uint8_t[]", block), len(block)))
+
+    def snapshot(self):
+        return bytes(self.ffi.buffer(self.ctrl.state)), bytes(self.ffi.buffer(self.prog))
+
+    def values(self):
+        s, p = self.ctrl.state, self.prog
+        return (list(s.design), list(s.pid_gains), int(s.mode), int(p.kind), list(p.start), list(p.goal), p.rise_time,
+                p.period, p.fade, int(p.n_sines))
+
+
+def test_pack_unpack_round_trip_and_crc(lib, si):
+    nq = si["derived"]["n_q"]
+    design = arc.design_vector(si["design"], nq)
+    prog = {"kind": "multisine", "start": [0.01, -0.02], "period": 20.0, "fade": 2.0, "n_sines": 3,
+            "harmonic": [1, 3, 7], "sine_amplitude": [[0.01, 0.02], [0.005, 0.0], [0.0, 0.01]],
+            "sine_phase": [[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]]}
+    block = params.pack(design, si["pid"], prog, "drc", nq)
+    assert len(block) == params.size(nq, len(design)) == lib.lib.PMPM_PARAMS_SIZE
+    assert struct.unpack("<H", block[-2:])[0] == crcmod.predefined.mkCrcFun("crc-ccitt-false")(block[:-2])
+    assert crcmod.predefined.mkCrcFun("crc-ccitt-false")(b"123456789") == 0x29B1
+    u = params.unpack(block, len(design))
+    assert u["version"] == lib.lib.PMPM_PARAMS_VERSION and u["n_q"] == nq and u["length"] == len(block) and u["mode"] == 1
+    assert u["design"] == f32(design) and u["pid_gains"] == f32(si["pid"][k] for k in params.PID_KEYS)
+    assert u["program"]["kind"] == 3 and u["program"]["n_sines"] == 3 and u["program"]["start"] == f32([0.01, -0.02])
+    assert u["program"]["sine_amplitude"][1] == f32([0.005, 0.0]) and u["program"]["harmonic"][:4] == [1.0, 3.0, 7.0, 0.0]
+    assert params.pack(u["design"], u["pid_gains"], u["program"], u["mode"], nq) == block
+    with pytest.raises(ValueError, match="CRC"):
+        params.unpack(block[:-1] + bytes([block[-1] ^ 1]), len(design))
+    # the C takes it, every value as float32 sent
+    b = Board(lib)
+    assert b.apply(block) == 0
+    d, g, mode, kind, start, *_ , n_sines = b.values()
+    assert d == f32(design) and g == u["pid_gains"] and mode == 1 and kind == 3 and n_sines == 3 and start == f32([0.01, -0.02])
+    assert list(b.prog.sine_phase[2]) == f32([0.5, 0.6])
+    assert b.apply(params.from_config(si)) == 0 and b.values()[2] == 0
+
+
+def corrupt(block: bytes, at: int, data: bytes, reseal: bool = True) -> bytes:
+    b = bytearray(block)
+    b[at:at + len(data)] = data
+    if reseal:
+        b[-2:] = struct.pack("<H", params.crc16(bytes(b[:-2])))
+    return bytes(b)
+
+
+def test_bad_blocks_rejected_and_nothing_changes(lib, si):
+    nq = si["derived"]["n_q"]
+    design = arc.design_vector(si["design"], nq)
+    nd = len(design)
+    ws = si["derived"]["workspace"]
+    good_prog = program_step(nq, [0.0] * nq, [0.5 * ws[0][1], 0.5 * ws[1][0]], 0.2)
+    good = params.pack([x * 0.9 for x in design], si["pid"], good_prog, "arc", nq)
+    off_design, off_pid = 8, 8 + 4 * nd
+    off_start = off_pid + 20 + 4
+    kc = 4 * lib.lib.PMPM_DESIGN_KC
+    nan = struct.pack("<f", math.nan)
+    bad = {
+        "wrong version": corrupt(good, 0, b"\x02"),
+        "wrong n_q": corrupt(good, 1, bytes([nq + 1])),
+        "wrong length field": corrupt(good, 2, struct.pack("<H", len(good) - 4)),
+        "short": good[:-10],
+        "long": good + b"\x00\x00",
+        "empty": b"",
+        "bad CRC": corrupt(good, 20, b"\x55", reseal=False),
+        "CRC flipped": good[:-1] + bytes([good[-1] ^ 0x80]),
+        "NaN design": corrupt(good, off_design + 4 * 5, nan),
+        "Inf PID gain": corrupt(good, off_pid + 4, struct.pack("<f", math.inf)),
+        "negative PID gain": corrupt(good, off_pid, struct.pack("<f", -1.0)),
+        "zero K_c": corrupt(good, off_design + kc, struct.pack("<f", 0.0)),
+        "negative gamma": corrupt(good, off_design + 4 * lib.lib.PMPM_DESIGN_GAMMA_P, struct.pack("<f", -1e-3)),
+        "pressure filter above 1": corrupt(good, off_design + 4 * lib.lib.PMPM_DESIGN_PRESSURE_FILTER, struct.pack("<f", 1.5)),
+        "mode 3": corrupt(good, 4, struct.pack("<I", 3)),
+        "kind 4": corrupt(good, off_pid + 20, struct.pack("<I", 4)),
+        "NaN start": corrupt(good, off_start, nan),
+        "goal outside the workspace": params.pack(design, si["pid"], program_step(nq, [0.0] * nq, [1.1 * ws[0][1], 0.0], 0.2), 0, nq),
+        "start outside the workspace": params.pack(design, si["pid"], {**good_prog, "kind": "hold", "start": [0.0, 1.01 * ws[1][0]]}, 0, nq),
+        "sinusoid leaving the workspace": params.pack(design, si["pid"], {**good_prog, "kind": "sinusoid", "start": [0.5 * ws[0][1], 0.0],
+                                                                          "amplitude": [0.6 * ws[0][1], 0.0]}, 0, nq),
+        "multisine leaving the workspace": params.pack(design, si["pid"], {"kind": "multisine", "period": 10.0, "fade": 1.0, "n_sines": 2,
+                                                                           "harmonic": [1, 2], "sine_amplitude": [[0.6 * ws[0][1], 0], [0.6 * ws[0][1], 0]],
+                                                                           "sine_phase": [[0, 0], [0, 0]]}, 0, nq),
+        "zero rise time": params.pack(design, si["pid"], {**good_prog, "rise_time": 0.0}, 0, nq),
+        "negative period": params.pack(design, si["pid"], {**good_prog, "period": -1.0}, 0, nq),
+        "zero fade": params.pack(design, si["pid"], {**good_prog, "fade": 0.0}, 0, nq),
+        "too many sines": params.pack(design, si["pid"], {**good_prog, "n_sines": params.MAX_SINES + 1}, 0, nq),
+    }
+    b = Board(lib)
+    assert b.apply(good) == 0
+    theta0 = np.zeros(3)
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"])
+    for _ in range(20):  # some state to keep: estimates, observer, filter
+        b.ctrl.step(theta0 + 0.01, p0 * 1.1, [0.01] * nq, [0.0] * nq, [0.0] * nq, [0.0] * nq)
+    before, values = b.snapshot(), b.values()
+    for name, block in bad.items():
+        assert b.apply(block) == REJECTED, name
+        assert b.snapshot() == before, name
+        assert b.values() == values, name
+    # the controller still runs on the previous block, and a good one is still taken
+    duty, status = b.ctrl.step(theta0 + 0.01, p0 * 1.1, [0.01] * nq, [0.0] * nq, [0.0] * nq, [0.0] * nq)
+    assert np.all(np.isfinite(duty)) and status & 0x007 == 0
+    assert b.apply(params.pack(design, si["pid"], good_prog, "arc", nq)) == 0 and b.values()[0] == f32(design)
+    # the same law keeps the estimates (bumpless); another law resets them as pmpm_ctrl_set_mode does
+    beta = list(b.ctrl.state.beta_tau)
+    assert b.apply(params.pack(design, si["pid"], good_prog, "arc", nq)) == 0 and list(b.ctrl.state.beta_tau) == beta
+    assert b.apply(params.pack(design, si["pid"], good_prog, "drc", nq)) == 0 and int(b.ctrl.state.mode) == 1
+    assert list(b.ctrl.state.beta_tau) == si["derived"]["beta_tau_nominal"] and list(b.ctrl.state.design) == f32(design)
+
+
+#: duties of the run with the block against the generated controller, from the switch on: the block carries
+#: the design as float32 (relative rounding 6e-8), measured 2.8e-9
+TOL_DUTY = 1e-6
+
+
+def test_mid_run_change_matches_a_generated_controller(lib, si, tmp_path):
+    from pmpm_codegen.bindings import Library
+    from pmpm_codegen.build import build
+    from pmpm_codegen.pipeline import generate, resolve
+    from pmpm_codegen.reference import Reference, plant_rk4
+
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    design_a = arc.design_vector(si["design"], nq)
+    # config B: the committed config with explicit K_c = 0.8 x the tuned one ([gains] kc overrides the design)
+    text = (ROOT / "configs" / "default.toml").read_text()
+    kc_b = [0.8 * k for k in si["design"]["kc"]]
+    cfg = tmp_path / "kc08.toml"
+    cfg.write_text(text.replace("[gains]\n", "[gains]\nkc = [%s]\n" % ", ".join(repr(k) for k in kc_b), 1))
+    design_b = arc.design_vector(resolve(cfg).si["design"], nq)
+    changed = [i for i in range(len(design_a)) if design_a[i] != design_b[i]]
+    kc0 = lib.lib.PMPM_DESIGN_KC
+    assert changed == list(range(kc0, kc0 + nq))  # only K_c differs
+    gen_b = generate(cfg, tmp_path / "gen_b").out
+    lib_b = Library.open(gen_b, build(gen_b, tmp_path / "build_b", run_tests=False, progress=lambda m: None), "double")
+
+    ws = si["derived"]["workspace"]
+    goal1 = [0.6 * ws[0][1], 0.4 * ws[1][0]]
+    goal2 = [-0.3 * ws[0][1], 0.5 * ws[1][1]]
+    a = Board(lib)
+    assert a.apply(params.pack(design_a, si["pid"], program_step(nq, [0.0] * nq, goal1, 0.1), "arc", nq)) == 0
+    block_b = params.pack(design_b, si["pid"], program_step(nq, goal1, goal2, 1.2), "arc", nq)
+    ctrl_b = lib_b.controller()
+    assert list(ctrl_b.state.design) == design_b  # its own generated vector (no symbol interposition)
+    unchanged = lib.controller()  # the same run without the block's design (the check is not vacuous)
+
+    ref = Reference(si)
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"])
+    x = np.concatenate([np.zeros(6), p0])
+    u = np.zeros(6)
+    rbuf = a.ffi.new("pmpm_real[]", 4 * nq)
+    k_switch, n = int(round(1.0 / Ts)), int(round(3.0 / Ts))
+    worst, worst_unchanged = 0.0, 0.0
+    for k in range(n):
+        t = k * Ts
+        if k == k_switch:
+            assert a.apply(block_b) == 0
+            # B takes over A's state at the switch, with its own (generated) design vector
+            own = list(ctrl_b.state.design)
+            lib_b.ffi.memmove(ctrl_b.state, a.ffi.buffer(a.ctrl.state), a.ffi.sizeof("pmpm_ctrl_t"))
+            for i, v in enumerate(own):
+                ctrl_b.state.design[i] = v
+            lib.ffi.memmove(unchanged.state, a.ffi.buffer(a.ctrl.state), a.ffi.sizeof("pmpm_ctrl_t"))
+            for i, v in enumerate(design_a):
+                unchanged.state.design[i] = v
+        lib.lib.pmpm_traj_eval(a.prog, t, rbuf)
+        r = np.array(a.ffi.unpack(rbuf, 4 * nq)).reshape(4, nq)
+        theta, p = x[0:3].copy(), x[6:9].copy()
+        duty, st = a.ctrl.step(theta, p, *r)
+        if k >= k_switch:
+            duty_b, st_b = ctrl_b.step(theta, p, *r)
+            duty_u, _ = unchanged.step(theta, p, *r)
+            assert st == st_b, (k, st, st_b)
+            worst = max(worst, float(np.max(np.abs(duty - duty_b))))
+            worst_unchanged = max(worst_unchanged, float(np.max(np.abs(duty - duty_u))))
+        for _ in range(10):
+            x = plant_rk4(ref, x, u, Ts / 10)
+        u = duty
+    print(f"max |duty - generated| from the switch: {worst:.3g}; against the unchanged design: {worst_unchanged:.3g}")
+    assert worst < TOL_DUTY, worst
+    assert worst_unchanged > 100 * TOL_DUTY, worst_unchanged
+    assert np.all(np.abs(np.degrees(x[0:nq] - goal2)) < 0.2), np.degrees(x[0:nq])
+
+
+def test_params_fuzz_under_asan_ubsan(tmp_path):
+    from .test_hardening import SOURCES, need
+
+    si = json.loads((GENERATED / "manifest.json").read_text())["config"]
+    ws = si["derived"]["workspace"][:si["derived"]["n_q"]]
+    lo, hi = (",".join(repr(float(w[i])) for w in ws) for i in (0, 1))
+    san = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
+    probe = subprocess.run(["cc", *san, "-x", "c", "-", "-o", str(tmp_path / "probe")], input="int main(void){return 0;}\n",
+                           capture_output=True, text=True)
+    if probe.returncode != 0:
+        need("cc-with-sanitizers")
+    exe = tmp_path / "params_random"
+    cmd = ["cc", "-O1", "-g", *san, "-DPMPM_USE_FLOAT=0", f"-I{GENERATED / 'include'}", f"-DWS_LO={lo}", f"-DWS_HI={hi}",
+           str(ROOT / "pmpm_codegen" / "csrc" / "params_random.c"), *map(str, SOURCES), "-lm", "-o", str(exe)]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    env = {**os.environ, "ASAN_OPTIONS": "detect_leaks=0"}
+    proc = subprocess.run([str(exe), "100000", "2024"], capture_output=True, text=True, timeout=300, env=env)
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-3000:]
+    assert "runtime error" not in proc.stderr and "AddressSanitizer" not in proc.stderr
+    counts = {k: int(v) for k, v in re.findall(r"(\w+) (\d+)", proc.stdout.strip().splitlines()[-1])}
+    assert counts["blocks"] == 100000 and counts["violations"] == 0
+    assert counts["accepted"] > 20000 and counts["rejected"] > 50000 and counts["crc_kept"] > 5000
