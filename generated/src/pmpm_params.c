@@ -17,7 +17,11 @@ static uint16_t params_crc16(const uint8_t *data, uint32_t n)
         int b;
         crc = (uint16_t)(crc ^ (uint16_t)((uint16_t)data[i] << 8));
         for (b = 0; b < 8; ++b) {
-            crc = (crc & 0x8000u) ? (uint16_t)((uint16_t)(crc << 1) ^ 0x1021u) : (uint16_t)(crc << 1);
+            if ((crc & 0x8000u) != 0u) {
+                crc = (uint16_t)((uint32_t)((uint32_t)crc << 1) ^ 0x1021u);
+            } else {
+                crc = (uint16_t)((uint32_t)crc << 1);
+            }
         }
     }
     return crc;
