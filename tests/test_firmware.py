@@ -1,6 +1,6 @@
 """The firmware: the generated controller cross-built for the Cortex-M4F and run under QEMU.
 
-`pmpm-codegen firmware` end to end (pmpm_codegen/firmware.py): the replayed closed-loop inputs give
+`pmpm-codegen firmware` end to end (pmpm_codegen/firmware/): the replayed closed-loop inputs give
 the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured 4.4e-5
 with the fault detection reworked, 9.6e-5 before), the status bits that must agree do, there is no soft-double or double-libm symbol, and the
 budget holds: flash < 32 KiB, static RAM + worst-case stack < 4 KiB, at most 5000 instructions per
