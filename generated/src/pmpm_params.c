@@ -4,24 +4,22 @@
 #include "pmpm_params.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 static const pmpm_real params_ws_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real params_ws_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
 
-static uint16_t params_crc16(const uint8_t *data, uint32_t n)
+static uint16_t params_crc16(const uint8_t *data, size_t n)
 {
     uint16_t crc = 0xFFFFu;
-    uint32_t i;
+    size_t i;
     for (i = 0; i < n; ++i) {
         int b;
         crc = (uint16_t)(crc ^ (uint16_t)((uint16_t)data[i] << 8));
         for (b = 0; b < 8; ++b) {
-            if ((crc & 0x8000u) != 0u) {
-                crc = (uint16_t)((uint32_t)((uint32_t)crc << 1) ^ 0x1021u);
-            } else {
-                crc = (uint16_t)((uint32_t)crc << 1);
-            }
+            crc = ((crc & 0x8000u) != 0u) ? (uint16_t)((uint32_t)((uint32_t)crc << 1) ^ 0x1021u)
+                                          : (uint16_t)((uint32_t)crc << 1);
         }
     }
     return crc;
