@@ -100,7 +100,7 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
     """One closed-loop run with ``fault`` injected (None: fault-free); the logs as arrays. ``hold``: the
     controller's reaction (pmpm_ctrl_t.fault_hold; False: detect and report only); ``scenario``: another
     reference (default: the sine of ``fault_scenario``)."""
-    from .runner import MODES, PREROLL_S
+    from .runner import MODES, inputs
 
     si = sim.si
     nq = si["derived"]["n_q"]
@@ -118,7 +118,6 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
     sc = fault_scenario(duration) if scenario is None else scenario
     duration = sc.duration
     sens = plant.sensors
-    rng = np.random.default_rng(seed)
     q_th = np.radians(sens["angle_resolution_deg"])
     q_p = sens["pressure_resolution"]
     x = ffi.new("pmpm_real[]", lib.PMPM_PLANT_NX)
@@ -130,15 +129,10 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
     pwm = ffi.new("pmpm_pwm_t *")
     pwm.period, pwm.resolution = Ts, plant.valves["resolution"]
     pwm.min_pulse, pwm.dt_max = plant.valves["min_pulse"], plant.valves["dt_max"]
-    n_pre = int(round(PREROLL_S / Ts))
-    n = int(round(duration / Ts)) + 1
+    n_pre, ref, sensor, _ = inputs(sc, plant, nq, Ts, seed)  # the simulator's draws (runner.inputs)
+    n = len(ref) - n_pre
     t_all = np.arange(-n_pre, n) * Ts
-    ref = np.array([sc.reference(max(t, 0.0)) for t in t_all])  # (N, 4, nq)
-    ref[:n_pre, 1:] = 0.0
-    noise = rng.standard_normal((n_pre + n, 6))
-    off_th = np.radians(list(sens["angle_offset_deg"]) + [0.0])
-    s_th = off_th + np.radians(sens["angle_noise_deg"]) * noise[:, :3]
-    s_p = np.array(sens["pressure_offset"], float) + sens["pressure_noise"] * noise[:, 3:]
+    s_th, s_p = sensor[:, :3], sensor[:, 3:]
     level = ffi.new("pmpm_real[6]")
     applied = ffi.new("pmpm_real[6]")
     d_p = ffi.new("pmpm_real[3]")
