@@ -17,6 +17,7 @@ typedef void (*pmpm_vector_t)(void);
 void Reset_Handler(void);
 void Default_Handler(void);
 void pmpm_fault_handler(void);
+uint32_t pmpm_stack_high_water(void);
 
 void Reset_Handler(void)
 {
@@ -43,7 +44,6 @@ void Reset_Handler(void)
 }
 
 /* Stack bytes ever used (from the top of the stack to the deepest word that lost the pattern). */
-uint32_t pmpm_stack_high_water(void);
 uint32_t pmpm_stack_high_water(void)
 {
     const uint32_t *p = &_sstack;

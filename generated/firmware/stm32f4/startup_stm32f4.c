@@ -10,7 +10,6 @@
 #include <stdint.h>
 
 #define PMPM_STACK_PATTERN 0xA5A5A5A5u
-#define PMPM_STM32F4_IRQ_LINES 82
 
 extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _sstack, _estack;
 extern int main(void);
@@ -61,6 +60,8 @@ __attribute__((weak)) void pmpm_fault_handler(void)
     for (;;) {
     }
 }
+
+#define PMPM_STM32F4_IRQ_LINES 82
 
 void Default_Handler(void)
 {
