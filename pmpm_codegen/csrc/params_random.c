@@ -42,20 +42,7 @@ static const double ws_hi[PMPM_NQ] = {WS_HI};
 
 typedef char size_check[(OFF_CRC + 2u == PMPM_PARAMS_SIZE) ? 1 : -1];
 
-static uint64_t rng_state;
-
-static uint64_t next_u64(void)
-{
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return rng_state * 2685821657736338717ULL;
-}
-
-static double uniform(double lo, double hi)
-{
-    return lo + (hi - lo) * ((double)(next_u64() >> 11) * (1.0 / 9007199254740992.0));
-}
+#include "seeded_rng.h"
 
 static uint16_t crc16(const uint8_t *d, size_t n)
 {

@@ -14,21 +14,7 @@
 
 #include "hostile.h"
 
-static uint64_t rng_state;
-
-static uint64_t next_u64(void)
-{
-    /* xorshift64* */
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return rng_state * 2685821657736338717ULL;
-}
-
-static double uniform(double lo, double hi)
-{
-    return lo + (hi - lo) * ((double)(next_u64() >> 11) * (1.0 / 9007199254740992.0));
-}
+#include "seeded_rng.h"
 
 static double hostile(double nominal, double scale)
 {
