@@ -39,10 +39,10 @@ def excite(experiment: str, config=None, plant_path=None, log_path=None, firmwar
     if experiment == "rig" and config is not None:
         raise InputError("--config: the rig experiment runs the generated controller; give --gen instead")
     if experiment == "rig":
-        si = json.loads((Path(gen) / "manifest.json").read_text())["config"] if (Path(gen) / "manifest.json").exists() \
-            else None
-        if si is None:
-            raise InputError(f"--gen: {gen}/manifest.json not found: run `pmpm-codegen generate --out {gen}` first")
+        manifest = Path(gen) / "manifest.json"
+        if not manifest.exists():
+            raise InputError(f"--gen: {manifest} not found: run `pmpm-codegen generate --out {gen}` first")
+        si = json.loads(manifest.read_text())["config"]
     else:
         si = resolve(config).si
     plant = load_plant_config(plant_path, si)
@@ -92,12 +92,10 @@ def excite(experiment: str, config=None, plant_path=None, log_path=None, firmwar
 
 def write_firmware_program(si: dict, ex, path) -> Path:
     """The excitation as a C initialiser of the firmware's reference program (pmpm_traj_t, kind multisine)."""
-    from ..export.render import c_list, c_literal
+    from ..export.render import MULTISINE_MAX, c_list, c_literal
 
     nq = si["derived"]["n_q"]
     H = len(ex.harmonics)
-    from ..export.render import MULTISINE_MAX
-
     if H > MULTISINE_MAX:
         raise InputError(f"the excitation has {H} sines; the firmware's multisine holds at most {MULTISINE_MAX}")
     pad = MULTISINE_MAX - H
