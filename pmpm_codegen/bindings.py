@@ -166,6 +166,11 @@ class Controller:
         if self.L.lib.pmpm_ctrl_set_design(self.state, self.L.ffi.new("pmpm_real[]", v.tolist())) != 0:
             raise ValueError("the controller refused the design vector (a value non-finite, negative, or a zero gain/eps)")
 
+    def apply_params(self, block: bytes) -> int:
+        """pmpm_params_apply on this controller (the program checked, not kept): 0 or PMPM_STATUS_PARAMS_REJECTED."""
+        ffi = self.L.ffi
+        return int(self.L.lib.pmpm_params_apply(self.state, ffi.NULL, ffi.from_buffer("uint8_t[]", bytes(block)), len(block)))
+
     def field(self, name: str) -> np.ndarray:
         """A field of the controller state (xe, beta_p, beta_tau, q_prev, z1, z2, z3, tau_d, ...)."""
         v = getattr(self.state, name)

@@ -2,11 +2,12 @@
 
 - the Python protocol against the libraries it names (cobs, crcmod) and its own checks;
 - the generated C link code built for the host (pmpm_codegen/csrc/link_host.c): COBS and CRC equal to
-  the libraries' on random data, the board's session answering HELLO, SENSORS, repeats, STOP, and
+  the libraries' on random data, the board's session answering HELLO, SENSORS, repeats, STOP, PARAMS, and
   rejecting corrupted, reordered and premature frames with the right ERROR;
 - the seeded random corruption test (link_random.c) and libFuzzer on the parser and session (fuzz_link.c);
-- under QEMU netduinoplus2: a 2 s step in the loop whose duties match the host float build, the
-  board's link timeout, the host's reply timeout.
+- under QEMU netduinoplus2: a 2 s step in the loop whose duties match the host float build, the same
+  with a parameter block sent mid-run (and applied to the host build at the same sample), a bad block
+  rejected while the controller runs on, the board's link timeout, the host's reply timeout.
 The QEMU tests skip without qemu-system-arm / arm-none-eabi-gcc unless PMPM_REQUIRE_FIRMWARE=1; the
 fuzz test skips without clang's libFuzzer unless PMPM_REQUIRE_TOOLS=1.
 """
@@ -24,6 +25,7 @@ import time
 from pathlib import Path
 
 import crcmod.predefined
+import numpy as np
 import pytest
 from cobs import cobs
 
@@ -91,6 +93,11 @@ class LinkHost:
 
 
 @pytest.fixture(scope="module")
+def params_size(gen):
+    return int(re.search(r"#define PMPM_PARAMS_SIZE (\d+)u", (gen / "include" / "pmpm_params.h").read_text()).group(1))
+
+
+@pytest.fixture(scope="module")
 def host(tmp_path_factory, gen):
     h = LinkHost(cc_build(tmp_path_factory.mktemp("link"), gen, "link_host.c"))
     yield h
@@ -132,7 +139,7 @@ def test_python_rejects_corrupted_frames(nq):
             with pytest.raises(P.FrameError):
                 P.unframe(bytes(g))
     with pytest.raises(P.FrameError, match="version"):
-        P.unframe(P.frame(P.HELLO, 1, b"\x00\x02\x00\x00", version=2))
+        P.unframe(P.frame(P.HELLO, 1, b"\x00\x02\x00\x00", version=P.VERSION - 1))  # a host or board of the previous version
     with pytest.raises(P.FrameError, match="shorter"):
         P.unframe(cobs.encode(b"\x01\x02") + b"\x00")
     with pytest.raises(P.FrameError):
@@ -197,7 +204,7 @@ def test_c_board_session(host, nq):
     assert r[1] == P.ERROR and r[3]["code"] in (1, 2, 6)
     (r,) = _replies(host.board(bytes(good[:20]) + b"\x00"), nq)
     assert r[1] == P.ERROR and r[3]["code"] in (1, 2, 6)
-    (r,) = _replies(host.board(b"\x07" * 400 + b"\x00"), nq)
+    (r,) = _replies(host.board(b"\x07" * 2000 + b"\x00"), nq)
     assert r[1] == P.ERROR and r[3]["code"] == 3
     (r,) = _replies(host.board(P.frame(0x42, 9, b"")), nq)
     assert r[3]["code"] == 5
@@ -210,6 +217,28 @@ def test_c_board_session(host, nq):
     assert r[1] == P.STOP_REPLY and r[3] == {"frame_errors": 5, "stack_bytes": 42}
 
 
+def test_c_board_params(host, nq, params_size):
+    ref = [[0.0] * nq] * 4
+    block = struct.pack("<I", 0) + bytes(i % 251 for i in range(params_size - 4))  # zeros too: COBS runs
+    assert len(block) == params_size
+    host.board(P.stop(1))  # a fresh session: not running
+    (r,) = _replies(host.board(P.params(2, block)), nq)
+    assert r[1] == P.ERROR and r[3]["code"] == 7  # PARAMS before HELLO
+    assert _replies(host.board(P.hello(3, 0, nq)), nq)[0][1] == P.HELLO_REPLY
+    (r,) = _replies(host.board(P.params(4, block[:-1])), nq)
+    assert r[1] == P.ERROR and r[3]["code"] == 6  # a block of the wrong length is a link error
+    # link_host.c answers with result = the block's first u32: 0 (applied), then 0x1000 (rejected)
+    (r,) = _replies(host.board(P.params(5, block)), nq)
+    assert (r[0], r[1], r[2], r[3]) == (4, P.PARAMS_REPLY, 5, {"result": 0, "applied": 1})
+    (r,) = _replies(host.board(P.sensors(6, 0, [0, 0, 0], [0, 0, 0], ref)), nq)
+    assert r[3].link_status & P.ST_PARAMS and not r[3].link_status & P.ST_PARAMS_REJECTED
+    (r,) = _replies(host.board(P.params(7, struct.pack("<I", P.PARAMS_REJECTED) + block[4:])), nq)
+    assert r[3] == {"result": P.PARAMS_REJECTED, "applied": 1}
+    (r,) = _replies(host.board(P.sensors(8, 1, [0, 0, 0], [0, 0, 0], ref)), nq)
+    assert r[3].link_status & P.ST_PARAMS_REJECTED and not r[3].link_status & P.ST_PARAMS
+    host.board(P.stop(9))
+
+
 def test_link_parser_seeded_random(tmp_path, gen):
     exe = cc_build(tmp_path, gen, "link_random.c")
     proc = subprocess.run([str(exe), "300000", "11"], capture_output=True, text=True, timeout=120)
@@ -220,7 +249,7 @@ def test_link_parser_seeded_random(tmp_path, gen):
     assert c["false_accepts"] < 0.001 * c["corrupted"]  # CRC-16: about 2^-16 of the structural corruptions
 
 
-def test_link_parser_libfuzzer(tmp_path, gen):
+def test_link_parser_libfuzzer(tmp_path, gen, params_size):
     if shutil.which("clang") is None:
         if REQUIRE_TOOLS:
             pytest.fail("clang is required (PMPM_REQUIRE_TOOLS=1)")
@@ -237,7 +266,8 @@ def test_link_parser_libfuzzer(tmp_path, gen):
     corpus = tmp_path / "corpus"
     corpus.mkdir()
     (corpus / "seed").write_bytes(P.hello(1, 0, 2) + P.sensors(2, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4) + P.stop(3))
-    proc = subprocess.run([str(exe), "-runs=300000", "-max_len=600", "-seed=3", str(corpus)],
+    (corpus / "params").write_bytes(P.hello(1, 0, 2) + P.params(2, bytes(params_size)) + P.sensors(3, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4))
+    proc = subprocess.run([str(exe), "-runs=300000", "-max_len=1200", "-seed=3", str(corpus)],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     m = re.search(r"Done (\d+) runs", proc.stderr)
@@ -274,6 +304,19 @@ def test_bad_option_is_an_input_error(opt, value):
     pil.add_parser(ap.add_subparsers())
     a = ap.parse_args(["pil", f"--{opt}", value])
     with pytest.raises(InputError, match=f"--{opt}"):
+        a.fn(a)
+
+
+@pytest.mark.parametrize("args,match", [(["--params-at", "1"], "--params-at needs --params"),
+                                        (["--params", "no/such.toml"], "--params no/such.toml: no such file"),
+                                        (["--params", "configs/default.toml", "--params-at", "-2"], "--params-at")])
+def test_bad_params_option_is_an_input_error(args, match):
+    import argparse
+
+    ap = argparse.ArgumentParser()
+    pil.add_parser(ap.add_subparsers())
+    a = ap.parse_args(["pil", "--gen", str(ROOT / "generated"), *args])
+    with pytest.raises(InputError, match=match):
         a.fn(a)
 
 
@@ -333,6 +376,77 @@ def test_board_timeout_closes_the_valves(stm32_elf, nq):
         assert c1.link_status & P.ST_TIMEOUT
         c2 = ses.step(2, [0, 0, 0], [2e5, 2e5, 2e5], ref)
         assert not c2.link_status & P.ST_TIMEOUT  # sticky until reported once
+        assert ses.stop()["frame_errors"] == 0
+    finally:
+        b.close()
+
+
+def scaled_kc_block(gen, factor: float) -> bytes:
+    """The parameter block of the generated config with K_c scaled (everything else as generated)."""
+    import json
+
+    from pmpm_codegen.link import params as PB
+    from pmpm_codegen.model import arc
+
+    si = json.loads((gen / "manifest.json").read_text())["config"]
+    nq = si["derived"]["n_q"]
+    design = dict(si["design"], kc=[factor * k for k in si["design"]["kc"]])
+    return PB.pack(arc.design_vector(design, nq), si["pid"], {"kind": "hold"}, "arc", nq)
+
+
+def test_pil_params_mid_run_match_the_host_build(stm32_elf, gen, host_build):
+    """A block (K_c x 0.8) sent over the link at 0.5 s: the board and the host float build that applied the
+    same block at the same sample stay within the duty tolerance; without the block the loop differs."""
+    from pmpm_codegen.sim.metrics import indexes
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.runner import Simulator
+    from pmpm_codegen.sim.scenarios import scenario
+
+    block = scaled_kc_block(gen, 0.8)
+    r = pil.run_pil(gen, host_build, None, "step", "arc", duration=2.0, elf=stm32_elf, progress=lambda m: None,
+                    params=(block, 0.5, "K_c x 0.8"))
+    assert r["params"]["result"] == 0 and r["params"]["applied"] == 1 and r["params"]["sample"] == 400 + 100
+    assert r["link_status_seen"] & P.ST_PARAMS and r["link_errors"] == 0
+    assert r["within_tolerance"] and r["max_duty_diff_window"] <= pil.DUTY_TOL, r["metric_diff"]
+    # the block mattered: the same loop without it ends elsewhere
+    import dataclasses
+
+    sim = Simulator(gen, host_build, "float")
+    sc = dataclasses.replace(scenario("step"), duration=2.0)
+    plain = indexes(sim.run(sc, "arc", load_plant_config(None, sim.si)), sim.si, sc.dither_window)
+    assert max(abs(plain[ax]["L2_deg"] - r["sil_metrics"][ax]["L2_deg"]) for ax in ("roll", "pitch")) > 1e-3
+
+
+def test_board_rejects_a_bad_block_and_runs_on(stm32_elf, gen, host_build, nq):
+    """A block with a bad CRC and one with a negative gain are rejected (PARAMS_REPLY and the link status
+    say so); the board's duties stay those of the unchanged host float controller; a good one then applies."""
+    from pmpm_codegen.bindings import Library
+
+    good = scaled_kc_block(gen, 0.8)
+    bad_crc = good[:-1] + bytes([good[-1] ^ 0x01])
+    neg = bytearray(good)
+    neg[8:12] = struct.pack("<f", -1.0)  # the first design value
+    neg[-2:] = struct.pack("<H", P.crc16(bytes(neg[:-2])))
+    host_ctrl = Library.open(gen, host_build, "float").controller()
+    b = pil.Board(stm32_elf)
+    try:
+        ses = Session(b.transport, nq, timeout=1.0)
+        ses.hello(0, 0)
+        ref = [[0.01 * (i == 0)] * nq for i in range(4)]
+        y, p = [0.002, -0.001, 0.0], [2.1e5, 1.9e5, 2.0e5]
+        worst = 0.0
+        for k, blk in enumerate([None, bad_crc, bytes(neg), None]):
+            if blk is not None:
+                rep = ses.params(blk)
+                assert rep == {"result": P.PARAMS_REJECTED, "applied": 0}
+            c = ses.step(k, y, p, ref)
+            assert bool(c.link_status & P.ST_PARAMS_REJECTED) == (blk is not None)
+            d, st = host_ctrl.step(y, p, *ref)
+            assert c.status == st
+            worst = max(worst, float(np.max(np.abs(np.array(c.duty) - d))))
+        assert worst <= pil.DUTY_TOL, worst
+        assert ses.params(good) == {"result": 0, "applied": 1}
+        assert ses.step(4, y, p, ref).link_status & P.ST_PARAMS
         assert ses.stop()["frame_errors"] == 0
     finally:
         b.close()

@@ -5,17 +5,40 @@
  * sample (pmpm_hal_wait_tick returns when it arrives); the frame carries the readings and the
  * reference with its three derivatives (so the board runs no reference program of its own), the
  * COMMAND reply the six duties, the status and the profile count of the step. A HELLO restarts the
- * controller with the law it names. The HAL (e.g. stm32f4/hal_stm32f4.c) provides pmpm_hal.h and the
- * two link accessors below.
+ * controller with the law it names. A PARAMS frame between two samples loads a runtime parameter block
+ * (pmpm_params.h: the design vector, the PID gains, the law) through pmpm_link_params below, which the
+ * HAL's link loop calls; a block that fails a check changes nothing. The block's reference program is
+ * checked but not kept: here the reference comes with every SENSORS frame. The HAL (e.g.
+ * stm32f4/hal_stm32f4.c) provides pmpm_hal.h and the two link accessors below.
  */
 #include "pmpm_controller.h"
 #include "pmpm_hal.h"
 #include "pmpm_link.h"
+#include "pmpm_params.h"
 
 int pmpm_hal_link_restart(uint8_t *mode);
 const pmpm_link_msg_t *pmpm_hal_link_message(void);
+uint32_t pmpm_link_params(const uint8_t *block, uint32_t len);
 
 static pmpm_ctrl_t controller;
+
+/* a HELLO since the last sample: start the controller afresh with its law */
+static void take_restart(void)
+{
+    uint8_t mode;
+    if (pmpm_hal_link_restart(&mode)) {
+        pmpm_ctrl_init(&controller);
+        pmpm_ctrl_set_mode(&controller, (uint32_t)mode);
+    }
+}
+
+/* Called by the HAL between samples for a PARAMS frame: 0 (applied) or PMPM_STATUS_PARAMS_REJECTED. A
+ * HELLO not yet taken is taken first, so that a block sent right after HELLO survives the restart. */
+uint32_t pmpm_link_params(const uint8_t *block, uint32_t len)
+{
+    take_restart();
+    return pmpm_params_apply(&controller, NULL, block, len);
+}
 
 int main(void)
 {
@@ -28,12 +51,8 @@ int main(void)
         const pmpm_link_msg_t *m = pmpm_hal_link_message();
         uint32_t status;
         uint32_t profile;
-        uint8_t mode;
         int j;
-        if (pmpm_hal_link_restart(&mode)) {
-            pmpm_ctrl_init(&controller);
-            pmpm_ctrl_set_mode(&controller, (uint32_t)mode);
-        }
+        take_restart();
         pmpm_hal_read_posture(in.theta);
         pmpm_hal_read_pressures(in.p);
         for (j = 0; j < PMPM_NQ; ++j) {

@@ -8,9 +8,8 @@
 
 static const uint8_t config_sha[8] = { 0x80u, 0xf9u, 0xb9u, 0x0bu, 0x7bu, 0xc7u, 0x2cu, 0x05u };
 
-uint16_t pmpm_link_crc16(const uint8_t *data, size_t n)
+static uint16_t crc16_update(uint16_t crc, const uint8_t *data, size_t n)
 {
-    uint16_t crc = 0xFFFFu;
     size_t i;
     for (i = 0; i < n; ++i) {
         int b;
@@ -23,35 +22,83 @@ uint16_t pmpm_link_crc16(const uint8_t *data, size_t n)
     return crc;
 }
 
-size_t pmpm_cobs_encode(const uint8_t *in, size_t n, uint8_t *out, size_t cap)
+uint16_t pmpm_link_crc16(const uint8_t *data, size_t n)
 {
-    size_t o = 1; /* next output byte; out[code_at] is the code byte of the open block */
-    size_t code_at = 0;
-    uint8_t code = 1;
-    size_t i;
-    if (cap == 0u) {
+    return crc16_update(0xFFFFu, data, n);
+}
+
+/* A COBS writer: bytes in one at a time, no look-ahead and no staging copy of the message. A full
+ * block (254 data bytes) is closed when the next byte comes, so the encoding is the canonical one. */
+typedef struct cobs_writer {
+    uint8_t *out;
+    size_t cap, o, code_at; /* out[code_at] is the code byte of the open block */
+    uint8_t code;
+    int full;               /* cap was too small */
+} cobs_writer_t;
+
+static void cobs_begin(cobs_writer_t *w, uint8_t *out, size_t cap)
+{
+    w->out = out;
+    w->cap = cap;
+    w->code_at = 0u;
+    w->o = 1u;
+    w->code = 1u;
+    w->full = cap == 0u;
+}
+
+static void cobs_open_block(cobs_writer_t *w)
+{
+    w->out[w->code_at] = w->code;
+    w->code = 1u;
+    if (w->o >= w->cap) {
+        w->full = 1;
+        return;
+    }
+    w->code_at = w->o++;
+}
+
+static void cobs_put(cobs_writer_t *w, uint8_t byte)
+{
+    if (w->full) {
+        return;
+    }
+    if (w->code == 0xFFu) {
+        cobs_open_block(w);
+        if (w->full) {
+            return;
+        }
+    }
+    if (byte == 0u) {
+        cobs_open_block(w);
+        return;
+    }
+    if (w->o >= w->cap) {
+        w->full = 1;
+        return;
+    }
+    w->out[w->o++] = byte;
+    ++w->code;
+}
+
+/* the encoded length, 0 if it did not fit */
+static size_t cobs_end(cobs_writer_t *w)
+{
+    if (w->full) {
         return 0u;
     }
+    w->out[w->code_at] = w->code;
+    return w->o;
+}
+
+size_t pmpm_cobs_encode(const uint8_t *in, size_t n, uint8_t *out, size_t cap)
+{
+    cobs_writer_t w;
+    size_t i;
+    cobs_begin(&w, out, cap);
     for (i = 0; i < n; ++i) {
-        if (in[i] != 0u) {
-            if (o >= cap) {
-                return 0u;
-            }
-            out[o++] = in[i];
-            ++code;
-        }
-        /* a zero closes the block; so does a full one (254 data bytes) when more input follows */
-        if (in[i] == 0u || (code == 0xFFu && i + 1u < n)) {
-            out[code_at] = code;
-            code = 1;
-            if (o >= cap) {
-                return 0u;
-            }
-            code_at = o++;
-        }
+        cobs_put(&w, in[i]);
     }
-    out[code_at] = code;
-    return o;
+    return cobs_end(&w);
 }
 
 long pmpm_cobs_decode(const uint8_t *in, size_t n, uint8_t *out, size_t cap)
@@ -82,26 +129,26 @@ long pmpm_cobs_decode(const uint8_t *in, size_t n, uint8_t *out, size_t cap)
 
 size_t pmpm_link_frame(uint8_t type, uint16_t seq, const uint8_t *body, size_t n, uint8_t *out, size_t cap)
 {
-    uint8_t msg[PMPM_LINK_MAX_DECODED];
-    uint16_t crc;
-    size_t len;
-    if (n + PMPM_LINK_HEADER + 2u > sizeof msg) {
-        return 0u;
-    }
-    msg[0] = PMPM_LINK_VERSION;
-    msg[1] = type;
-    msg[2] = (uint8_t)(seq & 0xFFu);
-    msg[3] = (uint8_t)(seq >> 8);
-    if (n > 0u) {
-        memcpy(msg + PMPM_LINK_HEADER, body, n);
-    }
-    crc = pmpm_link_crc16(msg, n + PMPM_LINK_HEADER);
-    msg[n + PMPM_LINK_HEADER] = (uint8_t)(crc & 0xFFu);
-    msg[n + PMPM_LINK_HEADER + 1u] = (uint8_t)(crc >> 8);
+    uint8_t head[PMPM_LINK_HEADER];
+    cobs_writer_t w;
+    uint16_t crc = 0xFFFFu;
+    size_t i, len;
+    head[0] = PMPM_LINK_VERSION;
+    head[1] = type;
+    head[2] = (uint8_t)(seq & 0xFFu);
+    head[3] = (uint8_t)(seq >> 8);
     if (cap < 1u) {
         return 0u;
     }
-    len = pmpm_cobs_encode(msg, n + PMPM_LINK_HEADER + 2u, out, cap - 1u);
+    cobs_begin(&w, out, cap - 1u);
+    for (i = 0; i < PMPM_LINK_HEADER + n; ++i) {
+        uint8_t byte = i < PMPM_LINK_HEADER ? head[i] : body[i - PMPM_LINK_HEADER];
+        crc = crc16_update(crc, &byte, 1u);
+        cobs_put(&w, byte);
+    }
+    cobs_put(&w, (uint8_t)(crc & 0xFFu));
+    cobs_put(&w, (uint8_t)(crc >> 8));
+    len = cobs_end(&w);
     if (len == 0u) {
         return 0u;
     }
@@ -143,11 +190,11 @@ void pmpm_link_rx_init(pmpm_link_rx_t *rx)
     memset(rx, 0, sizeof *rx);
 }
 
-/* one delimited frame in rx->buf[0..n): decode, check, parse */
+/* one delimited frame in rx->buf[0..n): decode (in place), check, parse */
 static int parse_frame(pmpm_link_rx_t *rx, pmpm_link_msg_t *msg)
 {
-    uint8_t m[PMPM_LINK_MAX_DECODED];
-    long len = pmpm_cobs_decode(rx->buf, rx->n, m, sizeof m);
+    uint8_t *m = rx->buf;
+    long len = pmpm_cobs_decode(rx->buf, rx->n, m, sizeof rx->buf);
     size_t body;
     uint16_t crc;
     const uint8_t *p;
@@ -205,6 +252,12 @@ static int parse_frame(pmpm_link_rx_t *rx, pmpm_link_msg_t *msg)
         if (body != 0u) {
             return -(int)PMPM_LINK_E_LENGTH;
         }
+        return 1;
+    case PMPM_LINK_PARAMS:
+        if (body != PMPM_LINK_PARAMS_BODY) {
+            return -(int)PMPM_LINK_E_LENGTH;
+        }
+        msg->block = p;
         return 1;
     default:
         return -(int)PMPM_LINK_E_TYPE;
@@ -300,6 +353,7 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte)
         b->timeout_ms = b->msg.timeout_ms != 0u ? b->msg.timeout_ms : b->default_timeout_ms;
         b->have_command = 0;
         b->command_len = 0u;
+        b->params_applied = 0u;
         b->link_status = PMPM_LINK_ST_RESTART;
         reply_hello(b);
         return PMPM_LINK_EV_REPLY;
@@ -318,6 +372,12 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte)
             return PMPM_LINK_EV_REPLY;
         }
         return PMPM_LINK_EV_SENSORS;
+    case PMPM_LINK_PARAMS:
+        if (!b->running) {
+            reply_error(b, PMPM_LINK_E_NOT_RUNNING, b->msg.type, b->msg.seq);
+            return PMPM_LINK_EV_REPLY;
+        }
+        return PMPM_LINK_EV_PARAMS;
     default: /* PMPM_LINK_STOP (the parser accepts no other type) */
         b->running = 0;
         b->have_command = 0;
@@ -351,4 +411,17 @@ void pmpm_link_board_stop_reply(pmpm_link_board_t *b)
     uint8_t body[PMPM_LINK_STOP_REPLY_BODY];
     (void)put_u32(put_u32(body, b->frame_errors), b->stack_bytes);
     b->reply_len = pmpm_link_frame(PMPM_LINK_STOP_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
+}
+
+void pmpm_link_board_params_reply(pmpm_link_board_t *b, uint32_t result)
+{
+    uint8_t body[PMPM_LINK_PARAMS_REPLY_BODY];
+    if (result == 0u) {
+        ++b->params_applied;
+        b->link_status |= PMPM_LINK_ST_PARAMS;
+    } else {
+        b->link_status |= PMPM_LINK_ST_PARAMS_REJECTED;
+    }
+    (void)put_u32(put_u32(body, result), b->params_applied);
+    b->reply_len = pmpm_link_frame(PMPM_LINK_PARAMS_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
 }

@@ -12,16 +12,24 @@
  *   SENSORS      0x02      host->board   u32 sample, f32 theta[3] (rad), f32 p[3] (Pa gauge),
  *                                        f32 yd[n_q], yd_dot[n_q], yd_ddot[n_q], yd_dddot[n_q]
  *   STOP         0x03      host->board   (empty)
+ *   PARAMS       0x04      host->board   the runtime parameter block (pmpm_params.h; PMPM_LINK_PARAMS_BODY bytes,
+ *                                        its own version, length and CRC inside), after HELLO
  *   HELLO_REPLY  0x81      board->host   u8 n_q, u8 board id, u16 timeout ms, u32 profile clock Hz,
  *                                        u32 calibration ticks, u32 calibration instructions,
  *                                        u32 sample time us, u8 config sha256[8]
  *   COMMAND      0x82      board->host   u32 sample, f32 duty[6], u32 controller status, u32 link status,
  *                                        u32 profile ticks of pmpm_ctrl_step, u32 frame errors so far
  *   STOP_REPLY   0x83      board->host   u32 frame errors, u32 stack bytes used
+ *   PARAMS_REPLY 0x84      board->host   u32 result (0: applied, PMPM_STATUS_PARAMS_REJECTED: failed a check, the
+ *                                        controller runs on unchanged), u32 blocks applied since HELLO
  *   ERROR        0xEE      board->host   u8 code (PMPM_LINK_E_*), u8 offending type, u16 offending seq
  * A reply carries the sequence number of the request. A SENSORS frame that repeats the last sample
- * (the host retrying after a lost reply) is answered with the same COMMAND, without a second step.
- * Everything is static: the parser holds one frame buffer, no malloc.
+ * (the host retrying after a lost reply) is answered with the same COMMAND, without a second step; a
+ * repeated PARAMS is applied again (the same block twice is the same as once: same law, bumpless).
+ * A PARAMS is applied between two samples, never inside a step; the next COMMAND's link status says
+ * PMPM_LINK_ST_PARAMS or PMPM_LINK_ST_PARAMS_REJECTED.
+ * Version 2 added PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
+ * Everything is static: the parser holds one frame buffer and decodes in place, no malloc.
  */
 #ifndef PMPM_LINK_H
 #define PMPM_LINK_H
@@ -33,7 +41,7 @@
 extern "C" {
 #endif
 
-#define PMPM_LINK_VERSION 1u
+#define PMPM_LINK_VERSION 2u
 #define PMPM_LINK_NQ 2
 #define PMPM_LINK_SAMPLE_US 5000u
 #define PMPM_LINK_CONFIG_SHA "80f9b90b7bc72c05" /* first 8 bytes of the config sha256, hex */
@@ -41,9 +49,11 @@ extern "C" {
 #define PMPM_LINK_HELLO 0x01u
 #define PMPM_LINK_SENSORS 0x02u
 #define PMPM_LINK_STOP 0x03u
+#define PMPM_LINK_PARAMS 0x04u
 #define PMPM_LINK_HELLO_REPLY 0x81u
 #define PMPM_LINK_COMMAND 0x82u
 #define PMPM_LINK_STOP_REPLY 0x83u
+#define PMPM_LINK_PARAMS_REPLY 0x84u
 #define PMPM_LINK_ERROR 0xEEu
 
 #define PMPM_LINK_HEADER 4u
@@ -53,10 +63,17 @@ extern "C" {
 #define PMPM_LINK_COMMAND_BODY 44u
 #define PMPM_LINK_STOP_REPLY_BODY 8u
 #define PMPM_LINK_ERROR_BODY 4u
-/* the longest message (a SENSORS frame) with its CRC, and its COBS encoding with the delimiter */
-#define PMPM_LINK_MAX_MESSAGE (PMPM_LINK_HEADER + PMPM_LINK_SENSORS_BODY)
+#define PMPM_LINK_PARAMS_BODY 466u /* PMPM_PARAMS_SIZE */
+#define PMPM_LINK_PARAMS_REPLY_BODY 8u
+/* COBS of n message bytes (CRC included) with the delimiter: at most n + n / 254 + 2 */
+#define PMPM_LINK_ENCODED(n) ((n) + (n) / 254u + 2u)
+/* the longest host->board message (PARAMS) with its CRC, and its encoding */
+#define PMPM_LINK_MAX_BODY 466u
+#define PMPM_LINK_MAX_MESSAGE (PMPM_LINK_HEADER + PMPM_LINK_MAX_BODY)
 #define PMPM_LINK_MAX_DECODED (PMPM_LINK_MAX_MESSAGE + 2u)
-#define PMPM_LINK_MAX_ENCODED (PMPM_LINK_MAX_DECODED + PMPM_LINK_MAX_DECODED / 254u + 2u)
+#define PMPM_LINK_MAX_ENCODED PMPM_LINK_ENCODED(PMPM_LINK_MAX_DECODED)
+/* the longest board->host frame (COMMAND) */
+#define PMPM_LINK_MAX_TX_ENCODED PMPM_LINK_ENCODED(PMPM_LINK_HEADER + PMPM_LINK_COMMAND_BODY + 2u)
 
 /* error codes (ERROR body, and the negative returns of pmpm_link_feed) */
 #define PMPM_LINK_E_CRC 1u        /* CRC mismatch */
@@ -65,10 +82,12 @@ extern "C" {
 #define PMPM_LINK_E_VERSION 4u    /* protocol version is not PMPM_LINK_VERSION */
 #define PMPM_LINK_E_TYPE 5u       /* unknown message type (or a board->host type sent to the board) */
 #define PMPM_LINK_E_LENGTH 6u     /* body length wrong for the type (or a frame shorter than a header) */
-#define PMPM_LINK_E_NOT_RUNNING 7u  /* SENSORS before HELLO */
+#define PMPM_LINK_E_NOT_RUNNING 7u  /* SENSORS or PARAMS before HELLO */
 #define PMPM_LINK_E_NQ 8u         /* HELLO with another n_q than the firmware's */
 #define PMPM_LINK_E_MODE 9u       /* HELLO with an unknown control law */
 #define PMPM_LINK_E_SAMPLE 10u    /* SENSORS sample index neither the next nor a repeat of the last */
+/* (a PARAMS before HELLO is PMPM_LINK_E_NOT_RUNNING; a block that fails its own checks is not a link
+ * error: PARAMS_REPLY says PMPM_STATUS_PARAMS_REJECTED) */
 
 /* link status bits (COMMAND): sticky since the previous COMMAND */
 #define PMPM_LINK_ST_TIMEOUT 0x01u     /* no frame within the timeout: every valve was closed */
@@ -76,6 +95,8 @@ extern "C" {
 #define PMPM_LINK_ST_RESTART 0x04u     /* the controller was (re)initialised by HELLO before this sample */
 #define PMPM_LINK_ST_CLOCK_FALLBACK 0x08u /* the board runs on its fallback clock (no PLL lock) */
 #define PMPM_LINK_ST_ADC_TIMEOUT 0x10u /* a pressure conversion did not finish in time (its reading is stale) */
+#define PMPM_LINK_ST_PARAMS 0x20u      /* a parameter block was applied before this sample */
+#define PMPM_LINK_ST_PARAMS_REJECTED 0x40u /* a parameter block was rejected (nothing changed) */
 
 /* board ids (HELLO_REPLY) */
 #define PMPM_LINK_BOARD_HOST 0u
@@ -84,7 +105,8 @@ extern "C" {
 uint16_t pmpm_link_crc16(const uint8_t *data, size_t n);
 /* COBS: encode n bytes (no delimiter written); returns the encoded length, 0 if cap is too small. */
 size_t pmpm_cobs_encode(const uint8_t *in, size_t n, uint8_t *out, size_t cap);
-/* COBS: decode n bytes (no delimiter inside); returns the decoded length, or -1 (invalid, or cap too small). */
+/* COBS: decode n bytes (no delimiter inside); returns the decoded length, or -1 (invalid, or cap too small).
+ * out may be in (in-place decoding: every byte is read before its place is written). */
 long pmpm_cobs_decode(const uint8_t *in, size_t n, uint8_t *out, size_t cap);
 /* A frame of a message type: header + body + CRC, COBS, delimiter; returns its length, 0 if cap is too small. */
 size_t pmpm_link_frame(uint8_t type, uint16_t seq, const uint8_t *body, size_t n, uint8_t *out, size_t cap);
@@ -97,10 +119,11 @@ typedef struct pmpm_link_msg {
     uint32_t sample;            /* SENSORS */
     float theta[3], p[3];       /* SENSORS */
     float ref[4][PMPM_LINK_NQ]; /* SENSORS: yd, yd_dot, yd_ddot, yd_dddot */
+    const uint8_t *block;       /* PARAMS: PMPM_LINK_PARAMS_BODY bytes in the receive buffer, valid until the next byte */
 } pmpm_link_msg_t;
 
 typedef struct pmpm_link_rx {
-    uint8_t buf[PMPM_LINK_MAX_ENCODED];
+    uint8_t buf[PMPM_LINK_MAX_ENCODED]; /* the encoded frame, then (in place) the decoded message */
     size_t n;
     int overflow;
     uint8_t last_type; /* header of the last rejected frame, when it could be read (for ERROR) */
@@ -128,9 +151,10 @@ typedef struct pmpm_link_board {
     uint8_t board_id;
     uint16_t default_timeout_ms;
     uint32_t clock_hz, cal_ticks, cal_instructions, stack_bytes;
-    uint8_t reply[PMPM_LINK_MAX_ENCODED];
+    uint32_t params_applied;     /* blocks applied since HELLO */
+    uint8_t reply[PMPM_LINK_MAX_TX_ENCODED];
     size_t reply_len;            /* bytes of reply to send (0: nothing) */
-    uint8_t command[PMPM_LINK_MAX_ENCODED]; /* the last COMMAND frame (for a repeated sample) */
+    uint8_t command[PMPM_LINK_MAX_TX_ENCODED]; /* the last COMMAND frame (for a repeated sample) */
     size_t command_len;
 } pmpm_link_board_t;
 
@@ -138,6 +162,8 @@ typedef struct pmpm_link_board {
 #define PMPM_LINK_EV_REPLY 1   /* send reply[0..reply_len) */
 #define PMPM_LINK_EV_SENSORS 2 /* a new sample in msg: run the step, then pmpm_link_board_command */
 #define PMPM_LINK_EV_STOP 3    /* close every valve, then send reply (STOP_REPLY; the HAL fills stack_bytes first) */
+#define PMPM_LINK_EV_PARAMS 4  /* a parameter block in msg.block: apply it (pmpm_params_apply), then
+                                * pmpm_link_board_params_reply with the result, then send reply */
 
 void pmpm_link_board_init(pmpm_link_board_t *b, uint8_t board_id, uint16_t default_timeout_ms);
 int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte);
@@ -145,6 +171,8 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte);
 void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[6], uint32_t status, uint32_t profile);
 /* The STOP_REPLY into reply (after the HAL set stack_bytes). */
 void pmpm_link_board_stop_reply(pmpm_link_board_t *b);
+/* The PARAMS_REPLY of the block in msg into reply: result 0 (applied) or PMPM_STATUS_PARAMS_REJECTED. */
+void pmpm_link_board_params_reply(pmpm_link_board_t *b, uint32_t result);
 
 #ifdef __cplusplus
 }

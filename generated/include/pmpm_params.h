@@ -40,7 +40,8 @@ extern "C" {
 /* Check a block and, when every check passes, load it: the design vector, the PID gains and the law
  * into ctrl (a change of law resets the estimates and the integral as pmpm_ctrl_set_mode does, then
  * loads the block's design vector; the same law keeps them: bumpless), the reference program into
- * *program. Returns 0, or PMPM_STATUS_PARAMS_REJECTED with ctrl and *program unchanged. Call it
+ * *program (program may be NULL: the program is checked, not kept). Returns 0, or
+ * PMPM_STATUS_PARAMS_REJECTED with ctrl and *program unchanged. Call it
  * between samples (never inside pmpm_ctrl_step). No allocation; about 1 KiB of stack (double build). */
 uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_t *block, uint32_t len);
 

@@ -10,9 +10,8 @@
 static const pmpm_real params_ws_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real params_ws_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
 
-static uint16_t params_crc16(const uint8_t *data, size_t n)
+static uint16_t crc16_update(uint16_t crc, const uint8_t *data, size_t n)
 {
-    uint16_t crc = 0xFFFFu;
     size_t i;
     for (i = 0; i < n; ++i) {
         int b;
@@ -128,7 +127,7 @@ uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_
         ((uint32_t)block[2] | ((uint32_t)block[3] << 8)) != PMPM_PARAMS_SIZE) {
         return PMPM_STATUS_PARAMS_REJECTED;
     }
-    if (params_crc16(block, len - 2u) != (uint16_t)((uint16_t)block[len - 2u] | (uint16_t)((uint16_t)block[len - 1u] << 8))) {
+    if (crc16_update(0xFFFFu, block, len - 2u) != (uint16_t)((uint16_t)block[len - 2u] | (uint16_t)((uint16_t)block[len - 1u] << 8))) {
         return PMPM_STATUS_PARAMS_REJECTED;
     }
     p = block + 4;
@@ -170,6 +169,8 @@ uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_
         (void)pmpm_ctrl_set_design(ctrl, design);   /* accepted above */
     }
     pmpm_ctrl_set_pid_gains(ctrl, gains);
-    *program = t;
+    if (program != NULL) {
+        *program = t;
+    }
     return 0u;
 }

@@ -1,8 +1,8 @@
 /* fuzz_link.c: libFuzzer target of the link's frame parser and the board's session (firmware/pmpm_link.c).
  *
  * The fuzz input is a byte stream fed to one board session, as the USART would deliver it; a SENSORS
- * event is answered (pmpm_link_board_command), a STOP too. After every event: the reply is a well-formed
- * frame (COBS decodes, CRC holds, version 1, a board->host type); an accepted message re-framed by
+ * event is answered (pmpm_link_board_command), a STOP and a PARAMS too. After every event: the reply is a
+ * well-formed frame (COBS decodes, CRC holds, this version, a board->host type); an accepted message re-framed by
  * pmpm_link_frame parses back to the same fields; the buffers never overflow (ASan). A violation aborts.
  *   clang -fsanitize=fuzzer,address,undefined ... ; ./fuzz_link -runs=1000000
  */
@@ -41,7 +41,10 @@ static void check_roundtrip(const pmpm_link_msg_t *msg)
     pmpm_link_rx_t rx;
     pmpm_link_msg_t back;
     int r = 0;
-    if (msg->type == PMPM_LINK_HELLO) {
+    if (msg->type == PMPM_LINK_PARAMS) {
+        memcpy(body, msg->block, PMPM_LINK_PARAMS_BODY);
+        n = PMPM_LINK_PARAMS_BODY;
+    } else if (msg->type == PMPM_LINK_HELLO) {
         body[0] = msg->mode;
         body[1] = msg->n_q;
         body[2] = (uint8_t)(msg->timeout_ms & 0xFFu);
@@ -65,7 +68,16 @@ static void check_roundtrip(const pmpm_link_msg_t *msg)
             abort();
         }
     }
-    if (r != 1 || memcmp(&back, msg, sizeof back) != 0) {
+    if (r != 1) {
+        abort();
+    }
+    if (msg->type == PMPM_LINK_PARAMS) {
+        if (back.block != rx.buf + PMPM_LINK_HEADER || memcmp(back.block, body, n) != 0) {
+            abort();
+        }
+        back.block = msg->block;
+    }
+    if (memcmp(&back, msg, sizeof back) != 0) {
         abort();
     }
 }
@@ -96,6 +108,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             pmpm_link_board_command(&b, d, 0u, 0u);
         } else if (ev == PMPM_LINK_EV_STOP) {
             pmpm_link_board_stop_reply(&b);
+        } else if (ev == PMPM_LINK_EV_PARAMS) {
+            check_roundtrip(&b.msg);
+            if (!b.running) {
+                abort();
+            }
+            pmpm_link_board_params_reply(&b, b.msg.block[0] == 0u ? 0x1000u : 0u);
         }
         if (b.reply_len == 0u) {
             abort();

@@ -6,7 +6,8 @@
  *   uncobs HEX   -> "HEX" | "ERR" COBS decoding
  *   board HEX    -> the bytes fed to one board session: per event "EV <n> <reply HEX>"; a SENSORS event
  *                   is answered with duty[i] = theta/p of the frame (i < 3: theta[i], else p[i-3] / 1e6),
- *                   status = sample, profile = 1000 + sample; then "END"
+ *                   status = sample, profile = 1000 + sample; a PARAMS event with result = the block's
+ *                   first four bytes (little-endian u32); then "END"
  * Every output line ends with a newline; the program flushes after each.
  */
 #include <stdio.h>
@@ -88,6 +89,10 @@ int main(void)
                 } else if (ev == PMPM_LINK_EV_STOP) {
                     board.stack_bytes = 42u;
                     pmpm_link_board_stop_reply(&board);
+                } else if (ev == PMPM_LINK_EV_PARAMS) {
+                    const uint8_t *k = board.msg.block;
+                    pmpm_link_board_params_reply(&board, (uint32_t)k[0] | ((uint32_t)k[1] << 8) |
+                                                             ((uint32_t)k[2] << 16) | ((uint32_t)k[3] << 24));
                 }
                 printf("EV %d ", ev);
                 puthex(board.reply, board.reply_len);

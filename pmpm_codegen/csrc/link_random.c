@@ -1,6 +1,7 @@
 /* link_random.c: seeded random test of the link's parser (firmware/pmpm_link.c).
  *   ./link_random N SEED  -> one line "frames .. accepted .. corrupted .. rejected .. false_accepts .. bitflip_escapes .. resync_failures .. violations .."
- * Each round builds a random valid host->board frame (HELLO, SENSORS with random float bits, STOP), then
+ * Each round builds a random valid host->board frame (HELLO, SENSORS with random float bits, STOP, PARAMS
+ * with random block bytes), then
  * either sends it intact (must be accepted with the same fields) or corrupted one of five ways: one bit
  * flipped in a data byte of the encoding (a one-bit error of the message: the CRC must catch every one),
  * any byte replaced, bytes dropped, bytes inserted, the frame cut short and run into the next one.
@@ -24,6 +25,21 @@ static uint32_t rnd(void)
     return (uint32_t)(rng_state >> 16);
 }
 
+static uint8_t want_block[PMPM_LINK_PARAMS_BODY];
+
+/* the same message: every field, and a PARAMS block's bytes (got's points into the receive buffer) */
+static int same(const pmpm_link_msg_t *got, const pmpm_link_msg_t *want)
+{
+    pmpm_link_msg_t a = *got;
+    if (got->type == PMPM_LINK_PARAMS && want->type == PMPM_LINK_PARAMS) {
+        if (got->block == NULL || memcmp(got->block, want_block, sizeof want_block) != 0) {
+            return 0;
+        }
+        a.block = want->block;
+    }
+    return memcmp(&a, want, sizeof a) == 0;
+}
+
 static size_t make_frame(uint8_t *f, size_t cap, pmpm_link_msg_t *want)
 {
     uint8_t body[PMPM_LINK_MAX_MESSAGE];
@@ -43,6 +59,13 @@ static size_t make_frame(uint8_t *f, size_t cap, pmpm_link_msg_t *want)
         n = 4u;
     } else if (kind == 1u) {
         want->type = PMPM_LINK_STOP;
+    } else if (kind == 2u) {
+        want->type = PMPM_LINK_PARAMS;
+        for (i = 0; i < PMPM_LINK_PARAMS_BODY; ++i) {
+            want_block[i] = rnd() % 4u == 0u ? 0u : (uint8_t)rnd();
+        }
+        want->block = want_block; /* compared by content (same) */
+        return pmpm_link_frame(want->type, want->seq, want_block, sizeof want_block, f, cap);
     } else {
         want->type = PMPM_LINK_SENSORS;
         for (i = 0; i < PMPM_LINK_SENSORS_BODY; ++i) {
@@ -99,7 +122,7 @@ int main(int argc, char **argv)
         }
         if (rnd() % 2u == 0u) {
             r = feed(&rx, f, n, &got, &violations);
-            if (r == 1 && memcmp(&got, &want, sizeof got) == 0) {
+            if (r == 1 && same(&got, &want)) {
                 ++accepted;
             } else {
                 ++violations;
@@ -155,7 +178,7 @@ int main(int argc, char **argv)
                 }
             }
             r = feed(&rx, f, n, &got, &violations);
-            if (r == 1 && memcmp(&got, &want, sizeof got) == 0 && how != 4u) {
+            if (r == 1 && same(&got, &want) && how != 4u) {
                 ++false_accepts; /* the corruption left a valid frame with the same content (e.g. a junk byte that became a delimiter) */
             } else if (r == 1 && how != 4u) {
                 ++false_accepts;
@@ -170,7 +193,7 @@ int main(int argc, char **argv)
                 n = make_frame(f, sizeof f, &want);
                 r = feed(&rx, f, n, &got, &violations);
             }
-            if (!(r == 1 && memcmp(&got, &want, sizeof got) == 0)) {
+            if (!(r == 1 && same(&got, &want))) {
                 ++resync_failures;
             }
         }

@@ -56,11 +56,14 @@ def pack(design, pid_gains, program: dict, mode: int | str = 0, nq: int = 2, max
 
 
 def from_config(si: dict, program: dict | None = None, mode: int | str = 0) -> bytes:
-    """The block of a resolved config (si): its design vector and PID gains, and a program (default: hold home)."""
+    """The block of a resolved config (si): its design vector (the PID law's own, ``design_pid``, for mode
+    pid) and PID gains, and a program (default: hold home)."""
     from ..model import arc
 
     nq = si["derived"]["n_q"]
-    return pack(arc.design_vector(si["design"], nq), si["pid"], program or {"kind": "hold"}, mode, nq)
+    mode = MODES[mode] if isinstance(mode, str) else int(mode)
+    design = si.get("design_pid", si["design"]) if mode == MODES["pid"] else si["design"]
+    return pack(arc.design_vector(design, nq), si["pid"], program or {"kind": "hold"}, mode, nq)
 
 
 def unpack(block: bytes, n_design: int, max_sines: int = MAX_SINES) -> dict:

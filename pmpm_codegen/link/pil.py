@@ -12,6 +12,12 @@ one-sample computation delay, through ``Simulator.run(step=...)``):
 The same loop then runs with the host float build of the controller (``simulate --precision float``);
 the indexes of both and the largest duty difference are reported.
 
+``--params CONFIG --params-at T``: a runtime parameter block (link/params.py: the design vector, the PID
+gains and the law of another config of the same structure) goes over the link as a PARAMS frame before
+the sample at T s of the scored run; the board applies it between two samples and answers PARAMS_REPLY.
+The host float (and double) build applies the same block at the same sample (``pmpm_params_apply``), so
+the comparison still holds sample by sample; a rejected block fails the run (exit 1).
+
 Boards: ``netduinoplus2`` (default): the STM32F405 image pmpm_fw_stm32f4.elf under
 ``qemu-system-arm -M netduinoplus2 -icount shift=0``, its USART1 on a TCP socket the host listens on;
 ``--port DEV``: a real board (flashed with the same image) over pyserial at ``--baud``.
@@ -68,6 +74,10 @@ def add_parser(sub) -> None:
     p.add_argument("--period", default="20", help="period of the sine scenario, s (default: 20)")
     p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
     p.add_argument("--timeout", default="0.5", help="host reply timeout per try, s (default: 0.5; 3 tries)")
+    p.add_argument("--params", default=None, metavar="CONFIG",
+                   help="config TOML whose design, PID gains and law go to the board as a runtime parameter block")
+    p.add_argument("--params-at", default=None, metavar="T",
+                   help="seconds into the scored run at which the block is sent (default with --params: half the run)")
     p.add_argument("--json", default=None, help="write the results as JSON")
     p.set_defaults(fn=cmd_pil)
 
@@ -93,10 +103,46 @@ def cmd_pil(a) -> int:
     period = _number(a.period, "period")
     timeout = _number(a.timeout, "timeout")
     baud = _number(a.baud, "baud", int)
+    if a.params_at is not None and a.params is None:
+        raise InputError("pil: --params-at needs --params CONFIG")
+    params_at = None if a.params_at is None else _number(a.params_at, "params-at", positive=False)
+    if params_at is not None and not (params_at >= 0 and np.isfinite(params_at)):
+        raise InputError(f"pil: --params-at {a.params_at!r}: must be >= 0")
+    block = None if a.params is None else params_block(Path(a.gen), a.params, a.controller)
     res = run_pil(Path(a.gen), Path(a.build_dir), Path(a.firmware_dir), a.scenario, a.controller, board=a.board,
                   port=a.port, baud=baud, duration=duration, period=period, plant_path=a.plant, timeout=timeout,
-                  json_path=a.json, progress=lambda m: print(m, flush=True))
+                  json_path=a.json, progress=lambda m: print(m, flush=True),
+                  params=None if block is None else (block, params_at, a.params))
     return 0 if res["within_tolerance"] else 1
+
+
+def params_block(gen: Path, config: str, controller: str) -> bytes:
+    """The runtime parameter block of another config for the firmware generated in gen: its design vector
+    and PID gains, the law ``controller``; InputError/ConfigError when it does not fit that firmware."""
+    from ..pipeline import resolve
+    from . import params as PB
+
+    path = Path(config)
+    if not path.is_file():
+        raise InputError(f"pil: --params {config}: no such file")
+    si_b = resolve(path).si
+    si = json.loads((gen / "manifest.json").read_text())["config"]
+    if si_b["derived"]["n_q"] != si["derived"]["n_q"]:
+        raise InputError(f"pil: --params {config}: controls {si_b['derived']['n_q']} axes, the firmware"
+                         f" {si['derived']['n_q']}: regenerate instead")
+    return PB.from_config(si_b, mode=controller)
+
+
+def host_step(controller, mode: int, block: bytes | None, k_block: int | None):
+    """A host build's controller as the ``step`` of Simulator.run, with the block applied before sample k_block."""
+    controller.L.lib.pmpm_ctrl_set_mode(controller.state, mode)
+
+    def step(k, y, pm, r):
+        if k == k_block and controller.apply_params(block) != 0:
+            raise UserError("pil: the host build rejected the parameter block")
+        return controller.step(y, pm, *np.asarray(r).reshape(4, -1))
+
+    return step
 
 
 def missing_tools(port) -> list[str]:
@@ -179,11 +225,14 @@ def compare_metrics(pil: dict, sil: dict) -> tuple[dict, bool]:
 
 def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller: str, board: str = "netduinoplus2",
             port: str | None = None, baud: int = 921600, duration: float | None = None, period: float = 20.0,
-            plant_path=None, timeout: float = 0.5, json_path=None, progress=print, elf: Path | None = None) -> dict:
+            plant_path=None, timeout: float = 0.5, json_path=None, progress=print, elf: Path | None = None,
+            params: tuple | None = None) -> dict:
+    """``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
+    the link as PARAMS before that sample and applied to the host builds at the same sample."""
     from ..sim.experiments import ensure_built
     from ..sim.metrics import indexes
     from ..sim.plant_config import load_plant_config
-    from ..sim.runner import Simulator
+    from ..sim.runner import Simulator, inputs
     from ..sim.scenarios import scenario
 
     missing = missing_tools(port)
@@ -200,15 +249,32 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
     sc = scenario(scen_name, period)
     if duration is not None:
         sc = dataclasses.replace(sc, duration=float(duration))
+    Ts = si["control"]["sample_time"]
+    block = k_block = None
+    if params is not None:
+        block, at, source = params
+        at = 0.5 * sc.duration if at is None else float(at)
+        if at >= sc.duration:
+            raise InputError(f"pil: --params-at {at:g}: the scored run lasts {sc.duration:g} s")
+        n_pre = inputs(sc, plant, nq, Ts)[0]
+        k_block = n_pre + int(round(at / Ts))
+        if sim.ctrl_lib.controller().apply_params(block) != 0:
+            raise InputError(f"pil: --params {source}: the parameter block fails the controller's checks")
 
     b = Board(elf, port, baud, board)
     progress(f"pil: {b.name}" + (f" ({' '.join(b.command)})" if b.command else ""))
     ses = Session(b.transport, nq, timeout=timeout)
     try:
         hello = ses.hello(CONTROLLERS[controller], 0 if port else QEMU_BOARD_TIMEOUT_MS, si_sha(gen))
-        rec = {"duty": [], "status": [], "ticks": [], "link_status": 0}
+        rec = {"duty": [], "status": [], "ticks": [], "link_status": 0, "params": None}
 
         def step(k, y, pm, r):
+            if k == k_block:
+                rep = ses.params(block)
+                rec["params"] = {"sample": k, "at_s": round((k - k_block) * Ts + at, 9), "source": str(source),
+                                 "bytes": len(block), "result": rep["result"], "applied": rep["applied"]}
+                if rep["result"] != 0:
+                    raise LinkError(f"the board rejected the parameter block of {source} (result 0x{rep['result']:x})")
             cmd = ses.step(k, y, pm, np.asarray(r).reshape(4, nq))
             rec["duty"].append(cmd.duty)
             rec["status"].append(cmd.status)
@@ -224,7 +290,13 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
         raise UserError(f"pil: {e}") from None
     finally:
         b.close()
-    sil = sim.run(sc, controller, plant)
+    def reference(precision):
+        if block is None:
+            return (sim if precision == "float" else Simulator(gen, build_dir, "double")).run(sc, controller, plant)
+        s = sim if precision == "float" else Simulator(gen, build_dir, "double")
+        return s.run(sc, controller, plant, step=host_step(s.ctrl_lib.controller(), CONTROLLERS[controller], block, k_block))
+
+    sil = reference("float")
     m_pil = _axes(indexes(log, si, sc.dither_window))
     m_sil = _axes(indexes(sil, si, sc.dither_window))
     diff, ok_metrics = compare_metrics(m_pil, m_sil)
@@ -236,7 +308,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
     apart = np.nonzero(dd > DUTY_TOL)[0]
     lockstep_s = float(log.t[apart[0]] - log.t[0]) if len(apart) else float(log.t[n - 1] - log.t[0])
     # the same loop's sensitivity to rounding: the host double build against the host float build
-    dbl = Simulator(gen, build_dir, "double").run(sc, controller, plant)
+    dbl = reference("double")
     m_dbl = _axes(indexes(dbl, si, sc.dither_window))
     ref_diff, _ = compare_metrics(m_dbl, m_sil)
     m = min(len(dbl.duty), len(sil.duty))
@@ -270,6 +342,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
         "link_errors": link_errors,
         "link_events": ses.events[:20],
         "link_status_seen": rec["link_status"],
+        "params": rec["params"],
         "board_info": dataclasses.asdict(hello),
         "stack_bytes": int(stop["stack_bytes"]),
         "wall_s": round(wall, 3),
@@ -297,6 +370,10 @@ def _summary(r: dict, say) -> None:
         a, s = r["metrics"][ax], r["sil_metrics"][ax]
         say(f"  {ax:5s}  L2[e] {a['L2_deg']:.4f} (SIL {s['L2_deg']:.4f})   e_M {a['eM_deg']:.4f} ({s['eM_deg']:.4f})"
             f"   e_F {a['eF_deg']:.4f} ({s['eF_deg']:.4f}) deg")
+    if r.get("params"):
+        pb = r["params"]
+        say(f"  parameter block ({pb['bytes']} B, {pb['source']}) sent before sample {pb['sample']} ({pb['at_s']:g} s):"
+            f" {'applied' if pb['result'] == 0 else 'REJECTED'} on the board and on the host builds")
     ips = r["instructions_per_step"]
     say(f"  max |duty - SIL float| {r['max_duty_diff_window']:.2e} over the first {r['tolerance']['duty_window_s']:g} s"
         f" (tolerance {r['tolerance']['duty']:g}), within it for {r['duty_lockstep_s']:.2f} s, {r['max_duty_diff']:.2e} over"

@@ -15,19 +15,23 @@ from dataclasses import dataclass, field
 import crcmod.predefined
 from cobs import cobs
 
-VERSION = 1
+#: 2: PARAMS / PARAMS_REPLY added (1: HELLO, SENSORS, STOP and their replies)
+VERSION = 2
 
-HELLO, SENSORS, STOP = 0x01, 0x02, 0x03
-HELLO_REPLY, COMMAND, STOP_REPLY, ERROR = 0x81, 0x82, 0x83, 0xEE
-TYPE_NAMES = {HELLO: "HELLO", SENSORS: "SENSORS", STOP: "STOP", HELLO_REPLY: "HELLO_REPLY", COMMAND: "COMMAND",
-              STOP_REPLY: "STOP_REPLY", ERROR: "ERROR"}
+HELLO, SENSORS, STOP, PARAMS = 0x01, 0x02, 0x03, 0x04
+HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, ERROR = 0x81, 0x82, 0x83, 0x84, 0xEE
+TYPE_NAMES = {HELLO: "HELLO", SENSORS: "SENSORS", STOP: "STOP", PARAMS: "PARAMS", HELLO_REPLY: "HELLO_REPLY",
+              COMMAND: "COMMAND", STOP_REPLY: "STOP_REPLY", PARAMS_REPLY: "PARAMS_REPLY", ERROR: "ERROR"}
 
 ERROR_NAMES = {1: "CRC mismatch", 2: "bad COBS encoding", 3: "frame too long", 4: "protocol version",
-               5: "unknown message type", 6: "wrong body length", 7: "SENSORS before HELLO",
+               5: "unknown message type", 6: "wrong body length", 7: "SENSORS or PARAMS before HELLO",
                8: "n_q differs from the firmware's", 9: "unknown control law", 10: "sample index out of order"}
 
 #: link status bits of COMMAND (PMPM_LINK_ST_*)
 ST_TIMEOUT, ST_FRAME_ERROR, ST_RESTART, ST_CLOCK_FALLBACK, ST_ADC_TIMEOUT = 0x01, 0x02, 0x04, 0x08, 0x10
+ST_PARAMS, ST_PARAMS_REJECTED = 0x20, 0x40
+#: PARAMS_REPLY result of a block that failed a check (PMPM_STATUS_PARAMS_REJECTED)
+PARAMS_REJECTED = 0x1000
 BOARDS = {0: "host", 1: "stm32f4"}
 
 HEADER = struct.Struct("<BBH")
@@ -36,6 +40,7 @@ HELLO_REPLY_BODY = struct.Struct("<BBHIIII8s")     # n_q, board, timeout ms, clo
 COMMAND_BODY = struct.Struct("<I6fIIII")           # sample, duty[6], status, link status, profile ticks, frame errors
 STOP_REPLY_BODY = struct.Struct("<II")             # frame errors, stack bytes
 ERROR_BODY = struct.Struct("<BBH")                 # code, offending type, offending seq
+PARAMS_REPLY_BODY = struct.Struct("<II")           # result (0 or PARAMS_REJECTED), blocks applied since HELLO
 
 crc16 = crcmod.predefined.mkCrcFun("crc-ccitt-false")
 
@@ -110,6 +115,8 @@ def decode(msg_type: int, body: bytes, n_q: int):
             return Command(v[0], tuple(v[1:7]), v[7], v[8], v[9], v[10])
         if msg_type == STOP_REPLY:
             return dict(zip(("frame_errors", "stack_bytes"), STOP_REPLY_BODY.unpack(body)))
+        if msg_type == PARAMS_REPLY:
+            return dict(zip(("result", "applied"), PARAMS_REPLY_BODY.unpack(body)))
         if msg_type == ERROR:
             code, t, s = ERROR_BODY.unpack(body)
             return {"code": code, "reason": ERROR_NAMES.get(code, f"error {code}"), "type": t, "seq": s}
@@ -130,6 +137,11 @@ def sensors(seq: int, sample: int, theta, p, ref) -> bytes:
 
 def stop(seq: int) -> bytes:
     return frame(STOP, seq)
+
+
+def params(seq: int, block: bytes) -> bytes:
+    """A PARAMS frame: the runtime parameter block (pmpm_codegen.link.params.pack) as its body."""
+    return frame(PARAMS, seq, bytes(block))
 
 
 @dataclass

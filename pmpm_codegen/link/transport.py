@@ -184,3 +184,8 @@ class Session:
 
     def stop(self) -> dict:
         return self.request(P.stop, P.STOP_REPLY, "STOP")
+
+    def params(self, block: bytes) -> dict:
+        """Send a runtime parameter block between two samples: {"result": 0 (applied) or P.PARAMS_REJECTED,
+        "applied": blocks applied since HELLO}. A retry after a lost reply applies the same block again."""
+        return self.request(lambda s: P.params(s, block), P.PARAMS_REPLY, "PARAMS")

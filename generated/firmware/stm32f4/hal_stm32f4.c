@@ -55,6 +55,7 @@ uint32_t pmpm_stack_high_water(void); /* startup_stm32f4.c */
 void pmpm_fault_handler(void);
 int pmpm_hal_link_restart(uint8_t *mode);
 const pmpm_link_msg_t *pmpm_hal_link_message(void);
+uint32_t pmpm_link_params(const uint8_t *block, uint32_t len); /* main_pil.c */
 
 static pmpm_link_board_t link;
 static uint32_t core_hz = HSI_HZ;
@@ -284,6 +285,9 @@ int pmpm_hal_wait_tick(void)
             close_valves();
             link.stack_bytes = pmpm_stack_high_water();
             pmpm_link_board_stop_reply(&link);
+        }
+        if (ev == PMPM_LINK_EV_PARAMS) {
+            pmpm_link_board_params_reply(&link, pmpm_link_params(link.msg.block, PMPM_LINK_PARAMS_BODY));
         }
         send(link.reply, link.reply_len);
     }
