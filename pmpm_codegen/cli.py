@@ -153,8 +153,12 @@ def cmd_sensitivity(a) -> int:
 def cmd_firmware(a) -> int:
     from .firmware import run_firmware
 
+    from .firmware.tools import BOARDS
+
+    if a.board not in BOARDS:
+        raise InputError(f"firmware: --board {a.board!r}: one of {', '.join(BOARDS)}")
     report = run_firmware(Path(a.gen), Path(a.build_dir), Path(a.host_build_dir) if a.host_build_dir else None,
-                          json_path=a.json, progress=_say)
+                          json_path=a.json, progress=_say, board=a.board)
     return 0 if report["ok"] else 1
 
 
@@ -301,9 +305,13 @@ def parser() -> argparse.ArgumentParser:
                        "record a closed-loop input sequence on the host, replay it on QEMU's mps2-an386 (Cortex-M4), compare "
                        "the commands with the host double build, and report flash, static RAM, worst-case stack, "
                        "instructions per control step (QEMU instruction counting) and any soft-double or double-libm "
-                       "symbol. Exit 1 when the comparison fails or the toolchain is missing. Needs gcc-arm-none-eabi, "
-                       "libnewlib-arm-none-eabi and qemu-system-arm.")
+                       "symbol. --board netduinoplus2 replays the same inputs over the serial link into the STM32F405 "
+                       "image (QEMU netduinoplus2) and measures that image. Exit 1 when the comparison fails or the "
+                       "toolchain is missing. Needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm.")
     p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
+    p.add_argument("--board", default="mps2-an386",
+                   help="emulated board: mps2-an386 (replay by semihosting, default) or netduinoplus2 (STM32F405, replay "
+                        "over the serial link)")
     p.add_argument("--build-dir", default="build-firmware", help="firmware build folder (default: build-firmware)")
     p.add_argument("--host-build-dir", default=None, help="host build for the comparison (default: BUILD_DIR/host)")
     p.add_argument("--json", default=None, help="also write the report as JSON to this file")

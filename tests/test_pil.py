@@ -332,9 +332,14 @@ def need_firmware_tools():
 
 
 @pytest.fixture(scope="module")
-def stm32_elf(tmp_path_factory, gen):
+def fw_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("fw")
+
+
+@pytest.fixture(scope="module")
+def stm32_elf(fw_dir, gen):
     need_firmware_tools()
-    return pil.build_firmware(gen, tmp_path_factory.mktemp("fw"), progress=lambda m: None)
+    return pil.build_firmware(gen, fw_dir, progress=lambda m: None)
 
 
 @pytest.fixture(scope="module")
@@ -450,3 +455,19 @@ def test_board_rejects_a_bad_block_and_runs_on(stm32_elf, gen, host_build, nq):
         assert ses.stop()["frame_errors"] == 0
     finally:
         b.close()
+
+
+def test_firmware_replay_over_the_link_on_netduinoplus2(stm32_elf, fw_dir, gen, host_build):
+    """`firmware --board netduinoplus2`: the replay (forced, closed loop with a sensor fault, rejected and
+    stress samples) over the serial link into the STM32F405 image matches the host double build."""
+    from pmpm_codegen.firmware import run_firmware
+    from pmpm_codegen.firmware.tools import DUTY_TOL
+
+    r = run_firmware(gen, fw_dir, host_build, progress=lambda m: None, n_closed=320, n_forced=10,
+                     board="netduinoplus2")
+    assert r["ok"] and r["board"] == "netduinoplus2" and r["elf"].endswith("pmpm_fw_stm32f4.elf")
+    assert r["max_abs_diff"] <= DUTY_TOL and r["comparison"]["rejected_samples_safe"]
+    assert r["replay"]["segments"]["rejected"] > 0 and r["replay"]["segments"]["stress"] > 0
+    assert {"link", "HAL (STM32F4)", "controller+model (libpmpm_controller.a)"} <= set(r["size"]["per_component"]["flash"])
+    ips = r["instructions_per_step"]
+    assert 1000 < ips["typical"] <= ips["worst"] < 20000 and r["stack_bytes"] > r["stack"]["measured_high_water_bytes"] > 0

@@ -10,9 +10,9 @@ import numpy as np
 
 from .. import resources
 from .image import image_sizes, map_breakdown, stack_analysis, symbol_check
-from .qemu import qemu_command, run_qemu, trace_instructions
-from .replay import critical_ratio, host_commands, record_replay
-from .tools import BUDGET, DUTY_TOL, SEGMENTS, STATUS_EXACT, _user_error, require_tools
+from .qemu import qemu_command, run_link_replay, run_qemu, trace_instructions
+from .replay import critical_ratio, host_commands, program_reference, record_replay
+from .tools import BOARDS, BUDGET, DUTY_TOL, SEGMENTS, STATUS_EXACT, _user_error, require_tools
 
 
 # --- the command -------------------------------------------------------------------------------------
@@ -44,8 +44,11 @@ def _stats(x: np.ndarray) -> dict:
 
 
 def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None, json_path=None, progress=print,
-                 n_closed: int = 600, n_forced: int = 30, trace_samples: int = 40) -> dict:
-    """Build, replay under QEMU, compare with the host double build, measure. Returns the report."""
+                 n_closed: int = 600, n_forced: int = 30, trace_samples: int = 40, board: str = "mps2-an386") -> dict:
+    """Build, replay under QEMU, compare with the host double build, measure. Returns the report.
+
+    board: ``mps2-an386`` (firmware/main.c, the replay by semihosting, the block-trace cross-check) or
+    ``netduinoplus2`` (the STM32F405 image, the same replay over the serial link; no block trace)."""
     from ..bindings import Library
     from ..build import build as host_build
 
@@ -57,6 +60,10 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     host_build(gen, host_build_dir, run_tests=False, progress=progress)
     build_dir.mkdir(parents=True, exist_ok=True)
     elf = cross_build(gen, build_dir, progress)
+    if board != "mps2-an386":
+        elf = build_dir / BOARDS[board]["elf"]
+        if not elf.exists():
+            raise _user_error(f"firmware: {elf} was not built (is {gen}/firmware/stm32f4/ there? regenerate)")
     lib = Library.open(gen, host_build_dir, "double")
     si = lib.manifest["config"]
 
@@ -65,8 +72,16 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     replay = record_replay(lib, si, n_closed=n_closed, n_forced=n_forced)
     replay_path = build_dir / "replay.bin"
     replay.write(replay_path)
-    progress(f"run: {' '.join(qemu_command(elf, replay_path, Path(str(replay_path) + '.out')))}")
-    run = run_qemu(elf, replay_path)
+    if board == "mps2-an386":
+        progress(f"run: {' '.join(qemu_command(elf, replay_path, Path(str(replay_path) + '.out')))}")
+        run = run_qemu(elf, replay_path)
+    else:
+        from ..export.render import reference_program
+
+        prog, Ts = reference_program(si), si["control"]["sample_time"]
+        progress(f"run: {elf.name} under QEMU {board}, the replay over the serial link")
+        run = run_link_replay(elf, replay, si, lambda k: program_reference(prog, k * Ts),
+                              json.loads((gen / "manifest.json").read_text())["config_sha256"])
     if run.k.size != replay.n or not np.array_equal(run.k, np.arange(replay.n)):
         raise _user_error(f"firmware: the board reported {run.k.size} samples of {replay.n}")
 
@@ -101,30 +116,33 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     worst = float(insns[worst_k])
 
     # the exact count on a short replay: the forced samples and the start of the closed loop
-    short = replay.head(min(trace_samples, replay.n))
-    short_path = build_dir / "replay_short.bin"
-    short.write(short_path)
-    short_run = run_qemu(elf, short_path)
-    log = build_dir / "qemu_trace.log"
-    try:
-        exact, split = trace_instructions(elf, short_path, log)
-    finally:
-        if log.exists():
-            log.unlink()
-    icount_short = short_run.instructions()
+    exact, split, icount_short = [], [], []
+    if board == "mps2-an386":
+        short = replay.head(min(trace_samples, replay.n))
+        short_path = build_dir / "replay_short.bin"
+        short.write(short_path)
+        short_run = run_qemu(elf, short_path)
+        log = build_dir / "qemu_trace.log"
+        try:
+            exact, split = trace_instructions(elf, short_path, log)
+        finally:
+            if log.exists():
+                log.unlink()
+        icount_short = short_run.instructions()
     agree = [abs(a - b) for a, b in zip(exact, icount_short)]
     worst_split = dict(sorted(split[int(np.argmax(exact))].items(), key=lambda kv: -kv[1])) if exact else {}
 
     sizes = image_sizes(elf)
-    breakdown = map_breakdown(build_dir / "pmpm_fw_qemu.map")
+    breakdown = map_breakdown(build_dir / BOARDS[board]["map"])
     symbols = symbol_check(build_dir, elf)
     stack = stack_analysis(build_dir, elf)
     stack_bytes = stack["Reset_Handler"]["bytes"]
     report = {
-        "target": "Cortex-M4F (-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard), QEMU mps2-an386",
+        "board": board,
+        "target": BOARDS[board]["target"],
         "elf": str(elf),
         "telemetry_log": str(telemetry),
-        "replay": {"file": str(replay_path), "samples": replay.n,
+        "replay": {"file": str(replay_path), "samples": replay.n, "via": BOARDS[board]["how"],
                    "segments": {s: int(np.sum(seg == s)) for s in SEGMENTS},
                    "forced_all_inlets_active_unchoked": int(np.sum(costly)), **replay.notes},
         "flash_bytes": sizes["flash_bytes"],
@@ -142,12 +160,13 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
             "closed_loop": _stats(insns[closed]), "forced": _stats(insns[forced & ran_law]),
             "forced_costly_path": _stats(insns[costly]), "stress": _stats(insns[(seg == "stress") & ran_law]),
             "rejected": _stats(insns[rejected]),
-            "method": "QEMU -icount shift=0 (one instruction per virtual ns); SysTick on the 25 MHz processor clock read "
+            "method": "QEMU -icount shift=0 (one instruction per virtual ns); SysTick on the processor clock read "
                       "before and after pmpm_ctrl_step; ticks converted with a calibration loop of known length, "
                       "(the count includes the ~10 instructions of the two profile calls)",
             "instructions_per_tick": run.instructions_per_tick, "resolution": run.instructions_per_tick,
             "cross_check": {"method": "sum of executed translation blocks (QEMU -d in_asm,exec,nochain) between the "
-                                      "profile calls, on the first samples of the replay (forced, then closed loop)",
+                                      "profile calls, on the first samples of the replay (forced, then closed loop)"
+                                      + ("" if exact else "; not run on this board (mps2-an386 only)"),
                             "exact": exact, "icount": [round(x) for x in icount_short],
                             "max_abs_difference": round(max(agree)) if agree else None,
                             "split_of_the_costliest_traced": worst_split},
@@ -190,7 +209,7 @@ def _summary(r: dict, say) -> None:
     def mark(ok):
         return "ok" if ok else "OVER BUDGET"
 
-    say(f"firmware: {r['elf']}")
+    say(f"firmware: {r['elf']} ({r['board']}, the replay by {r['replay']['via']})")
     say(f"  flash {r['flash_bytes']} B (< {BUDGET['flash_bytes']}: {mark(b['flash'])}), static RAM {r['ram_bytes']} B, "
         f"stack {r['stack_bytes']} B worst case (measured {r['stack']['measured_high_water_bytes']} B), "
         f"RAM + stack {r['ram_total_bytes']} B (< {BUDGET['ram_total_bytes']}: {mark(b['ram_total'])})")
@@ -199,8 +218,9 @@ def _summary(r: dict, say) -> None:
         say("  flash by component: " + ", ".join(f"{k} {v}" for k, v in sorted(per.items(), key=lambda kv: -kv[1])))
     say(f"  instructions per pmpm_ctrl_step: typical {ips['typical']}, worst {ips['worst']} (sample {ips['worst_sample']}, "
         f"{ips['worst_segment']}; at most {ips['worst_upper_bound']} <= {BUDGET['instructions_worst']}: "
-        f"{mark(b['instructions_worst'])}); QEMU icount + SysTick, one tick = {ips['resolution']:.0f}; "
-        f"exact block-trace counts within {ips['cross_check']['max_abs_difference']}")
+        f"{mark(b['instructions_worst'])}); QEMU icount + SysTick, one tick = {ips['resolution']:.0f}"
+        + (f"; exact block-trace counts within {ips['cross_check']['max_abs_difference']}"
+           if ips["cross_check"]["exact"] else "; no block trace on this board"))
     say(f"  soft-double / double-libm symbols: {', '.join(r['soft_double_symbols']) or 'none'}")
     flips = sum(len(v) for v in c["status_limit_bit_flips"].values())
     say(f"  against the host double build: max |duty diff| {r['max_abs_diff']:.3g} (tolerance {DUTY_TOL:g}), "

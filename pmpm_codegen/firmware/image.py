@@ -65,7 +65,8 @@ def _component(origin: str) -> str:
     for lib, name in (("libm.a", "libm"), ("libc", "libc"), ("libgcc.a", "libgcc")):
         if lib in origin:
             return name
-    for obj, name in (("hal_qemu_replay", "HAL (QEMU replay)"), ("startup_cm4", "startup"), ("main.c", "main")):
+    for obj, name in (("hal_qemu_replay", "HAL (QEMU replay)"), ("hal_stm32f4", "HAL (STM32F4)"), ("pmpm_link", "link"),
+                      ("startup_cm4", "startup"), ("startup_stm32f4", "startup"), ("main_pil.c", "main"), ("main.c", "main")):
         if obj in origin:
             return name
     return "other"

@@ -142,3 +142,38 @@ def trace_instructions(elf: Path, replay_path: Path, log_path: Path, timeout: fl
             if inside:
                 cur[sym] = cur.get(sym, 0) + sizes[int(m.group(1), 16)]
     return counts, split
+
+
+def run_link_replay(elf: Path, replay, si: dict, reference, config_sha: str | None = None) -> QemuRun:
+    """The replay over the serial link into the STM32F405 image under QEMU netduinoplus2 (firmware/main_pil.c):
+    sample k goes as a SENSORS frame with the replay's readings and ``reference(k)`` (4, n_q), the COMMAND
+    brings the duties, the status and the SysTick count of the step; the count is converted with the board's
+    calibration loop (HELLO_REPLY), the stack is the high-water mark STOP_REPLY reports."""
+    from ..link.pil import QEMU_BOARD_TIMEOUT_MS, Board
+    from ..link.transport import LinkError, Session
+
+    nq = si["derived"]["n_q"]
+    try:
+        b = Board(elf)
+    except LinkError as e:
+        raise _user_error(f"firmware: {e}") from None
+    try:
+        ses = Session(b.transport, nq, timeout=2.0)
+        hello = ses.hello(0, QEMU_BOARD_TIMEOUT_MS, config_sha)
+        ks, sts, duties, ticks = [], [], [], []
+        for k in range(replay.n):
+            c = ses.step(k, replay.theta[k], replay.p[k], reference(k))
+            ks.append(c.sample)
+            sts.append(c.status)
+            duties.append(c.duty)
+            ticks.append(c.profile_ticks)
+        stop = ses.stop()
+    except LinkError as e:
+        raise _user_error(f"firmware: the link to the emulated board failed: {e}") from None
+    finally:
+        b.close()
+    if ses.link_errors:
+        raise _user_error(f"firmware: {ses.link_errors} link errors on the replay ({'; '.join(ses.events[:3])})")
+    sensed = np.hstack([np.asarray(replay.theta, np.float32), np.asarray(replay.p, np.float32)]).astype(float)
+    return QemuRun((0, hello.cal_ticks, hello.cal_instructions), np.array(ks), np.array(sts), np.array(duties, float),
+                   np.array(ticks), int(stop["stack_bytes"]), "", sensed)

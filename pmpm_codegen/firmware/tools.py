@@ -27,6 +27,15 @@ DUTY_TOL = 1e-3
 #: the budget of the issue
 BUDGET = {"flash_bytes": 32 * 1024, "ram_total_bytes": 4 * 1024, "instructions_worst": 5000}
 
+#: the emulated boards: the image each runs and how the replay reaches it
+BOARDS = {
+    "mps2-an386": {"elf": "pmpm_fw_qemu.elf", "map": "pmpm_fw_qemu.map", "how": "semihosting file (firmware/main.c)",
+                   "target": "Cortex-M4F (-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard), QEMU mps2-an386"},
+    "netduinoplus2": {"elf": "pmpm_fw_stm32f4.elf", "map": "pmpm_fw_stm32f4.map",
+                      "how": "the serial link, SENSORS / COMMAND frames (firmware/main_pil.c)",
+                      "target": "STM32F405 (Cortex-M4F, same flags), QEMU netduinoplus2, USART1 on a TCP socket"},
+}
+
 QEMU_MACHINE = ["-M", "mps2-an386", "-cpu", "cortex-m4", "-nographic", "-monitor", "none", "-serial", "none"]
 RECORD_FMT = "<I6f"  # k, theta[3], p[3]
 RECORD_BYTES = struct.calcsize(RECORD_FMT)
