@@ -42,21 +42,8 @@ static const double ws_hi[PMPM_NQ] = {WS_HI};
 
 typedef char size_check[(OFF_CRC + 2u == PMPM_PARAMS_SIZE) ? 1 : -1];
 
+#include "crc16_ref.h"
 #include "seeded_rng.h"
-
-static uint16_t crc16(const uint8_t *d, size_t n)
-{
-    uint16_t crc = 0xFFFFu;
-    size_t i;
-    int b;
-    for (i = 0; i < n; ++i) {
-        crc ^= (uint16_t)(d[i] << 8);
-        for (b = 0; b < 8; ++b) {
-            crc = (crc & 0x8000u) ? (uint16_t)((crc << 1) ^ 0x1021u) : (uint16_t)(crc << 1);
-        }
-    }
-    return crc;
-}
 
 static void put_u32(uint8_t *b, uint32_t v)
 {
