@@ -471,3 +471,16 @@ def test_firmware_replay_over_the_link_on_netduinoplus2(stm32_elf, fw_dir, gen, 
     assert {"link", "HAL (STM32F4)", "controller+model (libpmpm_controller.a)"} <= set(r["size"]["per_component"]["flash"])
     ips = r["instructions_per_step"]
     assert 1000 < ips["typical"] <= ips["worst"] < 20000 and r["stack_bytes"] > r["stack"]["measured_high_water_bytes"] > 0
+
+
+def test_pil_board_program_matches_the_host_reference(stm32_elf, gen, host_build):
+    """--board-program: the step's reference as the board's own program (a block after HELLO, its t0 moved by
+    the pre-roll); the board ignores the frames' reference and the loop still matches the host float build."""
+    # 3 s: the step starts at 1 s and reaches 1.7 deg by 3 s, so a board that used the frames' zeros would fail the indexes
+    r = pil.run_pil(gen, host_build, None, "step", "arc", duration=3.0, elf=stm32_elf, progress=lambda m: None,
+                    board_program=True)
+    assert r["reference"] == "board program" and r["link_status_seen"] & P.ST_PARAMS
+    assert r["within_tolerance"] and r["max_duty_diff_window"] <= pil.DUTY_TOL and r["link_errors"] == 0
+    with pytest.raises(InputError, match="no firmware program"):
+        pil.run_pil(gen, host_build, None, "sine", "arc", duration=1.0, elf=stm32_elf, progress=lambda m: None,
+                    board_program=True)

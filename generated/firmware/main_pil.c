@@ -7,20 +7,24 @@
  * COMMAND reply the six duties, the status and the profile count of the step. A HELLO restarts the
  * controller with the law it names. A PARAMS frame between two samples loads a runtime parameter block
  * (pmpm_params.h: the design vector, the PID gains, the law) through pmpm_link_params below, which the
- * HAL's link loop calls; a block that fails a check changes nothing. The block's reference program is
- * checked but not kept: here the reference comes with every SENSORS frame. The HAL (e.g.
- * stm32f4/hal_stm32f4.c) provides pmpm_hal.h and the two link accessors below.
+ * HAL's link loop calls; a block that fails a check changes nothing. The reference comes with every
+ * SENSORS frame, unless the HELLO set PMPM_LINK_HELLO_BOARD_PROGRAM: then the board evaluates its own
+ * program at t = sample * Ts (hold at home until a block brings another; a block's program is kept either
+ * way). The HAL (e.g. stm32f4/hal_stm32f4.c) provides pmpm_hal.h and the two link accessors below.
  */
 #include "pmpm_controller.h"
 #include "pmpm_hal.h"
 #include "pmpm_link.h"
 #include "pmpm_params.h"
+#include "pmpm_trajectory.h"
 
 int pmpm_hal_link_restart(uint8_t *mode);
 const pmpm_link_msg_t *pmpm_hal_link_message(void);
 uint32_t pmpm_link_params(const uint8_t *block, uint32_t len);
 
 static pmpm_ctrl_t controller;
+static pmpm_traj_t program; /* zero: PMPM_TRAJ_HOLD at home */
+static int board_program;
 
 /* a HELLO since the last sample: start the controller afresh with its law */
 static void take_restart(void)
@@ -28,7 +32,8 @@ static void take_restart(void)
     uint8_t mode;
     if (pmpm_hal_link_restart(&mode)) {
         pmpm_ctrl_init(&controller);
-        pmpm_ctrl_set_mode(&controller, (uint32_t)mode);
+        pmpm_ctrl_set_mode(&controller, (uint32_t)(mode & (uint8_t)~PMPM_LINK_HELLO_BOARD_PROGRAM));
+        board_program = (mode & PMPM_LINK_HELLO_BOARD_PROGRAM) != 0u;
     }
 }
 
@@ -37,7 +42,7 @@ static void take_restart(void)
 uint32_t pmpm_link_params(const uint8_t *block, uint32_t len)
 {
     take_restart();
-    return pmpm_params_apply(&controller, NULL, block, len);
+    return pmpm_params_apply(&controller, &program, block, len);
 }
 
 int main(void)
@@ -55,11 +60,15 @@ int main(void)
         take_restart();
         pmpm_hal_read_posture(in.theta);
         pmpm_hal_read_pressures(in.p);
-        for (j = 0; j < PMPM_NQ; ++j) {
-            in.yd[j] = (pmpm_real)m->ref[0][j];
-            in.yd_dot[j] = (pmpm_real)m->ref[1][j];
-            in.yd_ddot[j] = (pmpm_real)m->ref[2][j];
-            in.yd_dddot[j] = (pmpm_real)m->ref[3][j];
+        if (board_program) {
+            pmpm_traj_to_input(&program, (pmpm_real)m->sample * PMPM_SAMPLE_TIME, &in);
+        } else {
+            for (j = 0; j < PMPM_NQ; ++j) {
+                in.yd[j] = (pmpm_real)m->ref[0][j];
+                in.yd_dot[j] = (pmpm_real)m->ref[1][j];
+                in.yd_ddot[j] = (pmpm_real)m->ref[2][j];
+                in.yd_dddot[j] = (pmpm_real)m->ref[3][j];
+            }
         }
         pmpm_hal_profile_begin();
         status = pmpm_ctrl_step(&controller, &in, duty);

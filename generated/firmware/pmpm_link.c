@@ -343,7 +343,7 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte)
             reply_error(b, PMPM_LINK_E_NQ, b->msg.type, b->msg.seq);
             return PMPM_LINK_EV_REPLY;
         }
-        if (b->msg.mode > 2u) {
+        if ((b->msg.mode & (uint8_t)~PMPM_LINK_HELLO_BOARD_PROGRAM) > 2u) {
             reply_error(b, PMPM_LINK_E_MODE, b->msg.type, b->msg.seq);
             return PMPM_LINK_EV_REPLY;
         }

@@ -8,7 +8,8 @@
  * All multi-byte fields are little-endian, reals are IEEE-754 float32.
  *
  *   type                   dir           body
- *   HELLO        0x01      host->board   u8 mode (0 ARC, 1 DRC, 2 PID), u8 n_q, u16 board timeout ms (0: default)
+ *   HELLO        0x01      host->board   u8 mode (0 ARC, 1 DRC, 2 PID; + 0x80: the board's own reference program),
+ *                                        u8 n_q, u16 board timeout ms (0: default)
  *   SENSORS      0x02      host->board   u32 sample, f32 theta[3] (rad), f32 p[3] (Pa gauge),
  *                                        f32 yd[n_q], yd_dot[n_q], yd_ddot[n_q], yd_dddot[n_q]
  *   STOP         0x03      host->board   (empty)
@@ -55,6 +56,10 @@ extern "C" {
 #define PMPM_LINK_STOP_REPLY 0x83u
 #define PMPM_LINK_PARAMS_REPLY 0x84u
 #define PMPM_LINK_ERROR 0xEEu
+
+/* HELLO mode flag: the board evaluates its reference program (hold at home, or the program of the last
+ * applied PARAMS block) at t = sample * Ts and ignores the reference fields of SENSORS */
+#define PMPM_LINK_HELLO_BOARD_PROGRAM 0x80u
 
 #define PMPM_LINK_HEADER 4u
 #define PMPM_LINK_HELLO_BODY 4u

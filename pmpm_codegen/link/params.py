@@ -97,3 +97,9 @@ def unpack(block: bytes, n_design: int, max_sines: int = MAX_SINES) -> dict:
     prog["sine_phase"] = [take(nq) for _ in range(max_sines)]
     out["program"] = prog
     return out
+
+
+def with_program(block: bytes, program: dict, n_design: int, max_sines: int = MAX_SINES) -> bytes:
+    """The same block with another reference program (re-sealed)."""
+    u = unpack(block, n_design, max_sines)
+    return pack(u["design"], u["pid_gains"], program, u["mode"], u["n_q"], max_sines, u["version"])

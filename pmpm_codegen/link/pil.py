@@ -18,6 +18,11 @@ the sample at T s of the scored run; the board applies it between two samples an
 The host float (and double) build applies the same block at the same sample (``pmpm_params_apply``), so
 the comparison still holds sample by sample; a rejected block fails the run (exit 1).
 
+``--board-program``: the board evaluates the reference itself (HELLO flag PMPM_LINK_HELLO_BOARD_PROGRAM):
+the scenario's reference as a firmware program (a smooth step: step, dither, disturbance; its start time
+moved by the pre-roll) goes in a parameter block right after HELLO (and in the ``--params`` block), and
+the reference fields of SENSORS are ignored; the host builds keep the simulator's reference.
+
 Boards: ``netduinoplus2`` (default): the STM32F405 image pmpm_fw_stm32f4.elf under
 ``qemu-system-arm -M netduinoplus2 -icount shift=0``, its USART1 on a TCP socket the host listens on;
 ``--port DEV``: a real board (flashed with the same image) over pyserial at ``--baud``.
@@ -36,6 +41,8 @@ import numpy as np
 
 from ..errors import InputError, UserError
 from ..sim.scenarios import NAMES as SCENARIOS
+from . import params as PB
+from . import protocol as P
 from .transport import LinkError, SerialTransport, Session, TcpTransport
 
 BOARDS = ("netduinoplus2",)
@@ -78,6 +85,8 @@ def add_parser(sub) -> None:
                    help="config TOML whose design, PID gains and law go to the board as a runtime parameter block")
     p.add_argument("--params-at", default=None, metavar="T",
                    help="seconds into the scored run at which the block is sent (default with --params: half the run)")
+    p.add_argument("--board-program", action="store_true",
+                   help="the board evaluates the reference program itself (sent in a parameter block), not the host")
     p.add_argument("--json", default=None, help="write the results as JSON")
     p.set_defaults(fn=cmd_pil)
 
@@ -112,7 +121,7 @@ def cmd_pil(a) -> int:
     res = run_pil(Path(a.gen), Path(a.build_dir), Path(a.firmware_dir), a.scenario, a.controller, board=a.board,
                   port=a.port, baud=baud, duration=duration, period=period, plant_path=a.plant, timeout=timeout,
                   json_path=a.json, progress=lambda m: print(m, flush=True),
-                  params=None if block is None else (block, params_at, a.params))
+                  params=None if block is None else (block, params_at, a.params), board_program=a.board_program)
     return 0 if res["within_tolerance"] else 1
 
 
@@ -120,7 +129,6 @@ def params_block(gen: Path, config: str, controller: str) -> bytes:
     """The runtime parameter block of another config for the firmware generated in gen: its design vector
     and PID gains, the law ``controller``; InputError/ConfigError when it does not fit that firmware."""
     from ..pipeline import resolve
-    from . import params as PB
 
     path = Path(config)
     if not path.is_file():
@@ -226,9 +234,10 @@ def compare_metrics(pil: dict, sil: dict) -> tuple[dict, bool]:
 def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller: str, board: str = "netduinoplus2",
             port: str | None = None, baud: int = 921600, duration: float | None = None, period: float = 20.0,
             plant_path=None, timeout: float = 0.5, json_path=None, progress=print, elf: Path | None = None,
-            params: tuple | None = None) -> dict:
+            params: tuple | None = None, board_program: bool = False) -> dict:
     """``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
-    the link as PARAMS before that sample and applied to the host builds at the same sample."""
+    the link as PARAMS before that sample and applied to the host builds at the same sample.
+    ``board_program``: the board runs the scenario's reference as its own program (see the module doc)."""
     from ..sim.experiments import ensure_built
     from ..sim.metrics import indexes
     from ..sim.plant_config import load_plant_config
@@ -250,13 +259,21 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
     if duration is not None:
         sc = dataclasses.replace(sc, duration=float(duration))
     Ts = si["control"]["sample_time"]
-    block = k_block = None
+    n_pre = inputs(sc, plant, nq, Ts)[0]
+    block = k_block = at = source = program = None
+    n_design = int(sim.ctrl_lib.lib.PMPM_NDESIGN)
+    if board_program:
+        if sc.program is None:
+            raise InputError(f"pil: --board-program: the {scen_name} scenario has no firmware program (a pre-roll"
+                             " hold cannot precede a sinusoid); use step, dither or disturbance")
+        program = dict(sc.program, t0=sc.program["t0"] + n_pre * Ts)
     if params is not None:
         block, at, source = params
+        if program is not None:
+            block = PB.with_program(block, program, n_design)
         at = 0.5 * sc.duration if at is None else float(at)
         if at >= sc.duration:
             raise InputError(f"pil: --params-at {at:g}: the scored run lasts {sc.duration:g} s")
-        n_pre = inputs(sc, plant, nq, Ts)[0]
         k_block = n_pre + int(round(at / Ts))
         if sim.ctrl_lib.controller().apply_params(block) != 0:
             raise InputError(f"pil: --params {source}: the parameter block fails the controller's checks")
@@ -265,8 +282,13 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
     progress(f"pil: {b.name}" + (f" ({' '.join(b.command)})" if b.command else ""))
     ses = Session(b.transport, nq, timeout=timeout)
     try:
-        hello = ses.hello(CONTROLLERS[controller], 0 if port else QEMU_BOARD_TIMEOUT_MS, si_sha(gen))
+        mode = CONTROLLERS[controller] | (P.HELLO_BOARD_PROGRAM if program is not None else 0)
+        hello = ses.hello(mode, 0 if port else QEMU_BOARD_TIMEOUT_MS, si_sha(gen))
         rec = {"duty": [], "status": [], "ticks": [], "link_status": 0, "params": None}
+        if program is not None:  # the program, with the generated values, before the first sample
+            first = ses.params(PB.from_config(si, program, controller))
+            if first["result"] != 0:
+                raise LinkError(f"the board rejected the program block of the {scen_name} scenario")
 
         def step(k, y, pm, r):
             if k == k_block:
@@ -275,7 +297,9 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
                                  "bytes": len(block), "result": rep["result"], "applied": rep["applied"]}
                 if rep["result"] != 0:
                     raise LinkError(f"the board rejected the parameter block of {source} (result 0x{rep['result']:x})")
-            cmd = ses.step(k, y, pm, np.asarray(r).reshape(4, nq))
+            # with the board's program the frame's reference is ignored: zeros are sent, so a board that used
+            # them would leave the host's loop at once
+            cmd = ses.step(k, y, pm, np.zeros((4, nq)) if program is not None else np.asarray(r).reshape(4, nq))
             rec["duty"].append(cmd.duty)
             rec["status"].append(cmd.status)
             rec["ticks"].append(cmd.profile_ticks)
@@ -343,6 +367,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
         "link_events": ses.events[:20],
         "link_status_seen": rec["link_status"],
         "params": rec["params"],
+        "reference": "board program" if program is not None else "host, in every SENSORS frame",
         "board_info": dataclasses.asdict(hello),
         "stack_bytes": int(stop["stack_bytes"]),
         "wall_s": round(wall, 3),

@@ -30,6 +30,8 @@ ERROR_NAMES = {1: "CRC mismatch", 2: "bad COBS encoding", 3: "frame too long", 4
 #: link status bits of COMMAND (PMPM_LINK_ST_*)
 ST_TIMEOUT, ST_FRAME_ERROR, ST_RESTART, ST_CLOCK_FALLBACK, ST_ADC_TIMEOUT = 0x01, 0x02, 0x04, 0x08, 0x10
 ST_PARAMS, ST_PARAMS_REJECTED = 0x20, 0x40
+#: HELLO mode flag: the board runs its own reference program (PMPM_LINK_HELLO_BOARD_PROGRAM)
+HELLO_BOARD_PROGRAM = 0x80
 #: PARAMS_REPLY result of a block that failed a check (PMPM_STATUS_PARAMS_REJECTED)
 PARAMS_REJECTED = 0x1000
 BOARDS = {0: "host", 1: "stm32f4"}

@@ -35,6 +35,8 @@ class Scenario:
     dither: Callable[[float], np.ndarray] = field(default=lambda t: np.zeros(3))  # t -> added to the angles, rad
     dither_window: tuple[float, float] | None = None
     description: str = ""
+    #: the reference as a firmware program (pmpm_traj_t fields, times of this clock), when one exists
+    program: dict | None = None
 
 
 HOLD = np.array([3.0, -2.0]) * RAD
@@ -45,10 +47,18 @@ def _hold(t: float) -> np.ndarray:
     return smooth_step(t, np.zeros(2), HOLD, 2.0, 0.5)
 
 
+def _step_program(goal, rise_time: float, t0: float) -> dict:
+    return {"kind": "smooth_step", "start": [0.0, 0.0], "goal": [float(g) for g in goal], "rise_time": rise_time, "t0": t0}
+
+
+HOLD_PROGRAM = _step_program(HOLD, 2.0, 0.5)
+
+
 def scenario(name: str, period: float = 20.0) -> Scenario:
     if name == "step":
         return Scenario("step", 12.0, lambda t: smooth_step(t, np.zeros(2), STEP_GOAL, 5.0, 1.0),
-                        description="smooth step (0, 0) -> (6, -4) deg, rise time 5 s")
+                        description="smooth step (0, 0) -> (6, -4) deg, rise time 5 s",
+                        program=_step_program(STEP_GOAL, 5.0, 1.0))
     if name == "sine":
         amp = np.array([6.0, -4.0]) * RAD
         return Scenario("sine", 2 * period, lambda t: sinusoid(t, amp, period),
@@ -62,10 +72,10 @@ def scenario(name: str, period: float = 20.0) -> Scenario:
             s = 1.0 if math.floor((t - t0) * 20.0) % 2 == 0 else -1.0  # 10 Hz square wave
             return np.array([1.5, -1.5, 0.0]) * RAD * s
 
-        return Scenario("dither", 12.0, _hold, dither=dither, dither_window=(t0, t1),
+        return Scenario("dither", 12.0, _hold, dither=dither, dither_window=(t0, t1), program=HOLD_PROGRAM,
                         description="hold (3, -2) deg; +-1.5 deg 10 Hz transducer dither for 0.5 s at 6 s")
     if name == "disturbance":
-        return Scenario("disturbance", 12.0, _hold,
+        return Scenario("disturbance", 12.0, _hold, program=HOLD_PROGRAM,
                         disturbance=lambda t: np.array([1.0, -0.5, 0.0]) if t >= 5.0 else np.zeros(3),
                         description="hold (3, -2) deg; torque step (1.0, -0.5, 0) N m at 5 s")
     raise KeyError(name)
