@@ -77,15 +77,37 @@ def test_telemetry_is_a_rig_log(report):
     controller got (the replay's float32 inputs, exactly) and its duties."""
     from pmpm_codegen.ident import logs
 
+    from pmpm_codegen.firmware.replay import Replay
+
     log = logs.read(report["telemetry_log"], "rig")
-    raw = Path(report["replay"]["file"]).read_bytes()
-    n, size = struct.unpack("<II", raw[8:16])
-    rec = np.array([struct.unpack(fw.RECORD_FMT, raw[16 + k * size:16 + (k + 1) * size]) for k in range(n)])
-    assert len(log) == n == report["replay"]["samples"]
-    np.testing.assert_array_equal(log["sample"], rec[:, 0])
-    for col, j in (("roll", 1), ("pitch", 2), ("p1", 4), ("p3", 6)):
-        np.testing.assert_array_equal(log[col], rec[:, j])  # NaN readings included (rejected samples)
+    rep = Replay.read(report["replay"]["file"], report["replay"]["params"]["bytes"])
+    assert len(log) == rep.n == report["replay"]["samples"]
+    np.testing.assert_array_equal(log["sample"], np.arange(rep.n))
+    for col, x in (("roll", rep.theta[:, 0]), ("pitch", rep.theta[:, 1]), ("p1", rep.p[:, 0]), ("p3", rep.p[:, 2])):
+        np.testing.assert_array_equal(log[col], x.astype(float))  # NaN readings included (rejected samples)
     assert np.all((log["u_in1"] >= 0) & (log["u_in1"] <= 1))
+    # the runtime parameter blocks: the corrupted one flagged in its sample's status, the other not
+    pa = report["replay"]["params"]
+    assert sorted(rep.params) == [pa["applied_at"], pa["rejected_at"]]
+    st = log["status"].astype(int)
+    assert st[pa["rejected_at"]] & 0x1000 and not st[pa["applied_at"]] & 0x1000
+
+
+def test_the_board_applies_the_runtime_block(report, build_dir):
+    """The block (K_c, K2 halved) changed the law on the board as on the host: the duties after it agree with the
+    host that applied it (the comparison passed) and differ from a host that did not by 10x the tolerance."""
+    from pmpm_codegen.bindings import Library
+    from pmpm_codegen.firmware.replay import Replay, host_commands
+
+    pa = report["replay"]["params"]
+    rep = Replay.read(report["replay"]["file"], pa["bytes"])
+    lib = Library.open(GENERATED, build_dir, "double")
+    with_block, _ = host_commands(lib, lib.manifest["config"], rep)
+    without, _ = host_commands(lib, lib.manifest["config"], Replay(rep.theta, rep.p, rep.segment))
+    k = pa["applied_at"]
+    assert np.max(np.abs(with_block[:k] - without[:k])) == 0.0
+    assert np.max(np.abs(with_block[k:k + 50] - without[k:k + 50])) > 10 * fw.DUTY_TOL
+    assert report["comparison"]["max_abs_diff_per_segment"]["closed_loop"] <= fw.DUTY_TOL
 
 
 def test_the_replay_covers_every_segment_and_forces_the_costly_path(report):

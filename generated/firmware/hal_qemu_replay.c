@@ -5,6 +5,8 @@
  * by the second semihosting argument (QEMU: -semihosting-config enable=on,target=native,arg=fw,arg=FILE):
  *   header  "PMPMRPL1", uint32 n_samples, uint32 record_bytes (= 28)
  *   record  uint32 k, float32 theta[3] (rad), float32 p[3] (Pa gauge)       (little-endian)
+ *           k | 0x80000000: PMPM_PARAMS_SIZE bytes of a runtime parameter block follow the record, for
+ *           pmpm_hal_read_params at that tick (read from the file into the caller's buffer: no copy here)
  * and instead of valves it prints, per sample, one line on the semihosting console:
  *   S <k> <status, hex> <duty[0..5] as IEEE-754 float bits, hex> <profile ticks>
  * The tick is the next record (no waiting). Profiling uses SysTick on the processor clock; under
@@ -33,6 +35,8 @@
 #define SYST_MASK 0x00FFFFFFu
 
 #define RECORD_BYTES 28u
+#define RECORD_PARAMS 0x80000000u
+#define PARAMS_BYTES 466u /* PMPM_PARAMS_SIZE */
 #define CAL_LOOPS 50000u
 
 uint32_t pmpm_stack_high_water(void); /* startup_cm4.c */
@@ -42,8 +46,9 @@ static int replay_file = -1;
 static uint32_t n_samples = 0u;
 static uint32_t n_done = 0u;
 static uint8_t record[RECORD_BYTES];
+static uint32_t params_pending = 0u; /* bytes of a parameter block next in the file */
 static uint32_t profile_start = 0u;
-static char line[160]; /* the longest line: an S line of 2 + 10 + 4 + 54 + 11 + 54 + 1 characters */
+static char line[160]; /* the longest line: an S line of 2 + 10 + 5 + 54 + 11 + 54 + 1 characters */
 
 static uint32_t semihost(uint32_t op, uint32_t arg)
 {
@@ -219,10 +224,24 @@ int pmpm_hal_wait_tick(void)
     if (!read_exactly(record, RECORD_BYTES)) {
         fail("replay file shorter than its header says");
     }
-    if (read_u32(record) != n_done) {
+    if ((read_u32(record) & ~RECORD_PARAMS) != n_done) {
         fail("replay records out of order");
     }
+    params_pending = (read_u32(record) & RECORD_PARAMS) != 0u ? PARAMS_BYTES : 0u;
     return 1;
+}
+
+uint32_t pmpm_hal_read_params(uint8_t *block, uint32_t cap)
+{
+    uint32_t n = params_pending;
+    params_pending = 0u;
+    if (n == 0u) {
+        return 0u;
+    }
+    if (n > cap || !read_exactly(block, n)) {
+        fail("replay parameter block cut short");
+    }
+    return n;
 }
 
 void pmpm_hal_read_posture(pmpm_real theta[3])
@@ -266,7 +285,7 @@ void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real 
     *o++ = ' ';
     o = put_dec(o, sample);
     *o++ = ' ';
-    o = put_hex(o, status, 3);
+    o = put_hex(o, status, 4);
     for (i = 0; i < 6; ++i) {
         *o++ = ' ';
         o = put_hex(o, float_bits(duty[i]), 8);

@@ -3,8 +3,8 @@
  *
  * A board provides these functions; firmware/hal_qemu_replay.c is the emulated board of the tests
  * (QEMU mps2-an386, semihosting). Units are the controller's: rad, Pa gauge, duty in [0, 1].
- * The firmware calls, every tick: wait_tick, read_posture, read_pressures, (reference, controller
- * step between profile_begin and profile_end), write_duties, report.
+ * The firmware calls, every tick: wait_tick, read_params, read_posture, read_pressures, (reference,
+ * controller step between profile_begin and profile_end), write_duties, report.
  */
 #ifndef PMPM_HAL_H
 #define PMPM_HAL_H
@@ -40,6 +40,10 @@ void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real 
                      uint32_t status, uint32_t profile);
 /* The run is over: every valve closed (the emulated board also ends the emulation). */
 void pmpm_hal_stop(void);
+/* A runtime parameter block (pmpm_params.h) that arrived for this tick, copied into block (cap bytes):
+ * its length, or 0 when none came (a board without a parameter channel always returns 0). The firmware
+ * applies it before the step (pmpm_params_apply) and reports a rejection in that sample's status. */
+uint32_t pmpm_hal_read_params(uint8_t *block, uint32_t cap);
 
 #ifdef __cplusplus
 }

@@ -146,7 +146,8 @@ def trace_instructions(elf: Path, replay_path: Path, log_path: Path, timeout: fl
 
 def run_link_replay(elf: Path, replay, si: dict, reference, config_sha: str | None = None) -> QemuRun:
     """The replay over the serial link into the STM32F405 image under QEMU netduinoplus2 (firmware/main_pil.c):
-    sample k goes as a SENSORS frame with the replay's readings and ``reference(k)`` (4, n_q), the COMMAND
+    sample k goes as a SENSORS frame with the replay's readings and ``reference(k)`` (4, n_q) (after a PARAMS
+    frame when the replay has a parameter block there, its result ORed into the sample's status), the COMMAND
     brings the duties, the status and the SysTick count of the step; the count is converted with the board's
     calibration loop (HELLO_REPLY), the stack is the high-water mark STOP_REPLY reports."""
     from ..link.pil import QEMU_BOARD_TIMEOUT_MS, Board
@@ -162,9 +163,10 @@ def run_link_replay(elf: Path, replay, si: dict, reference, config_sha: str | No
         hello = ses.hello(0, QEMU_BOARD_TIMEOUT_MS, config_sha)
         ks, sts, duties, ticks = [], [], [], []
         for k in range(replay.n):
+            result = ses.params(replay.params[k])["result"] if k in replay.params else 0
             c = ses.step(k, replay.theta[k], replay.p[k], reference(k))
             ks.append(c.sample)
-            sts.append(c.status)
+            sts.append(c.status | result)
             duties.append(c.duty)
             ticks.append(c.profile_ticks)
         stop = ses.stop()

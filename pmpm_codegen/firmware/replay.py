@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .tools import RECORD_BYTES, RECORD_FMT
+from .tools import RECORD_BYTES, RECORD_FMT, RECORD_PARAMS
 
 
 # --- the reference program (mirror of pmpm_traj_eval) ------------------------------------------------
@@ -40,6 +40,7 @@ class Replay:
     p: np.ndarray  # (n, 3) float32, Pa gauge
     segment: list[str]  # per sample, one of SEGMENTS
     notes: dict = field(default_factory=dict)
+    params: dict = field(default_factory=dict)  # sample -> a runtime parameter block applied before its step
 
     @property
     def n(self) -> int:
@@ -49,10 +50,35 @@ class Replay:
         with open(path, "wb") as f:
             f.write(b"PMPMRPL1" + struct.pack("<II", self.n, RECORD_BYTES))
             for k in range(self.n):
-                f.write(struct.pack(RECORD_FMT, k, *self.theta[k].tolist(), *self.p[k].tolist()))
+                block = self.params.get(k)
+                f.write(struct.pack(RECORD_FMT, k | (RECORD_PARAMS if block else 0), *self.theta[k].tolist(),
+                                    *self.p[k].tolist()))
+                if block:
+                    f.write(block)
+
+    @classmethod
+    def read(cls, path: Path, params_bytes: int) -> "Replay":
+        """A replay file back (segments unknown: "?"), its parameter blocks of params_bytes each."""
+        raw = Path(path).read_bytes()
+        n, size = struct.unpack("<II", raw[8:16])
+        if raw[:8] != b"PMPMRPL1" or size != RECORD_BYTES:
+            raise ValueError(f"{path}: not a replay file")
+        theta, p, params, at = [], [], {}, 16
+        for k in range(n):
+            v = struct.unpack_from(RECORD_FMT, raw, at)
+            at += size
+            if (v[0] & ~RECORD_PARAMS) != k:
+                raise ValueError(f"{path}: record {k} says {v[0] & ~RECORD_PARAMS}")
+            if v[0] & RECORD_PARAMS:
+                params[k] = raw[at:at + params_bytes]
+                at += params_bytes
+            theta.append(v[1:4])
+            p.append(v[4:7])
+        return cls(np.array(theta, np.float32), np.array(p, np.float32), ["?"] * n, {}, params)
 
     def head(self, n: int) -> "Replay":
-        return Replay(self.theta[:n], self.p[:n], self.segment[:n], dict(self.notes))
+        return Replay(self.theta[:n], self.p[:n], self.segment[:n], dict(self.notes),
+                      {k: b for k, b in self.params.items() if k < n})
 
 
 def critical_ratio(si: dict) -> float:
@@ -61,8 +87,20 @@ def critical_ratio(si: dict) -> float:
     return flow_constants(si["air"]["kappa"], si["air"]["gas_constant"])["P_cr"]
 
 
+def runtime_blocks(si: dict) -> tuple[bytes, bytes]:
+    """The replay's two parameter blocks: K_c and K2 halved (valid: the law changes mid-run, by about 1e-2 in
+    duty along the recorded loop) and the same with one CRC bit flipped (rejected: nothing may change)."""
+    from ..link import params as PB
+    from ..model import arc
+
+    nq = si["derived"]["n_q"]
+    design = dict(si["design"], kc=[0.5 * k for k in si["design"]["kc"]], k2=[0.5 * k for k in si["design"]["k2"]])
+    good = PB.pack(arc.design_vector(design, nq), si["pid"], {"kind": "hold"}, "arc", nq)
+    return good, good[:-1] + bytes([good[-1] ^ 0x01])
+
+
 def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_at: int = 300, n_stress: int = 150,
-                  seed: int = 7) -> Replay:
+                  seed: int = 7, params_at: tuple[int, int] | None = (200, 250)) -> Replay:
     """The input sequence the firmware replays (see the module docstring, step 2).
 
     forced (samples 0 .. n_forced - 1, before the reference step starts): the platform held at home
@@ -76,6 +114,8 @@ def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_
     stress: last, n_stress random valid readings (posture over the workspace, pressures over
     [0, supply]), a jump every sample: the data-dependent paths of the law (clamps, projection,
     saturation) for the worst-case count.
+    params_at: closed-loop samples (j) before which a runtime parameter block arrives: K_c, K2 halved (applied,
+    here and on the board), then a corrupted one (rejected); None for none.
     """
     from ..export.render import reference_program
     from ..reference import Reference, plant_rk4
@@ -92,8 +132,14 @@ def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_
     p_unchoked = critical_ratio(si) * (ps + pa) - pa
     p_rest = float(np.min(p0))
     theta, p, seg = [], [], []
+    blocks = {}
+    if params_at is not None:
+        good, bad = runtime_blocks(si)
+        blocks = {n_forced + params_at[0]: good, n_forced + params_at[1]: bad}
 
     def sample(th_k, p_k, segment, k):
+        if k in blocks:
+            ctrl.apply_params(blocks[k])
         r = program_reference(prog, k * Ts)
         duty, _ = ctrl.step(th_k.astype(float), p_k.astype(float), *r)
         theta.append(th_k)
@@ -133,7 +179,11 @@ def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_
         sample(th_k, p_k, "stress", n_forced + n_closed + j)
     notes = {"p_unchoked_gauge": p_unchoked, "p_rest_gauge": p_rest, "critical_ratio": critical_ratio(si),
              "reference": "the firmware's program (render.reference_program) at t = k Ts; the replay stores theta and p only"}
-    return Replay(np.array(theta, np.float32), np.array(p, np.float32), seg, notes)
+    if blocks:
+        notes["params"] = {"applied_at": n_forced + params_at[0], "rejected_at": n_forced + params_at[1],
+                           "what": "K_c and K2 x 0.5 (pmpm_params_apply before the step), then the same block with a CRC bit flipped",
+                           "bytes": len(good)}
+    return Replay(np.array(theta, np.float32), np.array(p, np.float32), seg, notes, blocks)
 
 
 def host_commands(lib, si: dict, replay: Replay) -> tuple[np.ndarray, np.ndarray]:
@@ -146,6 +196,8 @@ def host_commands(lib, si: dict, replay: Replay) -> tuple[np.ndarray, np.ndarray
     duty = np.zeros((replay.n, 6))
     status = np.zeros(replay.n, dtype=np.int64)
     for k in range(replay.n):
+        result = ctrl.apply_params(replay.params[k]) if k in replay.params else 0
         r = program_reference(prog, k * Ts)
         duty[k], status[k] = ctrl.step(replay.theta[k].astype(float), replay.p[k].astype(float), *r)
+        status[k] |= result
     return duty, status

@@ -39,6 +39,7 @@ BOARDS = {
 QEMU_MACHINE = ["-M", "mps2-an386", "-cpu", "cortex-m4", "-nographic", "-monitor", "none", "-serial", "none"]
 RECORD_FMT = "<I6f"  # k, theta[3], p[3]
 RECORD_BYTES = struct.calcsize(RECORD_FMT)
+RECORD_PARAMS = 0x80000000  # k | RECORD_PARAMS: a runtime parameter block follows the record
 
 SOFT_DOUBLE = re.compile(r"^(__aeabi_(d[a-z0-9]+|f2d|i2d|ui2d|l2d|ul2d)|__\w+df[23]|__extendsfdf2|__truncdfsf2|__fix\w*df\w*|__float\w*df)$")
 DOUBLE_LIBM = frozenset(
@@ -51,7 +52,7 @@ SEGMENTS = ("forced", "closed_loop", "rejected", "stress")
 #: status bits that must agree exactly with the host double build (rejections, numeric guard, observer
 #: restart); the others compare a computed value with a limit and may flip where the value sits on
 #: the limit to float precision (an estimate on its projection bound, a duty at 1)
-STATUS_EXACT = 0x001 | 0x002 | 0x004 | 0x020 | 0x040
+STATUS_EXACT = 0x001 | 0x002 | 0x004 | 0x020 | 0x040 | 0x1000  # + PMPM_STATUS_PARAMS_REJECTED
 
 
 def _user_error(msg: str):
