@@ -201,3 +201,37 @@ def test_sensitivity_command(build_dir, tmp_path):
     tuned = json.loads(tj.read_text())["best"]["cost"]
     assert rows[0]["cost"] == pytest.approx(tuned, rel=1e-12)  # the same design, the same plants: the same cost
     assert main(["sensitivity", *args, "--design", f"pid={tj}", "--factors", "x"]) == 2
+
+
+def _numbers_close(a, b, path="", rel=1e-6):
+    """The paths where two JSON trees differ (numbers beyond rel, anything else unequal)."""
+    if isinstance(a, dict):
+        return [d for k in a for d in _numbers_close(a[k], b.get(k) if isinstance(b, dict) else None, f"{path}/{k}", rel)]
+    if isinstance(a, list):
+        if not isinstance(b, list) or len(a) != len(b):
+            return [path]
+        return [d for i, (x, y) in enumerate(zip(a, b)) for d in _numbers_close(x, y, f"{path}[{i}]", rel)]
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)) and not isinstance(a, bool):
+        return [] if abs(a - b) <= rel * max(1.0, abs(a)) else [f"{path}: {a} != {b}"]
+    return [] if a == b else [f"{path}: {a!r} != {b!r}"]
+
+
+@pytest.mark.parametrize("cell", ["nominal_model", "default", "friction_x2.5"])
+def test_the_committed_robustness_matrix_reproduces(build_dir, si, cell):
+    """docs/campaign/robustness.json is what the committed code computes: each law's tuned design on a cell of
+    the matrix, rerun here, gives the same figures (indexes, c_u, recovery, verdict) to 1e-6. When this fails,
+    rerun `pmpm-codegen robustness` as the README says (the figures in the README come from that file)."""
+    from pathlib import Path
+
+    docs = Path(__file__).resolve().parent.parent / "docs" / "campaign"
+    rob = json.loads((docs / "robustness.json").read_text())
+    base = load_plant_config(None, si)
+    plant = {"nominal_model": campaign.nominal_plant(base, si), "default": base}.get(cell)
+    if plant is None:
+        plant = campaign.stressed(base, next(ch for n, _, ch in campaign.STRESSORS if n == cell))
+    gen = str(Path(__file__).resolve().parent.parent / "generated")
+    for law in ("arc", "pid", "drc"):
+        cand = campaign.from_result(json.loads((docs / f"tune_{law}.json").read_text()))
+        got = campaign.evaluate(gen, str(build_dir), cand, [(cell, plant)], False)["per_plant"][cell]
+        diff = _numbers_close(rob["matrix"][cell][law], got)
+        assert not diff, f"{law} on {cell}: {diff[:5]}"
