@@ -235,3 +235,20 @@ def test_the_committed_robustness_matrix_reproduces(build_dir, si, cell):
         got = campaign.evaluate(gen, str(build_dir), cand, [(cell, plant)], False)["per_plant"][cell]
         diff = _numbers_close(rob["matrix"][cell][law], got)
         assert not diff, f"{law} on {cell}: {diff[:5]}"
+
+
+@pytest.mark.parametrize("law", ["arc", "pid"])
+def test_the_committed_campaign_best_reproduces(build_dir, si, law):
+    """The headline of docs/campaign/tune_<law>.json (the best design's worst-case cost over the campaign's
+    plant set and its feasibility, which the README quotes) is what the committed code computes now."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    r = json.loads((root / "docs" / "campaign" / f"tune_{law}.json").read_text())
+    names = r["plants"]
+    stressors = [n for n in names if n not in ("nominal_model", "default") and not n.startswith("draw_")]
+    plants = campaign.plant_set(load_plant_config(None, si), si, sum(n.startswith("draw_") for n in names), stressors=stressors)
+    assert [n for n, _ in plants] == names
+    o = campaign.evaluate(str(root / "generated"), str(build_dir), campaign.from_result(r), plants, False, r.get("max_cu"))
+    assert o["feasible"] == r["best"]["feasible"] and abs(o["cost"] - r["best"]["cost"]) <= 1e-6 * r["best"]["cost"], \
+        (o["cost"], r["best"]["cost"], [n for n, p in o["per_plant"].items() if not p["ok"]])
