@@ -260,7 +260,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
         sc = dataclasses.replace(sc, duration=float(duration))
     Ts = si["control"]["sample_time"]
     n_pre = inputs(sc, plant, nq, Ts)[0]
-    block = k_block = at = source = program = None
+    block = k_block = source = program = None
     n_design = int(sim.ctrl_lib.lib.PMPM_NDESIGN)
     if board_program:
         if sc.program is None:
@@ -293,7 +293,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
         def step(k, y, pm, r):
             if k == k_block:
                 rep = ses.params(block)
-                rec["params"] = {"sample": k, "at_s": round((k - k_block) * Ts + at, 9), "source": str(source),
+                rec["params"] = {"sample": k, "at_s": round((k - n_pre) * Ts, 9), "source": str(source),
                                  "bytes": len(block), "result": rep["result"], "applied": rep["applied"]}
                 if rep["result"] != 0:
                     raise LinkError(f"the board rejected the parameter block of {source} (result 0x{rep['result']:x})")
@@ -314,13 +314,12 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
         raise UserError(f"pil: {e}") from None
     finally:
         b.close()
-    def reference(precision):
-        if block is None:
-            return (sim if precision == "float" else Simulator(gen, build_dir, "double")).run(sc, controller, plant)
-        s = sim if precision == "float" else Simulator(gen, build_dir, "double")
-        return s.run(sc, controller, plant, step=host_step(s.ctrl_lib.controller(), CONTROLLERS[controller], block, k_block))
+    def host_run(s):
+        """The same loop with a host build (the block applied at the same sample)."""
+        step = None if block is None else host_step(s.ctrl_lib.controller(), CONTROLLERS[controller], block, k_block)
+        return s.run(sc, controller, plant, step=step)
 
-    sil = reference("float")
+    sil = host_run(sim)
     m_pil = _axes(indexes(log, si, sc.dither_window))
     m_sil = _axes(indexes(sil, si, sc.dither_window))
     diff, ok_metrics = compare_metrics(m_pil, m_sil)
@@ -332,7 +331,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
     apart = np.nonzero(dd > DUTY_TOL)[0]
     lockstep_s = float(log.t[apart[0]] - log.t[0]) if len(apart) else float(log.t[n - 1] - log.t[0])
     # the same loop's sensitivity to rounding: the host double build against the host float build
-    dbl = reference("double")
+    dbl = host_run(Simulator(gen, build_dir, "double"))
     m_dbl = _axes(indexes(dbl, si, sc.dither_window))
     ref_diff, _ = compare_metrics(m_dbl, m_sil)
     m = min(len(dbl.duty), len(sil.duty))
