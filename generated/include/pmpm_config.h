@@ -14,14 +14,23 @@
 #define PMPM_USE_FLOAT 0
 #endif
 
+#ifndef PMPM_LIBM_SINF
+#define PMPM_LIBM_SINF 0 /* 1: the float build calls libm's sinf, cosf instead of pmpm_sinf, pmpm_cosf */
+#endif
+
 #ifndef PMPM_LIBM_POWF
 #define PMPM_LIBM_POWF 0 /* 1: the float build calls libm's powf instead of pmpm_powf */
 #endif
 
 #if PMPM_USE_FLOAT
 typedef float pmpm_real;
+#if PMPM_LIBM_SINF
 #define pmpm_sin(x) sinf(x)
 #define pmpm_cos(x) cosf(x)
+#else
+#define pmpm_sin(x) pmpm_sinf(x) /* pmpm_math.c: Cody-Waite reduction, no __kernel_rem_pio2f (3 KiB, a 416 B frame) */
+#define pmpm_cos(x) pmpm_cosf(x)
+#endif
 #define pmpm_tan(x) tanf(x)
 #define pmpm_asin(x) asinf(x)
 #define pmpm_acos(x) acosf(x)
@@ -68,6 +77,9 @@ typedef double pmpm_real;
 
 /* x^y in single precision (pmpm_math.c; the float build's pmpm_pow unless PMPM_LIBM_POWF is 1). */
 float pmpm_powf(float x, float y);
+/* sin x, cos x in single precision (pmpm_math.c; the float build's pmpm_sin, pmpm_cos unless PMPM_LIBM_SINF is 1). */
+float pmpm_sinf(float x);
+float pmpm_cosf(float x);
 
 /* A floating literal in the working precision (no promotion of float code to double). */
 #define PMPM_R(x) ((pmpm_real)(x))

@@ -10,6 +10,15 @@
  * exactly; relative error about (4 |y log2 m| + 4) ulp: 1.5 ulp on the flow function's r^(1/kappa),
  * r in [P_cr, 1] (tests/test_firmware.py measures it against double pow). C99 results for zero,
  * negative, infinite, NaN and subnormal arguments.
+ *
+ * pmpm_sinf, pmpm_cosf: the float build's pmpm_sin, pmpm_cos (unless PMPM_LIBM_SINF is 1). newlib's sinf and
+ * cosf reduce every argument through __kernel_rem_pio2f (Payne-Hanek, a 416-byte frame) and take about 3 KiB
+ * of flash; here x = k pi/2 + r by a Cody-Waite reduction with pi/2 as three floats (72 bits) and one fused
+ * multiply-add per part (VFMA on the M4F: each step rounds once, relative to the small remainder), then the
+ * minimax polynomials of Cephes on |r| <= pi/4. Arguments: the platform angles (|x| < 1) and the reference
+ * program's phases 2 pi t / T, which grow with t. Beyond |x| = 65536 the argument is first brought below by
+ * subtracting whole turns (2pi as three floats). Error against double libm (tests/test_firmware.py): see
+ * the README, Firmware.
  */
 #include <float.h>
 #include <stdint.h>
@@ -154,3 +163,78 @@ float pmpm_powf(float x, float y)
     }
     return powf_core(ux, e0, y);
 }
+
+#if !PMPM_LIBM_SINF
+/* pi/2 = PIO2_1 + PIO2_2 + PIO2_3 (+ 1e-23), 2 pi = TWOPI_1 + TWOPI_2 + TWOPI_3 (+ 4e-23): each the float
+ * nearest to what is left */
+#define PIO2_1 1.57079637050628662109375f
+#define PIO2_2 -4.37113882867379300296306610107421875e-8f
+#define PIO2_3 -1.71512451000588187049562417209106587e-15f
+#define TWOPI_1 6.2831854820251464843750f
+#define TWOPI_2 -1.74845553146951715683e-7f
+#define TWOPI_3 -6.86049804002352750198e-15f
+#define TWO_OVER_PI 0.636619746685028076171875f
+#define ONE_OVER_TWOPI 0.15915493667125701904296875f
+
+/* r = x - k pi/2, |r| <= pi/4 (to a few ulp), for |x| <= 65536; returns k mod 4 */
+static uint32_t reduce_pio2(float x, float *r)
+{
+    float k;
+    if (!(x <= 65536.0f && x >= -65536.0f)) {
+        if (x - x != 0.0f) { /* NaN or infinite: NaN */
+            *r = x - x;
+            return 0u;
+        }
+        /* whole turns off: after each pass |x| shrinks by about 2^22 (at most 5 passes for a float) */
+        while (!(x <= 65536.0f && x >= -65536.0f)) {
+            float m = x * ONE_OVER_TWOPI;
+            if (m < 8388608.0f && m > -8388608.0f) {
+                m = (float)(int32_t)m; /* below 2^23 truncate; above, every float is an integer */
+            }
+            x = fmaf(-m, TWOPI_1, x);
+            x = fmaf(-m, TWOPI_2, x);
+            x = fmaf(-m, TWOPI_3, x);
+        }
+    }
+    k = round_float(x * TWO_OVER_PI);
+    x = fmaf(-k, PIO2_1, x);
+    x = fmaf(-k, PIO2_2, x);
+    *r = fmaf(-k, PIO2_3, x);
+    return (uint32_t)(int32_t)k & 3u;
+}
+
+/* Cephes sinf, cosf on |r| <= pi/4, z = r^2 */
+static float sin_kernel(float r, float z)
+{
+    return r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+}
+
+static float cos_kernel(float z)
+{
+    return (1.0f - 0.5f * z) + z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+}
+
+/* sin x (quadrant offset 0) or cos x (1): |x| <= pi/4 (the platform angles) needs no reduction */
+static float sincos_eval(float x, uint32_t offset)
+{
+    float r = x;
+    uint32_t q = offset;
+    float z, v;
+    if (!(x <= 0.785398163f && x >= -0.785398163f)) {
+        q += reduce_pio2(x, &r);
+    }
+    z = r * r;
+    v = (q & 1u) != 0u ? cos_kernel(z) : sin_kernel(r, z);
+    return (q & 2u) != 0u ? -v : v;
+}
+
+float pmpm_sinf(float x)
+{
+    return sincos_eval(x, 0u);
+}
+
+float pmpm_cosf(float x)
+{
+    return sincos_eval(x, 1u);
+}
+#endif

@@ -62,6 +62,12 @@ def build_function(spec: Exported, si: dict, use_cse: bool = True) -> Built:
     for port in spec.outputs:
         sx_out.append(ca.densify(ca.reshape(ca.vertcat(*sx_flat[k : k + port.size]), port.rows, port.cols)))
         k += port.size
+    if use_cse:
+        # CasADi's own CSE on the SX graph: merges structurally equal subtrees that the SymPy pass
+        # leaves apart (the same tangent built under two seeds, say): the same operations on the
+        # same operands, so bit-identical results with fewer operations (measured: pmpm_arc_step
+        # 1,946 -> 1,774)
+        sx_out = ca.cse(sx_out)
     f = ca.Function(spec.name, sx_in, sx_out, [p.name for p in spec.inputs], [p.name for p in spec.outputs])
     t2 = time.perf_counter()
     return Built(spec, f, operation_count(f), t1 - t0, t2 - t1, len(defs), timing["cse_s"])

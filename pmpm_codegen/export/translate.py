@@ -139,12 +139,14 @@ class Translator:
             if n == 4:
                 return (b**2) ** 2
             return b**n
-        if ex == sp.Rational(1, 2):
-            return ca.sqrt(b)
-        if ex == sp.Rational(-1, 2):
-            return 1 / ca.sqrt(b)
-        if ex == sp.Rational(3, 2):
-            return b * ca.sqrt(b)
+        if ex.is_Rational and ex.q == 2:
+            # half-integer powers by the square root (one VSQRT on the Cortex-M4F, no pow call):
+            # b^(n/2) = b^((n-1)/2) sqrt(b), and 1 / that for n < 0
+            n = int(ex.p)
+            if n < 0:
+                return 1 / self._pow(base, -ex)
+            r = ca.sqrt(b)
+            return r if n == 1 else self._pow(base, sp.Integer((n - 1) // 2)) * r
         return b ** float(ex)
 
 

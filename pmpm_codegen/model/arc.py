@@ -77,8 +77,14 @@ def projection(beta, x, lo, hi):
     """Eq. 7, one entry: 0 if beta is at its upper bound and x > 0, or at its lower bound and x < 0.
 
     'At the bound' is tested with >= and <= so that the discrete clamp below keeps P1 exactly.
+    Written as x - [beta >= hi] max(x, 0) - [beta <= lo] min(x, 0): the same value for every x
+    (x - x is exactly 0; a NaN x stays NaN), with two comparisons instead of the conjunctive form
+    SymPy makes of the two-branch condition (four ORs, three ANDs, measured 98 logic operations in
+    the ARC step, each a compare and a branch on the Cortex-M4F).
     """
-    return sp.Piecewise((0, sp.And(beta >= hi, x > 0)), (0, sp.And(beta <= lo, x < 0)), (x, True))
+    up = sp.Piecewise((sp.Max(x, 0), beta >= hi), (0, True))
+    down = sp.Piecewise((sp.Min(x, 0), beta <= lo), (0, True))
+    return x - up - down
 
 
 def adaptation(g: Graph, name: str, beta, sigma, gamma, lo, hi, Ts, on=1):

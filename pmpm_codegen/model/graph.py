@@ -87,7 +87,10 @@ class Graph:
         return total
 
     def _tangent_of(self, s, seed, key_seed, seed_vars, tag):
-        key = (s, key_seed)
+        # keyed by the seed entries s depends on: the tangent of J_p along theta' is the same whether
+        # the seed also moves theta', beta or the reference (Eq. 5's J_p' and Eq. 18's tau_dc' share it)
+        deps = self.deps[s]
+        key = (s, tuple(t for t in key_seed if t[1] in deps))
         if key not in self._tangents:
             d = self._tangent(self.defs[s], seed, key_seed, seed_vars, tag)
             self._tangents[key] = self.define(f"{tag}_{s.name}", d)
