@@ -120,6 +120,26 @@ float pmpm_powf(float x, float y)
     float ax;
     int kind;
 
+    if (ux - 0x3F000000u <= 0x00800000u && uy <= 0x40800000u) {
+        /* x in [1/2, 1], |y| <= 4 (the flow function's r^(1/kappa), r in [P_cr, 1]): no exponent to split
+         * off, |y log2 x| <= 4, no overflow; y log2 x = y (e + l) with e = 0 or -1 by one fused multiply-add */
+        float m = x;
+        float e = 0.0f;
+        float s, z, l, t, rt, f, p;
+        if (x < 0.70710678f) {
+            m = 2.0f * x;
+            e = -1.0f;
+        }
+        s = (m - 1.0f) / (m + 1.0f);
+        z = s * s;
+        l = s * (2.88539008f + z * (0.961796694f + z * (0.577078017f + z * (0.412198583f + z * 0.320598898f))));
+        t = fmaf(y, l, y * e);
+        rt = round_float(t);
+        f = t - rt;
+        p = 1.0f + f * (0.693147182f + f * (0.240226477f + f * (0.0555033237f +
+            f * (0.00961843692f + f * (0.0013398875f + f * 0.000153533605f)))));
+        return p * exp2_int((int32_t)rt);
+    }
     if (ux - 0x00800000u < 0x7F000000u && uy < 0x7F800000u) { /* x positive normal, y finite */
         if (uy == 0x3FC00000u || uy == 0x3F000000u) {         /* |y| = 3/2 or 1/2: by the square root */
             const float r = sqrtf(x);
