@@ -89,12 +89,13 @@ def kinematics(g: Graph, theta: sp.Matrix, si: dict) -> Kinematics:
         x_m.append(xi)
         eps.append(g.define(f"eps{i}", xi / L0))
     x_m = sp.Matrix(x_m)
-    J_p = sp.Matrix(3, 3, lambda i, k: g.define(f"Jp{i}{k}", g.diff(x_m[i], theta[k])))
-    J_rows = []
-    for i in range(3):
-        u = (P[i] - b[i]) / l[i]
-        J_rows.append(list(u.cross(P[i]).T))
-    J = g.define_matrix("J", sp.Matrix(J_rows))
+    # J_i = (u_i x P_i)^T with u_i = (P_i - b_i) / l_i, = (P_i x b_i)^T / l_i since P_i x P_i = 0
+    inv_l = [g.define(f"rl{i}", 1 / l[i]) for i in range(3)]
+    J = g.define_matrix("J", sp.Matrix([list(P[i].cross(b[i]).T * inv_l[i]) for i in range(3)]))
+    # J_p = dx_m/dtheta = J G (dx_m/dt = J omega, omega = G theta'): the same matrix as the chain rule
+    # through l_i = |R p_i - b_i| (the tests compare the two), and its tangents (J_p' of Eq. 5, the
+    # inertia's in Eq. 18) go through omega x P_i instead of the second derivatives of R
+    J_p = g.define_matrix("Jp", J * G)
     return Kinematics(theta, R, G, Gb, sp.Matrix(l), x_m, sp.Matrix(eps), J, J_p)
 
 
