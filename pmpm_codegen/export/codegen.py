@@ -68,9 +68,58 @@ def build_function(spec: Exported, si: dict, use_cse: bool = True) -> Built:
         # same operands, so bit-identical results with fewer operations (measured: pmpm_arc_step
         # 1,946 -> 1,774)
         sx_out = ca.cse(sx_out)
+    sx_out = register_order(sx_out)
     f = ca.Function(spec.name, sx_in, sx_out, [p.name for p in spec.inputs], [p.name for p in spec.outputs])
     t2 = time.perf_counter()
     return Built(spec, f, operation_count(f), t1 - t0, t2 - t1, len(defs), timing["cse_s"])
+
+
+_COMMUTATIVE = (ca.OP_ADD, ca.OP_MUL)
+
+
+def register_order(outputs: list) -> list:
+    """The same SX graph with the operands of every sum and product ordered Sethi-Ullman style.
+
+    CasADi writes the C in the depth-first order of the graph (operand 0 before operand 1). Evaluating
+    first the operand that needs more registers keeps fewer values live at once; the operations and
+    operands are the same (a + b = b + a and a b = b a exactly in IEEE 754), so are the results.
+    Measured on pmpm_arc_step for the Cortex-M4F (-O2): 731 -> 550 spill loads and stores, a 496 ->
+    424 B frame, 2,768 -> 2,576 instructions.
+    """
+    memo: dict = {}
+    need: dict = {}
+
+    def visit(e):
+        h = e.element_hash()
+        hit = memo.get(h)
+        if hit is not None:
+            return hit
+        if e.is_symbolic() or e.is_constant():
+            memo[h], need[h] = e, 1
+            return e
+        n = e.n_dep()
+        deps = [visit(e.dep(i)) for i in range(n)]
+        ns = [need[d.element_hash()] for d in deps]
+        op = e.op()
+        if n == 2:
+            if op in _COMMUTATIVE and ns[1] > ns[0]:
+                deps, ns = deps[::-1], ns[::-1]
+            out = ca.SX.binary(op, deps[0], deps[1])
+            k = ns[0] + 1 if ns[0] == ns[1] else max(ns)
+        elif n == 1:
+            out = ca.SX.unary(op, deps[0])
+            k = ns[0]
+        else:  # no other arity in these functions; keep the node as it is
+            memo[h], need[h] = e, 1
+            return e
+        memo[h] = out
+        need[out.element_hash()] = k
+        return out
+
+    import sys
+
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), 100000))
+    return [ca.reshape(ca.vertcat(*[visit(o[k]) for k in range(o.numel())]), o.shape[0], o.shape[1]) for o in outputs]
 
 
 _MATH = r"\b(sin|cos|tan|asin|acos|atan|atan2|sinh|cosh|tanh|exp|log|sqrt|pow|fabs|floor|ceil|fmax|fmin|fmod|erf)\("
