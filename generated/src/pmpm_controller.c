@@ -6,6 +6,7 @@
  * from the SymPy model); this file validates inputs, sequences the calls and guards the output.
  */
 #include "pmpm_controller.h"
+#include "pmpm_model_casadi.h"
 
 #include <string.h>
 
@@ -338,7 +339,11 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         status |= PMPM_STATUS_OBSERVER_RESET;
     } else {
         pmpm_real xe_next[9];
-        (void)pmpm_observer_eval(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
+        const pmpm_real *arg[pmpm_observer_SZ_ARG + 1] = {ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN};
+        pmpm_real *res[pmpm_observer_SZ_RES + 1] = {xe_next};
+        int iw[pmpm_observer_SZ_IW + 1];
+        pmpm_real w[pmpm_observer_SZ_W + 1];
+        (void)pmpm_observer(arg, res, iw, w, 0); /* = pmpm_observer_eval */
         copy(ctrl->xe, xe_next, 9);
     }
     ctrl->invalid_count = 0u;
@@ -394,10 +399,17 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
         pmpm_real q_mds2[3];
-        (void)pmpm_arc_step_eval(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
-                                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
-                                 ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
-                                 ctrl->tau_dot_dc, tau_ds2, q_mds2);
+        /* pmpm_arc_step_eval's argument and result arrays, filled here: one copy of 27 pointers instead of
+         * two (the Cortex-M4F passes all but four of the wrapper's arguments on the stack) */
+        const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1] = {
+            in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
+            ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design};
+        pmpm_real *res[pmpm_arc_step_SZ_RES + 1] = {
+            u_in, u_out, beta_p_next, beta_tau_next, ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
+            ctrl->tau_dot_dc, tau_ds2, q_mds2};
+        int iw[pmpm_arc_step_SZ_IW + 1];
+        pmpm_real w[pmpm_arc_step_SZ_W + 1];
+        (void)pmpm_arc_step(arg, res, iw, w, 0);
         copy(integ_next, ctrl->integ, PMPM_NQ);
     }
 
