@@ -39,6 +39,20 @@ def angular_velocity_map(theta) -> sp.Matrix:
     return sp.Matrix([[cz * cy, -sz, 0], [sz * cy, cz, 0], [-sy, 0, 1]])
 
 
+def body_rate_map(theta) -> sp.Matrix:
+    """Gb(theta) = R^T G: omega_body = Gb theta_dot, in closed form.
+
+    The columns of G are Rz Ry e_x, Rz e_y and e_z, and R^T = Rx^T Ry^T Rz^T, so the columns of R^T G
+    are Rx^T e_x, Rx^T Ry^T e_y and Rx^T Ry^T e_z: the ZYX body-rate map below, the same matrix as the
+    product R^T G (tests/test_identities.py compares the inertia built from it with the paper's
+    G^T R I_b R^T G). Written out, its entries and their tangents cost a few operations instead of the
+    product of two trigonometric matrices (measured: pmpm_arc_step 1,513 -> 1,386 operations).
+    """
+    tx, ty, _ = theta
+    cx, sx, cy, sy = sp.cos(tx), sp.sin(tx), sp.cos(ty), sp.sin(ty)
+    return sp.Matrix([[1, 0, -sy], [0, cx, sx * cy], [0, -sx, cx * cy]])
+
+
 def joint_positions(si: dict):
     """Base joints b_i (base frame) and platform joints p_i (platform frame), 3-vectors."""
     import math
@@ -76,7 +90,7 @@ def kinematics(g: Graph, theta: sp.Matrix, si: dict) -> Kinematics:
     L0, lfit = m["nominal_length"], m["fitting_length"]
     R = g.define_matrix("R", rotation(theta))
     G = g.define_matrix("G", angular_velocity_map(theta))
-    Gb = g.define_matrix("Gb", R.T * G)
+    Gb = g.define_matrix("Gb", body_rate_map(theta))
     b, p = joint_positions(si)
     P, l, x_m, eps = [], [], [], []
     for i in range(3):
