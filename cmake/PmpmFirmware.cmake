@@ -35,6 +35,13 @@ function(pmpm_firmware_targets)
   if(PMPM_FIRMWARE_STEP_OPT)
     set_property(SOURCE src/pmpm_controller.c APPEND PROPERTY COMPILE_OPTIONS ${PMPM_FIRMWARE_STEP_OPT})
   endif()
+  # -Os for the runtime parameter block (pmpm_params_apply: on a command, never in pmpm_ctrl_step; 1,232 ->
+  # 1,028 B) and pmpm_math.c (sin, cos, pow: measured 96 B smaller and no slower on the step's fast paths)
+  set(PMPM_FIRMWARE_SIZE_OPT "-Os" CACHE STRING
+      "extra optimisation flags of src/pmpm_params.c and src/pmpm_math.c in the firmware")
+  if(PMPM_FIRMWARE_SIZE_OPT)
+    set_property(SOURCE src/pmpm_params.c src/pmpm_math.c APPEND PROPERTY COMPILE_OPTIONS ${PMPM_FIRMWARE_SIZE_OPT})
+  endif()
 
   add_executable(pmpm_fw_qemu ${sources})
   set_target_properties(pmpm_fw_qemu PROPERTIES SUFFIX ".elf" C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF

@@ -26,6 +26,12 @@
 
 #include "pmpm_config.h"
 
+#if defined(__GNUC__)
+#define PMPM_COLD __attribute__((cold, noinline))
+#else
+#define PMPM_COLD
+#endif
+
 static uint32_t bits_of(float x)
 {
     uint32_t u;
@@ -112,7 +118,8 @@ static int integer_kind(float y)
     return (i & 1) ? 1 : 2;
 }
 
-float pmpm_powf(float x, float y)
+/* every other x, y (cold: compiled for size, as the flow function takes the fast path of pmpm_powf) */
+static PMPM_COLD float powf_general(float x, float y)
 {
     uint32_t ux = bits_of(x);
     const uint32_t uy = bits_of(y) & 0x7FFFFFFFu;
@@ -120,26 +127,6 @@ float pmpm_powf(float x, float y)
     float ax;
     int kind;
 
-    if (ux - 0x3F000000u <= 0x00800000u && uy <= 0x40800000u) {
-        /* x in [1/2, 1], |y| <= 4 (the flow function's r^(1/kappa), r in [P_cr, 1]): no exponent to split
-         * off, |y log2 x| <= 4, no overflow; y log2 x = y (e + l) with e = 0 or -1 by one fused multiply-add */
-        float m = x;
-        float e = 0.0f;
-        float s, z, l, t, rt, f, p;
-        if (x < 0.70710678f) {
-            m = 2.0f * x;
-            e = -1.0f;
-        }
-        s = (m - 1.0f) / (m + 1.0f);
-        z = s * s;
-        l = s * (2.88539008f + z * (0.961796694f + z * (0.577078017f + z * (0.412198583f + z * 0.320598898f))));
-        t = fmaf(y, l, y * e);
-        rt = round_float(t);
-        f = t - rt;
-        p = 1.0f + f * (0.693147182f + f * (0.240226477f + f * (0.0555033237f +
-            f * (0.00961843692f + f * (0.0013398875f + f * 0.000153533605f)))));
-        return p * exp2_int((int32_t)rt);
-    }
     if (ux - 0x00800000u < 0x7F000000u && uy < 0x7F800000u) { /* x positive normal, y finite */
         if (uy == 0x3FC00000u || uy == 0x3F000000u) {         /* |y| = 3/2 or 1/2: by the square root */
             const float r = sqrtf(x);
@@ -182,6 +169,34 @@ float pmpm_powf(float x, float y)
         e0 = -24;
     }
     return powf_core(ux, e0, y);
+}
+
+float pmpm_powf(float x, float y)
+{
+    const uint32_t ux = bits_of(x);
+    const uint32_t uy = bits_of(y) & 0x7FFFFFFFu;
+
+    if (ux - 0x3F000000u <= 0x00800000u && uy <= 0x40800000u) {
+        /* x in [1/2, 1], |y| <= 4 (the flow function's r^(1/kappa), r in [P_cr, 1]): no exponent to split
+         * off, |y log2 x| <= 4, no overflow; y log2 x = y (e + l) with e = 0 or -1 by one fused multiply-add */
+        float m = x;
+        float e = 0.0f;
+        float s, z, l, t, rt, f, p;
+        if (x < 0.70710678f) {
+            m = 2.0f * x;
+            e = -1.0f;
+        }
+        s = (m - 1.0f) / (m + 1.0f);
+        z = s * s;
+        l = s * (2.88539008f + z * (0.961796694f + z * (0.577078017f + z * (0.412198583f + z * 0.320598898f))));
+        t = fmaf(y, l, y * e);
+        rt = round_float(t);
+        f = t - rt;
+        p = 1.0f + f * (0.693147182f + f * (0.240226477f + f * (0.0555033237f +
+            f * (0.00961843692f + f * (0.0013398875f + f * 0.000153533605f)))));
+        return p * exp2_int((int32_t)rt);
+    }
+    return powf_general(x, y);
 }
 
 #if !PMPM_LIBM_SINF

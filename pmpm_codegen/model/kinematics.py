@@ -93,8 +93,17 @@ def kinematics(g: Graph, theta: sp.Matrix, si: dict) -> Kinematics:
     Gb = g.define_matrix("Gb", body_rate_map(theta))
     b, p = joint_positions(si)
     P, l, x_m, eps = [], [], [], []
+    def omega(seed):
+        """omega = G theta' for the theta' of a seed (the seed's rates of theta; 0 where it has none)."""
+        return G * sp.Matrix([seed.get(theta[k], 0) for k in range(3)])
+
     for i in range(3):
         Pi = g.define_matrix(f"P{i}_", R * p[i])
+        # d(R p_i) = omega x (R p_i): dR/dtheta_k = [G e_k]x R, an identity of the rotation; a tangent
+        # of P_i by it costs a cross product instead of the tangents of R's trigonometric products
+        for a in range(3):
+            if Pi[a] in g.defs:
+                g.rules[Pi[a]] = (lambda seed, a=a, Pi=Pi: omega(seed).cross(Pi)[a])
         d = Pi - b[i]
         li = g.define(f"l{i}", sp.sqrt(d.dot(d)))
         xi = g.define(f"xm{i}", L0 + lfit - li)
