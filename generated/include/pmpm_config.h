@@ -81,6 +81,27 @@ float pmpm_powf(float x, float y);
 float pmpm_sinf(float x);
 float pmpm_cosf(float x);
 
+/* s = sin x, c = cos x (the generated code, for an angle whose sine and cosine it both uses) */
+typedef struct pmpm_sincos {
+    float s;
+    float c;
+} pmpm_sincos_t; /* returned in s0, s1 (AAPCS-VFP) */
+pmpm_sincos_t pmpm_sincosf(float x); /* pmpm_math.c */
+#if PMPM_USE_FLOAT && !PMPM_LIBM_SINF
+#define PMPM_SINCOS(x_, s_, c_)                          \
+    do {                                                 \
+        const pmpm_sincos_t pmpm_sc_ = pmpm_sincosf(x_); \
+        (s_) = pmpm_sc_.s;                               \
+        (c_) = pmpm_sc_.c;                               \
+    } while (0)
+#else
+#define PMPM_SINCOS(x_, s_, c_) \
+    do {                        \
+        (s_) = pmpm_sin(x_);    \
+        (c_) = pmpm_cos(x_);    \
+    } while (0)
+#endif
+
 /* A floating literal in the working precision (no promotion of float code to double). */
 #define PMPM_R(x) ((pmpm_real)(x))
 /* Plain comparisons instead of fmin/fmax (no libm call; operands are plain variables). */

@@ -249,27 +249,40 @@ static float cos_kernel(float z)
     return (1.0f - 0.5f * z) + z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
 }
 
-/* sin x (quadrant offset 0) or cos x (1): |x| <= pi/4 (the platform angles) needs no reduction */
-static float sincos_eval(float x, uint32_t offset)
+/* sin x and cos x: |x| <= pi/4 (the platform angles) needs no reduction */
+pmpm_sincos_t pmpm_sincosf(float x)
 {
-    float r = x;
-    uint32_t q = offset;
-    float z, v;
-    if (!(x <= 0.785398163f && x >= -0.785398163f)) {
-        q += reduce_pio2(x, &r);
+    pmpm_sincos_t out;
+    float r;
+    uint32_t q;
+    float z, sn, cs;
+    if (x <= 0.785398163f && x >= -0.785398163f) {
+        z = x * x;
+        out.s = sin_kernel(x, z);
+        out.c = cos_kernel(z);
+        return out;
     }
+    q = reduce_pio2(x, &r);
     z = r * r;
-    v = (q & 1u) != 0u ? cos_kernel(z) : sin_kernel(r, z);
-    return (q & 2u) != 0u ? -v : v;
+    sn = sin_kernel(r, z);
+    cs = cos_kernel(z);
+    out.s = (q & 1u) != 0u ? cs : sn; /* sin(r + q pi/2) */
+    out.c = (q & 1u) != 0u ? -sn : cs; /* cos(r + q pi/2) */
+    if ((q & 2u) != 0u) {
+        out.s = -out.s;
+        out.c = -out.c;
+    }
+    return out;
 }
 
+/* one implementation for the three (the generated law calls pmpm_sincosf) */
 float pmpm_sinf(float x)
 {
-    return sincos_eval(x, 0u);
+    return pmpm_sincosf(x).s;
 }
 
 float pmpm_cosf(float x)
 {
-    return sincos_eval(x, 1u);
+    return pmpm_sincosf(x).c;
 }
 #endif

@@ -146,13 +146,46 @@ def portable_c(src: str) -> str:
     return "\n".join(out_lines)
 
 
+_TRIG = re.compile(r"^  (a\d+)=pmpm_(sin|cos)\((a\d+)\);$")
+_ASSIGN = re.compile(r"^  (a\d+)=")
+
+
+def fuse_sincos(src: str) -> str:
+    """``s=pmpm_sin(x); ... c=pmpm_cos(x);`` (either order, x not assigned in between) becomes one
+    ``PMPM_SINCOS(x, s, t)`` and ``c=t``: on the float build one argument check and one reduction for
+    both (pmpm_sincosf), on the double build sin and cos as before (pmpm_config.h)."""
+    lines = src.split("\n")
+    used = set()
+    n = 0
+    for i, line in enumerate(lines):
+        m = _TRIG.match(line)
+        if m is None or i in used or m.group(1) == m.group(3):
+            continue
+        out, fn, x = m.groups()
+        other = "cos" if fn == "sin" else "sin"
+        for j in range(i + 1, len(lines)):
+            mj = _TRIG.match(lines[j])
+            if mj is not None and mj.group(2) == other and mj.group(3) == x and j not in used:
+                t = f"pmpm_sc{n}"
+                n += 1
+                s_var, c_var = (out, t) if fn == "sin" else (t, out)
+                lines[i] = f"  casadi_real {t}; PMPM_SINCOS({x}, {s_var}, {c_var});"
+                lines[j] = f"  {mj.group(1)}={t};"
+                used.update((i, j))
+                break
+            a = _ASSIGN.match(lines[j])
+            if (a is not None and a.group(1) == x) or lines[j].startswith("}"):
+                break
+    return "\n".join(lines)
+
+
 def generate_c(built: list[Built], name: str = "pmpm_model") -> tuple[str, str]:
     """One C file and header holding every function (one copy of CasADi's helpers)."""
     opts = {"with_header": True, "casadi_int": "int", "casadi_real": "pmpm_real", "prefix": "pmpm_model_", "verbose": False}
     cg = ca.CodeGenerator(f"{name}.c", opts)
     for b in built:
         cg.add(b.function)
-    return portable_c(cg.dump()), _header(cg, name)
+    return fuse_sincos(portable_c(cg.dump())), _header(cg, name)
 
 
 def _header(cg: ca.CodeGenerator, name: str) -> str:
