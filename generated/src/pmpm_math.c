@@ -124,18 +124,11 @@ static PMPM_COLD float powf_general(float x, float y)
     uint32_t ux = bits_of(x);
     const uint32_t uy = bits_of(y) & 0x7FFFFFFFu;
     int32_t e0 = 0;
-    float ax;
+    int negate = 0;
+    float ax, r;
     int kind;
 
-    if (ux - 0x00800000u < 0x7F000000u && uy < 0x7F800000u) { /* x positive normal, y finite */
-        if (uy == 0x3FC00000u || uy == 0x3F000000u) {         /* |y| = 3/2 or 1/2: by the square root */
-            const float r = sqrtf(x);
-            if (uy == 0x3F000000u) {
-                return y < 0.0f ? 1.0f / r : r;
-            }
-            return y < 0.0f ? (1.0f / x) / r : x * r; /* (1/x)/r: no overflow of x r for a representable result */
-        }
-    } else {
+    if (!(ux - 0x00800000u < 0x7F000000u && uy < 0x7F800000u)) {
         /* the C99 special cases */
         if (uy == 0u || x == 1.0f) {
             return 1.0f;
@@ -150,25 +143,39 @@ static PMPM_COLD float powf_general(float x, float y)
             }
             return ((ax > 1.0f) == (y > 0.0f)) ? float_of(0x7F800000u) : 0.0f;
         }
-        kind = integer_kind(y);
-        if ((ux >> 31) != 0u) { /* x negative or -0 */
-            float r;
+        if ((ux >> 31) != 0u) { /* x negative or -0: |x|^y, negated for an odd integer y */
+            kind = integer_kind(y);
             if (kind == 0 && x != 0.0f && ax != float_of(0x7F800000u)) {
                 return float_of(0x7FC00000u); /* finite negative ** non-integer: NaN */
             }
-            r = pmpm_powf(ax, y);
-            return kind == 1 ? -r : r;
+            negate = kind == 1;
+            x = ax;
+            ux = bits_of(ax);
         }
         if (x == 0.0f) {
-            return y > 0.0f ? 0.0f : float_of(0x7F800000u);
+            r = y > 0.0f ? 0.0f : float_of(0x7F800000u);
+            return negate ? -r : r;
         }
         if (ux == 0x7F800000u) { /* x = +inf */
-            return y > 0.0f ? x : 0.0f;
+            r = y > 0.0f ? x : 0.0f;
+            return negate ? -r : r;
         }
-        ux = bits_of(x * 16777216.0f); /* x positive subnormal: x 2^24 is normal */
-        e0 = -24;
+        if (ux < 0x00800000u) {
+            ux = bits_of(x * 16777216.0f); /* x positive subnormal: x 2^24 is normal */
+            e0 = -24;
+        }
     }
-    return powf_core(ux, e0, y);
+    if (e0 == 0 && (uy == 0x3FC00000u || uy == 0x3F000000u)) { /* |y| = 3/2 or 1/2: by the square root */
+        const float q = sqrtf(x);
+        if (uy == 0x3F000000u) {
+            r = y < 0.0f ? 1.0f / q : q;
+        } else {
+            r = y < 0.0f ? (1.0f / x) / q : x * q; /* (1/x)/q: no overflow of x q for a representable result */
+        }
+    } else {
+        r = powf_core(ux, e0, y);
+    }
+    return negate ? -r : r;
 }
 
 float pmpm_powf(float x, float y)
