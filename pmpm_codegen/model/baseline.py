@@ -41,8 +41,7 @@ def pid_law(g: Graph, th, x2, p, yd, yd_dot, integ, gains, si: dict):
         pl = si["platform"]
         target = sp.Matrix(tau) + sp.Matrix([0, 0, pl["yaw_stiffness"] * th[2] + pl["yaw_preload"]])
     Tmap = actuator.actuation_map(g, kin, si)
-    Tinv = g.inverse("Tinv", Tmap)
-    F_star = g.define_matrix("Fs", Tinv * target)
+    F_star = g.solve("Fs", Tmap, target)  # T^-1 target
     mus = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)  # F at p = 0 is F_r
     p_s = si["air"]["supply_pressure"]
     p_t = sp.Matrix([g.define(f"pt{i}", sp.Min(sp.Max((F_star[i] - mus.F[i]) / mus.A_m[i], 0), p_s)) for i in range(3)])

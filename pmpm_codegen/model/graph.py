@@ -119,6 +119,20 @@ class Graph:
         inv_det = self.define(f"{name}_rdet", 1 / det)
         return sp.Matrix(n, n, lambda i, j: self.define(f"{name}{i}{j}", cof[i, j] * inv_det))
 
+    def solve(self, name: str, m: sp.Matrix, rhs: sp.Matrix) -> sp.Matrix:
+        """m^-1 rhs for a small matrix: adj(m) rhs / det(m), named entries (Cramer's rule).
+
+        The same vector as ``inverse(m) * rhs`` with the division applied once per entry of the
+        result instead of once per entry of the inverse.
+        """
+        n = m.shape[0]
+        if n == 1:
+            return sp.Matrix([self.define(f"{name}0", rhs[0] / m[0, 0])])
+        cof = m.adjugate()
+        det = self.define(f"{name}_det", sum(m[0, j] * cof[j, 0] for j in range(n)))
+        inv_det = self.define(f"{name}_rdet", 1 / det)
+        return sp.Matrix([self.define(f"{name}{i}", sum(cof[i, j] * rhs[j] for j in range(n)) * inv_det) for i in range(n)])
+
     # -- export --------------------------------------------------------------------------------
     def closure(self, outputs: Iterable[sp.Expr]) -> list[tuple[sp.Symbol, sp.Expr]]:
         """The definitions the outputs need, in definition (hence dependency) order."""

@@ -104,8 +104,9 @@ def kinematics(g: Graph, theta: sp.Matrix, si: dict) -> Kinematics:
         for a in range(3):
             if Pi[a] in g.defs:
                 g.rules[Pi[a]] = (lambda seed, a=a, Pi=Pi: omega(seed).cross(Pi)[a])
-        d = Pi - b[i]
-        li = g.define(f"l{i}", sp.sqrt(d.dot(d)))
+        # l_i^2 = |P_i - b_i|^2 = |p_i|^2 + |b_i|^2 - 2 P_i . b_i, since |P_i| = |R p_i| = |p_i|
+        c = float(p[i].dot(p[i]) + b[i].dot(b[i]))
+        li = g.define(f"l{i}", sp.sqrt(c - 2 * Pi.dot(b[i])))
         xi = g.define(f"xm{i}", L0 + lfit - li)
         P.append(Pi)
         l.append(li)
