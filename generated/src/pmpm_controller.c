@@ -105,10 +105,10 @@ static void zero(pmpm_real *dst, int n)
     }
 }
 
+/* unrolled (unlike the other per-parameter loops): 14 tests a step, measured 54 instructions fewer for 208 B */
 static int any_at_bound(const pmpm_real *b, const pmpm_real *lo, const pmpm_real *hi, int n)
 {
     int i;
-    PMPM_ROLLED
     for (i = 0; i < n; ++i) {
         if (b[i] <= lo[i] || b[i] >= hi[i]) {
             return 1;
