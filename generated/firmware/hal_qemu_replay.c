@@ -142,21 +142,22 @@ static void spin(uint32_t n)
     __asm__ volatile("1:\n\tsubs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
 }
 
-/* the file name: the second word of the semihosting command line */
+/* the file name: the second word of the semihosting command line, read into the line buffer (free
+ * until the first report; one 160-byte buffer of static RAM instead of two) */
 static void open_replay(void)
 {
-    static char cmdline[160];
+    char *const cmdline = line;
     uint32_t args[3];
     uint8_t header[16];
     char *name = cmdline;
     char *end;
 
     args[0] = addr(cmdline);
-    args[1] = (uint32_t)sizeof cmdline - 1u;
+    args[1] = (uint32_t)sizeof line - 1u;
     if (semihost(SYS_GET_CMDLINE, addr(args)) != 0u) {
         fail("no semihosting command line");
     }
-    cmdline[sizeof cmdline - 1u] = '\0';
+    cmdline[sizeof line - 1u] = '\0';
     while (*name != '\0' && *name != ' ') {
         ++name;
     }
