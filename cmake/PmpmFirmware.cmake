@@ -30,7 +30,9 @@ function(pmpm_firmware_targets)
   # expression code (-8 %), and -O3 (unrolled small loops) for the step's own C.
   set(PMPM_FIRMWARE_CONTROLLER_OPT "-ftree-partial-pre;-fno-if-conversion;-fno-if-conversion2" CACHE STRING
       "extra optimisation flags of the controller library in the firmware")
-  set(PMPM_FIRMWARE_STEP_OPT "-O3" CACHE STRING "extra optimisation flags of src/pmpm_controller.c in the firmware")
+  # (-O3 with complete peeling of loops up to 60 insns instead of 200: measured 232 B less for 17 instructions)
+  set(PMPM_FIRMWARE_STEP_OPT "-O3;--param=max-completely-peeled-insns=60" CACHE STRING
+      "extra optimisation flags of src/pmpm_controller.c in the firmware")
   target_compile_options(pmpm_controller PRIVATE ${PMPM_FIRMWARE_CONTROLLER_OPT})
   if(PMPM_FIRMWARE_STEP_OPT)
     set_property(SOURCE src/pmpm_controller.c APPEND PROPERTY COMPILE_OPTIONS ${PMPM_FIRMWARE_STEP_OPT})

@@ -112,8 +112,8 @@ def test_budget(report):
     """The issue's budget; if it fails, the numbers are in the report (do not loosen it here).
 
     Issue 10 (a tighter budget): at most 3,500 instructions a step (met), the controller and model at
-    most 20 KiB with the runtime parameter code counted in (not met: 19,908 B as linked here plus
-    pmpm_params_apply's 1,028 B at -Os is 20,936 B; asserted: 21 KiB, which holds with it linked or
+    most 20 KiB with the runtime parameter code counted in (not met: 19,676 B as linked here plus
+    pmpm_params_apply's 1,028 B at -Os is 20,704 B; asserted: 21 KiB, which holds with it linked or
     not), RAM + stack at most 1.5 KiB (not met: 1,716 B; asserted: 1.75 KiB)."""
     assert report["flash_bytes"] < 32 * 1024, report["size"]
     assert report["size"]["per_component"]["flash"]["controller+model (libpmpm_controller.a)"] <= 21 * 1024, report["size"]
