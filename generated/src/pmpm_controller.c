@@ -6,6 +6,7 @@
  * from the SymPy model); this file validates inputs, sequences the calls and guards the output.
  */
 #include "pmpm_controller.h"
+#include "pmpm_model_casadi.h"
 
 #include <string.h>
 
@@ -30,8 +31,8 @@
 static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
 static const pmpm_real pid_gains_default[5] = { PMPM_R(196.973), PMPM_R(4408.55), PMPM_R(0.0449455), PMPM_R(0.0508426), PMPM_R(2.96029e-05) };
-static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554673), PMPM_R(0.13453686161554673), PMPM_R(0.13453686161554693), PMPM_R(0.000878229915664622), PMPM_R(0.000878229915664622), PMPM_R(0.0008782299156646229), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.4396213146780333), PMPM_R(16.868976779633286), PMPM_R(216.4291917983073), PMPM_R(0.760948) };
-static const pmpm_real design_pid_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554673), PMPM_R(0.13453686161554673), PMPM_R(0.13453686161554693), PMPM_R(0.000878229915664622), PMPM_R(0.000878229915664622), PMPM_R(0.0008782299156646229), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.4136137049404012), PMPM_R(14.641355581786092), PMPM_R(173.21464677457288), PMPM_R(0.617114) };  /* its observer, filter */
+static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554698), PMPM_R(0.13453686161554726), PMPM_R(0.1345368616155471), PMPM_R(0.000878229915664625), PMPM_R(0.000878229915664628), PMPM_R(0.000878229915664625), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.4396213146780333), PMPM_R(16.868976779633286), PMPM_R(216.4291917983073), PMPM_R(0.760948) };
+static const pmpm_real design_pid_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554698), PMPM_R(0.13453686161554726), PMPM_R(0.1345368616155471), PMPM_R(0.000878229915664625), PMPM_R(0.000878229915664628), PMPM_R(0.000878229915664625), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.4136137049404012), PMPM_R(14.641355581786092), PMPM_R(173.21464677457288), PMPM_R(0.617114) };  /* its observer, filter */
 static const pmpm_real beta_p_nominal[PMPM_NBETA_P] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.0), PMPM_R(0.0) };
 static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-6.0), PMPM_R(-6.0) };
 static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(6.0), PMPM_R(6.0) };
@@ -40,9 +41,9 @@ static const pmpm_real beta_tau_min[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0)
 static const pmpm_real beta_tau_max[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
 
 /* fault detection (pmpm_codegen/export/detection.py): the model at the home posture, the thresholds */
-static const pmpm_real det_one0[3] = { PMPM_R(0.9000000000000002), PMPM_R(0.9000000000000002), PMPM_R(0.9000000000000002) };          /* -, 1 - eps at theta = 0 */
-static const pmpm_real det_jpl[9] = { PMPM_R(-0.33333333333333337), PMPM_R(2.041077998578923e-17), PMPM_R(-0.0), PMPM_R(0.16666666666666669), PMPM_R(-0.28867513459481303), PMPM_R(-0.0), PMPM_R(0.16666666666666669), PMPM_R(0.28867513459481264), PMPM_R(-0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
-static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(-5.963111948670274e-19), PMPM_R(-5.963111948670274e-19), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
+static const pmpm_real det_one0[3] = { PMPM_R(0.9), PMPM_R(0.8999999999999998), PMPM_R(0.9) };          /* -, 1 - eps at theta = 0 */
+static const pmpm_real det_jpl[9] = { PMPM_R(-0.3333333333333334), PMPM_R(2.0410779985789238e-17), PMPM_R(-0.0), PMPM_R(0.16666666666666674), PMPM_R(-0.28867513459481314), PMPM_R(-0.0), PMPM_R(0.1666666666666667), PMPM_R(0.2886751345948127), PMPM_R(-0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
+static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(-7.589415207398531e-19), PMPM_R(-7.589415207398531e-19), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
 static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };            /* N m s/rad, nominal c_s */
 #define DET_VK PMPM_R(0.0005880219807518965)             /* m^3, V = VK (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead */
 #define DET_COS2 PMPM_R(0.8397206521307583)
@@ -104,16 +105,76 @@ static void zero(pmpm_real *dst, int n)
     }
 }
 
+/* unrolled (unlike the other per-parameter loops): 14 tests a step, measured 54 instructions fewer for 208 B */
 static int any_at_bound(const pmpm_real *b, const pmpm_real *lo, const pmpm_real *hi, int n)
 {
     int i;
-    PMPM_ROLLED
     for (i = 0; i < n; ++i) {
         if (b[i] <= lo[i] || b[i] >= hi[i]) {
             return 1;
         }
     }
     return 0;
+}
+
+/* pmpm_observer_eval and pmpm_arc_step_eval (pmpm_model.c), inlined: the CasADi functions' argument and
+ * result arrays filled once, here, instead of the wrapper's arguments first (all but four of them on the
+ * stack of the Cortex-M4F) and then its arrays; measured 53 instructions and 80 B of stack a step */
+static void observer(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_real observer_gain[3], pmpm_real xe_next[9])
+{
+    const pmpm_real *arg[pmpm_observer_SZ_ARG + 1];
+    pmpm_real *res[pmpm_observer_SZ_RES + 1];
+    int iw[pmpm_observer_SZ_IW + 1];
+    pmpm_real w[pmpm_observer_SZ_W + 1];
+    arg[0] = xe;
+    arg[1] = y;
+    arg[2] = observer_gain;
+    res[0] = xe_next;
+    (void)pmpm_observer(arg, res, iw, w, 0);
+}
+
+static void arc_step(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3],
+                     const pmpm_real p[3], const pmpm_real yd[PMPM_NQ], const pmpm_real yd_dot[PMPM_NQ],
+                     const pmpm_real yd_ddot[PMPM_NQ], const pmpm_real yd_dddot[PMPM_NQ],
+                     const pmpm_real beta_p[PMPM_NBETA_P], const pmpm_real beta_tau[PMPM_NBETA_TAU],
+                     const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[PMPM_NDESIGN],
+                     pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[PMPM_NBETA_P],
+                     pmpm_real beta_tau_next[PMPM_NBETA_TAU], pmpm_real q_md[3], pmpm_real q_applied[3],
+                     pmpm_real z1[PMPM_NQ], pmpm_real z2[PMPM_NQ], pmpm_real z3[3], pmpm_real tau_d[3],
+                     pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[PMPM_NQ], pmpm_real q_mds2[3])
+{
+    const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
+    pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
+    int iw[pmpm_arc_step_SZ_IW + 1];
+    pmpm_real w[pmpm_arc_step_SZ_W + 1];
+    arg[0] = theta;
+    arg[1] = theta_dot;
+    arg[2] = theta_ddot;
+    arg[3] = p;
+    arg[4] = yd;
+    arg[5] = yd_dot;
+    arg[6] = yd_ddot;
+    arg[7] = yd_dddot;
+    arg[8] = beta_p;
+    arg[9] = beta_tau;
+    arg[10] = q_prev;
+    arg[11] = adapt;
+    arg[12] = design;
+    res[0] = u_in;
+    res[1] = u_out;
+    res[2] = beta_p_next;
+    res[3] = beta_tau_next;
+    res[4] = q_md;
+    res[5] = q_applied;
+    res[6] = z1;
+    res[7] = z2;
+    res[8] = z3;
+    res[9] = tau_d;
+    res[10] = x3;
+    res[11] = tau_dot_dc;
+    res[12] = tau_ds2;
+    res[13] = q_mds2;
+    (void)pmpm_arc_step(arg, res, iw, w, 0);
 }
 
 void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
@@ -338,7 +399,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         status |= PMPM_STATUS_OBSERVER_RESET;
     } else {
         pmpm_real xe_next[9];
-        (void)pmpm_observer_eval(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
+        observer(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
         copy(ctrl->xe, xe_next, 9);
     }
     ctrl->invalid_count = 0u;
@@ -394,10 +455,10 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
         pmpm_real q_mds2[3];
-        (void)pmpm_arc_step_eval(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
-                                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
-                                 ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
-                                 ctrl->tau_dot_dc, tau_ds2, q_mds2);
+        arc_step(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
+                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
+                 ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
+                 ctrl->tau_dot_dc, tau_ds2, q_mds2);
         copy(integ_next, ctrl->integ, PMPM_NQ);
     }
 

@@ -87,7 +87,10 @@ class Graph:
         return total
 
     def _tangent_of(self, s, seed, key_seed, seed_vars, tag):
-        key = (s, key_seed)
+        # keyed by the seed entries s depends on: the tangent of J_p along theta' is the same whether
+        # the seed also moves theta', beta or the reference (Eq. 5's J_p' and Eq. 18's tau_dc' share it)
+        deps = self.deps[s]
+        key = (s, tuple(t for t in key_seed if t[1] in deps))
         if key not in self._tangents:
             d = self._tangent(self.defs[s], seed, key_seed, seed_vars, tag)
             self._tangents[key] = self.define(f"{tag}_{s.name}", d)
@@ -112,6 +115,20 @@ class Graph:
         det = self.define(f"{name}_det", sum(m[0, j] * cof[j, 0] for j in range(n)))
         inv_det = self.define(f"{name}_rdet", 1 / det)
         return sp.Matrix(n, n, lambda i, j: self.define(f"{name}{i}{j}", cof[i, j] * inv_det))
+
+    def solve(self, name: str, m: sp.Matrix, rhs: sp.Matrix) -> sp.Matrix:
+        """m^-1 rhs for a small matrix: adj(m) rhs / det(m), named entries (Cramer's rule).
+
+        The same vector as ``inverse(m) * rhs`` with the division applied once per entry of the
+        result instead of once per entry of the inverse.
+        """
+        n = m.shape[0]
+        if n == 1:
+            return sp.Matrix([self.define(f"{name}0", rhs[0] / m[0, 0])])
+        cof = m.adjugate()
+        det = self.define(f"{name}_det", sum(m[0, j] * cof[j, 0] for j in range(n)))
+        inv_det = self.define(f"{name}_rdet", 1 / det)
+        return sp.Matrix([self.define(f"{name}{i}", sum(cof[i, j] * rhs[j] for j in range(n)) * inv_det) for i in range(n)])
 
     # -- export --------------------------------------------------------------------------------
     def closure(self, outputs: Iterable[sp.Expr]) -> list[tuple[sp.Symbol, sp.Expr]]:
