@@ -30,7 +30,13 @@ from .errors import UserError
 TOL_DOUBLE = 1e-9
 TOL_FLOAT = 2e-5
 TOL_FLOAT_LAW = 5e-4
-FLOOR_REL = 1e-6
+#: the scale of a structurally zero entry, relative to the output's largest: with TOL_DOUBLE, C and the
+#: reference must agree there to 1e-14 of the output's largest entry. Measured on J_p'[2,0] of
+#: configs/twisted_rpy.toml (zero by geometry, a cancellation of terms of 0.018): against a 60-digit
+#: mpmath evaluation the C double build is off by 1.65e-17 and the numpy reference by 1.60e-17 (0.9e-15
+#: of the largest entry each), so the two can differ by 3e-17; 1e-6 here allowed 1.8e-17, less than
+#: two correct implementations differ by (tests/test_rpy_option.py measures both against mpmath).
+FLOOR_REL = 1e-5
 LAW_FUNCTIONS = ("pmpm_arc_step", "pmpm_tau_d", "pmpm_adapt", "pmpm_pid_law")
 #: not in the reference: the PID baseline and the simulator's plant (checked by identities in tests/)
 NO_REFERENCE = ("pmpm_pid_law", "pmpm_plant_rhs")

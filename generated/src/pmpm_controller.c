@@ -42,7 +42,7 @@ static const pmpm_real beta_tau_max[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4)
 
 /* fault detection (pmpm_codegen/export/detection.py): the model at the home posture, the thresholds */
 static const pmpm_real det_one0[3] = { PMPM_R(0.9), PMPM_R(0.8999999999999998), PMPM_R(0.9) };          /* -, 1 - eps at theta = 0 */
-static const pmpm_real det_jpl[9] = { PMPM_R(-0.3333333333333334), PMPM_R(2.0410779985789238e-17), PMPM_R(-0.0), PMPM_R(0.16666666666666674), PMPM_R(-0.28867513459481314), PMPM_R(-0.0), PMPM_R(0.1666666666666667), PMPM_R(0.2886751345948127), PMPM_R(-0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
+static const pmpm_real det_jpl[9] = { PMPM_R(-0.3333333333333334), PMPM_R(2.0410779985789238e-17), PMPM_R(0.0), PMPM_R(0.16666666666666674), PMPM_R(-0.28867513459481314), PMPM_R(0.0), PMPM_R(0.1666666666666667), PMPM_R(0.2886751345948127), PMPM_R(0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
 static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(-7.589415207398531e-19), PMPM_R(-7.589415207398531e-19), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
 static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };            /* N m s/rad, nominal c_s */
 #define DET_VK PMPM_R(0.0005880219807518965)             /* m^3, V = VK (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead */

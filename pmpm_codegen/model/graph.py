@@ -26,6 +26,8 @@ class Graph:
     #: the input (non-intermediate) symbols each intermediate depends on, transitively
     deps: dict[sp.Symbol, frozenset] = field(default_factory=dict)
     _tangents: dict[tuple, sp.Expr] = field(default_factory=dict)
+    #: intermediate -> rule(seed) giving its tangent directly (an identity cheaper than the chain rule)
+    rules: dict[sp.Symbol, object] = field(default_factory=dict)
     _names: dict[str, int] = field(default_factory=dict)
 
     # -- definitions ---------------------------------------------------------------------------
@@ -92,7 +94,8 @@ class Graph:
         deps = self.deps[s]
         key = (s, tuple(t for t in key_seed if t[1] in deps))
         if key not in self._tangents:
-            d = self._tangent(self.defs[s], seed, key_seed, seed_vars, tag)
+            rule = self.rules.get(s)
+            d = rule(seed) if rule is not None else self._tangent(self.defs[s], seed, key_seed, seed_vars, tag)
             self._tangents[key] = self.define(f"{tag}_{s.name}", d)
         return self._tangents[key]
 

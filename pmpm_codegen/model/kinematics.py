@@ -46,7 +46,7 @@ def body_rate_map(theta) -> sp.Matrix:
     are Rx^T e_x, Rx^T Ry^T e_y and Rx^T Ry^T e_z: the ZYX body-rate map below, the same matrix as the
     product R^T G (tests/test_identities.py compares the inertia built from it with the paper's
     G^T R I_b R^T G). Written out, its entries and their tangents cost a few operations instead of the
-    product of two trigonometric matrices.
+    product of two trigonometric matrices (measured: pmpm_arc_step 1,513 -> 1,386 operations).
     """
     tx, ty, _ = theta
     cx, sx, cy, sy = sp.cos(tx), sp.sin(tx), sp.cos(ty), sp.sin(ty)
@@ -93,23 +93,33 @@ def kinematics(g: Graph, theta: sp.Matrix, si: dict) -> Kinematics:
     Gb = g.define_matrix("Gb", body_rate_map(theta))
     b, p = joint_positions(si)
     P, l, x_m, eps = [], [], [], []
+    def omega(seed):
+        """omega = G theta' for the theta' of a seed (the seed's rates of theta; 0 where it has none)."""
+        return G * sp.Matrix([seed.get(theta[k], 0) for k in range(3)])
+
     for i in range(3):
         Pi = g.define_matrix(f"P{i}_", R * p[i])
+        # d(R p_i) = omega x (R p_i): dR/dtheta_k = [G e_k]x R, an identity of the rotation; a tangent
+        # of P_i by it costs a cross product instead of the tangents of R's trigonometric products
+        for a in range(3):
+            if Pi[a] in g.defs:
+                g.rules[Pi[a]] = (lambda seed, a=a, Pi=Pi: omega(seed).cross(Pi)[a])
         # l_i^2 = |P_i - b_i|^2 = |p_i|^2 + |b_i|^2 - 2 P_i . b_i, since |P_i| = |R p_i| = |p_i|
-        const = float(p[i].dot(p[i]) + b[i].dot(b[i]))
-        li = g.define(f"l{i}", sp.sqrt(const - 2 * Pi.dot(b[i])))
+        c = float(p[i].dot(p[i]) + b[i].dot(b[i]))
+        li = g.define(f"l{i}", sp.sqrt(c - 2 * Pi.dot(b[i])))
         xi = g.define(f"xm{i}", L0 + lfit - li)
         P.append(Pi)
         l.append(li)
         x_m.append(xi)
         eps.append(g.define(f"eps{i}", xi / L0))
     x_m = sp.Matrix(x_m)
-    J_p = sp.Matrix(3, 3, lambda i, k: g.define(f"Jp{i}{k}", g.diff(x_m[i], theta[k])))
-    J_rows = []
-    for i in range(3):
-        u = (P[i] - b[i]) / l[i]
-        J_rows.append(list(u.cross(P[i]).T))
-    J = g.define_matrix("J", sp.Matrix(J_rows))
+    # J_i = (u_i x P_i)^T with u_i = (P_i - b_i) / l_i, = (P_i x b_i)^T / l_i since P_i x P_i = 0
+    inv_l = [g.define(f"rl{i}", 1 / l[i]) for i in range(3)]
+    J = g.define_matrix("J", sp.Matrix([list(P[i].cross(b[i]).T * inv_l[i]) for i in range(3)]))
+    # J_p = dx_m/dtheta = J G (dx_m/dt = J omega, omega = G theta'): the same matrix as the chain rule
+    # through l_i = |R p_i - b_i| (the tests compare the two), and its tangents (J_p' of Eq. 5, the
+    # inertia's in Eq. 18) go through omega x P_i instead of the second derivatives of R
+    J_p = g.define_matrix("Jp", J * G)
     return Kinematics(theta, R, G, Gb, sp.Matrix(l), x_m, sp.Matrix(eps), J, J_p)
 
 
