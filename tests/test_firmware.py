@@ -133,16 +133,15 @@ def test_single_precision_end_to_end(report):
 def test_budget(report):
     """The issue's budget; if it fails, the numbers are in the report (do not loosen it here).
 
-    Issue 10 (a tighter budget), met in part: at most 3,500 instructions a step (not met: worst 3,720, so
-    at most 3,760; asserted 3,800), the controller and model at most 20 KiB with the runtime parameter code
-    counted in (not met: 21,008 B as linked here plus pmpm_params_apply's 1,028 B at -Os is 22,036 B;
-    asserted 22 KiB, which holds with it linked or not), RAM + stack at most 1.5 KiB (not met: 1,732 B;
-    asserted 1.75 KiB)."""
+    Issue 10 (a tighter budget; the runtime parameter code is linked into this image: main.c applies the
+    replay's blocks), met in part: at most 3,500 instructions a step (met: worst 3,440, so at most 3,480);
+    the controller and model at most 20 KiB (not met: 21,238 B; asserted 21 KiB = 21,504 B); RAM + stack at
+    most 1.5 KiB (not met: 720 + 1,008 = 1,728 B; asserted 1,760 B). The report's budget_met says the same."""
     assert report["flash_bytes"] < 32 * 1024, report["size"]
-    assert report["size"]["per_component"]["flash"]["controller+model (libpmpm_controller.a)"] <= 22 * 1024, report["size"]
-    assert report["ram_total_bytes"] <= 1792, (report["ram_bytes"], report["stack_bytes"])
+    assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= 21 * 1024, report["size"]
+    assert report["ram_total_bytes"] <= 1760, (report["ram_bytes"], report["stack_bytes"])
     ips = report["instructions_per_step"]
-    assert ips["worst_upper_bound"] <= 3800, ips
+    assert ips["worst_upper_bound"] <= fw.BUDGET["instructions_worst"] and report["budget_met"]["instructions_worst"], ips
     assert ips["typical"] <= ips["worst"]
 
 

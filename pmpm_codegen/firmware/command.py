@@ -12,7 +12,7 @@ from .. import resources
 from .image import image_sizes, map_breakdown, stack_analysis, symbol_check
 from .qemu import qemu_command, run_link_replay, run_qemu, trace_instructions
 from .replay import critical_ratio, host_commands, program_reference, record_replay
-from .tools import BOARDS, BUDGET, DUTY_TOL, SEGMENTS, STATUS_EXACT, _user_error, require_tools
+from .tools import BOARDS, BUDGET, CONTROLLER_MODEL, DUTY_TOL, SEGMENTS, STATUS_EXACT, _user_error, require_tools
 
 
 # --- the command -------------------------------------------------------------------------------------
@@ -189,8 +189,8 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
         "budget": BUDGET,
     }
     report["budget_met"] = {
-        "flash": report["flash_bytes"] < BUDGET["flash_bytes"],
-        "ram_total": report["ram_total_bytes"] < BUDGET["ram_total_bytes"],
+        "flash": breakdown.get("flash", {}).get(CONTROLLER_MODEL, 0) <= BUDGET["controller_model_flash_bytes"],
+        "ram_total": report["ram_total_bytes"] <= BUDGET["ram_total_bytes"],
         "instructions_worst": report["instructions_per_step"]["worst_upper_bound"] <= BUDGET["instructions_worst"],
     }
     report["ok"] = (report["max_abs_diff"] <= DUTY_TOL and not exact_mismatch and rejected_ok
@@ -210,9 +210,11 @@ def _summary(r: dict, say) -> None:
         return "ok" if ok else "OVER BUDGET"
 
     say(f"firmware: {r['elf']} ({r['board']}, the replay by {r['replay']['via']})")
-    say(f"  flash {r['flash_bytes']} B (< {BUDGET['flash_bytes']}: {mark(b['flash'])}), static RAM {r['ram_bytes']} B, "
+    cm = r["size"]["per_component"].get("flash", {}).get(CONTROLLER_MODEL, 0)
+    say(f"  flash {r['flash_bytes']} B, of it controller+model {cm} B (<= {BUDGET['controller_model_flash_bytes']}: "
+        f"{mark(b['flash'])}), static RAM {r['ram_bytes']} B, "
         f"stack {r['stack_bytes']} B worst case (measured {r['stack']['measured_high_water_bytes']} B), "
-        f"RAM + stack {r['ram_total_bytes']} B (< {BUDGET['ram_total_bytes']}: {mark(b['ram_total'])})")
+        f"RAM + stack {r['ram_total_bytes']} B (<= {BUDGET['ram_total_bytes']}: {mark(b['ram_total'])})")
     per = r["size"]["per_component"].get("flash", {})
     if per:
         say("  flash by component: " + ", ".join(f"{k} {v}" for k, v in sorted(per.items(), key=lambda kv: -kv[1])))

@@ -24,8 +24,10 @@ INSTALL = ("apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi && "
 
 #: float target against the host double build, absolute, in duty (a duty is in [0, 1]); see README
 DUTY_TOL = 1e-3
-#: the budget of the issue
-BUDGET = {"flash_bytes": 32 * 1024, "ram_total_bytes": 4 * 1024, "instructions_worst": 5000}
+#: the budget (issue 10): flash of the controller and model (libpmpm_controller.a, the runtime parameter
+#: code included), static RAM + worst-case stack, instructions of pmpm_ctrl_step in the worst case
+BUDGET = {"controller_model_flash_bytes": 20 * 1024, "ram_total_bytes": 1536, "instructions_worst": 3500}
+CONTROLLER_MODEL = "controller+model (libpmpm_controller.a)"
 
 #: the emulated boards: the image each runs and how the replay reaches it
 BOARDS = {
