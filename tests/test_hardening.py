@@ -95,7 +95,7 @@ def test_libfuzzer_million_runs(tmp_path):
     exe = compile_harness(tmp_path, "fuzz_controller.c", cc="clang", extra=san)
     corpus = tmp_path / "corpus"
     corpus.mkdir()
-    proc = subprocess.run([str(exe), "-runs=1000000", "-max_len=4096", "-seed=1", str(corpus)],
+    proc = subprocess.run([str(exe), "-runs=1000000", "-max_len=4096", "-seed=1", f"-artifact_prefix={tmp_path}/", str(corpus)],
                           capture_output=True, text=True, timeout=1200)
     assert proc.returncode == 0, proc.stderr[-3000:]
     m = re.search(r"Done (\d+) runs", proc.stderr)

@@ -276,7 +276,7 @@ def test_params_libfuzzer(tmp_path):
     # seeds: the generated config's block (flags 0: as it is), and a PID-law block with the header and CRC rewritten
     (corpus / "arc").write_bytes(b"\x00" + params.from_config(si))
     (corpus / "pid").write_bytes(b"\x03" + params.from_config(si, mode="pid") + struct.pack("<14d", *([0.0] * 3 + [2e5] * 3 + [0.0] * 8)))
-    proc = subprocess.run([str(exe), "-runs=200000", "-max_len=1200", "-seed=5", str(corpus)],
+    proc = subprocess.run([str(exe), "-runs=200000", "-max_len=1200", "-seed=5", f"-artifact_prefix={tmp_path}/", str(corpus)],
                           capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, proc.stderr[-3000:]
     m = re.search(r"Done (\d+) runs", proc.stderr)

@@ -267,7 +267,7 @@ def test_link_parser_libfuzzer(tmp_path, gen, params_size):
     corpus.mkdir()
     (corpus / "seed").write_bytes(P.hello(1, 0, 2) + P.sensors(2, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4) + P.stop(3))
     (corpus / "params").write_bytes(P.hello(1, 0, 2) + P.params(2, bytes(params_size)) + P.sensors(3, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4))
-    proc = subprocess.run([str(exe), "-runs=300000", "-max_len=1200", "-seed=3", str(corpus)],
+    proc = subprocess.run([str(exe), "-runs=300000", "-max_len=1200", "-seed=3", f"-artifact_prefix={tmp_path}/", str(corpus)],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     m = re.search(r"Done (\d+) runs", proc.stderr)
