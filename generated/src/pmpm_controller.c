@@ -117,10 +117,9 @@ static int any_at_bound(const pmpm_real *b, const pmpm_real *lo, const pmpm_real
     return 0;
 }
 
-/* pmpm_observer_eval and pmpm_arc_step_eval (pmpm_model.c), inlined: the CasADi functions' argument and
- * result arrays filled once, here, instead of the wrapper's arguments first (all but four of them on the
- * stack of the Cortex-M4F) and then its arrays; measured 53 instructions and 80 B of stack a step */
-static void observer(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_real observer_gain[3], pmpm_real xe_next[9])
+/* pmpm_observer_eval and pmpm_arc_step_eval of pmpm_model.c, rendered here static (eval_wrapper.c.j2) */
+
+static int pmpm_observer_call(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_real observer_gain[3], pmpm_real xe_next[9])
 {
     const pmpm_real *arg[pmpm_observer_SZ_ARG + 1];
     pmpm_real *res[pmpm_observer_SZ_RES + 1];
@@ -130,18 +129,10 @@ static void observer(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_rea
     arg[1] = y;
     arg[2] = observer_gain;
     res[0] = xe_next;
-    (void)pmpm_observer(arg, res, iw, w, 0);
+    return pmpm_observer(arg, res, iw, w, 0);
 }
 
-static void arc_step(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3],
-                     const pmpm_real p[3], const pmpm_real yd[PMPM_NQ], const pmpm_real yd_dot[PMPM_NQ],
-                     const pmpm_real yd_ddot[PMPM_NQ], const pmpm_real yd_dddot[PMPM_NQ],
-                     const pmpm_real beta_p[PMPM_NBETA_P], const pmpm_real beta_tau[PMPM_NBETA_TAU],
-                     const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[PMPM_NDESIGN],
-                     pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[PMPM_NBETA_P],
-                     pmpm_real beta_tau_next[PMPM_NBETA_TAU], pmpm_real q_md[3], pmpm_real q_applied[3],
-                     pmpm_real z1[PMPM_NQ], pmpm_real z2[PMPM_NQ], pmpm_real z3[3], pmpm_real tau_d[3],
-                     pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[PMPM_NQ], pmpm_real q_mds2[3])
+static int pmpm_arc_step_call(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
 {
     const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
     pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
@@ -174,8 +165,9 @@ static void arc_step(const pmpm_real theta[3], const pmpm_real theta_dot[3], con
     res[11] = tau_dot_dc;
     res[12] = tau_ds2;
     res[13] = q_mds2;
-    (void)pmpm_arc_step(arg, res, iw, w, 0);
+    return pmpm_arc_step(arg, res, iw, w, 0);
 }
+
 
 void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
 {
@@ -399,7 +391,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         status |= PMPM_STATUS_OBSERVER_RESET;
     } else {
         pmpm_real xe_next[9];
-        observer(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
+        (void)pmpm_observer_call(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
         copy(ctrl->xe, xe_next, 9);
     }
     ctrl->invalid_count = 0u;
@@ -455,7 +447,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
         pmpm_real q_mds2[3];
-        arc_step(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
+        (void)pmpm_arc_step_call(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
                  ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
                  ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
                  ctrl->tau_dot_dc, tau_ds2, q_mds2);
