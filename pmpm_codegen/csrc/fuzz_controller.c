@@ -12,8 +12,6 @@
 
 #include "hostile.h"
 
-#define NFIELD (6 + 4 * PMPM_NQ)
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -23,23 +21,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     size_t off = 0;
     long k = 0;
     pmpm_ctrl_init(&c);
-    while (off + NFIELD * sizeof(double) <= size) {
-        double v[NFIELD];
+    while (off + HOSTILE_SAMPLE_BYTES <= size) {
         pmpm_ctrl_input_t in;
         uint32_t st;
-        int i;
-        memcpy(v, data + off, sizeof v);
-        off += sizeof v;
-        for (i = 0; i < 3; ++i) {
-            in.theta[i] = (pmpm_real)v[i];
-            in.p[i] = (pmpm_real)v[3 + i];
-        }
-        for (i = 0; i < PMPM_NQ; ++i) {
-            in.yd[i] = (pmpm_real)v[6 + i];
-            in.yd_dot[i] = (pmpm_real)v[6 + PMPM_NQ + i];
-            in.yd_ddot[i] = (pmpm_real)v[6 + 2 * PMPM_NQ + i];
-            in.yd_dddot[i] = (pmpm_real)v[6 + 3 * PMPM_NQ + i];
-        }
+        read_sample(data + off, &in);
+        off += HOSTILE_SAMPLE_BYTES;
         st = pmpm_ctrl_step(&c, &in, duty);
         if (check_sample(&c, &in, duty, st, k++)) {
             abort();

@@ -4,7 +4,7 @@
  *   flag 1: write the right version, n_q and length into the block's header;
  *   flag 2: recompute the block's CRC (so that mutations reach the value checks behind it);
  *   the block: the next PMPM_PARAMS_SIZE bytes (zero-padded when the input is shorter);
- *   then every 8 * NFIELD bytes one sample for pmpm_ctrl_step, raw doubles as in fuzz_controller.c.
+ *   then every HOSTILE_SAMPLE_BYTES one sample for pmpm_ctrl_step, raw doubles as in fuzz_controller.c.
  * The controller first runs a few samples at home, so that a block meets a running state.
  * Contract, a violation aborts: the result is 0 or PMPM_STATUS_PARAMS_REJECTED; a rejected block leaves the
  * controller state byte for byte as it was; after an accepted one, every sample meets hostile.h's contract
@@ -18,8 +18,6 @@
 #include "crc16_ref.h"
 #include "hostile.h"
 #include "pmpm_params.h"
-
-#define NFIELD (6 + 4 * PMPM_NQ)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -75,22 +73,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (r != 0u && (memcmp(&before, &c, sizeof c) != 0 || memcmp(&prog_before, &prog, sizeof prog) != 0)) {
         abort();
     }
-    for (off = 1u + n; off + NFIELD * sizeof(double) <= size; off += NFIELD * sizeof(double)) {
-        double v[NFIELD];
+    for (off = 1u + n; off + HOSTILE_SAMPLE_BYTES <= size; off += HOSTILE_SAMPLE_BYTES) {
         pmpm_ctrl_input_t in;
         uint32_t st;
-        int i;
-        memcpy(v, data + off, sizeof v);
-        for (i = 0; i < 3; ++i) {
-            in.theta[i] = (pmpm_real)v[i];
-            in.p[i] = (pmpm_real)v[3 + i];
-        }
-        for (i = 0; i < PMPM_NQ; ++i) {
-            in.yd[i] = (pmpm_real)v[6 + i];
-            in.yd_dot[i] = (pmpm_real)v[6 + PMPM_NQ + i];
-            in.yd_ddot[i] = (pmpm_real)v[6 + 2 * PMPM_NQ + i];
-            in.yd_dddot[i] = (pmpm_real)v[6 + 3 * PMPM_NQ + i];
-        }
+        read_sample(data + off, &in);
         st = pmpm_ctrl_step(&c, &in, duty);
         if (check_sample(&c, &in, duty, st, k++)) {
             abort();

@@ -11,6 +11,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "pmpm_controller.h"
 
@@ -85,6 +86,28 @@ static int check_sample(const pmpm_ctrl_t *c, const pmpm_ctrl_input_t *in, const
         }
     }
     return bad;
+}
+
+/* The libFuzzer targets' sample: theta[3], p[3], yd, yd_dot, yd_ddot, yd_dddot [PMPM_NQ each], as raw
+ * 8-byte doubles (any bit pattern) at data; HOSTILE_SAMPLE_BYTES of them. */
+#define HOSTILE_NFIELD (6 + 4 * PMPM_NQ)
+#define HOSTILE_SAMPLE_BYTES (HOSTILE_NFIELD * sizeof(double))
+
+static inline void read_sample(const uint8_t *data, pmpm_ctrl_input_t *in)
+{
+    double v[HOSTILE_NFIELD];
+    int i;
+    memcpy(v, data, sizeof v);
+    for (i = 0; i < 3; ++i) {
+        in->theta[i] = (pmpm_real)v[i];
+        in->p[i] = (pmpm_real)v[3 + i];
+    }
+    for (i = 0; i < PMPM_NQ; ++i) {
+        in->yd[i] = (pmpm_real)v[6 + i];
+        in->yd_dot[i] = (pmpm_real)v[6 + PMPM_NQ + i];
+        in->yd_ddot[i] = (pmpm_real)v[6 + 2 * PMPM_NQ + i];
+        in->yd_dddot[i] = (pmpm_real)v[6 + 3 * PMPM_NQ + i];
+    }
 }
 
 #endif
