@@ -19,7 +19,6 @@ import math
 import os
 import shutil
 import re
-import struct
 import subprocess
 from pathlib import Path
 

@@ -40,6 +40,30 @@ def need(tool: str) -> str:
     return path
 
 
+#: clang's libFuzzer with ASan and UBSan, every finding fatal
+LIBFUZZER = ["-fsanitize=fuzzer,address,undefined", "-fno-sanitize-recover=all"]
+
+
+def need_libfuzzer(tmp_path: Path) -> list[str]:
+    """The libFuzzer flags, after checking that clang links a fuzz target (skip, or fail under PMPM_REQUIRE_TOOLS=1)."""
+    need("clang")
+    probe = subprocess.run(["clang", *LIBFUZZER, "-x", "c", "-", "-o", str(tmp_path / "probe")],
+                           input="#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t*d,size_t n){(void)d;(void)n;return 0;}\n",
+                           capture_output=True, text=True)
+    if probe.returncode != 0:
+        need("clang-fuzzer-runtime-missing")
+    return LIBFUZZER
+
+
+def run_libfuzzer(exe: Path, corpus: Path, runs: int, max_len: int, seed: int, tmp_path: Path, timeout: float) -> None:
+    """Run a fuzz target for `runs` inputs (crash artifacts into tmp_path); assert it finished them all cleanly."""
+    proc = subprocess.run([str(exe), f"-runs={runs}", f"-max_len={max_len}", f"-seed={seed}", f"-artifact_prefix={tmp_path}/",
+                           str(corpus)], capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    m = re.search(r"Done (\d+) runs", proc.stderr)
+    assert m and int(m.group(1)) >= runs
+
+
 def limits() -> list[str]:
     si = json.loads((GEN / "manifest.json").read_text())["config"]
     d = si["derived"]
@@ -85,21 +109,10 @@ def test_hostile_inputs_under_asan_ubsan(tmp_path):
 
 
 def test_libfuzzer_million_runs(tmp_path):
-    need("clang")
-    san = ["-fsanitize=fuzzer,address,undefined", "-fno-sanitize-recover=all"]
-    probe = subprocess.run(["clang", *san, "-x", "c", "-", "-o", str(tmp_path / "probe")],
-                           input="#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t*d,size_t n){(void)d;(void)n;return 0;}\n",
-                           capture_output=True, text=True)
-    if probe.returncode != 0:
-        need("clang-fuzzer-runtime-missing")
-    exe = compile_harness(tmp_path, "fuzz_controller.c", cc="clang", extra=san)
+    exe = compile_harness(tmp_path, "fuzz_controller.c", cc="clang", extra=need_libfuzzer(tmp_path))
     corpus = tmp_path / "corpus"
     corpus.mkdir()
-    proc = subprocess.run([str(exe), "-runs=1000000", "-max_len=4096", "-seed=1", f"-artifact_prefix={tmp_path}/", str(corpus)],
-                          capture_output=True, text=True, timeout=1200)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    m = re.search(r"Done (\d+) runs", proc.stderr)
-    assert m and int(m.group(1)) >= 1_000_000
+    run_libfuzzer(exe, corpus, 1_000_000, 4096, 1, tmp_path, 1200)
 
 
 def test_valgrind_memcheck_of_the_unit_test(build_dir):

@@ -260,24 +260,13 @@ def test_params_fuzz_under_asan_ubsan(tmp_path):
 def test_params_libfuzzer(tmp_path):
     """libFuzzer on pmpm_params_apply and the law a block loads (pmpm_codegen/csrc/fuzz_params.c): a rejected
     block changes nothing, an accepted one never makes the step break hostile.h's contract."""
-    from .test_hardening import compile_harness, need
+    from .test_hardening import compile_harness, need_libfuzzer, run_libfuzzer
 
-    need("clang")
-    san = ["-fsanitize=fuzzer,address,undefined", "-fno-sanitize-recover=all"]
-    probe = subprocess.run(["clang", *san, "-x", "c", "-", "-o", str(tmp_path / "probe")],
-                           input="#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t*d,size_t n){(void)d;(void)n;return 0;}\n",
-                           capture_output=True, text=True)
-    if probe.returncode != 0:
-        need("clang-fuzzer-runtime-missing")
-    exe = compile_harness(tmp_path, "fuzz_params.c", cc="clang", extra=san)
+    exe = compile_harness(tmp_path, "fuzz_params.c", cc="clang", extra=need_libfuzzer(tmp_path))
     si = json.loads((GENERATED / "manifest.json").read_text())["config"]
     corpus = tmp_path / "corpus"
     corpus.mkdir()
     # seeds: the generated config's block (flags 0: as it is), and a PID-law block with the header and CRC rewritten
     (corpus / "arc").write_bytes(b"\x00" + params.from_config(si))
     (corpus / "pid").write_bytes(b"\x03" + params.from_config(si, mode="pid") + struct.pack("<14d", *([0.0] * 3 + [2e5] * 3 + [0.0] * 8)))
-    proc = subprocess.run([str(exe), "-runs=200000", "-max_len=1200", "-seed=5", f"-artifact_prefix={tmp_path}/", str(corpus)],
-                          capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    m = re.search(r"Done (\d+) runs", proc.stderr)
-    assert m and int(m.group(1)) >= 200000
+    run_libfuzzer(exe, corpus, 200_000, 1200, 5, tmp_path, 900)

@@ -17,7 +17,6 @@ from __future__ import annotations
 import os
 import random
 import re
-import shutil
 import socket
 import struct
 import subprocess
@@ -37,7 +36,6 @@ from pmpm_codegen.link.transport import LinkError, Session, TcpTransport
 ROOT = Path(__file__).resolve().parent.parent
 CDIR = ROOT / "pmpm_codegen" / "csrc"
 REQUIRE_FW = os.environ.get("PMPM_REQUIRE_FIRMWARE") == "1"
-REQUIRE_TOOLS = os.environ.get("PMPM_REQUIRE_TOOLS") == "1"
 
 
 @pytest.fixture(scope="module")
@@ -250,28 +248,14 @@ def test_link_parser_seeded_random(tmp_path, gen):
 
 
 def test_link_parser_libfuzzer(tmp_path, gen, params_size):
-    if shutil.which("clang") is None:
-        if REQUIRE_TOOLS:
-            pytest.fail("clang is required (PMPM_REQUIRE_TOOLS=1)")
-        pytest.skip("clang not installed")
-    san = ["-fsanitize=fuzzer,address,undefined", "-fno-sanitize-recover=all"]
-    probe = subprocess.run(["clang", *san, "-x", "c", "-", "-o", str(tmp_path / "probe")],
-                           input="#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t*d,size_t n){(void)d;(void)n;return 0;}\n",
-                           capture_output=True, text=True)
-    if probe.returncode != 0:
-        if REQUIRE_TOOLS:
-            pytest.fail("clang's libFuzzer runtime is required (PMPM_REQUIRE_TOOLS=1)")
-        pytest.skip("clang's libFuzzer runtime is missing")
-    exe = cc_build(tmp_path, gen, "fuzz_link.c", cc="clang", extra=san)
+    from .test_hardening import need_libfuzzer, run_libfuzzer
+
+    exe = cc_build(tmp_path, gen, "fuzz_link.c", cc="clang", extra=need_libfuzzer(tmp_path))
     corpus = tmp_path / "corpus"
     corpus.mkdir()
     (corpus / "seed").write_bytes(P.hello(1, 0, 2) + P.sensors(2, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4) + P.stop(3))
     (corpus / "params").write_bytes(P.hello(1, 0, 2) + P.params(2, bytes(params_size)) + P.sensors(3, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4))
-    proc = subprocess.run([str(exe), "-runs=300000", "-max_len=1200", "-seed=3", f"-artifact_prefix={tmp_path}/", str(corpus)],
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    m = re.search(r"Done (\d+) runs", proc.stderr)
-    assert m and int(m.group(1)) >= 300000
+    run_libfuzzer(exe, corpus, 300_000, 1200, 3, tmp_path, 300)
 
 
 # --- host timeout and options ----------------------------------------------------------------------
