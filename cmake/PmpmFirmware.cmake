@@ -45,6 +45,18 @@ function(pmpm_firmware_targets)
     set_property(SOURCE src/pmpm_params.c src/pmpm_math.c APPEND PROPERTY COMPILE_OPTIONS ${PMPM_FIRMWARE_SIZE_OPT})
   endif()
 
+  # Link-time optimisation inside the controller library only (README.md, Firmware): its functions inline
+  # into one another across files (the CasADi code, the step, sin/cos/pow). The board's own code (main, HAL,
+  # link, startup) is not LTO code, so pmpm_ctrl_step stays a real function that main calls and the link map
+  # charges every byte of the ltrans objects to libpmpm_controller.a. Fat objects keep the per-object
+  # soft-double check meaningful; -fstack-usage at the link writes the frames of the code actually linked
+  # (<image>.elf.ltrans<N>.ltrans.su, read by the stack analysis).
+  option(PMPM_FIRMWARE_LTO "link-time optimisation of the controller library in the firmware" ON)
+  if(PMPM_FIRMWARE_LTO)
+    set_property(TARGET pmpm_controller PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+    target_compile_options(pmpm_controller PRIVATE -ffat-lto-objects)
+  endif()
+
   add_executable(pmpm_fw_qemu ${sources})
   set_target_properties(pmpm_fw_qemu PROPERTIES SUFFIX ".elf" C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                                 LINK_DEPENDS "${fw}/mps2_an386.ld")
@@ -55,6 +67,9 @@ function(pmpm_firmware_targets)
     set_property(SOURCE "${fw}/main.c" APPEND PROPERTY COMPILE_DEFINITIONS "PMPM_PROGRAM_FILE=\"${PMPM_PROGRAM_FILE}\"")
   endif()
   target_link_libraries(pmpm_fw_qemu PRIVATE pmpm_controller m)
+  if(PMPM_FIRMWARE_LTO)
+    target_link_options(pmpm_fw_qemu PRIVATE -fstack-usage)
+  endif()
   target_link_options(pmpm_fw_qemu PRIVATE "-T${fw}/mps2_an386.ld" -nostartfiles --specs=nano.specs
                       "-Wl,-Map=$<TARGET_FILE_DIR:pmpm_fw_qemu>/pmpm_fw_qemu.map")
   if(PMPM_ARM_SIZE)
@@ -79,6 +94,9 @@ function(pmpm_stm32f4_target name pressure_adc)
   target_compile_definitions(${name} PRIVATE PMPM_STM32_PRESSURE_ADC=${pressure_adc} PMPM_STM32_BAUD=${PMPM_STM32_BAUD}u)
   target_compile_options(${name} PRIVATE -fstack-usage)
   target_link_libraries(${name} PRIVATE pmpm_controller m)
+  if(PMPM_FIRMWARE_LTO)
+    target_link_options(${name} PRIVATE -fstack-usage)
+  endif()
   target_link_options(${name} PRIVATE "-T${fw}/stm32f4/stm32f405.ld" -nostartfiles --specs=nano.specs
                       "-Wl,-Map=$<TARGET_FILE_DIR:${name}>/${name}.map")
   if(PMPM_ARM_SIZE)

@@ -3,8 +3,8 @@
 `pmpm-codegen firmware` end to end (pmpm_codegen/firmware/): the replayed closed-loop inputs give
 the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured 4.4e-5
 with the fault detection reworked, 9.6e-5 before), the status bits that must agree do, there is no soft-double or double-libm symbol, and the
-budget holds: flash < 32 KiB, static RAM + worst-case stack < 4 KiB, at most 5000 instructions per
-pmpm_ctrl_step in the worst case measured. Skipped without arm-none-eabi-gcc, newlib and
+issue 10's budget holds (tools.BUDGET: controller and model at most 20 KiB of flash, static RAM + worst-case
+stack at most 1.5 KiB, at most 3,500 instructions per pmpm_ctrl_step in the worst case measured). Skipped without arm-none-eabi-gcc, newlib and
 qemu-system-arm, unless PMPM_REQUIRE_FIRMWARE=1 (CI): then it fails.
 
 Also, on the host build: the C reference generator against pmpm_codegen/sim/trajectory.py (1e-12),
@@ -130,24 +130,37 @@ def test_single_precision_end_to_end(report):
 
 
 def test_budget(report):
-    """The issue's budget; if it fails, the numbers are in the report (do not loosen it here).
-
-    Issue 10 (a tighter budget; the runtime parameter code is linked into this image: main.c applies the
-    replay's blocks), met in part: at most 3,500 instructions a step (met: worst 3,440, so at most 3,480);
-    the controller and model at most 20 KiB (not met: 21,238 B; asserted 21 KiB = 21,504 B); RAM + stack at
-    most 1.5 KiB (not met: 720 + 1,008 = 1,728 B; asserted 1,760 B). The report's budget_met says the same."""
+    """The issue's budget (issue 10; the runtime parameter code is linked into this image: main.c applies the
+    replay's blocks), met with the controller library link-time optimised (PMPM_FIRMWARE_LTO): at most 3,500
+    instructions a step (measured worst 3,240, so at most 3,280), the controller and model at most 20 KiB
+    (19,964 B), RAM + stack at most 1.5 KiB (560 + 844 = 1,404 B). If it fails, the numbers are in the report
+    (do not loosen it here); the report's budget_met says the same."""
     assert report["flash_bytes"] < 32 * 1024, report["size"]
-    assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= 21 * 1024, report["size"]
-    assert report["ram_total_bytes"] <= 1760, (report["ram_bytes"], report["stack_bytes"])
+    assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= fw.BUDGET["controller_model_flash_bytes"], \
+        report["size"]
+    assert report["ram_total_bytes"] <= fw.BUDGET["ram_total_bytes"], (report["ram_bytes"], report["stack_bytes"])
     ips = report["instructions_per_step"]
-    assert ips["worst_upper_bound"] <= fw.BUDGET["instructions_worst"] and report["budget_met"]["instructions_worst"], ips
+    assert ips["worst_upper_bound"] <= fw.BUDGET["instructions_worst"], ips
+    assert all(report["budget_met"].values()), report["budget_met"]
     assert ips["typical"] <= ips["worst"]
+
+
+def test_the_controller_is_link_time_optimised_and_charged_in_full(report):
+    """With LTO the controller's code comes from ltrans objects: the map charges them to the controller, so
+    nothing lands in "other", and pmpm_ctrl_step stays a function of its own (main, not LTO code, calls it)."""
+    per = report["size"]["per_component"]["flash"]
+    assert "other" not in per, per
+    assert per[fw.CONTROLLER_MODEL] > 0.6 * report["flash_bytes"], per
+    assert report["stack"]["static"]["pmpm_ctrl_step"]["bytes"] > 0
 
 
 def test_stack_analysis_is_complete_and_bounds_the_measurement(report):
     static = report["stack"]["static"]
     assert static["Reset_Handler"]["complete"] and static["pmpm_ctrl_step"]["complete"], static
-    assert "pmpm_ctrl_step" in " ".join(static["Reset_Handler"]["chain"])
+    # the step's path (main -> pmpm_ctrl_step) is one of those the worst case covers
+    assert static["Reset_Handler"]["bytes"] > static["pmpm_ctrl_step"]["bytes"], static
+    # the frames of the link-time optimised code are those GCC wrote at the link (.ltrans .su), not a guess
+    assert static["pmpm_ctrl_step"]["frame_source"][0] == ".su", static["pmpm_ctrl_step"]
     assert 0 < report["stack"]["measured_high_water_bytes"] <= report["stack_bytes"]
 
 
@@ -156,7 +169,9 @@ def test_the_two_instruction_counts_agree(report):
     cc = report["instructions_per_step"]["cross_check"]
     assert len(cc["exact"]) >= 30
     assert cc["max_abs_difference"] <= report["instructions_per_step"]["resolution"] + 20, cc
-    assert cc["split_of_the_costliest_traced"].get("pmpm_arc_step", 0) > 0
+    # the law (the CasADi step, inlined into pmpm_ctrl_step by LTO) is most of the costliest step
+    split = cc["split_of_the_costliest_traced"]
+    assert split.get("pmpm_ctrl_step", 0) > 0.8 * sum(split.values()), split
 
 
 def test_json_report(report):
@@ -310,3 +325,19 @@ def test_firmware_sources_are_generated():
     assert (ROOT / "cmake" / "arm-none-eabi-cortex-m4f.cmake").is_file()
     tc = (ROOT / "cmake" / "arm-none-eabi-cortex-m4f.cmake").read_text()
     assert "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard" in tc
+
+
+def test_the_soft_double_check_reads_the_code_of_fat_lto_objects(tmp_path):
+    """The per-object check reads the machine code (readelf), so a double multiplication in a fat LTO object
+    is caught, and the IR's builtin references (fmaf of -ffp-contract) are not mistaken for calls."""
+    _need_toolchain()
+    from pmpm_codegen.firmware.image import _undefined_in_objects
+
+    src = tmp_path / "d.c"
+    src.write_text("double twice(double x);\ndouble twice(double x) { return 1.5 * x; }\n"
+                   "float fused(float a, float b, float c);\nfloat fused(float a, float b, float c) { return a * b + c; }\n")
+    obj = tmp_path / "d.c.obj"
+    subprocess.run(["arm-none-eabi-gcc", "-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard", "-O2",
+                    "-ffp-contract=fast", "-flto", "-ffat-lto-objects", "-c", str(src), "-o", str(obj)], check=True)
+    und = _undefined_in_objects([str(obj)])
+    assert "__aeabi_dmul" in und and "fmaf" not in und, und

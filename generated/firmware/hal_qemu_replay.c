@@ -48,7 +48,10 @@ static uint32_t n_done = 0u;
 static uint8_t record[RECORD_BYTES];
 static uint32_t params_pending = 0u; /* bytes of a parameter block next in the file */
 static uint32_t profile_start = 0u;
-static char line[160]; /* the longest line: an S line of 2 + 10 + 5 + 54 + 11 + 54 + 1 characters */
+/* the longest line: an S line of 2 + 10 + 5 + 54 + 11 + 54 + 1 characters. Each line is built in a buffer on
+ * the stack of the function that prints it: none of them is on the path of pmpm_ctrl_step, so the worst-case
+ * stack (the step's path) does not grow, and static RAM is 160 B smaller than with one static buffer */
+#define LINE_BYTES 160u
 
 static uint32_t semihost(uint32_t op, uint32_t arg)
 {
@@ -147,22 +150,21 @@ static void spin(uint32_t n)
     __asm__ volatile("1:\n\tsubs %0, %0, #1\n\tbne 1b" : "+r"(n) : : "cc");
 }
 
-/* the file name: the second word of the semihosting command line, read into the line buffer (free
- * until the first report; one 160-byte buffer of static RAM instead of two) */
+/* the file name: the second word of the semihosting command line */
 static void open_replay(void)
 {
-    char *const cmdline = line;
+    char cmdline[LINE_BYTES];
     uint32_t args[3];
     uint8_t header[16];
     char *name = cmdline;
     char *end;
 
     args[0] = addr(cmdline);
-    args[1] = (uint32_t)sizeof line - 1u;
+    args[1] = LINE_BYTES - 1u;
     if (semihost(SYS_GET_CMDLINE, addr(args)) != 0u) {
         fail("no semihosting command line");
     }
-    cmdline[sizeof line - 1u] = '\0';
+    cmdline[LINE_BYTES - 1u] = '\0';
     while (*name != '\0' && *name != ' ') {
         ++name;
     }
@@ -193,6 +195,7 @@ void pmpm_hal_init(void)
     uint32_t t0;
     uint32_t empty;
     uint32_t loop;
+    char line[LINE_BYTES];
     char *o = line;
 
     SYST_RVR = SYST_MASK;
@@ -280,6 +283,7 @@ void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real 
                      uint32_t status, uint32_t profile)
 {
     /* "S sample status duty[6] profile theta[3] p[3]", floats as their IEEE bits in hex (exact) */
+    char line[LINE_BYTES];
     char *o = line;
     int i;
     *o++ = 'S';
@@ -309,6 +313,7 @@ void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real 
 
 void pmpm_hal_stop(void)
 {
+    char line[LINE_BYTES];
     char *o = line;
     uint32_t args[1];
     args[0] = (uint32_t)replay_file;

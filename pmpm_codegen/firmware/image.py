@@ -60,7 +60,8 @@ def map_breakdown(map_path: Path) -> dict:
 
 
 def _component(origin: str) -> str:
-    if "libpmpm_controller.a" in origin:
+    # with PMPM_FIRMWARE_LTO only the controller library is link-time optimised: its code comes from ltrans objects
+    if "libpmpm_controller.a" in origin or ".ltrans" in origin:
         return "controller+model (libpmpm_controller.a)"
     for lib, name in (("libm.a", "libm"), ("libc", "libc"), ("libgcc.a", "libgcc")):
         if lib in origin:
@@ -72,6 +73,17 @@ def _component(origin: str) -> str:
     return "other"
 
 
+def _undefined_in_objects(objs: list[str]) -> set[str]:
+    """Undefined symbols of the objects' machine code, by readelf: nm would read a fat LTO object's IR symbol
+    table through the linker plugin (builtins such as fmaf that the code never calls)."""
+    out = set()
+    for ln in _tool("arm-none-eabi-readelf", "-sW", *objs).splitlines():
+        w = ln.split()
+        if len(w) >= 8 and w[6] == "UND" and w[0].endswith(":"):
+            out.add(w[7])
+    return out
+
+
 def symbol_check(build_dir: Path, elf: Path) -> dict:
     """Soft-double and double-libm symbols: undefined in the objects, and defined in the image."""
     objs = [str(p) for p in sorted(build_dir.glob("CMakeFiles/*/**/*.obj"))]
@@ -79,19 +91,15 @@ def symbol_check(build_dir: Path, elf: Path) -> dict:
     def bad(name: str) -> bool:
         return bool(SOFT_DOUBLE.match(name)) or name in DOUBLE_LIBM
 
-    undefined = set()
-    for ln in _tool("arm-none-eabi-nm", "-u", *objs).splitlines():
-        w = ln.split()
-        if len(w) == 2 and w[0] == "U" and bad(w[1]):
-            undefined.add(w[1])
+    undefined_all = _undefined_in_objects(objs)
+    undefined = {name for name in undefined_all if bad(name)}
     linked = set()
     for ln in _tool("arm-none-eabi-nm", str(elf)).splitlines():
         w = ln.split()
         if len(w) == 3 and bad(w[2]):
             linked.add(w[2])
     float_libm = {name + "f" for name in DOUBLE_LIBM}
-    libm = sorted({w.split()[-1] for w in _tool("arm-none-eabi-nm", "-u", *objs).splitlines()
-                   if w.split() and w.split()[-1] in float_libm})
+    libm = sorted(undefined_all & float_libm)
     return {"undefined_in_objects": sorted(undefined), "linked_in_image": sorted(linked), "float_libm_used": libm}
 
 
@@ -117,13 +125,20 @@ def _reglist_bytes(regs: str) -> int:
 def stack_analysis(build_dir: Path, elf: Path) -> dict:
     """Worst-case stack depth over the call graph of the linked image.
 
-    Frames: the -fstack-usage figure (*.su) for the project's functions, else the prologue of the
-    disassembly (push, vpush, sub sp) for library functions. Edges: direct bl and tail-call b to a
+    Frames: the -fstack-usage figure (*.su) for the project's functions (for link-time optimised code, the
+    .su GCC writes at the link), else the prologue of the disassembly (push, vpush, sub sp) for library
+    functions; "frame_source" says which, per function of the chain. Edges: direct bl and tail-call b to a
     function's entry. An indirect call, recursion or a dynamic frame would make the result a lower
     bound: they are listed under "unresolved" ("complete" is then false).
     """
     su: dict[str, tuple[int, str]] = {}
-    for path in build_dir.glob("CMakeFiles/**/*.su"):
+    # the objects' frames, and those of the link-time optimised code (PMPM_FIRMWARE_LTO): its ltrans units,
+    # when the map shows this link made them (a stale file of an earlier LTO link would otherwise count)
+    files = list(build_dir.glob("CMakeFiles/**/*.su"))
+    map_path = elf.with_suffix(".map")
+    if map_path.exists() and ".ltrans" in map_path.read_text(errors="replace"):
+        files += sorted(elf.parent.glob(elf.name + ".ltrans*.su"))
+    for path in files:
         for ln in path.read_text().splitlines():
             parts = ln.split("\t")
             if len(parts) == 3:
@@ -173,6 +188,10 @@ def stack_analysis(build_dir: Path, elf: Path) -> dict:
     frames = {}
     for name, f in funcs.items():
         f["calls"].discard(name)  # pmpm_powf of a negative x calls itself once, for |x|
+        # a clone's symbol carries a number the .su line does not (pmpm_powf.constprop.0: pmpm_powf.constprop)
+        key = name if name in su else re.sub(r"\.\d+$", "", name)
+        if key in su:
+            su[name] = su[key]
         frames[name] = su[name][0] if name in su else f["prologue"]
     memo: dict[str, tuple[int, list[str], set]] = {}
 
@@ -203,5 +222,6 @@ def stack_analysis(build_dir: Path, elf: Path) -> dict:
     for root in ("Reset_Handler", "pmpm_ctrl_step"):
         d, chain, notes = worst(root, ())
         roots[root] = {"bytes": d, "chain": [f"{c} ({frames.get(c, 0)})" for c in chain],
+                       "frame_source": [".su" if c in su else "prologue" for c in chain],
                        "complete": not notes, "unresolved": sorted(notes)}
     return roots

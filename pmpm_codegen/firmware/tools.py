@@ -17,6 +17,7 @@ TOOLS = {
     "arm-none-eabi-size": "binutils-arm-none-eabi",
     "arm-none-eabi-nm": "binutils-arm-none-eabi",
     "arm-none-eabi-objdump": "binutils-arm-none-eabi",
+    "arm-none-eabi-readelf": "binutils-arm-none-eabi",
     "qemu-system-arm": "qemu-system-arm",
 }
 INSTALL = ("apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi && "
