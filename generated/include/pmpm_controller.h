@@ -103,6 +103,8 @@ void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5]);
 /* Replace the design vector (layout PMPM_DESIGN_*; pmpm_ctrl_init loads the generated one). Every
  * value must be finite and >= 0, K_c, K2, K3, eps2, eps3 > 0, the pressure filter in (0, 1]: otherwise returns 1 and keeps the old. */
 int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN]);
+/* The check of pmpm_ctrl_set_design for one value: 1 if v may stand at index i of the design vector. */
+int pmpm_ctrl_design_value_ok(uint32_t i, pmpm_real v);
 uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_real duty[PMPM_NDUTY]);
 
 #ifdef __cplusplus

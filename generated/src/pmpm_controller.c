@@ -195,28 +195,31 @@ void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5])
     copy(ctrl->pid_gains, gains, 5);
 }
 
+static int in_field(uint32_t i, uint32_t off, uint32_t n)
+{
+    return i - off < n; /* off <= i < off + n (unsigned: i < off wraps above n) */
+}
+
+int pmpm_ctrl_design_value_ok(uint32_t i, pmpm_real v)
+{
+    /* every field is a gain, a rate, an eps or a bound: finite and >= 0; K and eps strictly > 0, the
+     * pressure filter in (0, 1] */
+    const int positive = in_field(i, PMPM_DESIGN_KC, PMPM_NQ) || in_field(i, PMPM_DESIGN_K2, PMPM_NQ) ||
+                         in_field(i, PMPM_DESIGN_K3, 3u) || in_field(i, PMPM_DESIGN_EPS2, PMPM_NQ) ||
+                         in_field(i, PMPM_DESIGN_EPS3, 3u) || i == PMPM_DESIGN_PRESSURE_FILTER;
+    if (i >= PMPM_NDESIGN || !isfinite(v) || v < PMPM_R(0.0) || (positive && !(v > PMPM_R(0.0)))) {
+        return 0;
+    }
+    return i != PMPM_DESIGN_PRESSURE_FILTER || v <= PMPM_R(1.0);
+}
+
 int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN])
 {
-    int i;
-    for (i = 0; i < PMPM_NDESIGN; ++i) {
-        /* every field is a gain, a rate, an eps or a bound: finite and >= 0; eps and K strictly > 0 */
-        if (!isfinite(design[i]) || design[i] < PMPM_R(0.0)) {
+    uint32_t i;
+    for (i = 0u; i < PMPM_NDESIGN; ++i) {
+        if (!pmpm_ctrl_design_value_ok(i, design[i])) {
             return 1;
         }
-    }
-    for (i = 0; i < PMPM_NQ; ++i) {
-        if (design[PMPM_DESIGN_KC + i] <= PMPM_R(0.0) || design[PMPM_DESIGN_K2 + i] <= PMPM_R(0.0) ||
-            design[PMPM_DESIGN_EPS2 + i] <= PMPM_R(0.0)) {
-            return 1;
-        }
-    }
-    for (i = 0; i < 3; ++i) {
-        if (design[PMPM_DESIGN_K3 + i] <= PMPM_R(0.0) || design[PMPM_DESIGN_EPS3 + i] <= PMPM_R(0.0)) {
-            return 1;
-        }
-    }
-    if (design[PMPM_DESIGN_PRESSURE_FILTER] <= PMPM_R(0.0) || design[PMPM_DESIGN_PRESSURE_FILTER] > PMPM_R(1.0)) {
-        return 1;
     }
     copy(ctrl->design, design, PMPM_NDESIGN);
     return 0;

@@ -138,10 +138,9 @@ static void program_at(const uint8_t *block, pmpm_traj_t *t)
 
 uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_t *block, uint32_t len)
 {
-    pmpm_real design[PMPM_NDESIGN];
     pmpm_real gains[5];
     uint32_t mode;
-    int i;
+    uint32_t i;
     if (block == NULL || len != PMPM_PARAMS_SIZE || block[0] != PMPM_PARAMS_VERSION || block[1] != (uint8_t)PMPM_NQ ||
         ((uint32_t)block[2] | ((uint32_t)block[3] << 8)) != PMPM_PARAMS_SIZE) {
         return PMPM_STATUS_PARAMS_REJECTED;
@@ -154,20 +153,22 @@ uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_
         return PMPM_STATUS_PARAMS_REJECTED;
     }
     reals_at(block, OFF_PID, gains, 5u);
-    for (i = 0; i < 5; ++i) {
+    for (i = 0u; i < 5u; ++i) {
         if (!isfinite(gains[i]) || gains[i] < PMPM_R(0.0)) {
             return PMPM_STATUS_PARAMS_REJECTED;
         }
     }
-    reals_at(block, OFF_DESIGN, design, PMPM_NDESIGN);
-    /* the last check that can fail: pmpm_ctrl_set_design keeps the old vector when it rejects */
-    if (pmpm_ctrl_set_design(ctrl, design) != 0) {
-        return PMPM_STATUS_PARAMS_REJECTED;
+    /* the design vector, checked where it lies with pmpm_ctrl_set_design's own test (no decoded copy on the
+     * stack: this was the deepest stack path of the firmware); the last check that can fail */
+    for (i = 0u; i < PMPM_NDESIGN; ++i) {
+        if (!pmpm_ctrl_design_value_ok(i, real_at(block, OFF_DESIGN + 4u * i))) {
+            return PMPM_STATUS_PARAMS_REJECTED;
+        }
     }
     if (mode != ctrl->mode) {
-        pmpm_ctrl_set_mode(ctrl, mode);             /* resets the estimates, loads the default vector */
-        (void)pmpm_ctrl_set_design(ctrl, design);   /* accepted above */
+        pmpm_ctrl_set_mode(ctrl, mode); /* resets the estimates, loads the default vector */
     }
+    reals_at(block, OFF_DESIGN, ctrl->design, PMPM_NDESIGN);
     pmpm_ctrl_set_pid_gains(ctrl, gains);
     if (program != NULL) {
         program_at(block, program);

@@ -92,10 +92,17 @@ def adaptation(g: Graph, name: str, beta, sigma, gamma, lo, hi, Ts, on=1):
 
     ``on`` (an input, 1 or 0) multiplies Gamma: 0 turns adaptation off, which is the DRC of the
     paper's comparison (the same law with Gamma = 0 and the parameters at their nominal values).
+
+    beta_next is computed as clamp(beta + Ts Gamma sigma, lo, hi), the same number for every beta and
+    sigma: where Proj is active (beta >= hi with a push up, or beta <= lo with a push down) both forms
+    give the bound it stands on, elsewhere Proj(x) = x - 0 - 0 = x exactly (and a NaN goes through the
+    same clamp). So the projection's four comparisons are left to what needs the rate itself (beta_p's
+    rate in tau_dc', Eq. 18); the tests compare both forms bit for bit.
     """
     n = len(beta)
-    rate = sp.Matrix([g.define(f"{name}rate{i}", projection(beta[i], on * gamma[i] * sigma[i], lo[i], hi[i])) for i in range(n)])
-    nxt = sp.Matrix([g.define(f"{name}next{i}", sp.Min(sp.Max(beta[i] + Ts * rate[i], lo[i]), hi[i])) for i in range(n)])
+    x = [on * gamma[i] * sigma[i] for i in range(n)]
+    rate = sp.Matrix([g.define(f"{name}rate{i}", projection(beta[i], x[i], lo[i], hi[i])) for i in range(n)])
+    nxt = sp.Matrix([g.define(f"{name}next{i}", sp.Min(sp.Max(beta[i] + Ts * x[i], lo[i]), hi[i])) for i in range(n)])
     return rate, nxt
 
 
@@ -150,6 +157,17 @@ def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict, d: dict) 
     K2 = sp.diag(*d["k2"])
     z2 = g.define_matrix("z2_", z1d + Kc * z1)
     w = g.define_matrix("w_", Icinv * z2)
+    # w' = I_c^-1 (z2' - I_c' w), from (I_c w)' = z2': a tangent (tau_dc', Eq. 18) that needs I_c' but not
+    # the tangent of the adjugate and determinant of I_c^-1 (this and adaptation()'s clamp, measured together:
+    # pmpm_arc_step 1,358 -> 1,261 operations, twisted_rpy 1,714 -> 1,547)
+    def w_rate(seed, i):
+        dz2 = sp.Matrix([g.tangent(z2[j], seed, tag="w") for j in range(nq)])
+        dIc = sp.Matrix(nq, nq, lambda j, k: g.tangent(Ic[j, k], seed, tag="w"))
+        return (Icinv * (dz2 - dIc * w))[i]
+
+    for i in range(nq):
+        if w[i] in g.defs:
+            g.rules[w[i]] = (lambda seed, i=i: w_rate(seed, i))
     if si["control"].get("arc_variant", "paper") == "desired_compensation":
         x1c = sp.Matrix(list(y_d) + list(x1[nq:]))
         x2c = sp.Matrix(list(yd1) + list(x2[nq:]))
@@ -161,13 +179,18 @@ def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict, d: dict) 
     phi2T = sp.Matrix(*raw_phi2T.shape, lambda j, k: g.define(f"phi2T{j}{k}", raw_phi2T[j, k]))
     dbeta = [hi - lo for lo, hi in zip(si["derived"]["beta_p_min"], si["derived"]["beta_p_max"])]
     smooth = si["control"]["smooth_abs"]
-    tau_da = Ic_c * (yd2 - Kc * z1d) + restoring_torque(si, x1c)[:nq, :] - phi2T * beta_p
-    tau_ds1 = -Ic * K2 * z2
+    known = restoring_torque(si, x1c)[:nq, :] - phi2T * beta_p
+    if Ic_c is Ic:
+        # tau_da + tau_ds1 = I_c (y_d'' - K_c z1' - K2 z2) + ...: one product with I_c (and one with its
+        # tangent in tau_dc') instead of two (measured: pmpm_arc_step 1,261 -> 1,241, twisted_rpy 1,547 -> 1,499)
+        inertial = Ic * g.define_matrix("acc_", yd2 - Kc * z1d - K2 * z2)
+    else:
+        inertial = Ic_c * (yd2 - Kc * z1d) - Ic * K2 * z2
     tau, robust = [], []
     for j in range(nq):
         h = g.define(f"h2_{j}", sum(sabs(phi2T[j, k], smooth) * dbeta[k] for k in range(len(dbeta))) + d["d_p_max"][j])
         robust.append(g.define(f"tauds2_{j}", -(h**2 / (4 * d["eps2"][j])) * w[j]))
-        tau.append(g.define(f"taud{j}", tau_da[j] + tau_ds1[j] + robust[j]))
+        tau.append(g.define(f"taud{j}", inertial[j] + known[j] + robust[j]))
     if nq == 2:
         tau.append(sp.Float(si["control"]["pretension"]))
     sigma2 = g.define_matrix("sigma2_", phi2T.T * w)
