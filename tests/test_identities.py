@@ -214,6 +214,36 @@ def test_projection_P1_P2(lib, si, rng):
     assert np.any(np.isclose(bp, lo_p) | np.isclose(bp, hi_p)) or np.any(np.isclose(bt, lo_t) | np.isclose(bt, hi_t))
 
 
+def test_the_clamped_update_is_the_projected_one(lib, si, rng):
+    """Eq. 8 discretised: the law computes beta_next = clamp(beta + Ts Gamma sigma) (arc.adaptation), which is
+    clamp(beta + Ts Proj(Gamma sigma)) exactly: bit for bit in IEEE double over estimates inside, on and outside
+    their bounds, with pushes either way; and the generated code's beta_next is that value (to 1 ulp: the C may
+    fuse the multiply-add)."""
+    d, des = si["derived"], si["design"]
+    Ts = si["control"]["sample_time"]
+    lo = np.concatenate([d["beta_p_min"], d["beta_tau_min"]])
+    hi = np.concatenate([d["beta_p_max"], d["beta_tau_max"]])
+    gam = np.concatenate([des["gamma_p"], des["gamma_tau"]])
+    nbp = len(d["beta_p_min"])
+    on_bound = outside = 0
+    for k in range(3000):
+        beta = rng.uniform(lo - 0.2 * (hi - lo), hi + 0.2 * (hi - lo))
+        pick = rng.integers(0, 3, beta.size)  # 0: as drawn, 1: on the lower bound, 2: on the upper bound
+        beta = np.where(pick == 1, lo, np.where(pick == 2, hi, beta))
+        sigma = rng.normal(0, 1, beta.size) * (hi - lo) / (gam * Ts) * rng.choice([1e-3, 1.0, 10.0])
+        sigma[rng.random(beta.size) < 0.05] = 0.0
+        r = lib.call("pmpm_adapt", beta[:nbp], sigma[:nbp], beta[nbp:], sigma[nbp:], _design(si))
+        rate = np.concatenate([r["beta_p_rate"], r["beta_tau_rate"]])
+        nxt = np.concatenate([r["beta_p_next"], r["beta_tau_next"]])
+        projected = np.minimum(np.maximum(beta + Ts * rate, lo), hi)
+        clamped = np.minimum(np.maximum(beta + Ts * (gam * sigma), lo), hi)
+        np.testing.assert_array_equal(projected, clamped)
+        np.testing.assert_allclose(nxt, projected, rtol=2.3e-16, atol=0)
+        on_bound += int(np.sum((pick > 0) & (rate == 0) & (sigma != 0)))
+        outside += int(np.sum((beta < lo) | (beta > hi)))
+    assert on_bound > 1000 and outside > 1000  # the projection was active, and estimates stood outside
+
+
 def test_duties_sign_dependent_and_saturated(lib, si, rng):
     """Eq. 25: u in [0, 1]; the inlet opens only for q_md > 0, the outlet only for q_md < 0."""
     nq = si["derived"]["n_q"]
