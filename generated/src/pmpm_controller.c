@@ -89,6 +89,16 @@ static pmpm_real clamp(pmpm_real x, pmpm_real lo, pmpm_real hi, int *changed)
     return x;
 }
 
+/* clamp x (finite) to [-m, m]: one test while inside (the common case) instead of two */
+static pmpm_real clamp_sym(pmpm_real x, pmpm_real m, int *changed)
+{
+    if (pmpm_fabs(x) > m) {
+        *changed = 1;
+        return x < PMPM_R(0.0) ? -m : m;
+    }
+    return x;
+}
+
 static void copy(pmpm_real *dst, const pmpm_real *src, int n)
 {
     int i;
@@ -335,6 +345,8 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     pmpm_real beta_tau_next[PMPM_NBETA_TAU];
     pmpm_real q_applied[3];
     pmpm_real integ_next[PMPM_NQ];
+    pmpm_real p_target[3];
+    const pmpm_real *law_signal = ctrl->q_md;
     pmpm_real *x3 = ctrl->x3;
 
     /* 1. validate: a sample with an impossible reading is rejected as a whole */
@@ -368,9 +380,9 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     for (i = 0; i < PMPM_NQ; ++i) {
         int at_edge = 0;
         yd[i] = clamp(in->yd[i], workspace_lo[i], workspace_hi[i], &at_edge);
-        yd_dot[i] = clamp(in->yd_dot[i], -PMPM_REF_RATE_MAX, PMPM_REF_RATE_MAX, &r_clamped);
-        yd_ddot[i] = clamp(in->yd_ddot[i], -PMPM_REF_ACCEL_MAX, PMPM_REF_ACCEL_MAX, &r_clamped);
-        yd_dddot[i] = clamp(in->yd_dddot[i], -PMPM_REF_JERK_MAX, PMPM_REF_JERK_MAX, &r_clamped);
+        yd_dot[i] = clamp_sym(in->yd_dot[i], PMPM_REF_RATE_MAX, &r_clamped);
+        yd_ddot[i] = clamp_sym(in->yd_ddot[i], PMPM_REF_ACCEL_MAX, &r_clamped);
+        yd_dddot[i] = clamp_sym(in->yd_dddot[i], PMPM_REF_JERK_MAX, &r_clamped);
         if (at_edge) { /* a posture held at the workspace edge: its derivatives are zero */
             r_clamped = 1;
             yd_dot[i] = PMPM_R(0.0);
@@ -421,7 +433,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         if (o != PMPM_R(0.0)) {
             const pmpm_real r = DET_RESUME_RATE;
             int lin = 0;
-            const pmpm_real v = clamp(o * r, -PMPM_REF_RATE_MAX, PMPM_REF_RATE_MAX, &lin);
+            const pmpm_real v = clamp_sym(o * r, PMPM_REF_RATE_MAX, &lin);
             const pmpm_real w = lin ? PMPM_R(0.0) : r;
             yd[i] += o;
             yd_dot[i] -= v;
@@ -438,7 +450,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
 
     /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline */
     if (ctrl->mode == PMPM_MODE_PID) {
-        pmpm_real p_target[3];
+        law_signal = p_target;
         (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, ctrl->p_f, yd, yd_dot, ctrl->integ, ctrl->pid_gains, u_in, u_out,
                                 integ_next, p_target, x3, q_applied);
         copy(beta_p_next, ctrl->beta_p, PMPM_NBETA_P);
@@ -454,12 +466,14 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
                  ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
                  ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
                  ctrl->tau_dot_dc, tau_ds2, q_mds2);
-        copy(integ_next, ctrl->integ, PMPM_NQ);
     }
 
-    /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open */
-    if (!isfinite(nonfinite(nonfinite(nonfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), u_in, 3), u_out, 3),
-                                                         beta_p_next, PMPM_NBETA_P), beta_tau_next, PMPM_NBETA_TAU),
+    /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open. Checked: the law's signal
+     * before the saturations (q_md, or the PID's pressure targets: a NaN there would leave the saturated
+     * duties finite), the duties, the flows and x3 (the detector's). Not checked: the estimates' update,
+     * finite by construction (a clamp to finite bounds written as comparisons, or C99 fmax/fmin, maps NaN to a
+     * bound) */
+    if (!isfinite(nonfinite(nonfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), u_in, 3), u_out, 3), law_signal, 3),
                                        q_applied, 3), x3, 3)) ||
         !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
         if (!isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
@@ -502,7 +516,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         }
         ctrl->duty[i] = a;
         ctrl->duty[3 + i] = b;
-        if (a >= PMPM_R(1.0) || b >= PMPM_R(1.0)) {
+        if (a + b >= PMPM_R(1.0)) { /* one of them is 0 here (exactly): the other at 1 */
             status |= PMPM_STATUS_DUTY_SATURATED;
         }
     }
@@ -510,7 +524,9 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
                                              * error to integrate: no windup (fault_hold 0: report only) */
         copy(ctrl->beta_p, beta_p_next, PMPM_NBETA_P);
         copy(ctrl->beta_tau, beta_tau_next, PMPM_NBETA_TAU);
-        copy(ctrl->integ, integ_next, PMPM_NQ);
+        if (ctrl->mode == PMPM_MODE_PID) {
+            copy(ctrl->integ, integ_next, PMPM_NQ);
+        }
     }
     if (ctrl->mode == PMPM_MODE_PID) {
         zero(ctrl->q_prev, 3); /* the PID keeps no flow state; its flow goes to the detector only */
