@@ -604,8 +604,9 @@ class Reference:
         return {
             "u_in": u_in,
             "u_out": u_out,
-            "beta_p_next": ad["beta_p_next"],
-            "beta_tau_next": ad["beta_tau_next"],
+            # the Euler step of Eq. 8 before the clamp (the controller clamps it: beta_p_next below)
+            "beta_p_step": bp + self.Ts * (adapt * self.gamma_p * td["sigma2"]),
+            "beta_tau_step": bt + self.Ts * (adapt * self.gamma_tau * sigma3),
             "q_md": q_md,
             "q_applied": q_applied,
             "z1": td["z1"],
@@ -617,6 +618,8 @@ class Reference:
             "tau_ds2": td["tau_ds2"],
             "q_mds2": q_mds2,
             # extras
+            "beta_p_next": ad["beta_p_next"],
+            "beta_tau_next": ad["beta_tau_next"],
             "beta_p_rate": ad["beta_p_rate"],
             "beta_tau_rate": ad["beta_tau_rate"],
             "sigma2": td["sigma2"],

@@ -231,8 +231,8 @@ int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_r
  *   in  design       [35] runtime design vector, layout arc.DESIGN_FIELDS (PMPM_DESIGN_* offsets)
  *   out u_in         [3] inlet duties [0, 1]
  *   out u_out        [3] outlet duties [0, 1]
- *   out beta_p_next  [5] 
- *   out beta_tau_next [9] 
+ *   out beta_p_step  [5] beta_p + Ts Gamma sigma2 (Eq. 8), before the clamp to the bounds that pmpm_ctrl_step applies; clamped, it is the projected update
+ *   out beta_tau_step [9] beta_tau + Ts Gamma sigma3, likewise
  *   out q_md         [3] kg/s
  *   out q_applied    [3] kg/s
  *   out z1           [2] rad
@@ -259,8 +259,8 @@ int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_r
 #define PMPM_ARC_STEP_DESIGN_SIZE 35
 #define PMPM_ARC_STEP_U_IN_SIZE 3
 #define PMPM_ARC_STEP_U_OUT_SIZE 3
-#define PMPM_ARC_STEP_BETA_P_NEXT_SIZE 5
-#define PMPM_ARC_STEP_BETA_TAU_NEXT_SIZE 9
+#define PMPM_ARC_STEP_BETA_P_STEP_SIZE 5
+#define PMPM_ARC_STEP_BETA_TAU_STEP_SIZE 9
 #define PMPM_ARC_STEP_Q_MD_SIZE 3
 #define PMPM_ARC_STEP_Q_APPLIED_SIZE 3
 #define PMPM_ARC_STEP_Z1_SIZE 2
@@ -271,7 +271,7 @@ int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_r
 #define PMPM_ARC_STEP_TAU_DOT_DC_SIZE 3
 #define PMPM_ARC_STEP_TAU_DS2_SIZE 2
 #define PMPM_ARC_STEP_Q_MDS2_SIZE 3
-int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3]);
+int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_step[5], pmpm_real beta_tau_step[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3]);
 
 /* pmpm_pid_law: PID baseline: posture PID -> force allocation T^-1 -> pressure targets -> proportional valve duties
  *   in  theta        [3] rad, (roll, pitch, yaw)

@@ -19,6 +19,13 @@
 #define PMPM_ROLLED
 #endif
 
+/* the set-up functions and the safe command: optimised for size (GCC: cold) and kept out of the step */
+#if defined(__GNUC__)
+#define PMPM_COLD __attribute__((cold, noinline))
+#else
+#define PMPM_COLD
+#endif
+
 #define PMPM_ANGLE_REJECT PMPM_R(0.5235987755982988)
 #define PMPM_PRESSURE_REJECT_LO PMPM_R(-50000.0)
 #define PMPM_PRESSURE_REJECT_HI PMPM_R(650000.0)
@@ -32,7 +39,10 @@ static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), P
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
 static const pmpm_real pid_gains_default[5] = { PMPM_R(196.973), PMPM_R(4408.55), PMPM_R(0.0449455), PMPM_R(0.0508426), PMPM_R(2.96029e-05) };
 static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554698), PMPM_R(0.13453686161554726), PMPM_R(0.1345368616155471), PMPM_R(0.000878229915664625), PMPM_R(0.000878229915664628), PMPM_R(0.000878229915664625), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.4396213146780333), PMPM_R(16.868976779633286), PMPM_R(216.4291917983073), PMPM_R(0.760948) };
-static const pmpm_real design_pid_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554698), PMPM_R(0.13453686161554726), PMPM_R(0.1345368616155471), PMPM_R(0.000878229915664625), PMPM_R(0.000878229915664628), PMPM_R(0.000878229915664625), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.4136137049404012), PMPM_R(14.641355581786092), PMPM_R(173.21464677457288), PMPM_R(0.617114) };  /* its observer, filter */
+/* the PID mode's design vector: design_default with these entries (its observer and pressure filter) */
+#define PMPM_PID_DIFF 4
+static const uint8_t design_pid_index[PMPM_PID_DIFF] = { 31u, 32u, 33u, 34u };
+static const pmpm_real design_pid_value[PMPM_PID_DIFF] = { PMPM_R(0.4136137049404012), PMPM_R(14.641355581786092), PMPM_R(173.21464677457288), PMPM_R(0.617114) };
 static const pmpm_real beta_p_nominal[PMPM_NBETA_P] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.0), PMPM_R(0.0) };
 static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-6.0), PMPM_R(-6.0) };
 static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(6.0), PMPM_R(6.0) };
@@ -99,6 +109,27 @@ static pmpm_real clamp_sym(pmpm_real x, pmpm_real m, int *changed)
     return x;
 }
 
+/* The adaptation's clamp (Eq. 8 discretised, arc.adaptation): dst = clamp(v, lo, hi), the estimates' Euler
+ * step onto their bounds (a NaN onto lo, as fmax(NaN, lo) would); returns 1 if one lands on a bound. Here
+ * rather than in the law, where the clamp would cost the same two tests again as any_at_bound. */
+static int clamp_commit(pmpm_real *dst, const pmpm_real *v, const pmpm_real *lo, const pmpm_real *hi, int n)
+{
+    int i;
+    int at = 0;
+    for (i = 0; i < n; ++i) {
+        pmpm_real x = v[i];
+        if (!(x > lo[i])) {
+            x = lo[i];
+            at = 1;
+        } else if (!(x < hi[i])) {
+            x = hi[i];
+            at = 1;
+        }
+        dst[i] = x;
+    }
+    return at;
+}
+
 static void copy(pmpm_real *dst, const pmpm_real *src, int n)
 {
     int i;
@@ -115,10 +146,11 @@ static void zero(pmpm_real *dst, int n)
     }
 }
 
-/* unrolled (unlike the other per-parameter loops): 14 tests a step, measured 54 instructions fewer for 208 B */
+/* the estimates kept (PID mode, a fault): is one on its bound? */
 static int any_at_bound(const pmpm_real *b, const pmpm_real *lo, const pmpm_real *hi, int n)
 {
     int i;
+    PMPM_ROLLED
     for (i = 0; i < n; ++i) {
         if (b[i] <= lo[i] || b[i] >= hi[i]) {
             return 1;
@@ -142,7 +174,7 @@ static int pmpm_observer_call(const pmpm_real xe[9], const pmpm_real y[3], const
     return pmpm_observer(arg, res, iw, w, 0);
 }
 
-static int pmpm_arc_step_call(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
+static int pmpm_arc_step_call(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_step[5], pmpm_real beta_tau_step[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
 {
     const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
     pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
@@ -163,8 +195,8 @@ static int pmpm_arc_step_call(const pmpm_real theta[3], const pmpm_real theta_do
     arg[12] = design;
     res[0] = u_in;
     res[1] = u_out;
-    res[2] = beta_p_next;
-    res[3] = beta_tau_next;
+    res[2] = beta_p_step;
+    res[3] = beta_tau_step;
     res[4] = q_md;
     res[5] = q_applied;
     res[6] = z1;
@@ -179,7 +211,7 @@ static int pmpm_arc_step_call(const pmpm_real theta[3], const pmpm_real theta_do
 }
 
 
-void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
+PMPM_COLD void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
 {
     /* every field 0 (all bits zero is 0.0 in IEEE 754 binary32/64), then the non-zero ones */
     memset(ctrl, 0, sizeof *ctrl);
@@ -191,16 +223,22 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
     ctrl->mode = PMPM_MODE_ARC;
 }
 
-void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
+PMPM_COLD void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
 {
     ctrl->mode = (mode == PMPM_MODE_DRC || mode == PMPM_MODE_PID) ? mode : PMPM_MODE_ARC;
-    copy(ctrl->design, ctrl->mode == PMPM_MODE_PID ? design_pid_default : design_default, PMPM_NDESIGN);
+    copy(ctrl->design, design_default, PMPM_NDESIGN);
+    if (ctrl->mode == PMPM_MODE_PID) {
+        int i;
+        for (i = 0; i < PMPM_PID_DIFF; ++i) {
+            ctrl->design[design_pid_index[i]] = design_pid_value[i];
+        }
+    }
     copy(ctrl->beta_p, beta_p_nominal, PMPM_NBETA_P);
     copy(ctrl->beta_tau, beta_tau_nominal, PMPM_NBETA_TAU);
     zero(ctrl->integ, PMPM_NQ);
 }
 
-void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5])
+PMPM_COLD void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5])
 {
     copy(ctrl->pid_gains, gains, 5);
 }
@@ -210,7 +248,7 @@ static int in_field(uint32_t i, uint32_t off, uint32_t n)
     return i - off < n; /* off <= i < off + n (unsigned: i < off wraps above n) */
 }
 
-int pmpm_ctrl_design_value_ok(uint32_t i, pmpm_real v)
+PMPM_COLD int pmpm_ctrl_design_value_ok(uint32_t i, pmpm_real v)
 {
     /* every field is a gain, a rate, an eps or a bound: finite and >= 0; K and eps strictly > 0, the
      * pressure filter in (0, 1] */
@@ -223,7 +261,7 @@ int pmpm_ctrl_design_value_ok(uint32_t i, pmpm_real v)
     return i != PMPM_DESIGN_PRESSURE_FILTER || v <= PMPM_R(1.0);
 }
 
-int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN])
+PMPM_COLD int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN])
 {
     uint32_t i;
     for (i = 0u; i < PMPM_NDESIGN; ++i) {
@@ -237,7 +275,7 @@ int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN]
 
 /* The safe command: every valve closed, so each muscle keeps its air and the platform its posture.
  * Its flow (zero) is the detector's: det_q holds the flow of the last command and of the one before. */
-static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_NDUTY], uint32_t status)
+PMPM_COLD static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_NDUTY], uint32_t status)
 {
     zero(ctrl->duty, PMPM_NDUTY);
     zero(ctrl->q_prev, 3);
@@ -341,12 +379,14 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     pmpm_real yd_dddot[PMPM_NQ];
     pmpm_real u_in[3];
     pmpm_real u_out[3];
-    pmpm_real beta_p_next[PMPM_NBETA_P];
-    pmpm_real beta_tau_next[PMPM_NBETA_TAU];
+    pmpm_real beta_p_step[PMPM_NBETA_P]; /* the estimates' Euler step, clamped at the commit */
+    pmpm_real beta_tau_step[PMPM_NBETA_TAU];
     pmpm_real q_applied[3];
     pmpm_real integ_next[PMPM_NQ];
     pmpm_real p_target[3];
     const pmpm_real *law_signal = ctrl->q_md;
+    int learn;
+    int at_bound;
     pmpm_real *x3 = ctrl->x3;
 
     /* 1. validate: a sample with an impossible reading is rejected as a whole */
@@ -453,8 +493,6 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         law_signal = p_target;
         (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, ctrl->p_f, yd, yd_dot, ctrl->integ, ctrl->pid_gains, u_in, u_out,
                                 integ_next, p_target, x3, q_applied);
-        copy(beta_p_next, ctrl->beta_p, PMPM_NBETA_P);
-        copy(beta_tau_next, ctrl->beta_tau, PMPM_NBETA_TAU);
         if (!isfinite(nonfinite(PMPM_R(0.0), integ_next, PMPM_NQ))) {
             copy(integ_next, ctrl->integ, PMPM_NQ);
         }
@@ -463,16 +501,15 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
         pmpm_real q_mds2[3];
         (void)pmpm_arc_step_call(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
-                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_next, beta_tau_next,
+                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_step, beta_tau_step,
                  ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
                  ctrl->tau_dot_dc, tau_ds2, q_mds2);
     }
 
     /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open. Checked: the law's signal
      * before the saturations (q_md, or the PID's pressure targets: a NaN there would leave the saturated
-     * duties finite), the duties, the flows and x3 (the detector's). Not checked: the estimates' update,
-     * finite by construction (a clamp to finite bounds written as comparisons, or C99 fmax/fmin, maps NaN to a
-     * bound) */
+     * duties finite), the duties, the flows and x3 (the detector's). Not checked: the estimates' step, clamped
+     * at the commit (clamp_commit maps a NaN onto a bound) */
     if (!isfinite(nonfinite(nonfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), u_in, 3), u_out, 3), law_signal, 3),
                                        q_applied, 3), x3, 3)) ||
         !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
@@ -520,11 +557,16 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
             status |= PMPM_STATUS_DUTY_SATURATED;
         }
     }
-    if (fault == 0u || !ctrl->fault_hold) { /* a fault (air missing, say) is not a parameter to learn nor an
-                                             * error to integrate: no windup (fault_hold 0: report only) */
-        copy(ctrl->beta_p, beta_p_next, PMPM_NBETA_P);
-        copy(ctrl->beta_tau, beta_tau_next, PMPM_NBETA_TAU);
-        if (ctrl->mode == PMPM_MODE_PID) {
+    /* a fault (air missing, say) is not a parameter to learn nor an error to integrate: no windup (fault_hold 0:
+     * report only) */
+    learn = fault == 0u || !ctrl->fault_hold;
+    if (learn && ctrl->mode != PMPM_MODE_PID) {
+        at_bound = clamp_commit(ctrl->beta_p, beta_p_step, beta_p_min, beta_p_max, PMPM_NBETA_P);
+        at_bound |= clamp_commit(ctrl->beta_tau, beta_tau_step, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
+    } else {
+        at_bound = any_at_bound(ctrl->beta_p, beta_p_min, beta_p_max, PMPM_NBETA_P) ||
+                   any_at_bound(ctrl->beta_tau, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
+        if (learn) {
             copy(ctrl->integ, integ_next, PMPM_NQ);
         }
     }
@@ -535,8 +577,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
     copy(ctrl->det_q + 3, ctrl->det_q, 3);
     copy(ctrl->det_q, q_applied, 3);
-    if (any_at_bound(ctrl->beta_p, beta_p_min, beta_p_max, PMPM_NBETA_P) ||
-        any_at_bound(ctrl->beta_tau, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU)) {
+    if (at_bound) {
         status |= PMPM_STATUS_PARAM_AT_BOUND;
     }
     copy(duty, ctrl->duty, PMPM_NDUTY);

@@ -173,7 +173,7 @@ int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_r
     return pmpm_observer(arg, res, iw, w, 0);
 }
 
-int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_next[5], pmpm_real beta_tau_next[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
+int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_step[5], pmpm_real beta_tau_step[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
 {
     const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
     pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
@@ -194,8 +194,8 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     arg[12] = design;
     res[0] = u_in;
     res[1] = u_out;
-    res[2] = beta_p_next;
-    res[3] = beta_tau_next;
+    res[2] = beta_p_step;
+    res[3] = beta_tau_step;
     res[4] = q_md;
     res[5] = q_applied;
     res[6] = z1;

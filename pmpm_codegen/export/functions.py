@@ -157,8 +157,8 @@ def _adapt(si):
     dv, des = _design(nq)
     lo_p, hi_p, lo_t, hi_t = _bounds(si)
     Ts = si["control"]["sample_time"]
-    rp, np_ = arc.adaptation(g, "bp", bp, s2, des["gamma_p"], lo_p, hi_p, Ts)
-    rt, nt = arc.adaptation(g, "bt", bt, s3, des["gamma_tau"], lo_t, hi_t, Ts)
+    rp, np_, _ = arc.adaptation(g, "bp", bp, s2, des["gamma_p"], lo_p, hi_p, Ts)
+    rt, nt, _ = arc.adaptation(g, "bt", bt, s3, des["gamma_tau"], lo_t, hi_t, Ts)
     return g, [bp, s2, bt, s3, dv], [rp, np_, rt, nt]
 
 
@@ -181,16 +181,16 @@ def _arc_step(si):
     kin = kinematics.kinematics(g, th, si)
     Ip = platform.inertia_p(g, kin, si)
     law = arc.task_law(g, kin, Ip, x2, bp, ref, si, des)
-    rate_p, next_p = arc.adaptation(g, "bp", bp, law.sigma2, des["gamma_p"], lo_p, hi_p, Ts, on[0])
+    rate_p, _, step_p = arc.adaptation(g, "bp", bp, law.sigma2, des["gamma_p"], lo_p, hi_p, Ts, on[0])
     Jpd = kinematics.jacobian_rate(g, kin, x2)
     act = actuator.actuator_dynamics(g, kin, Jpd, x2, p, qprev, si)
     # x2' in tau_dc': the observer's estimate (the paper), or Eq. 1 from the pressures (control.acceleration)
     acc = arc.model_acceleration(g, kin, Ip, act, x2, bp, si) if si["control"].get("acceleration") == "model" else x2d
     taudc = arc.tau_dot_dc(g, law, th, x2, acc, bp, rate_p, ref)
     mlaw = arc.muscle_law(g, act, law, taudc, bt, si, des)
-    _, next_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts, on[0])
+    _, _, step_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts, on[0])
     u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, p, si)
-    outs = [u_in, u_out, next_p, next_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc,
+    outs = [u_in, u_out, step_p, step_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc,
             law.tau_ds2, mlaw.q_mds2]
     return g, [th, x2, x2d, p] + ref + [bp, bt, qprev, on, dv], outs
 
@@ -329,8 +329,9 @@ def table(si: dict) -> list[Exported]:
             (
                 P("u_in", 3, 1, "inlet duties [0, 1]"),
                 P("u_out", 3, 1, "outlet duties [0, 1]"),
-                P("beta_p_next", nbp),
-                P("beta_tau_next", 9),
+                P("beta_p_step", nbp, 1, "beta_p + Ts Gamma sigma2 (Eq. 8), before the clamp to the bounds that "
+                                         "pmpm_ctrl_step applies; clamped, it is the projected update"),
+                P("beta_tau_step", 9, 1, "beta_tau + Ts Gamma sigma3, likewise"),
                 P("q_md", 3, 1, "kg/s"),
                 P("q_applied", 3, 1, "kg/s"),
                 P("z1", nq, 1, "rad"),

@@ -137,7 +137,10 @@ def context(manifest: dict, precision: str) -> dict:
         "design_layout": arc.design_layout(nq),
         "n_design": arc.design_size(nq),
         "design_default": arc.design_vector(si["design"], nq),
-        "design_pid_default": arc.design_vector(si.get("design_pid", si["design"]), nq),
+        # the PID law's design vector where it differs from the ARC's (its observer and pressure filter)
+        "design_pid_diff": [(i, b) for i, (a, b) in enumerate(zip(arc.design_vector(si["design"], nq),
+                                                                   arc.design_vector(si.get("design_pid", si["design"]), nq)))
+                            if a != b],
         "beta_p_nom": d["beta_p_nominal"],
         "beta_p_min": d["beta_p_min"],
         "beta_p_max": d["beta_p_max"],

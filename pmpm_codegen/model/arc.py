@@ -90,6 +90,10 @@ def projection(beta, x, lo, hi):
 def adaptation(g: Graph, name: str, beta, sigma, gamma, lo, hi, Ts, on=1):
     """Eq. 8 discretised: rate = Proj(Gamma sigma); beta_next = clamp(beta + Ts rate, lo, hi).
 
+    Returns (rate, beta_next, step), step = beta + Ts Gamma sigma before the clamp: pmpm_arc_step hands the
+    step to pmpm_ctrl_step, which clamps it where it stores the estimates and flags those on a bound in the
+    same tests.
+
     ``on`` (an input, 1 or 0) multiplies Gamma: 0 turns adaptation off, which is the DRC of the
     paper's comparison (the same law with Gamma = 0 and the parameters at their nominal values).
 
@@ -102,8 +106,9 @@ def adaptation(g: Graph, name: str, beta, sigma, gamma, lo, hi, Ts, on=1):
     n = len(beta)
     x = [on * gamma[i] * sigma[i] for i in range(n)]
     rate = sp.Matrix([g.define(f"{name}rate{i}", projection(beta[i], x[i], lo[i], hi[i])) for i in range(n)])
-    nxt = sp.Matrix([g.define(f"{name}next{i}", sp.Min(sp.Max(beta[i] + Ts * x[i], lo[i]), hi[i])) for i in range(n)])
-    return rate, nxt
+    step = sp.Matrix([g.define(f"{name}step{i}", beta[i] + Ts * x[i]) for i in range(n)])
+    nxt = sp.Matrix([g.define(f"{name}next{i}", sp.Min(sp.Max(step[i], lo[i]), hi[i])) for i in range(n)])
+    return rate, nxt, step
 
 
 @dataclass
