@@ -55,7 +55,7 @@ def build_all(si: dict, use_cse: bool = True):
     return [codegen.build_function(spec, si, use_cse=use_cse) for spec in functions.table(si)]
 
 
-def manifest_for(si: dict, built, precision: str) -> dict:
+def manifest_for(si: dict, built, precision: str, in_place: dict | None = None) -> dict:
     import casadi
     import sympy
 
@@ -82,6 +82,8 @@ def manifest_for(si: dict, built, precision: str) -> dict:
                 "outputs": [port(p) for p in b.spec.outputs],
                 "operations": b.operations,
                 "definitions": b.definitions,
+                # results that may share their argument's memory (codegen.in_place)
+                "in_place": (in_place or {}).get(b.spec.name, []),
             }
             for b in built
         ],
@@ -114,7 +116,7 @@ def generate(
     t1 = time.perf_counter()
     c_src, c_hdr = codegen.generate_c(built, "pmpm_model_casadi")
     timings["casadi_codegen"] = time.perf_counter() - t1
-    manifest = manifest_for(res.si, built, precision)
+    manifest = manifest_for(res.si, built, precision, codegen.in_place(c_src, built))
     t2 = time.perf_counter()
     out = Path(out)
     with _staging(out) as stage:

@@ -297,3 +297,39 @@ def test_robust_terms_meet_eq15_and_eq23(lib, ref, si, rng):
         worst3 = max(worst3, (z3 @ (r["q_mds2"] - phi3T @ btt + d3)) / eps3)
         assert z3 @ r["q_mds2"] <= 0
     assert worst2 <= 1 + 1e-9 and worst3 <= 1 + 1e-9, (worst2, worst3)
+
+
+def test_the_observer_runs_in_place(lib, si, rng):
+    """The step passes one array for the observer's xe and xe_next (manifest "in_place", checked in the generated C
+    by codegen.in_place): the same result as with two arrays, bit for bit; and the check refuses a body that
+    writes an entry before it reads it."""
+    from pmpm_codegen.export import codegen, functions
+    from pmpm_codegen.model import arc
+
+    fn = next(f for f in lib.manifest["functions"] if f["name"] == "pmpm_observer")
+    assert ["xe_next", "xe"] in fn["in_place"]
+    off = {name: o for name, o, _ in arc.design_layout(si["derived"]["n_q"])}["observer_gain"]
+    L = np.array(_design(si)[off:off + 3])
+    f = lib.functions["pmpm_observer"].cfn
+    for _ in range(50):
+        xe, y = rng.normal(0, 0.1, 9), rng.normal(0, 0.1, 3)
+        want = lib.call("pmpm_observer", xe, y, L)["xe_next"]
+        buf = np.ascontiguousarray(xe, dtype=float)
+        assert f(lib._ptr(buf), lib._ptr(np.ascontiguousarray(y)), lib._ptr(np.ascontiguousarray(L, dtype=float)),
+                 lib._ptr(buf)) == 0
+        np.testing.assert_array_equal(buf, want)
+
+    class _Spec:
+        name = "f"
+        inputs = [functions.Port("x", 2)]
+        outputs = [functions.Port("x_next", 2)]
+
+    class _Built:
+        spec = _Spec()
+
+    good = ("CASADI_SYMBOL_EXPORT int f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, "
+            "int mem){\n  return casadi_f0(arg, res, iw, w, mem);\n}\n")
+    body = "static int casadi_f0(const casadi_real** arg) {\n  a0=arg[0][0];\n  a1=arg[0][1];\n  res[0][0]=a1;\n  res[0][1]=a0;\n}\n"
+    bad = body.replace("  a1=arg[0][1];\n  res[0][0]=a1;\n", "  res[0][1]=a0;\n  a1=arg[0][1];\n")
+    assert codegen.in_place(body + good, [_Built()]) == {"f": [["x_next", "x"]]}
+    assert codegen.in_place(bad + good, [_Built()]) == {"f": []}

@@ -270,3 +270,13 @@ def test_params_libfuzzer(tmp_path):
     (corpus / "arc").write_bytes(b"\x00" + params.from_config(si))
     (corpus / "pid").write_bytes(b"\x03" + params.from_config(si, mode="pid") + struct.pack("<14d", *([0.0] * 3 + [2e5] * 3 + [0.0] * 8)))
     run_libfuzzer(exe, corpus, 200_000, 1200, 5, tmp_path, 900)
+
+
+def test_set_mode_loads_each_laws_generated_design_vector(lib, si):
+    """pmpm_ctrl_set_mode: the PID mode's vector is the ARC's with its own entries (design_pid_index/_value in the
+    C), the ARC and DRC modes the ARC's; entry for entry as the generator designed them."""
+    nq = si["derived"]["n_q"]
+    c = lib.controller()
+    for mode, key in ((2, "design_pid"), (0, "design"), (1, "design"), (2, "design_pid")):
+        lib.lib.pmpm_ctrl_set_mode(c.state, mode)
+        np.testing.assert_array_equal(c.field("design"), arc.design_vector(si.get(key, si["design"]), nq))

@@ -83,3 +83,21 @@ def test_rpy_refused_on_the_symmetric_rig():
     with pytest.raises(ConfigError) as e:
         resolve(cfg=load_config_text(text))
     assert e.value.field == "control.channels" and "cond" in e.value.reason
+
+
+def test_twisted_rpy_firmware_within_the_budget(rpy_lib, tmp_path):
+    """Issue 10: configs/twisted_rpy.toml within the default's firmware budget (tools.BUDGET: controller + model
+    <= 20 KiB, RAM + stack <= 1.5 KiB, <= 3,500 instructions a step in the worst case), its replay under QEMU
+    matching the host double build. Measured: 20,278 B, 612 + 856 = 1,468 B, worst 3,440 (at most 3,480).
+    If it fails, the numbers are in the assertion (do not loosen it here)."""
+    from pmpm_codegen import firmware as fw
+
+    from .test_firmware import _need_toolchain
+
+    _need_toolchain()
+    rep = fw.run_firmware(rpy_lib.gen_dir, tmp_path / "m4f", host_build_dir=Path(rpy_lib.gen_dir).parent / "b",
+                          progress=lambda m: None)
+    figures = {"controller_model_flash": rep["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL],
+               "ram_total": rep["ram_total_bytes"], "instructions": rep["instructions_per_step"]["worst_upper_bound"]}
+    assert rep["ok"], rep["comparison"]
+    assert all(rep["budget_met"].values()), (rep["budget_met"], figures)

@@ -15,8 +15,10 @@
  * (docs/design-notes.md, "Fault detection": cost) */
 #if defined(__GNUC__) && (__GNUC__ >= 8 || defined(__clang__))
 #define PMPM_ROLLED _Pragma("GCC unroll 1")
+#define PMPM_UNROLLED _Pragma("GCC unroll 16")
 #else
 #define PMPM_ROLLED
+#define PMPM_UNROLLED
 #endif
 
 /* the set-up functions and the safe command: optimised for size (GCC: cold) and kept out of the step */
@@ -116,6 +118,7 @@ static int clamp_commit(pmpm_real *dst, const pmpm_real *v, const pmpm_real *lo,
 {
     int i;
     int at = 0;
+    PMPM_UNROLLED
     for (i = 0; i < n; ++i) {
         pmpm_real x = v[i];
         if (!(x > lo[i])) {
@@ -128,6 +131,12 @@ static int clamp_commit(pmpm_real *dst, const pmpm_real *v, const pmpm_real *lo,
         dst[i] = x;
     }
     return at;
+}
+
+/* x in [0, 1], a NaN to 0: the duty whatever the law computed */
+static pmpm_real unit(pmpm_real x)
+{
+    return x > PMPM_R(0.0) ? (x < PMPM_R(1.0) ? x : PMPM_R(1.0)) : PMPM_R(0.0);
 }
 
 static void copy(pmpm_real *dst, const pmpm_real *src, int n)
@@ -445,9 +454,9 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         ctrl->initialised = 1u;
         status |= PMPM_STATUS_OBSERVER_RESET;
     } else {
-        pmpm_real xe_next[9];
-        (void)pmpm_observer_call(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, xe_next);
-        copy(ctrl->xe, xe_next, 9);
+        /* in place: the generated observer reads each entry of xe before it writes that entry of xe_next
+         * (checked at generation: manifest "in_place") */
+        (void)pmpm_observer_call(ctrl->xe, in->theta, ctrl->design + PMPM_DESIGN_OBSERVER_GAIN, ctrl->xe);
     }
     ctrl->invalid_count = 0u;
     /* the pressure filter p_f += a (p - p_f) (a = 1: none), restarted with the observer */
@@ -506,12 +515,12 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
                  ctrl->tau_dot_dc, tau_ds2, q_mds2);
     }
 
-    /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open. Checked: the law's signal
-     * before the saturations (q_md, or the PID's pressure targets: a NaN there would leave the saturated
-     * duties finite), the duties, the flows and x3 (the detector's). Not checked: the estimates' step, clamped
-     * at the commit (clamp_commit maps a NaN onto a bound) */
-    if (!isfinite(nonfinite(nonfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), u_in, 3), u_out, 3), law_signal, 3),
-                                       q_applied, 3), x3, 3)) ||
+    /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open. Checked here: the law's
+     * signal before the saturations (q_md, or the PID's pressure targets: a NaN there would leave the
+     * saturated duties finite), the flows and x3 (the state of the next sample and of the detector). Made
+     * safe where they are used instead: the duties (unit() maps a NaN to 0) and the estimates' step
+     * (clamp_commit maps a NaN onto a bound) */
+    if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, 3), q_applied, 3), x3, 3)) ||
         !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
         if (!isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
             ctrl->initialised = 0u; /* restart the observer from the next measurement */
@@ -545,14 +554,13 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
 
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
-        int unused = 0;
-        pmpm_real a = clamp(u_in[i], PMPM_R(0.0), PMPM_R(1.0), &unused);
-        pmpm_real b = clamp(u_out[i], PMPM_R(0.0), PMPM_R(1.0), &unused);
+        const pmpm_real a = unit(u_in[i]);
+        const pmpm_real b = unit(u_out[i]);
         if (a > PMPM_R(0.0) && b > PMPM_R(0.0)) {
             return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC);
         }
-        ctrl->duty[i] = a;
-        ctrl->duty[3 + i] = b;
+        duty[i] = ctrl->duty[i] = a;
+        duty[3 + i] = ctrl->duty[3 + i] = b;
         if (a + b >= PMPM_R(1.0)) { /* one of them is 0 here (exactly): the other at 1 */
             status |= PMPM_STATUS_DUTY_SATURATED;
         }
@@ -580,7 +588,6 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     if (at_bound) {
         status |= PMPM_STATUS_PARAM_AT_BOUND;
     }
-    copy(duty, ctrl->duty, PMPM_NDUTY);
     ctrl->status = status;
     return status;
 }

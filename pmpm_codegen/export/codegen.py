@@ -188,6 +188,42 @@ def generate_c(built: list[Built], name: str = "pmpm_model") -> tuple[str, str]:
     return fuse_sincos(portable_c(cg.dump())), _header(cg, name)
 
 
+_READ = re.compile(r"\barg\[(\d+)\]\[(\d+)\]")
+_WRITE = re.compile(r"^\s*res\[(\d+)\]\[(\d+)\]=")
+
+
+def in_place(src: str, built: list[Built]) -> dict[str, list[list[str]]]:
+    """Per function, the results ``X_next`` that may share memory with their argument ``X``: in the generated
+    C every entry of ``X`` is read before that entry of ``X_next`` is written (so the caller may pass one
+    array for both, and need not copy the state afterwards)."""
+    out = {}
+    for b in built:
+        m = re.search(rf"CASADI_SYMBOL_EXPORT int {b.spec.name}\(const casadi_real\*\* arg.*?\n  return (casadi_f\d+)\(",
+                      src, re.S)
+        body = src[src.index(f"static int {m.group(1)}("):] if m else ""
+        body = body[:body.find("\n}\n")]
+        names_in = [p.name for p in b.spec.inputs]
+        pairs = []
+        for k, p in enumerate(b.spec.outputs):
+            if not (p.name.endswith("_next") and p.name[:-5] in names_in) or not body:
+                continue
+            i = names_in.index(p.name[:-5])
+            if b.spec.inputs[i].size != p.size:
+                continue
+            written, ok = set(), True
+            for line in body.split("\n"):
+                for a, e in _READ.findall(line):
+                    if int(a) == i and int(e) in written:
+                        ok = False
+                w = _WRITE.match(line)
+                if w and int(w.group(1)) == k:
+                    written.add(int(w.group(2)))
+            if ok:
+                pairs.append([p.name, names_in[i]])
+        out[b.spec.name] = pairs
+    return out
+
+
 def _header(cg: ca.CodeGenerator, name: str) -> str:
     import os
     import tempfile

@@ -119,6 +119,7 @@ def context(manifest: dict, precision: str) -> dict:
         "sha256": manifest["config_sha256"],
         "precision": precision,
         "functions": manifest["functions"],
+        "observer_in_place": ["xe_next", "xe"] in next(f for f in manifest["functions"] if f["name"] == "pmpm_observer").get("in_place", []),
         "n_q": nq,
         "Ts": si["control"]["sample_time"],
         "angle_reject": d["angle_reject"],
