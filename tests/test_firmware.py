@@ -1,7 +1,7 @@
 """The firmware: the generated controller cross-built for the Cortex-M4F and run under QEMU.
 
 `pmpm-codegen firmware` end to end (pmpm_codegen/firmware/): the replayed closed-loop inputs give
-the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured 4.4e-5
+the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured 4.8e-5
 with the fault detection reworked, 9.6e-5 before), the status bits that must agree do, there is no soft-double or double-libm symbol, and the
 issue 10's budget holds (tools.BUDGET: controller and model at most 20 KiB of flash, static RAM + worst-case
 stack at most 1.5 KiB, at most 3,500 instructions per pmpm_ctrl_step in the worst case measured). Skipped without arm-none-eabi-gcc, newlib and
@@ -132,9 +132,9 @@ def test_single_precision_end_to_end(report):
 def test_budget(report):
     """The issue's budget (issue 10; the runtime parameter code is linked into this image: main.c applies the
     replay's blocks), met with the controller library link-time optimised (PMPM_FIRMWARE_LTO): at most 3,500
-    instructions a step (measured worst 3,240, so at most 3,280), the controller and model at most 20 KiB
-    (19,964 B), RAM + stack at most 1.5 KiB (560 + 844 = 1,404 B). If it fails, the numbers are in the report
-    (do not loosen it here); the report's budget_met says the same."""
+    instructions a step (measured worst 2,800, so at most 2,840), the controller and model at most 20 KiB
+    (18,206 B), RAM + stack at most 1.5 KiB (560 + 712 = 1,272 B). configs/twisted_rpy.toml: test_rpy_option.py.
+    If it fails, the numbers are in the report (do not loosen it here); the report's budget_met says the same."""
     assert report["flash_bytes"] < 32 * 1024, report["size"]
     assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= fw.BUDGET["controller_model_flash_bytes"], \
         report["size"]
