@@ -109,14 +109,18 @@ class Graph:
         return sp.Matrix(len(flat), len(variables), lambda i, j: self.diff(flat[i], variables[j]))
 
     # -- linear algebra on intermediates -------------------------------------------------------
+    def _adjugate(self, name: str, m: sp.Matrix):
+        """adj(m) and the named 1 / det(m) (det by the first row's cofactors)."""
+        cof = m.adjugate()
+        det = self.define(f"{name}_det", sum(m[0, j] * cof[j, 0] for j in range(m.shape[0])))
+        return cof, self.define(f"{name}_rdet", 1 / det)
+
     def inverse(self, name: str, m: sp.Matrix) -> sp.Matrix:
         """Inverse of a small (2x2 or 3x3) matrix by adjugate / determinant, named entries."""
         n = m.shape[0]
         if n == 1:
             return sp.Matrix([[self.define(f"{name}00", 1 / m[0, 0])]])
-        cof = m.adjugate()
-        det = self.define(f"{name}_det", sum(m[0, j] * cof[j, 0] for j in range(n)))
-        inv_det = self.define(f"{name}_rdet", 1 / det)
+        cof, inv_det = self._adjugate(name, m)
         return sp.Matrix(n, n, lambda i, j: self.define(f"{name}{i}{j}", cof[i, j] * inv_det))
 
     def solve(self, name: str, m: sp.Matrix, rhs: sp.Matrix) -> sp.Matrix:
@@ -128,9 +132,7 @@ class Graph:
         n = m.shape[0]
         if n == 1:
             return sp.Matrix([self.define(f"{name}0", rhs[0] / m[0, 0])])
-        cof = m.adjugate()
-        det = self.define(f"{name}_det", sum(m[0, j] * cof[j, 0] for j in range(n)))
-        inv_det = self.define(f"{name}_rdet", 1 / det)
+        cof, inv_det = self._adjugate(name, m)
         return sp.Matrix([self.define(f"{name}{i}", sum(cof[i, j] * rhs[j] for j in range(n)) * inv_det) for i in range(n)])
 
     # -- export --------------------------------------------------------------------------------
