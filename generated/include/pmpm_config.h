@@ -108,4 +108,11 @@ pmpm_sincos_t pmpm_sincosf(float x); /* pmpm_math.c */
 #define pmpm_fmax(x, y) ((x) > (y) ? (x) : (y))
 #define pmpm_fmin(x, y) ((x) < (y) ? (x) : (y))
 
+/* code off the step's fast path (set-up functions, a rare branch): optimised for size, never inlined */
+#if defined(__GNUC__)
+#define PMPM_COLD __attribute__((cold, noinline))
+#else
+#define PMPM_COLD
+#endif
+
 #endif /* PMPM_CONFIG_H */

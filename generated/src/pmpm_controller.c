@@ -21,13 +21,6 @@
 #define PMPM_UNROLLED
 #endif
 
-/* the set-up functions and the safe command: optimised for size (GCC: cold) and kept out of the step */
-#if defined(__GNUC__)
-#define PMPM_COLD __attribute__((cold, noinline))
-#else
-#define PMPM_COLD
-#endif
-
 #define PMPM_ANGLE_REJECT PMPM_R(0.5235987755982988)
 #define PMPM_PRESSURE_REJECT_LO PMPM_R(-50000.0)
 #define PMPM_PRESSURE_REJECT_HI PMPM_R(650000.0)

@@ -26,12 +26,6 @@
 
 #include "pmpm_config.h"
 
-#if defined(__GNUC__)
-#define PMPM_COLD __attribute__((cold, noinline))
-#else
-#define PMPM_COLD
-#endif
-
 static uint32_t bits_of(float x)
 {
     uint32_t u;
