@@ -335,6 +335,29 @@ def test_the_observer_runs_in_place(lib, si, rng):
     assert codegen.in_place(bad + good, [_Built()]) == {"f": []}
 
 
+def _non_finite_reaches(lib, name, draw, absorbed, guarded, draws=20):
+    """NaN and +-inf into each input entry of law ``name`` in turn, at ``draws`` states from ``draw()``: whenever
+    one shows in an output not in ``absorbed``, it must show in one of ``guarded``. Returns (cases, seen)."""
+    fn = lib.functions[name]
+    total = seen = 0
+    for _ in range(draws):
+        args = draw()
+        assert [p["size"] for p in fn.inputs] == [a.size for a in args]
+        for k, a in enumerate(args):
+            for j in range(a.size):
+                for bad in (np.nan, np.inf, -np.inf):
+                    x = [b.astype(float).copy() for b in args]
+                    x[k][j] = bad
+                    r = lib.call(name, *x)
+                    if all(np.all(np.isfinite(v)) for n, v in r.items() if n not in absorbed):
+                        continue  # absorbed (a saturation, a clamp): nothing to guard
+                    total += 1
+                    ok = not all(np.all(np.isfinite(r[n])) for n in guarded)
+                    assert ok, (fn.inputs[k]["name"], j, bad, {n: v for n, v in r.items() if not np.all(np.isfinite(v))})
+                    seen += 1
+    return total, seen
+
+
 def test_a_nan_in_the_law_reaches_what_the_guard_reads(lib, si, rng):
     """pmpm_ctrl_step's NaN guard reads q_md, q_applied and x3 of the law, not its saturated duties nor the
     estimates' step (which the commit clamps onto the bounds: a NaN or an infinite step is absorbed there). So a
@@ -342,44 +365,22 @@ def test_a_nan_in_the_law_reaches_what_the_guard_reads(lib, si, rng):
     but the steps: NaN and +-inf put into each input entry of pmpm_arc_step in turn, at random states."""
     d = si["derived"]
     nq = d["n_q"]
-    fn = lib.functions["pmpm_arc_step"]
-    tripped = total = 0
-    for _ in range(20):
-        args = [_theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3), rng.uniform(0.5e5, 4e5, 3),
+
+    def arc_state():
+        return [_theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3), rng.uniform(0.5e5, 4e5, 3),
                 rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq),
                 rng.uniform(d["beta_p_min"], d["beta_p_max"]), rng.uniform(d["beta_tau_min"], d["beta_tau_max"]),
                 rng.uniform(-1e-3, 1e-3, 3), np.ones(1), np.array(_design(si))]
-        assert [p["size"] for p in fn.inputs] == [a.size for a in args]
-        for k, a in enumerate(args):
-            for j in range(a.size):
-                for bad in (np.nan, np.inf, -np.inf):
-                    x = [b.astype(float).copy() for b in args]
-                    x[k][j] = bad
-                    r = lib.call("pmpm_arc_step", *x)
-                    if all(np.all(np.isfinite(v)) for n, v in r.items() if not n.endswith("_step")):
-                        continue  # absorbed (a saturation, a clamp): nothing to guard
-                    total += 1
-                    seen = not all(np.all(np.isfinite(r[n])) for n in ("q_md", "q_applied", "x3"))
-                    assert seen, (fn.inputs[k]["name"], j, bad, {n: v for n, v in r.items() if not np.all(np.isfinite(v))})
-                    tripped += 1
+
+    total, tripped = _non_finite_reaches(lib, "pmpm_arc_step", arc_state, {"beta_p_step", "beta_tau_step"},
+                                         ("q_md", "q_applied", "x3"))
     assert total > 500 and tripped == total
+
     # the PID law: the guard reads its pressure targets, q_applied and x3 (a non-finite integral is replaced)
-    pid = lib.functions["pmpm_pid_law"]
-    total = 0
-    for _ in range(20):
-        args = [_theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(0.5e5, 4e5, 3), rng.uniform(-0.1, 0.1, nq),
+    def pid_state():
+        return [_theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(0.5e5, 4e5, 3), rng.uniform(-0.1, 0.1, nq),
                 rng.uniform(-0.5, 0.5, nq), rng.uniform(-0.01, 0.01, nq),
                 np.array([si["pid"][g] for g in ("kp", "ki", "kd", "integral_limit", "pressure_gain")])]
-        assert [p["size"] for p in pid.inputs] == [a.size for a in args]
-        for k, a in enumerate(args):
-            for j in range(a.size):
-                for bad in (np.nan, np.inf, -np.inf):
-                    x = [b.astype(float).copy() for b in args]
-                    x[k][j] = bad
-                    r = lib.call("pmpm_pid_law", *x)
-                    if all(np.all(np.isfinite(v)) for n, v in r.items() if n != "integ_next"):
-                        continue
-                    total += 1
-                    assert not all(np.all(np.isfinite(r[n])) for n in ("p_target", "q_applied", "x3")), \
-                        (pid.inputs[k]["name"], j, bad)
+
+    total, _ = _non_finite_reaches(lib, "pmpm_pid_law", pid_state, {"integ_next"}, ("p_target", "q_applied", "x3"))
     assert total > 100
