@@ -299,8 +299,19 @@ def canonical_json(obj: Any) -> str:
     return json.dumps(obj, sort_keys=True, indent=1, allow_nan=False)
 
 
+#: the sections of the resolved dictionary that the generator computes; the rest is what the user wrote
+COMPUTED_SECTIONS = ("derived", "design", "design_pid", "checks")
+
+
+def user_config(si: dict) -> dict:
+    """The config as written (validated, in file units): ``si`` less its computed sections."""
+    return {k: v for k, v in si.items() if k not in COMPUTED_SECTIONS}
+
+
 def config_hash(si: dict) -> str:
-    return hashlib.sha256(canonical_json(si).encode()).hexdigest()
+    """sha256 of the canonical JSON of what the user wrote (``user_config``): the computed sections
+    are left out, so the hash names the input, whatever machine derived the design from it."""
+    return hashlib.sha256(canonical_json(user_config(si)).encode()).hexdigest()
 
 
 def parse_toml_text(text: bytes | str, source: str = "<config>") -> dict:

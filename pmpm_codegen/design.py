@@ -28,43 +28,60 @@ import numpy as np
 import sympy as sp
 
 from .config import Config, ConfigError
-from .model import actuator, kinematics, observer, platform
-from .model.graph import Graph, numpy_function, vec
+from .model import actuator, exact, kinematics, observer, platform
+from .model.graph import Graph, mpmath_function, numpy_function, vec
 
 
-def model_at(si: dict):
-    """A numpy function theta(3, N) -> kinematics, I_p, T, and the muscle blocks at p = 0."""
-    g = Graph()
-    th = vec("th", 3)
-    kin = kinematics.kinematics(g, th, si)
-    Ip = platform.inertia_p(g, kin, si)
-    T = actuator.actuation_map(g, kin, si)
-    mus = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)
-    V, dV = actuator.volume(g, kin.eps, si)
-    outs = list(kin.eps) + list(kin.J_p) + list(Ip) + list(T) + list(mus.F) + list(mus.A_m) + list(V) + list(dV)
-    f = numpy_function(g, list(th), outs)
+#: the model blocks the checks and the design read: name -> shape (one point)
+_BLOCKS = (("eps", (3,)), ("J_p", (3, 3)), ("I_p", (3, 3)), ("T", (3, 3)), ("F_r", (3,)), ("A_m", (3,)),
+           ("V", (3,)), ("dV_dx", (3,)))
 
-    def evaluate(theta: np.ndarray) -> dict:
+
+class Model:
+    """The model's kinematics, I_p, T and the muscle blocks at p = 0, as functions of the posture.
+
+    ``model(theta)`` evaluates a grid theta (3, N) with numpy (the workspace checks: refusals and
+    figures reported to REPORT_DIGITS significant digits); ``model.home()`` evaluates theta = 0 in
+    exact arithmetic (model.exact), for the design's coefficients, which must come out the same on
+    every machine.
+    """
+
+    def __init__(self, si: dict):
+        g = Graph()
+        th = vec("th", 3)
+        kin = kinematics.kinematics(g, th, si)
+        Ip = platform.inertia_p(g, kin, si)
+        T = actuator.actuation_map(g, kin, si)
+        mus = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)
+        V, dV = actuator.volume(g, kin.eps, si)
+        blocks = {"eps": kin.eps, "J_p": kin.J_p, "I_p": Ip, "T": T, "F_r": mus.F, "A_m": mus.A_m, "V": V, "dV_dx": dV}
+        self._graph, self._inputs = g, list(th)
+        self._outs = [e for name, _ in _BLOCKS for e in blocks[name]]  # row-major
+        self._f = numpy_function(g, self._inputs, self._outs)
+        self._home = None
+
+    def __call__(self, theta: np.ndarray) -> dict:
         theta = np.atleast_2d(theta)
         n = theta.shape[1]
-        vals = [np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in f(*theta)]
+        vals = [np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in self._f(*theta)]
         it = iter(vals)
+        return {name: np.stack([next(it) for _ in range(math.prod(shape))], axis=-1).reshape((n,) + shape)
+                for name, shape in _BLOCKS}
 
-        def take(k, shape):
-            return np.stack([next(it) for _ in range(k)], axis=-1).reshape((n,) + shape)
+    def home(self) -> dict:
+        """The blocks at theta = 0 as (nested) lists of doubles, each rounded once from 113 bits."""
+        if self._home is None:
+            vals = iter(exact.f(v) for v in mpmath_function(self._graph, self._inputs, self._outs)(0, 0, 0))
+            out = {}
+            for name, shape in _BLOCKS:
+                flat = [next(vals) for _ in range(math.prod(shape))]
+                out[name] = flat if len(shape) == 1 else [flat[3 * i:3 * i + 3] for i in range(3)]
+            self._home = out
+        return self._home
 
-        return {
-            "eps": take(3, (3,)),
-            "J_p": take(9, (3, 3)),
-            "I_p": take(9, (3, 3)),
-            "T": take(9, (3, 3)),
-            "F_r": take(3, (3,)),
-            "A_m": take(3, (3,)),
-            "V": take(3, (3,)),
-            "dV_dx": take(3, (3,)),
-        }
 
-    return evaluate
+def model_at(si: dict) -> Model:
+    return Model(si)
 
 
 def workspace_grid(si: dict, n_rp: int = 9, n_yaw: int = 5) -> np.ndarray:
@@ -79,12 +96,16 @@ def _deg(theta) -> str:
     return "(" + ", ".join(f"{math.degrees(t):.1f}" for t in theta) + ") deg"
 
 
+def _rest_load(si: dict, yaw):
+    """x3 at rest: no roll/pitch torque, the third channel the yaw spring's torque or the pretension."""
+    pl = si["platform"]
+    return pl["yaw_stiffness"] * yaw + pl["yaw_preload"] if si["derived"]["n_q"] == 3 else si["control"]["pretension"]
+
+
 def equilibrium_forces(si: dict, m: dict, theta: np.ndarray) -> np.ndarray:
     """Muscle forces holding a posture at rest: x3 = (restoring torque, pretension), F = T^-1 x3."""
-    nq = si["derived"]["n_q"]
-    pl = si["platform"]
     x3 = np.zeros((theta.shape[1], 3))
-    x3[:, 2] = pl["yaw_stiffness"] * theta[2] + pl["yaw_preload"] if nq == 3 else si["control"]["pretension"]
+    x3[:, 2] = _rest_load(si, theta[2])
     return np.linalg.solve(m["T"], x3[..., None])[..., 0]
 
 
@@ -136,14 +157,25 @@ def check_workspace(cfg: Config) -> dict:
         )
     return {
         "grid_points": int(theta.shape[1]),
-        "contraction_min": float(eps.min()),
-        "contraction_max": float(eps.max()),
-        "actuation_condition_max": float(cond.max()),
-        "inertia_eig_min": float(eig.min()),
-        "rest_pressure_min": float(p.min()),
-        "rest_pressure_max": float(p.max()),
+        "contraction_min": reported(eps.min()),
+        "contraction_max": reported(eps.max()),
+        "actuation_condition_max": reported(cond.max()),
+        "inertia_eig_min": reported(eig.min()),
+        "rest_pressure_min": reported(p.min()),
+        "rest_pressure_max": reported(p.max()),
         "model": evaluate,
     }
+
+
+#: significant digits of the workspace figures in the manifest: they come from numpy over the grid,
+#: whose last bits depend on the CPU's BLAS and SIMD kernels (a few ulps), so they are reported, not
+#: used as coefficients
+REPORT_DIGITS = 6
+
+
+def reported(x) -> float:
+    """A figure rounded to REPORT_DIGITS significant digits (the same on every machine)."""
+    return float(f"{float(x):.{REPORT_DIGITS - 1}e}")
 
 
 def transient_bound(kc, k2, k3, eps2, eps3) -> dict:
@@ -210,16 +242,16 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
             gcfg.pop(e, None)
     nq = si["derived"]["n_q"]
     air = si["air"]
-    m = model(np.zeros((3, 1)))
-    Ip = m["I_p"][0]
-    T = m["T"][0]
-    J_p = m["J_p"][0]
-    F = equilibrium_forces(si, m, np.zeros((3, 1)))[0]
-    p0 = (F - m["F_r"][0]) / m["A_m"][0]
-    A_m, V, dV = m["A_m"][0], m["V"][0], m["dV_dx"][0]
+    # the home posture in exact arithmetic; below, only float + - * / and model.exact (no numpy kernels)
+    m = model.home()
+    Ip, T, J_p = m["I_p"], m["T"], m["J_p"]
+    F = exact.solve(T, [0.0, 0.0, _rest_load(si, 0.0)])
+    p0 = [(F[i] - m["F_r"][i]) / m["A_m"][i] for i in range(3)]
+    A_m, V, dV = m["A_m"], m["V"], m["dV_dx"]
     w_c, w_2, w_3 = gcfg["tracking_bandwidth"], gcfg["task_bandwidth"], gcfg["actuator_bandwidth"]
     rho, v_ref, q_ref = gcfg["parameter_rate_ratio"], gcfg["reference_speed"], gcfg["reference_flow"]
-    I_task = np.diag(Ip)[:nq]
+    I_diag = [Ip[k][k] for k in range(3)]
+    I_task = I_diag[:nq]
     kc = gcfg.get("kc", [w_c] * nq)
     # eps given: K = 2 w and the robust terms add h^2/(4 eps) on top (sized by the declared bounds);
     # else (legacy) eps from robust.gain_ratio r: k_s = r K at rest whatever h
@@ -227,14 +259,13 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
     r = 0.0 if explicit else rob["gain_ratio"]
     k2 = gcfg.get("k2", [2.0 * w_2 / (1.0 + r)] * nq)
     k3 = gcfg.get("k3", [2.0 * w_3 / (1.0 + r)] * 3)
-    g_cs = [(rho * w_2 * Ip[k, k] / v_ref) ** 2 for k in range(3)]
+    g_cs = [(rho * w_2 * I_diag[k] / v_ref) ** 2 for k in range(3)]
     g_dp = [lumped * (I_task[j] * w_2) ** 2 for j in range(nq)]
     rt = air["gas_constant"] * air["temperature"]
-    p_abs = p0 + air["atmospheric_pressure"]
-    col = np.linalg.norm(T, axis=0)  # |T e_i|: how muscle i's force reaches the channels
-    xm_dot = np.linalg.norm(J_p, axis=1) * v_ref
-    phi_a = col * A_m * p_abs * np.abs(dV) * xm_dot / V
-    phi_b = col * A_m * (rt / V) * q_ref
+    col = [exact.norm(c) for c in exact.columns(T)]  # |T e_i|: how muscle i's force reaches the channels
+    xm_dot = [exact.norm(row) * v_ref for row in J_p]
+    phi_a = [col[i] * A_m[i] * (p0[i] + air["atmospheric_pressure"]) * abs(dV[i]) * xm_dot[i] / V[i] for i in range(3)]
+    phi_b = [col[i] * A_m[i] * (rt / V[i]) * q_ref for i in range(3)]
     g_la = [(rho * w_3 / phi_a[i]) ** 2 for i in range(3)]
     g_lb = [(rho * w_3 / phi_b[i]) ** 2 for i in range(3)]
     g_dt = [lumped * w_3**2] * 3
@@ -242,15 +273,19 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
     gamma_tau = gcfg.get("gamma_tau", g_la + g_lb + g_dt)
     smooth = si["control"]["smooth_abs"]
     d = si["derived"]
-    dbp = np.subtract(d["beta_p_max"], d["beta_p_min"])
-    dbt = np.subtract(d["beta_tau_max"], d["beta_tau_min"])
-    sab = lambda x: np.sqrt(np.asarray(x, float) ** 2 + smooth**2)  # noqa: E731
-    phi2_rest = np.hstack([np.zeros((nq, 3)), -np.eye(nq)])
-    phi3_rest = np.hstack([np.zeros((3, 3)), np.eye(3)])  # lambda_a and d_taun columns at rest
-    dbt_ad = np.concatenate([dbt[0:3], dbt[6:9]])
-    col_b = np.abs(T * (A_m * rt / V * actuator.max_flow(si)))  # lambda_b column bounded with q_max
-    h2 = sab(phi2_rest) @ dbp + np.asarray(rob["d_p_max"])
-    h3 = sab(phi3_rest) @ dbt_ad + sab(col_b) @ dbt[3:6] + np.asarray(rob["d_3_max"])
+    dbp = [hi - lo for lo, hi in zip(d["beta_p_min"], d["beta_p_max"])]
+    dbt = [hi - lo for lo, hi in zip(d["beta_tau_min"], d["beta_tau_max"])]
+    sab = lambda x: exact.sqrt(exact.mpf(x) ** 2 + exact.mpf(smooth) ** 2)  # noqa: E731
+    # at rest the regressors are phi2 = [0 | -I] (the d_pn columns) and phi3 = [0 | I] for lambda_a and
+    # d_taun, the lambda_b columns bounded with the largest flow q_max
+    phi2_rest = [[0.0] * 3 + [-1.0 if k == j else 0.0 for k in range(nq)] for j in range(nq)]
+    phi3_rest = [[0.0] * 3 + [1.0 if k == j else 0.0 for k in range(3)] for j in range(3)]
+    dbt_ad = dbt[0:3] + dbt[6:9]
+    q_max = actuator.max_flow(si)
+    col_b = [[abs(T[j][i] * (A_m[i] * rt / V[i] * q_max)) for i in range(3)] for j in range(3)]
+    h2 = [exact.dot([sab(x) for x in phi2_rest[j]], dbp) + rob["d_p_max"][j] for j in range(nq)]
+    h3 = [exact.dot([sab(x) for x in phi3_rest[j]], dbt_ad) + exact.dot([sab(x) for x in col_b[j]], dbt[3:6])
+          + rob["d_3_max"][j] for j in range(3)]
     if explicit:
         eps2 = [float(e) * eps_scale[0] for e in rob["eps2"]]
         eps3 = [float(e) * eps_scale[1] for e in rob["eps3"]]
@@ -262,8 +297,8 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
     ks3 = [h3[j] ** 2 / (4 * eps3[j]) for j in range(3)]
     poles = {
         "z1": [-kc[j] for j in range(nq)],
-        "z2": [sorted(np.roots([1.0, k2[j] + ks2[j], gamma_p[3 + j] / I_task[j] ** 2]).real.tolist()) for j in range(nq)],
-        "z3": [sorted(np.roots([1.0, k3[j] + ks3[j], gamma_tau[6 + j]]).real.tolist()) for j in range(3)],
+        "z2": [exact.quadratic_roots_real(k2[j] + ks2[j], gamma_p[3 + j] / I_task[j] ** 2) for j in range(nq)],
+        "z3": [exact.quadratic_roots_real(k3[j] + ks3[j], gamma_tau[6 + j]) for j in range(3)],
         "observer": -w_obs,
     }
     warnings = bandwidth_warnings(si, kc, [k2[j] + ks2[j] for j in range(nq)], [k3[j] + ks3[j] for j in range(3)], w_obs)
@@ -282,7 +317,7 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
         "d_p_max": [float(x) for x in rob["d_p_max"]],
         "d_3_max": [float(x) for x in rob["d_3_max"]],
         "robust_gain_rest": {"task": [float(x) for x in ks2], "muscle": [float(x) for x in ks3]},
-        "operating_point": {"pressure_gauge": p0.tolist(), "inertia_diag": np.diag(Ip).tolist()},
+        "operating_point": {"pressure_gauge": p0, "inertia_diag": I_diag},
         "poles": poles,
         "transient_bound": transient_bound(kc, k2, k3, eps2, eps3) | needed_for_bound(kc, k2, k3, h2, h3, I_task, si),
         "robust_bounds": {"h2_rest": [float(x) for x in h2], "h3_rest": [float(x) for x in h3]},

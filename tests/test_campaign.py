@@ -24,7 +24,8 @@ from pmpm_codegen.sim.plant_config import load_plant_config
 from pmpm_codegen.sim.runner import Log
 
 
-def test_set_design_refuses_bad_vectors_and_keeps_the_old(lib, si):
+def test_set_design_refuses_bad_vectors_and_keeps_the_old(lib):
+    si = lib.manifest["config"]  # the design the library was generated with (computed the same way)
     ctrl = lib.controller()
     good = np.array(design_vector(si["design"], si["derived"]["n_q"]))
     for bad in (np.full_like(good, np.nan), -good, np.zeros_like(good)):
@@ -38,7 +39,8 @@ def test_set_design_refuses_bad_vectors_and_keeps_the_old(lib, si):
     assert np.allclose(ctrl.field("design"), scaled)
 
 
-def test_runtime_design_equals_generated_and_changes_the_law(lib, si):
+def test_runtime_design_equals_generated_and_changes_the_law(lib):
+    si = lib.manifest["config"]  # the design the library was generated with (computed the same way)
     nq = si["derived"]["n_q"]
     good = design_vector(si["design"], nq)
     p0 = si["design"]["operating_point"]["pressure_gauge"]

@@ -377,12 +377,13 @@ def test_check_workspace_figures_and_refusals(si):
     out = design.check_workspace(SimpleNamespace(si=si))
     assert out["grid_points"] == len(pts) == 406
     assert design.workspace_grid(si).shape == (3, 406) and not design.workspace_grid(si)[:, 0].any()
-    assert out["contraction_min"] == pytest.approx(np.min(eps), rel=1e-9)
-    assert out["contraction_max"] == pytest.approx(np.max(eps), rel=1e-9)
-    assert out["actuation_condition_max"] == pytest.approx(max(cond), rel=1e-9)
-    assert out["inertia_eig_min"] == pytest.approx(min(eig), rel=1e-9)
-    assert out["rest_pressure_min"] == pytest.approx(np.min(pr), rel=1e-9)
-    assert out["rest_pressure_max"] == pytest.approx(np.max(pr), rel=1e-9)
+    TOL = 0.5 * 10.0 ** (1 - design.REPORT_DIGITS)  # the figures are reported to REPORT_DIGITS significant digits
+    assert out["contraction_min"] == pytest.approx(np.min(eps), rel=TOL)
+    assert out["contraction_max"] == pytest.approx(np.max(eps), rel=TOL)
+    assert out["actuation_condition_max"] == pytest.approx(max(cond), rel=TOL)
+    assert out["inertia_eig_min"] == pytest.approx(min(eig), rel=TOL)
+    assert out["rest_pressure_min"] == pytest.approx(np.min(pr), rel=TOL)
+    assert out["rest_pressure_max"] == pytest.approx(np.max(pr), rel=TOL)
     assert callable(out["model"])
 
     def refused(mutate):

@@ -272,9 +272,10 @@ def test_params_libfuzzer(tmp_path):
     run_libfuzzer(exe, corpus, 200_000, 1200, 5, tmp_path, 900)
 
 
-def test_set_mode_loads_each_laws_generated_design_vector(lib, si):
+def test_set_mode_loads_each_laws_generated_design_vector(lib):
     """pmpm_ctrl_set_mode: the PID mode's vector is the ARC's with its own entries (design_pid_index/_value in the
-    C), the ARC and DRC modes the ARC's; entry for entry as the generator designed them."""
+    C), the ARC and DRC modes the ARC's; entry for entry as the generator designed them (its manifest)."""
+    si = lib.manifest["config"]
     nq = si["derived"]["n_q"]
     c = lib.controller()
     for mode, key in ((2, "design_pid"), (0, "design"), (1, "design"), (2, "design_pid")):

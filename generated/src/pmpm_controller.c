@@ -33,11 +33,11 @@
 static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
 static const pmpm_real pid_gains_default[5] = { PMPM_R(196.973), PMPM_R(4408.55), PMPM_R(0.0449455), PMPM_R(0.0508426), PMPM_R(2.96029e-05) };
-static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554698), PMPM_R(0.13453686161554726), PMPM_R(0.1345368616155471), PMPM_R(0.000878229915664625), PMPM_R(0.000878229915664628), PMPM_R(0.000878229915664625), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.4396213146780333), PMPM_R(16.868976779633286), PMPM_R(216.4291917983073), PMPM_R(0.760948) };
+static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554673), PMPM_R(0.13453686161554682), PMPM_R(0.13453686161554673), PMPM_R(0.0008782299156646236), PMPM_R(0.0008782299156646239), PMPM_R(0.0008782299156646236), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.439621314678033), PMPM_R(16.868976779633275), PMPM_R(216.4291917983072), PMPM_R(0.760948) };
 /* the PID mode's design vector: design_default with these entries (its observer and pressure filter) */
 #define PMPM_PID_DIFF 4
 static const uint8_t design_pid_index[PMPM_PID_DIFF] = { 31u, 32u, 33u, 34u };
-static const pmpm_real design_pid_value[PMPM_PID_DIFF] = { PMPM_R(0.4136137049404012), PMPM_R(14.641355581786092), PMPM_R(173.21464677457288), PMPM_R(0.617114) };
+static const pmpm_real design_pid_value[PMPM_PID_DIFF] = { PMPM_R(0.4136137049404009), PMPM_R(14.641355581786078), PMPM_R(173.21464677457266), PMPM_R(0.617114) };
 static const pmpm_real beta_p_nominal[PMPM_NBETA_P] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.0), PMPM_R(0.0) };
 static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-6.0), PMPM_R(-6.0) };
 static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(6.0), PMPM_R(6.0) };
@@ -46,16 +46,16 @@ static const pmpm_real beta_tau_min[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0)
 static const pmpm_real beta_tau_max[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
 
 /* fault detection (pmpm_codegen/export/detection.py): the model at the home posture, the thresholds */
-static const pmpm_real det_one0[3] = { PMPM_R(0.9), PMPM_R(0.8999999999999998), PMPM_R(0.9) };          /* -, 1 - eps at theta = 0 */
-static const pmpm_real det_jpl[9] = { PMPM_R(-0.3333333333333334), PMPM_R(2.0410779985789238e-17), PMPM_R(0.0), PMPM_R(0.16666666666666674), PMPM_R(-0.28867513459481314), PMPM_R(0.0), PMPM_R(0.1666666666666667), PMPM_R(0.2886751345948127), PMPM_R(0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
-static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(-7.589415207398531e-19), PMPM_R(-7.589415207398531e-19), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
+static const pmpm_real det_one0[3] = { PMPM_R(0.9000000000000001), PMPM_R(0.9000000000000001), PMPM_R(0.9000000000000001) };          /* -, 1 - eps at theta = 0 */
+static const pmpm_real det_jpl[9] = { PMPM_R(-0.33333333333333337), PMPM_R(2.0410779985789222e-17), PMPM_R(0.0), PMPM_R(0.16666666666666674), PMPM_R(-0.2886751345948129), PMPM_R(0.0), PMPM_R(0.16666666666666682), PMPM_R(0.2886751345948128), PMPM_R(0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
+static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(2.420187180866931e-20), PMPM_R(2.420187180866931e-20), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
 static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };            /* N m s/rad, nominal c_s */
-#define DET_VK PMPM_R(0.0005880219807518965)             /* m^3, V = VK (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead */
+#define DET_VK PMPM_R(0.0005880219807518966)             /* m^3, V = VK (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead */
 #define DET_COS2 PMPM_R(0.8397206521307583)
 #define DET_VDEAD PMPM_R(1e-05)
 #define DET_PATM PMPM_R(101325.0)
 #define DET_FLOW PMPM_R(504.80429999999996)         /* Pa m^3/kg, Ts lambda_b R T */
-#define DET_WORK PMPM_R(3.528131884511379e-06)         /* m^3, Ts lambda_a VK */
+#define DET_WORK PMPM_R(3.5281318845113794e-06)         /* m^3, Ts lambda_a VK */
 #define DET_P_LEAK PMPM_R(0.9)
 #define DET_P_ABS PMPM_R(8000.0)
 #define DET_P_REL PMPM_R(0.4)

@@ -860,7 +860,7 @@ CASADI_SYMBOL_EXPORT int pmpm_muscle_force_work_bytes(casadi_int *sz_arg, casadi
 /* pmpm_volume:(x_m[3])->(V[3],dV_dxm[3]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8;
-  a0=PMPM_R(5.8802198075189646e-04);
+  a0=PMPM_R(5.8802198075189657e-04);
   a1=-PMPM_R(3.3333333333333335e+00);
   a2=arg[0][0];
   a2=(a1*a2);
@@ -895,9 +895,9 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a0=(a0*a5);
   a0=(a0+a6);
   res[0][2]=a0;
-  a0=PMPM_R(4.9377420114420281e-03);
+  a0=PMPM_R(4.9377420114420289e-03);
   a2=(a0*a2);
-  a6=-PMPM_R(1.9600732691729883e-03);
+  a6=-PMPM_R(1.9600732691729887e-03);
   a2=(a2+a6);
   res[1][0]=a2;
   a4=(a0*a4);
@@ -1234,7 +1234,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=arg[1][1];
   a10=(a10*a02);
   a20=(a20+a10);
-  a10=PMPM_R(4.9377420114420281e-03);
+  a10=PMPM_R(4.9377420114420289e-03);
   a03=PMPM_R(1.);
   a21=PMPM_R(3.3333333333333335e+00);
   a22=PMPM_R(3.5999999999999999e-01);
@@ -1243,7 +1243,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a18=(a03-a18);
   a23=casadi_sq(a18);
   a24=(a10*a23);
-  a25=-PMPM_R(1.9600732691729883e-03);
+  a25=-PMPM_R(1.9600732691729887e-03);
   a24=(a24+a25);
   a20=(a20*a24);
   a24=arg[4][0];
@@ -1253,7 +1253,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a24+a26);
   a20=(a20*a26);
   a01=(a01-a20);
-  a20=PMPM_R(5.8802198075189646e-04);
+  a20=PMPM_R(5.8802198075189657e-04);
   a18=(a20*a18);
   a26=-PMPM_R(8.3972065213075830e-01);
   a23=(a26*a23);
@@ -1923,12 +1923,12 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a79*a28);
   a04=(a28*a70);
   a27=(a27+a04);
-  a04=PMPM_R(4.9377420114420281e-03);
+  a04=PMPM_R(4.9377420114420289e-03);
   a36=(a04*a39);
-  a31=-PMPM_R(1.9600732691729883e-03);
+  a31=-PMPM_R(1.9600732691729887e-03);
   a36=(a36+a31);
   a03=(a03*a36);
-  a36=PMPM_R(5.8802198075189646e-04);
+  a36=PMPM_R(5.8802198075189657e-04);
   a33=(a36*a33);
   a81=-PMPM_R(8.3972065213075830e-01);
   a39=(a81*a39);
@@ -4974,12 +4974,12 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a063=(a063+a061);
   a061=(a028*a085);
   a063=(a063+a061);
-  a061=PMPM_R(4.9377420114420281e-03);
+  a061=PMPM_R(4.9377420114420289e-03);
   a021=(a061*a051);
-  a053=-PMPM_R(1.9600732691729883e-03);
+  a053=-PMPM_R(1.9600732691729887e-03);
   a021=(a021+a053);
   a021=(a063*a021);
-  a064=PMPM_R(5.8802198075189646e-04);
+  a064=PMPM_R(5.8802198075189657e-04);
   a025=(a064*a044);
   a107=-PMPM_R(8.3972065213075830e-01);
   a051=(a107*a051);
@@ -7678,16 +7678,16 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
   a083=PMPM_R(287.);
   a083=(a083*a034);
   a073=(a073*a083);
-  a034=PMPM_R(4.9377420114420281e-03);
+  a034=PMPM_R(4.9377420114420289e-03);
   a097=(a034*a138);
-  a153=-PMPM_R(1.9600732691729883e-03);
+  a153=-PMPM_R(1.9600732691729887e-03);
   a097=(a097+a153);
   a097=(a132*a097);
   a097=(a097*a142);
   a142=arg[3][12];
   a097=(a097*a142);
   a073=(a073-a097);
-  a097=PMPM_R(5.8802198075189646e-04);
+  a097=PMPM_R(5.8802198075189657e-04);
   a126=(a097*a126);
   a096=-PMPM_R(8.3972065213075830e-01);
   a138=(a096*a138);

@@ -44,7 +44,7 @@ static const pmpm_real beta_tau_lo[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0),
 static const pmpm_real beta_tau_hi[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
 /* the muscle forces of a pure roll torque at home (T0^-1 e_roll, pmpm_codegen/export/detection.py): the
  * sign says which valve raises the roll torque and keeps the other channels; 0: a muscle without a share */
-static const pmpm_real roll_alloc[3] = { PMPM_R(-6.666666666666666), PMPM_R(3.33333333333333), PMPM_R(3.3333333333333357) };
+static const pmpm_real roll_alloc[3] = { PMPM_R(-6.666666666666665), PMPM_R(3.3333333333333317), PMPM_R(3.3333333333333335) };
 
 static void check_estimates(const pmpm_ctrl_t *c)
 {
@@ -63,7 +63,7 @@ static void home_input(pmpm_ctrl_input_t *in)
     int i;
     for (i = 0; i < 3; ++i) {
         in->theta[i] = PMPM_R(0.0);
-        in->p[i] = PMPM_R(231972.47967248535);
+        in->p[i] = PMPM_R(231972.47967248515);
     }
     for (i = 0; i < PMPM_NQ; ++i) {
         in->yd[i] = PMPM_R(0.0);

@@ -24,9 +24,7 @@ Thresholds were set from 100 Monte Carlo draws of step and sine per law (docs/de
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
+from ..model import actuator, exact
 
 #: residual filter and thresholds (see the module docstring); HOLD_CLEAR: samples with both residuals
 #: inside their bands before a hold ends
@@ -55,30 +53,29 @@ def context(si: dict) -> dict:
     """Template values: the thresholds and the model at the home posture (theta = 0)."""
     from ..design import model_at
 
-    m = model_at(si)(np.zeros((3, 1)))
+    m = model_at(si).home()  # exact arithmetic (model.exact): these are coefficients of the generated C
     L0 = si["muscle"]["nominal_length"]
     Ts = si["control"]["sample_time"]
-    Jp = m["J_p"][0]
-    Ip = m["I_p"][0]
+    Jp = m["J_p"]
+    Ip = m["I_p"]
     nq = si["derived"]["n_q"]
     t = THRESHOLDS
-    mu = si["muscle"]
-    a0 = si["derived"]["braid_angle"]
-    vk = math.pi * mu["inner_radius"] ** 2 * L0 / math.sin(a0) ** 2
+    vk, cos2 = actuator.volume_constants(si)
     # the ctest's roll check: the muscle forces of a pure roll torque at home, T0^-1 e_roll (T0 the actuation
     # map: J_p0^T, its pretension row the mean force for roll_pitch_pretension); entries at round-off of
     # the largest (a muscle without a roll arm, as in configs/twisted_rpy.toml) are exactly 0
-    T0 = Jp.T.copy()
+    T0 = [list(col) for col in exact.columns(Jp)]
     if si["control"]["channels"] != "roll_pitch_yaw":
-        T0[2, :] = 1.0 / 3.0
-    alloc = np.linalg.solve(T0, np.eye(3)[:, 0])
-    alloc[np.abs(alloc) < 1e-9 * np.max(np.abs(alloc))] = 0.0
+        T0[2] = [1.0 / 3.0] * 3
+    alloc = exact.solve(T0, [1.0, 0.0, 0.0])
+    big = max(abs(x) for x in alloc)
+    alloc = [0.0 if abs(x) < 1e-9 * big else x for x in alloc]
     return {
-        "roll_alloc": alloc.tolist(),
-        "det_one0": (1.0 - m["eps"][0]).tolist(),  # 1 - eps at home
-        "det_jpl": (Jp / L0).reshape(-1).tolist(),  # row-major: J_p0[i][j] / L0 = d eps_i / d theta_j
-        "det_jp0": Jp.reshape(-1).tolist(),  # row-major: J_p0[i][j] = d x_m,i / d theta_j (the ctest)
-        "det_ic0": Ip[:nq, :nq].reshape(-1).tolist(),  # row-major
+        "roll_alloc": alloc,
+        "det_one0": [1.0 - e for e in m["eps"]],  # 1 - eps at home
+        "det_jpl": [x / L0 for row in Jp for x in row],  # row-major: J_p0[i][j] / L0 = d eps_i / d theta_j
+        "det_jp0": [x for row in Jp for x in row],  # row-major: J_p0[i][j] = d x_m,i / d theta_j (the ctest)
+        "det_ic0": [x for row in Ip[:nq] for x in row[:nq]],  # row-major
         "det_cs0": list(si["derived"]["beta_p_nominal"][:3]),
 
         "det_p_leak": t["p_leak"],
@@ -93,13 +90,13 @@ def context(si: dict) -> dict:
         # moving at limits.reference_rate_max (the commanded reference and the return each moving at it)
         "det_jump": 2.0 * si["limits"]["reference_rate_max"] * Ts,
         "det_resume_tau": t["resume_tau_s"],
-        "det_resume_decay": math.exp(-Ts / t["resume_tau_s"]),
+        "det_resume_decay": exact.exp(-Ts / t["resume_tau_s"]),
         # Eq. 2 and the volume, the model's (docs/model.md): F = p (a (1 - k eps)^2 - b) + c0 + c1 eps + c2 eps^2,
         # V = vk (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead with vk = pi r0^2 L0 / sin^2 a0
         "det_vk": vk,
         "det_flow": Ts * si["nominal"]["lambda_b"] * si["air"]["gas_constant"] * si["air"]["temperature"],
         "det_work": Ts * si["nominal"]["lambda_a"] * vk,
-        "det_cos2": math.cos(a0) ** 2,
-        "det_vdead": mu["dead_volume"],
+        "det_cos2": cos2,
+        "det_vdead": si["muscle"]["dead_volume"],
         "det_patm": si["air"]["atmospheric_pressure"],
     }

@@ -15,20 +15,20 @@ element. `pmpm_codegen.design` checks cond(T) over the workspace either way.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import sympy as sp
 
+from . import exact
 from .graph import Graph
 from .kinematics import Kinematics
 
 
 def flow_constants(kappa: float, R: float) -> dict:
     """C1, C2, P_cr of the orifice flow (Richer & Hurmuzlu 2000)."""
-    pcr = (2.0 / (kappa + 1.0)) ** (kappa / (kappa - 1.0))
-    c1 = math.sqrt(kappa / R * (2.0 / (kappa + 1.0)) ** ((kappa + 1.0) / (kappa - 1.0)))
-    c2 = math.sqrt(2.0 * kappa / (R * (kappa - 1.0)))
+    pcr = exact.power(2.0 / (kappa + 1.0), kappa / (kappa - 1.0))
+    c1 = exact.sqrt(kappa / R * exact.power(2.0 / (kappa + 1.0), (kappa + 1.0) / (kappa - 1.0)))
+    c2 = exact.sqrt(2.0 * kappa / (R * (kappa - 1.0)))
     return {"C1": c1, "C2": c2, "P_cr": pcr}
 
 
@@ -66,9 +66,7 @@ def volume(g: Graph, eps: sp.Matrix, si: dict, dead_volume=None) -> tuple[sp.Mat
     """
     m = si["muscle"]
     L0 = m["nominal_length"]
-    a0 = si["derived"]["braid_angle"]
-    v0 = math.pi * m["inner_radius"] ** 2 * L0 / math.sin(a0) ** 2
-    c2 = math.cos(a0) ** 2
+    v0, c2 = volume_constants(si)
     V, dV = [], []
     for i in range(3):
         s = g.define(f"ome{i}", 1 - eps[i])
@@ -76,6 +74,14 @@ def volume(g: Graph, eps: sp.Matrix, si: dict, dead_volume=None) -> tuple[sp.Mat
         V.append(g.define(f"V{i}", v0 * s * (1 - c2 * s**2) + vd))
         dV.append(g.define(f"dVdx{i}", v0 * (3 * c2 * s**2 - 1) / L0))
     return sp.Matrix(V), sp.Matrix(dV)
+
+
+def volume_constants(si: dict) -> tuple[float, float]:
+    """pi r0^2 L0 / sin^2 a0 and cos^2 a0 of the volume formula (in exact arithmetic: coefficients)."""
+    m = si["muscle"]
+    a0 = si["derived"]["braid_angle"]
+    return (exact.f(exact.MP.pi * exact.mpf(m["inner_radius"]) ** 2 * m["nominal_length"] / exact.MP.sin(a0) ** 2),
+            exact.f(exact.MP.cos(a0) ** 2))
 
 
 def flow_function(g: Graph, sigma, si: dict, name: str):
@@ -98,7 +104,7 @@ def max_flow(si: dict) -> float:
     """The largest mass flow a valve passes, kg/s: choked inlet from the supply at full duty."""
     air = si["air"]
     c = flow_constants(air["kappa"], air["gas_constant"])
-    return si["valve"]["effective_area"] * si["derived"]["supply_pressure_abs"] * c["C1"] / math.sqrt(air["temperature"])
+    return si["valve"]["effective_area"] * si["derived"]["supply_pressure_abs"] * c["C1"] / exact.sqrt(air["temperature"])
 
 
 def _valve_gain(g: Graph, p_up, p_dn, si: dict, name: str):
@@ -106,7 +112,7 @@ def _valve_gain(g: Graph, p_up, p_dn, si: dict, name: str):
     air, valve = si["air"], si["valve"]
     psi = flow_function(g, p_dn / p_up, si, name)
     floor = valve["flow_gain_floor"] * max_flow(si)
-    return sp.Max(valve["effective_area"] / math.sqrt(air["temperature"]) * p_up * psi, floor)
+    return sp.Max(valve["effective_area"] / exact.sqrt(air["temperature"]) * p_up * psi, floor)
 
 
 def flow_gains(g: Graph, p: sp.Matrix, si: dict) -> tuple[sp.Matrix, sp.Matrix]:

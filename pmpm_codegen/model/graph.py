@@ -153,12 +153,27 @@ class Graph:
 def numpy_function(g: Graph, inputs: list[sp.Symbol], outputs: list[sp.Expr]):
     """A numpy function of the inputs computing the outputs by walking the definitions in order.
 
-    Used at generation time for the workspace checks and the gain design (vectorised over a grid).
-    Each definition is printed once, so nothing is expanded.
+    Used at generation time for the workspace checks (vectorised over a grid). Each definition is
+    printed once, so nothing is expanded.
     """
     from sympy.printing.numpy import NumPyPrinter
 
     printer = NumPyPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
+    return _compile(g, inputs, outputs, printer, {"numpy": np})
+
+
+def mpmath_function(g: Graph, inputs: list[sp.Symbol], outputs: list[sp.Expr]):
+    """The same walk evaluated in mpmath (model.exact's context): the design's point evaluations,
+    whose results must not depend on the machine's vector kernels or libm."""
+    from sympy.printing.pycode import MpmathPrinter
+
+    from .exact import MP
+
+    printer = MpmathPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
+    return _compile(g, inputs, outputs, printer, {"mpmath": MP})
+
+
+def _compile(g: Graph, inputs, outputs, printer, env: dict):
     names = {s: f"_v{i}" for i, s in enumerate(inputs)}
     lines = []
     for k, (s, _) in enumerate(g.closure(outputs)):
@@ -170,7 +185,7 @@ def numpy_function(g: Graph, inputs: list[sp.Symbol], outputs: list[sp.Expr]):
     src = "def _f({}):\n{}\n    return ({},)\n".format(", ".join(names[s] for s in inputs), "\n".join(lines), outs)
     import functools
 
-    env = {"numpy": np, "functools": functools}
+    env = dict(env, functools=functools)
     exec(compile(src, "<pmpm-graph>", "exec"), env)
     return env["_f"]
 

@@ -55,14 +55,14 @@ def body_rate_map(theta) -> sp.Matrix:
 
 def joint_positions(si: dict):
     """Base joints b_i (base frame) and platform joints p_i (platform frame), 3-vectors."""
-    import math
+    from .exact import cos, sin
 
     g = si["geometry"]
     rb, rp, h = g["base_radius"], g["platform_radius"], g["pole_height"]
     phi = si["derived"]["base_angles"]
     psi = si["derived"]["platform_angles"]
-    b = [sp.Matrix([rb * math.cos(a), rb * math.sin(a), -h]) for a in phi]
-    p = [sp.Matrix([rp * math.cos(a), rp * math.sin(a), 0.0]) for a in psi]
+    b = [sp.Matrix([rb * cos(a), rb * sin(a), -h]) for a in phi]
+    p = [sp.Matrix([rp * cos(a), rp * sin(a), 0.0]) for a in psi]
     return b, p
 
 

@@ -15,10 +15,10 @@ Like Eq. 26, it reproduces a parabola without error in steady state.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import sympy as sp
+
+from . import exact
 
 
 def continuous_gains(w: float) -> tuple[float, float, float]:
@@ -32,14 +32,16 @@ def discrete_gains(w: float, Ts: float) -> tuple[np.ndarray, np.ndarray]:
     (I - L C) Phi = Phi - L (C Phi) is the observer form of the pair (Phi, C Phi); L follows from
     Ackermann's formula L = alpha(Phi) O^-1 e3, O = [C Phi; C Phi^2; C Phi^3], alpha(z) = (z - z0)^3.
     """
-    Phi = np.array([[1.0, Ts, Ts * Ts / 2.0], [0.0, 1.0, Ts], [0.0, 0.0, 1.0]])
-    C = np.array([[1.0, 0.0, 0.0]])
-    Cp = C @ Phi
-    O = np.vstack([Cp, Cp @ Phi, Cp @ Phi @ Phi])
-    z0 = math.exp(-w * Ts)
-    I3 = np.eye(3)
-    alpha = (Phi - z0 * I3) @ (Phi - z0 * I3) @ (Phi - z0 * I3)
-    L = alpha @ np.linalg.solve(O, np.array([0.0, 0.0, 1.0]))
+    Phi = [[1.0, Ts, Ts * Ts / 2.0], [0.0, 1.0, Ts], [0.0, 0.0, 1.0]]
+    # in exact arithmetic (model.exact): L is a coefficient of the generated code
+    P = exact.matrix(Phi)
+    Cp = P[0, :]
+    O = exact.MP.matrix([[Cp[0, j] for j in range(3)], [(Cp * P)[0, j] for j in range(3)],
+                         [(Cp * P * P)[0, j] for j in range(3)]])
+    z0 = exact.MP.exp(-exact.mpf(w) * exact.mpf(Ts))
+    A = P - z0 * exact.MP.eye(3)
+    L = exact.to_list(A * A * A * exact.MP.lu_solve(O, exact.MP.matrix([0, 0, 1])))
+    Phi, L = np.array(Phi), np.array(L)
     return Phi, L
 
 
