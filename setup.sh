@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One-command set-up of pmpm-codegen on a fresh Debian/Ubuntu machine:
-#   ./setup.sh            system packages where missing, .venv, the package with its test extras
+#   ./setup.sh            system packages where missing, .venv, the package with its test extras at the
+#                         exact versions of requirements.lock (what CI runs)
+#   ./setup.sh --latest   the same with the newest versions pyproject.toml allows (not the lock)
 #   ./setup.sh --minimal  only what generate/build/check/simulate need (python3-venv, gcc, cmake);
 #                         without the Cortex-M toolchain, QEMU, clang, valgrind and cppcheck the
 #                         firmware and hardening tests skip
@@ -10,12 +12,15 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 minimal=0
-case "${1:-}" in
-  "") ;;
-  --minimal) minimal=1 ;;
-  -h|--help) sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  *) echo "setup.sh: unknown option ${1} (use --minimal or --help)" >&2; exit 2 ;;
-esac
+latest=0
+for arg in "$@"; do
+  case "$arg" in
+    --minimal) minimal=1 ;;
+    --latest) latest=1 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "setup.sh: unknown option ${arg} (use --minimal, --latest or --help)" >&2; exit 2 ;;
+  esac
+done
 
 need_apt=()    # installed with their recommends
 need_norec=()  # installed --no-install-recommends (QEMU pulls 169 packages otherwise, clang llvm-dev)
@@ -59,5 +64,9 @@ if [ $((${#need_apt[@]} + ${#need_norec[@]})) -gt 0 ]; then
 fi
 
 [ -x .venv/bin/python ] || python3 -m venv .venv
-.venv/bin/python -m pip install -q -e ".[test]"
+if [ "$latest" = 1 ]; then
+  .venv/bin/python -m pip install -q --upgrade --upgrade-strategy eager -e ".[test]"
+else
+  .venv/bin/python -m pip install -q -c requirements.lock -e ".[test]"
+fi
 echo "setup.sh: ready. Next: . .venv/bin/activate && pmpm-codegen all && python -m pytest"

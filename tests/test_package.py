@@ -70,3 +70,47 @@ def test_errors_module_is_the_floor():
         for n in ast.walk(ast.parse(f.read_text())):
             if isinstance(n, ast.ImportFrom):
                 assert not (n.module or "").endswith("cli"), f"{f} imports the CLI"
+
+
+def _lock() -> dict[str, str]:
+    """name -> version of requirements.lock (lines 'name==version ; markers')."""
+    from packaging.utils import canonicalize_name
+
+    out = {}
+    for line in (ROOT / "requirements.lock").read_text().splitlines():
+        line = line.split("#")[0].split(";")[0].strip()
+        if line:
+            name, _, version = line.partition("==")
+            assert version, f"requirements.lock: {line!r} is not pinned with =="
+            out[canonicalize_name(name)] = version
+    return out
+
+
+def test_the_lock_pins_every_dependency_within_pyproject():
+    """requirements.lock (what ./setup.sh installs) pins each dependency of pyproject.toml, the test extras
+    included, at a version its specifier allows: a stale lock fails here."""
+    import tomllib
+
+    from packaging.requirements import Requirement
+    from packaging.utils import canonicalize_name
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    lock = _lock()
+    for spec in project["dependencies"] + project["optional-dependencies"]["test"]:
+        req = Requirement(spec)
+        name = canonicalize_name(req.name)
+        assert name in lock, f"{req.name} is not in requirements.lock: run the command at its top"
+        assert req.specifier.contains(lock[name], prereleases=True), f"requirements.lock has {req.name}=={lock[name]}, outside {req.specifier}"
+
+
+def test_the_code_generators_are_the_versions_that_made_generated():
+    """casadi and sympy write their version into generated/: pinned in pyproject.toml, the lock and the manifest alike."""
+    import json
+
+    import casadi
+    import sympy
+
+    manifest = json.loads((ROOT / "generated" / "manifest.json").read_text())
+    lock = _lock()
+    assert manifest["casadi"] == lock["casadi"] == casadi.__version__
+    assert manifest["sympy"] == lock["sympy"] == sympy.__version__
