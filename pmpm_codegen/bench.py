@@ -30,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .options import write_atomic
+
 REPEATS = 5
 
 
@@ -376,10 +378,10 @@ def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None
     }
     _print(result, progress)
     if json_path:
-        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+        write_atomic(json_path, json.dumps(result, indent=1) + "\n")
         progress(f"wrote {json_path}")
     if markdown:
-        Path(markdown).write_text(render_markdown(result))
+        write_atomic(markdown, render_markdown(result))
         progress(f"wrote {markdown}")
     return result
 

@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import UserError
+from .options import write_atomic
 
 TOL_DOUBLE = 1e-9
 TOL_FLOAT = 2e-5
@@ -196,7 +197,7 @@ def run_check(gen: Path, build_dir: Path, n: int = 1000, seed: int = 1, progress
         progress(f"FAIL {r.comparison} {r.function}.{r.output}: rel {r.max_rel:.3g} > {r.tol:g}")
     progress(f"\ncheck: {'passed' if ok else 'FAILED'} ({len(rows)} outputs, {len(failed)} over tolerance)")
     if json_path:
-        Path(json_path).write_text(
+        write_atomic(json_path, 
             json.dumps(
                 {
                     "n": n,

@@ -6,11 +6,15 @@ Input errors print one line naming the field and the reason, never a traceback.
 
 from __future__ import annotations
 
-import argparse
 import sys
 from pathlib import Path
 
+from . import options as opt
 from .errors import ConfigError, InputError, UserError
+
+JSON = opt.out_file(".json")
+PLOT = opt.out_file(".png", ".pdf", ".svg")
+LAWS = ("arc", "drc", "pid")
 
 
 def _say(msg: str) -> None:
@@ -73,8 +77,18 @@ def cmd_all(a) -> int:
     return 0
 
 
+def _check_reference(a) -> None:
+    import json
+
+    from .sim.scenarios import check_reference
+
+    check_reference(a.scenario, a.period, json.loads((Path(a.gen) / "manifest.json").read_text())["config"])
+
+
 def cmd_simulate(a) -> int:
     from .sim.experiments import simulate
+
+    _check_reference(a)
 
     simulate(a.gen, a.build_dir, a.scenario, a.controller, a.plant, a.json, a.plot, a.period, a.precision, progress=_say,
              log_path=a.log)
@@ -84,7 +98,7 @@ def cmd_simulate(a) -> int:
 def cmd_montecarlo(a) -> int:
     from .sim.experiments import montecarlo
 
-    montecarlo(a.gen, a.build_dir, a.n, tuple(a.scenarios.split(",")), tuple(a.controllers.split(",")), a.plant,
+    montecarlo(a.gen, a.build_dir, a.n, tuple(a.scenarios), tuple(a.controllers), a.plant,
                a.seed, a.workers, a.json, progress=_say, scheduler=a.scheduler)
     return 0
 
@@ -92,8 +106,6 @@ def cmd_montecarlo(a) -> int:
 def cmd_tune(a) -> int:
     from .sim.campaign import tune
 
-    if a.budget < 1:
-        raise ConfigError("--budget", "must be at least 1 evaluation")
     from .sim.campaign import StressorError
 
     stressors = _stressors(a)
@@ -106,7 +118,8 @@ def cmd_tune(a) -> int:
 
 
 def _tune_results(items) -> dict:
-    """--design LAW=TUNE.json options: {law: tune result}; ConfigError naming the option when bad."""
+    """--design LAW=TUNE.json options: {law: tune result}; InputError naming the option when bad (a file that is
+    not a `tune --json` result, or one of another law)."""
     import json
 
     from .sim.campaign import LAWS
@@ -115,12 +128,20 @@ def _tune_results(items) -> dict:
     for item in items:
         law, _, path = item.partition("=")
         if law not in LAWS or not path:
-            raise ConfigError("--design", f"expected LAW=TUNE.json with LAW in {', '.join(LAWS)}, got {item!r}")
+            raise InputError(f"--design: expected LAW=TUNE.json with LAW in {', '.join(LAWS)}, got {item!r}")
         try:
-            designs[law] = json.loads(Path(path).read_text())
-            designs[law]["best"]["design_fields"]
+            r = json.loads(Path(path).read_text())
+            r["best"]["design_fields"]
+            tuned_for, values = r["controller"], r["best"]["design"]
         except (OSError, ValueError, KeyError, TypeError) as e:
-            raise ConfigError("--design", f"{path}: not a `tune --json` result ({e})") from None
+            raise InputError(f"--design: {path}: not a `tune --json` result ({type(e).__name__}: {e})") from None
+        missing = [v.name for v in LAWS[law] if v.name not in values]
+        if tuned_for != law or missing:
+            raise InputError(f"--design: {item}: {path} is a design of the {str(tuned_for).upper()}, not the {law.upper()}"
+                              + (f" (it lacks {', '.join(missing)})" if missing else ""))
+        if law in designs:
+            raise InputError(f"--design: {law} is given twice")
+        designs[law] = r
     return designs
 
 
@@ -135,10 +156,7 @@ def cmd_robustness(a) -> int:
 def cmd_sensitivity(a) -> int:
     from .sim.campaign import sensitivity
 
-    try:
-        factors = tuple(float(f) for f in a.factors.split(","))
-    except ValueError:
-        raise ConfigError("--factors", f"expected comma-separated numbers, got {a.factors!r}") from None
+    factors = tuple(a.factors)
     from .sim.campaign import StressorError
 
     stressors = _stressors(a)
@@ -153,10 +171,6 @@ def cmd_sensitivity(a) -> int:
 def cmd_firmware(a) -> int:
     from .firmware import run_firmware
 
-    from .firmware.tools import BOARDS
-
-    if a.board not in BOARDS:
-        raise InputError(f"firmware: --board {a.board!r}: one of {', '.join(BOARDS)}")
     report = run_firmware(Path(a.gen), Path(a.build_dir), Path(a.host_build_dir) if a.host_build_dir else None,
                           json_path=a.json, progress=_say, board=a.board)
     return 0 if report["ok"] else 1
@@ -170,18 +184,21 @@ def cmd_bench(a) -> int:
 
 
 def _add_dask(p) -> None:
-    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2, the machine's cores)")
+    p.add_argument("--scheduler", type=opt.scheduler, default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--workers", type=opt.count(1, 256), default=2, help="local Dask workers (default: 2, the machine's cores)")
 
 
 def _add_plant_set(p) -> None:
     """The campaign's plant set: Monte Carlo draws and stressors beside the nominal and default plants."""
-    p.add_argument("--draws", type=int, default=2, help="Monte Carlo plants in the set (default: 2, as docs/campaign)")
-    p.add_argument("--stressors", default="all", help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
+    from .sim.campaign import STRESSORS
+
+    p.add_argument("--draws", type=opt.count(0, 1000), default=2, help="Monte Carlo plants in the set (default: 2, as docs/campaign)")
+    p.add_argument("--stressors", type=opt.names([n for n, _, _ in STRESSORS], allow_all=True, allow_none=True), default="all",
+                   help="comma-separated stressors in the set, 'all' or 'none' (default: all)")
 
 
 def _stressors(a):
-    return None if a.stressors == "all" else [s for s in a.stressors.split(",") if s and s != "none"]
+    return a.stressors
 
 
 def _add_designs(p) -> None:
@@ -190,12 +207,12 @@ def _add_designs(p) -> None:
 
 
 def _add_gen_build(p) -> None:
-    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
-    p.add_argument("--build-dir", default="build", help="CMake build folder (default: build)")
+    p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
+    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="CMake build folder (default: build)")
 
 
 def parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(
+    ap = opt.Parser(
         prog="pmpm-codegen",
         description="Generate, build and verify the adaptive robust controller of a pneumatic-muscle parallel manipulator.",
     )
@@ -203,8 +220,8 @@ def parser() -> argparse.ArgumentParser:
     sub.required = True
 
     def gen_args(p):
-        p.add_argument("--config", default=None, help="TOML configuration (default: configs/default.toml)")
-        p.add_argument("--out", default="generated", help="output folder (default: generated)")
+        p.add_argument("--config", type=opt.in_file, default=None, help="TOML configuration (default: configs/default.toml)")
+        p.add_argument("--out", type=opt.out_dir, default="generated", help="output folder (default: generated)")
         p.add_argument("--precision", choices=("double", "float"), default="double", help="default precision of the C (default: double)")
 
     p = sub.add_parser("generate", help="regenerate the controller code from a config", description="Derive the model with SymPy, export it through CasADi, render the C controller and CMake project, write a manifest. Writes atomically.")
@@ -218,42 +235,44 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("check", help="numeric equivalence of the built C against the numpy reference", description="Evaluate every exported function of the built C (double) and the numpy reference at random states over the workspace, and the float build against the double; print the worst errors per function; exit 1 when a tolerance is missed.")
     _add_gen_build(p)
-    p.add_argument("--n", type=int, default=1000, help="random states per function (default: 1000)")
-    p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
-    p.add_argument("--json", default=None, help="also write the results as JSON to this file")
+    p.add_argument("--n", type=opt.count(1, 10**6), default=1000, help="random states per function (default: 1000)")
+    p.add_argument("--seed", type=opt.seed, default=1, help="random seed (default: 1)")
+    p.add_argument("--json", type=JSON, default=None, help="also write the results as JSON to this file")
     p.set_defaults(fn=cmd_check)
 
     p = sub.add_parser("all", help="generate, build and check in one go", description="generate, then build, then check, with the options of each.")
     gen_args(p)
-    p.add_argument("--build-dir", default="build", help="CMake build folder (default: build)")
+    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="CMake build folder (default: build)")
     p.add_argument("--no-ctest", action="store_true", help="do not run ctest after building")
-    p.add_argument("--n", type=int, default=1000, help="random states per function (default: 1000)")
-    p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
-    p.add_argument("--json", default=None, help="also write the check results as JSON")
+    p.add_argument("--n", type=opt.count(1, 10**6), default=1000, help="random states per function (default: 1000)")
+    p.add_argument("--seed", type=opt.seed, default=1, help="random seed (default: 1)")
+    p.add_argument("--json", type=JSON, default=None, help="also write the check results as JSON")
     p.set_defaults(fn=cmd_all)
+    from .firmware.tools import BOARDS
     from .sim.scenarios import NAMES as SCENARIOS
 
     p = sub.add_parser("simulate", help="closed-loop run of the generated C controller on the simulated rig", description="Run one experiment (the paper's smooth step, sinusoid, transducer dither, or a torque disturbance) with the generated C controller (ARC, DRC or PID) in the loop on the generated C plant of configs/plant.toml; print the indexes, optionally write JSON and a PNG.")
     _add_gen_build(p)
     p.add_argument("--scenario", choices=SCENARIOS, default="step", help="experiment (default: step)")
     p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="control law (default: arc)")
-    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument("--period", type=float, default=20.0, help="period of the sine scenario, s (default: 20)")
+    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--period", type=opt.real(0.0, opt.DURATION_MAX_S / 2, unit="s"), default=20.0,
+                   help="period of the sine scenario, s (default: 20; the shortest the reference limits allow at its amplitude)")
     p.add_argument("--precision", choices=("double", "float"), default="double", help="controller build in the loop (default: double)")
-    p.add_argument("--json", default=None, help="write the results as JSON")
-    p.add_argument("--plot", default=None, help="write a PNG of the run")
-    p.add_argument("--log", default=None, help="write the run as a rig log (CSV, the board's telemetry; see `identify`)")
+    p.add_argument("--json", type=JSON, default=None, help="write the results as JSON")
+    p.add_argument("--plot", type=PLOT, default=None, help="write a picture of the run (.png, .pdf or .svg)")
+    p.add_argument("--log", type=opt.out_file(".csv"), default=None, help="write the run as a rig log (CSV, the board's telemetry; see `identify`)")
     p.set_defaults(fn=cmd_simulate)
 
     p = sub.add_parser("montecarlo", help="the scenarios over randomly drawn true parameters, percentiles of every index", description="Draw N true parameter sets from the [montecarlo] ranges of the plant config, run the scenarios on both cores, and report the 5th, 50th and 95th percentiles of every index.")
     _add_gen_build(p)
-    p.add_argument("--n", type=int, default=20, help="parameter draws (default: 20)")
-    p.add_argument("--scenarios", default="step,sine", help="comma-separated scenarios (default: step,sine)")
-    p.add_argument("--controllers", default="arc", help="comma-separated controllers (default: arc)")
-    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument("--seed", type=int, default=1, help="random seed (default: 1)")
+    p.add_argument("--n", type=opt.count(1, 100_000), default=20, help="parameter draws (default: 20)")
+    p.add_argument("--scenarios", type=opt.names(SCENARIOS), default="step,sine", help="comma-separated scenarios (default: step,sine)")
+    p.add_argument("--controllers", type=opt.names(LAWS), default="arc", help="comma-separated controllers (default: arc)")
+    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--seed", type=opt.seed, default=1, help="random seed (default: 1)")
     _add_dask(p)
-    p.add_argument("--json", default=None, help="write the percentiles as JSON")
+    p.add_argument("--json", type=JSON, default=None, help="write the percentiles as JSON")
     p.set_defaults(fn=cmd_montecarlo)
     p = sub.add_parser("tune", help="the fair design campaign: CMA-ES over a law's design on the common plant set",
                        description="Search the design variables of one law (ARC: bandwidths, observer bandwidth, adaptation "
@@ -264,15 +283,15 @@ def parser() -> argparse.ArgumentParser:
                        "of step + sine L2[e]) for every law. Runs on Dask.")
     _add_gen_build(p)
     p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="law to tune (default: arc)")
-    p.add_argument("--budget", type=int, default=200, help="design evaluations, each on the whole plant set (default: 200)")
-    p.add_argument("--seed", type=int, default=1, help="optimiser seed (default: 1)")
+    p.add_argument("--budget", type=opt.count(1, 100_000), default=200, help="design evaluations, each on the whole plant set (default: 200)")
+    p.add_argument("--seed", type=opt.seed, default=1, help="optimiser seed (default: 1)")
     _add_plant_set(p)
-    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument("--config", default=None, help="config that --write-config copies (default: configs/default.toml)")
+    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--config", type=opt.in_file, default=None, help="config that --write-config copies (default: configs/default.toml)")
     _add_dask(p)
-    p.add_argument("--json", default=None, help="write the campaign result as JSON")
-    p.add_argument("--write-config", default=None, help="write a copy of the config with the tuned design")
-    p.add_argument("--max-cu", type=float, default=None, help="also require c[u] <= this on the default plant's step and sine (duty chatter)")
+    p.add_argument("--json", type=JSON, default=None, help="write the campaign result as JSON")
+    p.add_argument("--write-config", type=opt.out_file(".toml"), default=None, help="write a copy of the config with the tuned design")
+    p.add_argument("--max-cu", type=opt.real(0.0), default=None, help="also require c[u] <= this on the default plant's step and sine (duty chatter)")
     p.add_argument("--require-feasible", action="store_true", help="exit 1 when no design met every constraint")
     p.set_defaults(fn=cmd_tune)
 
@@ -281,11 +300,11 @@ def parser() -> argparse.ArgumentParser:
                        "frictionless model, each stressor alone and N Monte Carlo draws; write the matrix as JSON.")
     _add_gen_build(p)
     _add_designs(p)
-    p.add_argument("--draws", type=int, default=20, help="Monte Carlo draws (default: 20)")
-    p.add_argument("--seed", type=int, default=11, help="seed of the draws (default: 11)")
-    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--draws", type=opt.count(0, 100_000), default=20, help="Monte Carlo draws (default: 20)")
+    p.add_argument("--seed", type=opt.seed, default=11, help="seed of the draws (default: 11)")
+    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
     _add_dask(p)
-    p.add_argument("--json", default=None, help="write the matrix as JSON")
+    p.add_argument("--json", type=JSON, default=None, help="write the matrix as JSON")
     p.set_defaults(fn=cmd_robustness)
 
     p = sub.add_parser("sensitivity", help="one design variable at a time around the tuned designs: what limits each law",
@@ -294,10 +313,10 @@ def parser() -> argparse.ArgumentParser:
                        "feasibility, worst plant and the plants that break a constraint.")
     _add_gen_build(p)
     _add_designs(p)
-    p.add_argument("--factors", default="0.67,1.5", help="comma-separated factors (default: 0.67,1.5)")
+    p.add_argument("--factors", type=opt.real_list(0.0, 100.0), default="0.67,1.5", help="comma-separated factors (default: 0.67,1.5)")
     _add_plant_set(p)
     _add_dask(p)
-    p.add_argument("--json", default=None, help="write the table as JSON")
+    p.add_argument("--json", type=JSON, default=None, help="write the table as JSON")
     p.set_defaults(fn=cmd_sensitivity)
 
     p = sub.add_parser("firmware", help="build for the Cortex-M4F, run under QEMU, compare with the host and measure",
@@ -308,21 +327,21 @@ def parser() -> argparse.ArgumentParser:
                        "symbol. --board netduinoplus2 replays the same inputs over the serial link into the STM32F405 "
                        "image (QEMU netduinoplus2) and measures that image. Exit 1 when the comparison fails or the "
                        "toolchain is missing. Needs gcc-arm-none-eabi, libnewlib-arm-none-eabi and qemu-system-arm.")
-    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
-    p.add_argument("--board", default="mps2-an386",
+    p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
+    p.add_argument("--board", choices=BOARDS, default="mps2-an386",
                    help="emulated board: mps2-an386 (replay by semihosting, default) or netduinoplus2 (STM32F405, replay "
                         "over the serial link)")
-    p.add_argument("--build-dir", default="build-firmware", help="firmware build folder (default: build-firmware)")
-    p.add_argument("--host-build-dir", default=None, help="host build for the comparison (default: BUILD_DIR/host)")
-    p.add_argument("--json", default=None, help="also write the report as JSON to this file")
+    p.add_argument("--build-dir", type=opt.out_dir, default="build-firmware", help="firmware build folder (default: build-firmware)")
+    p.add_argument("--host-build-dir", type=opt.out_dir, default=None, help="host build for the comparison (default: BUILD_DIR/host)")
+    p.add_argument("--json", type=JSON, default=None, help="also write the report as JSON to this file")
     p.set_defaults(fn=cmd_firmware)
 
     p = sub.add_parser("bench", help="measured speed against numpy, CasADi's VM and lambdify; ops; stage times", description="Time one controller step of the generated C (double, float) against the numpy reference, CasADi's virtual machine and SymPy lambdify through the same Python call path, the whole step against the bare generated code in a C loop, operation counts against lambdify and CasADi AD, generation time by stage, the simulator's real-time factor and (when the toolchain is installed) firmware instructions per step. All in one run, side by side.")
     _add_gen_build(p)
-    p.add_argument("--n", type=int, default=20000, help="calls per timing of the C step (default: 20000)")
+    p.add_argument("--n", type=opt.count(100, 10**8), default=20000, help="calls per timing of the C step (default: 20000)")
     p.add_argument("--no-firmware", action="store_true", help="skip the QEMU firmware run")
-    p.add_argument("--json", default=None, help="write the figures as JSON")
-    p.add_argument("--markdown", default=None, help="write them as a Markdown page (BENCHMARKS.md)")
+    p.add_argument("--json", type=JSON, default=None, help="write the figures as JSON")
+    p.add_argument("--markdown", type=opt.out_file(".md"), default=None, help="write them as a Markdown page (BENCHMARKS.md)")
     p.set_defaults(fn=cmd_bench)
 
     from .fmu import add_parser as add_fmu_parser
@@ -338,7 +357,14 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
+    from .link.transport import LinkError
+
+    try:
+        args = parser().parse_args(argv)
+    except SystemExit as e:  # a refused option: one line printed, status 2 (--help exits as argparse does)
+        if e.code in (0, None):
+            raise
+        return e.code if isinstance(e.code, int) else 2
     try:
         return args.fn(args)
     except ConfigError as e:
@@ -355,6 +381,13 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     except BrokenPipeError:  # output piped into head and the like
         return 0
+    except LinkError as e:  # the board stopped answering (a serial port that dropped, a QEMU that died)
+        print(f"pmpm-codegen: link: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:  # a disk that filled, a file that vanished: what failed, in one line
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"pmpm-codegen: {where}{e.strerror or e}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":  # pragma: no cover

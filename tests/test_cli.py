@@ -37,5 +37,5 @@ def test_check_without_build_says_what_to_do(tmp_path, capsys):
 
 def test_build_without_generate_says_what_to_do(tmp_path, capsys):
     rc = main(["build", "--gen", str(tmp_path / "nogen"), "--build-dir", str(tmp_path / "b")])
-    assert rc == 1
+    assert rc == 2  # a --gen that is no generated folder is refused where it is parsed
     assert "pmpm-codegen generate" in capsys.readouterr().err

@@ -8,7 +8,7 @@
   the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace reference
   seen by their bits, the JSON keys the issue asks for;
 - a leak keeps control (the bit, no hold); a reference step is smoothed within the rate limit;
-- bad options: one line, InputError (exit 2 through the CLI).
+- bad options: one line naming the option, exit 2 (refused where parsed).
 """
 
 from __future__ import annotations
@@ -19,7 +19,6 @@ import json
 import numpy as np
 import pytest
 
-from pmpm_codegen.errors import InputError
 from pmpm_codegen.sim import faults as F
 
 from .conftest import GENERATED
@@ -113,11 +112,13 @@ def test_hold_beats_no_reaction_on_a_frozen_sensor(build_dir):
     (("--draws", "-3"), "--draws"),
     (("--gen", "/nonexistent"), "--gen"),
 ])
-def test_bad_options_one_line(argv, what):
-    with pytest.raises(InputError) as e:
-        F._parse(_args(*argv))
-    msg = str(e.value)
-    assert msg.startswith(what) and "\n" not in msg
+def test_bad_options_one_line(argv, what, capsys):
+    """Refused where the option is parsed (pmpm_codegen/options.py): one line naming it, exit 2."""
+    from pmpm_codegen.cli import main
+
+    assert main(["faults", *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("pmpm-codegen faults: argument " + what) and "\n" not in err
 
 
 def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):

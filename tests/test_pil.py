@@ -280,28 +280,27 @@ def test_host_times_out_with_a_clear_error():
 
 
 @pytest.mark.parametrize("opt,value", [("scenario", "jump"), ("controller", "lqr"), ("board", "uno"),
-                                       ("duration", "-1"), ("timeout", "x")])
-def test_bad_option_is_an_input_error(opt, value):
-    import argparse
+                                       ("duration", "-1"), ("timeout", "x"), ("port", "/dev/nonexistent"),
+                                       ("baud", "0"), ("period", "0.01")])
+def test_bad_option_is_refused_in_one_line(opt, value, capsys):
+    """Refused before any work: one line naming the option, exit 2 (the period: a sine too fast for the
+    reference limits)."""
+    from pmpm_codegen.cli import main
 
-    ap = argparse.ArgumentParser()
-    pil.add_parser(ap.add_subparsers())
-    a = ap.parse_args(["pil", f"--{opt}", value])
-    with pytest.raises(InputError, match=f"--{opt}"):
-        a.fn(a)
+    assert main(["pil", "--gen", str(ROOT / "generated"), "--scenario", "sine", f"--{opt}", value]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and (f"--{opt}" in err or "reference_rate_max" in err), err
 
 
 @pytest.mark.parametrize("args,match", [(["--params-at", "1"], "--params-at needs --params"),
-                                        (["--params", "no/such.toml"], "--params no/such.toml: no such file"),
+                                        (["--params", "no/such.toml"], "--params: 'no/such.toml': cannot read"),
                                         (["--params", "configs/default.toml", "--params-at", "-2"], "--params-at")])
-def test_bad_params_option_is_an_input_error(args, match):
-    import argparse
+def test_bad_params_option_is_refused_in_one_line(args, match, capsys):
+    from pmpm_codegen.cli import main
 
-    ap = argparse.ArgumentParser()
-    pil.add_parser(ap.add_subparsers())
-    a = ap.parse_args(["pil", "--gen", str(ROOT / "generated"), *args])
-    with pytest.raises(InputError, match=match):
-        a.fn(a)
+    assert main(["pil", "--gen", str(ROOT / "generated"), *args]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and match in err, err
 
 
 # --- under QEMU --------------------------------------------------------------------------------------

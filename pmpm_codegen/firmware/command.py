@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import resources
+from ..options import write_atomic
 from .image import image_sizes, map_breakdown, stack_analysis, symbol_check
 from .qemu import qemu_command, run_link_replay, run_qemu, trace_instructions
 from .replay import critical_ratio, host_commands, program_reference, record_replay
@@ -196,7 +197,7 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     report["ok"] = (report["max_abs_diff"] <= DUTY_TOL and not exact_mismatch and rejected_ok
                     and not report["soft_double_symbols"])
     if json_path:
-        Path(json_path).write_text(json.dumps(report, indent=1, sort_keys=True) + "\n")
+        write_atomic(json_path, json.dumps(report, indent=1, sort_keys=True) + "\n")
     _summary(report, progress)
     return report
 

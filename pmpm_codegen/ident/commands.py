@@ -9,6 +9,7 @@ from the fits (`propose`); it is checked as `generate` checks it before anything
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import time
@@ -16,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import options as opt
 from ..errors import InputError
 from . import fit as F
 from . import logs as L
@@ -74,7 +76,7 @@ def excite(experiment: str, config=None, plant_path=None, log_path=None, firmwar
             out["firmware_program"] = str(path)
             progress(f"wrote {path} (the firmware's reference program; build it into the firmware for the real rig)")
             if json_path:
-                Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+                opt.write_atomic(json_path, json.dumps(out, indent=1) + "\n")
             return out
         cols, summary = X.rig_test(gen, build_dir, ex, plant, controller, seed)
         out["run"] = summary
@@ -86,7 +88,7 @@ def excite(experiment: str, config=None, plant_path=None, log_path=None, firmwar
     out["rows"] = int(len(next(iter(cols.values()))))
     progress(f"wrote {log_path} ({out['rows']} rows)")
     if json_path:
-        Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+        opt.write_atomic(json_path, json.dumps(out, indent=1) + "\n")
     return out
 
 
@@ -121,7 +123,7 @@ static const pmpm_traj_t pmpm_program = {{
 """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
+    opt.write_atomic(path, text)
     return path
 
 
@@ -284,13 +286,11 @@ def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=
         "timings_s": timings,
     }
     Path(out).parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(str(out) + ".tmp")
-    tmp.write_text(new_text)
-    tmp.replace(out)
+    opt.write_atomic(out, new_text)
     _say_report(report, fits, progress)
     progress(f"wrote {out}")
     if json_path:
-        Path(json_path).write_text(json.dumps(report, indent=1, default=_json_default) + "\n")
+        opt.write_atomic(json_path, json.dumps(report, indent=1, default=_json_default) + "\n")
         progress(f"wrote {json_path}")
     if plot_path:
         from .plots import plot_fits
@@ -334,16 +334,17 @@ def add_parsers(sub) -> None:
                        "loop on the simulated rig (the log is the board's telemetry) or, with --firmware-program, writes it "
                        "as the firmware's reference program for the real rig. Log formats: pmpm_codegen/ident/logs.py.")
     p.add_argument("--experiment", required=True, choices=KINDS)
-    p.add_argument("--plant", default=None, help="plant TOML (default configs/plant.toml)")
-    p.add_argument("--log", default=None, help="log file to write (default EXPERIMENT.csv)")
-    p.add_argument("--firmware-program", default=None, help="rig: write the excitation as a C reference program instead of running it")
-    p.add_argument("--config", default=None, help="static/flow: the config whose nominal values the bench test uses")
+    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default configs/plant.toml)")
+    p.add_argument("--log", type=opt.out_file(".csv"), default=None, help="log file to write (default EXPERIMENT.csv)")
+    p.add_argument("--firmware-program", type=opt.out_file(".c", ".h"), default=None,
+                   help="rig: write the excitation as a C reference program instead of running it")
+    p.add_argument("--config", type=opt.in_file, default=None, help="static/flow: the config whose nominal values the bench test uses")
     p.add_argument("--gen", default="generated", help="rig: the generated controller (default generated)")
-    p.add_argument("--build-dir", default="build", help="rig: its host build (default build)")
+    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="rig: its host build (default build)")
     p.add_argument("--controller", default="arc", choices=("arc", "drc", "pid"), help="rig: the law tracking the excitation")
-    p.add_argument("--duration", type=float, default=60.0, help="rig: seconds of excitation (default 60)")
-    p.add_argument("--seed", type=int, default=1, help="noise seed (default 1)")
-    p.add_argument("--json", default=None, help="also write a JSON summary")
+    p.add_argument("--duration", type=opt.duration, default=60.0, help="rig: seconds of excitation (default 60)")
+    p.add_argument("--seed", type=opt.seed, default=1, help="noise seed (default 1)")
+    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="also write a JSON summary")
     p.set_defaults(fn=cmd_excite)
 
     p = sub.add_parser("identify", help="fit the model's parameters to rig logs and write a config",
@@ -352,31 +353,34 @@ def add_parsers(sub) -> None:
                        "damping, friction, hysteresis, gravity and d_pn (Eq. 1) from a rig log; 95 %% intervals; combinations "
                        "the log cannot separate are named and fixed; projection and disturbance bounds proposed; the config "
                        "written passes generate's checks and says per value that it was identified and from which log.")
-    p.add_argument("--static", default=None, help="static muscle test log (CSV)")
-    p.add_argument("--flow", default=None, help="valve flow test log (CSV)")
-    p.add_argument("--rig", default=None, help="rig log (CSV)")
-    p.add_argument("--config", default=None, help="base config (default configs/default.toml)")
-    p.add_argument("--out", required=True, help="the config to write (TOML)")
-    p.add_argument("--json", default=None, help="also write the report as JSON")
-    p.add_argument("--plot", default=None, help="plot of data against fit (PNG)")
-    p.add_argument("--margin", type=float, default=0.25, help="relative margin of the proposed bounds (default 0.25)")
-    p.add_argument("--friction-speed", type=float, default=5e-3, help="v_s of the friction's tanh, m/s (default 5e-3, E)")
-    p.add_argument("--hysteresis-length", type=float, default=1e-3, help="Dahl delta_h, m (default 1e-3, E)")
+    p.add_argument("--static", type=opt.in_file, default=None, help="static muscle test log (CSV)")
+    p.add_argument("--flow", type=opt.in_file, default=None, help="valve flow test log (CSV)")
+    p.add_argument("--rig", type=opt.in_file, default=None, help="rig log (CSV)")
+    p.add_argument("--config", type=opt.in_file, default=None, help="base config (default configs/default.toml)")
+    p.add_argument("--out", type=opt.out_file(".toml"), required=True, help="the config to write (TOML)")
+    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="also write the report as JSON")
+    p.add_argument("--plot", type=opt.out_file(".png", ".pdf", ".svg"), default=None, help="plot of data against fit (PNG)")
+    p.add_argument("--margin", type=opt.real(0.0, 10.0), default=0.25, help="relative margin of the proposed bounds (default 0.25)")
+    p.add_argument("--friction-speed", type=opt.real(0.0, 1.0, unit="m/s"), default=5e-3,
+                   help="v_s of the friction's tanh, m/s (default 5e-3, E)")
+    p.add_argument("--hysteresis-length", type=opt.real(0.0, 1.0, unit="m"), default=1e-3, help="Dahl delta_h, m (default 1e-3, E)")
     p.set_defaults(fn=cmd_identify)
 
 
 def cmd_excite(a) -> int:
-    if a.duration <= 0:
-        raise InputError("--duration: must be positive")
+    if a.experiment == "rig" and a.firmware_program is None:
+        try:
+            opt.gen_dir(a.gen)
+        except argparse.ArgumentTypeError as e:
+            raise InputError(f"--gen: {e}") from None
     excite(a.experiment, a.config, a.plant, a.log, a.firmware_program, a.gen, a.build_dir, a.controller, a.duration,
            a.seed, a.json, progress=lambda m: print(m, flush=True))
     return 0
 
 
 def cmd_identify(a) -> int:
-    for name in ("margin", "friction_speed", "hysteresis_length"):
-        if not getattr(a, name) > 0:
-            raise InputError(f"--{name.replace('_', '-')}: must be positive")
+    if not (a.static or a.flow or a.rig):
+        raise InputError("identify: nothing to fit: give at least one of --static, --flow, --rig")
     identify(a.static, a.flow, a.rig, a.config, a.out, a.json, a.plot, a.margin, a.friction_speed, a.hysteresis_length,
              progress=lambda m: print(m, flush=True))
     return 0

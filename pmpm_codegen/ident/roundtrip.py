@@ -24,6 +24,7 @@ from . import experiments as X
 from . import fit as F
 from . import logs as L
 from ..model import identification as idm
+from ..options import write_atomic
 
 #: the rig parameters a log from `excite --experiment rig` determines (the others are named unidentifiable
 #: or not determined: c_s2 acts on yaw only, friction_viscous is collinear with c_s, d_pn is not a plant value)
@@ -225,11 +226,11 @@ def main(argv=None) -> int:
             shutil.copy(Path(tmp) / "identify.png", a.plot)
     r["sources"] = sources(a.gen)
     if a.markdown:
-        Path(a.markdown).write_text(markdown(r))
+        write_atomic(a.markdown, markdown(r))
         print(f"wrote {a.markdown}")
     if a.json:
         Path(a.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.json).write_text(json.dumps(r, indent=1, default=lambda o: o.item() if hasattr(o, "item") else None) + "\n")
+        write_atomic(a.json, json.dumps(r, indent=1, default=lambda o: o.item() if hasattr(o, "item") else None) + "\n")
         print(f"wrote {a.json}")
     return 0 if all(x["within_ci95"] for x in r["parameters"] if x["checked"]) and r["arc_cost"]["ratio"] <= 1.0 else 1
 

@@ -69,59 +69,44 @@ def add_parser(sub) -> None:
         description="Run a scenario with the controller on the STM32F4 firmware, under QEMU netduinoplus2 (default) or "
                     "on a board over a serial port, controlling the simulator's plant over the serial link (COBS + "
                     "CRC-16 frames); compare its indexes and duties with the host float build in the same loop.")
-    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
-    p.add_argument("--build-dir", default="build", help="host build folder (default: build)")
-    p.add_argument("--firmware-dir", default="build-firmware", help="firmware build folder (default: build-firmware)")
-    p.add_argument("--scenario", default="step", help=f"experiment: {', '.join(SCENARIOS)} (default: step)")
-    p.add_argument("--controller", default="arc", help="control law: arc, drc, pid (default: arc)")
-    p.add_argument("--board", default="netduinoplus2", help="emulated board (default: netduinoplus2, STM32F405 in QEMU)")
-    p.add_argument("--port", default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU")
-    p.add_argument("--baud", default="921600", help="baud rate with --port (the firmware's PMPM_STM32_BAUD; default 921600)")
-    p.add_argument("--duration", default=None, help="scored seconds (default: the scenario's)")
-    p.add_argument("--period", default="20", help="period of the sine scenario, s (default: 20)")
-    p.add_argument("--plant", default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument("--timeout", default="0.5", help="host reply timeout per try, s (default: 0.5; 3 tries)")
-    p.add_argument("--params", default=None, metavar="CONFIG",
+    from .. import options as opt
+
+    p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
+    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="host build folder (default: build)")
+    p.add_argument("--firmware-dir", type=opt.out_dir, default="build-firmware", help="firmware build folder (default: build-firmware)")
+    p.add_argument("--scenario", choices=SCENARIOS, default="step", help=f"experiment: {', '.join(SCENARIOS)} (default: step)")
+    p.add_argument("--controller", choices=CONTROLLERS, default="arc", help="control law: arc, drc, pid (default: arc)")
+    p.add_argument("--board", choices=BOARDS, default="netduinoplus2", help="emulated board (default: netduinoplus2, STM32F405 in QEMU)")
+    p.add_argument("--port", type=opt.device, default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU")
+    p.add_argument("--baud", type=opt.count(300, 12_000_000), default=921600,
+                   help="baud rate with --port (the firmware's PMPM_STM32_BAUD; default 921600)")
+    p.add_argument("--duration", type=opt.duration, default=None, help="scored seconds (default: the scenario's)")
+    p.add_argument("--period", type=opt.real(0.0, opt.DURATION_MAX_S / 2, unit="s"), default=20.0,
+                   help="period of the sine scenario, s (default: 20)")
+    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
+    p.add_argument("--timeout", type=opt.real(opt.DURATION_MIN_S, 60.0, lo_open=False, unit="s"), default=0.5,
+                   help="host reply timeout per try, s (default: 0.5; 3 tries)")
+    p.add_argument("--params", type=opt.in_file, default=None, metavar="CONFIG",
                    help="config TOML whose design, PID gains and law go to the board as a runtime parameter block")
-    p.add_argument("--params-at", default=None, metavar="T",
+    p.add_argument("--params-at", type=opt.real(0.0, opt.DURATION_MAX_S, lo_open=False, unit="s"), default=None, metavar="T",
                    help="seconds into the scored run at which the block is sent (default with --params: half the run)")
     p.add_argument("--board-program", action="store_true",
                    help="the board evaluates the reference program itself (sent in a parameter block), not the host")
-    p.add_argument("--json", default=None, help="write the results as JSON")
+    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
     p.set_defaults(fn=cmd_pil)
 
 
-def _number(value, name: str, kind=float, positive: bool = True):
-    try:
-        v = kind(value)
-    except (TypeError, ValueError):
-        raise InputError(f"pil: --{name} {value!r}: not a number") from None
-    if positive and not (v > 0 and np.isfinite(v)):
-        raise InputError(f"pil: --{name} {value!r}: must be positive")
-    return v
-
-
 def cmd_pil(a) -> int:
-    if a.scenario not in SCENARIOS:
-        raise InputError(f"pil: --scenario {a.scenario!r}: one of {', '.join(SCENARIOS)}")
-    if a.controller not in CONTROLLERS:
-        raise InputError(f"pil: --controller {a.controller!r}: one of {', '.join(CONTROLLERS)}")
-    if a.board not in BOARDS:
-        raise InputError(f"pil: --board {a.board!r}: one of {', '.join(BOARDS)}")
-    duration = None if a.duration is None else _number(a.duration, "duration")
-    period = _number(a.period, "period")
-    timeout = _number(a.timeout, "timeout")
-    baud = _number(a.baud, "baud", int)
+    from ..sim.scenarios import check_reference
+
     if a.params_at is not None and a.params is None:
         raise InputError("pil: --params-at needs --params CONFIG")
-    params_at = None if a.params_at is None else _number(a.params_at, "params-at", positive=False)
-    if params_at is not None and not (params_at >= 0 and np.isfinite(params_at)):
-        raise InputError(f"pil: --params-at {a.params_at!r}: must be >= 0")
+    check_reference(a.scenario, a.period, json.loads((Path(a.gen) / "manifest.json").read_text())["config"])
     block = None if a.params is None else params_block(Path(a.gen), a.params, a.controller)
     res = run_pil(Path(a.gen), Path(a.build_dir), Path(a.firmware_dir), a.scenario, a.controller, board=a.board,
-                  port=a.port, baud=baud, duration=duration, period=period, plant_path=a.plant, timeout=timeout,
+                  port=a.port, baud=a.baud, duration=a.duration, period=a.period, plant_path=a.plant, timeout=a.timeout,
                   json_path=a.json, progress=lambda m: print(m, flush=True),
-                  params=None if block is None else (block, params_at, a.params), board_program=a.board_program)
+                  params=None if block is None else (block, a.params_at, a.params), board_program=a.board_program)
     return 0 if res["within_tolerance"] else 1
 
 
@@ -378,7 +363,9 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
         result["image"] = image_sizes(elf)
     _summary(result, progress)
     if json_path:
-        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+        from ..options import write_atomic
+
+        write_atomic(json_path, json.dumps(result, indent=1) + "\n")
         progress(f"  wrote {json_path}")
     return result
 

@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config import replace_values
+from ..options import write_atomic
 from .plant_config import PlantConfig
 
 E_MAX_DEG = 0.5
@@ -347,7 +348,7 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
     result["history"] = history
     _report(result, progress)
     if json_path:
-        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+        write_atomic(json_path, json.dumps(result, indent=1) + "\n")
         progress(f"wrote {json_path}")
     if write_config:
         write_design_config(config_path or default_config_path(), law, c, write_config)
@@ -436,7 +437,7 @@ def write_design_config(src, law: str, cand: Candidate, out) -> None:
         return f"{old}; {tag}" if old else tag
 
     text = replace_values(Path(src).read_text(), items, comment)
-    Path(out).write_text(text)
+    write_atomic(out, text)
 
 
 def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20, seed: int = 11, workers: int = 2,
@@ -471,7 +472,7 @@ def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20
            "montecarlo": _mc_summary({k: v for k, v in matrix.items() if k.startswith("mc_")}, list(cands)),
            "wall_s": round(time.perf_counter() - t0, 1), "n_draws": n_draws, "seed": seed}
     if json_path:
-        Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+        write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
     return out
 
@@ -519,7 +520,7 @@ def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int
             progress(f"  {row['variable']:22s} x{row['factor']:<5g} cost {row['cost']:9.4f}  worst {row['worst_plant']:15s}"
                      + (f"  fails {', '.join(row['failing'])}" if row["failing"] else ""))
     if json_path:
-        Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+        write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
     return out
 

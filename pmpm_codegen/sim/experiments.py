@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..options import write_atomic
 from .metrics import indexes
 from .plant_config import PlantConfig, load_plant_config
 from .scenarios import scenario
@@ -80,7 +81,7 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
         progress(f"  Eq. 27: guaranteed |z1| <= {tb['bound_deg']:.3g} deg after transients; max |e| {tb['max_deg']:.3g} deg;"
                  f" V3 {'VIOLATED' if tb['violated'] else 'within'} its envelope (max ratio {tb['v3_over_envelope_max']:.3g})")
     if json_path:
-        Path(json_path).write_text(json.dumps(result, indent=1) + "\n")
+        write_atomic(json_path, json.dumps(result, indent=1) + "\n")
         progress(f"  wrote {json_path}")
     if log_path:
         from ..ident import logs
@@ -160,6 +161,6 @@ def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=(
         for k, v in table.items():
             progress(f"  {k:28s} {v['p5']:10.4f} {v['p50']:10.4f} {v['p95']:10.4f}")
     if json_path:
-        Path(json_path).write_text(json.dumps(summary, indent=1) + "\n")
+        write_atomic(json_path, json.dumps(summary, indent=1) + "\n")
         progress(f"wrote {json_path}")
     return summary

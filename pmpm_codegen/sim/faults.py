@@ -355,7 +355,9 @@ def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS,
         "wall_s": round(time.perf_counter() - t0, 1),
     }
     if json_path:
-        Path(json_path).write_text(json.dumps(out, indent=1) + "\n")
+        from ..options import write_atomic
+
+        write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
     return out
 
@@ -385,48 +387,41 @@ def add_parser(sub) -> argparse.ArgumentParser:
                        "on the simulated rig; report per run whether and when it was detected, whether the outcome was safe "
                        "and whether the loop recovered after the fault cleared; and count false alarms over Monte Carlo "
                        "draws of step and sine without a fault. Exit 1 when a run is unsafe or a false alarm occurs.")
-    p.add_argument("--gen", default="generated", help="generated folder (default: generated)")
-    p.add_argument("--build-dir", default="build", help="CMake build folder (default: build)")
-    p.add_argument("--plant", default=None, help="plant config (default: configs/plant.toml)")
-    p.add_argument("--faults", default="all", help=f"comma-separated faults or 'all' ({', '.join(FAULTS)})")
-    p.add_argument("--laws", default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)")
-    p.add_argument("--onsets", default=",".join(f"{o:g}" for o in ONSETS_S), help="comma-separated onsets, s")
-    p.add_argument("--duration", type=float, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})")
-    p.add_argument("--draws", type=int, default=100, help="Monte Carlo draws of step and sine for false alarms (default: 100)")
+    from .. import options as opt
+
+    p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
+    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="CMake build folder (default: build)")
+    p.add_argument("--plant", type=opt.in_file, default=None, help="plant config (default: configs/plant.toml)")
+    p.add_argument("--faults", type=opt.names(FAULTS, allow_all=True), default="all",
+                   help=f"comma-separated faults or 'all' ({', '.join(FAULTS)})")
+    p.add_argument("--laws", type=opt.names(LAWS), default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)")
+    p.add_argument("--onsets", type=opt.real_list(0.0, opt.DURATION_MAX_S), default=",".join(f"{o:g}" for o in ONSETS_S),
+                   help="comma-separated onsets, s")
+    p.add_argument("--duration", type=opt.duration, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})")
+    p.add_argument("--draws", type=opt.count(0, 100_000), default=100,
+                   help="Monte Carlo draws of step and sine for false alarms (default: 100)")
     p.add_argument("--quick", action="store_true", help="the CI version: ARC and PID, onset 3 s, 5 draws")
-    p.add_argument("--workers", type=int, default=2, help="local Dask workers (default: 2)")
-    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler (default: a local cluster)")
-    p.add_argument("--json", default=None, help="write the results as JSON")
+    p.add_argument("--workers", type=opt.count(1, 256), default=2, help="local Dask workers (default: 2)")
+    p.add_argument("--scheduler", type=opt.scheduler, default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
     p.set_defaults(fn=cmd_faults)
     return p
 
 
 def _parse(a) -> dict:
-    faults = FAULTS if a.faults == "all" else tuple(s for s in a.faults.split(",") if s)
-    bad = [f for f in faults if f not in FAULTS]
-    if bad or not faults:
-        raise InputError(f"--faults: unknown fault {', '.join(bad) or '(none)'}; choose from {', '.join(FAULTS)}")
-    laws = tuple(s for s in a.laws.split(",") if s)
-    if not laws or any(law not in LAWS for law in laws):
-        raise InputError(f"--laws: expected a comma-separated subset of {', '.join(LAWS)}, got {a.laws!r}")
-    try:
-        onsets = tuple(float(s) for s in a.onsets.split(","))
-    except ValueError:
-        raise InputError(f"--onsets: expected comma-separated times in s, got {a.onsets!r}") from None
-    if any(not (o > 0 and math.isfinite(o)) for o in onsets):
-        raise InputError(f"--onsets: each onset must be a positive time, got {a.onsets!r}")
-    if not (a.duration > 0 and math.isfinite(a.duration)):
-        raise InputError(f"--duration: must be a positive time, got {a.duration:g}")
-    if a.draws < 0:
-        raise InputError(f"--draws: must be >= 0, got {a.draws}")
-    if a.workers < 1:
-        raise InputError(f"--workers: must be >= 1, got {a.workers}")
+    """The campaign's workload from the options (each already checked by its type): refused when a run
+    would not fit (an onset plus the fault beyond what one run holds)."""
+    from ..options import DURATION_MAX_S
+
+    faults, laws, onsets = tuple(a.faults), tuple(a.laws), tuple(a.onsets)
+    for o in onsets:
+        if o + a.duration + AFTER_S > DURATION_MAX_S:
+            raise InputError(f"--onsets: {o:g} s + --duration {a.duration:g} s + {AFTER_S:g} s after it exceeds the "
+                             f"longest run, {DURATION_MAX_S:g} s")
     if a.quick:
         laws, onsets, draws = tuple(law for law in laws if law in ("arc", "pid")) or ("arc",), onsets[:1], min(a.draws, 5)
     else:
         draws = a.draws
-    if not Path(a.gen, "manifest.json").exists():
-        raise InputError(f"--gen: {a.gen} is not a generated folder (no manifest.json)")
     return {"faults": faults, "laws": laws, "onsets": onsets, "n_draws": draws, "duration": a.duration}
 
 

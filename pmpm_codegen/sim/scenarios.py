@@ -82,3 +82,55 @@ def scenario(name: str, period: float = 20.0) -> Scenario:
 
 
 NAMES = ("step", "sine", "dither", "disturbance")
+
+def limit_violation(sc: Scenario, si: dict) -> str | None:
+    """Where the scenario's reference leaves what the controller follows unclamped, as one phrase, or None.
+
+    Checked at every sample of the run: each axis's y_d within control.workspace_deg and its rate,
+    acceleration and jerk within limits.reference_*_max (beyond them the C controller clamps the
+    reference and the run would report errors against a reference it was not given).
+    """
+    Ts = si["control"]["sample_time"]
+    t = np.arange(int(round(sc.duration / Ts)) + 1) * Ts
+    ref = np.asarray(sc.reference(t))  # (4, N, n_q)
+    lim = si["limits"]
+    ws = np.radians(np.array(si["control"]["workspace_deg"])[: ref.shape[2]])
+    names = ("angle", "rate", "acceleration", "jerk")
+    units = ("deg", "deg/s", "deg/s^2", "deg/s^3")
+    bounds = [None, lim["reference_rate_max"], lim["reference_accel_max"], lim["reference_jerk_max"]]
+    for order in range(4):
+        x = ref[order]
+        if order == 0:
+            bad = (x < ws[:, 0]) | (x > ws[:, 1])
+        else:
+            bad = np.abs(x) > bounds[order] * (1 + 1e-12)
+        if bad.any():
+            k, j = np.argwhere(bad)[0]
+            axis = ("roll", "pitch", "yaw")[j]
+            if order == 0:
+                return (f"the {axis} reference reaches {math.degrees(x[k, j]):.3g} deg at t = {t[k]:.3f} s, outside "
+                        f"control.workspace_deg {si['control']['workspace_deg'][j]}")
+            key = ("reference_rate_max", "reference_accel_max", "reference_jerk_max")[order - 1]
+            return (f"the {axis} reference's {names[order]} reaches {math.degrees(abs(x[k, j])):.4g} {units[order]} at "
+                    f"t = {t[k]:.3f} s, beyond limits.{key} = {math.degrees(bounds[order]):.4g} {units[order]} (the "
+                    "controller would clamp it)")
+    return None
+
+
+def shortest_sine_period(si: dict) -> float:
+    """The shortest period of the ``sine`` scenario within limits.reference_*_max, s."""
+    amp = max(abs(a) for a in (6.0, -4.0)) * RAD
+    lim = si["limits"]
+    w = min(lim["reference_rate_max"] / amp, (lim["reference_accel_max"] / amp) ** 0.5, (lim["reference_jerk_max"] / amp) ** (1 / 3))
+    return 2 * math.pi / w
+
+
+def check_reference(name: str, period: float, si: dict) -> None:
+    """InputError when the scenario's reference would be clamped by the controller (a sine too fast for its
+    amplitude): the run would be scored against a reference the rig was not given."""
+    from ..errors import InputError
+
+    why = limit_violation(scenario(name, period), si)
+    if why:
+        hint = f"; at (6, -4) deg the shortest period is {shortest_sine_period(si):.3g} s" if name == "sine" else ""
+        raise InputError(f"{name} --period {period:g}: {why}{hint}")
