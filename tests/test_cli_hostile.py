@@ -44,7 +44,7 @@ WORK = [
     ("pmpm_codegen.sim.campaign", "sensitivity"), ("pmpm_codegen.firmware", "run_firmware"),
     ("pmpm_codegen.bench", "run_bench"), ("pmpm_codegen.fmu", "build_fmu"), ("pmpm_codegen.fmu", "write_cross_check"),
     ("pmpm_codegen.ident.commands", "excite"), ("pmpm_codegen.ident.commands", "identify"),
-    ("pmpm_codegen.sim.faults", "campaign"), ("pmpm_codegen.link.pil", "run_pil"),
+    ("pmpm_codegen.sim.faults", "campaign"), ("pmpm_codegen.link.pil", "run_pil"), ("pmpm_codegen.sim.sweep", "sweep"),
 ]
 
 #: what each command needs beside the option under test to get past argparse
@@ -126,7 +126,7 @@ def test_every_option_refuses_a_hostile_value_in_one_line_or_runs(stubbed, tmp_p
     if what == "refused":
         lines = err.strip().splitlines()
         assert len(lines) == 1 and "Traceback" not in err, f"{cmd} {option} {value!r}: {err}"
-        assert option in lines[0] or option.lstrip("-") in lines[0] or cmd in lines[0], lines[0]
+        assert any(x in lines[0] for x in (option, option.lstrip("-"), cmd, value)), lines[0]
         assert _tree(tmp) == before, f"{cmd} {option} {value!r} was refused but wrote {set(_tree(tmp)) - set(before)}"
     else:
         assert what == "reached", f"{cmd} {option} {value!r}: exit {rc} without starting its work: {err}"

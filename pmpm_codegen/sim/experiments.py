@@ -11,7 +11,7 @@ import numpy as np
 from ..options import write_atomic
 from .metrics import indexes
 from .plant_config import PlantConfig, load_plant_config
-from .scenarios import scenario
+from .scenarios import Scenario, scenario
 
 
 
@@ -35,7 +35,8 @@ def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: fl
     the Eq. 27 envelope of the design that ran."""
     from ..model.arc import design_vector
 
-    sc = scenario(scen_name, period)
+    sc = scen_name if isinstance(scen_name, Scenario) else scenario(scen_name, period)
+    scen_name = sc.name
     des = design if design is not None else sim.si.get("design_pid" if controller == "pid" else "design", sim.si["design"])
     vec = design_vector(des, sim.si["derived"]["n_q"]) if design is not None else None
     log = sim.run(sc, controller, plant, seed, pid_gains=pid_gains, design=vec, abort_deg=abort_deg)
@@ -57,6 +58,7 @@ def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: fl
 
 def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=None, plot_path=None,
              period=20.0, precision="double", progress=print, log_path=None) -> dict:
+    """One run; ``scen_name``: a scenario name (scenarios.NAMES, with ``period`` for the sine) or a Scenario."""
     from .runner import Simulator
 
     gen, build_dir = Path(gen), Path(build_dir)
@@ -64,14 +66,22 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
     sim = Simulator(gen, build_dir, precision)
     plant = load_plant_config(plant_path, sim.si)
     result, log = run_one(sim, scen_name, controller, plant, period)
+    scen_name = result["scenario"]
     m = result["metrics"]
     progress(f"{scen_name} / {controller}: {result['sim_s']:g} s simulated in {result['wall_s']:.2f} s ({result['realtime_factor']:.0f}x real time)")
+    progress(f"  {result['description']}")
     for ax in ("roll", "pitch", "yaw"):
         if ax in m:
             progress(f"  {ax:5s}  L2[e] {m[ax]['L2_deg']:.4f} deg   e_M {m[ax]['eM_deg']:.4f} deg   e_F {m[ax]['eF_deg']:.4f} deg")
     progress(f"  L2[u] {m['effort']['L2_u']:.4f}, c[u] {m['effort']['c_u']:.3f}, yaw excursion {m['yaw_excursion_deg']:.3f} deg,"
              f" pressures {m['pressure_bar']['min']:.2f} - {m['pressure_bar']['max']:.2f} bar, contraction"
              f" {m['contraction']['min']:.3f} - {m['contraction']['max']:.3f}, switchings {m['valve_switchings']}")
+    held = m.get("held_samples", 0)
+    flags = ", ".join(f"{k} {v}" for k, v in m.get("status_counts", {}).items() if v)
+    progress(f"  status (samples): {flags or 'none set'}" + (f"; the fault hold closed the valves for {held} samples" if held else ""))
+    if m.get("status_counts", {}).get("REFERENCE_CLAMPED"):
+        progress(f"  the controller clamped the reference in {m['status_counts']['REFERENCE_CLAMPED']} samples; the indexes "
+                 "compare the posture with the reference asked for")
     if "recovery_s" in m:
         back = f"{m['recovery_s']:.2f} s after it ends" if m["recovered"] else "never (not recovered)"
         progress(f"  dither: e_M {m['dither_eM_deg']:.3f} deg, back within {m['recovery_threshold_deg']:.3f} deg for"

@@ -42,6 +42,7 @@ class Log:
     sim_s: float
     aborted: bool = False  # stopped early: the error passed abort_deg
     p_meas: np.ndarray | None = None  # (N, 3) measured gauge pressures (what the controller read), Pa
+    status_bits: dict | None = None  # name -> bit of the controller's status word (pmpm_controller.h)
 
 
 def inputs(sc: Scenario, plant: PlantConfig, nq: int, Ts: float, seed: int | None = None):
@@ -134,8 +135,19 @@ class Simulator:
         return Log(
             t=arr["t"], theta=arr["theta"], yd=arr["yd"], y=arr["y"], p=arr["p"], p_meas=p_meas, x_m=xm, duty=arr["duty"],
             status=arr["status"], beta_p=arr["beta_p"], beta_tau=arr["beta_tau"], z=arr["z"], switches=switches,
-            wall_s=wall, sim_s=sc.duration, aborted=aborted,
+            wall_s=wall, sim_s=sc.duration, aborted=aborted, status_bits=self.status_bits(),
         )
+
+    def status_bits(self) -> dict:
+        """name -> bit of every single-bit PMPM_STATUS_* of the generated controller header."""
+        lib = self.ctrl_lib.lib
+        out = {}
+        for name in dir(lib):
+            if name.startswith("PMPM_STATUS_"):
+                v = getattr(lib, name)
+                if isinstance(v, int) and v > 0 and v & (v - 1) == 0:
+                    out[name[len("PMPM_STATUS_"):]] = v
+        return dict(sorted(out.items(), key=lambda kv: kv[1]))
 
     def _run_c(self, ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort):
         """The loop in C (pmpm_sim_run): the same sequence as _run_py."""

@@ -83,6 +83,134 @@ def scenario(name: str, period: float = 20.0) -> Scenario:
 
 NAMES = ("step", "sine", "dither", "disturbance")
 
+#: the paper's roll and pitch amplitudes, deg (the step's goal and the sine's amplitudes)
+PAPER_AMPLITUDE_DEG = (6.0, -4.0)
+#: the envelope scenarios beside the paper's: fast motion the reference limits allow
+FAST_NAMES = ("fast-step", "multisine", "chirp")
+#: multisine: harmonics of BASE_HZ from 0.25 to 2 Hz, Schroeder phases (low crest factor), faded in over FADE_S
+MULTISINE_BASE_HZ = 0.25
+MULTISINE_HARMONICS = tuple(range(1, 9))
+FADE_S = 0.5
+#: the shortest fade-in of `sine_at`, s
+SINE_FADE_MIN_S = 1.0
+#: chirp: a linear sweep from CHIRP_HZ[0] to CHIRP_HZ[1] over CHIRP_S, faded in over FADE_S
+CHIRP_HZ = (0.05, 2.0)
+CHIRP_S = 20.0
+
+
+def allowed_amplitude(si: dict, frequency_hz: float, amplitude_max_rad: float) -> float:
+    """The largest amplitude of a pure sine at ``frequency_hz`` within amplitude_max and limits.reference_*_max,
+    rad: min(A, rate / w, accel / w^2, jerk / w^3), w = 2 pi f."""
+    lim = si["limits"]
+    w = 2 * math.pi * frequency_hz
+    return min(amplitude_max_rad, lim["reference_rate_max"] / w, lim["reference_accel_max"] / w**2,
+               lim["reference_jerk_max"] / w**3)
+
+
+def _fade(y, t, fade_s: float):
+    """y(t) (4, N, n) times smoothstep7(t / fade_s), derivatives by the product rule (a start from rest)."""
+    from .trajectory import smoothstep7
+
+    t = np.asarray(t, float)
+    f = np.array(smoothstep7(t / fade_s)) / np.array([1.0, fade_s, fade_s**2, fade_s**3]).reshape((4,) + (1,) * t.ndim)
+    f = f[..., None]
+    return np.array([f[0] * y[0], f[1] * y[0] + f[0] * y[1], f[2] * y[0] + 2 * f[1] * y[1] + f[0] * y[2],
+                     f[3] * y[0] + 3 * f[2] * y[1] + 3 * f[1] * y[2] + f[0] * y[3]])
+
+
+def _scale_to_limits(shape, duration: float, si: dict, amplitude_max: float) -> float:
+    """The factor that brings a reference shape (t -> (4, N, n), largest |y| about 1) to amplitude_max or to
+    the first of limits.reference_*_max it reaches, on a grid of a quarter sample: the envelope's largest."""
+    dt = si["control"]["sample_time"] / 4.0
+    t = np.arange(0.0, duration + dt / 2, dt)
+    r = np.abs(np.asarray(shape(t)))
+    lim = si["limits"]
+    peaks = [r[n].max() for n in range(4)]
+    bounds = [amplitude_max, lim["reference_rate_max"], lim["reference_accel_max"], lim["reference_jerk_max"]]
+    return min(b / p for b, p in zip(bounds, peaks) if p > 0) * (1 - 1e-9)
+
+
+def _direction(si: dict, amplitude_deg) -> np.ndarray:
+    """Unit-peak direction of the axes' amplitudes (default the paper's (6, -4)) and that peak, rad."""
+    nq = si["derived"]["n_q"]
+    amp = np.asarray(PAPER_AMPLITUDE_DEG if amplitude_deg is None else amplitude_deg, float) * RAD
+    amp = np.resize(amp, nq) if len(amp) != nq else amp
+    peak = float(np.max(np.abs(amp)))
+    return amp / peak, peak
+
+
+def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.5) -> Scenario:
+    """The envelope's scenarios, each at the largest size within ``amplitude_deg`` (default (6, -4) deg)
+    and limits.reference_*_max:
+
+    - ``fast-step``: smooth step (0, 0) -> that goal with ``rise_time`` (0.5 s), 4 s in all;
+    - ``multisine``: 0.25 - 2 Hz, eight harmonics of equal amplitude with Schroeder phases, faded in over
+      0.5 s, two 4 s periods;
+    - ``chirp``: a linear sweep 0.05 -> 2 Hz over 20 s at one amplitude, faded in over 0.5 s.
+    """
+    from .trajectory import faded_multisine
+
+    u, peak = _direction(si, amplitude_deg)
+    nq = len(u)
+    if name == "fast-step":
+        duration = 1.0 + rise_time + 2.5
+        k = _scale_to_limits(lambda t: smooth_step(t, np.zeros(nq), u, rise_time, 1.0), duration, si, peak)
+        goal = u * k
+        return Scenario("fast-step", duration, lambda t: smooth_step(t, np.zeros(nq), goal, rise_time, 1.0),
+                        description=f"smooth step (0, 0) -> ({', '.join(f'{math.degrees(g):.3g}' for g in goal)}) deg, "
+                        f"rise time {rise_time:g} s", program=_step_program(goal, rise_time, 1.0))
+    if name == "multisine":
+        h = np.array(MULTISINE_HARMONICS, float)
+        period = 1.0 / MULTISINE_BASE_HZ
+        phase = np.outer(-math.pi * h * (h - 1) / len(h), np.ones(nq))  # Schroeder: a low crest factor
+        unit = np.outer(np.ones(len(h)), u)
+
+        def shape(t, a=1.0):
+            return faded_multisine(t, unit * a, period, h, phase, FADE_S)
+
+        k = _scale_to_limits(shape, 2 * period, si, peak)
+        return Scenario("multisine", 2 * period, lambda t: shape(t, k),
+                        description=f"multisine 0.25 - 2 Hz, {len(h)} harmonics of {math.degrees(k):.3g} deg (Schroeder "
+                        f"phases), faded in over {FADE_S:g} s, {2 * period:g} s")
+    if name == "chirp":
+        f0, f1 = CHIRP_HZ
+        rate = (f1 - f0) / CHIRP_S
+
+        def shape(t, a=1.0):
+            t = np.asarray(t, float)
+            ph = (2 * math.pi * (f0 * t + 0.5 * rate * t * t))[..., None]
+            p1, p2 = (2 * math.pi * (f0 + rate * t))[..., None], 2 * math.pi * rate
+            s, c, A = np.sin(ph), np.cos(ph), u * a
+            y = np.array([A * s, A * c * p1, A * (-s * p1**2 + c * p2), A * (-c * p1**3 - 3 * s * p1 * p2)])
+            return _fade(y, t, FADE_S)
+
+        k = _scale_to_limits(shape, CHIRP_S, si, peak)
+        return Scenario("chirp", CHIRP_S, lambda t: shape(t, k), description=f"linear chirp {f0:g} -> {f1:g} Hz over "
+                        f"{CHIRP_S:g} s, amplitude {math.degrees(k):.3g} deg, faded in over {FADE_S:g} s")
+    raise KeyError(name)
+
+
+def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2) -> Scenario:
+    """A sine of ``frequency_hz``, faded in over one period or SINE_FADE_MIN_S if longer (a start from rest
+    whose fade adds little to the rate, acceleration and jerk) and then ``cycles`` periods,
+    at ``amplitude_deg`` or, by default, the largest amplitude in the paper's (6, -4) deg direction that
+    limits.reference_*_max allow with the fade (the sweep's sines)."""
+    from .trajectory import sinusoid
+
+    u, peak = _direction(si, amplitude_deg)
+    period = 1.0 / frequency_hz
+    fade_s = max(period, SINE_FADE_MIN_S)
+    duration = fade_s + cycles * period
+
+    def shape(t, a=1.0):
+        return _fade(sinusoid(t, u * a, period), t, fade_s)
+
+    k = _scale_to_limits(shape, duration, si, peak) if amplitude_deg is None else peak
+    return Scenario("sine", duration, lambda t: shape(t, k),
+                    description=f"sine {frequency_hz:g} Hz, amplitudes ({', '.join(f'{math.degrees(x):.3g}' for x in u * k)}) "
+                    f"deg, faded in over {fade_s:g} s")
+
+
 def limit_violation(sc: Scenario, si: dict) -> str | None:
     """Where the scenario's reference leaves what the controller follows unclamped, as one phrase, or None.
 
@@ -108,11 +236,11 @@ def limit_violation(sc: Scenario, si: dict) -> str | None:
             k, j = np.argwhere(bad)[0]
             axis = ("roll", "pitch", "yaw")[j]
             if order == 0:
-                return (f"the {axis} reference reaches {math.degrees(x[k, j]):.3g} deg at t = {t[k]:.3f} s, outside "
+                return (f"the {axis} reference reaches {math.degrees(x[k, j]):.3g} deg at sample {k} (t = {t[k]:.3f} s), outside "
                         f"control.workspace_deg {si['control']['workspace_deg'][j]}")
             key = ("reference_rate_max", "reference_accel_max", "reference_jerk_max")[order - 1]
             return (f"the {axis} reference's {names[order]} reaches {math.degrees(abs(x[k, j])):.4g} {units[order]} at "
-                    f"t = {t[k]:.3f} s, beyond limits.{key} = {math.degrees(bounds[order]):.4g} {units[order]} (the "
+                    f"sample {k} (t = {t[k]:.3f} s), beyond limits.{key} = {math.degrees(bounds[order]):.4g} {units[order]} (the "
                     "controller would clamp it)")
     return None
 
