@@ -254,3 +254,22 @@ def test_the_committed_campaign_best_reproduces(build_dir, si, law):
     o = campaign.evaluate(str(root / "generated"), str(build_dir), campaign.from_result(r), plants, False, r.get("max_cu"))
     assert o["feasible"] == r["best"]["feasible"] and abs(o["cost"] - r["best"]["cost"]) <= 1e-6 * r["best"]["cost"], \
         (o["cost"], r["best"]["cost"], [n for n, p in o["per_plant"].items() if not p["ok"]])
+
+
+@pytest.mark.parametrize("law", ["arc", "drc"])
+def test_sensitivity_rebuilds_the_tuned_design_at_factor_one(law):
+    """On the config the campaign wrote back (it holds the tuned eps), a candidate rebuilt from the tuned values
+    on campaign.premise_config is the tuned design: eps2 and eps3 once scaled, not twice (the sensitivity's
+    eps2 was 92,217 instead of 1,181,997 before)."""
+    from pmpm_codegen.design import model_at
+    from pmpm_codegen.sim.campaign import candidate, from_result, premise_config
+    from tests.conftest import GENERATED, ROOT
+
+    r = json.loads((ROOT / "docs" / "campaign" / f"tune_{law}.json").read_text())
+    base = from_result(r)
+    si = json.loads((GENERATED / "manifest.json").read_text())["config"]
+    again = candidate(law, dict(base.values), premise_config(si, base), model_at(si))
+    # (the DRC's adaptation rates are no design variable of it and unused with adaptation off: they follow the config)
+    keys = ("eps2", "eps3", "k2", "k3", "kc", "observer_gain") + (("gamma_p", "gamma_tau") if law == "arc" else ())
+    for k in keys:
+        assert again.design[k] == pytest.approx(base.design[k], rel=1e-9), k

@@ -186,6 +186,21 @@ def from_result(result: dict) -> Candidate:
     return Candidate(result["controller"], dict(b["design"]), b["design_fields"], b.get("pid_gains"))
 
 
+def premise_config(si: dict, tuned: Candidate) -> dict:
+    """``si`` with the eps that the tuned design's eps2_scale and eps3_scale multiply: the tuned eps over the
+    tuned scales. The scales are relative to the config a campaign starts from, and a config written back
+    by that campaign (`tune --write-config`) already holds the tuned eps, so rebuilding a candidate from the
+    tuned values on it would apply the scales twice; on this one it gives the tuned design back."""
+    import copy
+
+    si0 = copy.deepcopy(si)
+    for k in ("eps2", "eps3"):
+        scale = tuned.values.get(f"{k}_scale")
+        if scale is not None and k in si0["robust"]:
+            si0["robust"][k] = [e / scale for e in tuned.design[k]]
+    return si0
+
+
 def candidate(law: str, values: dict, si: dict, model) -> Candidate:
     from ..design import design_gains
 
@@ -497,11 +512,12 @@ def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int
     for law, r in results.items():
         base = from_result(r)
         jobs.append((law, "tuned", 1.0, base))
+        si0 = premise_config(si, base)
         for v in LAWS[law]:
             for f in factors:
                 vals = dict(base.values)
                 vals[v.name] = min(max(vals[v.name] * f, v.lo), v.hi)  # inside the law's box, as the campaign
-                jobs.append((law, v.name, f, candidate(law, vals, si, model)))
+                jobs.append((law, v.name, f, candidate(law, vals, si0, model)))
     with dask_client(scheduler, workers) as client:
         futs = [client.submit(evaluate, gen, build_dir, c, plants, False, pure=False) for *_, c in jobs]
         outs = [f.result() for f in tqdm(futs, desc="sensitivity", unit="design", disable=None)]
