@@ -106,6 +106,20 @@ def test_indexes_effort_pressures_contractions_status(si):
     assert m0["effort"] == {"L2_u": 0.0, "c_u": 0.0}
 
 
+def test_indexes_status_counts_by_name_and_held_samples(si):
+    """status_counts: samples with each named bit set (a sample may count for several); held_samples those with
+    FAULT_HOLD; no status_bits (a log without them): neither reported."""
+    status = np.zeros(N, int)
+    status[[3, 4, 9]] = [0x800 | 0x10, 0x800, 0x10]
+    status[20:25] = 0x1
+    log = _log(si, np.zeros(N), status=status)
+    log.status_bits = {"THETA_INVALID": 0x1, "PRESSURE_INVALID": 0x2, "REFERENCE_CLAMPED": 0x10, "FAULT_HOLD": 0x800}
+    m = metrics.indexes(log, si)
+    assert m["status_counts"] == {"THETA_INVALID": 5, "PRESSURE_INVALID": 0, "REFERENCE_CLAMPED": 2, "FAULT_HOLD": 2}
+    assert m["held_samples"] == 2
+    assert "status_counts" not in metrics.indexes(_log(si, np.zeros(N), status=status), si)
+
+
 def test_constraints_held_at_and_past_each_limit(si):
     L0 = si["muscle"]["nominal_length"]
     lo, hi = si["muscle"]["contraction_range"]

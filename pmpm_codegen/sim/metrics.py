@@ -91,7 +91,7 @@ def indexes(log: Log, si: dict, dither_window=None, tb: dict | None = None) -> d
     out["rejected_samples"] = int(np.sum((log.status & 0x7) != 0))
     if log.status_bits:  # samples with each status bit set, by name; held: the fault hold closed the valves
         out["status_counts"] = {n: int(np.sum((log.status & b) != 0)) for n, b in log.status_bits.items()}
-        out["held_samples"] = out["status_counts"].get("FAULT_HOLD", 0)
+        out["held_samples"] = out["status_counts"]["FAULT_HOLD"]
     if dither_window is not None:
         t0, t1 = dither_window
         rec = recovery(log.t, np.abs(e), t1) if not log.aborted else None
