@@ -79,10 +79,14 @@ def sweep(gen, build_dir, frequencies=DEFAULT_FREQUENCIES, laws=LAWS, plant_path
     tasks = [(f, law, name, p, seed + i) for f in frequencies for law in laws for i, (name, p) in enumerate(plants)]
     t_start = time.perf_counter()
     out: dict = {}
+    # the longest runs (the lowest frequencies: up to 60 s simulated) first, so that no worker idles at the end
+    order = sorted(range(len(tasks)), key=lambda k: tasks[k][0])
     with dask_client(scheduler, workers) as client:
-        futs = [client.submit(_task, str(gen), str(build_dir), f, law, p, s, pure=False) for f, law, _, p, s in tasks]
-        for (f, law, name, _, _), fut in zip(tasks, tqdm(futs, desc="sweep", unit="run", disable=None)):
-            out[(f, law, name)] = fut.result()
+        futs = {k: client.submit(_task, str(gen), str(build_dir), *(tasks[k][i] for i in (0, 1, 3, 4)), pure=False)
+                for k in order}
+        for k in tqdm(order, desc="sweep", unit="run", disable=None):
+            f, law, name, _, _ = tasks[k]
+            out[(f, law, name)] = futs[k].result()
     wall = time.perf_counter() - t_start
     keys = ("L2_deg", "eM_deg", "gain", "phase_deg", "held_samples")
     res = {
