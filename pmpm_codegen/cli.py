@@ -246,7 +246,7 @@ def _add_gen_build(p) -> None:
     p.add_argument("--build-dir", type=opt.out_dir, default="build", help="CMake build folder (default: build)")
 
 
-def parser() -> argparse.ArgumentParser:
+def parser() -> opt.Parser:
     ap = opt.Parser(
         prog="pmpm-codegen",
         description="Generate, build and verify the adaptive robust controller of a pneumatic-muscle parallel manipulator.",

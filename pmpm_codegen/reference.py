@@ -445,7 +445,6 @@ class Reference:
             "I_c": I_c,
             "tau_da": tau_da,
             "tau_ds1": tau_ds1,
-            "tau_ds2": tau_ds2,
         }
 
     def tau_d(self, theta, theta_dot, beta_p, yd, yd_dot, yd_ddot, yd_dddot, design=None) -> dict:
