@@ -6,6 +6,7 @@ Input errors print one line naming the field and the reason, never a traceback.
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -48,6 +49,13 @@ def cmd_generate(a) -> int:
          f" |z2| <= {tb['z2_max']:.4g} rad/s, |z1| <= {tb['bound_deg']:.3g} deg after transients (while the premises hold)")
     _say(f"  a {tb['target_deg']:g} deg guarantee would need robust gains at rest of {tb['robust_gain_needed_task']:.3g} (task) and"
          f" {tb['robust_gain_needed_muscle']:.3g} (muscle) rad/s; the sampled loop allows about {tb['sampled_loop_limit']:.3g} rad/s")
+    lim = m["config"]["limits"]
+    from .sim.scenarios import allowed_amplitude
+    from .sim.sweep import DEFAULT_FREQUENCIES
+
+    amps = ", ".join(f"{f:.2g} Hz {math.degrees(allowed_amplitude(m['config'], f, math.inf)):.3g}" for f in DEFAULT_FREQUENCIES)
+    _say(f"  reference limits: rate {lim['reference_rate_max']:g} rad/s, acceleration {lim['reference_accel_max']:g} rad/s^2,"
+         f" jerk {lim['reference_jerk_max']:g} rad/s^3; the largest sine they allow, deg: {amps}")
     for w in d["warnings"]:
         _say(f"  warning: {w}")
     return 0
