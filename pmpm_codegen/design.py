@@ -178,6 +178,11 @@ def reported(x) -> float:
     return float(f"{float(x):.{REPORT_DIGITS - 1}e}")
 
 
+def sq(x: float) -> float:
+    """x * x: one IEEE multiplication (Python's x ** 2 goes through the C library's pow)."""
+    return x * x
+
+
 def transient_bound(kc, k2, k3, eps2, eps3) -> dict:
     """The guarantee of Eq. 27 for a design: V3(t) <= exp(-lambda_v t) V3(0) + eps_v/lambda_v (1 - exp(-lambda_v t)).
 
@@ -201,9 +206,9 @@ def needed_for_bound(kc, k2, k3, h2, h3, I_task, si, target_deg: float = 0.5) ->
     (equal robust-to-linear gain ratios), the robust gain at rest of each layer, against the
     sampled-loop limit 2 pi / (10 Ts) of design.bandwidth_warnings."""
     lam = 2.0 * min(min(k2), min(k3))
-    eps_v = lam * (min(kc) * math.radians(target_deg)) ** 2 / 2.0
-    w2 = [h2[j] ** 2 / (k2[j] * I_task[j] ** 2) for j in range(len(k2))]
-    w3 = [h3[j] ** 2 / k3[j] for j in range(3)]
+    eps_v = lam * sq(min(kc) * math.radians(target_deg)) / 2.0
+    w2 = [sq(h2[j]) / (k2[j] * sq(I_task[j])) for j in range(len(k2))]
+    w3 = [sq(h3[j]) / k3[j] for j in range(3)]
     ratio = (sum(w2) + sum(w3)) / (4.0 * eps_v)  # k_s / K, the same in every channel
     return {"target_deg": target_deg, "eps_v_needed": eps_v,
             "robust_gain_needed_task": float(ratio * max(k2)), "robust_gain_needed_muscle": float(ratio * max(k3)),
@@ -259,16 +264,16 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
     r = 0.0 if explicit else rob["gain_ratio"]
     k2 = gcfg.get("k2", [2.0 * w_2 / (1.0 + r)] * nq)
     k3 = gcfg.get("k3", [2.0 * w_3 / (1.0 + r)] * 3)
-    g_cs = [(rho * w_2 * I_diag[k] / v_ref) ** 2 for k in range(3)]
-    g_dp = [lumped * (I_task[j] * w_2) ** 2 for j in range(nq)]
+    g_cs = [sq(rho * w_2 * I_diag[k] / v_ref) for k in range(3)]
+    g_dp = [lumped * sq(I_task[j] * w_2) for j in range(nq)]
     rt = air["gas_constant"] * air["temperature"]
     col = [exact.norm(c) for c in exact.columns(T)]  # |T e_i|: how muscle i's force reaches the channels
     xm_dot = [exact.norm(row) * v_ref for row in J_p]
     phi_a = [col[i] * A_m[i] * (p0[i] + air["atmospheric_pressure"]) * abs(dV[i]) * xm_dot[i] / V[i] for i in range(3)]
     phi_b = [col[i] * A_m[i] * (rt / V[i]) * q_ref for i in range(3)]
-    g_la = [(rho * w_3 / phi_a[i]) ** 2 for i in range(3)]
-    g_lb = [(rho * w_3 / phi_b[i]) ** 2 for i in range(3)]
-    g_dt = [lumped * w_3**2] * 3
+    g_la = [sq(rho * w_3 / phi_a[i]) for i in range(3)]
+    g_lb = [sq(rho * w_3 / phi_b[i]) for i in range(3)]
+    g_dt = [lumped * sq(w_3)] * 3
     gamma_p = gcfg.get("gamma_p", g_cs + g_dp)
     gamma_tau = gcfg.get("gamma_tau", g_la + g_lb + g_dt)
     smooth = si["control"]["smooth_abs"]
@@ -290,14 +295,14 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
         eps2 = [float(e) * eps_scale[0] for e in rob["eps2"]]
         eps3 = [float(e) * eps_scale[1] for e in rob["eps3"]]
     else:
-        eps2 = [float(h2[j] ** 2 / (4 * r * k2[j] * I_task[j] ** 2)) * eps_scale[0] for j in range(nq)]
-        eps3 = [float(h3[j] ** 2 / (4 * r * k3[j])) * eps_scale[1] for j in range(3)]
+        eps2 = [float(sq(h2[j]) / (4 * r * k2[j] * sq(I_task[j]))) * eps_scale[0] for j in range(nq)]
+        eps3 = [float(sq(h3[j]) / (4 * r * k3[j])) * eps_scale[1] for j in range(3)]
     # resulting poles at rest: z2 loop s^2 + K2 (1 + r2) s + Gamma_dpn / I^2, z3 loop likewise
-    ks2 = [h2[j] ** 2 / (4 * eps2[j] * I_task[j] ** 2) for j in range(nq)]
-    ks3 = [h3[j] ** 2 / (4 * eps3[j]) for j in range(3)]
+    ks2 = [sq(h2[j]) / (4 * eps2[j] * sq(I_task[j])) for j in range(nq)]
+    ks3 = [sq(h3[j]) / (4 * eps3[j]) for j in range(3)]
     poles = {
         "z1": [-kc[j] for j in range(nq)],
-        "z2": [exact.quadratic_roots_real(k2[j] + ks2[j], gamma_p[3 + j] / I_task[j] ** 2) for j in range(nq)],
+        "z2": [exact.quadratic_roots_real(k2[j] + ks2[j], gamma_p[3 + j] / sq(I_task[j])) for j in range(nq)],
         "z3": [exact.quadratic_roots_real(k3[j] + ks3[j], gamma_tau[6 + j]) for j in range(3)],
         "observer": -w_obs,
     }
