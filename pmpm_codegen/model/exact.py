@@ -3,7 +3,7 @@
 Every number the generator writes into ``generated/`` (the design vector, the observer gain, the
 detector's constants, the model's geometry constants) is computed here or with Python's own float
 ``+ - * /`` (IEEE 754, correctly rounded, no fused operations in CPython). Transcendental functions
-and the small matrix work (solve, norms, eigenvalues, condition numbers, polynomial roots) are
+and the small matrix work (solve, norms, dot products, quadratic roots) are
 evaluated by mpmath, which is pure Python integer arithmetic, at 113 bits and rounded once to a
 double. numpy's BLAS/LAPACK kernels and SIMD loops (which OpenBLAS and numpy pick by CPU, and which
 give results that differ in their last bits) and the C library's libm (whose vectorised/FMA variants
@@ -76,23 +76,6 @@ def columns(a) -> list[list]:
 
 def dot(u, v) -> float:
     return f(MP.fsum(MP.mpf(x) * MP.mpf(y) for x, y in zip(u, v)))
-
-
-def matvec(a, v) -> list[float]:
-    return [dot(row, v) for row in a]
-
-
-def eigvalsh(a) -> list[float]:
-    """Eigenvalues of a symmetric matrix, ascending."""
-    m = matrix(a)
-    m = (m + m.T) / 2
-    return sorted(f(e) for e in MP.eigsy(m, eigvals_only=True))
-
-
-def cond(a) -> float:
-    """2-norm condition number (largest over smallest singular value); inf for a singular matrix."""
-    s = [MP.mpf(x) for x in MP.svd_r(matrix(a), compute_uv=False)]
-    return float("inf") if min(s) == 0 else f(max(s) / min(s))
 
 
 def quadratic_roots_real(b, c) -> list[float]:

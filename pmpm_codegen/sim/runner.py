@@ -79,6 +79,7 @@ class Simulator:
         self.ctrl_lib = Library.open(gen_dir, build_dir, precision)
         self.plant_lib = self.ctrl_lib if precision == "double" else Library.open(gen_dir, build_dir, "double")
         self.si = self.ctrl_lib.manifest["config"]
+        self._status_bits = None
 
     def run(self, sc: Scenario, controller: str, plant: PlantConfig, seed: int | None = None, pid_gains=None,
             design=None, abort_deg: float | None = None, step=None) -> Log:
@@ -139,7 +140,9 @@ class Simulator:
         )
 
     def status_bits(self) -> dict:
-        """name -> bit of every single-bit PMPM_STATUS_* of the generated controller header."""
+        """name -> bit of every single-bit PMPM_STATUS_* of the generated controller header (read once)."""
+        if self._status_bits is not None:
+            return self._status_bits
         lib = self.ctrl_lib.lib
         out = {}
         for name in dir(lib):
@@ -147,7 +150,8 @@ class Simulator:
                 v = getattr(lib, name)
                 if isinstance(v, int) and v > 0 and v & (v - 1) == 0:
                     out[name[len("PMPM_STATUS_"):]] = v
-        return dict(sorted(out.items(), key=lambda kv: kv[1]))
+        self._status_bits = dict(sorted(out.items(), key=lambda kv: kv[1]))
+        return self._status_bits
 
     def _run_c(self, ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort):
         """The loop in C (pmpm_sim_run): the same sequence as _run_py."""

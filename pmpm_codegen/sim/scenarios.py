@@ -40,7 +40,9 @@ class Scenario:
 
 
 HOLD = np.array([3.0, -2.0]) * RAD
-STEP_GOAL = np.array([6.0, -4.0]) * RAD
+#: the paper's roll and pitch amplitudes, deg (the step's goal and the sine's amplitudes)
+PAPER_AMPLITUDE_DEG = (6.0, -4.0)
+STEP_GOAL = np.array(PAPER_AMPLITUDE_DEG) * RAD
 
 
 def _hold(t: float) -> np.ndarray:
@@ -60,7 +62,7 @@ def scenario(name: str, period: float = 20.0) -> Scenario:
                         description="smooth step (0, 0) -> (6, -4) deg, rise time 5 s",
                         program=_step_program(STEP_GOAL, 5.0, 1.0))
     if name == "sine":
-        amp = np.array([6.0, -4.0]) * RAD
+        amp = STEP_GOAL
         return Scenario("sine", 2 * period, lambda t: sinusoid(t, amp, period),
                         description=f"sinusoid, amplitudes (6, -4) deg, period {period:g} s")
     if name == "dither":
@@ -83,8 +85,6 @@ def scenario(name: str, period: float = 20.0) -> Scenario:
 
 NAMES = ("step", "sine", "dither", "disturbance")
 
-#: the paper's roll and pitch amplitudes, deg (the step's goal and the sine's amplitudes)
-PAPER_AMPLITUDE_DEG = (6.0, -4.0)
 #: the envelope scenarios beside the paper's: fast motion the reference limits allow
 FAST_NAMES = ("fast-step", "multisine", "chirp")
 #: multisine: harmonics of BASE_HZ from 0.25 to 2 Hz, Schroeder phases (low crest factor), faded in over FADE_S
@@ -105,17 +105,6 @@ def allowed_amplitude(si: dict, frequency_hz: float, amplitude_max_rad: float) -
     w = 2 * math.pi * frequency_hz
     return min(amplitude_max_rad, lim["reference_rate_max"] / w, lim["reference_accel_max"] / w**2,
                lim["reference_jerk_max"] / w**3)
-
-
-def _fade(y, t, fade_s: float):
-    """y(t) (4, N, n) times smoothstep7(t / fade_s), derivatives by the product rule (a start from rest)."""
-    from .trajectory import smoothstep7
-
-    t = np.asarray(t, float)
-    f = np.array(smoothstep7(t / fade_s)) / np.array([1.0, fade_s, fade_s**2, fade_s**3]).reshape((4,) + (1,) * t.ndim)
-    f = f[..., None]
-    return np.array([f[0] * y[0], f[1] * y[0] + f[0] * y[1], f[2] * y[0] + 2 * f[1] * y[1] + f[0] * y[2],
-                     f[3] * y[0] + 3 * f[2] * y[1] + 3 * f[1] * y[2] + f[0] * y[3]])
 
 
 def _scale_to_limits(shape, duration: float, si: dict, amplitude_max: float) -> float:
@@ -148,7 +137,7 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
       0.5 s, two 4 s periods;
     - ``chirp``: a linear sweep 0.05 -> 2 Hz over 20 s at one amplitude, faded in over 0.5 s.
     """
-    from .trajectory import faded_multisine
+    from .trajectory import faded, faded_multisine
 
     u, peak = _direction(si, amplitude_deg)
     nq = len(u)
@@ -182,7 +171,7 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
             p1, p2 = (2 * math.pi * (f0 + rate * t))[..., None], 2 * math.pi * rate
             s, c, A = np.sin(ph), np.cos(ph), u * a
             y = np.array([A * s, A * c * p1, A * (-s * p1**2 + c * p2), A * (-c * p1**3 - 3 * s * p1 * p2)])
-            return _fade(y, t, FADE_S)
+            return faded(y, t, FADE_S)
 
         k = _scale_to_limits(shape, CHIRP_S, si, peak)
         return Scenario("chirp", CHIRP_S, lambda t: shape(t, k), description=f"linear chirp {f0:g} -> {f1:g} Hz over "
@@ -195,7 +184,7 @@ def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2) 
     whose fade adds little to the rate, acceleration and jerk) and then ``cycles`` periods,
     at ``amplitude_deg`` or, by default, the largest amplitude in the paper's (6, -4) deg direction that
     limits.reference_*_max allow with the fade (the sweep's sines)."""
-    from .trajectory import sinusoid
+    from .trajectory import faded, sinusoid
 
     u, peak = _direction(si, amplitude_deg)
     period = 1.0 / frequency_hz
@@ -203,7 +192,7 @@ def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2) 
     duration = fade_s + cycles * period
 
     def shape(t, a=1.0):
-        return _fade(sinusoid(t, u * a, period), t, fade_s)
+        return faded(sinusoid(t, u * a, period), t, fade_s)
 
     k = _scale_to_limits(shape, duration, si, peak) if amplitude_deg is None else peak
     return Scenario("sine", duration, lambda t: shape(t, k),
@@ -247,7 +236,7 @@ def limit_violation(sc: Scenario, si: dict) -> str | None:
 
 def shortest_sine_period(si: dict) -> float:
     """The shortest period of the ``sine`` scenario within limits.reference_*_max, s."""
-    amp = max(abs(a) for a in (6.0, -4.0)) * RAD
+    amp = max(abs(a) for a in PAPER_AMPLITUDE_DEG) * RAD
     lim = si["limits"]
     w = min(lim["reference_rate_max"] / amp, (lim["reference_accel_max"] / amp) ** 0.5, (lim["reference_jerk_max"] / amp) ** (1 / 3))
     return 2 * math.pi / w

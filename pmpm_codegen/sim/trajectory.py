@@ -63,12 +63,16 @@ def multisine(t, amplitude, period: float, harmonics, phase) -> np.ndarray:
     return np.array(out)
 
 
-def faded_multisine(t, amplitude, period: float, harmonics, phase, fade: float) -> np.ndarray:
-    """multisine(...) times w(t) = smoothstep7(t / fade), with the product rule for the derivatives
-    (so the reference starts from rest); the same as pmpm_traj_multisine in C."""
-    s = multisine(t, amplitude, period, harmonics, phase)
+def faded(y, t, fade: float) -> np.ndarray:
+    """A reference y(t) ((4, n), or (4, N, n) for N times: y_d and three derivatives) times
+    w(t) = smoothstep7(t / fade), with the product rule for the derivatives: it starts from rest."""
     f = np.array(smoothstep7(np.asarray(t, float) / fade))
     f = f / np.array([1.0, fade, fade**2, fade**3]).reshape((4,) + (1,) * (f.ndim - 1))
     f = f[..., None]  # over the channels
-    return np.array([f[0] * s[0], f[1] * s[0] + f[0] * s[1], f[2] * s[0] + 2 * f[1] * s[1] + f[0] * s[2],
-                     f[3] * s[0] + 3 * f[2] * s[1] + 3 * f[1] * s[2] + f[0] * s[3]])
+    return np.array([f[0] * y[0], f[1] * y[0] + f[0] * y[1], f[2] * y[0] + 2 * f[1] * y[1] + f[0] * y[2],
+                     f[3] * y[0] + 3 * f[2] * y[1] + 3 * f[1] * y[2] + f[0] * y[3]])
+
+
+def faded_multisine(t, amplitude, period: float, harmonics, phase, fade: float) -> np.ndarray:
+    """multisine(...) faded in over ``fade`` (`faded`); the same as pmpm_traj_multisine in C."""
+    return faded(multisine(t, amplitude, period, harmonics, phase), t, fade)
