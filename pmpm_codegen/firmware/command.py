@@ -45,7 +45,7 @@ def _stats(x: np.ndarray) -> dict:
 
 
 def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None, json_path=None, progress=print,
-                 n_closed: int = 600, n_forced: int = 30, trace_samples: int = 40, board: str = "mps2-an386") -> dict:
+                 n_closed: int = 600, n_forced: int = 30, board: str = "mps2-an386") -> dict:
     """Build, replay under QEMU, compare with the host double build, measure. Returns the report.
 
     board: ``mps2-an386`` (firmware/main.c, the replay by semihosting, the block-trace cross-check) or
@@ -116,22 +116,23 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     worst_k = int(np.argmax(np.where(ran_law, insns, -1)))
     worst = float(insns[worst_k])
 
-    # the exact count on a short replay: the forced samples and the start of the closed loop
-    exact, split, icount_short = [], [], []
+    # the exact count of every sample: the executed blocks summed (mps2-an386); the icount figures cross-check it
+    exact, split = [], []
     if board == "mps2-an386":
-        short = replay.head(min(trace_samples, replay.n))
-        short_path = build_dir / "replay_short.bin"
-        short.write(short_path)
-        short_run = run_qemu(elf, short_path)
         log = build_dir / "qemu_trace.log"
         try:
-            exact, split = trace_instructions(elf, short_path, log)
+            exact, split = trace_instructions(elf, replay_path, log)
         finally:
             if log.exists():
                 log.unlink()
-        icount_short = short_run.instructions()
-    agree = [abs(a - b) for a, b in zip(exact, icount_short)]
-    worst_split = dict(sorted(split[int(np.argmax(exact))].items(), key=lambda kv: -kv[1])) if exact else {}
+        if len(exact) != replay.n:
+            raise _user_error(f"firmware: the block trace counted {len(exact)} steps of {replay.n}")
+    exact_arr = np.asarray(exact, float)
+    agree = np.abs(exact_arr - insns) if exact else np.zeros(0)
+    worst_exact_k = int(np.argmax(np.where(ran_law, exact_arr, -1))) if exact else None
+    worst_split = dict(sorted(split[worst_exact_k].items(), key=lambda kv: -kv[1])) if exact else {}
+    # the budget's figure: the exact worst where the trace ran, else the SysTick reading plus its resolution
+    upper = float(exact_arr[worst_exact_k]) if exact else worst + run.instructions_per_tick
 
     sizes = image_sizes(elf)
     breakdown = map_breakdown(build_dir / BOARDS[board]["map"])
@@ -157,7 +158,9 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
         "instructions_per_step": {
             "typical": round(typical), "worst": round(worst), "worst_sample": worst_k,
             "worst_segment": replay.segment[worst_k],
-            "worst_upper_bound": round(worst + run.instructions_per_tick),
+            "worst_upper_bound": round(upper),
+            "worst_exact": round(exact_arr[worst_exact_k]) if exact else None,
+            "worst_exact_sample": worst_exact_k,
             "closed_loop": _stats(insns[closed]), "forced": _stats(insns[forced & ran_law]),
             "forced_costly_path": _stats(insns[costly]), "stress": _stats(insns[(seg == "stress") & ran_law]),
             "rejected": _stats(insns[rejected]),
@@ -165,11 +168,14 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
                       "before and after pmpm_ctrl_step; ticks converted with a calibration loop of known length, "
                       "(the count includes the ~10 instructions of the two profile calls)",
             "instructions_per_tick": run.instructions_per_tick, "resolution": run.instructions_per_tick,
+            "upper_bound_method": ("the largest exact count (block trace) of a step that ran the law" if exact else
+                                   "the largest SysTick reading plus one tick (its resolution)"),
             "cross_check": {"method": "sum of executed translation blocks (QEMU -d in_asm,exec,nochain) between the "
-                                      "profile calls, on the first samples of the replay (forced, then closed loop)"
+                                      "profile calls, every sample of the replay"
                                       + ("" if exact else "; not run on this board (mps2-an386 only)"),
-                            "exact": exact, "icount": [round(x) for x in icount_short],
-                            "max_abs_difference": round(max(agree)) if agree else None,
+                            "exact": [int(x) for x in exact],
+                            "exact_law_steps": _stats(exact_arr[ran_law]) if exact else None,
+                            "max_abs_difference": round(float(agree.max())) if exact else None,
                             "split_of_the_costliest_traced": worst_split},
         },
         "instructions_typical": round(typical),
@@ -219,11 +225,12 @@ def _summary(r: dict, say) -> None:
     per = r["size"]["per_component"].get("flash", {})
     if per:
         say("  flash by component: " + ", ".join(f"{k} {v}" for k, v in sorted(per.items(), key=lambda kv: -kv[1])))
-    say(f"  instructions per pmpm_ctrl_step: typical {ips['typical']}, worst {ips['worst']} (sample {ips['worst_sample']}, "
-        f"{ips['worst_segment']}; at most {ips['worst_upper_bound']} <= {BUDGET['instructions_worst']}: "
-        f"{mark(b['instructions_worst'])}); QEMU icount + SysTick, one tick = {ips['resolution']:.0f}"
-        + (f"; exact block-trace counts within {ips['cross_check']['max_abs_difference']}"
-           if ips["cross_check"]["exact"] else "; no block trace on this board"))
+    exact = ips["worst_exact"] is not None
+    say(f"  instructions per pmpm_ctrl_step: typical {ips['typical']}, worst {ips['worst_upper_bound']} "
+        + (f"(exact, block trace, sample {ips['worst_exact_sample']})" if exact else "(the largest SysTick reading + one tick)")
+        + f" <= {BUDGET['instructions_worst']}: {mark(b['instructions_worst'])}; QEMU icount + SysTick worst {ips['worst']} "
+        f"(one tick = {ips['resolution']:.0f})"
+        + (f", within {ips['cross_check']['max_abs_difference']} of the exact counts" if exact else "; no block trace on this board"))
     say(f"  soft-double / double-libm symbols: {', '.join(r['soft_double_symbols']) or 'none'}")
     flips = sum(len(v) for v in c["status_limit_bit_flips"].values())
     say(f"  against the host double build: max |duty diff| {r['max_abs_diff']:.3g} (tolerance {DUTY_TOL:g}), "
