@@ -49,13 +49,14 @@ def cmd_generate(a) -> int:
          f" |z2| <= {tb['z2_max']:.4g} rad/s, |z1| <= {tb['bound_deg']:.3g} deg after transients (while the premises hold)")
     _say(f"  a {tb['target_deg']:g} deg guarantee would need robust gains at rest of {tb['robust_gain_needed_task']:.3g} (task) and"
          f" {tb['robust_gain_needed_muscle']:.3g} (muscle) rad/s; the sampled loop allows about {tb['sampled_loop_limit']:.3g} rad/s")
-    lim = m["config"]["limits"]
-    from .sim.scenarios import allowed_amplitude
-    from .sim.sweep import DEFAULT_FREQUENCIES
+    lim, env = m["config"]["limits"], m["config"]["envelope"]
+    from .sim.scenarios import allowed_amplitude, envelope_frequencies
 
-    amps = ", ".join(f"{f:.2g} Hz {math.degrees(allowed_amplitude(m['config'], f, math.inf)):.3g}" for f in DEFAULT_FREQUENCIES)
-    _say(f"  reference limits: rate {lim['reference_rate_max']:g} rad/s, acceleration {lim['reference_accel_max']:g} rad/s^2,"
-         f" jerk {lim['reference_jerk_max']:g} rad/s^3; the largest sine they allow, deg: {amps}")
+    top = math.radians(max(abs(x) for x in env["amplitude_deg"]))
+    amps = ", ".join(f"{f:.2g} Hz {math.degrees(allowed_amplitude(m['config'], f, top)):.3g}" for f in envelope_frequencies(m["config"]))
+    _say(f"  envelope: amplitude {env['amplitude_deg']} deg, {env['frequency_range_hz'][0]:g} - {env['frequency_range_hz'][1]:g} Hz;"
+         f" reference limits rate {lim['reference_rate_max']:g} rad/s, acceleration {lim['reference_accel_max']:g} rad/s^2,"
+         f" jerk {lim['reference_jerk_max']:g} rad/s^3; the largest sine there, deg: {amps}")
     for w in d["warnings"]:
         _say(f"  warning: {w}")
     return 0
@@ -132,8 +133,8 @@ def cmd_simulate(a) -> int:
 def cmd_sweep(a) -> int:
     from .sim.sweep import sweep
 
-    f = sorted(set(a.frequencies))
-    sweep(a.gen, a.build_dir, tuple(f), tuple(a.controllers), a.plant, a.draws, a.seed, a.workers, a.scheduler, a.json,
+    f = tuple(sorted(set(a.frequencies))) if a.frequencies else None
+    sweep(a.gen, a.build_dir, f, tuple(a.controllers), a.plant, a.draws, a.seed, a.workers, a.scheduler, a.json,
           a.plot, progress=_say)
     return 0
 
@@ -322,17 +323,17 @@ def parser() -> opt.Parser:
     p.add_argument("--log", type=opt.out_file(".csv"), default=None, help="write the run as a rig log (CSV, the board's telemetry; see `identify`)")
     p.set_defaults(fn=cmd_simulate)
 
-    from .sim.sweep import DEFAULT_FREQUENCIES
-
     p = sub.add_parser("sweep", help="the sine at frequencies over the envelope: L2[e], e_M, gain, phase, held samples per law",
-                       description="The paper's sinusoid at different frequencies (default 8, 0.05 - 2 Hz): each sine in "
-                       "the (6, -4) deg direction at the largest amplitude the reference limits allow there, faded in from "
+                       description="The paper's sinusoid at different frequencies (default: the config's [envelope], 8 from "
+                       "0.05 to 2 Hz): each sine in the envelope's direction (the paper's (6, -4) deg) at the largest "
+                       "amplitude the envelope allows there, faded in from "
                        "rest, for each law (generated designs): L2[e] and e_M per axis, the closed-loop gain and phase from "
                        "y_d to theta at that frequency (first harmonic), the samples the fault hold closed the valves; on the "
                        "default plant and the 95th percentile over Monte Carlo draws.")
     _add_gen_build(p)
-    p.add_argument("--frequencies", type=opt.real_list(0.0, 10.0), default=",".join(f"{f:.6g}" for f in DEFAULT_FREQUENCIES),
-                   help="comma-separated frequencies, Hz (default: 8 from 0.05 to 2, log-spaced)")
+    p.add_argument("--frequencies", type=opt.real_list(0.0, 10.0), default=None,
+                   help="comma-separated frequencies, Hz (default: envelope.sweep_points log-spaced over "
+                        "envelope.frequency_range_hz, 8 from 0.05 to 2)")
     p.add_argument("--controllers", type=opt.names(LAWS), default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)")
     p.add_argument("--draws", type=opt.count(0, 10_000), default=20, help="Monte Carlo plants for the 95th percentile (default: 20)")
     p.add_argument("--seed", type=opt.seed, default=1, help="seed of the draws and the sensor noise (default: 1)")
@@ -356,9 +357,11 @@ def parser() -> opt.Parser:
                        description="Search the design variables of one law (ARC: bandwidths, observer bandwidth, adaptation "
                        "rates, eps scales, pressure filter; DRC: the same without adaptation; PID: gains, observer bandwidth, "
                        "pressure filter) with CMA-ES, the same budget, plant set (nominal frictionless model, default plant, "
-                       "Monte Carlo draws, stressors), hard constraints (|e| < 0.5 deg on every plant, dither recovery held "
-                       "1 s, no rejected sample, optionally c[u] on the default plant) and cost (worst case over the plants "
-                       "of step + sine L2[e]) for every law. Runs on Dask.")
+                       "Monte Carlo draws, stressors), trajectories over the config's [envelope] (the paper's step and sine, a "
+                       "1 Hz sine, a fast step, a 0.25 - 2 Hz multisine; fault detector on), hard constraints (|e| < 0.5 deg on "
+                       "the slow two and inside the workspace on the fast ones, no false alarm, dither recovery held 1 s, no "
+                       "rejected sample, optionally c[u] on the default plant) and cost (worst case over the plants of the "
+                       "geometric mean over the trajectories of L2[e]) for every law. Runs on Dask.")
     _add_gen_build(p)
     p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="law to tune (default: arc)")
     p.add_argument("--budget", type=opt.count(1, 100_000), default=200, help="design evaluations, each on the whole plant set (default: 200)")

@@ -275,6 +275,11 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "reference_accel_max": number("rad/s^2", positive),
         "reference_jerk_max": number("rad/s^3", positive),
     },
+    "envelope": {
+        "amplitude_deg": vector("nq", "deg", lambda x: None if all(v != 0 for v in x) else "must not be 0"),
+        "frequency_range_hz": interval("Hz", positive),
+        "sweep_points": integer("-", lambda x: None if 2 <= x <= 64 else "must lie in [2, 64]"),
+    },
 }
 
 @dataclass(frozen=True)
@@ -422,6 +427,17 @@ def _cross_checks(c: dict) -> None:
         raise ConfigError("limits.angle_reject_deg", "must exceed every workspace limit")
     if any(not lo_ <= 0.0 <= hi_ for lo_, hi_ in ws):
         raise ConfigError("control.workspace_deg", "every range must contain the home posture 0")
+    env = c["envelope"]
+    for j, a in enumerate(env["amplitude_deg"]):
+        lo_, hi_ = ws[j]
+        if not lo_ <= a <= hi_ or not lo_ <= -a <= hi_:
+            raise ConfigError(f"envelope.amplitude_deg[{j}]", f"+-{abs(a):g} deg leaves control.workspace_deg[{j}] "
+                              f"[{lo_:g}, {hi_:g}]")
+    f_hi = env["frequency_range_hz"][1]
+    nyquist = 0.5 / c["control"]["sample_time"]
+    if f_hi > 0.1 * nyquist:
+        raise ConfigError("envelope.frequency_range_hz", f"upper {f_hi:g} Hz exceeds a tenth of the sampling's Nyquist "
+                          f"frequency ({nyquist:g} Hz at control.sample_time)")
 
 
 def resolve(raw: dict) -> dict:

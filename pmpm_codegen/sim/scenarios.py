@@ -119,10 +119,17 @@ def _scale_to_limits(shape, duration: float, si: dict, amplitude_max: float) -> 
     return min(b / p for b, p in zip(bounds, peaks) if p > 0) * (1 - 1e-9)
 
 
+def envelope_frequencies(si: dict) -> tuple[float, ...]:
+    """The sweep's frequencies: envelope.sweep_points log-spaced over envelope.frequency_range_hz, Hz."""
+    env = si["envelope"]
+    lo, hi = env["frequency_range_hz"]
+    return tuple(float(f) for f in np.geomspace(lo, hi, env["sweep_points"]))
+
+
 def _direction(si: dict, amplitude_deg) -> np.ndarray:
-    """Unit-peak direction of the axes' amplitudes (default the paper's (6, -4)) and that peak, rad."""
+    """Unit-peak direction of the axes' amplitudes (default envelope.amplitude_deg) and that peak, rad."""
     nq = si["derived"]["n_q"]
-    amp = np.asarray(PAPER_AMPLITUDE_DEG if amplitude_deg is None else amplitude_deg, float) * RAD
+    amp = np.asarray(si["envelope"]["amplitude_deg"] if amplitude_deg is None else amplitude_deg, float) * RAD
     amp = np.resize(amp, nq) if len(amp) != nq else amp
     peak = float(np.max(np.abs(amp)))
     return amp / peak, peak
@@ -203,18 +210,25 @@ def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2) 
 def limit_violation(sc: Scenario, si: dict) -> str | None:
     """Where the scenario's reference leaves what the controller follows unclamped, as one phrase, or None.
 
-    Checked at every sample of the run: each axis's y_d within control.workspace_deg and its rate,
-    acceleration and jerk within limits.reference_*_max (beyond them the C controller clamps the
-    reference and the run would report errors against a reference it was not given).
+    Checked at every sample of the run: each axis's y_d within control.workspace_deg and within
+    envelope.amplitude_deg, and its rate, acceleration and jerk within limits.reference_*_max (beyond them
+    the C controller clamps the reference and the run would report errors against a reference it was not
+    given).
     """
     Ts = si["control"]["sample_time"]
     t = np.arange(int(round(sc.duration / Ts)) + 1) * Ts
     ref = np.asarray(sc.reference(t))  # (4, N, n_q)
     lim = si["limits"]
     ws = np.radians(np.array(si["control"]["workspace_deg"])[: ref.shape[2]])
+    amp = np.radians(np.abs(np.array(si["envelope"]["amplitude_deg"], float)))[: ref.shape[2]]
     names = ("angle", "rate", "acceleration", "jerk")
     units = ("deg", "deg/s", "deg/s^2", "deg/s^3")
     bounds = [None, lim["reference_rate_max"], lim["reference_accel_max"], lim["reference_jerk_max"]]
+    big = np.abs(ref[0]) > amp * (1 + 1e-9)
+    if big.any():
+        k, j = np.argwhere(big)[0]
+        return (f"the {('roll', 'pitch', 'yaw')[j]} reference reaches {math.degrees(ref[0][k, j]):.3g} deg at sample {k} "
+                f"(t = {t[k]:.3f} s), beyond envelope.amplitude_deg = {math.degrees(amp[j]):.3g} deg")
     for order in range(4):
         x = ref[order]
         if order == 0:
@@ -251,3 +265,20 @@ def check_reference(name: str, period: float, si: dict) -> None:
     if why:
         hint = f"; at (6, -4) deg the shortest period is {shortest_sine_period(si):.3g} s" if name == "sine" else ""
         raise InputError(f"{name} --period {period:g}: {why}{hint}")
+
+
+def envelope_trajectories(si: dict) -> tuple[str, ...]:
+    """Names of the envelope's fault-free trajectories (``envelope_scenario``): the paper's step and sine, the
+    sweep's sines (``sine@F``, F in Hz, at the largest amplitude the envelope allows), fast-step, multisine
+    and chirp."""
+    return ("step", "sine") + tuple(f"sine@{f:.4g}" for f in envelope_frequencies(si)) + FAST_NAMES
+
+
+def envelope_scenario(name: str, si: dict, period: float = 20.0) -> Scenario:
+    """One of ``envelope_trajectories`` (or a paper scenario of NAMES, with ``period`` for its sine)."""
+    if name.startswith("sine@"):
+        sc = sine_at(si, float(name[5:]))
+        return Scenario(name, sc.duration, sc.reference, description=sc.description)
+    if name in FAST_NAMES:
+        return fast_scenario(name, si)
+    return scenario(name, period)

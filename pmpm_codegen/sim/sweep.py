@@ -1,7 +1,7 @@
 """`pmpm-codegen sweep`: the paper's sinusoid "with different frequencies", over the working envelope.
 
-For each frequency (default: 8 from 0.05 to 2 Hz, log-spaced) a sine in the paper's (6, -4) deg direction
-at the largest amplitude the reference limits allow there (scenarios.sine_at: faded in from rest over one
+For each frequency (default: the config's [envelope], 8 from 0.05 to 2 Hz, log-spaced) a sine in the
+envelope's direction (the paper's (6, -4) deg) at the largest amplitude the envelope allows there (scenarios.sine_at: faded in from rest over one
 period or 1 s, then two periods), for each law (the generated designs): L2[e] and e_M per axis over the
 whole run, the closed-loop gain and phase from y_d to theta at that frequency (first harmonic over the two
 periods after the fade) and the samples the fault hold closed the valves; on the default plant and, over
@@ -21,7 +21,6 @@ import numpy as np
 from ..options import atomic_path, write_atomic
 
 LAWS = ("arc", "drc", "pid")
-DEFAULT_FREQUENCIES = tuple(float(f) for f in np.geomspace(0.05, 2.0, 8))
 AXES = ("roll", "pitch", "yaw")
 
 
@@ -59,18 +58,20 @@ def _task(gen: str, build_dir: str, f: float, law: str, plant, seed):
     }
 
 
-def sweep(gen, build_dir, frequencies=DEFAULT_FREQUENCIES, laws=LAWS, plant_path=None, draws: int = 20, seed: int = 1,
+def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: int = 20, seed: int = 1,
           workers: int = 2, scheduler=None, json_path=None, plot_path=None, progress=print) -> dict:
     from tqdm import tqdm
 
     from .campaign import dask_client
     from .experiments import ensure_built
     from .plant_config import load_plant_config
+    from .scenarios import envelope_frequencies
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)
     manifest = json.loads((gen / "manifest.json").read_text())
     si = manifest["config"]
+    frequencies = envelope_frequencies(si) if frequencies is None else tuple(frequencies)
     base = load_plant_config(plant_path, si)
     rng = np.random.default_rng(seed)
     plants = [("default", base)] + [(f"draw_{i}", base.draw(rng)) for i in range(draws)]
