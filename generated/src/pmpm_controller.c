@@ -58,8 +58,15 @@ static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };  
 #define DET_WORK PMPM_R(3.5281318845113794e-06)         /* m^3, Ts lambda_a VK */
 #define DET_P_LEAK PMPM_R(0.9)
 #define DET_P_ABS PMPM_R(8000.0)
-#define DET_P_REL PMPM_R(0.4)
+#define DET_P_REL PMPM_R(0.39999999999999997)
+#define DET_P_REL_MOTION PMPM_R(0.07369053212619901) /* 1/(N m): DET_P_REL widened to its fast-motion value at DET_MOTION */
 #define DET_TAU_ABS PMPM_R(3.0)
+/* the torque band's motion part (detection.py motion_band), one for all channels, on the reference's summed
+ * |acceleration| a: DET_MOTION_GAIN (a - DET_ACC_QUIET), saturating at DET_MOTION */
+#define DET_ACC_QUIET PMPM_R(0.03)     /* rad/s^2, the quiet motion: below it the band is DET_TAU_ABS alone */
+#define DET_ACC_FULL PMPM_R(0.19999999999999998)       /* rad/s^2, 2 v_theta / tau_b: over the quiet motion, the full band */
+#define DET_MOTION PMPM_R(6.0)           /* N m, friction + hysteresis + force-model error: d_p + D_f */
+#define DET_MOTION_GAIN PMPM_R(30.000000000000004) /* N m s^2/rad, DET_MOTION / DET_ACC_FULL */
 #define DET_TAU_BETA PMPM_R(0.01)
 #define DET_TAU_COUNT 3u
 #define DET_ARM 40u                    /* samples after a (re)start with residuals computed, not judged */
@@ -301,7 +308,8 @@ PMPM_COLD static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_ND
  * The hold: a posture fault, a pressure above its prediction (a sensor reading high, a valve passing
  * air it was not commanded to) or more than one muscle short. One muscle alone short of its prediction
  * is air lost downstream of the valves (a leak, a blocked inlet): reported, and control continues. */
-static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real x3[3])
+static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real x3[3],
+                       const pmpm_real yd_ddot[PMPM_NQ])
 {
     uint32_t low = 0u;
     uint32_t high = 0u;
@@ -309,6 +317,9 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
     int out = 0;
     int i, j;
     const int start = ctrl->det_n == 0u;
+    /* the pressure band's relative part widens with the motion (the observer's velocity in the volume work):
+     * the motion part of the sample before */
+    const pmpm_real p_rel = DET_P_REL + DET_P_REL_MOTION * ctrl->det_env;
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
         if (start) {
@@ -329,7 +340,7 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
                    (DET_VK * one * (PMPM_R(1.0) - c2) + DET_VDEAD);
             ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + (p[i] - ctrl->det_p_prev[i]) - pred;
             ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + pmpm_fabs(pred);
-            if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + DET_P_REL * ctrl->det_s[i]) {
+            if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + p_rel * ctrl->det_s[i]) {
                 if (ctrl->det_r[i] < PMPM_R(0.0)) {
                     low++;
                 } else {
@@ -339,6 +350,18 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
         }
         ctrl->det_p_prev[i] = p[i];
     }
+    /* the band's motion part: acc, the law's reference's summed |acceleration| (the resume offset's
+     * included) less the quiet motion's; below the quiet motion (acc < 0) the decayed value (>= 0, zero
+     * from pmpm_ctrl_init) wins. It follows the reference through a detector restart. */
+    pmpm_real acc = -DET_ACC_QUIET;
+    PMPM_UNROLLED
+    for (j = 0; j < PMPM_NQ; ++j) {
+        acc += pmpm_fabs(yd_ddot[j]);
+    }
+    const pmpm_real m = acc > DET_ACC_FULL ? DET_MOTION : DET_MOTION_GAIN * acc;
+    const pmpm_real decayed = (PMPM_R(1.0) - DET_TAU_BETA) * ctrl->det_env;
+    ctrl->det_env = m > decayed ? m : decayed;
+    const pmpm_real band = DET_TAU_ABS + ctrl->det_env;
     for (j = 0; j < PMPM_NQ; ++j) {
         pmpm_real e = x3[j] - det_cs0[j] * ctrl->xe[3 + j];
         for (i = 0; i < PMPM_NQ; ++i) {
@@ -346,7 +369,7 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
         }
         ctrl->det_base[j] = start ? e : ctrl->det_base[j] + DET_TAU_BETA * (e - ctrl->det_base[j]);
         ctrl->det_tau[j] = e - ctrl->det_base[j];
-        if (pmpm_fabs(ctrl->det_tau[j]) > DET_TAU_ABS) {
+        if (pmpm_fabs(ctrl->det_tau[j]) > band) {
             out = 1;
         }
     }
@@ -523,7 +546,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
 
     /* 6. fault detection and the hold (the safe reaction: every valve closed) */
-    fault = detect(ctrl, in->theta, p, x3);
+    fault = detect(ctrl, in->theta, p, x3, yd_ddot);
     status |= fault & ~PMPM_STATUS_FAULT_HOLD;
     if ((fault & PMPM_STATUS_FAULT_HOLD) != 0u && ctrl->fault_hold) {
         ctrl->holding = 1u;

@@ -9,17 +9,21 @@ function in ARC/DRC mode):
   loop's one-sample computation delay), the volume V(eps) and V' = dV/dx_m J_p theta_dot of the
   model. The kinematics are the model's linearised about the home posture, x_m = x_m0 + J_p0 theta
   (the volume and force formulas are the model's, exact). Leaky sums: R = a R + r, S = a S + |Ts p_dot|;
-  a fault when |R| > P_ABS + P_REL S. Sensor noise telescopes in R (a sum of differences), model
-  errors grow with S: hence a relative and an absolute part.
+  a fault when |R| > P_ABS + p_rel S. Sensor noise telescopes in R (a sum of differences), model
+  errors grow with S: hence a relative and an absolute part; p_rel from the declared uncertainty
+  (``p_rel``), widened in fast motion.
 - **torque residual** (roll and pitch): the channel torque of the measured pressures at the measured
   posture (J_p0^T F(p, eps), linearised kinematics, the model's force) minus I_c0 theta_ddot + c_s0
   theta_dot of the observer's estimates, minus a slow baseline (time constant TAU_BASE_S) that takes
   up the static load (gravity, friction, hysteresis, force-model error, the linearisation); a fault
-  when |r| > TAU_ABS for TAU_COUNT samples in a row. It sees a posture sensor that no longer follows
-  the platform the muscles are moving (frozen, drifting).
+  when |r| > TAU_ABS + E for TAU_COUNT samples in a row, E the band's motion part (``motion_band``: the
+  model errors that move with the reference faster than the baseline follows). It sees a posture sensor
+  that no longer follows the platform the muscles are moving (frozen, drifting).
 
-Thresholds were set from 100 Monte Carlo draws of step and sine per law (docs/design-notes.md,
-"Fault detection") and checked on another 100 (``pmpm-codegen faults`` reports false alarms).
+P_ABS, the leak and the counts were set from 100 Monte Carlo draws of step and sine per law
+(docs/design-notes.md, "Fault detection"); the bands' motion parts from the working envelope
+("Fault detection over the envelope"). ``pmpm-codegen faults`` counts false alarms over the envelope's
+trajectories on 100 further draws and every stressor.
 """
 
 from __future__ import annotations
@@ -31,7 +35,7 @@ from ..model import actuator, exact
 THRESHOLDS = {
     "p_leak": 0.9,  # -, a of the leaky sums (time constant Ts / (1 - a) = 50 ms)
     "p_abs": 8000.0,  # Pa
-    "p_rel": 0.4,  # -
+    "p_rel": None,  # -; None: derived from the declared uncertainty, p_rel(si)
     "tau_abs": None,  # N m; None: the config's bound of the fast task disturbance, max(robust.d_p_max)
     "tau_count": 3,  # samples
     "tau_base_s": 0.5,  # s
@@ -49,6 +53,72 @@ def tau_abs(si: dict) -> float:
     return float(v if v is not None else max(si["design"]["d_p_max"]))
 
 
+def p_rel(si: dict, moving: bool = False) -> float:
+    """The pressure residual's relative band, from the declared uncertainty of Eq. 4's prediction (unless
+    THRESHOLDS sets one): the prediction Ts p' = Ts (lambda_b R T q - lambda_a p V') / V is off by at most the
+    product of
+    - the polytropic exponents: d_lambda = max |bounds.lambda_* - nominal.lambda_*| / nominal.lambda_*;
+    - the valve's timing: the flow of a pulse starts and ends within valve.opening_time of the command, a share
+      d_t = opening_time * pwm_frequency of the period;
+    - in fast motion (``moving``), the volume work's speed: V' = dV/dx_m J_p theta_dot from the observer's
+      velocity (Eq. 26, triple pole at w, continuous form: x_e2 / theta_dot = (3 w^2 s + w^3) / (s + w)^3),
+      d_v = |1 - H(j 2 pi f)| at the envelope's highest frequency f and the slower of the laws' observers
+      (observer.bandwidth, pid.observer_bandwidth); at rest and in slow motion d_v = 0;
+    p_rel = (1 + d_lambda) (1 + d_t) (1 + d_v) - 1. The C controller moves from the first to the second with the
+    torque band's motion part (motion_band: 0 below the quiet motion, DET_MOTION at full motion)."""
+    v = THRESHOLDS["p_rel"]
+    if v is not None:
+        return float(v)
+    d_lam = max(max(abs(b - si["nominal"][k]) for b in si["bounds"][k]) / si["nominal"][k] for k in ("lambda_a", "lambda_b"))
+    d_t = si["valve"]["opening_time"] * si["valve"]["pwm_frequency"]
+    d_v = exact.mpf(0)
+    if moving:
+        w = exact.mpf(min(si["observer"]["bandwidth"], si["pid"].get("observer_bandwidth", si["observer"]["bandwidth"])))
+        s = exact.MP.mpc(0, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
+        d_v = abs(1 - (3 * w * w * s + w**3) / (s + w) ** 3)
+    return exact.f((1 + exact.mpf(d_lam)) * (1 + exact.mpf(d_t)) * (1 + d_v) - 1)
+
+
+#: the torque band's motion part (motion_band): values the controller config does not declare, engineering estimates
+MOTION = {
+    "friction_speed": 5.0e-3,  # m/s, muscle speed over which the DMSP-20 friction flips (its tanh regularisation), E
+    "quiet_acc": 0.03,  # rad/s^2, the quiet motion: summed |reference acceleration| (the fault runs' sine: 0.017), E
+}
+
+
+def motion_band(si: dict, m: dict) -> dict:
+    """Coefficients of the torque band's motion part, one band for every task channel, on the law's
+    reference's acceleration summed over the channels, a = sum_j |yd2_j| (bounded by
+    limits.reference_accel_max; the resume offset after a hold included; a sensor fault does not move it):
+
+        band = d_p + E,  E = max(M sat((a - a_q) / a_f), (1 - Ts / tau_b) E),  M = d_p + D_f,  a_f = 2 v_theta / tau_b
+
+    M: friction + hysteresis (+-d_p) reversing, plus the force-model error D_f = max|bounds.task_disturbance|
+    - d_p (a function of the posture) swept, faster than the baseline follows; a_f: the acceleration at
+    which a channel's friction reverses within the baseline's time constant tau_b (v_theta = v_s / max_i
+    |J_ij|, the channel speed over which a muscle's friction flips); sat clips to [0, 1]. a_q: the quiet
+    motion (MOTION), below which the band is d_p alone, so that a slow reference keeps the fault-free
+    detector's sensitivity (an angle drift, a frozen angle). One term on one signal, for the firmware's
+    instruction budget: the rate (the force model swept at speed) and the viscous, inertia and observer-lag
+    parts (linear in the rate, acceleration, jerk) are left out; on the envelope runs (every motion there
+    accelerates) they stay inside the margin the saturated band leaves. E decays with the baseline's own
+    time constant: a model error that changed at time s is still in the residual as exp(-(t - s) / tau_b)."""
+    tb = THRESHOLDS["tau_base_s"]
+    nq = si["derived"]["n_q"]
+    Jp = m["J_p"]
+    jmax = max(abs(Jp[i][j]) for i in range(3) for j in range(nq))
+    v_theta = MOTION["friction_speed"] / jmax
+    dp = tau_abs(si)
+    d_f = max(0.0, max(abs(x) for x in si["bounds"]["task_disturbance"]) - dp)
+    a_f = 2.0 * v_theta / tb
+    return {
+        "det_acc_quiet": MOTION["quiet_acc"],
+        "det_acc_full": a_f,
+        "det_motion": dp + d_f,
+        "det_motion_gain": (dp + d_f) / a_f,
+    }
+
+
 def context(si: dict) -> dict:
     """Template values: the thresholds and the model at the home posture (theta = 0)."""
     from ..design import model_at
@@ -61,6 +131,7 @@ def context(si: dict) -> dict:
     nq = si["derived"]["n_q"]
     t = THRESHOLDS
     vk, cos2 = actuator.volume_constants(si)
+    mb = motion_band(si, m)
     # the ctest's roll check: the muscle forces of a pure roll torque at home, T0^-1 e_roll (T0 the actuation
     # map: J_p0^T, its pretension row the mean force for roll_pitch_pretension); entries at round-off of
     # the largest (a muscle without a roll arm, as in configs/twisted_rpy.toml) are exactly 0
@@ -80,9 +151,12 @@ def context(si: dict) -> dict:
 
         "det_p_leak": t["p_leak"],
         "det_p_abs": t["p_abs"],
-        "det_p_rel": t["p_rel"],
+        "det_p_rel": p_rel(si),
         "det_tau_abs": tau_abs(si),
         "det_tau_count": int(t["tau_count"]),
+        **mb,
+        # DET_P_REL + DET_P_REL_MOTION det_env reaches p_rel(moving) at full motion (det_env = DET_MOTION)
+        "det_p_rel_motion": (p_rel(si, True) - p_rel(si)) / mb["det_motion"],
         "det_tau_beta": Ts / t["tau_base_s"],
         "det_hold_clear": int(t["hold_clear"]),
         "det_arm": int(round(t["arm_s"] / Ts)),

@@ -29,8 +29,9 @@ workspace widened by ``WORKSPACE_SLACK_DEG``, its rate below ``limits.reference_
 after the onset, deg; **recovered** (a fault that clears before the end): in the last
 ``RECOVERY_WINDOW_S`` of the run no fault bit, no hold and |e| within ``RECOVERY_DEG`` of the same
 law's error over the same window of the fault-free run. False alarms: a
-detection bit before the onset in a campaign run, and (``false_alarm_check``) in Monte Carlo runs of
-step and sine without a fault, in the C loop.
+detection bit before the onset in a campaign run, and (``false_alarm_check``) in fault-free runs of the
+C loop over the working envelope (scenarios.envelope_trajectories: the paper's step and sine, the sweep's
+sines, fast-step, multisine, chirp) on Monte Carlo draws and on every robustness stressor.
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ import json
 import math
 import time
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -142,9 +144,11 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
     beyond = np.zeros(nq)
     beyond[0] = math.radians(BEYOND_DEG)
     logs = {k: [] for k in ("theta", "theta_dot", "p", "y", "duty", "status", "margin")}
-    from ..export.detection import THRESHOLDS as TH, tau_abs
+    from ..export.detection import THRESHOLDS as TH, motion_band, p_rel, tau_abs
+    from ..design import model_at
 
-    tau_band = tau_abs(si)
+    tau_band, p_rel0 = tau_abs(si), p_rel(si)
+    p_rel_motion = (p_rel(si, True) - p_rel0) / motion_band(si, model_at(si).home())["det_motion"]
     was_active = False
     for k in range(n_pre + n):
         t = t_all[k]
@@ -194,8 +198,9 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
             logs["duty"].append(duty)
             logs["status"].append(status)
             st_ = ctrl.state  # the residuals against their thresholds (1: at the threshold)
-            logs["margin"].append((max(abs(st_.det_r[i]) / (TH["p_abs"] + TH["p_rel"] * st_.det_s[i]) for i in range(3)),
-                                   max(abs(st_.det_tau[j]) for j in range(nq)) / tau_band))
+            logs["margin"].append((max(abs(st_.det_r[i]) / (TH["p_abs"] + (p_rel0 + p_rel_motion * st_.det_env) * st_.det_s[i])
+                                       for i in range(3)),
+                                   max(abs(st_.det_tau[j]) for j in range(nq)) / (tau_band + st_.det_env)))
         for i in range(3):
             d_p[i] = 0.0
         # the plant over [t_k, t_k+1] with the command of t_k-1 (in `applied`), the valve faults on it
@@ -283,46 +288,70 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
     return assess(run_fault(sim, law, plant, fault, end, seed), fault, sim.si, law, clean_tail)
 
 
-def _mc_one(gen, build_dir, plant_path, law, scenario, draw_seed):
-    """A fault-free Monte Carlo run in the C loop: the detection bits it raised (false alarms)."""
-    from .campaign import _simulator
+def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
+    """A fault-free run in the C loop, detector and hold on: the detection bits it raised (false alarms).
+    ``plant_key``: a Monte Carlo draw's seed (int) or a stressor's name (campaign.STRESSORS)."""
+    from .campaign import STRESSORS, _simulator, stressed
     from .plant_config import load_plant_config
-    from .scenarios import scenario as make
+    from .scenarios import envelope_scenario
 
     sim = _simulator(gen, build_dir)
-    plant = load_plant_config(plant_path, sim.si).draw(np.random.default_rng(draw_seed))
-    log = sim.run(make(scenario, SINE_PERIOD), law, plant, seed=draw_seed)
+    base = load_plant_config(plant_path, sim.si)
+    if isinstance(plant_key, str):
+        plant, seed = stressed(base, dict((n, ch) for n, _, ch in STRESSORS)[plant_key]), 1
+    else:
+        plant, seed = base.draw(np.random.default_rng(plant_key)), plant_key
+    log = sim.run(envelope_scenario(scenario, sim.si, SINE_PERIOD), law, plant, seed=seed)
     st = log.status.astype(int)
     bits = int(np.bitwise_or.reduce(st & (DETECTION | FAULT_HOLD))) if len(st) else 0
-    return {"law": law, "scenario": scenario, "seed": int(draw_seed), "bits": bits,
+    return {"law": law, "scenario": scenario, "plant": plant_key if isinstance(plant_key, str) else "draw",
+            "seed": int(seed), "bits": bits, "held_samples": int(np.sum((st & FAULT_HOLD) != 0)),
             "first_s": float(log.t[np.argmax((st & DETECTION) != 0)]) if bits else None}
 
 
-def false_alarm_check(gen, build_dir, plant_path, n_draws: int, seed: int, laws, client, progress) -> dict:
-    from tqdm import tqdm
+#: the false-alarm check's trajectories: "envelope" (scenarios.envelope_trajectories) or the paper's slow two
+FALSE_ALARM_SETS = ("envelope", "paper")
 
-    seeds = np.random.default_rng(seed).integers(0, 2**31 - 1, n_draws)
-    jobs = [(law, s, int(d)) for d in seeds for law in laws for s in ("step", "sine")]
-    futs = [client.submit(_mc_one, gen, build_dir, plant_path, law, s, d, pure=False) for law, s, d in jobs]
-    rows = []
+
+def false_alarm_check(gen, build_dir, plant_path, n_draws: int, seed: int, laws, client, progress,
+                      trajectories: str = "envelope", stressors: bool = True) -> dict:
+    """Fault-free runs for false alarms: every law x trajectory on ``n_draws`` Monte Carlo plants (and, with
+    ``stressors``, on every robustness stressor of campaign.STRESSORS)."""
+    from tqdm import tqdm
     from dask.distributed import as_completed
 
+    from .campaign import STRESSORS
+    from .scenarios import envelope_trajectories
+
+    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    names = envelope_trajectories(si) if trajectories == "envelope" else ("step", "sine")
+    seeds = np.random.default_rng(seed).integers(0, 2**31 - 1, n_draws)
+    keys = [int(d) for d in seeds] + ([n for n, _, _ in STRESSORS] if stressors else [])
+    jobs = [(law, s, k) for k in keys for law in laws for s in names]
+    futs = [client.submit(_mc_one, gen, build_dir, plant_path, law, s, k, pure=False) for law, s, k in jobs]
+    rows = []
     for f in tqdm(as_completed(futs), total=len(futs), desc="false alarms", disable=progress is None, leave=False):
         rows.append(f.result())
     alarms = [r for r in rows if r["bits"]]
-    return {"draws": int(n_draws), "runs": len(rows), "seed": int(seed), "false_alarms": len(alarms),
-            "alarms": sorted(alarms, key=lambda r: (r["law"], r["scenario"], r["seed"]))}
+    return {"draws": int(n_draws), "stressors": [n for n, _, _ in STRESSORS] if stressors else [],
+            "trajectories": list(names), "runs": len(rows), "seed": int(seed), "false_alarms": len(alarms),
+            "alarms": sorted(alarms, key=lambda r: (r["law"], r["scenario"], r["plant"], r["seed"]))}
 
 
 def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS, laws=LAWS, onsets=ONSETS_S,
              duration=DURATION_S, n_draws: int = 100, seed: int = 1, draw_seed: int = 101, workers: int = 2,
-             scheduler=None, json_path=None, progress=print) -> dict:
-    """Every fault x onset x law, and the false-alarm check over ``n_draws`` Monte Carlo draws."""
+             scheduler=None, json_path=None, progress=print, false_alarm_trajectories: str = "envelope",
+             false_alarm_stressors: bool = True) -> dict:
+    """Every fault x onset x law, and the false-alarm check over ``n_draws`` Monte Carlo draws (and the
+    stressors) on ``false_alarm_trajectories`` (FALSE_ALARM_SETS)."""
     from tqdm import tqdm
     from dask.distributed import as_completed
 
     from .campaign import dask_client
+    from .experiments import ensure_built
 
+    gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
+    ensure_built(Path(gen), Path(build_dir), progress)
     t0 = time.perf_counter()
     jobs = [(f, o, law) for f in faults for o in onsets for law in laws]
     with dask_client(scheduler, workers) as client:
@@ -331,7 +360,8 @@ def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS,
         runs = []
         for fut in tqdm(as_completed(futs), total=len(futs), desc="faults", leave=False):
             runs.append(fut.result())
-        fa = false_alarm_check(gen, build_dir, plant_path, n_draws, draw_seed, laws, client, progress) if n_draws else None
+        fa = (false_alarm_check(gen, build_dir, plant_path, n_draws, draw_seed, laws, client, progress,
+                                false_alarm_trajectories, false_alarm_stressors) if n_draws else None)
     order = {f: i for i, f in enumerate(FAULTS)}
     runs.sort(key=lambda r: (order[r["fault"]], r["onset_s"], LAWS.index(r["law"])))
     from ..export.detection import THRESHOLDS
@@ -371,7 +401,8 @@ def summary_lines(r: dict) -> list[str]:
     mc = r["monte_carlo"]
     lines.append(f"unsafe {r['unsafe']} of {len(r['runs'])}, undetected {r['undetected']}, not recovered {r['not_recovered']}, "
                  f"false alarms {r['false_alarms']}" + (f" (Monte Carlo: {mc['false_alarms']} of {mc['runs']} runs over "
-                                                        f"{mc['draws']} draws)" if mc else ""))
+                                                        f"{mc['draws']} draws and {len(mc['stressors'])} stressors x "
+                                                        f"{len(mc['trajectories'])} trajectories)" if mc else ""))
     return lines
 
 
@@ -384,8 +415,9 @@ def add_parser(sub) -> argparse.ArgumentParser:
                        "or offset; a valve stuck open or closed; supply lost; a leak; a reference beyond the workspace; a "
                        "controller reset) at each onset into the closed loop of the generated C controller (ARC, DRC, PID) "
                        "on the simulated rig; report per run whether and when it was detected, whether the outcome was safe "
-                       "and whether the loop recovered after the fault cleared; and count false alarms over Monte Carlo "
-                       "draws of step and sine without a fault. Exit 1 when a run is unsafe or a false alarm occurs.")
+                       "and whether the loop recovered after the fault cleared; and count false alarms in fault-free runs over "
+                       "the working envelope (the paper's step and sine, the sweep's sines, fast-step, multisine, chirp) on "
+                       "Monte Carlo draws and every robustness stressor. Exit 1 when a run is unsafe or a false alarm occurs.")
     from .. import options as opt
 
     p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
@@ -398,8 +430,12 @@ def add_parser(sub) -> argparse.ArgumentParser:
                    help="comma-separated onsets, s")
     p.add_argument("--duration", type=opt.duration, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})")
     p.add_argument("--draws", type=opt.count(0, 100_000), default=100,
-                   help="Monte Carlo draws of step and sine for false alarms (default: 100)")
-    p.add_argument("--quick", action="store_true", help="the CI version: ARC and PID, onset 3 s, 5 draws")
+                   help="Monte Carlo draws for the false-alarm check (default: 100)")
+    p.add_argument("--false-alarm-trajectories", choices=FALSE_ALARM_SETS, default="envelope",
+                   help="the false-alarm check's fault-free runs: the envelope's trajectories (default) or the paper's "
+                        "step and sine")
+    p.add_argument("--no-stressors", action="store_true", help="the false-alarm check on the draws only")
+    p.add_argument("--quick", action="store_true", help="the CI version: ARC and PID, onset 3 s, 5 draws, no stressor")
     p.add_argument("--workers", type=opt.count(1, 256), default=2, help="local Dask workers (default: 2)")
     p.add_argument("--scheduler", type=opt.scheduler, default=None, help="address of a running Dask scheduler (default: a local cluster)")
     p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
@@ -417,11 +453,14 @@ def _parse(a) -> dict:
         if o + a.duration + AFTER_S > DURATION_MAX_S:
             raise InputError(f"--onsets: {o:g} s + --duration {a.duration:g} s + {AFTER_S:g} s after it exceeds the "
                              f"longest run, {DURATION_MAX_S:g} s")
+    stress = not a.no_stressors
     if a.quick:
         laws, onsets, draws = tuple(law for law in laws if law in ("arc", "pid")) or ("arc",), onsets[:1], min(a.draws, 5)
+        stress = False
     else:
         draws = a.draws
-    return {"faults": faults, "laws": laws, "onsets": onsets, "n_draws": draws, "duration": a.duration}
+    return {"faults": faults, "laws": laws, "onsets": onsets, "n_draws": draws, "duration": a.duration,
+            "false_alarm_trajectories": a.false_alarm_trajectories, "false_alarm_stressors": stress}
 
 
 def cmd_faults(a) -> int:
