@@ -160,7 +160,7 @@ def test_robustness_matrix_command(build_dir, tmp_path):
     names = {"nominal_model", "default"} | {n for n, _, ch in campaign.STRESSORS}
     assert set(r["matrix"]) <= names and {"nominal_model", "default", "no_friction"} <= set(r["matrix"])
     for row in r["matrix"].values():
-        assert {"step", "sine", "dither"} == set(row["pid"]["runs"])
+        assert set(campaign.ROBUSTNESS_RUNS) == set(row["pid"]["runs"])
     assert r["montecarlo"]["pid"]["n"] == 1
     # a bad --design names the option and exits 2
     assert main(["robustness", *args, "--design", "xyz=nothing.json"]) == 2
@@ -234,7 +234,8 @@ def test_the_committed_robustness_matrix_reproduces(build_dir, si, cell):
     gen = str(Path(__file__).resolve().parent.parent / "generated")
     for law in ("arc", "pid", "drc"):
         cand = campaign.from_result(json.loads((docs / f"tune_{law}.json").read_text()))
-        got = campaign.evaluate(gen, str(build_dir), cand, [(cell, plant)], False)["per_plant"][cell]
+        got = campaign.evaluate(gen, str(build_dir), cand, [(cell, plant)], False, None,
+                                campaign.ROBUSTNESS_RUNS)["per_plant"][cell]
         diff = _numbers_close(rob["matrix"][cell][law], got)
         assert not diff, f"{law} on {cell}: {diff[:5]}"
 
@@ -273,3 +274,49 @@ def test_sensitivity_rebuilds_the_tuned_design_at_factor_one(law):
     keys = ("eps2", "eps3", "k2", "k3", "kc", "observer_gain") + (("gamma_p", "gamma_tau") if law == "arc" else ())
     for k in keys:
         assert again.design[k] == pytest.approx(base.design[k], rel=1e-9), k
+
+
+def test_the_envelope_campaign_limits_and_cost(si):
+    """The fast trajectories' limit keeps the posture in the workspace: 8 deg less the envelope's 6 deg roll."""
+    assert campaign.fast_error_limit(si) == pytest.approx(2.0)
+    assert set(campaign.SLOW) < set(campaign.TRAJECTORIES) and not set(campaign.HELD_OUT) & set(campaign.TRAJECTORIES)
+    from pmpm_codegen.sim.scenarios import envelope_scenario, limit_violation
+
+    for name in campaign.TRAJECTORIES + campaign.HELD_OUT:  # every trajectory is one the controller follows unclamped
+        assert limit_violation(envelope_scenario(name, si), si) is None, name
+
+
+def test_run_plant_costs_the_geometric_mean_and_refuses_a_false_alarm(si, monkeypatch):
+    """run_plant with a stand-in for the closed loop: the cost is the geometric mean over the cost's trajectories of
+    L2[e] (axes summed), a held-out trajectory is reported and not costed, and a detection bit or a held sample on a
+    fault-free trajectory is a violated constraint (a false alarm)."""
+    from pmpm_codegen.sim import experiments
+
+    l2 = {"step": 0.02, "sine": 0.03, "sine@1": 0.4, "fast-step": 0.1, "multisine": 0.5, "chirp": 9.0, "dither": 0.1}
+    alarm = {}
+
+    def fake_run_one(sim, sc, law, plant, **kw):
+        name = sc.name if sc.name in l2 else next(n for n in l2 if n.startswith(sc.name))
+        counts = {b: 0 for b in ("PRESSURE_FAULT", "POSTURE_FAULT", "FAULT_HOLD")}
+        counts.update(alarm.get(name, {}))
+        ax = {"L2_deg": l2[name] / 2, "eM_deg": 0.1, "eF_deg": 0.01}
+        m = {"roll": ax, "pitch": ax, "c_u": 0.1, "held_samples": counts["FAULT_HOLD"], "status_counts": counts,
+             "aborted": False, "rejected_samples": 0, "recovery_s": 0.5, "recovered": True}
+        return {"metrics": m, "scored_s": 1.0, "sim_s": 1.0}, None
+
+    monkeypatch.setattr(experiments, "run_one", fake_run_one)
+
+    class Sim:
+        pass
+
+    sim = Sim()
+    sim.si = si
+    cand = campaign.Candidate("pid", {}, {}, None)
+    names = ("step", "sine", "sine@1", "fast-step", "multisine")
+    # envelope_scenario names a sweep sine "sine@1" and the paper's "sine": the stand-in maps them back
+    out = campaign.run_plant(sim, cand, None, names + ("chirp", "dither"))
+    want = float(np.exp(np.mean(np.log([l2[n] for n in names]))))
+    assert out["ok"] and out["cost"] == pytest.approx(want, rel=1e-12) and "chirp" in out["runs"]
+    alarm["multisine"] = {"POSTURE_FAULT": 3, "FAULT_HOLD": 40}
+    out = campaign.run_plant(sim, cand, None, names + ("dither",), abort=False)
+    assert not out["ok"] and any("multisine: false alarm" in v for v in out["violations"]), out["violations"]

@@ -6,10 +6,17 @@ CMA-ES (the ``cma`` package) in a normalised log box, the same way for every law
 - **plant set** (``plant_set``): the controller's own nominal model without friction or noise, the
   default plant of configs/plant.toml, Monte Carlo draws of its [montecarlo] ranges, and the
   robustness stressors of ``STRESSORS`` applied alone to the default plant;
-- **hard constraints** on every plant: |e| < ``E_MAX_DEG`` on the step and the sine (true posture,
-  whole run), recovery from the transducer dither (the error back under
-  metrics.RECOVERY_DEG and held there for metrics.RECOVERY_HOLD_S), no rejected sample;
-- **cost**: the worst case over the plants of step + sine L2[e] (roll + pitch, deg). An infeasible
+- **trajectories** (``TRAJECTORIES``, over the config's [envelope]): the paper's slow step and sine and the
+  envelope's fast motion, a 1 Hz sine at the largest amplitude the envelope allows, a fast step (0.5 s
+  rise) and a 0.25 - 2 Hz multisine; the fault detector and its hold on, as on the rig;
+- **hard constraints** on every plant: |e| < ``E_MAX_DEG`` on the step and the sine and |e| below
+  ``fast_error_limit`` (the posture inside the checked workspace) on the fast trajectories (true posture,
+  whole run), no fault detected and no sample held on any of them (a false alarm), recovery from the
+  transducer dither (the error back under metrics.RECOVERY_DEG and held there for
+  metrics.RECOVERY_HOLD_S), no rejected sample;
+- **cost**: the worst case over the plants of the geometric mean over the trajectories of L2[e] (roll +
+  pitch, deg): every trajectory weighs the same relative to its own scale (a slow sine's 0.03 deg and a
+  fast sine's 0.5 deg alike), whatever the units. An infeasible
   design costs ``INFEASIBLE`` + the number of plants it did not pass + the fraction of the failing
   run left when its error passed the limit (so the optimiser still sees a slope towards designs
   that hold longer), and its evaluation stops at the first violation.
@@ -39,6 +46,21 @@ from .plant_config import PlantConfig
 E_MAX_DEG = 0.5
 INFEASIBLE = 100.0
 SINE_PERIOD = 20.0
+#: the cost's trajectories (scenarios.envelope_scenario names); SLOW: the paper's, held to E_MAX_DEG
+TRAJECTORIES = ("step", "sine", "sine@1", "fast-step", "multisine")
+SLOW = ("step", "sine")
+#: the out-of-sample trajectories of `robustness` (not in the cost): the sweep's other sines and the chirp
+HELD_OUT = ("sine@0.25", "sine@0.5", "sine@2", "chirp")
+ROBUSTNESS_RUNS = TRAJECTORIES + HELD_OUT + ("dither",)
+#: status bits of a detected fault and of the hold (pmpm_controller.h): a false alarm on a fault-free run
+ALARM_BITS = ("PRESSURE_FAULT", "POSTURE_FAULT", "FAULT_HOLD")
+
+
+def fast_error_limit(si: dict) -> float:
+    """The fast trajectories' |e| limit, deg: the true posture stays inside control.workspace_deg while the
+    reference is at envelope.amplitude_deg, min_j (min(-lo_j, hi_j) - |amplitude_j|)."""
+    amp = si["envelope"]["amplitude_deg"]
+    return min(min(-lo, hi) - abs(a) for (lo, hi), a in zip(si["control"]["workspace_deg"], amp))
 
 
 @dataclass(frozen=True)
@@ -224,33 +246,40 @@ def _simulator(gen: str, build_dir: str):
     return _SIMS[key]
 
 
-def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine", "dither"), abort=True,
+def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=TRAJECTORIES + ("dither",), abort=True,
               max_cu: float | None = None) -> dict:
-    """The three runs of one plant; stops at the first violated constraint when ``abort``.
-    ``max_cu``: also require c[u] <= max_cu on the step and the sine (duty chatter, valve wear; the
-    campaign applies it to the default plant, where the rig normally runs)."""
+    """The runs of one plant; stops at the first violated constraint when ``abort``.
+    ``max_cu``: also require c[u] <= max_cu on the trajectories (duty chatter, valve wear; the campaign
+    applies it to the default plant, where the rig normally runs). ``cost``: the geometric mean over the
+    cost's TRAJECTORIES run of L2[e] (summed over the axes); other trajectories (HELD_OUT) are checked
+    against the same constraints and reported, not costed."""
     from .experiments import run_one
+    from .scenarios import envelope_scenario
 
     out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "survived": 1.0, "runs": {}, "violations": []}
     for s in scenarios:
-        lim = E_MAX_DEG if s != "dither" else 10.0
-        res, _ = run_one(sim, s, cand.law, plant, period=SINE_PERIOD, design=cand.design, pid_gains=cand.pid_gains,
-                         abort_deg=lim if abort else None)
+        lim = E_MAX_DEG if s in SLOW else fast_error_limit(sim.si) if s != "dither" else 10.0
+        res, _ = run_one(sim, envelope_scenario(s, sim.si, SINE_PERIOD), cand.law, plant, design=cand.design,
+                         pid_gains=cand.pid_gains, abort_deg=lim if abort else None)
         m = res["metrics"]
         nq = sim.si["derived"]["n_q"]
         axes = ("roll", "pitch", "yaw")[:nq]
         em = max(m[a]["eM_deg"] for a in axes)
         row = {a: {k: m[a][k] for k in ("L2_deg", "eM_deg", "eF_deg")} for a in axes}
         row["c_u"] = m["c_u"]
+        row["held_samples"] = m["held_samples"]
+        alarms = {b: m["status_counts"][b] for b in ALARM_BITS if m["status_counts"][b]}
         if "transient_bound" in m:
             row["transient_bound"] = m["transient_bound"]
         if s == "dither":
             row["recovery_s"] = m["recovery_s"]
         out["runs"][s] = row
         bad = []
-        if s != "dither" and (em >= E_MAX_DEG or m["aborted"]):
-            bad.append(f"{s}: |e| {em:.3g} deg >= {E_MAX_DEG}")
+        if s != "dither" and (em >= lim or m["aborted"]):
+            bad.append(f"{s}: |e| {em:.3g} deg >= {lim:g}")
             out["survived"] = min(out["survived"], res["scored_s"] / res["sim_s"])
+        if s != "dither" and alarms:
+            bad.append(f"{s}: false alarm ({', '.join(f'{b} {n}' for b, n in alarms.items())} samples)")
         if s == "dither" and not m["recovered"]:
             bad.append("dither: not recovered")
         if max_cu is not None and s != "dither" and m["c_u"] > max_cu:
@@ -258,23 +287,31 @@ def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=("step", "sine
         if m["rejected_samples"]:
             bad.append(f"{s}: {m['rejected_samples']} rejected samples")
         if s != "dither":
-            out["cost"] += sum(m[a]["L2_deg"] for a in axes)
             out["max_deg"] = max(out["max_deg"], em)
         if bad:
             out["ok"] = False
             out["violations"] += bad
             if abort:
                 break
+    out["cost"] = _cost_of(out["runs"], sim.si["derived"]["n_q"])
     return out
 
 
-def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True, max_cu: float | None = None) -> dict:
+def _cost_of(runs: dict, nq: int) -> float:
+    """The geometric mean over the cost's TRAJECTORIES among ``runs`` of L2[e] summed over the axes."""
+    axes = ("roll", "pitch", "yaw")[:nq]
+    logs = [math.log(sum(runs[s][a]["L2_deg"] for a in axes)) for s in TRAJECTORIES if s in runs]
+    return math.exp(sum(logs) / len(logs)) if logs else 0.0
+
+
+def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True, max_cu: float | None = None,
+             scenarios=TRAJECTORIES + ("dither",)) -> dict:
     """One design on the plant set: feasibility, cost, and the figures per plant."""
     sim = _simulator(gen, build_dir)
     per, passed = {}, 0
     worst = 0.0
     for name, plant in plants:
-        r = run_plant(sim, cand, plant, abort=abort, max_cu=max_cu if name == "default" else None)
+        r = run_plant(sim, cand, plant, scenarios, abort=abort, max_cu=max_cu if name == "default" else None)
         per[name] = r
         if not r["ok"]:
             if abort:
@@ -335,7 +372,7 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
     with dask_client(scheduler, workers) as client, tqdm(total=budget, desc=f"tune {law}", unit="eval", disable=None) as bar:
         n_workers = len(client.scheduler_info()["workers"])
         progress(f"tune {law}: CMA-ES over {len(LAWS[law])} variables, budget {budget} evaluations, {len(plants)} plants"
-                 f" x (step, sine, dither), {n_workers} Dask workers")
+                 f" x ({', '.join(TRAJECTORIES)}, dither), {n_workers} Dask workers")
         t0 = time.perf_counter()
         first = True
         while not es.stop() and len(history) < budget:
@@ -371,13 +408,19 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
     return result
 
 
-def constraints_of(full: dict) -> dict:
+def constraints_of(full: dict, si: dict) -> dict:
     per = full["per_plant"]
-    em = all(all(r[a]["eM_deg"] < E_MAX_DEG for a in r if a in ("roll", "pitch", "yaw"))
-             for p in per.values() for s, r in p["runs"].items() if s != "dither")
+    fast = fast_error_limit(si)
+
+    def within(s, r):
+        return all(r[a]["eM_deg"] < (E_MAX_DEG if s in SLOW else fast) for a in r if a in ("roll", "pitch", "yaw"))
+
+    em = all(within(s, r) for p in per.values() for s, r in p["runs"].items() if s != "dither")
     rec = all(p["runs"].get("dither", {}).get("recovery_s") is not None for p in per.values())
     rej = all(not any("rejected" in v for v in p["violations"]) for p in per.values())
-    out = {f"error_below_{E_MAX_DEG}_deg": bool(em), "dither_recovered": bool(rec), "no_rejected_sample": bool(rej)}
+    quiet = all(not any("false alarm" in v for v in p["violations"]) for p in per.values())
+    out = {f"error_below_{E_MAX_DEG}_deg_slow_{fast:g}_deg_fast": bool(em), "no_false_alarm": bool(quiet),
+           "dither_recovered": bool(rec), "no_rejected_sample": bool(rej)}
     if any("c[u]" in v for p in per.values() for v in p["violations"]):
         out["c_u_limit"] = False
     return out
@@ -407,7 +450,9 @@ def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed,
             "pid_gains": c.pid_gains,
             "transient_bound_deg": c.design["transient_bound"]["bound_deg"] if law != "pid" else None,
         },
-        "constraints": constraints_of(full),
+        "constraints": constraints_of(full, si),
+        "trajectories": list(TRAJECTORIES),
+        "cost": "worst case over the plants of the geometric mean over the trajectories of L2[e] (axes summed, deg)",
         "per_plant": full["per_plant"],
     }
 
@@ -420,14 +465,12 @@ def _report(r: dict, progress) -> None:
     for k, v in r["constraints"].items():
         progress(f"  constraint {k}: {'held' if v else 'VIOLATED'}")
     for name, p in r["per_plant"].items():
-        st, si_ = p["runs"].get("step", {}), p["runs"].get("sine", {})
-        cells = []
-        for s, row in (("step", st), ("sine", si_)):
-            if row:
-                cells.append(f"{s} L2 {row['roll']['L2_deg']:.4f}/{row['pitch']['L2_deg']:.4f} e_M {max(row['roll']['eM_deg'], row['pitch']['eM_deg']):.3f}")
+        cells = [f"{s} {sum(row[a]['L2_deg'] for a in ('roll', 'pitch', 'yaw') if a in row):.4g}"
+                 for s, row in p["runs"].items() if s != "dither"]
         rec = p["runs"].get("dither", {}).get("recovery_s")
         cells.append("dither " + (f"back in {rec:.2f} s" if rec is not None else "NOT recovered"))
-        progress(f"  {name:16s} " + "; ".join(cells) + ("" if p["ok"] else "   <- " + "; ".join(p["violations"])))
+        progress(f"  {name:16s} cost {p['cost']:.4g}: L2 " + ", ".join(cells)
+                 + ("" if p["ok"] else "   <- " + "; ".join(p["violations"])))
 
 
 def write_design_config(src, law: str, cand: Candidate, out) -> None:
@@ -457,7 +500,8 @@ def write_design_config(src, law: str, cand: Candidate, out) -> None:
 
 def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20, seed: int = 11, workers: int = 2,
                scheduler=None, json_path=None, progress=print) -> dict:
-    """Each law's design ({law: tune result}) on each stressor alone and on Monte Carlo draws."""
+    """Each law's design ({law: tune result}) on each stressor alone and on Monte Carlo draws (another seed than
+    the campaign's), on the cost's trajectories and, out of sample, on HELD_OUT."""
     from tqdm import tqdm
 
     from .experiments import ensure_built
@@ -476,14 +520,16 @@ def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20
     jobs = [(law, name, p) for law in cands for name, p in cells + draws]
     t0 = time.perf_counter()
     with dask_client(scheduler, workers) as client:
-        futs = [client.submit(evaluate, gen, build_dir, cands[law], [(name, p)], False, pure=False) for law, name, p in jobs]
+        futs = [client.submit(evaluate, gen, build_dir, cands[law], [(name, p)], False, None, ROBUSTNESS_RUNS, pure=False)
+                for law, name, p in jobs]
         outs = [f.result() for f in tqdm(futs, desc="robustness", unit="plant", disable=None)]
     matrix: dict = {}
     for (law, name, _), o in zip(jobs, outs):
         matrix.setdefault(name, {})[law] = o["per_plant"][name]
     from .report import sources
 
-    out = {"sources": sources(), "designs": designs, "stressors": {n: d for n, d, _ in STRESSORS}, "matrix": {k: v for k, v in matrix.items() if not k.startswith("mc_")},
+    out = {"sources": sources(), "designs": designs, "trajectories": list(TRAJECTORIES), "held_out": list(HELD_OUT),
+           "stressors": {n: d for n, d, _ in STRESSORS}, "matrix": {k: v for k, v in matrix.items() if not k.startswith("mc_")},
            "montecarlo": _mc_summary({k: v for k, v in matrix.items() if k.startswith("mc_")}, list(cands)),
            "wall_s": round(time.perf_counter() - t0, 1), "n_draws": n_draws, "seed": seed}
     if json_path:
@@ -546,7 +592,7 @@ def _mc_summary(runs: dict, laws) -> dict:
     for law in laws:
         rows = [r[law] for r in runs.values()]
         d = {"feasible": sum(r["ok"] for r in rows), "n": len(rows)}
-        for s in ("step", "sine"):
+        for s in TRAJECTORIES + HELD_OUT:
             for ax in ("roll", "pitch"):
                 for k in ("L2_deg", "eM_deg", "eF_deg"):
                     v = [r["runs"][s][ax][k] for r in rows if s in r["runs"]]
