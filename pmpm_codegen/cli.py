@@ -86,45 +86,19 @@ def cmd_all(a) -> int:
     return 0
 
 
-def _simulate_scenario(a):
-    """The scenario of `simulate`'s options: a name of the paper's, an envelope scenario, a sine of a given
-    frequency or a user's CSV; InputError when its reference would be clamped (unless --clamp, for a CSV)."""
+def _scenario_of(a):
     import json
 
-    from .sim import scenarios as S
+    from .sim.scenarios import from_options
 
     si = json.loads((Path(a.gen) / "manifest.json").read_text())["config"]
-    if a.reference:
-        from .sim.references import load
-
-        ref, line = load(a.reference, si, clamp=a.clamp)
-        _say(f"reference {a.reference}: {ref.n_rows} rows, {ref.scenario.duration:g} s; {line}")
-        return ref.scenario
-    if a.clamp:
-        raise InputError("--clamp applies to --reference F.csv (the built-in scenarios stay within the limits)")
-    if a.amplitude is not None and len(a.amplitude) != si["derived"]["n_q"]:
-        raise InputError(f"--amplitude: expected {si['derived']['n_q']} values (deg, one per controlled axis)")
-    if a.scenario in S.FAST_NAMES:
-        if a.frequency is not None:
-            raise InputError(f"--frequency applies to the sine, not {a.scenario}")
-        sc = S.fast_scenario(a.scenario, si, a.amplitude, a.rise)
-    elif a.scenario == "sine" and a.frequency is not None:
-        sc = S.sine_at(si, a.frequency, a.amplitude)
-    else:
-        if a.frequency is not None or a.amplitude is not None:
-            raise InputError(f"--frequency and --amplitude apply to sine (with --frequency), {', '.join(S.FAST_NAMES)}")
-        S.check_reference(a.scenario, a.period, si)
-        return a.scenario
-    why = S.limit_violation(sc, si)
-    if why:
-        raise InputError(f"{a.scenario}: {why}")
-    return sc
+    return from_options(a, si, _say)
 
 
 def cmd_simulate(a) -> int:
     from .sim.experiments import simulate
 
-    sc = _simulate_scenario(a)
+    sc = _scenario_of(a)
     simulate(a.gen, a.build_dir, sc, a.controller, a.plant, a.json, a.plot, a.period, a.precision, progress=_say,
              log_path=a.log)
     return 0
@@ -293,32 +267,16 @@ def parser() -> opt.Parser:
     p.add_argument("--json", type=JSON, default=None, help="also write the check results as JSON")
     p.set_defaults(fn=cmd_all)
     from .firmware.tools import BOARDS
-    from .sim.scenarios import FAST_NAMES as FAST
     from .sim.scenarios import NAMES as SCENARIOS
 
     p = sub.add_parser("simulate", help="closed-loop run of the generated C controller on the simulated rig", description="Run one experiment (the paper's smooth step, sinusoid, transducer dither, or a torque disturbance) with the generated C controller (ARC, DRC or PID) in the loop on the generated C plant of configs/plant.toml; print the indexes, optionally write JSON and a PNG.")
     _add_gen_build(p)
-    p.add_argument("--scenario", choices=SCENARIOS + FAST, default="step",
-                   help="experiment: the paper's (step, sine, dither, disturbance) or the envelope's fast motion "
-                        "(fast-step, multisine 0.25 - 2 Hz, chirp 0.05 - 2 Hz) (default: step)")
+    opt.add_reference_arguments(p, "period of the sine scenario, s (default: 20; the shortest the envelope allows at its "
+                                   "amplitude)")
     p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="control law (default: arc)")
     p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument("--period", type=opt.real(0.0, opt.DURATION_MAX_S / 2, unit="s"), default=20.0,
-                   help="period of the sine scenario, s (default: 20; the shortest the reference limits allow at its amplitude)")
     p.add_argument("--precision", choices=("double", "float"), default="double", help="controller build in the loop (default: double)")
     p.add_argument("--json", type=JSON, default=None, help="write the results as JSON")
-    p.add_argument("--frequency", type=opt.real(0.0, 50.0, unit="Hz"), default=None,
-                   help="sine of this frequency, faded in from rest, at --amplitude or the largest the reference limits allow")
-    p.add_argument("--amplitude", type=opt.real_list(-60.0, 60.0), default=None, metavar="ROLL,PITCH",
-                   help="amplitudes of --frequency's sine or the goal of fast-step, deg (default 6,-4)")
-    p.add_argument("--rise", type=opt.real(0.01, 60.0, unit="s"), default=0.5, help="rise time of fast-step, s (default: 0.5)")
-    p.add_argument("--reference", type=opt.in_file, default=None, metavar="F.csv",
-                   help="a trajectory of your own: CSV with t[s], roll[deg], pitch[deg] and optionally roll_dot[deg/s], "
-                        "roll_ddot[deg/s^2], roll_dddot[deg/s^3] (the same for pitch); derivatives left out are computed "
-                        "by a quintic smoothing spline")
-    p.add_argument("--clamp", action="store_true",
-                   help="clamp a --reference beyond the workspace or the reference limits instead of refusing it "
-                        "(the indexes still compare with the reference asked for)")
     p.add_argument("--plot", type=PLOT, default=None, help="write a picture of the run (.png, .pdf or .svg)")
     p.add_argument("--log", type=opt.out_file(".csv"), default=None, help="write the run as a rig log (CSV, the board's telemetry; see `identify`)")
     p.set_defaults(fn=cmd_simulate)

@@ -234,3 +234,26 @@ def write_atomic(path, text: str) -> None:
     with atomic_path(path) as tmp:
         tmp.write_text(text)
 
+
+
+def add_reference_arguments(p, period_help: str) -> None:
+    """The reference options of `simulate` and `pil` (read by sim.scenarios.from_options): a scenario of the
+    paper's or the envelope's, a sine of any frequency and amplitude, a fast step's rise, a user's CSV."""
+    from .sim.scenarios import FAST_NAMES, NAMES
+
+    p.add_argument("--scenario", choices=NAMES + FAST_NAMES, default="step",
+                   help="experiment: the paper's (step, sine, dither, disturbance) or the envelope's fast motion "
+                        "(fast-step, multisine 0.25 - 2 Hz, chirp 0.05 - 2 Hz) (default: step)")
+    p.add_argument("--period", type=real(0.0, DURATION_MAX_S / 2, unit="s"), default=20.0, help=period_help)
+    p.add_argument("--frequency", type=real(0.0, 50.0, unit="Hz"), default=None,
+                   help="sine of this frequency, faded in from rest, at --amplitude or the largest the envelope allows")
+    p.add_argument("--amplitude", type=real_list(-60.0, 60.0), default=None, metavar="ROLL,PITCH",
+                   help="amplitudes of --frequency's sine or the goal of fast-step, deg (default: envelope.amplitude_deg)")
+    p.add_argument("--rise", type=real(0.01, 60.0, unit="s"), default=0.5, help="rise time of fast-step, s (default: 0.5)")
+    p.add_argument("--reference", type=in_file, default=None, metavar="F.csv",
+                   help="a trajectory of your own: CSV with t[s], roll[deg], pitch[deg] and optionally roll_dot[deg/s], "
+                        "roll_ddot[deg/s^2], roll_dddot[deg/s^3] (the same for pitch); derivatives left out are computed "
+                        "by a quintic smoothing spline")
+    p.add_argument("--clamp", action="store_true",
+                   help="clamp a --reference beyond the workspace or the envelope instead of refusing it "
+                        "(the indexes still compare with the reference asked for)")

@@ -40,7 +40,6 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError, UserError
-from ..sim.scenarios import NAMES as SCENARIOS
 from . import params as PB
 from . import protocol as P
 from .transport import LinkError, SerialTransport, Session, TcpTransport
@@ -74,15 +73,13 @@ def add_parser(sub) -> None:
     p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
     p.add_argument("--build-dir", type=opt.out_dir, default="build", help="host build folder (default: build)")
     p.add_argument("--firmware-dir", type=opt.out_dir, default="build-firmware", help="firmware build folder (default: build-firmware)")
-    p.add_argument("--scenario", choices=SCENARIOS, default="step", help=f"experiment: {', '.join(SCENARIOS)} (default: step)")
+    opt.add_reference_arguments(p, "period of the sine scenario, s (default: 20)")
     p.add_argument("--controller", choices=CONTROLLERS, default="arc", help="control law: arc, drc, pid (default: arc)")
     p.add_argument("--board", choices=BOARDS, default="netduinoplus2", help="emulated board (default: netduinoplus2, STM32F405 in QEMU)")
     p.add_argument("--port", type=opt.device, default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU")
     p.add_argument("--baud", type=opt.count(300, 12_000_000), default=921600,
                    help="baud rate with --port (the firmware's PMPM_STM32_BAUD; default 921600)")
     p.add_argument("--duration", type=opt.duration, default=None, help="scored seconds (default: the scenario's)")
-    p.add_argument("--period", type=opt.real(0.0, opt.DURATION_MAX_S / 2, unit="s"), default=20.0,
-                   help="period of the sine scenario, s (default: 20)")
     p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
     p.add_argument("--timeout", type=opt.real(opt.DURATION_MIN_S, 60.0, lo_open=False, unit="s"), default=0.5,
                    help="host reply timeout per try, s (default: 0.5; 3 tries)")
@@ -97,13 +94,13 @@ def add_parser(sub) -> None:
 
 
 def cmd_pil(a) -> int:
-    from ..sim.scenarios import check_reference
+    from ..sim.scenarios import from_options
 
     if a.params_at is not None and a.params is None:
         raise InputError("pil: --params-at needs --params CONFIG")
-    check_reference(a.scenario, a.period, json.loads((Path(a.gen) / "manifest.json").read_text())["config"])
+    sc = from_options(a, json.loads((Path(a.gen) / "manifest.json").read_text())["config"], lambda m: print(m, flush=True))
     block = None if a.params is None else params_block(Path(a.gen), a.params, a.controller)
-    res = run_pil(Path(a.gen), Path(a.build_dir), Path(a.firmware_dir), a.scenario, a.controller, board=a.board,
+    res = run_pil(Path(a.gen), Path(a.build_dir), Path(a.firmware_dir), sc, a.controller, board=a.board,
                   port=a.port, baud=a.baud, duration=a.duration, period=a.period, plant_path=a.plant, timeout=a.timeout,
                   json_path=a.json, progress=lambda m: print(m, flush=True),
                   params=None if block is None else (block, a.params_at, a.params), board_program=a.board_program)
@@ -216,18 +213,19 @@ def compare_metrics(pil: dict, sil: dict) -> tuple[dict, bool]:
     return diff, ok
 
 
-def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller: str, board: str = "netduinoplus2",
+def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str, board: str = "netduinoplus2",
             port: str | None = None, baud: int = 921600, duration: float | None = None, period: float = 20.0,
             plant_path=None, timeout: float = 0.5, json_path=None, progress=print, elf: Path | None = None,
             params: tuple | None = None, board_program: bool = False) -> dict:
-    """``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
+    """``scen_name``: a scenario name (scenarios.NAMES, ``period`` for the sine) or a Scenario (sim.scenarios.from_options).
+    ``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
     the link as PARAMS before that sample and applied to the host builds at the same sample.
     ``board_program``: the board runs the scenario's reference as its own program (see the module doc)."""
     from ..sim.experiments import ensure_built
     from ..sim.metrics import indexes
     from ..sim.plant_config import load_plant_config
     from ..sim.runner import Simulator, inputs
-    from ..sim.scenarios import scenario
+    from ..sim.scenarios import Scenario, scenario
 
     missing = missing_tools(port)
     if missing:
@@ -240,7 +238,8 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name: str, controller
     si = sim.si
     nq = si["derived"]["n_q"]
     plant = load_plant_config(plant_path, si)
-    sc = scenario(scen_name, period)
+    sc = scen_name if isinstance(scen_name, Scenario) else scenario(scen_name, period)
+    scen_name = sc.name
     if duration is not None:
         sc = dataclasses.replace(sc, duration=float(duration))
     Ts = si["control"]["sample_time"]
