@@ -3,7 +3,7 @@
 - the detector's volume, kinematics and flow constants against the model (design.model_at) at the
   home posture, 1e-12 relative;
 - the quick campaign (`faults --quick`: every fault at 3 s, ARC and PID, 5 Monte Carlo draws of
-  step and sine for false alarms): no false alarm, every sensor fault detected within 0.8 s (the
+  the envelope's two fast trajectories, the 2 Hz sine and the multisine, for false alarms): no false alarm, every sensor fault detected within 0.8 s (the
   2 deg/s drift within 1.1 s; NaN dropout and the pressure offset at once), safe (but the PID after
   the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace reference
   seen by their bits, the JSON keys the issue asks for;
@@ -49,6 +49,35 @@ def test_detector_constants_are_the_model(si):
     assert np.isclose(c["det_flow"], Ts * si["nominal"]["lambda_b"] * air["gas_constant"] * air["temperature"], rtol=1e-15)
     assert c["det_tau_abs"] == max(si["design"]["d_p_max"])
     assert c["det_arm"] == round(detection.THRESHOLDS["arm_s"] / Ts)
+
+
+def test_the_pressure_band_is_the_declared_uncertainty(si):
+    """p_rel from the declared uncertainty: (1 + 0.2/1.2)(1 + 1 ms x 200 Hz) - 1 = 0.4 at rest; in fast motion also the
+    observer's velocity error at the envelope's 2 Hz, against scipy's frequency response of Eq. 26's velocity estimate
+    (3 w^2 s + w^3) / (s + w)^3 (1e-12); the C constants reach it at full motion."""
+    from scipy.signal import freqs
+
+    from pmpm_codegen.export import detection
+
+    assert detection.p_rel(si) == pytest.approx((1 + 0.2 / 1.2) * (1 + 1e-3 * 200.0) - 1, rel=1e-14)
+    w = min(si["observer"]["bandwidth"], si["pid"]["observer_bandwidth"])
+    f = si["envelope"]["frequency_range_hz"][1]
+    _, h = freqs([3 * w**2, w**3], np.poly([-w] * 3), worN=[2 * np.pi * f])
+    want = (1 + 0.2 / 1.2) * (1 + 0.2) * (1 + abs(1 - h[0])) - 1
+    assert detection.p_rel(si, moving=True) == pytest.approx(want, rel=1e-12)
+    c = detection.context(si)
+    assert c["det_p_rel"] + c["det_p_rel_motion"] * c["det_motion"] == pytest.approx(want, rel=1e-12)
+
+
+@pytest.mark.parametrize("law", ["arc", "drc", "pid"])
+def test_no_false_alarm_in_fast_motion_on_the_hardest_plant(build_dir, law):
+    """The envelope's two fast trajectories (the 2 Hz sine, the multisine) on the stressor that raised most false alarms
+    before the bands moved with the motion (friction x 2.5: held more than half of every run, for every law) and on a
+    Monte Carlo draw: no detection bit, no held sample."""
+    for traj in F.false_alarm_trajectories(json.loads((GENERATED / "manifest.json").read_text())["config"], "fast"):
+        for plant in ("friction_x2.5", 749755650):
+            r = F._mc_one(str(GENERATED), str(build_dir), None, law, traj, plant)
+            assert r["bits"] == 0 and r["held_samples"] == 0, r
 
 
 @pytest.fixture(scope="module")

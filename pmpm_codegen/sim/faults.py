@@ -309,8 +309,19 @@ def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
             "first_s": float(log.t[np.argmax((st & DETECTION) != 0)]) if bits else None}
 
 
-#: the false-alarm check's trajectories: "envelope" (scenarios.envelope_trajectories) or the paper's slow two
-FALSE_ALARM_SETS = ("envelope", "paper")
+#: the false-alarm check's trajectories: "envelope" (scenarios.envelope_trajectories), "fast" (two of them: the
+#: sine at the envelope's top frequency and the multisine, where the bands are tightest; `--quick`) or the paper's two
+FALSE_ALARM_SETS = ("envelope", "fast", "paper")
+
+
+def false_alarm_trajectories(si: dict, which: str) -> tuple[str, ...]:
+    from .scenarios import envelope_frequencies, envelope_trajectories
+
+    if which == "envelope":
+        return envelope_trajectories(si)
+    if which == "fast":
+        return (f"sine@{envelope_frequencies(si)[-1]:.4g}", "multisine")
+    return ("step", "sine")
 
 
 def false_alarm_check(gen, build_dir, plant_path, n_draws: int, seed: int, laws, client, progress,
@@ -321,10 +332,9 @@ def false_alarm_check(gen, build_dir, plant_path, n_draws: int, seed: int, laws,
     from dask.distributed import as_completed
 
     from .campaign import STRESSORS
-    from .scenarios import envelope_trajectories
 
     si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
-    names = envelope_trajectories(si) if trajectories == "envelope" else ("step", "sine")
+    names = false_alarm_trajectories(si, trajectories)
     seeds = np.random.default_rng(seed).integers(0, 2**31 - 1, n_draws)
     keys = [int(d) for d in seeds] + ([n for n, _, _ in STRESSORS] if stressors else [])
     jobs = [(law, s, k) for k in keys for law in laws for s in names]
@@ -432,10 +442,11 @@ def add_parser(sub) -> argparse.ArgumentParser:
     p.add_argument("--draws", type=opt.count(0, 100_000), default=100,
                    help="Monte Carlo draws for the false-alarm check (default: 100)")
     p.add_argument("--false-alarm-trajectories", choices=FALSE_ALARM_SETS, default="envelope",
-                   help="the false-alarm check's fault-free runs: the envelope's trajectories (default) or the paper's "
-                        "step and sine")
+                   help="the false-alarm check's fault-free runs: the envelope's 13 trajectories (default), two fast "
+                        "ones (the top frequency's sine, the multisine) or the paper's step and sine")
     p.add_argument("--no-stressors", action="store_true", help="the false-alarm check on the draws only")
-    p.add_argument("--quick", action="store_true", help="the CI version: ARC and PID, onset 3 s, 5 draws, no stressor")
+    p.add_argument("--quick", action="store_true",
+                   help="the CI version: ARC and PID, onset 3 s, 5 draws of the two fast trajectories, no stressor")
     p.add_argument("--workers", type=opt.count(1, 256), default=2, help="local Dask workers (default: 2)")
     p.add_argument("--scheduler", type=opt.scheduler, default=None, help="address of a running Dask scheduler (default: a local cluster)")
     p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
@@ -453,14 +464,14 @@ def _parse(a) -> dict:
         if o + a.duration + AFTER_S > DURATION_MAX_S:
             raise InputError(f"--onsets: {o:g} s + --duration {a.duration:g} s + {AFTER_S:g} s after it exceeds the "
                              f"longest run, {DURATION_MAX_S:g} s")
-    stress = not a.no_stressors
+    stress, which = not a.no_stressors, a.false_alarm_trajectories
     if a.quick:
         laws, onsets, draws = tuple(law for law in laws if law in ("arc", "pid")) or ("arc",), onsets[:1], min(a.draws, 5)
-        stress = False
+        stress, which = False, "fast"
     else:
         draws = a.draws
     return {"faults": faults, "laws": laws, "onsets": onsets, "n_draws": draws, "duration": a.duration,
-            "false_alarm_trajectories": a.false_alarm_trajectories, "false_alarm_stressors": stress}
+            "false_alarm_trajectories": which, "false_alarm_stressors": stress}
 
 
 def cmd_faults(a) -> int:
