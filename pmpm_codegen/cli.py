@@ -89,7 +89,7 @@ def cmd_all(a) -> int:
 def _scenario_of(a):
     import json
 
-    from .sim.scenarios import from_options
+    from .sim.references import from_options
 
     si = json.loads((Path(a.gen) / "manifest.json").read_text())["config"]
     return from_options(a, si, _say)
@@ -267,11 +267,12 @@ def parser() -> opt.Parser:
     p.add_argument("--json", type=JSON, default=None, help="also write the check results as JSON")
     p.set_defaults(fn=cmd_all)
     from .firmware.tools import BOARDS
+    from .sim.scenarios import FAST_NAMES
     from .sim.scenarios import NAMES as SCENARIOS
 
     p = sub.add_parser("simulate", help="closed-loop run of the generated C controller on the simulated rig", description="Run one experiment (the paper's smooth step, sinusoid, transducer dither, or a torque disturbance) with the generated C controller (ARC, DRC or PID) in the loop on the generated C plant of configs/plant.toml; print the indexes, optionally write JSON and a PNG.")
     _add_gen_build(p)
-    opt.add_reference_arguments(p, "period of the sine scenario, s (default: 20; the shortest the envelope allows at its "
+    opt.add_reference_arguments(p, SCENARIOS + FAST_NAMES, "period of the sine scenario, s (default: 20; the shortest the envelope allows at its "
                                    "amplitude)")
     p.add_argument("--controller", choices=("arc", "drc", "pid"), default="arc", help="control law (default: arc)")
     p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")

@@ -236,12 +236,10 @@ def write_atomic(path, text: str) -> None:
 
 
 
-def add_reference_arguments(p, period_help: str) -> None:
-    """The reference options of `simulate` and `pil` (read by sim.scenarios.from_options): a scenario of the
-    paper's or the envelope's, a sine of any frequency and amplitude, a fast step's rise, a user's CSV."""
-    from .sim.scenarios import FAST_NAMES, NAMES
-
-    p.add_argument("--scenario", choices=NAMES + FAST_NAMES, default="step",
+def add_reference_arguments(p, scenarios: tuple[str, ...], period_help: str) -> None:
+    """The reference options of `simulate` and `pil` (read by sim.references.from_options): a scenario of the
+    paper's or the envelope's (``scenarios``), a sine of any frequency and amplitude, a fast step's rise, a user's CSV."""
+    p.add_argument("--scenario", choices=scenarios, default="step",
                    help="experiment: the paper's (step, sine, dither, disturbance) or the envelope's fast motion "
                         "(fast-step, multisine 0.25 - 2 Hz, chirp 0.05 - 2 Hz) (default: step)")
     p.add_argument("--period", type=real(0.0, DURATION_MAX_S / 2, unit="s"), default=20.0, help=period_help)

@@ -73,7 +73,9 @@ def add_parser(sub) -> None:
     p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
     p.add_argument("--build-dir", type=opt.out_dir, default="build", help="host build folder (default: build)")
     p.add_argument("--firmware-dir", type=opt.out_dir, default="build-firmware", help="firmware build folder (default: build-firmware)")
-    opt.add_reference_arguments(p, "period of the sine scenario, s (default: 20)")
+    from ..sim.scenarios import FAST_NAMES, NAMES
+
+    opt.add_reference_arguments(p, NAMES + FAST_NAMES, "period of the sine scenario, s (default: 20)")
     p.add_argument("--controller", choices=CONTROLLERS, default="arc", help="control law: arc, drc, pid (default: arc)")
     p.add_argument("--board", choices=BOARDS, default="netduinoplus2", help="emulated board (default: netduinoplus2, STM32F405 in QEMU)")
     p.add_argument("--port", type=opt.device, default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU")
@@ -94,7 +96,7 @@ def add_parser(sub) -> None:
 
 
 def cmd_pil(a) -> int:
-    from ..sim.scenarios import from_options
+    from ..sim.references import from_options
 
     if a.params_at is not None and a.params is None:
         raise InputError("pil: --params-at needs --params CONFIG")
@@ -217,7 +219,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str
             port: str | None = None, baud: int = 921600, duration: float | None = None, period: float = 20.0,
             plant_path=None, timeout: float = 0.5, json_path=None, progress=print, elf: Path | None = None,
             params: tuple | None = None, board_program: bool = False) -> dict:
-    """``scen_name``: a scenario name (scenarios.NAMES, ``period`` for the sine) or a Scenario (sim.scenarios.from_options).
+    """``scen_name``: a scenario name (scenarios.NAMES, ``period`` for the sine) or a Scenario (sim.references.from_options).
     ``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
     the link as PARAMS before that sample and applied to the host builds at the same sample.
     ``board_program``: the board runs the scenario's reference as its own program (see the module doc)."""

@@ -130,3 +130,34 @@ def load(path: str, si: dict, clamp: bool = False) -> tuple[UserReference, str]:
         line += (f"; --clamp: {why.split(' (the controller')[0]}: the controller clamps it (status REFERENCE_CLAMPED "
                  "counts the samples) and the indexes compare with the reference asked for")
     return UserReference(sc, how, len(t)), line
+
+
+def from_options(a, si: dict, say=print):
+    """The scenario of the reference options (options.add_reference_arguments: `simulate`, `pil`): a name of the
+    paper's, an envelope scenario, a sine of a given frequency or a user's CSV; InputError when its reference
+    would be clamped (unless --clamp, for a CSV)."""
+    from .scenarios import FAST_NAMES, check_reference, fast_scenario, sine_at
+
+    if a.reference:
+        ref, line = load(a.reference, si, clamp=a.clamp)
+        say(f"reference {a.reference}: {ref.n_rows} rows, {ref.scenario.duration:g} s; {line}")
+        return ref.scenario
+    if a.clamp:
+        raise InputError("--clamp applies to --reference F.csv (the built-in scenarios stay within the limits)")
+    if a.amplitude is not None and len(a.amplitude) != si["derived"]["n_q"]:
+        raise InputError(f"--amplitude: expected {si['derived']['n_q']} values (deg, one per controlled axis)")
+    if a.scenario in FAST_NAMES:
+        if a.frequency is not None:
+            raise InputError(f"--frequency applies to the sine, not {a.scenario}")
+        sc = fast_scenario(a.scenario, si, a.amplitude, a.rise)
+    elif a.scenario == "sine" and a.frequency is not None:
+        sc = sine_at(si, a.frequency, a.amplitude)
+    else:
+        if a.frequency is not None or a.amplitude is not None:
+            raise InputError(f"--frequency and --amplitude apply to sine (with --frequency), {', '.join(FAST_NAMES)}")
+        check_reference(a.scenario, a.period, si)
+        return a.scenario
+    why = limit_violation(sc, si)
+    if why:
+        raise InputError(f"{a.scenario}: {why}")
+    return sc
