@@ -277,8 +277,10 @@ def test_sensitivity_rebuilds_the_tuned_design_at_factor_one(law):
 
 
 def test_the_envelope_campaign_limits_and_cost(si):
-    """The fast trajectories' limit keeps the posture in the workspace: 8 deg less the envelope's 6 deg roll."""
-    assert campaign.fast_error_limit(si) == pytest.approx(2.0)
+    """The fast trajectories keep the true posture in the workspace (+0.5 deg, as the fault campaign's safe)."""
+    assert campaign.workspace_violation(si, [8.5, 8.0]) is None
+    assert "roll reaches 8.51 deg" in campaign.workspace_violation(si, [8.51, 1.0])
+    assert "pitch" in campaign.workspace_violation(si, [1.0, 8.6])
     assert set(campaign.SLOW) < set(campaign.TRAJECTORIES) and not set(campaign.HELD_OUT) & set(campaign.TRAJECTORIES)
     from pmpm_codegen.sim.scenarios import envelope_scenario, limit_violation
 
@@ -293,7 +295,7 @@ def test_run_plant_costs_the_geometric_mean_and_refuses_a_false_alarm(si, monkey
     from pmpm_codegen.sim import experiments
 
     l2 = {"step": 0.02, "sine": 0.03, "sine@1": 0.4, "fast-step": 0.1, "multisine": 0.5, "chirp": 9.0, "dither": 0.1}
-    alarm = {}
+    alarm, outside = {}, set()
 
     def fake_run_one(sim, sc, law, plant, **kw):
         name = sc.name if sc.name in l2 else next(n for n in l2 if n.startswith(sc.name))
@@ -301,7 +303,8 @@ def test_run_plant_costs_the_geometric_mean_and_refuses_a_false_alarm(si, monkey
         counts.update(alarm.get(name, {}))
         ax = {"L2_deg": l2[name] / 2, "eM_deg": 0.1, "eF_deg": 0.01}
         m = {"roll": ax, "pitch": ax, "c_u": 0.1, "held_samples": counts["FAULT_HOLD"], "status_counts": counts,
-             "aborted": False, "rejected_samples": 0, "recovery_s": 0.5, "recovered": True}
+             "aborted": False, "rejected_samples": 0, "recovery_s": 0.5, "recovered": True,
+             "posture_max_deg": [9.0 if name in outside else 6.0, 4.0]}
         return {"metrics": m, "scored_s": 1.0, "sim_s": 1.0}, None
 
     monkeypatch.setattr(experiments, "run_one", fake_run_one)
@@ -320,3 +323,10 @@ def test_run_plant_costs_the_geometric_mean_and_refuses_a_false_alarm(si, monkey
     alarm["multisine"] = {"POSTURE_FAULT": 3, "FAULT_HOLD": 40}
     out = campaign.run_plant(sim, cand, None, names + ("dither",), abort=False)
     assert not out["ok"] and any("multisine: false alarm" in v for v in out["violations"]), out["violations"]
+    alarm.clear()
+    outside.add("fast-step")
+    out = campaign.run_plant(sim, cand, None, names + ("dither",), abort=False)
+    assert out["violations"] == ["fast-step: roll reaches 9 deg, beyond the workspace + 0.5"], out["violations"]
+    outside.clear()
+    outside.add("step")  # the slow two are held to |e| < 0.5 deg instead
+    assert campaign.run_plant(sim, cand, None, names + ("dither",), abort=False)["ok"]

@@ -9,9 +9,11 @@ CMA-ES (the ``cma`` package) in a normalised log box, the same way for every law
 - **trajectories** (``TRAJECTORIES``, over the config's [envelope]): the paper's slow step and sine and the
   envelope's fast motion, a 1 Hz sine at the largest amplitude the envelope allows, a fast step (0.5 s
   rise) and a 0.25 - 2 Hz multisine; the fault detector and its hold on, as on the rig;
-- **hard constraints** on every plant: |e| < ``E_MAX_DEG`` on the step and the sine and |e| below
-  ``fast_error_limit`` (the posture inside the checked workspace) on the fast trajectories (true posture,
-  whole run), no fault detected and no sample held on any of them (a false alarm), recovery from the
+- **hard constraints** on every plant: |e| < ``E_MAX_DEG`` on the step and the sine, and on the fast
+  trajectories the true posture inside the checked workspace widened by ``WORKSPACE_SLACK_DEG`` (what
+  the fault campaign calls safe) and |e| < ``E_ABORT_FAST_DEG`` (a loop that lost the reference; the
+  run stops there) (true posture, whole run), no fault detected and no sample held on any of them (a
+  false alarm), recovery from the
   transducer dither (the error back under metrics.RECOVERY_DEG and held there for
   metrics.RECOVERY_HOLD_S), no rejected sample;
 - **cost**: the worst case over the plants of the geometric mean over the trajectories of L2[e] (roll +
@@ -56,11 +58,18 @@ ROBUSTNESS_RUNS = TRAJECTORIES + HELD_OUT + ("dither",)
 ALARM_BITS = ("PRESSURE_FAULT", "POSTURE_FAULT", "FAULT_HOLD")
 
 
-def fast_error_limit(si: dict) -> float:
-    """The fast trajectories' |e| limit, deg: the true posture stays inside control.workspace_deg while the
-    reference is at envelope.amplitude_deg, min_j (min(-lo_j, hi_j) - |amplitude_j|)."""
-    amp = si["envelope"]["amplitude_deg"]
-    return min(min(-lo, hi) - abs(a) for (lo, hi), a in zip(si["control"]["workspace_deg"], amp))
+#: the fast trajectories: the true posture inside control.workspace_deg widened by this (faults.py's safe), deg,
+#: and |e| below E_ABORT_FAST_DEG (beyond it the run stops: the loop has lost the reference)
+WORKSPACE_SLACK_DEG = 0.5
+E_ABORT_FAST_DEG = 10.0
+
+
+def workspace_violation(si: dict, posture_max_deg) -> str | None:
+    """Where the largest |true posture| per axis leaves control.workspace_deg + WORKSPACE_SLACK_DEG, or None."""
+    for j, (x, (lo, hi)) in enumerate(zip(posture_max_deg, si["control"]["workspace_deg"])):
+        if x > max(-lo, hi) + WORKSPACE_SLACK_DEG:
+            return f"{('roll', 'pitch', 'yaw')[j]} reaches {x:.3g} deg, beyond the workspace + {WORKSPACE_SLACK_DEG:g}"
+    return None
 
 
 @dataclass(frozen=True)
@@ -258,7 +267,7 @@ def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=TRAJECTORIES +
 
     out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "survived": 1.0, "runs": {}, "violations": []}
     for s in scenarios:
-        lim = E_MAX_DEG if s in SLOW else fast_error_limit(sim.si) if s != "dither" else 10.0
+        lim = E_MAX_DEG if s in SLOW else E_ABORT_FAST_DEG
         res, _ = run_one(sim, envelope_scenario(s, sim.si, SINE_PERIOD), cand.law, plant, design=cand.design,
                          pid_gains=cand.pid_gains, abort_deg=lim if abort else None)
         m = res["metrics"]
@@ -268,6 +277,7 @@ def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=TRAJECTORIES +
         row = {a: {k: m[a][k] for k in ("L2_deg", "eM_deg", "eF_deg")} for a in axes}
         row["c_u"] = m["c_u"]
         row["held_samples"] = m["held_samples"]
+        row["posture_max_deg"] = m["posture_max_deg"]
         alarms = {b: m["status_counts"][b] for b in ALARM_BITS if m["status_counts"][b]}
         if "transient_bound" in m:
             row["transient_bound"] = m["transient_bound"]
@@ -277,6 +287,10 @@ def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=TRAJECTORIES +
         bad = []
         if s != "dither" and (em >= lim or m["aborted"]):
             bad.append(f"{s}: |e| {em:.3g} deg >= {lim:g}")
+            out["survived"] = min(out["survived"], res["scored_s"] / res["sim_s"])
+        outside = workspace_violation(sim.si, m["posture_max_deg"]) if s not in SLOW and s != "dither" else None
+        if outside:
+            bad.append(f"{s}: {outside}")
             out["survived"] = min(out["survived"], res["scored_s"] / res["sim_s"])
         if s != "dither" and alarms:
             bad.append(f"{s}: false alarm ({', '.join(f'{b} {n}' for b, n in alarms.items())} samples)")
@@ -410,17 +424,18 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
 
 def constraints_of(full: dict, si: dict) -> dict:
     per = full["per_plant"]
-    fast = fast_error_limit(si)
 
-    def within(s, r):
-        return all(r[a]["eM_deg"] < (E_MAX_DEG if s in SLOW else fast) for a in r if a in ("roll", "pitch", "yaw"))
+    def held(word):
+        return all(not any(word in v for v in p["violations"]) for p in per.values())
 
-    em = all(within(s, r) for p in per.values() for s, r in p["runs"].items() if s != "dither")
+    slow = all(r[a]["eM_deg"] < E_MAX_DEG for p in per.values() for s, r in p["runs"].items() if s in SLOW
+               for a in r if a in ("roll", "pitch", "yaw"))
     rec = all(p["runs"].get("dither", {}).get("recovery_s") is not None for p in per.values())
-    rej = all(not any("rejected" in v for v in p["violations"]) for p in per.values())
-    quiet = all(not any("false alarm" in v for v in p["violations"]) for p in per.values())
-    out = {f"error_below_{E_MAX_DEG}_deg_slow_{fast:g}_deg_fast": bool(em), "no_false_alarm": bool(quiet),
-           "dither_recovered": bool(rec), "no_rejected_sample": bool(rej)}
+    out = {f"error_below_{E_MAX_DEG}_deg_slow": bool(slow), "workspace_fast": held("beyond the workspace"),
+           f"error_below_{E_ABORT_FAST_DEG:g}_deg_fast": all(not any(f"{s}: |e|" in v for s in TRAJECTORIES + HELD_OUT
+                                                                         if s not in SLOW for v in p["violations"])
+                                                              for p in per.values()),
+           "no_false_alarm": held("false alarm"), "dither_recovered": bool(rec), "no_rejected_sample": held("rejected")}
     if any("c[u]" in v for p in per.values() for v in p["violations"]):
         out["c_u_limit"] = False
     return out

@@ -80,6 +80,7 @@ def indexes(log: Log, si: dict, dither_window=None, tb: dict | None = None) -> d
     out["c_u"] = out["effort"]["c_u"]
     out["aborted"] = bool(log.aborted)
     out["yaw_excursion_deg"] = float(np.degrees(np.max(np.abs(log.theta[:, 2]))))
+    out["posture_max_deg"] = [float(np.degrees(np.max(np.abs(log.theta[:, j])))) for j in range(nq)]
     out["pressure_bar"] = {"min": float(log.p.min() / 1e5), "max": float(log.p.max() / 1e5)}
     eps = log.x_m / L0
     lo, hi = si["muscle"]["contraction_range"]
