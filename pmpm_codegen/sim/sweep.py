@@ -91,8 +91,9 @@ def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: i
     wall = time.perf_counter() - t_start
     keys = ("L2_deg", "eM_deg", "gain", "phase_deg", "held_samples")
     res = {
-        "what": "sine sweep over the envelope: the paper's (6, -4) deg direction at the largest amplitude within "
-                "limits.reference_*_max, faded in from rest; generated designs",
+        "what": "sine sweep over the envelope: envelope.amplitude_deg's direction (the paper's (6, -4) deg) at the "
+                "largest amplitude the envelope allows (amplitude, limits.reference_*_max), faded in from rest; "
+                "generated designs",
         "frequencies_hz": list(frequencies),
         "amplitudes_deg": [out[(f, laws[0], "default")]["amplitude_deg"] for f in frequencies],
         "laws": {law: {k: [out[(f, law, "default")][k] for f in frequencies] for k in keys} for law in laws},
