@@ -80,6 +80,7 @@ def test_rpy_refused_on_the_symmetric_rig():
     text = text.replace('channels = "roll_pitch_pretension"', 'channels = "roll_pitch_yaw"')
     text = re.sub(r"(?m)^d_p_max = \[[^\]]*\]", "d_p_max = [3.0, 3.0, 3.0]", text)
     text = re.sub(r"(?m)^eps2 = \[[^\]]*\]", "eps2 = [1.0, 1.0, 1.0]", text)
+    text = re.sub(r"(?m)^amplitude_deg = \[[^\]]*\]", "amplitude_deg = [6.0, -4.0, 2.0]", text)
     with pytest.raises(ConfigError) as e:
         resolve(cfg=load_config_text(text))
     assert e.value.field == "control.channels" and "cond" in e.value.reason

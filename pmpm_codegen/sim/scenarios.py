@@ -207,6 +207,11 @@ def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2) 
                     f"deg, faded in over {fade_s:g} s")
 
 
+#: relative tolerance of envelope.amplitude_deg: 0.0006 deg at 6 deg, a tenth of the angle sensor's resolution (a
+#: smoothing spline through a sine at the full amplitude overshoots it by less)
+AMPLITUDE_TOL = 1e-4
+
+
 def limit_violation(sc: Scenario, si: dict) -> str | None:
     """Where the scenario's reference leaves what the controller follows unclamped, as one phrase, or None.
 
@@ -224,7 +229,7 @@ def limit_violation(sc: Scenario, si: dict) -> str | None:
     names = ("angle", "rate", "acceleration", "jerk")
     units = ("deg", "deg/s", "deg/s^2", "deg/s^3")
     bounds = [None, lim["reference_rate_max"], lim["reference_accel_max"], lim["reference_jerk_max"]]
-    big = np.abs(ref[0]) > amp * (1 + 1e-9)
+    big = np.abs(ref[0]) > amp * (1 + AMPLITUDE_TOL)
     if big.any():
         k, j = np.argwhere(big)[0]
         return (f"the {('roll', 'pitch', 'yaw')[j]} reference reaches {math.degrees(ref[0][k, j]):.3g} deg at sample {k} "
