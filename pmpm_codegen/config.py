@@ -26,6 +26,7 @@ from .errors import ConfigError  # noqa: F401  (re-exported: config.ConfigError)
 CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
 ACCELERATIONS = ("observer", "model")
+DELAY_COMPENSATIONS = ("none", "predict")
 
 
 
@@ -217,6 +218,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "channels": choice(CHANNELS),
         "arc_variant": choice(ARC_VARIANTS, optional=True),
         "acceleration": choice(ACCELERATIONS, optional=True),
+        "delay_compensation": choice(DELAY_COMPENSATIONS, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),

@@ -121,6 +121,7 @@ def context(manifest: dict, precision: str) -> dict:
         "functions": manifest["functions"],
         "observer_in_place": ["xe_next", "xe"] in next(f for f in manifest["functions"] if f["name"] == "pmpm_observer").get("in_place", []),
         "n_q": nq,
+        "delay_compensation": si["control"].get("delay_compensation", "none"),
         "Ts": si["control"]["sample_time"],
         "angle_reject": d["angle_reject"],
         "angle_reject_deg": si["limits"]["angle_reject_deg"],
