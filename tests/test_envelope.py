@@ -144,6 +144,8 @@ def test_a_small_sweep(build_dir, tmp_path):
     r = json.loads(out.read_text())
     assert r["frequencies_hz"] == [0.05, 0.5, 2.0] and r["config_sha256"]
     assert r["amplitudes_deg"][0] == pytest.approx([6.0, 4.0], rel=1e-6) and r["amplitudes_deg"][2][0] < 3.0
+    # the peak of the reference after the fade (a sample at a quarter period after the fade was not one at 1.18 Hz)
+    assert r["amplitudes_deg"][1] == pytest.approx([6.0, 4.0], rel=1e-3)
     for law in ("arc", "drc", "pid"):
         d = r["laws"][law]
         assert set(d) == {"L2_deg", "eM_deg", "gain", "phase_deg", "held_samples"}

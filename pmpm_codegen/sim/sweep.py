@@ -47,7 +47,7 @@ def _task(gen: str, build_dir: str, f: float, law: str, plant, seed):
     th = first_harmonic(log.t, log.theta[:, :nq], f, t0)
     h = th / y
     m = res["metrics"]
-    amp = np.degrees(np.abs(sc.reference(np.array([t0 + 0.25 / f]))[0, 0]))  # the peak after the fade
+    amp = np.degrees(np.max(np.abs(log.yd[log.t >= t0]), axis=0))  # the peak after the fade
     return {
         "L2_deg": [m[AXES[j]]["L2_deg"] for j in range(nq)],
         "eM_deg": [m[AXES[j]]["eM_deg"] for j in range(nq)],
