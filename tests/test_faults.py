@@ -52,9 +52,9 @@ def test_detector_constants_are_the_model(si):
 
 
 def test_the_pressure_band_is_the_declared_uncertainty(si):
-    """p_rel from the declared uncertainty: (1 + 0.2/1.2)(1 + 1 ms x 200 Hz) - 1 = 0.4 at rest; in fast motion also the
+    """p_rel from the declared uncertainty: (1 + 0.2/1.2)(1 + 1 ms x 200 Hz) - 1 = 0.4; the volume work's band from the
     observer's velocity error at the envelope's 2 Hz, against scipy's frequency response of Eq. 26's velocity estimate
-    (3 w^2 s + w^3) / (s + w)^3 (1e-12); the C constants reach it at full motion."""
+    (3 w^2 s + w^3) / (s + w)^3 (1e-12)."""
     from scipy.signal import freqs
 
     from pmpm_codegen.export import detection
@@ -63,10 +63,9 @@ def test_the_pressure_band_is_the_declared_uncertainty(si):
     w = min(si["observer"]["bandwidth"], si["pid"]["observer_bandwidth"])
     f = si["envelope"]["frequency_range_hz"][1]
     _, h = freqs([3 * w**2, w**3], np.poly([-w] * 3), worN=[2 * np.pi * f])
-    want = (1 + 0.2 / 1.2) * (1 + 0.2) * (1 + abs(1 - h[0])) - 1
-    assert detection.p_rel(si, moving=True) == pytest.approx(want, rel=1e-12)
-    c = detection.context(si)
-    assert c["det_p_rel"] + c["det_p_rel_motion"] * c["det_motion"] == pytest.approx(want, rel=1e-12)
+    want = (1 + 0.2 / 1.2) * (1 + abs(1 - h[0])) - 1
+    assert detection.p_work(si) == pytest.approx(want, rel=1e-12)
+    assert detection.context(si)["det_p_work"] == detection.p_work(si)
 
 
 @pytest.mark.parametrize("law", ["arc", "drc", "pid"])

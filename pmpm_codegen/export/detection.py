@@ -9,9 +9,9 @@ function in ARC/DRC mode):
   loop's one-sample computation delay), the volume V(eps) and V' = dV/dx_m J_p theta_dot of the
   model. The kinematics are the model's linearised about the home posture, x_m = x_m0 + J_p0 theta
   (the volume and force formulas are the model's, exact). Leaky sums: R = a R + r, S = a S + |Ts p_dot|;
-  a fault when |R| > P_ABS + p_rel S. Sensor noise telescopes in R (a sum of differences), model
-  errors grow with S: hence a relative and an absolute part; p_rel from the declared uncertainty
-  (``p_rel``), widened in fast motion.
+  a fault when |R| > P_ABS + p_rel S + p_work W, W the leaky sum of |volume work's part|. Sensor noise
+  telescopes in R (a sum of differences), model errors grow with S and W: hence relative parts and an
+  absolute one; p_rel and p_work from the declared uncertainty (``p_rel``, ``p_work``).
 - **torque residual** (roll and pitch): the channel torque of the measured pressures at the measured
   posture (J_p0^T F(p, eps), linearised kinematics, the model's force) minus I_c0 theta_ddot + c_s0
   theta_dot of the observer's estimates, minus a slow baseline (time constant TAU_BASE_S) that takes
@@ -53,30 +53,32 @@ def tau_abs(si: dict) -> float:
     return float(v if v is not None else max(si["design"]["d_p_max"]))
 
 
-def p_rel(si: dict, moving: bool = False) -> float:
+def p_rel(si: dict) -> float:
     """The pressure residual's relative band, from the declared uncertainty of Eq. 4's prediction (unless
     THRESHOLDS sets one): the prediction Ts p' = Ts (lambda_b R T q - lambda_a p V') / V is off by at most the
-    product of
-    - the polytropic exponents: d_lambda = max |bounds.lambda_* - nominal.lambda_*| / nominal.lambda_*;
-    - the valve's timing: the flow of a pulse starts and ends within valve.opening_time of the command, a share
-      d_t = opening_time * pwm_frequency of the period;
-    - in fast motion (``moving``), the volume work's speed: V' = dV/dx_m J_p theta_dot from the observer's
-      velocity (Eq. 26, triple pole at w, continuous form: x_e2 / theta_dot = (3 w^2 s + w^3) / (s + w)^3),
-      d_v = |1 - H(j 2 pi f)| at the envelope's highest frequency f and the slower of the laws' observers
-      (observer.bandwidth, pid.observer_bandwidth); at rest and in slow motion d_v = 0;
-    p_rel = (1 + d_lambda) (1 + d_t) (1 + d_v) - 1. The C controller moves from the first to the second with the
-    torque band's motion part (motion_band: 0 below the quiet motion, DET_MOTION at full motion)."""
+    product of the polytropic exponents' spread, d_lambda = max |bounds.lambda_* - nominal.lambda_*| /
+    nominal.lambda_*, and the valve's timing (the flow of a pulse starts and ends within valve.opening_time of
+    the command, a share d_t = opening_time * pwm_frequency of the period): p_rel = (1 + d_lambda)(1 + d_t) - 1."""
     v = THRESHOLDS["p_rel"]
     if v is not None:
         return float(v)
     d_lam = max(max(abs(b - si["nominal"][k]) for b in si["bounds"][k]) / si["nominal"][k] for k in ("lambda_a", "lambda_b"))
     d_t = si["valve"]["opening_time"] * si["valve"]["pwm_frequency"]
-    d_v = exact.mpf(0)
-    if moving:
-        w = exact.mpf(min(si["observer"]["bandwidth"], si["pid"].get("observer_bandwidth", si["observer"]["bandwidth"])))
-        s = exact.MP.mpc(0, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
-        d_v = abs(1 - (3 * w * w * s + w**3) / (s + w) ** 3)
-    return exact.f((1 + exact.mpf(d_lam)) * (1 + exact.mpf(d_t)) * (1 + d_v) - 1)
+    return exact.f((1 + exact.mpf(d_lam)) * (1 + exact.mpf(d_t)) - 1)
+
+
+def p_work(si: dict) -> float:
+    """The band of the volume work's part of the prediction, lambda_a p V' / V with V' = dV/dx_m J_p theta_dot from
+    the observer's velocity: Eq. 26's velocity estimate (triple pole at w, continuous form x_e2 / theta_dot =
+    (3 w^2 s + w^3) / (s + w)^3) is off by d_v = |1 - H(j 2 pi f)| at the envelope's highest frequency f and the
+    slower of the laws' observers (observer.bandwidth, pid.observer_bandwidth); with the exponents' spread,
+    (1 + d_lambda)(1 + d_v) - 1. Kept apart from p_rel: where the platform does not move (a frozen transducer, a
+    muscle that gets no air while the reference moves) the work is 0 and the band stays p_rel's."""
+    d_lam = max(abs(b - si["nominal"]["lambda_a"]) for b in si["bounds"]["lambda_a"]) / si["nominal"]["lambda_a"]
+    w = exact.mpf(min(si["observer"]["bandwidth"], si["pid"].get("observer_bandwidth", si["observer"]["bandwidth"])))
+    s = exact.MP.mpc(0, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
+    d_v = abs(1 - (3 * w * w * s + w**3) / (s + w) ** 3)
+    return exact.f((1 + exact.mpf(d_lam)) * (1 + d_v) - 1)
 
 
 #: the torque band's motion part (motion_band): values the controller config does not declare, engineering estimates
@@ -155,8 +157,7 @@ def context(si: dict) -> dict:
         "det_tau_abs": tau_abs(si),
         "det_tau_count": int(t["tau_count"]),
         **mb,
-        # DET_P_REL + DET_P_REL_MOTION det_env reaches p_rel(moving) at full motion (det_env = DET_MOTION)
-        "det_p_rel_motion": (p_rel(si, True) - p_rel(si)) / mb["det_motion"],
+        "det_p_work": p_work(si),
         "det_tau_beta": Ts / t["tau_base_s"],
         "det_hold_clear": int(t["hold_clear"]),
         "det_arm": int(round(t["arm_s"] / Ts)),
