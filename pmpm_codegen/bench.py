@@ -333,7 +333,7 @@ def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None
               progress=print) -> dict:
     import tempfile
 
-    from .sim.experiments import ensure_built
+    from .build import ensure_built
 
     gen, build_dir = Path(gen), Path(build_dir)
     ensure_built(gen, build_dir, progress)

@@ -38,3 +38,15 @@ def build(gen: Path, build_dir: Path, run_tests: bool = True, progress=print, ex
         _run(["ctest", "--test-dir", str(build_dir), "--output-on-failure"], "ctest")
         progress("ctest: passed")
     return build_dir
+
+
+def ensure_built(gen: Path, build_dir: Path, progress=print) -> None:
+    """Build the host libraries if they are missing or older than the generated sources."""
+    from .bindings import LIB_NAMES
+
+    libs = [build_dir / n for n in LIB_NAMES.values()]
+    newest_src = max((p.stat().st_mtime for p in gen.rglob("*") if p.is_file()), default=0.0)
+    if all(p.exists() and p.stat().st_mtime >= newest_src for p in libs):
+        return
+    progress(f"building {gen} into {build_dir} (libraries missing or stale)")
+    build(gen, build_dir, run_tests=False, progress=lambda m: None)

@@ -526,3 +526,20 @@ def replace_values(text: str, items, comment) -> str:
             body = body.rstrip("\n") + "\n" + new + "\n" * max(trail, 1)
         text = text[:head.end()] + body + text[end:]
     return text
+
+
+#: the config sections a design campaign writes (its output, not its premise)
+DESIGN_SECTIONS = ("gains", "robust", "observer", "pid")
+
+
+def sources() -> dict:
+    """sha256 of the committed config and plant files the results come from, and of the config less
+    its design sections (``premise_sha256``: what a campaign's result depends on)."""
+    from . import resources
+
+    cfg = resources.path("configs")
+    out = {name: hashlib.sha256((cfg / f).read_bytes()).hexdigest() for name, f in
+           (("config_sha256", "default.toml"), ("plant_sha256", "plant.toml"))}
+    raw = {k: v for k, v in load_config(cfg / "default.toml").raw.items() if k not in DESIGN_SECTIONS}
+    out["premise_sha256"] = hashlib.sha256(canonical_json(raw).encode()).hexdigest()
+    return out

@@ -686,7 +686,7 @@ def write_cross_check(root, gen_dir="generated", build_dir=None, kinds=KINDS, pl
     returns the model folders. The reference results come from ``build_dir``'s libpmpm_double.so
     (built there when missing or stale; None: a temporary build)."""
     from .bindings import Library
-    from .sim.experiments import ensure_built
+    from .build import ensure_built
 
     gen, root = Path(gen_dir), Path(root)
     kinds = list(kinds)

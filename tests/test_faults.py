@@ -119,7 +119,7 @@ def test_quick_campaign_sensor_faults_detected_and_safe(quick):
 def test_hold_beats_no_reaction_on_a_frozen_sensor(build_dir):
     """The reason for the hold: a frozen roll reading under the PID, with the hold and without it
     (measured: 0.6 deg against 10.9 deg and a 4 rad/s whip)."""
-    from pmpm_codegen.sim.campaign import _simulator
+    from pmpm_codegen.sim.workers import _simulator
     from pmpm_codegen.sim.plant_config import load_plant_config
 
     s = _simulator(str(GENERATED), str(build_dir))
@@ -154,7 +154,7 @@ def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
     6.6 deg with the hold before); a reference that jumps back by 6 deg when the beyond-the-workspace
     fault clears: REFERENCE_CLAMPED and a return within limits.reference_rate_max (measured 2.6 rad/s
     before the continuity rule)."""
-    from pmpm_codegen.sim.campaign import _simulator
+    from pmpm_codegen.sim.workers import _simulator
     from pmpm_codegen.sim.plant_config import load_plant_config
 
     s = _simulator(str(GENERATED), str(build_dir))

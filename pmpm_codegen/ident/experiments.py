@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..sim.trajectory import faded_multisine, multisine
+from . import logs
 
 #: the bench instruments (E): load cell, length gauge, flow meter
 BENCH = {
@@ -203,20 +204,11 @@ def excitation_regressor(si: dict, ex: Excitation, v_s: float, delta_h: float, T
     return Y
 
 
-def rig_log_columns(log) -> dict:
-    """The rig log (logs.FORMATS["rig"]) of a simulator run: what the board's telemetry sends per sample,
-    the angles and pressures as the controller read them."""
-    return {"t": log.t, "sample": np.arange(len(log.t)), "roll": log.y[:, 0], "pitch": log.y[:, 1],
-            **{f"p{i + 1}": log.p_meas[:, i] for i in range(3)},
-            **{f"u_in{i + 1}": log.duty[:, i] for i in range(3)}, **{f"u_out{i + 1}": log.duty[:, 3 + i] for i in range(3)},
-            "status": log.status, "roll_ref": log.yd[:, 0], "pitch_ref": log.yd[:, 1]}
-
-
 def rig_test(gen, build_dir, ex: Excitation, plant, controller: str = "arc", seed: int | None = None) -> tuple[dict, dict]:
     """Run the excitation in closed loop on the simulated rig: (rig log columns, run summary)."""
     from pathlib import Path
 
-    from ..sim.experiments import ensure_built
+    from ..build import ensure_built
     from ..sim.runner import MODES, Simulator
     from ..sim.scenarios import Scenario
 
@@ -227,7 +219,7 @@ def rig_test(gen, build_dir, ex: Excitation, plant, controller: str = "arc", see
     sc = Scenario("excitation", ex.duration, ex.reference, description="identification multisine")
     log = sim.run(sc, controller, plant, seed=seed)
     Ts = sim.si["control"]["sample_time"]
-    cols = rig_log_columns(log)
+    cols = logs.rig_log_columns(log)
     err = np.degrees(np.abs(log.theta[:, :2] - log.yd))
     saturated = float(np.mean((log.status & 0x080) != 0))
     return cols, {"samples": len(log.t), "sample_time_s": Ts, "max_tracking_error_deg": float(err.max()),

@@ -187,3 +187,12 @@ def read(path, kind: str) -> Log:
         if np.max(np.abs(dt - np.median(dt))) > 0.01 * np.median(dt):
             raise InputError(f"{name}: column t is not uniformly sampled (rows must be consecutive controller samples)")
     return Log(kind, name, values, comments)
+
+
+def rig_log_columns(log) -> dict:
+    """The rig log (logs.FORMATS["rig"]) of a simulator run: what the board's telemetry sends per sample,
+    the angles and pressures as the controller read them."""
+    return {"t": log.t, "sample": np.arange(len(log.t)), "roll": log.y[:, 0], "pitch": log.y[:, 1],
+            **{f"p{i + 1}": log.p_meas[:, i] for i in range(3)},
+            **{f"u_in{i + 1}": log.duty[:, i] for i in range(3)}, **{f"u_out{i + 1}": log.duty[:, 3 + i] for i in range(3)},
+            "status": log.status, "roll_ref": log.yd[:, 0], "pitch_ref": log.yd[:, 1]}

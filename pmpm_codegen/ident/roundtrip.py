@@ -213,7 +213,7 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     import shutil
 
-    from ..sim.experiments import ensure_built
+    from ..build import ensure_built
 
     ensure_built(Path(a.gen), Path(a.build_dir))
     with tempfile.TemporaryDirectory() as tmp:

@@ -33,7 +33,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import shutil
-import subprocess
 import time
 from pathlib import Path
 
@@ -42,7 +41,8 @@ import numpy as np
 from ..errors import InputError, UserError
 from . import params as PB
 from . import protocol as P
-from .transport import LinkError, SerialTransport, Session, TcpTransport
+from .board import QEMU_BOARD_TIMEOUT_MS, Board
+from .transport import LinkError, Session
 
 BOARDS = ("netduinoplus2",)
 CONTROLLERS = {"arc": 0, "drc": 1, "pid": 2}
@@ -58,8 +58,6 @@ DUTY_TOL = 1e-3
 DUTY_WINDOW_S = 1.0
 METRIC_TOL_DEG = 0.03
 METRIC_TOL_REL = 0.10
-#: the board's link timeout asked for under QEMU, ms of the board's clock (see README)
-QEMU_BOARD_TIMEOUT_MS = 2000
 
 
 def add_parser(sub) -> None:
@@ -154,52 +152,6 @@ def build_firmware(gen: Path, fw_dir: Path, progress=print) -> Path:
     return elf
 
 
-def qemu_command(elf: Path, port: int, machine: str = "netduinoplus2") -> list[str]:
-    return ["qemu-system-arm", "-M", machine, "-nographic", "-monitor", "none",
-            "-serial", f"tcp:127.0.0.1:{port},nodelay=on", "-icount", "shift=0", "-kernel", str(elf)]
-
-
-class Board:
-    """A board to talk to: QEMU started here (and stopped at close), or a serial port."""
-
-    def __init__(self, elf: Path | None, port: str | None = None, baud: int = 921600, machine: str = "netduinoplus2"):
-        self.proc = None
-        self.command = None
-        if port:
-            self.transport = SerialTransport(port, baud)
-            self.name = f"serial {port} @ {baud}"
-            return
-        srv = TcpTransport.listen()
-        self.command = qemu_command(elf, srv.getsockname()[1], machine)
-        self.proc = subprocess.Popen(self.command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE)
-        try:
-            self.transport = TcpTransport.accept(srv, 20.0, alive=lambda: self.proc.poll() is None)
-        except LinkError as e:
-            self.close()
-            raise LinkError(f"QEMU did not connect its serial port: {e}; {self.stderr()}") from None
-        finally:
-            srv.close()
-        self.name = machine
-
-    def stderr(self) -> str:
-        if self.proc is None or self.proc.poll() is None:
-            return ""
-        return (self.proc.stderr.read() or b"").decode(errors="replace").strip()[-300:]
-
-    def close(self) -> None:
-        tr = getattr(self, "transport", None)
-        if tr is not None:
-            tr.close()
-        if self.proc is not None and self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
-
-
 def _axes(m: dict) -> dict:
     return {ax: m[ax] for ax in ("roll", "pitch") if ax in m}
 
@@ -223,7 +175,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str
     ``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
     the link as PARAMS before that sample and applied to the host builds at the same sample.
     ``board_program``: the board runs the scenario's reference as its own program (see the module doc)."""
-    from ..sim.experiments import ensure_built
+    from ..build import ensure_built
     from ..sim.metrics import indexes
     from ..sim.plant_config import load_plant_config
     from ..sim.runner import Simulator, inputs

@@ -35,7 +35,6 @@ from __future__ import annotations
 import json
 import math
 import time
-from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -44,6 +43,7 @@ import numpy as np
 from ..config import replace_values
 from ..options import write_atomic
 from .plant_config import PlantConfig
+from .workers import _simulator, dask_client
 
 E_MAX_DEG = 0.5
 INFEASIBLE = 100.0
@@ -243,18 +243,6 @@ def candidate(law: str, values: dict, si: dict, model) -> Candidate:
 
 # --- evaluation (runs on the workers) ----------------------------------------------------------
 
-_SIMS: dict = {}
-
-
-def _simulator(gen: str, build_dir: str):
-    key = (gen, build_dir)
-    if key not in _SIMS:
-        from .runner import Simulator
-
-        _SIMS[key] = Simulator(gen, build_dir)
-    return _SIMS[key]
-
-
 def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=TRAJECTORIES + ("dither",), abort=True,
               max_cu: float | None = None) -> dict:
     """The runs of one plant; stops at the first violated constraint when ``abort``.
@@ -345,21 +333,6 @@ def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True
 # --- the campaign -------------------------------------------------------------------------------
 
 
-@contextmanager
-def dask_client(scheduler: str | None, workers: int):
-    """A client of the running cluster at ``scheduler``, or of a local one with ``workers`` processes
-    (closed, with its cluster, on exit)."""
-    from dask.distributed import Client, LocalCluster
-
-    if scheduler:
-        with Client(scheduler) as client:
-            yield client
-        return
-    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
-                      silence_logs=40) as cluster, Client(cluster) as client:
-        yield client
-
-
 def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: str | None = None, workers: int = 2,
          n_draws: int = 2, plant_path=None, json_path=None, write_config=None, config_path=None, stressors=None,
          max_cu: float | None = None, progress=print) -> dict:
@@ -368,7 +341,7 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
 
     from ..design import model_at
     from ..pipeline import default_config_path
-    from .experiments import ensure_built
+    from ..build import ensure_built
     from .plant_config import load_plant_config
 
     if law not in LAWS:
@@ -444,7 +417,7 @@ def constraints_of(full: dict, si: dict) -> dict:
 def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed, budget, plants) -> dict:
     from ..model.arc import design_vector
 
-    from .report import sources
+    from ..config import sources
 
     return {
         "controller": law,
@@ -519,7 +492,7 @@ def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20
     the campaign's), on the cost's trajectories and, out of sample, on HELD_OUT."""
     from tqdm import tqdm
 
-    from .experiments import ensure_built
+    from ..build import ensure_built
     from .plant_config import load_plant_config
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
@@ -541,7 +514,7 @@ def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20
     matrix: dict = {}
     for (law, name, _), o in zip(jobs, outs):
         matrix.setdefault(name, {})[law] = o["per_plant"][name]
-    from .report import sources
+    from ..config import sources
 
     out = {"sources": sources(), "designs": designs, "trajectories": list(TRAJECTORIES), "held_out": list(HELD_OUT),
            "stressors": {n: d for n, d, _ in STRESSORS}, "matrix": {k: v for k, v in matrix.items() if not k.startswith("mc_")},
@@ -561,7 +534,7 @@ def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int
     from tqdm import tqdm
 
     from ..design import model_at
-    from .experiments import ensure_built
+    from ..build import ensure_built
     from .plant_config import load_plant_config
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
@@ -588,7 +561,7 @@ def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int
         table.setdefault(law, []).append({"variable": name, "factor": f, "cost": o["cost"], "feasible": o["feasible"],
                                           "worst_plant": worst,
                                           "failing": [n for n, p in o["per_plant"].items() if not p["ok"]]})
-    from .report import sources
+    from ..config import sources
 
     out = {"sources": sources(), "factors": list(factors), "plants": [n for n, _ in plants], "table": table}
     for law, rows in table.items():

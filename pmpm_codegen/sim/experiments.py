@@ -8,24 +8,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..build import ensure_built
 from ..options import write_atomic
 from .metrics import indexes
 from .plant_config import PlantConfig, load_plant_config
 from .scenarios import Scenario, scenario
 
-
-
-def ensure_built(gen: Path, build_dir: Path, progress=print) -> None:
-    """Build the host libraries if they are missing or older than the generated sources."""
-    from ..bindings import LIB_NAMES
-    from ..build import build
-
-    libs = [build_dir / n for n in LIB_NAMES.values()]
-    newest_src = max((p.stat().st_mtime for p in gen.rglob("*") if p.is_file()), default=0.0)
-    if all(p.exists() and p.stat().st_mtime >= newest_src for p in libs):
-        return
-    progress(f"building {gen} into {build_dir} (libraries missing or stale)")
-    build(gen, build_dir, run_tests=False, progress=lambda m: None)
 
 
 def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: float = 20.0, seed=None, design=None,
@@ -95,9 +83,8 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
         progress(f"  wrote {json_path}")
     if log_path:
         from ..ident import logs
-        from ..ident.experiments import rig_log_columns
 
-        logs.write(log_path, "rig", rig_log_columns(log),
+        logs.write(log_path, "rig", logs.rig_log_columns(log),
                    [f"pmpm-codegen simulate --scenario {scen_name} --controller {controller}: {result['description']}; "
                     f"plant {plant.source}"])
         progress(f"  wrote {log_path} (rig log, {len(log.t)} samples)")
@@ -111,7 +98,7 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
 
 def _mc_task(gen: str, build_dir: str, args):
     """One Monte Carlo run on a Dask worker (the worker keeps its Simulator)."""
-    from .campaign import _simulator
+    from .workers import _simulator
 
     scen_name, controller, plant, seed, cand = args
     kw = {} if cand is None else {"design": cand.design, "pid_gains": cand.pid_gains}
@@ -139,7 +126,7 @@ def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=(
     ``candidates``: {controller: campaign.Candidate} designs to run instead of the generated ones."""
     from tqdm import tqdm
 
-    from .campaign import dask_client
+    from .workers import dask_client
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)

@@ -272,7 +272,7 @@ def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: f
 
 def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
     from .plant_config import load_plant_config
-    from .campaign import _simulator
+    from .workers import _simulator
 
     sim = _simulator(gen, build_dir)
     plant = load_plant_config(plant_path, sim.si)
@@ -289,7 +289,8 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
 def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
     """A fault-free run in the C loop, detector and hold on: the detection bits it raised (false alarms).
     ``plant_key``: a Monte Carlo draw's seed (int) or a stressor's name (campaign.STRESSORS)."""
-    from .campaign import STRESSORS, _simulator, stressed
+    from .campaign import STRESSORS, stressed
+    from .workers import _simulator
     from .plant_config import load_plant_config
     from .scenarios import envelope_scenario
 
@@ -355,8 +356,8 @@ def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS,
     from tqdm import tqdm
     from dask.distributed import as_completed
 
-    from .campaign import dask_client
-    from .experiments import ensure_built
+    from .workers import dask_client
+    from ..build import ensure_built
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)

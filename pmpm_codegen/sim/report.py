@@ -16,14 +16,13 @@ after a new fault campaign, say.
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import platform as host
 from pathlib import Path
 
-from .. import resources
 
-from .experiments import ensure_built, montecarlo, run_one
+from ..build import ensure_built
+from .experiments import montecarlo, run_one
 from .plant_config import load_plant_config
 from .plots import plot_run
 from .runner import Simulator
@@ -43,21 +42,7 @@ def _fmt(x: float) -> str:
     return f"{x:.4f}" if x < 10 else f"{x:.1f}"
 
 
-#: the config sections a design campaign writes (its output, not its premise)
-DESIGN_SECTIONS = ("gains", "robust", "observer", "pid")
-
-
-def sources() -> dict:
-    """sha256 of the committed config and plant files the results come from, and of the config less
-    its design sections (``premise_sha256``: what a campaign's result depends on)."""
-    from ..config import canonical_json, load_config
-
-    cfg = resources.path("configs")
-    out = {name: hashlib.sha256((cfg / f).read_bytes()).hexdigest() for name, f in
-           (("config_sha256", "default.toml"), ("plant_sha256", "plant.toml"))}
-    raw = {k: v for k, v in load_config(cfg / "default.toml").raw.items() if k not in DESIGN_SECTIONS}
-    out["premise_sha256"] = hashlib.sha256(canonical_json(raw).encode()).hexdigest()
-    return out
+from ..config import DESIGN_SECTIONS, sources  # noqa: F401  (where the campaign's files and tests read them)
 
 
 def load_campaign(out: Path, si) -> tuple[dict, dict, dict | None]:

@@ -34,7 +34,7 @@ def first_harmonic(t, x, f: float, t0: float):
 
 
 def _task(gen: str, build_dir: str, f: float, law: str, plant, seed):
-    from .campaign import _simulator
+    from .workers import _simulator
     from .experiments import run_one
     from .scenarios import SINE_FADE_MIN_S, sine_at
 
@@ -62,8 +62,8 @@ def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: i
           workers: int = 2, scheduler=None, json_path=None, plot_path=None, progress=print) -> dict:
     from tqdm import tqdm
 
-    from .campaign import dask_client
-    from .experiments import ensure_built
+    from .workers import dask_client
+    from ..build import ensure_built
     from .plant_config import load_plant_config
     from .scenarios import envelope_frequencies
 
