@@ -32,12 +32,12 @@
 
 static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
-static const pmpm_real pid_gains_default[5] = { PMPM_R(196.973), PMPM_R(4408.55), PMPM_R(0.0449455), PMPM_R(0.0508426), PMPM_R(2.96029e-05) };
-static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(69.5873), PMPM_R(69.5873), PMPM_R(27.3776), PMPM_R(27.3776), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(13.0741), PMPM_R(31.531788162523746), PMPM_R(31.531788162523746), PMPM_R(12.71122727640161), PMPM_R(1.3541523909636146), PMPM_R(1.3541523909636146), PMPM_R(0.13453686161554673), PMPM_R(0.13453686161554682), PMPM_R(0.13453686161554673), PMPM_R(0.0008782299156646236), PMPM_R(0.0008782299156646239), PMPM_R(0.0008782299156646236), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(311.22845031435065), PMPM_R(1182000.0), PMPM_R(1182000.0), PMPM_R(1181.22), PMPM_R(938.16), PMPM_R(41335.0), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.439621314678033), PMPM_R(16.868976779633275), PMPM_R(216.4291917983072), PMPM_R(0.760948) };
+static const pmpm_real pid_gains_default[5] = { PMPM_R(224.918), PMPM_R(10130.4), PMPM_R(0.0171996), PMPM_R(0.0881781), PMPM_R(2.38598e-05) };
+static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(48.2808), PMPM_R(48.2808), PMPM_R(65.752), PMPM_R(65.752), PMPM_R(11.87428), PMPM_R(11.87428), PMPM_R(11.87428), PMPM_R(5.324413772242738), PMPM_R(5.324413772242738), PMPM_R(2.1464001097476393), PMPM_R(2.605915343100883), PMPM_R(2.605915343100883), PMPM_R(0.0032488395966821255), PMPM_R(0.0032488395966821276), PMPM_R(0.0032488395966821255), PMPM_R(2.1207779717319646e-05), PMPM_R(2.120777971731966e-05), PMPM_R(2.1207779717319646e-05), PMPM_R(85.65166930403487), PMPM_R(85.65166930403487), PMPM_R(85.65166930403487), PMPM_R(3519550.0), PMPM_R(3519550.0), PMPM_R(769.448), PMPM_R(611.12), PMPM_R(26925.7), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.19521892896580523), PMPM_R(2.824108642793624), PMPM_R(13.624139815409205), PMPM_R(0.312374) };
 /* the PID mode's design vector: design_default with these entries (its observer and pressure filter) */
 #define PMPM_PID_DIFF 4
 static const uint8_t design_pid_index[PMPM_PID_DIFF] = { 31u, 32u, 33u, 34u };
-static const pmpm_real design_pid_value[PMPM_PID_DIFF] = { PMPM_R(0.4136137049404009), PMPM_R(14.641355581786078), PMPM_R(173.21464677457266), PMPM_R(0.617114) };
+static const pmpm_real design_pid_value[PMPM_PID_DIFF] = { PMPM_R(0.4889306583298841), PMPM_R(21.699041185844703), PMPM_R(322.33370719849427), PMPM_R(0.506768) };
 static const pmpm_real beta_p_nominal[PMPM_NBETA_P] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.0), PMPM_R(0.0) };
 static const pmpm_real beta_p_min[PMPM_NBETA_P] = { PMPM_R(0.05), PMPM_R(0.05), PMPM_R(0.05), PMPM_R(-6.0), PMPM_R(-6.0) };
 static const pmpm_real beta_p_max[PMPM_NBETA_P] = { PMPM_R(1.0), PMPM_R(1.0), PMPM_R(1.0), PMPM_R(6.0), PMPM_R(6.0) };
@@ -59,7 +59,7 @@ static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };  
 #define DET_P_LEAK PMPM_R(0.9)
 #define DET_P_ABS PMPM_R(8000.0)
 #define DET_P_REL PMPM_R(0.39999999999999997)
-#define DET_P_REL_MOTION PMPM_R(0.07369053212619901) /* 1/(N m): DET_P_REL widened to its fast-motion value at DET_MOTION */
+#define DET_P_WORK PMPM_R(1.3488809368181174) /* -, the band of the volume work's part: the observer's velocity error at the envelope's top frequency */
 #define DET_TAU_ABS PMPM_R(3.0)
 /* the torque band's motion part (detection.py motion_band), one for all channels, on the reference's summed
  * |acceleration| a: DET_MOTION_GAIN (a - DET_ACC_QUIET), saturating at DET_MOTION */
@@ -317,14 +317,12 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
     int out = 0;
     int i, j;
     const int start = ctrl->det_n == 0u;
-    /* the pressure band's relative part widens with the motion (the observer's velocity in the volume work):
-     * the motion part of the sample before */
-    const pmpm_real p_rel = DET_P_REL + DET_P_REL_MOTION * ctrl->det_env;
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
         if (start) {
             ctrl->det_r[i] = PMPM_R(0.0);
             ctrl->det_s[i] = PMPM_R(0.0);
+            ctrl->det_w[i] = PMPM_R(0.0);
         } else {
             pmpm_real one = det_one0[i];
             pmpm_real eps_dot = PMPM_R(0.0);
@@ -334,13 +332,15 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
                 eps_dot += det_jpl[3 * i + j] * ctrl->xe[3 + j];
             }
             c2 = one * one * DET_COS2;
-            /* Ts p_dot = (Ts lambda_b R T q - Ts lambda_a p_abs dV/deps eps_dot) / V */
-            pred = (DET_FLOW * ctrl->det_q[3 + i] -
-                    DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot) /
-                   (DET_VK * one * (PMPM_R(1.0) - c2) + DET_VDEAD);
+            /* Ts p_dot = (Ts lambda_b R T q - Ts lambda_a p_abs dV/deps eps_dot) / V: the flow's part less the
+             * volume work's, w (its speed the observer's, so its own band) */
+            const pmpm_real vinv = PMPM_R(1.0) / (DET_VK * one * (PMPM_R(1.0) - c2) + DET_VDEAD);
+            const pmpm_real w = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
+            pred = DET_FLOW * ctrl->det_q[3 + i] * vinv - w;
             ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + (p[i] - ctrl->det_p_prev[i]) - pred;
             ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + pmpm_fabs(pred);
-            if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + p_rel * ctrl->det_s[i]) {
+            ctrl->det_w[i] = DET_P_LEAK * ctrl->det_w[i] + pmpm_fabs(w);
+            if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + DET_P_REL * ctrl->det_s[i] + DET_P_WORK * ctrl->det_w[i]) {
                 if (ctrl->det_r[i] < PMPM_R(0.0)) {
                     low++;
                 } else {
