@@ -132,8 +132,8 @@ def test_single_precision_end_to_end(report):
 def test_budget(report):
     """The issue's budget (issue 10; the runtime parameter code is linked into this image: main.c applies the
     replay's blocks), met with the controller library link-time optimised (PMPM_FIRMWARE_LTO): at most 3,500
-    instructions a step (measured worst 2,800, so at most 2,840), the controller and model at most 20 KiB
-    (18,206 B), RAM + stack at most 1.5 KiB (560 + 712 = 1,272 B). configs/twisted_rpy.toml: test_rpy_option.py.
+    instructions a step (the exact block-trace count of every replayed step: worst 2,810), the controller and
+    model at most 20 KiB (18,338 B), RAM + stack at most 1.5 KiB (576 + 712 = 1,288 B). configs/twisted_rpy.toml: test_rpy_option.py.
     If it fails, the numbers are in the report (do not loosen it here); the report's budget_met says the same."""
     assert report["flash_bytes"] < 32 * 1024, report["size"]
     assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= fw.BUDGET["controller_model_flash_bytes"], \

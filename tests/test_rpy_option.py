@@ -89,7 +89,8 @@ def test_rpy_refused_on_the_symmetric_rig():
 def test_twisted_rpy_firmware_within_the_budget(rpy_lib, tmp_path):
     """Issue 10: configs/twisted_rpy.toml within the default's firmware budget (tools.BUDGET: controller + model
     <= 20 KiB, RAM + stack <= 1.5 KiB, <= 3,500 instructions a step in the worst case), its replay under QEMU
-    matching the host double build. Measured: 20,278 B, 612 + 856 = 1,468 B, worst 3,440 (at most 3,480).
+    matching the host double build. Measured: 20,474 B, 628 + 856 = 1,484 B, exact worst 3,489 (of every replayed
+    step, the block trace; the SysTick reading with its 40-instruction tick said at most 3,520).
     If it fails, the numbers are in the assertion (do not loosen it here)."""
     from pmpm_codegen import firmware as fw
 
