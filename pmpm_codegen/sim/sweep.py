@@ -146,19 +146,20 @@ def plot(r: dict, path) -> None:
 
     f = np.array(r["frequencies_hz"])
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
-    for law, d in r["laws"].items():
+    for k, (law, d) in enumerate(r["laws"].items()):
+        c = f"C{k}"  # one colour per law in every panel
         l2 = np.array(d["L2_deg"])
-        line, = ax[0].loglog(f, l2.sum(axis=1), "o-", label=f"{law.upper()} default plant")
+        ax[0].loglog(f, l2.sum(axis=1), "o-", color=c, label=f"{law.upper()} default plant")
         held = np.array(d["held_samples"]) > 0
         if held.any():
             ax[0].loglog(f[held], l2.sum(axis=1)[held], "x", color="red", ms=11, mew=2,
                          label=f"{law.upper()}: fault hold active (a false alarm)")
         if r["montecarlo"]:
             p95 = np.array(r["montecarlo"]["laws"][law]["L2_deg_p95"])
-            ax[0].loglog(f, p95.sum(axis=1), "--", alpha=0.6, label=f"{law.upper()} Monte Carlo p95")
+            ax[0].loglog(f, p95.sum(axis=1), "--", color=c, alpha=0.6, label=f"{law.upper()} Monte Carlo p95")
         g, ph = np.array(d["gain"]), np.array(d["phase_deg"])
-        ax[1].semilogx(f, g[:, 0], "o-", label=f"{law.upper()} roll")
-        ax[2].semilogx(f, ph[:, 0], "o-", label=f"{law.upper()} roll")
+        ax[1].semilogx(f, g[:, 0], "o-", color=c, label=f"{law.upper()} roll")
+        ax[2].semilogx(f, ph[:, 0], "o-", color=c, label=f"{law.upper()} roll")
     ax[0].set(xlabel="frequency, Hz", ylabel="L2[e] roll + pitch, deg", title="tracking error")
     ax[1].set(xlabel="frequency, Hz", ylabel="|theta / y_d|", title="closed-loop gain")
     ax[2].set(xlabel="frequency, Hz", ylabel="deg", title="closed-loop phase")
