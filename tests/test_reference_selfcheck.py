@@ -165,10 +165,13 @@ def test_observer_tracks_parabola_exactly(ref):
     a, b, c = np.array([0.01, -0.02, 0.003]), np.array([0.3, 0.1, -0.05]), np.array([-0.7, 0.4, 0.2])
     Ts = ref.Ts
     xe = np.zeros(9)
-    for k in range(400):
+    # long enough for the start-up transient, ~ (w t)^2 exp(-w t) of the triple pole, to be gone at any bandwidth
+    # (the envelope campaign's 14.5 rad/s needs about 2.4 s; 400 samples were enough at 38.6 rad/s)
+    n = max(400, int(np.ceil(45.0 / (ref.w_obs * Ts))))
+    for k in range(n):
         t = k * Ts
         xe = ref.observer(xe, a + b * t + c * t * t)
-    t = 399 * Ts
+    t = (n - 1) * Ts
     expect = np.concatenate([a + b * t + c * t * t, b + 2 * c * t, 2 * c])
     assert np.max(np.abs(xe - expect)) < 1e-10
 
