@@ -133,7 +133,6 @@ def context(si: dict) -> dict:
     nq = si["derived"]["n_q"]
     t = THRESHOLDS
     vk, cos2 = actuator.volume_constants(si)
-    mb = motion_band(si, m)
     # the ctest's roll check: the muscle forces of a pure roll torque at home, T0^-1 e_roll (T0 the actuation
     # map: J_p0^T, its pretension row the mean force for roll_pitch_pretension); entries at round-off of
     # the largest (a muscle without a roll arm, as in configs/twisted_rpy.toml) are exactly 0
@@ -156,7 +155,7 @@ def context(si: dict) -> dict:
         "det_p_rel": p_rel(si),
         "det_tau_abs": tau_abs(si),
         "det_tau_count": int(t["tau_count"]),
-        **mb,
+        **motion_band(si, m),
         "det_p_work": p_work(si),
         "det_tau_beta": Ts / t["tau_base_s"],
         "det_hold_clear": int(t["hold_clear"]),
