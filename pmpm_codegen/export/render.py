@@ -13,6 +13,7 @@ from pathlib import Path
 import jinja2
 
 from .. import resources
+from ..shared import MODES
 from ..model import arc, plant
 from . import detection
 
@@ -121,6 +122,7 @@ def context(manifest: dict, precision: str) -> dict:
         "functions": manifest["functions"],
         "observer_in_place": ["xe_next", "xe"] in next(f for f in manifest["functions"] if f["name"] == "pmpm_observer").get("in_place", []),
         "n_q": nq,
+        "modes": MODES,
         "delay_compensation": si["control"].get("delay_compensation", "none"),
         "Ts": si["control"]["sample_time"],
         "angle_reject": d["angle_reject"],

@@ -15,7 +15,7 @@ VERSION = 1
 MAX_SINES = 12  # PMPM_TRAJ_MAX_SINES (pmpm_codegen.export.render.MULTISINE_MAX)
 KINDS = {"hold": 0, "smooth_step": 1, "sinusoid": 2, "multisine": 3}
 PID_KEYS = ("kp", "ki", "kd", "integral_limit", "pressure_gain")
-MODES = {"arc": 0, "drc": 1, "pid": 2}
+from ..shared import MODES
 
 
 def layout(nq: int, n_design: int, max_sines: int = MAX_SINES) -> struct.Struct:

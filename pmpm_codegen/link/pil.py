@@ -39,13 +39,14 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError, UserError
+from ..shared import MODES
 from . import params as PB
 from . import protocol as P
 from .board import QEMU_BOARD_TIMEOUT_MS, Board
 from .transport import LinkError, Session
 
 BOARDS = ("netduinoplus2",)
-CONTROLLERS = {"arc": 0, "drc": 1, "pid": 2}
+CONTROLLERS = MODES
 ELF = "pmpm_fw_stm32f4.elf"
 
 #: the PIL against the host float build in the same loop (measured, README "Processor in the loop").

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..bindings import Library
+from ..shared import MODES
 from .plant_config import PlantConfig
 from .scenarios import Scenario
 
-MODES = {"arc": 0, "drc": 1, "pid": 2}
 PREROLL_S = 2.0
 
 
