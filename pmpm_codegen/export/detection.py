@@ -53,6 +53,11 @@ def tau_abs(si: dict) -> float:
     return float(v if v is not None else max(si["design"]["d_p_max"]))
 
 
+def _exponent_spread(si: dict, keys=("lambda_a", "lambda_b")) -> float:
+    """d_lambda = max |bounds.k - nominal.k| / nominal.k over the polytropic exponents ``keys``."""
+    return max(max(abs(b - si["nominal"][k]) for b in si["bounds"][k]) / si["nominal"][k] for k in keys)
+
+
 def p_rel(si: dict) -> float:
     """The pressure residual's relative band, from the declared uncertainty of Eq. 4's prediction (unless
     THRESHOLDS sets one): the prediction Ts p' = Ts (lambda_b R T q - lambda_a p V') / V is off by at most the
@@ -62,7 +67,7 @@ def p_rel(si: dict) -> float:
     v = THRESHOLDS["p_rel"]
     if v is not None:
         return float(v)
-    d_lam = max(max(abs(b - si["nominal"][k]) for b in si["bounds"][k]) / si["nominal"][k] for k in ("lambda_a", "lambda_b"))
+    d_lam = _exponent_spread(si)
     d_t = si["valve"]["opening_time"] * si["valve"]["pwm_frequency"]
     return exact.f((1 + exact.mpf(d_lam)) * (1 + exact.mpf(d_t)) - 1)
 
@@ -74,7 +79,7 @@ def p_work(si: dict) -> float:
     slower of the laws' observers (observer.bandwidth, pid.observer_bandwidth); with the exponents' spread,
     (1 + d_lambda)(1 + d_v) - 1. Kept apart from p_rel: where the platform does not move (a frozen transducer, a
     muscle that gets no air while the reference moves) the work is 0 and the band stays p_rel's."""
-    d_lam = max(abs(b - si["nominal"]["lambda_a"]) for b in si["bounds"]["lambda_a"]) / si["nominal"]["lambda_a"]
+    d_lam = _exponent_spread(si, ("lambda_a",))
     w = exact.mpf(min(si["observer"]["bandwidth"], si["pid"].get("observer_bandwidth", si["observer"]["bandwidth"])))
     s = exact.MP.mpc(0, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
     d_v = abs(1 - (3 * w * w * s + w**3) / (s + w) ** 3)

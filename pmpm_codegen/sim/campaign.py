@@ -58,9 +58,10 @@ ROBUSTNESS_RUNS = TRAJECTORIES + HELD_OUT + ("dither",)
 ALARM_BITS = ("PRESSURE_FAULT", "POSTURE_FAULT", "FAULT_HOLD")
 
 
-#: the fast trajectories: the true posture inside control.workspace_deg widened by this (faults.py's safe), deg,
-#: and |e| below E_ABORT_FAST_DEG (beyond it the run stops: the loop has lost the reference)
-WORKSPACE_SLACK_DEG = 0.5
+#: the fast trajectories: the true posture inside control.workspace_deg widened by this, deg (also the fault
+#: campaign's "safe", faults.py; the slow trajectories' tracking limit E_MAX_DEG), and |e| below E_ABORT_FAST_DEG
+#: (beyond it the run stops: the loop has lost the reference)
+WORKSPACE_SLACK_DEG = E_MAX_DEG
 E_ABORT_FAST_DEG = 10.0
 
 

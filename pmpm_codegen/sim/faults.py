@@ -46,6 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from .campaign import WORKSPACE_SLACK_DEG  # the workspace's slack of "safe", the same as the design campaign's
 
 FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset", "valve_stuck_open",
           "valve_stuck_closed", "supply_lost", "leak", "reference_beyond", "controller_reset")
@@ -62,7 +63,6 @@ SINE_PERIOD = 20.0
 RECOVERY_WINDOW_S = 1.0
 RECOVERY_DEG = 0.1  # metrics.RECOVERY_DEG
 PRESSURE_SLACK = 1.0e3
-WORKSPACE_SLACK_DEG = 0.5  # the tracking limit of the design campaign (campaign.E_MAX_DEG)
 
 # status bits (pmpm_controller.h)
 THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = 0x1, 0x2, 0x4

@@ -231,7 +231,7 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
     t0 = next(iter(tunes.values()))
     traj = t0.get("trajectories", list(TRAJECTORIES))
     L = ["## The fair design campaign, over the working envelope\n",
-         "`pmpm-codegen tune --controller LAW --budget 300 --seed 7 --max-cu 0.5 --json docs/campaign/tune_LAW.json` for",
+         "`pmpm-codegen tune --controller LAW --budget 300 --seed S --max-cu 0.5 --json docs/campaign/tune_LAW.json` for",
          "every law: CMA-ES over the law's design variables in a normalised log box, starting from the law's design of",
          "the slow campaign before (docs/campaign/round*/), the same budget, plant set (the controller's own nominal model",
          "without friction or noise, the default plant, 2 Monte Carlo draws and every stressor below), trajectories",
@@ -265,7 +265,7 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
         L.append(f"| {p} | " + " | ".join(cells) + " |")
     L.append("")
     if rob:
-        cols = [s for s in rob.get("trajectories", traj) + rob.get("held_out", list(HELD_OUT))]
+        cols = rob.get("trajectories", traj) + rob.get("held_out", list(HELD_OUT))
         held = set(rob.get("held_out", []))
         L += ["## Robustness matrix: every plant, every trajectory\n",
               "`pmpm-codegen robustness --design arc=... --design pid=... --design drc=... --draws 20 --json docs/campaign/robustness.json`:",

@@ -129,8 +129,7 @@ def envelope_frequencies(si: dict) -> tuple[float, ...]:
 def _direction(si: dict, amplitude_deg) -> np.ndarray:
     """Unit-peak direction of the axes' amplitudes (default envelope.amplitude_deg) and that peak, rad."""
     nq = si["derived"]["n_q"]
-    amp = np.asarray(si["envelope"]["amplitude_deg"] if amplitude_deg is None else amplitude_deg, float) * RAD
-    amp = np.resize(amp, nq) if len(amp) != nq else amp
+    amp = np.asarray(si["envelope"]["amplitude_deg"] if amplitude_deg is None else amplitude_deg, float)[:nq] * RAD
     peak = float(np.max(np.abs(amp)))
     return amp / peak, peak
 
@@ -186,7 +185,7 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
     raise KeyError(name)
 
 
-def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2) -> Scenario:
+def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2, name: str = "sine") -> Scenario:
     """A sine of ``frequency_hz``, faded in over one period or SINE_FADE_MIN_S if longer (a start from rest
     whose fade adds little to the rate, acceleration and jerk) and then ``cycles`` periods,
     at ``amplitude_deg`` or, by default, the largest amplitude in the paper's (6, -4) deg direction that
@@ -202,7 +201,7 @@ def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2) 
         return faded(sinusoid(t, u * a, period), t, fade_s)
 
     k = _scale_to_limits(shape, duration, si, peak) if amplitude_deg is None else peak
-    return Scenario("sine", duration, lambda t: shape(t, k),
+    return Scenario(name, duration, lambda t: shape(t, k),
                     description=f"sine {frequency_hz:g} Hz, amplitudes ({', '.join(f'{math.degrees(x):.3g}' for x in u * k)}) "
                     f"deg, faded in over {fade_s:g} s")
 
@@ -282,8 +281,7 @@ def envelope_trajectories(si: dict) -> tuple[str, ...]:
 def envelope_scenario(name: str, si: dict, period: float = 20.0) -> Scenario:
     """One of ``envelope_trajectories`` (or a paper scenario of NAMES, with ``period`` for its sine)."""
     if name.startswith("sine@"):
-        sc = sine_at(si, float(name[5:]))
-        return Scenario(name, sc.duration, sc.reference, description=sc.description)
+        return sine_at(si, float(name[5:]), name=name)
     if name in FAST_NAMES:
         return fast_scenario(name, si)
     return scenario(name, period)
