@@ -536,9 +536,9 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
      * saturated duties finite), the flows and x3 (the state of the next sample and of the detector). Made
      * safe where they are used instead: the duties (unit() maps a NaN to 0) and the estimates' step
      * (clamp_commit maps a NaN onto a bound) */
-    if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, 3), q_applied, 3), x3, 3)) ||
-        !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
-        if (!isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9))) {
+    const int xe_bad = !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9));
+    if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, 3), q_applied, 3), x3, 3)) || xe_bad) {
+        if (xe_bad) {
             ctrl->initialised = 0u; /* restart the observer from the next measurement */
         }
         ctrl->det_n = 0u; /* and the detector, which has not seen this sample */
