@@ -53,8 +53,9 @@ def test_detector_constants_are_the_model(si):
 
 def test_the_pressure_band_is_the_declared_uncertainty(si):
     """p_rel from the declared uncertainty: (1 + 0.2/1.2)(1 + 1 ms x 200 Hz) - 1 = 0.4; the volume work's band from the
-    observer's velocity error at the envelope's 2 Hz, against scipy's frequency response of Eq. 26's velocity estimate
-    (3 w^2 s + w^3) / (s + w)^3 (1e-12)."""
+    observer's velocity error at the envelope's 2 Hz in full motion and at the quiet motion's frequency, against scipy's
+    frequency response of Eq. 26's velocity estimate (3 w^2 s + w^3) / (s + w)^3 (1e-12); the controller's line between
+    them reaches the full band where the torque band's motion part saturates."""
     from scipy.signal import freqs
 
     from pmpm_codegen.export import detection
@@ -65,7 +66,14 @@ def test_the_pressure_band_is_the_declared_uncertainty(si):
     _, h = freqs([3 * w**2, w**3], np.poly([-w] * 3), worN=[2 * np.pi * f])
     want = (1 + 0.2 / 1.2) * (1 + abs(1 - h[0])) - 1
     assert detection.p_work(si) == pytest.approx(want, rel=1e-12)
-    assert detection.context(si)["det_p_work"] == detection.p_work(si)
+    # in quiet motion: at the frequency where a sine of the envelope's amplitude accelerates at the quiet motion's a_q
+    w_q = np.sqrt(detection.MOTION["quiet_acc"] / np.radians(np.abs(si["envelope"]["amplitude_deg"]).sum()))
+    _, h_q = freqs([3 * w**2, w**3], np.poly([-w] * 3), worN=[w_q])
+    assert detection.p_work_quiet(si) == pytest.approx((1 + 0.2 / 1.2) * (1 + abs(1 - h_q[0])) - 1, rel=1e-12)
+    assert detection.p_work_quiet(si) < 0.2 < 1.0 < detection.p_work(si)
+    c = detection.context(si)
+    assert c["det_p_work_quiet"] == detection.p_work_quiet(si)
+    assert c["det_p_work_quiet"] + c["det_p_work_gain"] * c["det_motion"] == pytest.approx(detection.p_work(si), rel=1e-12)
 
 
 @pytest.mark.parametrize("law", ["arc", "drc", "pid"])

@@ -78,8 +78,7 @@ typedef struct pmpm_ctrl {
     pmpm_real det_p_prev[3];              /* Pa gauge, conditioned pressure of the last accepted sample */
     pmpm_real det_q[6];                   /* kg/s, flow of the last command [0..2] and of the one before [3..5] */
     pmpm_real det_r[3];                   /* Pa, leaky sum of the pressure residuals */
-    pmpm_real det_s[3];                   /* Pa, leaky sum of |predicted pressure change| */
-    pmpm_real det_w[3];                   /* Pa, leaky sum of |its volume work's part| */
+    pmpm_real det_s[3];                   /* Pa, the prediction's band: leaky sum of p_rel |prediction| + p_work |its volume work's part| */
     pmpm_real det_base[PMPM_NQ];          /* channel units, slow baseline of the torque residual */
     pmpm_real det_tau[PMPM_NQ];           /* channel units, torque residual minus its baseline */
     pmpm_real det_env;                    /* channel units, motion part of the torque band (all channels), decaying with the baseline */

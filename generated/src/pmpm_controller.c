@@ -59,7 +59,10 @@ static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };  
 #define DET_P_LEAK PMPM_R(0.9)
 #define DET_P_ABS PMPM_R(8000.0)
 #define DET_P_REL PMPM_R(0.39999999999999997)
-#define DET_P_WORK PMPM_R(1.3488809368181174) /* -, the band of the volume work's part: the observer's velocity error at the envelope's top frequency */
+/* the band of the volume work's part, DET_P_WORK_QUIET + DET_P_WORK_GAIN E (E the torque band's motion part): the
+ * observer's velocity error from the quiet motion's to the envelope's top frequency's (detection.py work_band) */
+#define DET_P_WORK_QUIET PMPM_R(0.16953296024908568) /* - */
+#define DET_P_WORK_GAIN PMPM_R(0.19655799609483862)   /* 1/(N m), (p_work - DET_P_WORK_QUIET) / DET_MOTION */
 #define DET_TAU_ABS PMPM_R(3.0)
 /* the torque band's motion part (detection.py motion_band), one for all channels, on the reference's summed
  * |acceleration| a: DET_MOTION_GAIN (a - DET_ACC_QUIET), saturating at DET_MOTION */
@@ -300,7 +303,8 @@ PMPM_COLD static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_ND
  * _POSTURE_FAULT, with PMPM_STATUS_FAULT_HOLD when the fault calls for the hold.
  * Pressure residual per muscle: the measured change over the last sample minus Ts p_dot of Eq. 4 with
  * the flow of the command that acted in it (issued two samples ago: one-sample computation delay),
- * in leaky sums R (residual) and S (|prediction|); out of band when |R| > P_ABS + P_REL S. Torque
+ * in leaky sums R (residual), S (|prediction|) and W (|its volume work's part|); out of band when
+ * |R| > P_ABS + P_REL S + p_work W, p_work following the reference's motion as the torque band does. Torque
  * residual per task channel: x3 - I_c0 theta_ddot^ - c_s0 theta_dot^ minus a slow baseline; out of
  * band beyond TAU_ABS for TAU_COUNT samples in a row. Kinematics of the pressure residual linearised
  * at theta = 0 (eps = eps0 + J_p0 theta / L0); V(eps) is the model's. For DET_ARM samples after a
@@ -317,12 +321,23 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
     int out = 0;
     int i, j;
     const int start = ctrl->det_n == 0u;
+    /* the band's motion part: acc, the law's reference's summed |acceleration| (the resume offset's
+     * included) less the quiet motion's; below the quiet motion (acc < 0) the decayed value (>= 0, zero
+     * from pmpm_ctrl_init) wins. It follows the reference through a detector restart. */
+    pmpm_real acc = -DET_ACC_QUIET;
+    PMPM_UNROLLED
+    for (j = 0; j < PMPM_NQ; ++j) {
+        acc += pmpm_fabs(yd_ddot[j]);
+    }
+    const pmpm_real m = acc > DET_ACC_FULL ? DET_MOTION : DET_MOTION_GAIN * acc;
+    const pmpm_real decayed = (PMPM_R(1.0) - DET_TAU_BETA) * ctrl->det_env;
+    ctrl->det_env = m > decayed ? m : decayed;
+    const pmpm_real p_work = DET_P_WORK_QUIET + DET_P_WORK_GAIN * ctrl->det_env; /* the work's band follows E */
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
         if (start) {
             ctrl->det_r[i] = PMPM_R(0.0);
             ctrl->det_s[i] = PMPM_R(0.0);
-            ctrl->det_w[i] = PMPM_R(0.0);
         } else {
             pmpm_real one = det_one0[i];
             pmpm_real eps_dot = PMPM_R(0.0);
@@ -338,9 +353,8 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
             const pmpm_real w = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
             pred = DET_FLOW * ctrl->det_q[3 + i] * vinv - w;
             ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + (p[i] - ctrl->det_p_prev[i]) - pred;
-            ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + pmpm_fabs(pred);
-            ctrl->det_w[i] = DET_P_LEAK * ctrl->det_w[i] + pmpm_fabs(w);
-            if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + DET_P_REL * ctrl->det_s[i] + DET_P_WORK * ctrl->det_w[i]) {
+            ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + DET_P_REL * pmpm_fabs(pred) + p_work * pmpm_fabs(w);
+            if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + ctrl->det_s[i]) {
                 if (ctrl->det_r[i] < PMPM_R(0.0)) {
                     low++;
                 } else {
@@ -350,17 +364,6 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
         }
         ctrl->det_p_prev[i] = p[i];
     }
-    /* the band's motion part: acc, the law's reference's summed |acceleration| (the resume offset's
-     * included) less the quiet motion's; below the quiet motion (acc < 0) the decayed value (>= 0, zero
-     * from pmpm_ctrl_init) wins. It follows the reference through a detector restart. */
-    pmpm_real acc = -DET_ACC_QUIET;
-    PMPM_UNROLLED
-    for (j = 0; j < PMPM_NQ; ++j) {
-        acc += pmpm_fabs(yd_ddot[j]);
-    }
-    const pmpm_real m = acc > DET_ACC_FULL ? DET_MOTION : DET_MOTION_GAIN * acc;
-    const pmpm_real decayed = (PMPM_R(1.0) - DET_TAU_BETA) * ctrl->det_env;
-    ctrl->det_env = m > decayed ? m : decayed;
     const pmpm_real band = DET_TAU_ABS + ctrl->det_env;
     for (j = 0; j < PMPM_NQ; ++j) {
         pmpm_real e = x3[j] - det_cs0[j] * ctrl->xe[3 + j];

@@ -9,9 +9,10 @@ function in ARC/DRC mode):
   loop's one-sample computation delay), the volume V(eps) and V' = dV/dx_m J_p theta_dot of the
   model. The kinematics are the model's linearised about the home posture, x_m = x_m0 + J_p0 theta
   (the volume and force formulas are the model's, exact). Leaky sums: R = a R + r, S = a S + |Ts p_dot|;
-  a fault when |R| > P_ABS + p_rel S + p_work W, W the leaky sum of |volume work's part|. Sensor noise
-  telescopes in R (a sum of differences), model errors grow with S and W: hence relative parts and an
-  absolute one; p_rel and p_work from the declared uncertainty (``p_rel``, ``p_work``).
+  a fault when |R| > P_ABS + S, S = a S + p_rel |Ts p_dot| + p_w |its volume work's part|. Sensor noise
+  telescopes in R (a sum of differences), model errors grow with the prediction: hence relative parts and
+  an absolute one; p_rel and p_w from the declared uncertainty (``p_rel``; p_w follows the reference's
+  motion from ``p_work_quiet`` to ``p_work``, as the torque band does).
 - **torque residual** (roll and pitch): the channel torque of the measured pressures at the measured
   posture (J_p0^T F(p, eps), linearised kinematics, the model's force) minus I_c0 theta_ddot + c_s0
   theta_dot of the observer's estimates, minus a slow baseline (time constant TAU_BASE_S) that takes
@@ -72,17 +73,38 @@ def p_rel(si: dict) -> float:
     return exact.f((1 + exact.mpf(d_lam)) * (1 + exact.mpf(d_t)) - 1)
 
 
-def p_work(si: dict) -> float:
-    """The band of the volume work's part of the prediction, lambda_a p V' / V with V' = dV/dx_m J_p theta_dot from
-    the observer's velocity: Eq. 26's velocity estimate (triple pole at w, continuous form x_e2 / theta_dot =
-    (3 w^2 s + w^3) / (s + w)^3) is off by d_v = |1 - H(j 2 pi f)| at the envelope's highest frequency f and the
-    slower of the laws' observers (observer.bandwidth, pid.observer_bandwidth); with the exponents' spread,
-    (1 + d_lambda)(1 + d_v) - 1. Kept apart from p_rel: where the platform does not move (a frozen transducer, a
-    muscle that gets no air while the reference moves) the work is 0 and the band stays p_rel's."""
-    d_lam = _exponent_spread(si, ("lambda_a",))
+def _velocity_error(si: dict, omega) -> "exact.MP.mpf":
+    """d_v = |1 - H(j omega)|: the relative error of Eq. 26's velocity estimate (triple pole at w, continuous form
+    x_e2 / theta_dot = H = (3 w^2 s + w^3) / (s + w)^3) at omega (rad/s), w the slower of the laws' observers
+    (observer.bandwidth, pid.observer_bandwidth)."""
     w = exact.mpf(min(si["observer"]["bandwidth"], si["pid"].get("observer_bandwidth", si["observer"]["bandwidth"])))
-    s = exact.MP.mpc(0, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
-    d_v = abs(1 - (3 * w * w * s + w**3) / (s + w) ** 3)
+    s = exact.MP.mpc(0, omega)
+    return abs(1 - (3 * w * w * s + w**3) / (s + w) ** 3)
+
+
+def p_work(si: dict) -> float:
+    """The band of the volume work's part of the prediction in full motion: lambda_a p V' / V with V' = dV/dx_m J_p
+    theta_dot from the observer's velocity, off by d_v = |1 - H(j 2 pi f)| at the envelope's highest frequency f;
+    with the exponents' spread, (1 + d_lambda)(1 + d_v) - 1. Kept apart from p_rel: where the platform does not move
+    (a frozen transducer, a muscle that gets no air while the reference moves) the work is 0 and the band stays
+    p_rel's."""
+    d_lam = _exponent_spread(si, ("lambda_a",))
+    d_v = _velocity_error(si, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
+    return exact.f((1 + exact.mpf(d_lam)) * (1 + d_v) - 1)
+
+
+def p_work_quiet(si: dict) -> float:
+    """The work band in quiet motion (the reference's summed |acceleration| at MOTION["quiet_acc"] a_q, where the
+    torque band's motion part is 0): (1 + d_lambda)(1 + d_v(omega_q)) - 1, omega_q = sqrt(a_q / sum_j |A_j|) the
+    frequency at which a sine of the envelope's amplitude A accelerates at a_q. Between the quiet and the full motion
+    the controller interpolates on the torque band's motion part E, p_w = p_work_quiet + (p_work - p_work_quiet) E /
+    DET_MOTION (the E of this sample, det_p_work_gain): a sine's d_v ~ 3 omega^2 / w^2 =
+    3 a / (sum |A| w^2) is linear in its acceleration a, and the line from d_v(omega_q) to d_v(2 pi f_max), reached
+    where E saturates, lies above it; slower-than-envelope references at the same acceleration are smaller in
+    amplitude, their work in the absolute band."""
+    d_lam = _exponent_spread(si, ("lambda_a",))
+    amp = sum(abs(a) for a in si["envelope"]["amplitude_deg"]) * exact.MP.pi / 180
+    d_v = _velocity_error(si, exact.MP.sqrt(exact.mpf(MOTION["quiet_acc"]) / amp))
     return exact.f((1 + exact.mpf(d_lam)) * (1 + d_v) - 1)
 
 
@@ -161,7 +183,8 @@ def context(si: dict) -> dict:
         "det_tau_abs": tau_abs(si),
         "det_tau_count": int(t["tau_count"]),
         **motion_band(si, m),
-        "det_p_work": p_work(si),
+        "det_p_work_quiet": p_work_quiet(si),
+        "det_p_work_gain": (p_work(si) - p_work_quiet(si)) / motion_band(si, m)["det_motion"],
         "det_tau_beta": Ts / t["tau_base_s"],
         "det_hold_clear": int(t["hold_clear"]),
         "det_arm": int(round(t["arm_s"] / Ts)),

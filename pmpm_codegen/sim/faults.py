@@ -144,9 +144,9 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
     beyond = np.zeros(nq)
     beyond[0] = math.radians(BEYOND_DEG)
     logs = {k: [] for k in ("theta", "theta_dot", "p", "y", "duty", "status", "margin")}
-    from ..export.detection import THRESHOLDS as TH, p_rel, p_work, tau_abs
+    from ..export.detection import THRESHOLDS as TH, tau_abs
 
-    tau_band, p_rel_, p_work_ = tau_abs(si), p_rel(si), p_work(si)
+    tau_band = tau_abs(si)
     was_active = False
     for k in range(n_pre + n):
         t = t_all[k]
@@ -195,8 +195,8 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
             logs["y"].append(y)
             logs["duty"].append(duty)
             logs["status"].append(status)
-            st_ = ctrl.state  # the residuals against their thresholds (1: at the threshold)
-            logs["margin"].append((max(abs(st_.det_r[i]) / (TH["p_abs"] + p_rel_ * st_.det_s[i] + p_work_ * st_.det_w[i])
+            st_ = ctrl.state  # the residuals against their bands (1: at the band; det_s holds the relative parts)
+            logs["margin"].append((max(abs(st_.det_r[i]) / (TH["p_abs"] + st_.det_s[i])
                                        for i in range(3)),
                                    max(abs(st_.det_tau[j]) for j in range(nq)) / (tau_band + st_.det_env)))
         for i in range(3):
