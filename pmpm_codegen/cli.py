@@ -45,8 +45,10 @@ def cmd_generate(a) -> int:
     _say(f"  gains: Kc {d['kc']}, K2 {[round(x, 2) for x in d['k2']]}, K3 {[round(x, 2) for x in d['k3']]}")
     _say(f"  poles at rest: z2 {d['poles']['z2'][0]}, z3 {d['poles']['z3'][0]}, observer {d['poles']['observer']}")
     tb = d["transient_bound"]
-    _say(f"  Eq. 27 guarantee: lambda_v {tb['lambda_v']:.1f} 1/s, eps_v {tb['eps_v']:.4g}, V3 -> {tb['V3_inf']:.4g}:"
-         f" |z2| <= {tb['z2_max']:.4g} rad/s, |z1| <= {tb['bound_deg']:.3g} deg after transients (while the premises hold)")
+    _say(f"  Eq. 27 guarantee: lambda_v {tb['lambda_v']:.1f} 1/s, eps_v {tb['eps_v']:.4g} rad^2/s^3"
+         f" ({100 * tb['eps_share_task']:.4g} % the task step's; V3's weights {tb['rho']} (rad/s)^2 per channel unit^2),"
+         f" V3 -> {tb['V3_inf']:.4g} rad^2/s^2: |z2| <= {tb['z2_max']:.4g} rad/s, |z1| <= {tb['bound_deg']:.3g} deg after"
+         " transients (while the premises hold)")
     _say(f"  a {tb['target_deg']:g} deg guarantee would need robust gains at rest of {tb['robust_gain_needed_task']:.3g} (task) and"
          f" {tb['robust_gain_needed_muscle']:.3g} (muscle) rad/s; the sampled loop allows about {tb['sampled_loop_limit']:.3g} rad/s")
     lim, env = m["config"]["limits"], m["config"]["envelope"]

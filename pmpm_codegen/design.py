@@ -183,32 +183,49 @@ def sq(x: float) -> float:
     return x * x
 
 
-def transient_bound(kc, k2, k3, eps2, eps3) -> dict:
+def coupling_weights(n_q: int) -> list[float]:
+    """V3's weights of the muscle step's channels (transient_bound): 1 on the n_q torque channels the law couples to
+    z2, 0 on the pretension channel of roll-pitch control."""
+    return [1.0] * n_q + [0.0] * (3 - n_q)
+
+
+def transient_bound(kc, k2, k3, eps2, eps3, rho=None) -> dict:
     """The guarantee of Eq. 27 for a design: V3(t) <= exp(-lambda_v t) V3(0) + eps_v/lambda_v (1 - exp(-lambda_v t)).
 
-    lambda_v = 2 min(K2, K3), eps_v = sum eps2 + sum eps3 (one robust term per channel, each
-    contributing at most its eps). V3 = |z2|^2/2 + |z3|^2/2, so once V3 <= eps_v/lambda_v,
-    |z2| <= sqrt(2 eps_v/lambda_v) and z1' = -K_c z1 + z2 keeps |z1| <= that / min K_c: ``bound_deg``.
-    It holds while the premises hold (uncertainty inside the bounds that size h, no saturation,
-    continuous time); the simulator checks V3(t) against it.
+    V3 = |z2|^2/2 + sum_j rho_j z3_j^2/2 (rad^2/s^2): z2 in rad/s, z3_j in N m (a torque channel) or N (the
+    pretension), so each channel's weight rho_j is in (rad/s)^2 per its unit squared. The paper's law cancels the
+    coupling of the two steps with q_md's -I_c^-T z2 (Eq. 18-20), a unit weight: rho_j = 1 (rad/s / N m)^2 on every
+    channel the law couples to z2; a channel the law does not couple (the pretension of roll-pitch control, which
+    enters no posture dynamics) keeps V3' <= -lambda_v V3 + eps_v for every rho_j >= 0, so the bound on the posture
+    takes rho_j = 0 (``design_gains`` passes those weights; None: 1 on every channel, the paper's unweighted V3).
+    Then lambda_v = 2 min(K2, K3 of the weighted channels), eps_v = sum eps2 + sum_j rho_j eps3_j (rad^2/s^3; one
+    robust term per channel, each contributing at most its eps), and once V3 <= eps_v/lambda_v, |z2| <=
+    sqrt(2 eps_v/lambda_v) and z1' = -K_c z1 + z2 keeps |z1| <= that / min K_c: ``bound_deg``; a weighted channel's
+    |z3_j| <= sqrt(2 eps_v / (lambda_v rho_j)). ``eps_share`` is the task step's part of eps_v. It holds while the
+    premises hold (uncertainty inside the bounds that size h, no saturation, continuous time); the simulator checks
+    V3(t) against it.
     """
-    lam = 2.0 * min(min(k2), min(k3))
-    eps_v = float(sum(eps2) + sum(eps3))
+    rho = [1.0] * len(k3) if rho is None else [float(r) for r in rho]
+    lam = 2.0 * min(list(k2) + [k for k, r in zip(k3, rho) if r > 0])
+    eps_task = float(sum(eps2))
+    eps_v = eps_task + float(sum(r * e for r, e in zip(rho, eps3)))
     v3_inf = eps_v / lam
     z2_max = math.sqrt(2.0 * v3_inf)
     return {"lambda_v": lam, "eps_v": eps_v, "V3_inf": v3_inf, "z2_max": z2_max,
-            "bound_deg": math.degrees(z2_max / min(kc))}
+            "bound_deg": math.degrees(z2_max / min(kc)), "rho": rho, "eps_share_task": eps_task / eps_v}
 
 
-def needed_for_bound(kc, k2, k3, h2, h3, I_task, si, target_deg: float = 0.5) -> dict:
+def needed_for_bound(kc, k2, k3, h2, h3, I_task, si, target_deg: float = 0.5, rho=None) -> dict:
     """What a useful Eq. 27 guarantee would cost: for |z1| <= target_deg after transients, eps_v <=
     lambda_v (min K_c target)^2 / 2; with eps_v split over the channels in proportion to h_j^2 / K_j
-    (equal robust-to-linear gain ratios), the robust gain at rest of each layer, against the
-    sampled-loop limit 2 pi / (10 Ts) of design.bandwidth_warnings."""
-    lam = 2.0 * min(min(k2), min(k3))
+    (equal robust-to-linear gain ratios; a muscle channel's share weighted by V3's rho_j, transient_bound),
+    the robust gain at rest of each layer, against the sampled-loop limit 2 pi / (10 Ts) of
+    design.bandwidth_warnings."""
+    rho = [1.0] * 3 if rho is None else rho
+    lam = 2.0 * min(list(k2) + [k for k, r in zip(k3, rho) if r > 0])
     eps_v = lam * sq(min(kc) * math.radians(target_deg)) / 2.0
     w2 = [sq(h2[j]) / (k2[j] * sq(I_task[j])) for j in range(len(k2))]
-    w3 = [sq(h3[j]) / k3[j] for j in range(3)]
+    w3 = [rho[j] * sq(h3[j]) / k3[j] for j in range(3)]
     ratio = (sum(w2) + sum(w3)) / (4.0 * eps_v)  # k_s / K, the same in every channel
     return {"target_deg": target_deg, "eps_v_needed": eps_v,
             "robust_gain_needed_task": float(ratio * max(k2)), "robust_gain_needed_muscle": float(ratio * max(k3)),
@@ -324,7 +341,8 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
         "robust_gain_rest": {"task": [float(x) for x in ks2], "muscle": [float(x) for x in ks3]},
         "operating_point": {"pressure_gauge": p0, "inertia_diag": I_diag},
         "poles": poles,
-        "transient_bound": transient_bound(kc, k2, k3, eps2, eps3) | needed_for_bound(kc, k2, k3, h2, h3, I_task, si),
+        "transient_bound": transient_bound(kc, k2, k3, eps2, eps3, coupling_weights(nq))
+        | needed_for_bound(kc, k2, k3, h2, h3, I_task, si, rho=coupling_weights(nq)),
         "robust_bounds": {"h2_rest": [float(x) for x in h2], "h3_rest": [float(x) for x in h3]},
         "warnings": warnings,
     }

@@ -71,6 +71,24 @@ def test_eq27_envelope_solves_its_ode():
     assert tb["bound_deg"] == pytest.approx(np.degrees(np.sqrt(2 * 7.2 / 80.0) / 20.0))
 
 
+def test_eq27_weights_the_channels_the_law_couples():
+    """V3 = |z2|^2/2 + sum rho_j z3_j^2/2: the paper's law cancels the steps' coupling with a unit weight on the torque
+    channels; the pretension channel (rho 0 in roll-pitch control) neither adds its eps3 nor limits lambda_v with its
+    K3, and a large pretension error does not count against the envelope."""
+    rho = [1.0, 1.0, 0.0]
+    tb = transient_bound([20.0, 20.0], [40.0, 40.0], [70.0, 70.0, 10.0], [0.1, 0.1], [1.0, 1.0, 5.0], rho)
+    assert tb["lambda_v"] == 80.0 and tb["eps_v"] == pytest.approx(2.2) and tb["rho"] == rho
+    assert tb["eps_share_task"] == pytest.approx(0.2 / 2.2)
+    assert tb["bound_deg"] == pytest.approx(np.degrees(np.sqrt(2 * 2.2 / 80.0) / 20.0))
+    unweighted = transient_bound([20.0, 20.0], [40.0, 40.0], [70.0, 70.0, 10.0], [0.1, 0.1], [1.0, 1.0, 5.0])
+    assert unweighted["lambda_v"] == 20.0 and unweighted["eps_v"] == pytest.approx(7.2)
+    t = np.arange(0, 1.0, 0.005)
+    z = np.exp(-50.0 * t)[:, None] * np.ones(5)
+    z[:, 4] += 100.0  # the pretension channel's error: outside V3
+    assert not transient_check(_log(z, t), tb)["violated"]
+    assert transient_check(_log(z, t), unweighted)["violated"]
+
+
 def _log(z, t):
     n = len(t)
     return Log(t=t, theta=np.zeros((n, 3)), yd=np.zeros((n, 2)), y=np.zeros((n, 3)), p=np.zeros((n, 3)),

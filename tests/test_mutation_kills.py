@@ -287,8 +287,13 @@ def test_design_gains_against_the_documented_placement(si):
     assert d["poles"]["observer"] == -w_o and d["observer_bandwidth"] == w_o
     assert d["observer_gain"] == pytest.approx(observer.discrete_gains(w_o, si["control"]["sample_time"])[1], rel=1e-12)
     assert d["pressure_filter"] == [si["observer"]["pressure_filter"]]
-    tb = design.transient_bound(d["kc"], d["k2"], d["k3"], d["eps2"], d["eps3"])
-    assert d["transient_bound"] == pytest.approx(tb | design.needed_for_bound(d["kc"], d["k2"], d["k3"], h2, h3, I[:2], si), rel=1e-9)
+    rho = design.coupling_weights(2)
+    assert rho == [1.0, 1.0, 0.0]
+    tb = design.transient_bound(d["kc"], d["k2"], d["k3"], d["eps2"], d["eps3"], rho)
+    nb = design.needed_for_bound(d["kc"], d["k2"], d["k3"], h2, h3, I[:2], si, rho=rho)
+    got, want = dict(d["transient_bound"]), tb | nb
+    assert got.pop("rho") == want.pop("rho")
+    assert got == pytest.approx(want, rel=1e-9)
     assert d["warnings"] == design.bandwidth_warnings(si, d["kc"], list(2 * w2 + ks2), list(2 * w3 + ks3), w_o)
 
 

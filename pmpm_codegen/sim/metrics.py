@@ -10,7 +10,7 @@ Also: the yaw excursion (max |theta_z|), extreme pressures (bar gauge) and contr
 of valve switchings and, for the dither scenario, the recovery time: from the end of the dither until
 the error (every task axis) falls below RECOVERY_DEG and then stays below it for RECOVERY_HOLD_S (one
 threshold and hold window for every law, so that recovery is compared, not each law's own noise).
-For the ARC and DRC, the Eq. 27 check: V3 = |z2|^2/2 + |z3|^2/2 of the controller's own z2, z3
+For the ARC and DRC, the Eq. 27 check: V3 = |z2|^2/2 + sum rho_j z3_j^2/2 of the controller's own z2, z3
 against exp(-lambda_v t) V3(0) + eps_v/lambda_v (1 - exp(-lambda_v t)) of the design that ran.
 """
 
@@ -30,7 +30,9 @@ AXES = ("roll", "pitch", "yaw")
 def transient_check(log: Log, tb: dict) -> dict:
     """V3(t) of the run against the Eq. 27 envelope of the design (tb = design.transient_bound)."""
     nq = log.yd.shape[1]
-    v3 = 0.5 * np.sum(log.z**2, axis=1)
+    # z2's weights, then z3's (a bound stored before V3 had weights, in a tune's design: the unweighted V3 it used)
+    w = np.concatenate([np.ones(log.z.shape[1] - 3), tb.get("rho", np.ones(3))])
+    v3 = 0.5 * (log.z**2) @ w
     env = v3_envelope(log.t - log.t[0], float(v3[0]), tb)
     ratio = v3 / np.maximum(env, 1e-300)
     e = np.degrees(np.abs(log.theta[:, :nq] - log.yd))

@@ -247,7 +247,7 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
     for law, t in tunes.items():
         b = t["best"]
         held = ", ".join(k for k, v in t["constraints"].items() if v) or "none"
-        tb = f"{b['transient_bound_deg']:.3g}" if b.get("transient_bound_deg") is not None else "-"
+        tb = f"{_eq27_bound_deg(b['design_fields']):.3g}" if b.get("transient_bound_deg") is not None else "-"
         des = ", ".join(f"{k} {v:.3g}" for k, v in b["design"].items())
         L.append(f"| {law.upper()} | {t['seed']} | {t['evaluations']} | {t['wall_s']:.0f} | {b['cost']:.4f} | {'yes' if b['feasible'] else 'no'} | {held} | {tb} | {des} |")
     L.append("")
@@ -352,6 +352,14 @@ def sensitivity_section(sens: dict | None) -> list[str]:
     return L
 
 
+def _eq27_bound_deg(d: dict) -> float:
+    """Eq. 27's bound of a tuned design, computed by today's code (design.transient_bound with the law's V3 weights)
+    from the design's fields, not the figure the tune recorded."""
+    from ..design import coupling_weights, transient_bound
+
+    return transient_bound(d["kc"], d["k2"], d["k3"], d["eps2"], d["eps3"], coupling_weights(len(d["kc"])))["bound_deg"]
+
+
 def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
     """What the tables say; the figures quoted are read from this run."""
     P = mc["percentiles"]
@@ -426,6 +434,7 @@ def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
                             f" ({best['cost'] / rows[0]['cost'] - 1:+.1%})" if best else "; no single change lowers the cost"))
         L.append("- **What limits each law** (one variable at a time, table above): " + " | ".join(parts) + ".")
     tb = runs[("sine", "arc")]["metrics"].get("transient_bound")
+    dtb = si["design"]["transient_bound"]
     if tb:
         viol = mc.get("eq27_violations", {})
         n_viol = sum(v for k, v in viol.items() if k.endswith("/arc"))
@@ -435,9 +444,10 @@ def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
                  f" {'left' if tb['violated'] else 'stayed inside'} its envelope; over the Monte Carlo draws V3 left it in"
                  f" {n_viol} of {n_runs} ARC runs. The bound holds but is far from the errors: with h sized by the declared"
                  f" uncertainty (d_pn over +-6 N m, friction, force-model error) the robust gains h^2/(4 eps) stay"
-                 f" within what the 5 ms loop tolerates only for eps_v = {tb['eps_v']:.3g};"
-                 " a 0.5 deg bound would need robust gains of the order of 1e5 rad/s where the sampled loop allows about"
-                 " 126 rad/s (`generate` prints both).")
+                 f" within what the 5 ms loop tolerates only for eps_v = {tb['eps_v']:.3g} rad^2/s^3"
+                 f" ({100 * dtb['eps_share_task']:.4g} % of it the task step's; V3's weights {dtb['rho']}, docs/model.md);"
+                 f" a {dtb['target_deg']:g} deg bound would need robust gains of {dtb['robust_gain_needed_task']:.2g} rad/s where"
+                 f" the sampled loop allows about {dtb['sampled_loop_limit']:.3g} rad/s (`generate` prints both).")
     L.append("- **The gains are a search result**, for every law: the ARC's bandwidths, adaptation rates, eps and pressure filter"
              " come from the same CMA-ES campaign as the PID's gains (the pole placement of Sec. 3.4 maps the searched"
              " bandwidths to gains).")
