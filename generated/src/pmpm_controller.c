@@ -298,6 +298,24 @@ PMPM_COLD static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_ND
     return status;
 }
 
+/* Eq. 4's prediction of muscle i's pressure change over the last sample, Ts p_dot = (Ts lambda_b R T q - Ts lambda_a
+ * p_abs dV/deps eps_dot) / V: the flow's part (the command that acted in it, det_q[3 + i]) less the volume work's,
+ * *work (eps_dot from the observer's rate); p_abs from the last accepted reading. Kinematics linearised at theta = 0. */
+static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real theta[3], int i, pmpm_real *work)
+{
+    pmpm_real one = det_one0[i];
+    pmpm_real eps_dot = PMPM_R(0.0);
+    int j;
+    for (j = 0; j < 3; ++j) {
+        one -= det_jpl[3 * i + j] * theta[j];
+        eps_dot += det_jpl[3 * i + j] * ctrl->xe[3 + j];
+    }
+    const pmpm_real c2 = one * one * DET_COS2;
+    const pmpm_real vinv = PMPM_R(1.0) / (DET_VK * one * (PMPM_R(1.0) - c2) + DET_VDEAD);
+    *work = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
+    return DET_FLOW * ctrl->det_q[3 + i] * vinv - *work;
+}
+
 /* Fault detection on an accepted sample, after the law (theta measured, p the conditioned unfiltered
  * pressures, x3 the law's channel outputs T F of this sample). Returns PMPM_STATUS_PRESSURE_FAULT /
  * _POSTURE_FAULT, with PMPM_STATUS_FAULT_HOLD when the fault calls for the hold.
@@ -339,19 +357,8 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
             ctrl->det_r[i] = PMPM_R(0.0);
             ctrl->det_s[i] = PMPM_R(0.0);
         } else {
-            pmpm_real one = det_one0[i];
-            pmpm_real eps_dot = PMPM_R(0.0);
-            pmpm_real c2, pred;
-            for (j = 0; j < 3; ++j) {
-                one -= det_jpl[3 * i + j] * theta[j];
-                eps_dot += det_jpl[3 * i + j] * ctrl->xe[3 + j];
-            }
-            c2 = one * one * DET_COS2;
-            /* Ts p_dot = (Ts lambda_b R T q - Ts lambda_a p_abs dV/deps eps_dot) / V: the flow's part less the
-             * volume work's, w (its speed the observer's, so its own band) */
-            const pmpm_real vinv = PMPM_R(1.0) / (DET_VK * one * (PMPM_R(1.0) - c2) + DET_VDEAD);
-            const pmpm_real w = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
-            pred = DET_FLOW * ctrl->det_q[3 + i] * vinv - w;
+            pmpm_real w; /* the volume work's part (its speed the observer's, so its own band) */
+            const pmpm_real pred = eq4_change(ctrl, theta, i, &w);
             ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + (p[i] - ctrl->det_p_prev[i]) - pred;
             ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + DET_P_REL * pmpm_fabs(pred) + p_work * pmpm_fabs(w);
             if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + ctrl->det_s[i]) {
