@@ -484,3 +484,23 @@ def test_the_layer_warning_counts_the_robust_gain():
     layer = "task-space gain K2 + robust is not well below the muscle-space gain"
     assert any(layer in w for w in warnings(1e2))
     assert not any(layer in w for w in warnings(1e12))
+
+
+def test_indexes_as_measured_and_the_sensor_floor(si):
+    """The paper's indexes as the rig measures them (the reading y against y_d) and the sensor chain's own error over
+    e_F's window (max |y - theta|, the last 2 s): a reading 0.02 deg above the platform on roll, plus a 0.05 deg
+    blip on the first second only, against a platform 0.01 deg off its roll reference."""
+    log = _log(si, np.full(T.size, 0.01))
+    y = log.theta.copy()
+    y[:, 0] += np.radians(0.02)
+    y[T < T[0] + 1.0, 0] += np.radians(0.05)  # outside e_F's window (the record is longer than 3 s)
+    assert T[-1] - T[0] > 3.0
+    log.y = y
+    m = metrics.indexes(log, si)
+    assert m["roll"]["eF_deg"] == pytest.approx(0.01, rel=1e-9)
+    mr = m["measured"]["roll"]
+    assert mr["eF_deg"] == pytest.approx(0.03, rel=1e-9) and mr["eF_sensor_deg"] == pytest.approx(0.02, rel=1e-9)
+    assert mr["eM_deg"] == pytest.approx(0.08, rel=1e-9)
+    n1 = int(np.sum(T < T[0] + 1.0))
+    assert mr["L2_deg"] == pytest.approx(np.sqrt((n1 * 0.08**2 + (T.size - n1) * 0.03**2) / T.size), rel=1e-9)
+    assert m["measured"]["pitch"] == {"L2_deg": 0.0, "eM_deg": 0.0, "eF_deg": 0.0, "eF_sensor_deg": 0.0}

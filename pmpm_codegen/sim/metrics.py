@@ -73,6 +73,16 @@ def indexes(log: Log, si: dict, dither_window=None, tb: dict | None = None) -> d
             "eF_deg": float(np.max(np.abs(e[last, j]))),
         }
     out["eM_after_2s_deg"] = {AXES[j]: float(np.max(np.abs(e[settled, j]), initial=0.0)) for j in range(nq)}
+    # the same indexes as the rig measures them: the sensor's reading (noise, quantisation, offset) against the
+    # reference, the only posture the paper's rig had (its table's errors are its encoders'); and the sensor
+    # chain's own error over e_F's window, max |y - theta|: what a law that held the reading exactly on the
+    # reference would leave in the true e_F (its floor)
+    e_y = np.degrees(log.y[:, :nq] - log.yd)
+    e_s = np.degrees(log.y[:, :nq] - log.theta[:, :nq])
+    out["measured"] = {AXES[j]: {"L2_deg": float(np.sqrt(np.mean(e_y[:, j] ** 2))),
+                                 "eM_deg": float(np.max(np.abs(e_y[:, j]))),
+                                 "eF_deg": float(np.max(np.abs(e_y[last, j]))),
+                                 "eF_sensor_deg": float(np.max(np.abs(e_s[last, j])))} for j in range(nq)}
     u = log.duty[:, :3] - log.duty[:, 3:]
     l2u = float(np.sqrt(np.mean(np.sum(u**2, axis=1))))
     du = np.diff(u, axis=0)

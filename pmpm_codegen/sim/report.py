@@ -163,14 +163,17 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None, sw
     L.append("true posture, in degrees; the 2 s pre-roll at home is")
     L.append(f"not scored. Sample time {si['control']['sample_time'] * 1e3:g} ms, PWM {si['valve']['pwm_frequency']:g} Hz. Machine: {host.machine()}, Python {host.python_version()}.\n")
     L.append("## Against the paper's experimental table\n")
-    L.append("| test | index | axis | paper | ARC | DRC | PID |")
-    L.append("|---|---|---|---|---|---|---|")
+    L.append("| test | index | axis | paper | ARC | DRC | PID | sensor floor |")
+    L.append("|---|---|---|---|---|---|---|---|")
     for (s, idx), vals in PAPER.items():
         for j, ax in enumerate(("roll", "pitch")):
             row = [runs[(s, c)]["metrics"][ax][idx] for c in CONTROLLERS]
             ok = "" if row[0] <= vals[j] else " (above)"
-            L.append(f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(row[0])}{ok} | {_fmt(row[1])} | {_fmt(row[2])} |")
+            floor = _fmt(runs[(s, "arc")]["metrics"]["measured"][ax]["eF_sensor_deg"]) if idx == "eF_deg" else "-"
+            L.append(f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(row[0])}{ok} | {_fmt(row[1])} | {_fmt(row[2])} | {floor} |")
     L.append("")
+    L.append("Sensor floor: the sensor chain's own error over e_F's window (the last 2 s), max |y - theta| of the ARC's run:"
+             " what a law that held the reading exactly on the reference would leave in e_F on the true posture.\n")
     for s in NAMES:
         L.append(f"## {s}: {runs[(s, 'arc')]['description']}\n")
         L.append("| controller | roll L2 | roll e_M | roll e_F | pitch L2 | pitch e_M | pitch e_F | L2[u] | c[u] | yaw max | p min-max (bar) | eps min-max | switchings |" + (" recovery (s) |" if s == "dither" else ""))
@@ -192,15 +195,17 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None, sw
     L.append(f"## Monte Carlo: {mc['n']} draws of the true parameters\n")
     L.append("Uniform draws from the `[montecarlo]` ranges of `configs/plant.toml` (c_s inside the projection bounds),")
     L.append(f"seed {mc['seed']}, on {mc['workers']} cores in {mc['wall_s']:.0f} s. 95th percentiles beside the paper:\n")
-    L.append("| test | index | axis | paper | ARC p50 | ARC p95 | DRC p95 | PID p50 | PID p95 |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
+    L.append("| test | index | axis | paper | ARC p50 | ARC p95 | DRC p95 | PID p50 | PID p95 | sensor floor p50 / p95 |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
     P = mc["percentiles"]
     for (s, idx), vals in PAPER.items():
         for j, ax in enumerate(("roll", "pitch")):
             k = f"{ax}.{idx}"
             a, d, p = P[f"{s}/arc"][k], P[f"{s}/drc"][k], P[f"{s}/pid"][k]
             flag = "" if a["p95"] <= vals[j] else " (above)"
-            L.append(f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(a['p50'])} | {_fmt(a['p95'])}{flag} | {_fmt(d['p95'])} | {_fmt(p['p50'])} | {_fmt(p['p95'])} |")
+            f = P[f"{s}/arc"].get(f"measured.{ax}.eF_sensor_deg") if idx == "eF_deg" else None
+            floor = f"{_fmt(f['p50'])} / {_fmt(f['p95'])}" if f else "-"
+            L.append(f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(a['p50'])} | {_fmt(a['p95'])}{flag} | {_fmt(d['p95'])} | {_fmt(p['p50'])} | {_fmt(p['p95'])} | {floor} |")
     L.append("")
     L += envelope_section(sweep)
     L += campaign_section(tunes or {}, rob)
@@ -374,12 +379,22 @@ def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
               if runs[(s, "arc")]["metrics"][ax][idx] > vals[j]]
     missed95 = [f"{s} {idx.replace('_deg', '')} {ax}" for (s, idx), vals in PAPER.items() for j, ax in enumerate(("roll", "pitch"))
                 if P[f"{s}/arc"][f"{ax}.{idx}"]["p95"] > vals[j]]
+    a_step = runs[("step", "arc")]["metrics"]
+    pair = lambda f: f"{f('roll'):.4f} / {f('pitch'):.4f}"  # noqa: E731
+    floor_default = pair(lambda ax: a_step["measured"][ax]["eF_sensor_deg"])
+    ef_default = pair(lambda ax: a_step[ax]["eF_deg"])
+    floor_p50 = pair(lambda ax: P["step/arc"][f"measured.{ax}.eF_sensor_deg"]["p50"])
+    floor_p95 = pair(lambda ax: P["step/arc"][f"measured.{ax}.eF_sensor_deg"]["p95"])
     L.append("- **ARC against the paper.** On the default plant the ARC meets "
              + ("every index of the paper's table" if not missed else f"every index of the paper's table but {', '.join(missed)}")
              + "; at the Monte Carlo 95th percentile "
              + ("all are met too" if not missed95 else f"all but {', '.join(missed95)}") + "."
              " e_F, the largest error over the last 2 s of the step, sits at the level of the simulated sensor chain"
-             " (0.003 deg RMS angle noise, 0.0055 deg quantisation, a 0.01 deg encoder offset that no law can see)."
+             f" (noise, quantisation and an offset that no law can see): a law that held its reading exactly on the"
+             f" reference would leave {floor_default} deg (roll, pitch) on the default plant against the ARC's {ef_default};"
+             f" over the Monte Carlo draws that floor's median is {floor_p50} and its 95th percentile {floor_p95} deg, against"
+             f" the paper's {PAPER[('step', 'eF_deg')][0]:g} / {PAPER[('step', 'eF_deg')][1]:g}: with the declared sensor ranges"
+             " ([montecarlo] of configs/plant.toml) the paper's step e_F is out of reach at the 95th percentile for any law."
              f" The sine's e_M occurs in the first half second: the reference starts at (0, 0) with its full"
              f" velocity while the platform is at rest; from t = 2 s on the error stays below {settle:.2f} of it.")
     L.append(f"- **ARC against DRC.** ARC's L2[e] on the sine is {ratio:.2f} of DRC's (the aim was at most half)."
