@@ -27,6 +27,8 @@ CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
 ACCELERATIONS = ("observer", "model")
 DELAY_COMPENSATIONS = ("none", "predict")
+#: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
+PRESSURE_MODELS = ("none", "eq4")
 
 
 
@@ -260,6 +262,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "bandwidth": number("rad/s", positive),
         "reset_after": integer("samples", lambda x: None if x >= 1 else "must be at least 1"),
         "pressure_filter": number("-", lambda x: None if 0 < x <= 1 else "must be in (0, 1]", optional=True),
+        "pressure_model": choice(PRESSURE_MODELS, optional=True),
     },
     "pid": {
         "kp": number("N m/rad", positive),
@@ -269,6 +272,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "pressure_gain": number("1/Pa", positive),
         "observer_bandwidth": number("rad/s", positive, optional=True),
         "pressure_filter": number("-", lambda x: None if 0 < x <= 1 else "must be in (0, 1]", optional=True),
+        "pressure_model": choice(PRESSURE_MODELS, optional=True),
     },
     "limits": {
         "angle_reject_deg": number("deg", between(0.0, 180.0)),

@@ -124,6 +124,7 @@ def context(manifest: dict, precision: str) -> dict:
         "n_q": nq,
         "modes": MODES,
         "delay_compensation": si["control"].get("delay_compensation", "none"),
+        "pressure_model": si["observer"].get("pressure_model", "none"),
         "Ts": si["control"]["sample_time"],
         "angle_reject": d["angle_reject"],
         "angle_reject_deg": si["limits"]["angle_reject_deg"],
