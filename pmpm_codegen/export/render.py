@@ -13,7 +13,7 @@ from pathlib import Path
 import jinja2
 
 from .. import resources
-from ..shared import MODES
+from ..shared import MODES, Status
 from ..model import arc, plant
 from . import detection
 
@@ -123,6 +123,7 @@ def context(manifest: dict, precision: str) -> dict:
         "observer_in_place": ["xe_next", "xe"] in next(f for f in manifest["functions"] if f["name"] == "pmpm_observer").get("in_place", []),
         "n_q": nq,
         "modes": MODES,
+        "status": {s.name: int(s) for s in Status},
         "delay_compensation": si["control"].get("delay_compensation", "none"),
         "pressure_model": si["observer"].get("pressure_model", "none"),
         "Ts": si["control"]["sample_time"],

@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import resources
 from ..options import write_atomic
+from ..shared import REJECTED, Status
 from .image import image_sizes, map_breakdown, stack_analysis, symbol_check
 from .qemu import qemu_command, run_link_replay, run_qemu, trace_instructions
 from .replay import critical_ratio, host_commands, program_reference, record_replay
@@ -96,13 +97,13 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     diff = np.max(np.abs(run.duty - host_duty), axis=1)
     exact_mismatch = [int(k) for k in np.nonzero((run.status ^ host_status) & STATUS_EXACT)[0]]
     flips = {}
-    for bit, name in ((0x008, "PRESSURE_CLAMPED"), (0x010, "REFERENCE_CLAMPED"), (0x080, "DUTY_SATURATED"),
-                      (0x100, "PARAM_AT_BOUND")):
+    for bit in (Status.PRESSURE_CLAMPED, Status.REFERENCE_CLAMPED, Status.DUTY_SATURATED, Status.PARAM_AT_BOUND):
+        name = bit.name
         ks = np.nonzero((run.status ^ host_status) & bit)[0]
         if ks.size:
             flips[name] = [int(k) for k in ks]
     rejected = seg == "rejected"
-    rejected_ok = bool(np.all(run.duty[rejected] == 0.0)) and bool(np.all((run.status[rejected] & 0x7) != 0))
+    rejected_ok = bool(np.all(run.duty[rejected] == 0.0)) and bool(np.all((run.status[rejected] & REJECTED) != 0))
     # the forced samples: every inlet active and unchoked in the host double run
     pa, ps = si["air"]["atmospheric_pressure"], si["air"]["supply_pressure"]
     unchoked = (replay.p.astype(float) + pa) / (ps + pa) > critical_ratio(si)
@@ -110,7 +111,7 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     costly = forced & np.all(host_duty[:, :3] > 0, axis=1) & np.all(unchoked, axis=1)
 
     insns = run.instructions()
-    ran_law = (run.status & 0x7) == 0
+    ran_law = (run.status & REJECTED) == 0
     closed = (seg == "closed_loop") & ran_law
     typical = float(np.median(insns[closed]))
     worst_k = int(np.argmax(np.where(ran_law, insns, -1)))

@@ -9,6 +9,7 @@ import subprocess
 from pathlib import Path
 
 from ..errors import UserError
+from ..shared import REJECTED, Status
 
 
 #: the tools the command needs, and the Debian packages that provide them
@@ -55,7 +56,7 @@ SEGMENTS = ("forced", "closed_loop", "rejected", "stress")
 #: status bits that must agree exactly with the host double build (rejections, numeric guard, observer
 #: restart); the others compare a computed value with a limit and may flip where the value sits on
 #: the limit to float precision (an estimate on its projection bound, a duty at 1)
-STATUS_EXACT = 0x001 | 0x002 | 0x004 | 0x020 | 0x040 | 0x1000  # + PMPM_STATUS_PARAMS_REJECTED
+STATUS_EXACT = int(REJECTED | Status.NUMERIC | Status.OBSERVER_RESET | Status.PARAMS_REJECTED)
 
 
 def _user_error(msg: str):

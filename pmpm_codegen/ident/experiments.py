@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..shared import Status
 from ..sim.trajectory import faded_multisine, multisine
 from . import logs
 
@@ -221,7 +222,7 @@ def rig_test(gen, build_dir, ex: Excitation, plant, controller: str = "arc", see
     Ts = sim.si["control"]["sample_time"]
     cols = logs.rig_log_columns(log)
     err = np.degrees(np.abs(log.theta[:, :2] - log.yd))
-    saturated = float(np.mean((log.status & 0x080) != 0))
+    saturated = float(np.mean((log.status & Status.DUTY_SATURATED) != 0))
     return cols, {"samples": len(log.t), "sample_time_s": Ts, "max_tracking_error_deg": float(err.max()),
                   "duty_saturated_fraction": saturated, "aborted": log.aborted,
                   "max_angle_deg": float(np.degrees(np.abs(log.theta[:, :2])).max())}

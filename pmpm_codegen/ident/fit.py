@@ -28,6 +28,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..model import identification as idm
+from ..shared import REJECTED
 
 Z95 = 1.959964
 #: ISO 8778 standard reference atmosphere for ISO 6358 (ANR): density kg/m^3 and temperature K
@@ -275,7 +276,7 @@ def fit_rig(log, si: dict, force_prm=None, v_s: float = 5e-3, delta_h: float = 1
         raise InputError(f"{log.path}: rig identification is written for the roll/pitch channels (n_q = 2)")
     t = log["t"]
     Ts = float(np.median(np.diff(t)))
-    ok = (log["status"].astype(np.int64) & 0x7) == 0  # PMPM_STATUS_REJECTED: a rejected sample is not data
+    ok = (log["status"].astype(np.int64) & REJECTED) == 0  # a rejected sample is not data
     ang = _fill(np.column_stack([log["roll"], log["pitch"]]), ok)
     pres = _fill(np.column_stack([log["p1"], log["p2"], log["p3"]]), ok)
     # theta', theta'' by a short Savitzky-Golay filter; then both sides of the linear equation, the

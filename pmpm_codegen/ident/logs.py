@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import shared
 from ..errors import InputError
 
 #: kind -> (required columns (name, unit), alternatives {name: (unit, replaces)}, optional columns, minimum rows)
@@ -55,7 +56,7 @@ FORMATS = {
 }
 
 #: PMPM_STATUS_REJECTED of the controller (pmpm_controller.h): the sample's readings were refused
-REJECTED = 0x7
+REJECTED = shared.REJECTED
 
 _HEAD = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_]*)\s*\[([^\]]*)\]\s*$")
 

@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 import crcmod.predefined
 from cobs import cobs
 
+from ..shared import Status
+
 #: 2: PARAMS / PARAMS_REPLY added (1: HELLO, SENSORS, STOP and their replies)
 VERSION = 2
 
@@ -33,7 +35,7 @@ ST_PARAMS, ST_PARAMS_REJECTED = 0x20, 0x40
 #: HELLO mode flag: the board runs its own reference program (PMPM_LINK_HELLO_BOARD_PROGRAM)
 HELLO_BOARD_PROGRAM = 0x80
 #: PARAMS_REPLY result of a block that failed a check (PMPM_STATUS_PARAMS_REJECTED)
-PARAMS_REJECTED = 0x1000
+PARAMS_REJECTED = int(Status.PARAMS_REJECTED)
 BOARDS = {0: "host", 1: "stm32f4"}
 
 HEADER = struct.Struct("<BBH")

@@ -46,6 +46,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
+from ..shared import Status
 from .campaign import WORKSPACE_SLACK_DEG  # the workspace's slack of "safe", the same as the design campaign's
 
 FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset", "valve_stuck_open",
@@ -64,10 +65,10 @@ RECOVERY_WINDOW_S = 1.0
 RECOVERY_DEG = 0.1  # metrics.RECOVERY_DEG
 PRESSURE_SLACK = 1.0e3
 
-# status bits (pmpm_controller.h)
-THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = 0x1, 0x2, 0x4
-REFERENCE_CLAMPED, OBSERVER_RESET = 0x10, 0x40
-PRESSURE_FAULT, POSTURE_FAULT, FAULT_HOLD = 0x200, 0x400, 0x800
+# status bits (pmpm_controller.h, from shared.Status)
+THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = Status.THETA_INVALID, Status.PRESSURE_INVALID, Status.REFERENCE_INVALID
+REFERENCE_CLAMPED, OBSERVER_RESET = Status.REFERENCE_CLAMPED, Status.OBSERVER_RESET
+PRESSURE_FAULT, POSTURE_FAULT, FAULT_HOLD = Status.PRESSURE_FAULT, Status.POSTURE_FAULT, Status.FAULT_HOLD
 DETECTION = PRESSURE_FAULT | POSTURE_FAULT
 SENSOR = THETA_INVALID | PRESSURE_INVALID | DETECTION
 #: the bits that count as detecting each fault

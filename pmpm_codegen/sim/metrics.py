@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..design import v3_envelope
+from ..shared import REJECTED
 from .runner import Log
 
 RECOVERY_DEG = 0.1
@@ -101,7 +102,7 @@ def indexes(log: Log, si: dict, dither_window=None, tb: dict | None = None) -> d
         eps.min() >= lo and eps.max() <= hi and log.p.min() >= -1e3 and log.p.max() <= si["air"]["supply_pressure"] + 1e3
     )
     out["valve_switchings"] = int(log.switches)
-    out["rejected_samples"] = int(np.sum((log.status & 0x7) != 0))
+    out["rejected_samples"] = int(np.sum((log.status & REJECTED) != 0))
     if log.status_bits:  # samples with each status bit set, by name; held: the fault hold closed the valves
         out["status_counts"] = {n: int(np.sum((log.status & b) != 0)) for n, b in log.status_bits.items()}
         out["held_samples"] = out["status_counts"]["FAULT_HOLD"]
