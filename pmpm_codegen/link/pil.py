@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError, UserError
+from ..firmware.tools import DUTY_TOL
 from ..shared import MODES
 from . import params as PB
 from . import protocol as P
@@ -54,8 +55,7 @@ ELF = "pmpm_fw_stm32f4.elf"
 #: float rounding (ARM VFMA and newlib sinf/cosf against x86 and glibc) amplified by the PWM's pulse
 #: quantisation, exactly as the host float and double builds part (measured: both reach 3e-2 in duty).
 #: Indexes: absolute in degrees or relative, whichever is larger (the float/double spread of the same
-#: loop, reported as rounding_reference, reaches 0.021 deg on the step's e_F).
-DUTY_TOL = 1e-3
+#: loop, reported as rounding_reference, reaches 0.021 deg on the step's e_F). DUTY_TOL is the firmware replay's.
 DUTY_WINDOW_S = 1.0
 METRIC_TOL_DEG = 0.03
 METRIC_TOL_REL = 0.10
