@@ -27,6 +27,8 @@ CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
 ACCELERATIONS = ("observer", "model")
 DELAY_COMPENSATIONS = ("none", "predict")
+#: control.hold_release: the law's command at once after a hold, or ramped up (the returning reference waiting)
+HOLD_RELEASES = ("immediate", "gradual")
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 
@@ -221,6 +223,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "arc_variant": choice(ARC_VARIANTS, optional=True),
         "acceleration": choice(ACCELERATIONS, optional=True),
         "delay_compensation": choice(DELAY_COMPENSATIONS, optional=True),
+        "hold_release": choice(HOLD_RELEASES, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),

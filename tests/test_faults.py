@@ -114,15 +114,12 @@ def test_quick_campaign_sensor_faults_detected_and_safe(quick):
             assert row["detected"], row
             # a 2 deg/s drift needs about 2 deg before the torque residual leaves its 3 N m band
             assert row["detect_s"] <= (1.1 if row["fault"] == "angle_drift" else 0.9), row
-            # measured with the envelope-tuned designs: the rate limit is broken by the laws' transients around
-            # the hold (PID 1.16 rad/s on a frozen angle, 1.02 on a stuck pressure, 1.37 and ARC 1.01 on the
-            # pressure offset, against 1 rad/s), never by more than 1.6; the posture stays in the workspace
-            # (+0.5 deg) but for the PID's frozen angle, which leaves it before the detection at 0.225 s (3.1 deg
-            # of excursion; the slow campaign's PID stayed inside). Faster angle-fault detection and resumption
-            # within the limits are issue 20's.
-            assert row["pressures_ok"], row
-            assert row["inside_workspace"] or (row["fault"], row["law"]) == ("angle_frozen", "pid"), row
-            assert row["safe"] or row["max_rate_rad_s"] <= 1.6, row
+            # with the envelope-tuned designs and the immediate release the laws' transients after a hold broke the
+            # rate limit (PID 1.16 rad/s on a frozen angle, 1.37 and ARC 1.01 on the pressure offset, against
+            # 1 rad/s) and the PID's frozen angle left the workspace; with control.hold_release = "gradual" every
+            # one is safe (measured at most 0.90 rad/s)
+            assert row["pressures_ok"] and row["inside_workspace"], row
+            assert row["safe"], row
             assert row["recovered"], row
         if row["fault"] in ("angle_dropout", "pressure_offset", "controller_reset"):
             assert row["detect_samples"] == 0, row
@@ -133,8 +130,8 @@ def test_quick_campaign_sensor_faults_detected_and_safe(quick):
 def test_hold_beats_no_reaction_on_a_frozen_sensor(build_dir):
     """The reason for the hold: a frozen roll reading under the PID, with the hold and without it. Measured with
     the slow campaign's PID: 0.6 deg against 10.9 deg and a 4 rad/s whip; with the envelope's (ki 1.0e4 against
-    4.4e3): 3.1 deg and 1.16 rad/s (a whip before the detection at 0.225 s, out of the workspace by a fraction of a
-    degree: issue 20's) against 18.3 deg and 5.7 rad/s."""
+    4.4e3): 3.1 deg and 1.16 rad/s with the immediate release after the hold (2.5 deg and 0.88 rad/s with the gradual
+    one) against 18.3 deg and 5.7 rad/s."""
     from pmpm_codegen.sim.workers import _simulator
     from pmpm_codegen.sim.plant_config import load_plant_config
 
@@ -163,6 +160,37 @@ def test_bad_options_one_line(argv, what, capsys):
     assert main(["faults", *argv]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("pmpm-codegen faults: argument " + what) and "\n" not in err
+
+
+def test_the_gradual_release_ramps_the_command_up(build_dir):
+    """control.hold_release = "gradual" (the default config): after a hold the k-th of DET_RESUME_RAMP samples commands at
+    most k / DET_RESUME_RAMP of a full duty, and the returning reference waits: a pressure offset (the law resumes with
+    a reading 0.5 bar off) stays within limits.reference_rate_max for the ARC and the PID (measured 0.74 and 0.90 rad/s;
+    1.01 and 1.37 with the immediate release)."""
+    from pmpm_codegen.export import detection
+    from pmpm_codegen.sim.workers import _simulator
+    from pmpm_codegen.sim.plant_config import load_plant_config
+
+    s = _simulator(str(GENERATED), str(build_dir))
+    assert s.si["control"]["hold_release"] == "gradual"
+    n = detection.context(s.si)["det_resume_ramp"]
+    assert n == round(detection.THRESHOLDS["resume_ramp_s"] / s.si["control"]["sample_time"]) == 20
+    plant = load_plant_config(None, s.si)
+    fault = F.Fault("pressure_offset", 3.0, 1.0)
+    for law in ("arc", "pid"):
+        log = F.run_fault(s, law, plant, fault, 8.0)
+        row = F.assess(log, fault, s.si, law)
+        assert row["safe"] and row["max_rate_rad_s"] <= s.si["limits"]["reference_rate_max"], row
+        held = (log["status"].astype(int) & F.FAULT_HOLD) != 0
+        ends = np.nonzero(held[:-1] & ~held[1:])[0] + 1  # the first sample after each hold
+        assert ends.size >= 1
+        for e in ends:
+            k = np.arange(1, n + 1)
+            seg = log["duty"][e:e + n]
+            free = ~held[e:e + n]  # until a new hold
+            stop = np.argmin(free) if not free.all() else n
+            assert np.all(seg[:stop].max(axis=1) <= k[:stop] / n + 1e-12), (law, e)
+        assert np.any(log["duty"][ends[0]:ends[0] + n].max(axis=1) > 0), law
 
 
 def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):

@@ -74,6 +74,10 @@ static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };  
 #define DET_TAU_COUNT 3u
 #define DET_ARM 40u                    /* samples after a (re)start with residuals computed, not judged */
 #define DET_HOLD_CLEAR 40u
+#define DET_RESUME_RAMP 20u /* samples over which the command ramps up after a hold */
+#define DET_RESUME_RAMP_STEP PMPM_R(0.05)
+/* within the ramp: hold_clear counts on from DET_HOLD_CLEAR (unsigned: false before a hold's end) */
+#define RAMPING(c) ((c)->hold_clear - DET_HOLD_CLEAR < DET_RESUME_RAMP)
 #define DET_RESUME_RATE PMPM_R(2.0) /* 1/s, of the return from the held posture */
 #define DET_RESUME_DECAY PMPM_R(0.9900498337491681) /* exp(-Ts rate) */
 #define DET_JUMP PMPM_R(0.01)         /* rad, a reference step beyond this in one sample is smoothed */
@@ -498,7 +502,9 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     /* 3b. the reference's continuity: a step beyond DET_JUMP in one sample (a reference released from
      * the workspace edge, a new program; the held posture after a hold or a rejected burst) starts
      * from where the last one was, and returns to the commanded one as y_d + o exp(-t r) with its
-     * derivatives, its rate o r limited to limits.reference_rate_max (linear while at the limit) */
+     * derivatives, its rate o r limited so that the returning reference's own, y_d' - o r, stays within
+     * limits.reference_rate_max (linear while at the limit) */
+    const pmpm_real lim = RAMPING(ctrl) ? PMPM_R(0.0) : PMPM_REF_RATE_MAX; /* it waits while the command ramps up */
     for (i = 0; i < PMPM_NQ; ++i) {
         pmpm_real o = ctrl->resume_off[i];
         if (pmpm_fabs(yd[i] + o - ctrl->yd_prev[i]) > DET_JUMP) {
@@ -508,7 +514,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         if (o != PMPM_R(0.0)) {
             const pmpm_real r = DET_RESUME_RATE;
             int lin = 0;
-            const pmpm_real v = clamp_sym(o * r, PMPM_REF_RATE_MAX, &lin);
+            const pmpm_real v = yd_dot[i] + clamp_sym(o * r - yd_dot[i], lim, &lin);
             const pmpm_real w = lin ? PMPM_R(0.0) : r;
             yd[i] += o;
             yd_dot[i] -= v;
@@ -577,7 +583,15 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     if (ctrl->holding) {
         return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
     }
-
+    /* control.hold_release = "gradual": after a hold the command ramps up over DET_RESUME_RAMP samples, the flows the
+     * law and the detector count with it: the law resumes into a state the hold left (pressures it did not set, a
+     * fault it no longer sees) at a flow the posture loop can follow; the returning reference waits meanwhile (3b).
+     * DUTY_SATURATED below: the law's demand */
+    pmpm_real ramp = PMPM_R(1.0);
+    if (RAMPING(ctrl)) {
+        ctrl->hold_clear++;
+        ramp = (pmpm_real)(ctrl->hold_clear - DET_HOLD_CLEAR) * DET_RESUME_RAMP_STEP;
+    }
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
         const pmpm_real a = unit(u_in[i]);
@@ -585,8 +599,9 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
         if (a > PMPM_R(0.0) && b > PMPM_R(0.0)) {
             return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC);
         }
-        duty[i] = ctrl->duty[i] = a;
-        duty[3 + i] = ctrl->duty[3 + i] = b;
+        duty[i] = ctrl->duty[i] = ramp * a;
+        duty[3 + i] = ctrl->duty[3 + i] = ramp * b;
+        q_applied[i] *= ramp;
         if (a + b >= PMPM_R(1.0)) { /* one of them is 0 here (exactly): the other at 1 */
             status |= PMPM_STATUS_DUTY_SATURATED;
         }

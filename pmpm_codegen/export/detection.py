@@ -43,6 +43,7 @@ THRESHOLDS = {
     "hold_clear": 40,  # samples (0.2 s)
     "arm_s": 0.2,  # s, after a (re)start: residuals computed, not judged (observer and flow-history transient)
     "resume_tau_s": 0.5,  # s, the return from the held posture to the reference after a hold
+    "resume_ramp_s": 0.1,  # s, the command's ramp from 0 to the law's after a hold
 }
 
 
@@ -192,6 +193,7 @@ def context(si: dict) -> dict:
         # moving at limits.reference_rate_max (the commanded reference and the return each moving at it)
         "det_jump": 2.0 * si["limits"]["reference_rate_max"] * Ts,
         "det_resume_tau": t["resume_tau_s"],
+        "det_resume_ramp": max(1, int(round(t["resume_ramp_s"] / Ts))),
         "det_resume_decay": exact.exp(-Ts / t["resume_tau_s"]),
         # Eq. 2 and the volume, the model's (docs/model.md): F = p (a (1 - k eps)^2 - b) + c0 + c1 eps + c2 eps^2,
         # V = vk (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead with vk = pi r0^2 L0 / sin^2 a0

@@ -126,6 +126,7 @@ def context(manifest: dict, precision: str) -> dict:
         "status": {s.name: int(s) for s in Status},
         "delay_compensation": si["control"].get("delay_compensation", "none"),
         "pressure_model": si["observer"].get("pressure_model", "none"),
+        "hold_release": si["control"].get("hold_release", "immediate"),
         "Ts": si["control"]["sample_time"],
         "angle_reject": d["angle_reject"],
         "angle_reject_deg": si["limits"]["angle_reject_deg"],
