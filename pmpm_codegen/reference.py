@@ -780,15 +780,16 @@ class ReferenceController:
             self.p_f = self.p_f + self.p_filter * (pc - self.p_f)
         pc = self.p_f.copy()
         # the reference's continuity: a step beyond `jump` starts from the last reference and returns as
-        # y_d + o e^(-t/tau) with its derivatives, the rate o/tau limited to rate_max (linear there)
+        # y_d + o e^(-t/tau) with its derivatives, the rate o/tau limited so that the returning reference's own,
+        # y_d' - o/tau, stays within rate_max (linear there)
         o = self.resume_off.copy()
         step = np.abs(refs_c[0] + o - self.yd_prev) > self.jump
         o = np.where(step, self.yd_prev - refs_c[0], o)
         clamped = clamped or bool(np.any(step))
         w = 1.0 / self.resume_tau
-        v = o * w
-        lin = np.abs(v) > self.rate_max
-        v = np.where(lin, np.sign(v) * self.rate_max, v)
+        u = o * w - refs_c[1]
+        lin = np.abs(u) > self.rate_max
+        v = refs_c[1] + np.where(lin, np.sign(u) * self.rate_max, u)
         vi = np.where(lin, 0.0, v)
         refs_c = [refs_c[0] + o, refs_c[1] - v, refs_c[2] + vi * w, refs_c[3] - vi * w**2]
         self.resume_off = np.where(lin, o - v * self.Ts, np.where(np.abs(o) > 1e-7, o * self.resume_decay, 0.0))
