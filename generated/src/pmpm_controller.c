@@ -608,7 +608,7 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
     /* a fault (air missing, say) is not a parameter to learn nor an error to integrate: no windup (fault_hold 0:
      * report only) */
-    learn = fault == 0u || !ctrl->fault_hold;
+    learn = (fault == 0u || !ctrl->fault_hold) && ramp == PMPM_R(1.0); /* nor a command the ramp cut */
     if (learn && ctrl->mode != PMPM_MODE_PID) {
         at_bound = clamp_commit(ctrl->beta_p, beta_p_step, beta_p_min, beta_p_max, PMPM_NBETA_P);
         at_bound |= clamp_commit(ctrl->beta_tau, beta_tau_step, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
