@@ -27,8 +27,10 @@ CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
 ACCELERATIONS = ("observer", "model")
 DELAY_COMPENSATIONS = ("none", "predict")
-#: control.hold_release: the law's command at once after a hold, or ramped up (the returning reference waiting)
+#: control.hold_release: the law's command at once after a hold, or ramped up (the returning reference waiting);
+#: the default where the config is silent: gradual
 HOLD_RELEASES = ("immediate", "gradual")
+HOLD_RELEASE_DEFAULT = "gradual"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 

@@ -19,6 +19,7 @@ import json
 import numpy as np
 import pytest
 
+from pmpm_codegen.config import HOLD_RELEASE_DEFAULT
 from pmpm_codegen.sim import faults as F
 
 from .conftest import GENERATED
@@ -163,7 +164,7 @@ def test_bad_options_one_line(argv, what, capsys):
 
 
 def test_the_gradual_release_ramps_the_command_up(build_dir):
-    """control.hold_release = "gradual" (the default config): after a hold the k-th of DET_RESUME_RAMP samples commands at
+    """control.hold_release = "gradual" (the default): after a hold the k-th of DET_RESUME_RAMP samples commands at
     most k / DET_RESUME_RAMP of a full duty, and the returning reference waits: a pressure offset (the law resumes with
     a reading 0.5 bar off) stays within limits.reference_rate_max for the ARC and the PID (measured 0.74 and 0.90 rad/s;
     1.01 and 1.37 with the immediate release)."""
@@ -172,7 +173,7 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
     from pmpm_codegen.sim.plant_config import load_plant_config
 
     s = _simulator(str(GENERATED), str(build_dir))
-    assert s.si["control"]["hold_release"] == "gradual"
+    assert s.si["control"].get("hold_release", HOLD_RELEASE_DEFAULT) == "gradual"
     n = detection.context(s.si)["det_resume_ramp"]
     assert n == round(detection.THRESHOLDS["resume_ramp_s"] / s.si["control"]["sample_time"]) == 20
     plant = load_plant_config(None, s.si)

@@ -45,7 +45,7 @@ extern "C" {
 #define PMPM_LINK_VERSION 2u
 #define PMPM_LINK_NQ 2
 #define PMPM_LINK_SAMPLE_US 5000u
-#define PMPM_LINK_CONFIG_SHA "9370261bbf008b74" /* first 8 bytes of the config sha256, hex */
+#define PMPM_LINK_CONFIG_SHA "f8fcbcbf0ecad18b" /* first 8 bytes of the config sha256, hex */
 
 #define PMPM_LINK_HELLO 0x01u
 #define PMPM_LINK_SENSORS 0x02u

@@ -13,6 +13,7 @@ from pathlib import Path
 import jinja2
 
 from .. import resources
+from ..config import HOLD_RELEASE_DEFAULT
 from ..shared import MODES, Status
 from ..model import arc, plant
 from . import detection
@@ -126,7 +127,7 @@ def context(manifest: dict, precision: str) -> dict:
         "status": {s.name: int(s) for s in Status},
         "delay_compensation": si["control"].get("delay_compensation", "none"),
         "pressure_model": si["observer"].get("pressure_model", "none"),
-        "hold_release": si["control"].get("hold_release", "immediate"),
+        "hold_release": si["control"].get("hold_release", HOLD_RELEASE_DEFAULT),
         "Ts": si["control"]["sample_time"],
         "angle_reject": d["angle_reject"],
         "angle_reject_deg": si["limits"]["angle_reject_deg"],

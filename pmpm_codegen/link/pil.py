@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError, UserError
+from ..errors import ConfigError, InputError, UserError
 from ..firmware.tools import DUTY_TOL
 from ..shared import MODES
 from . import params as PB
@@ -116,7 +116,10 @@ def params_block(gen: Path, config: str, controller: str) -> bytes:
     path = Path(config)
     if not path.is_file():
         raise InputError(f"pil: --params {config}: no such file")
-    si_b = resolve(path).si
+    try:
+        si_b = resolve(path).si
+    except ConfigError as e:  # the line names the option and the file, as the option checks do
+        raise ConfigError(f"pil --params {config}: {e.field}", e.reason) from None
     si = json.loads((gen / "manifest.json").read_text())["config"]
     if si_b["derived"]["n_q"] != si["derived"]["n_q"]:
         raise InputError(f"pil: --params {config}: controls {si_b['derived']['n_q']} axes, the firmware"
