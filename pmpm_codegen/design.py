@@ -189,6 +189,11 @@ def coupling_weights(n_q: int) -> list[float]:
     return [1.0] * n_q + [0.0] * (3 - n_q)
 
 
+def _lambda_v(k2, k3, rho) -> float:
+    """Eq. 27's rate, 2 min(K2, K3 of the channels V3 weighs)."""
+    return 2.0 * min(list(k2) + [k for k, r in zip(k3, rho) if r > 0])
+
+
 def transient_bound(kc, k2, k3, eps2, eps3, rho=None) -> dict:
     """The guarantee of Eq. 27 for a design: V3(t) <= exp(-lambda_v t) V3(0) + eps_v/lambda_v (1 - exp(-lambda_v t)).
 
@@ -201,12 +206,12 @@ def transient_bound(kc, k2, k3, eps2, eps3, rho=None) -> dict:
     Then lambda_v = 2 min(K2, K3 of the weighted channels), eps_v = sum eps2 + sum_j rho_j eps3_j (rad^2/s^3; one
     robust term per channel, each contributing at most its eps), and once V3 <= eps_v/lambda_v, |z2| <=
     sqrt(2 eps_v/lambda_v) and z1' = -K_c z1 + z2 keeps |z1| <= that / min K_c: ``bound_deg``; a weighted channel's
-    |z3_j| <= sqrt(2 eps_v / (lambda_v rho_j)). ``eps_share`` is the task step's part of eps_v. It holds while the
+    |z3_j| <= sqrt(2 eps_v / (lambda_v rho_j)). ``eps_share_task`` is the task step's part of eps_v. It holds while the
     premises hold (uncertainty inside the bounds that size h, no saturation, continuous time); the simulator checks
     V3(t) against it.
     """
     rho = [1.0] * len(k3) if rho is None else [float(r) for r in rho]
-    lam = 2.0 * min(list(k2) + [k for k, r in zip(k3, rho) if r > 0])
+    lam = _lambda_v(k2, k3, rho)
     eps_task = float(sum(eps2))
     eps_v = eps_task + float(sum(r * e for r, e in zip(rho, eps3)))
     v3_inf = eps_v / lam
@@ -222,7 +227,7 @@ def needed_for_bound(kc, k2, k3, h2, h3, I_task, si, target_deg: float = 0.5, rh
     the robust gain at rest of each layer, against the sampled-loop limit 2 pi / (10 Ts) of
     design.bandwidth_warnings."""
     rho = [1.0] * 3 if rho is None else rho
-    lam = 2.0 * min(list(k2) + [k for k, r in zip(k3, rho) if r > 0])
+    lam = _lambda_v(k2, k3, rho)
     eps_v = lam * sq(min(kc) * math.radians(target_deg)) / 2.0
     w2 = [sq(h2[j]) / (k2[j] * sq(I_task[j])) for j in range(len(k2))]
     w3 = [rho[j] * sq(h3[j]) / k3[j] for j in range(3)]

@@ -60,7 +60,8 @@ static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };  
 #define DET_P_ABS PMPM_R(8000.0)
 #define DET_P_REL PMPM_R(0.39999999999999997)
 /* the band of the volume work's part, DET_P_WORK_QUIET + DET_P_WORK_GAIN E (E the torque band's motion part): the
- * observer's velocity error from the quiet motion's to the envelope's top frequency's (detection.py work_band) */
+ * observer's velocity error from the quiet motion's to the envelope's top frequency's (detection.py p_work_quiet,
+ * p_work) */
 #define DET_P_WORK_QUIET PMPM_R(0.16953296024908568) /* - */
 #define DET_P_WORK_GAIN PMPM_R(0.19655799609483862)   /* 1/(N m), (p_work - DET_P_WORK_QUIET) / DET_MOTION */
 #define DET_TAU_ABS PMPM_R(3.0)
@@ -325,8 +326,8 @@ static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real thet
  * _POSTURE_FAULT, with PMPM_STATUS_FAULT_HOLD when the fault calls for the hold.
  * Pressure residual per muscle: the measured change over the last sample minus Ts p_dot of Eq. 4 with
  * the flow of the command that acted in it (issued two samples ago: one-sample computation delay),
- * in leaky sums R (residual), S (|prediction|) and W (|its volume work's part|); out of band when
- * |R| > P_ABS + P_REL S + p_work W, p_work following the reference's motion as the torque band does. Torque
+ * in leaky sums R (residual) and S (P_REL |prediction| + p_work |its volume work's part|); out of band when
+ * |R| > P_ABS + S, p_work following the reference's motion as the torque band does. Torque
  * residual per task channel: x3 - I_c0 theta_ddot^ - c_s0 theta_dot^ minus a slow baseline; out of
  * band beyond TAU_ABS for TAU_COUNT samples in a row. Kinematics of the pressure residual linearised
  * at theta = 0 (eps = eps0 + J_p0 theta / L0); V(eps) is the model's. For DET_ARM samples after a

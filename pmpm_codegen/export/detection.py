@@ -8,7 +8,7 @@ function in ARC/DRC mode):
   commanded (``q`` of the command that acted in that interval: the command of two samples ago, the
   loop's one-sample computation delay), the volume V(eps) and V' = dV/dx_m J_p theta_dot of the
   model. The kinematics are the model's linearised about the home posture, x_m = x_m0 + J_p0 theta
-  (the volume and force formulas are the model's, exact). Leaky sums: R = a R + r, S = a S + |Ts p_dot|;
+  (the volume and force formulas are the model's, exact). Leaky sums R = a R + r and S;
   a fault when |R| > P_ABS + S, S = a S + p_rel |Ts p_dot| + p_w |its volume work's part|. Sensor noise
   telescopes in R (a sum of differences), model errors grow with the prediction: hence relative parts and
   an absolute one; p_rel and p_w from the declared uncertainty (``p_rel``; p_w follows the reference's
@@ -83,15 +83,19 @@ def _velocity_error(si: dict, omega) -> "exact.MP.mpf":
     return abs(1 - (3 * w * w * s + w**3) / (s + w) ** 3)
 
 
+def _work_band(si: dict, omega) -> float:
+    """(1 + d_lambda)(1 + d_v(omega)) - 1: the volume work's band where the observer's velocity is off by d_v."""
+    d_lam = _exponent_spread(si, ("lambda_a",))
+    return exact.f((1 + exact.mpf(d_lam)) * (1 + _velocity_error(si, omega)) - 1)
+
+
 def p_work(si: dict) -> float:
     """The band of the volume work's part of the prediction in full motion: lambda_a p V' / V with V' = dV/dx_m J_p
     theta_dot from the observer's velocity, off by d_v = |1 - H(j 2 pi f)| at the envelope's highest frequency f;
     with the exponents' spread, (1 + d_lambda)(1 + d_v) - 1. Kept apart from p_rel: where the platform does not move
     (a frozen transducer, a muscle that gets no air while the reference moves) the work is 0 and the band stays
     p_rel's."""
-    d_lam = _exponent_spread(si, ("lambda_a",))
-    d_v = _velocity_error(si, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
-    return exact.f((1 + exact.mpf(d_lam)) * (1 + d_v) - 1)
+    return _work_band(si, 2 * exact.MP.pi * exact.mpf(si["envelope"]["frequency_range_hz"][1]))
 
 
 def p_work_quiet(si: dict) -> float:
@@ -103,10 +107,8 @@ def p_work_quiet(si: dict) -> float:
     3 a / (sum |A| w^2) is linear in its acceleration a, and the line from d_v(omega_q) to d_v(2 pi f_max), reached
     where E saturates, lies above it; slower-than-envelope references at the same acceleration are smaller in
     amplitude, their work in the absolute band."""
-    d_lam = _exponent_spread(si, ("lambda_a",))
     amp = sum(abs(a) for a in si["envelope"]["amplitude_deg"]) * exact.MP.pi / 180
-    d_v = _velocity_error(si, exact.MP.sqrt(exact.mpf(MOTION["quiet_acc"]) / amp))
-    return exact.f((1 + exact.mpf(d_lam)) * (1 + d_v) - 1)
+    return _work_band(si, exact.MP.sqrt(exact.mpf(MOTION["quiet_acc"]) / amp))
 
 
 #: the torque band's motion part (motion_band): values the controller config does not declare, engineering estimates
