@@ -86,10 +86,10 @@ def _program(graph, outputs):
             visit(t)
         order.append((s, assigns[s]))
 
-    for e in red[len(defs):]:
+    for e in red[len(defs) :]:
         for s in sorted(e.free_symbols, key=lambda v: v.name):
             visit(s)
-    return order, red[len(defs):]
+    return order, red[len(defs) :]
 
 
 def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
@@ -167,13 +167,26 @@ def c_loop(gen: Path, tmp: Path, n: int = 200000) -> dict:
     out = {}
     for prec, flag in (("double", "0"), ("float", "1")):
         exe = tmp / f"bench_step_{prec}"
-        cmd = ["cc", "-O2", "-fno-math-errno", f"-DPMPM_USE_FLOAT={flag}", f"-I{gen / 'include'}", str(src),
-               *map(str, sources), "-lm", "-o", str(exe)]
+        cmd = [
+            "cc",
+            "-O2",
+            "-fno-math-errno",
+            f"-DPMPM_USE_FLOAT={flag}",
+            f"-I{gen / 'include'}",
+            str(src),
+            *map(str, sources),
+            "-lm",
+            "-o",
+            str(exe),
+        ]
         subprocess.run(cmd, check=True, capture_output=True)
         txt = subprocess.run([str(exe), str(n)], check=True, capture_output=True, text=True).stdout
         vals = dict(line.split() for line in txt.strip().splitlines())
-        out[prec] = {"ctrl_step_ns": float(vals["ctrl_step_ns"]), "bare_law_ns": float(vals["bare_ns"]),
-                     "ratio": float(vals["ctrl_step_ns"]) / float(vals["bare_ns"])}
+        out[prec] = {
+            "ctrl_step_ns": float(vals["ctrl_step_ns"]),
+            "bare_law_ns": float(vals["bare_ns"]),
+            "ratio": float(vals["ctrl_step_ns"]) / float(vals["bare_ns"]),
+        }
     return out
 
 
@@ -244,9 +257,15 @@ def casadi_ad_counts(si: dict) -> dict:
         return g, [th], [kin.x_m, kin.J_p]
 
     out = {}
-    tau_spec = Exported("tau_primal", "", (Port("theta", 3), Port("theta_dot", 3), Port("beta_p", 3 + nq))
-                        + tuple(Port(n, nq) for n in ("yd", "yd_dot", "yd_ddot", "yd_dddot"))
-                        + (Port("design", arc.design_size(nq)),), (Port("tau_d", 3),), primal_tau)
+    tau_spec = Exported(
+        "tau_primal",
+        "",
+        (Port("theta", 3), Port("theta_dot", 3), Port("beta_p", 3 + nq))
+        + tuple(Port(n, nq) for n in ("yd", "yd_dot", "yd_ddot", "yd_dddot"))
+        + (Port("design", arc.design_size(nq)),),
+        (Port("tau_d", 3),),
+        primal_tau,
+    )
     f = codegen.build_function(tau_spec, si).function
     a = [f.sx_in(i) for i in range(f.n_in())]
     tau = f(*a)
@@ -260,7 +279,10 @@ def casadi_ad_counts(si: dict) -> dict:
     xm = f(th)
     fad = ca.Function("ad", [th], [xm, ca.jacobian(xm, th)])
     ours = Exported("xm_jp", "", (Port("theta", 3),), (Port("x_m", 3), Port("J_p", 3, 3)), pipeline_xm_jp)
-    out["kinematics_xm_Jp"] = {"casadi_ad": codegen.operation_count(fad), "pipeline": codegen.build_function(ours, si).operations}
+    out["kinematics_xm_Jp"] = {
+        "casadi_ad": codegen.operation_count(fad),
+        "pipeline": codegen.build_function(ours, si).operations,
+    }
     return out
 
 
@@ -299,8 +321,13 @@ def sim_speed(gen: Path, build_dir: Path) -> dict:
         py = [sim.run(sc, "arc", plant).wall_s for _ in range(3)]
     finally:
         sim.plant_lib.lib = lib
-    return {"sim_s": sc.duration, "wall_s": round(min(walls), 3), "realtime_factor": round(sc.duration / min(walls), 1),
-            "python_loop_wall_s": round(min(py), 3), "c_loop_speedup": round(min(py) / min(walls), 2)}
+    return {
+        "sim_s": sc.duration,
+        "wall_s": round(min(walls), 3),
+        "realtime_factor": round(sc.duration / min(walls), 1),
+        "python_loop_wall_s": round(min(py), 3),
+        "c_loop_speedup": round(min(py) / min(walls), 2),
+    }
 
 
 class _Without:
@@ -329,8 +356,9 @@ def campaign_scaling(gen: Path, build_dir: Path, budget: int = 20) -> dict:
     return out
 
 
-def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None, markdown=None, firmware=True,
-              progress=print) -> dict:
+def run_bench(
+    gen="generated", build_dir="build", n: int = 20000, json_path=None, markdown=None, firmware=True, progress=print
+) -> dict:
     import tempfile
 
     from .build import ensure_built
@@ -361,7 +389,11 @@ def run_bench(gen="generated", build_dir="build", n: int = 20000, json_path=None
                 r = fwmod.run_firmware(gen, Path(tmp) / "fw", build_dir, progress=lambda m: None)
             fw = {k: r[k] for k in ("instructions_per_step", "flash_bytes", "ram_bytes", "stack_bytes") if k in r}
     result = {
-        "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "python": platform.python_version()},
+        "machine": {
+            "cpu": platform.processor() or platform.machine(),
+            "cores": os.cpu_count(),
+            "python": platform.python_version(),
+        },
         "step_us": {k: round(v, 3) for k, v in step.items()},
         "speedup_vs_numpy": round(step["numpy"] / step["c_double"], 1),
         "speedup_vs_casadi_vm": round(step["casadi_vm_dm"] / step["c_double"], 1),
@@ -391,70 +423,117 @@ def _print(r: dict, say) -> None:
     for k, v in r["step_us"].items():
         say(f"  {k:18s} {v:10.2f}   ({v / r['step_us']['c_double']:.0f}x c_double)")
     for prec, v in r["c_loop_ns"].items():
-        say(f"C loop ({prec}): pmpm_ctrl_step {v['ctrl_step_ns']:.0f} ns, bare observer+law {v['bare_law_ns']:.0f} ns, ratio {v['ratio']:.2f}")
-    say(f"generate: {r['generate_s']:.2f} s; simulator: {r['sim']['sim_s']:g} s in {r['sim']['wall_s']:.2f} s"
-        f" ({r['sim_realtime_factor']:.0f}x real time; the C loop {r['sim']['c_loop_speedup']:g}x the Python loop)")
+        say(
+            f"C loop ({prec}): pmpm_ctrl_step {v['ctrl_step_ns']:.0f} ns, bare observer+law {v['bare_law_ns']:.0f} ns, ratio {v['ratio']:.2f}"
+        )
+    say(
+        f"generate: {r['generate_s']:.2f} s; simulator: {r['sim']['sim_s']:g} s in {r['sim']['wall_s']:.2f} s"
+        f" ({r['sim_realtime_factor']:.0f}x real time; the C loop {r['sim']['c_loop_speedup']:g}x the Python loop)"
+    )
     cs = r["campaign_scaling"]
-    say(f"campaign ({cs['evaluations']} evaluations): 1 worker {cs['workers_1']['wall_s']:.1f} s, 2 workers"
-        f" {cs['workers_2']['wall_s']:.1f} s: {cs['speedup_2_over_1']:g}x, same result: {cs['same_result']}")
+    say(
+        f"campaign ({cs['evaluations']} evaluations): 1 worker {cs['workers_1']['wall_s']:.1f} s, 2 workers"
+        f" {cs['workers_2']['wall_s']:.1f} s: {cs['speedup_2_over_1']:g}x, same result: {cs['same_result']}"
+    )
     if r["firmware"]:
         f = r["firmware"]
         ips = f["instructions_per_step"]
-        say(f"firmware: {ips['typical']} instructions per step typical, {ips['worst']} worst; flash {f['flash_bytes']} B,"
-            f" static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B")
+        say(
+            f"firmware: {ips['typical']} instructions per step typical, {ips['worst']} worst; flash {f['flash_bytes']} B,"
+            f" static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B"
+        )
 
 
 def render_markdown(r: dict) -> str:
     m = r["machine"]
-    L = ["# Benchmarks\n", "Produced by `pmpm-codegen bench --json bench.json --markdown BENCHMARKS.md`; every figure below"
-         " comes from one run on one machine, side by side, so the ratios are meaningful even when the machine is"
-         f" shared and noisy. Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}.\n",
-         "## One controller step, called from Python\n",
-         "The observer update and the ARC law on the same closed-loop inputs; best of 5 repeats.\n",
-         "| backend | us per step | x the generated C (double) |", "|---|---|---|"]
+    L = [
+        "# Benchmarks\n",
+        "Produced by `pmpm-codegen bench --json bench.json --markdown BENCHMARKS.md`; every figure below"
+        " comes from one run on one machine, side by side, so the ratios are meaningful even when the machine is"
+        f" shared and noisy. Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}.\n",
+        "## One controller step, called from Python\n",
+        "The observer update and the ARC law on the same closed-loop inputs; best of 5 repeats.\n",
+        "| backend | us per step | x the generated C (double) |",
+        "|---|---|---|",
+    ]
     for k, v in r["step_us"].items():
         L.append(f"| {k} | {v:.2f} | {v / r['step_us']['c_double']:.1f} |")
-    L += ["", f"Speedups of the generated C (double): {r['speedup_vs_numpy']:g}x the numpy reference,"
-          f" {r['speedup_vs_casadi_vm']:g}x CasADi's VM with DM inputs ({r['speedup_vs_casadi_vm_numpy_inputs']:g}x with numpy"
-          f" inputs), {r['speedup_vs_lambdify']:g}x SymPy lambdify with CSE. (Aims: 20x the VM, 200x lambdify.)", ""]
-    L += ["## In a C loop\n", "`pmpm_codegen/csrc/bench_step.c`, `-O2 -fno-math-errno`, the same recorded inputs:"
-          " the whole `pmpm_ctrl_step` (validation, observer, law, projection, saturation, guards) against"
-          " the bare CasADi functions of the observer and the law. (Aim: within 2x.)\n",
-          "| precision | pmpm_ctrl_step (ns) | bare observer + law (ns) | ratio |", "|---|---|---|---|"]
+    L += [
+        "",
+        f"Speedups of the generated C (double): {r['speedup_vs_numpy']:g}x the numpy reference,"
+        f" {r['speedup_vs_casadi_vm']:g}x CasADi's VM with DM inputs ({r['speedup_vs_casadi_vm_numpy_inputs']:g}x with numpy"
+        f" inputs), {r['speedup_vs_lambdify']:g}x SymPy lambdify with CSE. (Aims: 20x the VM, 200x lambdify.)",
+        "",
+    ]
+    L += [
+        "## In a C loop\n",
+        "`pmpm_codegen/csrc/bench_step.c`, `-O2 -fno-math-errno`, the same recorded inputs:"
+        " the whole `pmpm_ctrl_step` (validation, observer, law, projection, saturation, guards) against"
+        " the bare CasADi functions of the observer and the law. (Aim: within 2x.)\n",
+        "| precision | pmpm_ctrl_step (ns) | bare observer + law (ns) | ratio |",
+        "|---|---|---|---|",
+    ]
     for prec, v in r["c_loop_ns"].items():
         L.append(f"| {prec} | {v['ctrl_step_ns']:.0f} | {v['bare_law_ns']:.0f} | {v['ratio']:.2f} |")
-    L += ["", "## Operations per exported function\n",
-          "This pipeline (block-wise SymPy, chain rule through definitions, sympy.cse, memoised translation)"
-          " against lambdify into CasADi of the expanded expressions without CSE (only where the expansion"
-          " finishes; the rest do not in minutes) and CasADi's own AD of the translated primal.\n",
-          "| function | pipeline | lambdify -> CasADi, no CSE | CasADi AD |", "|---|---|---|---|"]
+    L += [
+        "",
+        "## Operations per exported function\n",
+        "This pipeline (block-wise SymPy, chain rule through definitions, sympy.cse, memoised translation)"
+        " against lambdify into CasADi of the expanded expressions without CSE (only where the expansion"
+        " finishes; the rest do not in minutes) and CasADi's own AD of the translated primal.\n",
+        "| function | pipeline | lambdify -> CasADi, no CSE | CasADi AD |",
+        "|---|---|---|---|",
+    ]
     for k, v in r["operations"].items():
         lam = v.get("lambdify_casadi_no_cse")
-        L.append(f"| {k} | {v.get('pipeline', v.get('pipeline_full_function', ''))} | {lam if lam is not None else 'n/a'} | {v.get('casadi_ad', '-')} |")
+        L.append(
+            f"| {k} | {v.get('pipeline', v.get('pipeline_full_function', ''))} | {lam if lam is not None else 'n/a'} | {v.get('casadi_ad', '-')} |"
+        )
     st = r["generation_stages_s"]
-    L += ["", "`pmpm_tau_d (AD)` row: CasADi's AD of tau_d gives tau_d and its four partials (x1, x2, beta, t);"
-          " the pipeline's function also outputs z2, sigma2 and phi2^T. `kinematics_xm_Jp`: x_m and J_p by AD.", "",
-          "## Generation time by stage\n", "| stage | s |", "|---|---|"]
+    L += [
+        "",
+        "`pmpm_tau_d (AD)` row: CasADi's AD of tau_d gives tau_d and its four partials (x1, x2, beta, t);"
+        " the pipeline's function also outputs z2, sigma2 and phi2^T. `kinematics_xm_Jp`: x_m and J_p by AD.",
+        "",
+        "## Generation time by stage\n",
+        "| stage | s |",
+        "|---|---|",
+    ]
     for k, v in st.items():
         L.append(f"| {k} | {v} |")
-    L += ["", f"`generate` in all: {r['generate_s']:.2f} s (aim: under 10 s on this 2-core machine).", "",
-          "## Simulator\n", f"20 s of simulated time (sine, ARC, the full plant with PWM) in {r['sim']['wall_s']:.2f} s of wall"
-          f" time: {r['sim_realtime_factor']:g}x real time (best of 3), the loop in generated C (`pmpm_sim_run`);"
-          f" the same runs with the loop in Python: {r['sim']['python_loop_wall_s']:.2f} s"
-          f" ({r['sim']['c_loop_speedup']:g}x slower).", ""]
+    L += [
+        "",
+        f"`generate` in all: {r['generate_s']:.2f} s (aim: under 10 s on this 2-core machine).",
+        "",
+        "## Simulator\n",
+        f"20 s of simulated time (sine, ARC, the full plant with PWM) in {r['sim']['wall_s']:.2f} s of wall"
+        f" time: {r['sim_realtime_factor']:g}x real time (best of 3), the loop in generated C (`pmpm_sim_run`);"
+        f" the same runs with the loop in Python: {r['sim']['python_loop_wall_s']:.2f} s"
+        f" ({r['sim']['c_loop_speedup']:g}x slower).",
+        "",
+    ]
     cs = r["campaign_scaling"]
-    L += ["## Design campaign on Dask\n",
-          f"`tune --controller arc --budget {cs['evaluations']} --draws 1 --seed 3` (each evaluation: one design on the"
-          " 11-plant set x step, sine, dither) on a local Dask cluster of 1 and of 2 workers:\n",
-          "| workers | wall (s) | best cost |", "|---|---|---|",
-          f"| 1 | {cs['workers_1']['wall_s']:.1f} | {cs['workers_1']['best_cost']:.5f} |",
-          f"| 2 | {cs['workers_2']['wall_s']:.1f} | {cs['workers_2']['best_cost']:.5f} |", "",
-          f"2 workers: {cs['speedup_2_over_1']:g}x one (aim >= 1.8x); the same result: {cs['same_result']}.", ""]
+    L += [
+        "## Design campaign on Dask\n",
+        f"`tune --controller arc --budget {cs['evaluations']} --draws 1 --seed 3` (each evaluation: one design on the"
+        " 11-plant set x step, sine, dither) on a local Dask cluster of 1 and of 2 workers:\n",
+        "| workers | wall (s) | best cost |",
+        "|---|---|---|",
+        f"| 1 | {cs['workers_1']['wall_s']:.1f} | {cs['workers_1']['best_cost']:.5f} |",
+        f"| 2 | {cs['workers_2']['wall_s']:.1f} | {cs['workers_2']['best_cost']:.5f} |",
+        "",
+        f"2 workers: {cs['speedup_2_over_1']:g}x one (aim >= 1.8x); the same result: {cs['same_result']}.",
+        "",
+    ]
     if r["firmware"]:
         f = r["firmware"]
         ips = f["instructions_per_step"]
-        L += ["## Firmware (Cortex-M4F under QEMU)\n", f"Instructions per `pmpm_ctrl_step`: {ips['typical']} typical,"
-              f" {ips['worst']} worst (QEMU `-icount shift=0` with SysTick, cross-checked by block traces); flash"
-              f" {f['flash_bytes']} B, static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B worst case"
-              " (method: README, Firmware).", ""]
+        L += [
+            "## Firmware (Cortex-M4F under QEMU)\n",
+            f"Instructions per `pmpm_ctrl_step`: {ips['typical']} typical,"
+            f" {ips['worst']} worst (QEMU `-icount shift=0` with SysTick, cross-checked by block traces); flash"
+            f" {f['flash_bytes']} B, static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B worst case"
+            " (method: README, Firmware).",
+            "",
+        ]
     return "\n".join(L) + "\n"

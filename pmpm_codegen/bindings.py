@@ -30,7 +30,14 @@ class BindingError(RuntimeError):
 def cdef_from_headers(gen_dir: Path, real: str) -> str:
     """The cffi declarations: the generated headers with the preprocessor lines removed."""
     out = [f"typedef {real} pmpm_real;"]
-    for name in ("pmpm_model.h", "pmpm_controller.h", "pmpm_plant.h", "pmpm_trajectory.h", "pmpm_sim.h", "pmpm_params.h"):
+    for name in (
+        "pmpm_model.h",
+        "pmpm_controller.h",
+        "pmpm_plant.h",
+        "pmpm_trajectory.h",
+        "pmpm_sim.h",
+        "pmpm_params.h",
+    ):
         if not (gen_dir / "include" / name).exists() and name in ("pmpm_sim.h", "pmpm_params.h"):
             continue  # generated before the C closed loop (the parameter block) existed
         text = (gen_dir / "include" / name).read_text()
@@ -79,7 +86,9 @@ class Library:
         self.functions: dict[str, _Fn] = {}
         for f in self.manifest["functions"]:
             bufs = [np.zeros(p["size"], dtype=self.dtype) for p in f["outputs"]]
-            self.functions[f["name"]] = _Fn(f["name"], f["inputs"], f["outputs"], getattr(self.lib, f["name"] + "_eval"), bufs)
+            self.functions[f["name"]] = _Fn(
+                f["name"], f["inputs"], f["outputs"], getattr(self.lib, f["name"] + "_eval"), bufs
+            )
         self.n_q = self.manifest["config"]["derived"]["n_q"]
 
     @classmethod
@@ -121,8 +130,7 @@ class Library:
         if rc != 0:
             raise RuntimeError(f"{name} returned {rc}")
         return {
-            p["name"]: (o.reshape(p["cols"], p["rows"]).T if p["cols"] > 1 else o)
-            for p, o in zip(fn.outputs, outs)
+            p["name"]: (o.reshape(p["cols"], p["rows"]).T if p["cols"] > 1 else o) for p, o in zip(fn.outputs, outs)
         }
 
     def controller(self) -> "Controller":
@@ -164,12 +172,16 @@ class Controller:
         if v.size != n:
             raise ValueError(f"design vector has {v.size} values, the controller takes {n}")
         if self.L.lib.pmpm_ctrl_set_design(self.state, self.L.ffi.new("pmpm_real[]", v.tolist())) != 0:
-            raise ValueError("the controller refused the design vector (a value non-finite, negative, or a zero gain/eps)")
+            raise ValueError(
+                "the controller refused the design vector (a value non-finite, negative, or a zero gain/eps)"
+            )
 
     def apply_params(self, block: bytes) -> int:
         """pmpm_params_apply on this controller (the program checked, not kept): 0 or PMPM_STATUS_PARAMS_REJECTED."""
         ffi = self.L.ffi
-        return int(self.L.lib.pmpm_params_apply(self.state, ffi.NULL, ffi.from_buffer("uint8_t[]", bytes(block)), len(block)))
+        return int(
+            self.L.lib.pmpm_params_apply(self.state, ffi.NULL, ffi.from_buffer("uint8_t[]", bytes(block)), len(block))
+        )
 
     def field(self, name: str) -> np.ndarray:
         """A field of the controller state (xe, beta_p, beta_tau, q_prev, z1, z2, z3, tau_d, ...)."""

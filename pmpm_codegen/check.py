@@ -92,9 +92,16 @@ def sampler(si: dict, rng: np.random.Generator):
         "design": lambda: design0 * rng.uniform(0.3, 3.0, design0.size),
         "observer_gain": lambda: obs_gain0 * rng.uniform(0.5, 1.5, 3),
         "gains": lambda: np.array([si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")]),
-        "x": lambda: np.concatenate([rng.uniform(ws[:, 0], ws[:, 1]), rng.uniform(-0.5, 0.5, 3),
-                                     rng.uniform(0.02e5, 4.6e5, 3), rng.uniform(0.0, 1.0, 6),
-                                     rng.uniform(-1.0, 1.0, 3), rng.uniform(-0.3e5, 0.3e5, 1)]),  # Dahl z, supply droop
+        "x": lambda: np.concatenate(
+            [
+                rng.uniform(ws[:, 0], ws[:, 1]),
+                rng.uniform(-0.5, 0.5, 3),
+                rng.uniform(0.02e5, 4.6e5, 3),
+                rng.uniform(0.0, 1.0, 6),
+                rng.uniform(-1.0, 1.0, 3),
+                rng.uniform(-0.3e5, 0.3e5, 1),
+            ]
+        ),  # Dahl z, supply droop
         "cmd": lambda: (rng.random(6) < 0.5).astype(float),
         "d_p": lambda: rng.uniform(-1.0, 1.0, 3),
         "params": lambda: plant_params * rng.uniform(0.9, 1.1, plant_params.size),
@@ -109,7 +116,9 @@ def sampler(si: dict, rng: np.random.Generator):
         "yd_dot": lambda: rng.uniform(-0.5, 0.5, nq),
         "yd_ddot": lambda: rng.uniform(-5.0, 5.0, nq),
         "yd_dddot": lambda: rng.uniform(-50.0, 50.0, nq),
-        "xe": lambda: np.concatenate([rng.uniform(ws[:, 0], ws[:, 1]), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3)]),
+        "xe": lambda: np.concatenate(
+            [rng.uniform(ws[:, 0], ws[:, 1]), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3)]
+        ),
         "y": lambda: rng.uniform(ws[:, 0], ws[:, 1]),
         "x3": lambda: np.array([rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(50, 400)]),
     }
@@ -145,7 +154,7 @@ def compare(lib, other, si: dict, n: int, seed: int, comparison: str, functions=
             tol = TOL_DOUBLE
             if name in NO_REFERENCE:
                 continue
-            meth = getattr(other, name[len("pmpm_"):])
+            meth = getattr(other, name[len("pmpm_") :])
         else:
             tol = TOL_FLOAT_LAW if name in LAW_FUNCTIONS else TOL_FLOAT
         # per output entry: the largest error and the largest |reference| over the samples
@@ -197,7 +206,8 @@ def run_check(gen: Path, build_dir: Path, n: int = 1000, seed: int = 1, progress
         progress(f"FAIL {r.comparison} {r.function}.{r.output}: rel {r.max_rel:.3g} > {r.tol:g}")
     progress(f"\ncheck: {'passed' if ok else 'FAILED'} ({len(rows)} outputs, {len(failed)} over tolerance)")
     if json_path:
-        write_atomic(json_path, 
+        write_atomic(
+            json_path,
             json.dumps(
                 {
                     "n": n,
@@ -207,6 +217,6 @@ def run_check(gen: Path, build_dir: Path, n: int = 1000, seed: int = 1, progress
                 },
                 indent=1,
             )
-            + "\n"
+            + "\n",
         )
     return ok

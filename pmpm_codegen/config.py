@@ -35,8 +35,6 @@ HOLD_RELEASE_DEFAULT = "gradual"
 PRESSURE_MODELS = ("none", "eq4")
 
 
-
-
 # --- field kinds -------------------------------------------------------------------------------
 
 
@@ -293,6 +291,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
 }
 
+
 @dataclass(frozen=True)
 class Config:
     """A validated configuration: ``raw`` in file units, ``si`` resolved to SI, and its source."""
@@ -427,9 +426,7 @@ def _cross_checks(c: dict) -> None:
             raise ConfigError(f"bounds.muscle_disturbance[{i}]", "must contain the nominal value 0")
     pr_lo, pr_hi = c["limits"]["pressure_reject"]
     if not (pr_lo <= 0.0 and pr_hi >= c["air"]["supply_pressure"]):
-        raise ConfigError(
-            "limits.pressure_reject", "must contain the physical range [0, supply_pressure] (Pa gauge)"
-        )
+        raise ConfigError("limits.pressure_reject", "must contain the physical range [0, supply_pressure] (Pa gauge)")
     if pr_lo <= -c["air"]["atmospheric_pressure"]:
         raise ConfigError("limits.pressure_reject", "lower limit is below vacuum")
     ws = c["control"]["workspace_deg"]
@@ -442,13 +439,17 @@ def _cross_checks(c: dict) -> None:
     for j, a in enumerate(env["amplitude_deg"]):
         lo_, hi_ = ws[j]
         if not lo_ <= a <= hi_ or not lo_ <= -a <= hi_:
-            raise ConfigError(f"envelope.amplitude_deg[{j}]", f"+-{abs(a):g} deg leaves control.workspace_deg[{j}] "
-                              f"[{lo_:g}, {hi_:g}]")
+            raise ConfigError(
+                f"envelope.amplitude_deg[{j}]", f"+-{abs(a):g} deg leaves control.workspace_deg[{j}] [{lo_:g}, {hi_:g}]"
+            )
     f_hi = env["frequency_range_hz"][1]
     nyquist = 0.5 / c["control"]["sample_time"]
     if f_hi > 0.1 * nyquist:
-        raise ConfigError("envelope.frequency_range_hz", f"upper {f_hi:g} Hz exceeds a tenth of the sampling's Nyquist "
-                          f"frequency ({nyquist:g} Hz at control.sample_time)")
+        raise ConfigError(
+            "envelope.frequency_range_hz",
+            f"upper {f_hi:g} Hz exceeds a tenth of the sampling's Nyquist "
+            f"frequency ({nyquist:g} Hz at control.sample_time)",
+        )
 
 
 def resolve(raw: dict) -> dict:
@@ -521,19 +522,19 @@ def replace_values(text: str, items, comment) -> str:
         if head is None:
             text = text.rstrip("\n") + f"\n\n[{section}]\n"
             head = re.search(rf"^\[{section}\]\s*$", text, re.M)
-        nxt = re.search(r"^\[", text[head.end():], re.M)
+        nxt = re.search(r"^\[", text[head.end() :], re.M)
         end = head.end() + (nxt.start() if nxt else len(text) - head.end())
-        body = text[head.end():end]
+        body = text[head.end() : end]
         line = re.compile(rf"^{key}\s*=\s*{_TOML_VALUE}(\s*#.*)?$", re.M)
         found = line.search(body)
         old = (found.group(2) or "").strip().lstrip("#").strip() if found else ""
         new = f"{key} = {lit}".ljust(44) + " # " + comment(section, key, old)
         if found:
-            body = body[:found.start()] + new + body[found.end():]
+            body = body[: found.start()] + new + body[found.end() :]
         else:
             trail = len(body) - len(body.rstrip("\n"))
             body = body.rstrip("\n") + "\n" + new + "\n" * max(trail, 1)
-        text = text[:head.end()] + body + text[end:]
+        text = text[: head.end()] + body + text[end:]
     return text
 
 
@@ -547,8 +548,10 @@ def sources() -> dict:
     from . import resources
 
     cfg = resources.path("configs")
-    out = {name: hashlib.sha256((cfg / f).read_bytes()).hexdigest() for name, f in
-           (("config_sha256", "default.toml"), ("plant_sha256", "plant.toml"))}
+    out = {
+        name: hashlib.sha256((cfg / f).read_bytes()).hexdigest()
+        for name, f in (("config_sha256", "default.toml"), ("plant_sha256", "plant.toml"))
+    }
     raw = {k: v for k, v in load_config(cfg / "default.toml").raw.items() if k not in DESIGN_SECTIONS}
     out["premise_sha256"] = hashlib.sha256(canonical_json(raw).encode()).hexdigest()
     return out

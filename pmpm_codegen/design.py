@@ -33,8 +33,16 @@ from .model.graph import Graph, mpmath_function, numpy_function, vec
 
 
 #: the model blocks the checks and the design read: name -> shape (one point)
-_BLOCKS = (("eps", (3,)), ("J_p", (3, 3)), ("I_p", (3, 3)), ("T", (3, 3)), ("F_r", (3,)), ("A_m", (3,)),
-           ("V", (3,)), ("dV_dx", (3,)))
+_BLOCKS = (
+    ("eps", (3,)),
+    ("J_p", (3, 3)),
+    ("I_p", (3, 3)),
+    ("T", (3, 3)),
+    ("F_r", (3,)),
+    ("A_m", (3,)),
+    ("V", (3,)),
+    ("dV_dx", (3,)),
+)
 
 
 class Model:
@@ -65,8 +73,10 @@ class Model:
         n = theta.shape[1]
         vals = [np.broadcast_to(np.asarray(v, dtype=float), (n,)) for v in self._f(*theta)]
         it = iter(vals)
-        return {name: np.stack([next(it) for _ in range(math.prod(shape))], axis=-1).reshape((n,) + shape)
-                for name, shape in _BLOCKS}
+        return {
+            name: np.stack([next(it) for _ in range(math.prod(shape))], axis=-1).reshape((n,) + shape)
+            for name, shape in _BLOCKS
+        }
 
     def home(self) -> dict:
         """The blocks at theta = 0 as (nested) lists of doubles, each rounded once from 113 bits."""
@@ -75,7 +85,7 @@ class Model:
             out = {}
             for name, shape in _BLOCKS:
                 flat = [next(vals) for _ in range(math.prod(shape))]
-                out[name] = flat if len(shape) == 1 else [flat[3 * i:3 * i + 3] for i in range(3)]
+                out[name] = flat if len(shape) == 1 else [flat[3 * i : 3 * i + 3] for i in range(3)]
             self._home = out
         return self._home
 
@@ -216,8 +226,15 @@ def transient_bound(kc, k2, k3, eps2, eps3, rho=None) -> dict:
     eps_v = eps_task + float(sum(r * e for r, e in zip(rho, eps3)))
     v3_inf = eps_v / lam
     z2_max = math.sqrt(2.0 * v3_inf)
-    return {"lambda_v": lam, "eps_v": eps_v, "V3_inf": v3_inf, "z2_max": z2_max,
-            "bound_deg": math.degrees(z2_max / min(kc)), "rho": rho, "eps_share_task": eps_task / eps_v}
+    return {
+        "lambda_v": lam,
+        "eps_v": eps_v,
+        "V3_inf": v3_inf,
+        "z2_max": z2_max,
+        "bound_deg": math.degrees(z2_max / min(kc)),
+        "rho": rho,
+        "eps_share_task": eps_task / eps_v,
+    }
 
 
 def needed_for_bound(kc, k2, k3, h2, h3, I_task, si, target_deg: float = 0.5, rho=None) -> dict:
@@ -232,9 +249,13 @@ def needed_for_bound(kc, k2, k3, h2, h3, I_task, si, target_deg: float = 0.5, rh
     w2 = [sq(h2[j]) / (k2[j] * sq(I_task[j])) for j in range(len(k2))]
     w3 = [rho[j] * sq(h3[j]) / k3[j] for j in range(3)]
     ratio = (sum(w2) + sum(w3)) / (4.0 * eps_v)  # k_s / K, the same in every channel
-    return {"target_deg": target_deg, "eps_v_needed": eps_v,
-            "robust_gain_needed_task": float(ratio * max(k2)), "robust_gain_needed_muscle": float(ratio * max(k3)),
-            "sampled_loop_limit": 2 * math.pi / (10 * si["control"]["sample_time"])}
+    return {
+        "target_deg": target_deg,
+        "eps_v_needed": eps_v,
+        "robust_gain_needed_task": float(ratio * max(k2)),
+        "robust_gain_needed_muscle": float(ratio * max(k3)),
+        "sampled_loop_limit": 2 * math.pi / (10 * si["control"]["sample_time"]),
+    }
 
 
 def v3_envelope(t, v3_0: float, tb: dict):
@@ -311,8 +332,12 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
     q_max = actuator.max_flow(si)
     col_b = [[abs(T[j][i] * (A_m[i] * rt / V[i] * q_max)) for i in range(3)] for j in range(3)]
     h2 = [exact.dot([sab(x) for x in phi2_rest[j]], dbp) + rob["d_p_max"][j] for j in range(nq)]
-    h3 = [exact.dot([sab(x) for x in phi3_rest[j]], dbt_ad) + exact.dot([sab(x) for x in col_b[j]], dbt[3:6])
-          + rob["d_3_max"][j] for j in range(3)]
+    h3 = [
+        exact.dot([sab(x) for x in phi3_rest[j]], dbt_ad)
+        + exact.dot([sab(x) for x in col_b[j]], dbt[3:6])
+        + rob["d_3_max"][j]
+        for j in range(3)
+    ]
     if explicit:
         eps2 = [float(e) * eps_scale[0] for e in rob["eps2"]]
         eps3 = [float(e) * eps_scale[1] for e in rob["eps3"]]
@@ -328,7 +353,9 @@ def design_gains(cfg, model, overrides: dict | None = None) -> dict:
         "z3": [exact.quadratic_roots_real(k3[j] + ks3[j], gamma_tau[6 + j]) for j in range(3)],
         "observer": -w_obs,
     }
-    warnings = bandwidth_warnings(si, kc, [k2[j] + ks2[j] for j in range(nq)], [k3[j] + ks3[j] for j in range(3)], w_obs)
+    warnings = bandwidth_warnings(
+        si, kc, [k2[j] + ks2[j] for j in range(nq)], [k3[j] + ks3[j] for j in range(3)], w_obs
+    )
     _, L = observer.discrete_gains(w_obs, si["control"]["sample_time"])
     return {
         "observer_bandwidth": float(w_obs),
@@ -360,11 +387,17 @@ def bandwidth_warnings(si: dict, kc, k2_eff, k3_eff, w_o) -> list[str]:
     w_pwm = 2 * math.pi * si["valve"]["pwm_frequency"]
     out = []
     if max(k3_eff) > w_s / 10:
-        out.append(f"muscle-space gain K3 + robust = {max(k3_eff):.1f} rad/s exceeds 1/10 of the sample rate ({w_s / 10:.1f} rad/s)")
+        out.append(
+            f"muscle-space gain K3 + robust = {max(k3_eff):.1f} rad/s exceeds 1/10 of the sample rate ({w_s / 10:.1f} rad/s)"
+        )
     if max(k3_eff) > w_pwm / 10:
-        out.append(f"muscle-space gain {max(k3_eff):.1f} rad/s exceeds 1/10 of the PWM carrier ({w_pwm / 10:.1f} rad/s)")
+        out.append(
+            f"muscle-space gain {max(k3_eff):.1f} rad/s exceeds 1/10 of the PWM carrier ({w_pwm / 10:.1f} rad/s)"
+        )
     if max(k2_eff) > min(k3_eff) / 1.5:
-        out.append("task-space gain K2 + robust is not well below the muscle-space gain: the backstepping layers are not separated")
+        out.append(
+            "task-space gain K2 + robust is not well below the muscle-space gain: the backstepping layers are not separated"
+        )
     if max(kc) > w_o / 3:
         out.append(f"K_c = {max(kc):.1f} rad/s is above 1/3 of the observer bandwidth {w_o:.1f} rad/s")
     if w_o * Ts > 1.5:

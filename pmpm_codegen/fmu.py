@@ -70,8 +70,14 @@ GENERATED_SOURCES = {
     "plant": _COMMON + ("pmpm_plant.c",),
     "closed-loop": _COMMON + ("pmpm_controller.c", "pmpm_plant.c", "pmpm_trajectory.c"),
 }
-GENERATED_HEADERS = ("pmpm_config.h", "pmpm_model.h", "pmpm_model_casadi.h", "pmpm_controller.h", "pmpm_plant.h",
-                     "pmpm_trajectory.h")
+GENERATED_HEADERS = (
+    "pmpm_config.h",
+    "pmpm_model.h",
+    "pmpm_model_casadi.h",
+    "pmpm_controller.h",
+    "pmpm_plant.h",
+    "pmpm_trajectory.h",
+)
 WRAPPER = "fmu_wrapper.c"
 #: flags of every object (double precision; never -ffast-math: the controller's input checks use isfinite)
 CFLAGS = ["-std=c99", "-O2", "-fPIC", "-fvisibility=hidden", "-DPMPM_USE_FLOAT=0"]
@@ -83,18 +89,40 @@ WARNINGS = {
 
 #: FMI unit name -> SI base-unit exponents (UnitDefinitions); the project's unit strings map onto them
 UNITS = {
-    "1": {}, "rad": {"rad": 1}, "rad/s": {"rad": 1, "s": -1}, "rad/s2": {"rad": 1, "s": -2},
-    "rad/s3": {"rad": 1, "s": -3}, "Pa": {"kg": 1, "m": -1, "s": -2}, "N.m": {"kg": 1, "m": 2, "s": -2},
-    "N": {"kg": 1, "m": 1, "s": -2}, "s": {"s": 1}, "1/s": {"s": -1}, "m": {"m": 1}, "m/s": {"m": 1, "s": -1},
-    "m3": {"m": 3}, "K": {"K": 1}, "N.s/m": {"kg": 1, "s": -1}, "Pa.s/kg": {"m": -1, "s": -1},
-    "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1}, "N.m/rad": {"kg": 1, "m": 2, "s": -2, "rad": -1},
-    "N.m/(rad.s)": {"kg": 1, "m": 2, "s": -3, "rad": -1}, "rad.s": {"rad": 1, "s": 1}, "1/Pa": {"kg": -1, "m": 1, "s": 2},
+    "1": {},
+    "rad": {"rad": 1},
+    "rad/s": {"rad": 1, "s": -1},
+    "rad/s2": {"rad": 1, "s": -2},
+    "rad/s3": {"rad": 1, "s": -3},
+    "Pa": {"kg": 1, "m": -1, "s": -2},
+    "N.m": {"kg": 1, "m": 2, "s": -2},
+    "N": {"kg": 1, "m": 1, "s": -2},
+    "s": {"s": 1},
+    "1/s": {"s": -1},
+    "m": {"m": 1},
+    "m/s": {"m": 1, "s": -1},
+    "m3": {"m": 3},
+    "K": {"K": 1},
+    "N.s/m": {"kg": 1, "s": -1},
+    "Pa.s/kg": {"m": -1, "s": -1},
+    "N.m.s/rad": {"kg": 1, "m": 2, "s": -1, "rad": -1},
+    "N.m/rad": {"kg": 1, "m": 2, "s": -2, "rad": -1},
+    "N.m/(rad.s)": {"kg": 1, "m": 2, "s": -3, "rad": -1},
+    "rad.s": {"rad": 1, "s": 1},
+    "1/Pa": {"kg": -1, "m": 1, "s": 2},
     "rad.N.m/s": {"kg": 1, "m": 2, "s": -3, "rad": 1},
 }
 #: always defined (the units of the interface), whatever a kind uses
 BASE_UNITS = ("rad", "Pa", "N.m", "s", "1")
-_PROJECT_UNITS = {"-": "1", "N m": "N.m", "N m s/rad": "N.m.s/rad", "N s/m": "N.s/m", "m^3": "m3", "Pa s/kg": "Pa.s/kg",
-                  "rad N m/s": "rad.N.m/s"}
+_PROJECT_UNITS = {
+    "-": "1",
+    "N m": "N.m",
+    "N m s/rad": "N.m.s/rad",
+    "N s/m": "N.s/m",
+    "m^3": "m3",
+    "Pa s/kg": "Pa.s/kg",
+    "rad N m/s": "rad.N.m/s",
+}
 ANGLES = ("roll", "pitch", "yaw")
 DESCRIPTIONS = {
     "controller": "pmpm-codegen valve-board controller (ARC, DRC or PID, pmpm_ctrl_step), one sample per control.sample_time",
@@ -143,35 +171,112 @@ def _controller_vars(si: dict, closed: bool) -> list[Var]:
     from .model import arc
 
     nq = si["derived"]["n_q"]
-    v: list[Var] = [Var("mode", "Integer", "parameter", "fixed", 0, None,
-                        "control law: 0 ARC, 1 DRC (ARC without adaptation), 2 PID; setting it loads that law's generated "
-                        "design vector (pmpm_ctrl_set_mode): set design.* after it", "mode")]
+    v: list[Var] = [
+        Var(
+            "mode",
+            "Integer",
+            "parameter",
+            "fixed",
+            0,
+            None,
+            "control law: 0 ARC, 1 DRC (ARC without adaptation), 2 PID; setting it loads that law's generated "
+            "design vector (pmpm_ctrl_set_mode): set design.* after it",
+            "mode",
+        )
+    ]
     dflt = arc.design_vector(si["design"], nq)
     units = {name: (unit, doc) for name, _, unit, doc in arc.DESIGN_FIELDS}
     for name, off, n in arc.design_layout(nq):
         unit, doc = units[name]
         fu = _unit(unit)
         for i in range(n):
-            v.append(Var(f"design.{name}[{i + 1}]", "Real", "parameter", "tunable", dflt[off + i], fu,
-                         f"{doc}, entry {i + 1} (PMPM_DESIGN_{name.upper()} + {i})" + ("" if fu else f" [{unit}]"),
-                         "design", off + i))
+            v.append(
+                Var(
+                    f"design.{name}[{i + 1}]",
+                    "Real",
+                    "parameter",
+                    "tunable",
+                    dflt[off + i],
+                    fu,
+                    f"{doc}, entry {i + 1} (PMPM_DESIGN_{name.upper()} + {i})" + ("" if fu else f" [{unit}]"),
+                    "design",
+                    off + i,
+                )
+            )
     pid = si["pid"]
-    for i, (key, unit, doc) in enumerate((("kp", "N.m/rad", "PID proportional gain"), ("ki", "N.m/(rad.s)", "PID integral gain"),
-                                          ("kd", "N.m.s/rad", "PID derivative gain"), ("integral_limit", "rad.s", "PID integral limit"),
-                                          ("pressure_gain", "1/Pa", "PID mean-pressure (pretension) gain"))):
-        v.append(Var(f"pid.{key}", "Real", "parameter", "tunable", pid[key], unit, doc + " (pmpm_ctrl_set_pid_gains)", "pid", i))
+    for i, (key, unit, doc) in enumerate(
+        (
+            ("kp", "N.m/rad", "PID proportional gain"),
+            ("ki", "N.m/(rad.s)", "PID integral gain"),
+            ("kd", "N.m.s/rad", "PID derivative gain"),
+            ("integral_limit", "rad.s", "PID integral limit"),
+            ("pressure_gain", "1/Pa", "PID mean-pressure (pretension) gain"),
+        )
+    ):
+        v.append(
+            Var(
+                f"pid.{key}",
+                "Real",
+                "parameter",
+                "tunable",
+                pid[key],
+                unit,
+                doc + " (pmpm_ctrl_set_pid_gains)",
+                "pid",
+                i,
+            )
+        )
     if not closed:
         p0 = si["design"]["operating_point"]["pressure_gauge"]
         for i in range(3):
-            v.append(Var(f"theta[{i + 1}]", "Real", "input", "discrete", 0.0, "rad", f"measured {ANGLES[i]} angle", "theta", i))
+            v.append(
+                Var(
+                    f"theta[{i + 1}]",
+                    "Real",
+                    "input",
+                    "discrete",
+                    0.0,
+                    "rad",
+                    f"measured {ANGLES[i]} angle",
+                    "theta",
+                    i,
+                )
+            )
         for i in range(3):
-            v.append(Var(f"p[{i + 1}]", "Real", "input", "discrete", p0[i], "Pa", f"measured gauge pressure of muscle {i + 1}", "p", i))
+            v.append(
+                Var(
+                    f"p[{i + 1}]",
+                    "Real",
+                    "input",
+                    "discrete",
+                    p0[i],
+                    "Pa",
+                    f"measured gauge pressure of muscle {i + 1}",
+                    "p",
+                    i,
+                )
+            )
     pre = "ref." if closed else ""
-    for g, unit, what in (("yd", "rad", "reference"), ("yd_dot", "rad/s", "reference rate"),
-                          ("yd_ddot", "rad/s2", "reference acceleration"), ("yd_dddot", "rad/s3", "reference jerk")):
+    for g, unit, what in (
+        ("yd", "rad", "reference"),
+        ("yd_dot", "rad/s", "reference rate"),
+        ("yd_ddot", "rad/s2", "reference acceleration"),
+        ("yd_dddot", "rad/s3", "reference jerk"),
+    ):
         for i in range(nq):
-            v.append(Var(f"{pre}{g}[{i + 1}]", "Real", "input", "discrete", 0.0, unit,
-                         f"{what}, {ANGLES[i]}" + (" (used when reference_source = 0)" if closed else ""), g, i))
+            v.append(
+                Var(
+                    f"{pre}{g}[{i + 1}]",
+                    "Real",
+                    "input",
+                    "discrete",
+                    0.0,
+                    unit,
+                    f"{what}, {ANGLES[i]}" + (" (used when reference_source = 0)" if closed else ""),
+                    g,
+                    i,
+                )
+            )
     return v
 
 
@@ -182,43 +287,137 @@ def _plant_vars(si: dict, plant_cfg, closed: bool) -> list[Var]:
     v: list[Var] = []
     values = plant_cfg.params()
     for i, (name, unit, doc) in enumerate(plant.PARAMS):
-        v.append(Var(f"plant.{name}", "Real", "parameter", "tunable", float(values[i]), _unit(unit),
-                     f"{doc} (truth; plant.toml [truth])", "params", i))
-    for i, (key, doc) in enumerate((("resolution", "PWM timer resolution: on-times are multiples of it"),
-                                    ("min_pulse", "shortest pulse or gap the valve driver emits"),
-                                    ("dt_max", "largest RK4 step of the plant integrator"))):
+        v.append(
+            Var(
+                f"plant.{name}",
+                "Real",
+                "parameter",
+                "tunable",
+                float(values[i]),
+                _unit(unit),
+                f"{doc} (truth; plant.toml [truth])",
+                "params",
+                i,
+            )
+        )
+    for i, (key, doc) in enumerate(
+        (
+            ("resolution", "PWM timer resolution: on-times are multiples of it"),
+            ("min_pulse", "shortest pulse or gap the valve driver emits"),
+            ("dt_max", "largest RK4 step of the plant integrator"),
+        )
+    ):
         v.append(Var(f"pwm.{key}", "Real", "parameter", "fixed", plant_cfg.valves[key], "s", doc, "pwm", i))
     p0 = si["design"]["operating_point"]["pressure_gauge"]
     for i in range(3):
-        v.append(Var(f"p_start[{i + 1}]", "Real", "parameter", "fixed", p0[i], "Pa",
-                     f"initial gauge pressure of muscle {i + 1} (the design operating point; the rest of the state starts at 0)",
-                     "p_start", i))
+        v.append(
+            Var(
+                f"p_start[{i + 1}]",
+                "Real",
+                "parameter",
+                "fixed",
+                p0[i],
+                "Pa",
+                f"initial gauge pressure of muscle {i + 1} (the design operating point; the rest of the state starts at 0)",
+                "p_start",
+                i,
+            )
+        )
     if not closed:
         for i in range(6):
             what = "inlet (supply -> muscle" if i < 3 else "outlet (muscle -> atmosphere"
-            v.append(Var(f"duty[{i + 1}]", "Real", "input", "discrete", 0.0, "1",
-                         f"{what} {i % 3 + 1}) valve duty in [0, 1], held over the step", "duty", i))
+            v.append(
+                Var(
+                    f"duty[{i + 1}]",
+                    "Real",
+                    "input",
+                    "discrete",
+                    0.0,
+                    "1",
+                    f"{what} {i % 3 + 1}) valve duty in [0, 1], held over the step",
+                    "duty",
+                    i,
+                )
+            )
     for i in range(3):
-        v.append(Var(f"d_p[{i + 1}]", "Real", "input", "discrete", 0.0, "N.m", f"disturbance torque, {ANGLES[i]}", "d_p", i))
+        v.append(
+            Var(f"d_p[{i + 1}]", "Real", "input", "discrete", 0.0, "N.m", f"disturbance torque, {ANGLES[i]}", "d_p", i)
+        )
     return v
 
 
 def _sensor_vars(plant_cfg) -> list[Var]:
     s = plant_cfg.sensors
-    v = [Var("sensor.q_theta", "Real", "parameter", "fixed", math.radians(s["angle_resolution_deg"]), "rad",
-             "angle quantisation step (0: none)", "q_theta"),
-         Var("sensor.q_p", "Real", "parameter", "fixed", s["pressure_resolution"], "Pa", "pressure quantisation step (0: none)", "q_p"),
-         Var("sensor.yaw_measured", "Integer", "parameter", "fixed", int(bool(s["yaw_measured"])), None,
-             "1: the controller reads the yaw angle; 0: it reads 0 (the rig)", "yaw_measured"),
-         Var("reference_source", "Integer", "parameter", "fixed", 1, None,
-             "1: the firmware's reference program (pmpm_trajectory, at t = startTime + k Ts); 0: the ref.* inputs",
-             "reference_source")]
+    v = [
+        Var(
+            "sensor.q_theta",
+            "Real",
+            "parameter",
+            "fixed",
+            math.radians(s["angle_resolution_deg"]),
+            "rad",
+            "angle quantisation step (0: none)",
+            "q_theta",
+        ),
+        Var(
+            "sensor.q_p",
+            "Real",
+            "parameter",
+            "fixed",
+            s["pressure_resolution"],
+            "Pa",
+            "pressure quantisation step (0: none)",
+            "q_p",
+        ),
+        Var(
+            "sensor.yaw_measured",
+            "Integer",
+            "parameter",
+            "fixed",
+            int(bool(s["yaw_measured"])),
+            None,
+            "1: the controller reads the yaw angle; 0: it reads 0 (the rig)",
+            "yaw_measured",
+        ),
+        Var(
+            "reference_source",
+            "Integer",
+            "parameter",
+            "fixed",
+            1,
+            None,
+            "1: the firmware's reference program (pmpm_trajectory, at t = startTime + k Ts); 0: the ref.* inputs",
+            "reference_source",
+        ),
+    ]
     for i in range(3):
-        v.append(Var(f"sensor.theta_offset[{i + 1}]", "Real", "input", "discrete", 0.0, "rad",
-                     f"added to the {ANGLES[i]} reading before quantising (offset + noise + dither of the sample)", "theta_offset", i))
+        v.append(
+            Var(
+                f"sensor.theta_offset[{i + 1}]",
+                "Real",
+                "input",
+                "discrete",
+                0.0,
+                "rad",
+                f"added to the {ANGLES[i]} reading before quantising (offset + noise + dither of the sample)",
+                "theta_offset",
+                i,
+            )
+        )
     for i in range(3):
-        v.append(Var(f"sensor.p_offset[{i + 1}]", "Real", "input", "discrete", 0.0, "Pa",
-                     f"added to the pressure reading of muscle {i + 1} before quantising", "p_offset", i))
+        v.append(
+            Var(
+                f"sensor.p_offset[{i + 1}]",
+                "Real",
+                "input",
+                "discrete",
+                0.0,
+                "Pa",
+                f"added to the pressure reading of muscle {i + 1} before quantising",
+                "p_offset",
+                i,
+            )
+        )
     return v
 
 
@@ -230,22 +429,80 @@ def _outputs(kind: str, nq: int) -> list[Var]:
             v.append(Var(f"theta[{i + 1}]", "Real", "output", var, None, "rad", f"true {ANGLES[i]} angle", "theta", i))
         if kind == "plant":
             for i in range(3):
-                v.append(Var(f"theta_dot[{i + 1}]", "Real", "output", var, None, "rad/s", f"true {ANGLES[i]} rate", "theta_dot", i))
+                v.append(
+                    Var(
+                        f"theta_dot[{i + 1}]",
+                        "Real",
+                        "output",
+                        var,
+                        None,
+                        "rad/s",
+                        f"true {ANGLES[i]} rate",
+                        "theta_dot",
+                        i,
+                    )
+                )
         for i in range(3):
-            v.append(Var(f"p[{i + 1}]", "Real", "output", var, None, "Pa", f"true gauge pressure of muscle {i + 1}", "p", i))
+            v.append(
+                Var(f"p[{i + 1}]", "Real", "output", var, None, "Pa", f"true gauge pressure of muscle {i + 1}", "p", i)
+            )
     if kind == "closed-loop":
         for i in range(3):
-            v.append(Var(f"theta_measured[{i + 1}]", "Real", "output", "discrete", None, "rad",
-                         f"{ANGLES[i]} as the controller read it at the last sample", "theta_measured", i))
+            v.append(
+                Var(
+                    f"theta_measured[{i + 1}]",
+                    "Real",
+                    "output",
+                    "discrete",
+                    None,
+                    "rad",
+                    f"{ANGLES[i]} as the controller read it at the last sample",
+                    "theta_measured",
+                    i,
+                )
+            )
         for i in range(nq):
-            v.append(Var(f"yd[{i + 1}]", "Real", "output", "discrete", None, "rad", f"reference of the last sample, {ANGLES[i]}", "yd_out", i))
+            v.append(
+                Var(
+                    f"yd[{i + 1}]",
+                    "Real",
+                    "output",
+                    "discrete",
+                    None,
+                    "rad",
+                    f"reference of the last sample, {ANGLES[i]}",
+                    "yd_out",
+                    i,
+                )
+            )
     if kind in ("controller", "closed-loop"):
         for i in range(6):
             what = "inlet (supply -> muscle" if i < 3 else "outlet (muscle -> atmosphere"
-            v.append(Var(f"duty[{i + 1}]", "Real", "output", "discrete", None, "1",
-                         f"{what} {i % 3 + 1}) valve duty in [0, 1] computed at the last sample", "duty", i))
-        v.append(Var("status", "Integer", "output", "discrete", None, None,
-                     "status bits of the last sample (PMPM_STATUS_*, pmpm_controller.h; 0 nominal)", "status"))
+            v.append(
+                Var(
+                    f"duty[{i + 1}]",
+                    "Real",
+                    "output",
+                    "discrete",
+                    None,
+                    "1",
+                    f"{what} {i % 3 + 1}) valve duty in [0, 1] computed at the last sample",
+                    "duty",
+                    i,
+                )
+            )
+        v.append(
+            Var(
+                "status",
+                "Integer",
+                "output",
+                "discrete",
+                None,
+                None,
+                "status bits of the last sample (PMPM_STATUS_*, pmpm_controller.h; 0 nominal)",
+                "status",
+            )
+        )
     return v
 
 
@@ -288,8 +545,11 @@ def render(kind: str, manifest: dict, plant_cfg) -> tuple[str, str, list[Var]]:
     ctx = context(manifest, "double")
     vs = variables(kind, si, plant_cfg)
     ident = IDENTIFIERS[kind]
-    guid = "{%s}" % uuid.uuid5(uuid.NAMESPACE_URL, "pmpm-codegen-fmu:%s:%s:%s" % (
-        kind, _version, hashlib.sha256(json.dumps(manifest, sort_keys=True).encode()).hexdigest()))
+    guid = "{%s}" % uuid.uuid5(
+        uuid.NAMESPACE_URL,
+        "pmpm-codegen-fmu:%s:%s:%s"
+        % (kind, _version, hashlib.sha256(json.dumps(manifest, sort_keys=True).encode()).hexdigest()),
+    )
     used_units = sorted({v.unit for v in vs if v.unit} | set(BASE_UNITS))
     env = environment()
     env.filters["cstr"] = _c_string
@@ -375,7 +635,9 @@ def build_fmu(what: str, out: Path, gen_dir="generated", work_dir=None, progress
         raise UserError(f"{gen} lacks {', '.join(missing)}: regenerate it with `pmpm-codegen generate --out {gen}`")
     cc = shutil.which("cc")
     if cc is None:
-        raise UserError("cc not found on PATH: the FMU's binary is compiled with the host C compiler (apt-get install gcc)")
+        raise UserError(
+            "cc not found on PATH: the FMU's binary is compiled with the host C compiler (apt-get install gcc)"
+        )
     try:
         import fmpy
     except ImportError:
@@ -415,7 +677,15 @@ def build_fmu(what: str, out: Path, gen_dir="generated", work_dir=None, progress
             if proc.stdout.strip() and s.name != "pmpm_model_casadi.c":
                 progress(f"  warnings in {s.name}:\n{proc.stdout.rstrip()}")
         so = binary / f"{ident}.so"
-        link = [cc, "-shared", "-o", str(so), *(str(obj / (s.stem + ".o")) for s in sources), "-lm", "-Wl,--no-undefined"]
+        link = [
+            cc,
+            "-shared",
+            "-o",
+            str(so),
+            *(str(obj / (s.stem + ".o")) for s in sources),
+            "-lm",
+            "-Wl,--no-undefined",
+        ]
         proc = subprocess.run(link, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         if proc.returncode != 0:
             raise UserError(f"linking {so.name} failed: {_first_error(proc.stdout)}")
@@ -502,8 +772,9 @@ def cross_check_texts(case: CrossCheckCase) -> dict[str, str]:
     files = {f"{case.model}_ref.csv": _csv(t, case.outputs, case.ref_table)}
     if case.inputs:
         files[f"{case.model}_in.csv"] = _csv(t, case.inputs, case.in_table)
-    files[f"{case.model}_ref.opt"] = (f"StartTime, {0.0!r}\nStopTime, {case.stop_time!r}\n"
-                                      f"StepSize, {case.step_size!r}\nRelTol, {XC_REL_TOL!r}\n")
+    files[f"{case.model}_ref.opt"] = (
+        f"StartTime, {0.0!r}\nStopTime, {case.stop_time!r}\nStepSize, {case.step_size!r}\nRelTol, {XC_REL_TOL!r}\n"
+    )
     files["README.md"] = (
         f"# {case.model}\n\n{DESCRIPTIONS[case.kind]}.\n\n"
         f"FMI 2.0 co-simulation, exported by pmpm-codegen {_version} (`pmpm-codegen fmu --cross-check`). Every "
@@ -512,7 +783,8 @@ def cross_check_texts(case: CrossCheckCase) -> dict[str, str]:
         f"each step (row k is applied over [t_k, t_k+1]).\n\n"
         f"Reference (`{case.model}_ref.csv`): {case.reference}. A result matches it when every Real output is within "
         f"RelTol times the output's largest magnitude of the reference at every communication point and every "
-        f"Integer output is equal.\n")
+        f"Integer output is equal.\n"
+    )
     return files
 
 
@@ -555,7 +827,13 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
     for i in range(nq):
         traj.start[i], traj.goal[i] = prog["start"][i], prog["goal"][i]
         traj.amplitude[i], traj.phase[i] = prog["amplitude"][i], prog["phase"][i]
-    traj.rise_time, traj.t0, traj.period, traj.fade, traj.n_sines = prog["rise_time"], prog["t0"], prog["period"], 1.0, 0
+    traj.rise_time, traj.t0, traj.period, traj.fade, traj.n_sines = (
+        prog["rise_time"],
+        prog["t0"],
+        prog["period"],
+        1.0,
+        0,
+    )
     buf = ffi.new("pmpm_real[]", 4 * nq)
     ref = np.empty((m, 4, nq))
     for k in range(m):
@@ -563,10 +841,14 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
         ref[k] = np.array(ffi.unpack(buf, 4 * nq)).reshape(4, nq)
 
     # sensor errors as the simulator draws them (its pre-roll rows dropped) and the torque step
-    sc = Scenario("cross-check", stop_time, lambda t: np.zeros((4, nq)),
-                  disturbance=lambda t: np.array(XC_DISTURBANCE if t >= XC_DISTURBANCE_TIME else (0.0, 0.0, 0.0)))
+    sc = Scenario(
+        "cross-check",
+        stop_time,
+        lambda t: np.zeros((4, nq)),
+        disturbance=lambda t: np.array(XC_DISTURBANCE if t >= XC_DISTURBANCE_TIME else (0.0, 0.0, 0.0)),
+    )
     n_pre, _, sensor, dist = sim_inputs(sc, plant_cfg, nq, Ts)
-    sensor, dist = np.ascontiguousarray(sensor[n_pre:n_pre + m]), np.ascontiguousarray(dist[n_pre:n_pre + m])
+    sensor, dist = np.ascontiguousarray(sensor[n_pre : n_pre + m]), np.ascontiguousarray(dist[n_pre : n_pre + m])
     assert len(sensor) == m
 
     sens = plant_cfg.sensors
@@ -587,8 +869,18 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
     ctrl = lib.controller()
     c.pmpm_ctrl_set_mode(ctrl.state, MODES["arc"])
     x, pwm = plant_start()
-    log = {k: np.zeros((m, w)) for k, w in (("theta", 3), ("p", 3), ("y", 3), ("duty", 6), ("beta_p", c.PMPM_NBETA_P),
-                                             ("beta_tau", c.PMPM_NBETA_TAU), ("z", nq + 3))}
+    log = {
+        k: np.zeros((m, w))
+        for k, w in (
+            ("theta", 3),
+            ("p", 3),
+            ("y", 3),
+            ("duty", 6),
+            ("beta_p", c.PMPM_NBETA_P),
+            ("beta_tau", c.PMPM_NBETA_TAU),
+            ("z", nq + 3),
+        )
+    }
     log["status"] = np.zeros(m, np.uint32)
     keep = [np.ascontiguousarray(ref.reshape(m, -1)), sensor, dist]
     run = ffi.new("pmpm_sim_run_t *")
@@ -622,8 +914,9 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
     level = ffi.new("pmpm_real[6]")
     states = [np.array(ffi.unpack(x, 9))]
     for k in range(n):
-        c.pmpm_plant_period(x, level, ffi.new("pmpm_real[6]", list(applied[k])), ffi.new("pmpm_real[3]", list(dist[k])),
-                            params, pwm)
+        c.pmpm_plant_period(
+            x, level, ffi.new("pmpm_real[6]", list(applied[k])), ffi.new("pmpm_real[3]", list(dist[k])), params, pwm
+        )
         states.append(np.array(ffi.unpack(x, 9)))
     states = np.array(states)
 
@@ -633,23 +926,35 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
             {**_cols("duty", ctrl_duty), "status": ctrl_status},
             "pmpm_ctrl_step (the generated controller, ARC with its generated design) called directly on the inputs, "
             "one call per sample; the inputs are the readings and the reference of the closed-loop run "
-            "(pmpm_closed_loop_fmu)"),
+            "(pmpm_closed_loop_fmu)",
+        ),
         "plant": (
             {**_cols("duty", applied), **_cols("d_p", dist)},
             {**_cols("theta", states[:, 0:3]), **_cols("theta_dot", states[:, 3:6]), **_cols("p", states[:, 6:9])},
             "pmpm_plant_period (the generated truth plant, PWM applied pulse by pulse) called directly, one call "
             "per sample, from rest at the initial pressures; the inputs are the duties the closed-loop run applied "
-            "and its torque step"),
+            "and its torque step",
+        ),
         "closed-loop": (
-            {**_ref_cols("ref.", ref), **_cols("sensor.theta_offset", sensor[:, :3]),
-             **_cols("sensor.p_offset", sensor[:, 3:]), **_cols("d_p", dist)},
-            {**_cols("theta", log["theta"]), **_cols("p", log["p"]), **_cols("theta_measured", delayed(log["y"])),
-             **_cols("yd", delayed(ref[:, 0, :])), **_cols("duty", delayed(log["duty"])),
-             "status": delayed(log["status"].astype(float))[:, 0]},
+            {
+                **_ref_cols("ref.", ref),
+                **_cols("sensor.theta_offset", sensor[:, :3]),
+                **_cols("sensor.p_offset", sensor[:, 3:]),
+                **_cols("d_p", dist),
+            },
+            {
+                **_cols("theta", log["theta"]),
+                **_cols("p", log["p"]),
+                **_cols("theta_measured", delayed(log["y"])),
+                **_cols("yd", delayed(ref[:, 0, :])),
+                **_cols("duty", delayed(log["duty"])),
+                "status": delayed(log["status"].astype(float))[:, 0],
+            },
             "pmpm_sim_run (the simulator's closed loop in C, templates/pmpm_sim.c.j2) with the FMU's start values: "
             f"ARC, the plant and sensors of the plant config, the firmware's reference program; the inputs are the "
             f"sensor offsets and noise the simulator draws for that plant and a torque step d_p = {XC_DISTURBANCE} N m at "
-            f"t = {XC_DISTURBANCE_TIME} s (the ref.* inputs, unused with reference_source = 1, hold the same program)"),
+            f"t = {XC_DISTURBANCE_TIME} s (the ref.* inputs, unused with reference_source = 1, hold the same program)",
+        ),
     }
     cases = {}
     for kind, (ins, outs, where) in columns.items():
@@ -659,8 +964,16 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
         if set(ins) != {v.name for v in vin} or set(outs) != {v.name for v in vout}:
             raise AssertionError(f"{kind}: the cross-check columns do not match the FMU's inputs and outputs")
         cases[kind] = CrossCheckCase(
-            kind, IDENTIFIERS[kind], Ts, round(n * Ts, 12), vin, vout,
-            np.column_stack([ins[v.name] for v in vin]), np.column_stack([outs[v.name] for v in vout]), where)
+            kind,
+            IDENTIFIERS[kind],
+            Ts,
+            round(n * Ts, 12),
+            vin,
+            vout,
+            np.column_stack([ins[v.name] for v in vin]),
+            np.column_stack([outs[v.name] for v in vout]),
+            where,
+        )
     return cases
 
 
@@ -680,8 +993,9 @@ def _ref_cols(prefix: str, ref) -> dict:
     return out
 
 
-def write_cross_check(root, gen_dir="generated", build_dir=None, kinds=KINDS, plant_config=None,
-                      progress=print) -> list[Path]:
+def write_cross_check(
+    root, gen_dir="generated", build_dir=None, kinds=KINDS, plant_config=None, progress=print
+) -> list[Path]:
     """Write the FMUs ``kinds`` in the FMI cross-check layout under ``root`` (see the module docstring);
     returns the model folders. The reference results come from ``build_dir``'s libpmpm_double.so
     (built there when missing or stale; None: a temporary build)."""
@@ -706,8 +1020,14 @@ def write_cross_check(root, gen_dir="generated", build_dir=None, kinds=KINDS, pl
         d.mkdir(parents=True, exist_ok=True)
     # the three builds in parallel: each is mostly the one long compile of pmpm_model_casadi.c
     with ThreadPoolExecutor(max_workers=max(1, min(len(kinds), os.cpu_count() or 1))) as pool:
-        fmus = list(pool.map(lambda k: build_fmu(k, dirs[k] / f"{IDENTIFIERS[k]}.fmu", gen, progress=progress,
-                                                 plant_config=plant_config), kinds))
+        fmus = list(
+            pool.map(
+                lambda k: build_fmu(
+                    k, dirs[k] / f"{IDENTIFIERS[k]}.fmu", gen, progress=progress, plant_config=plant_config
+                ),
+                kinds,
+            )
+        )
     for k, f in zip(kinds, fmus):
         f.chmod(0o644)  # build_fmu's temporary file is private; a cross-check folder is for others to read
         files = cross_check_texts(cases[k])
@@ -721,6 +1041,7 @@ def write_cross_check(root, gen_dir="generated", build_dir=None, kinds=KINDS, pl
 
 # --- command line -------------------------------------------------------------------------------
 
+
 def cmd_fmu(args) -> int:
     """``pmpm-codegen fmu``: build the FMU and print one line (path, size, number of variables); with
     ``--cross-check DIR``: write the cross-check layout and print one line per model folder."""
@@ -730,8 +1051,9 @@ def cmd_fmu(args) -> int:
         if args.out:
             raise InputError("--out and --cross-check exclude each other (the cross-check layout names its FMUs)")
         kinds = [args.what] if args.what else list(KINDS)
-        for d in write_cross_check(Path(args.cross_check), args.gen, args.build_dir, kinds, args.plant,
-                                   progress=lambda m: None):
+        for d in write_cross_check(
+            Path(args.cross_check), args.gen, args.build_dir, kinds, args.plant, progress=lambda m: None
+        ):
             files = sorted(f.name for f in d.iterdir())
             print(f"wrote {d} ({', '.join(files)})", flush=True)
         return 0
@@ -739,33 +1061,52 @@ def cmd_fmu(args) -> int:
         raise InputError("fmu: give --what and --out (one FMU), or --cross-check DIR (the cross-check layout)")
     path = build_fmu(args.what, Path(args.out), args.gen, progress=lambda m: None, plant_config=args.plant)
     md = fmpy.read_model_description(str(path))
-    print(f"wrote {path} ({path.stat().st_size:,} B, FMI 2.0 co-simulation {md.coSimulation.modelIdentifier},"
-          f" {len(md.modelVariables)} variables)", flush=True)
+    print(
+        f"wrote {path} ({path.stat().st_size:,} B, FMI 2.0 co-simulation {md.coSimulation.modelIdentifier},"
+        f" {len(md.modelVariables)} variables)",
+        flush=True,
+    )
     return 0
 
 
 def add_parser(sub) -> None:
     """Register ``fmu`` on the CLI's subparsers object."""
     p = sub.add_parser(
-        "fmu", help="FMI 2.0 co-simulation FMU of the controller, the plant or the closed loop",
+        "fmu",
+        help="FMI 2.0 co-simulation FMU of the controller, the plant or the closed loop",
         description="Pack the generated C into an FMI 2.0 co-simulation FMU (modelDescription.xml, sources/, "
-                    "binaries/linux64/ compiled with the host cc, double precision): the controller (inputs theta, p and "
-                    "the reference; outputs the six duties and the status; parameters the law, its design vector and the "
-                    "PID gains), the simulator's plant (inputs duties and disturbance; outputs angles, rates and "
-                    "pressures) or the closed loop of `pmpm-codegen simulate` with sensor offset inputs. A step advances "
-                    "by whole sample times (control.sample_time). With --cross-check DIR: the three FMUs in the FMI "
-                    "cross-check layout (DIR/fmus/2.0/cs/linux64/pmpm-codegen/VERSION/MODEL/: MODEL.fmu, MODEL_in.csv, "
-                    "MODEL_ref.csv, MODEL_ref.opt, README.md), the reference results computed by the generated C of the "
-                    "--build-dir build (pmpm_sim_run, pmpm_ctrl_step, pmpm_plant_period).")
+        "binaries/linux64/ compiled with the host cc, double precision): the controller (inputs theta, p and "
+        "the reference; outputs the six duties and the status; parameters the law, its design vector and the "
+        "PID gains), the simulator's plant (inputs duties and disturbance; outputs angles, rates and "
+        "pressures) or the closed loop of `pmpm-codegen simulate` with sensor offset inputs. A step advances "
+        "by whole sample times (control.sample_time). With --cross-check DIR: the three FMUs in the FMI "
+        "cross-check layout (DIR/fmus/2.0/cs/linux64/pmpm-codegen/VERSION/MODEL/: MODEL.fmu, MODEL_in.csv, "
+        "MODEL_ref.csv, MODEL_ref.opt, README.md), the reference results computed by the generated C of the "
+        "--build-dir build (pmpm_sim_run, pmpm_ctrl_step, pmpm_plant_period).",
+    )
     from . import options as opt
 
     p.add_argument("--what", choices=KINDS, help="which FMU (with --cross-check: only that one; default all three)")
     p.add_argument("--out", type=opt.out_file(".fmu"), help="the .fmu file to write")
-    p.add_argument("--cross-check", type=opt.out_dir, metavar="DIR", default=None,
-                   help="write the FMI cross-check layout under DIR instead of one FMU")
+    p.add_argument(
+        "--cross-check",
+        type=opt.out_dir,
+        metavar="DIR",
+        default=None,
+        help="write the FMI cross-check layout under DIR instead of one FMU",
+    )
     p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
-    p.add_argument("--build-dir", type=opt.out_dir, default="build",
-                   help="CMake build folder whose libpmpm_double.so computes the --cross-check references, built "
-                        "when missing or stale (default: build)")
-    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML for the plant's start values (default: configs/plant.toml)")
+    p.add_argument(
+        "--build-dir",
+        type=opt.out_dir,
+        default="build",
+        help="CMake build folder whose libpmpm_double.so computes the --cross-check references, built "
+        "when missing or stale (default: build)",
+    )
+    p.add_argument(
+        "--plant",
+        type=opt.in_file,
+        default=None,
+        help="plant TOML for the plant's start values (default: configs/plant.toml)",
+    )
     p.set_defaults(fn=cmd_fmu)

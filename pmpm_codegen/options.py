@@ -175,9 +175,13 @@ def gen_dir(text: str) -> str:
     """A generated folder (``pmpm-codegen generate --out``): it holds a manifest.json."""
     p = Path(text)
     if not text or not p.is_dir():
-        raise argparse.ArgumentTypeError(f"{text!r} is not a folder (make one with `pmpm-codegen generate --out {text or 'DIR'}`)")
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a folder (make one with `pmpm-codegen generate --out {text or 'DIR'}`)"
+        )
     if not (p / "manifest.json").is_file():
-        raise argparse.ArgumentTypeError(f"{text!r} holds no manifest.json: not a generated folder (`pmpm-codegen generate --out`)")
+        raise argparse.ArgumentTypeError(
+            f"{text!r} holds no manifest.json: not a generated folder (`pmpm-codegen generate --out`)"
+        )
     return text
 
 
@@ -197,7 +201,11 @@ def scheduler(text: str) -> str:
     """A Dask scheduler address, ``tcp://HOST:PORT`` (or another of Dask's protocols)."""
     proto, sep, rest = str(text).partition("://")
     host, _, port = rest.rpartition(":")
-    if not sep or proto not in ("tcp", "tls", "inproc", "ws", "wss", "ucx") or (proto != "inproc" and not (host and port.isdigit())):
+    if (
+        not sep
+        or proto not in ("tcp", "tls", "inproc", "ws", "wss", "ucx")
+        or (proto != "inproc" and not (host and port.isdigit()))
+    ):
         raise argparse.ArgumentTypeError(f"expected a scheduler address such as tcp://127.0.0.1:8786, got {text!r}")
     return text
 
@@ -215,7 +223,9 @@ def atomic_path(path):
     The temporary name keeps the suffix, so writers that pick a format by it (matplotlib) still do.
     """
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent if str(path.parent) else ".")
+    fd, tmp = tempfile.mkstemp(
+        prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent if str(path.parent) else "."
+    )
     os.close(fd)
     try:
         yield Path(tmp)
@@ -235,23 +245,45 @@ def write_atomic(path, text: str) -> None:
         tmp.write_text(text)
 
 
-
 def add_reference_arguments(p, scenarios: tuple[str, ...], period_help: str) -> None:
     """The reference options of `simulate` and `pil` (read by sim.references.from_options): a scenario of the
     paper's or the envelope's (``scenarios``), a sine of any frequency and amplitude, a fast step's rise, a user's CSV."""
-    p.add_argument("--scenario", choices=scenarios, default="step",
-                   help="experiment: the paper's (step, sine, dither, disturbance) or the envelope's fast motion "
-                        "(fast-step, multisine 0.25 - 2 Hz, chirp 0.05 - 2 Hz) (default: step)")
+    p.add_argument(
+        "--scenario",
+        choices=scenarios,
+        default="step",
+        help="experiment: the paper's (step, sine, dither, disturbance) or the envelope's fast motion "
+        "(fast-step, multisine 0.25 - 2 Hz, chirp 0.05 - 2 Hz) (default: step)",
+    )
     p.add_argument("--period", type=real(0.0, DURATION_MAX_S / 2, unit="s"), default=20.0, help=period_help)
-    p.add_argument("--frequency", type=real(0.0, 50.0, unit="Hz"), default=None,
-                   help="sine of this frequency, faded in from rest, at --amplitude or the largest the envelope allows")
-    p.add_argument("--amplitude", type=real_list(-60.0, 60.0), default=None, metavar="ROLL,PITCH",
-                   help="amplitudes of --frequency's sine or the goal of fast-step, deg (default: envelope.amplitude_deg)")
-    p.add_argument("--rise", type=real(0.01, 60.0, unit="s"), default=0.5, help="rise time of fast-step, s (default: 0.5)")
-    p.add_argument("--reference", type=in_file, default=None, metavar="F.csv",
-                   help="a trajectory of your own: CSV with t[s], roll[deg], pitch[deg] and optionally roll_dot[deg/s], "
-                        "roll_ddot[deg/s^2], roll_dddot[deg/s^3] (the same for pitch); derivatives left out are computed "
-                        "by a quintic smoothing spline")
-    p.add_argument("--clamp", action="store_true",
-                   help="clamp a --reference beyond the workspace or the envelope instead of refusing it "
-                        "(the indexes still compare with the reference asked for)")
+    p.add_argument(
+        "--frequency",
+        type=real(0.0, 50.0, unit="Hz"),
+        default=None,
+        help="sine of this frequency, faded in from rest, at --amplitude or the largest the envelope allows",
+    )
+    p.add_argument(
+        "--amplitude",
+        type=real_list(-60.0, 60.0),
+        default=None,
+        metavar="ROLL,PITCH",
+        help="amplitudes of --frequency's sine or the goal of fast-step, deg (default: envelope.amplitude_deg)",
+    )
+    p.add_argument(
+        "--rise", type=real(0.01, 60.0, unit="s"), default=0.5, help="rise time of fast-step, s (default: 0.5)"
+    )
+    p.add_argument(
+        "--reference",
+        type=in_file,
+        default=None,
+        metavar="F.csv",
+        help="a trajectory of your own: CSV with t[s], roll[deg], pitch[deg] and optionally roll_dot[deg/s], "
+        "roll_ddot[deg/s^2], roll_dddot[deg/s^3] (the same for pitch); derivatives left out are computed "
+        "by a quintic smoothing spline",
+    )
+    p.add_argument(
+        "--clamp",
+        action="store_true",
+        help="clamp a --reference beyond the workspace or the envelope instead of refusing it "
+        "(the indexes still compare with the reference asked for)",
+    )

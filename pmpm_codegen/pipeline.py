@@ -75,10 +75,10 @@ def manifest_for(si: dict, built, precision: str, in_place: dict | None = None) 
         # what the hashes cover, and how the numbers in this folder are computed (docs/model.md)
         "reproducibility": {
             "config_sha256": "sha256 of the canonical JSON (sorted keys, indent 1) of the config as written: "
-                             "'config' less its computed sections " + ", ".join(COMPUTED_SECTIONS),
+            "'config' less its computed sections " + ", ".join(COMPUTED_SECTIONS),
             "files": "sha256 of each file's bytes",
             "design": "the design, the observer gain, the detector's and the model's constants in exact "
-                      "arithmetic (mpmath, 113 bits, one rounding to double): the same on every machine",
+            "arithmetic (mpmath, 113 bits, one rounding to double): the same on every machine",
             "checks": f"workspace figures from numpy over the grid, to {design.REPORT_DIGITS} significant digits",
         },
         "layout": "dense, column-major (CasADi)",

@@ -144,8 +144,19 @@ class Reference:
     # the runtime design vector, as docs/model.md lists it: field, size
     def _design_fields(self):
         nq, nbp = self.n_q, self.nbp
-        return (("kc", nq), ("k2", nq), ("k3", 3), ("gamma_p", nbp), ("gamma_tau", 9), ("eps2", nq), ("eps3", 3),
-                ("d_p_max", nq), ("d_3_max", 3), ("observer_gain", 3), ("pressure_filter", 1))
+        return (
+            ("kc", nq),
+            ("k2", nq),
+            ("k3", 3),
+            ("gamma_p", nbp),
+            ("gamma_tau", 9),
+            ("eps2", nq),
+            ("eps3", 3),
+            ("d_p_max", nq),
+            ("d_3_max", 3),
+            ("observer_gain", 3),
+            ("pressure_filter", 1),
+        )
 
     def _set_design(self, ds):
         """Take the design from a dict of fields or from a flat design vector."""
@@ -548,8 +559,22 @@ class Reference:
 
     # ------------------------------------------------------------------ the law (Eq. 18-25)
 
-    def arc_step(self, theta, theta_dot, theta_ddot, p, yd, yd_dot, yd_ddot, yd_dddot, beta_p, beta_tau, q_prev, adapt=1.0,
-                 design=None) -> dict:
+    def arc_step(
+        self,
+        theta,
+        theta_dot,
+        theta_ddot,
+        p,
+        yd,
+        yd_dot,
+        yd_ddot,
+        yd_dddot,
+        beta_p,
+        beta_tau,
+        q_prev,
+        adapt=1.0,
+        design=None,
+    ) -> dict:
         """One evaluation of the ARC law: steps 1-3 of Sec. 3.2 (Eq. 9-25) as in docs/model.md."""
         design = self._design_default if design is None else design
         self._set_design(design)
@@ -800,7 +825,15 @@ class ReferenceController:
         try:
             with np.errstate(all="ignore"):
                 law = r.arc_step(
-                    theta, self.xe[3:6], self.xe[6:9], pc, *refs_c, self.beta_p, self.beta_tau, self.q_prev, self.adapt,
+                    theta,
+                    self.xe[3:6],
+                    self.xe[6:9],
+                    pc,
+                    *refs_c,
+                    self.beta_p,
+                    self.beta_tau,
+                    self.q_prev,
+                    self.adapt,
                     self.design,
                 )
             finite = all(np.all(np.isfinite(np.asarray(v))) for v in law.values())

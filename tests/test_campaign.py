@@ -91,9 +91,22 @@ def test_eq27_weights_the_channels_the_law_couples():
 
 def _log(z, t):
     n = len(t)
-    return Log(t=t, theta=np.zeros((n, 3)), yd=np.zeros((n, 2)), y=np.zeros((n, 3)), p=np.zeros((n, 3)),
-               x_m=np.zeros((2, 3)), duty=np.zeros((n, 6)), status=np.zeros(n, int), beta_p=np.zeros((n, 5)),
-               beta_tau=np.zeros((n, 9)), z=z, switches=0, wall_s=0.0, sim_s=float(t[-1]))
+    return Log(
+        t=t,
+        theta=np.zeros((n, 3)),
+        yd=np.zeros((n, 2)),
+        y=np.zeros((n, 3)),
+        p=np.zeros((n, 3)),
+        x_m=np.zeros((2, 3)),
+        duty=np.zeros((n, 6)),
+        status=np.zeros(n, int),
+        beta_p=np.zeros((n, 5)),
+        beta_tau=np.zeros((n, 9)),
+        z=z,
+        switches=0,
+        wall_s=0.0,
+        sim_s=float(t[-1]),
+    )
 
 
 def test_eq27_check_flags_a_violation_and_passes_a_decay():
@@ -127,7 +140,9 @@ def test_plant_set_and_stressors(si):
         p = campaign.stressed(base, ch)
         if p is None:
             continue
-        changed = {k for k in base.truth if p.truth[k] != base.truth[k]} | {k for k in base.sensors if p.sensors[k] != base.sensors[k]}
+        changed = {k for k in base.truth if p.truth[k] != base.truth[k]} | {
+            k for k in base.sensors if p.sensors[k] != base.sensors[k]
+        }
         named = set(ch.get("truth", {})) | set(ch.get("truth_scale", {})) | set(ch.get("sensors_scale", {}))
         assert changed == named, name
 
@@ -149,8 +164,29 @@ def test_small_campaign_is_deterministic_across_workers(build_dir, si, tmp_path,
     outs = []
     for w in (1, 2):
         js = tmp_path / f"{law}_{w}.json"
-        rc = main(["tune", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--controller", law, "--budget", "3",
-                   "--draws", "0", "--stressors", "no_friction", "--workers", str(w), "--seed", "5", "--json", str(js)])
+        rc = main(
+            [
+                "tune",
+                "--gen",
+                str(GENERATED),
+                "--build-dir",
+                str(build_dir),
+                "--controller",
+                law,
+                "--budget",
+                "3",
+                "--draws",
+                "0",
+                "--stressors",
+                "no_friction",
+                "--workers",
+                str(w),
+                "--seed",
+                "5",
+                "--json",
+                str(js),
+            ]
+        )
         assert rc == 0
         outs.append(json.loads(js.read_text()))
     a, b = outs
@@ -171,8 +207,25 @@ def test_robustness_matrix_command(build_dir, tmp_path):
 
     tj, rj = tmp_path / "tune.json", tmp_path / "rob.json"
     args = ["--gen", str(GENERATED), "--build-dir", str(build_dir)]
-    assert main(["tune", *args, "--controller", "pid", "--budget", "2", "--draws", "0", "--stressors", "none",
-                 "--json", str(tj)]) == 0
+    assert (
+        main(
+            [
+                "tune",
+                *args,
+                "--controller",
+                "pid",
+                "--budget",
+                "2",
+                "--draws",
+                "0",
+                "--stressors",
+                "none",
+                "--json",
+                str(tj),
+            ]
+        )
+        == 0
+    )
     assert main(["robustness", *args, "--design", f"pid={tj}", "--draws", "1", "--json", str(rj)]) == 0
     r = json.loads(rj.read_text())
     names = {"nominal_model", "default"} | {n for n, _, ch in campaign.STRESSORS}
@@ -212,12 +265,48 @@ def test_sensitivity_command(build_dir, tmp_path):
 
     tj, sj = tmp_path / "tune.json", tmp_path / "sens.json"
     args = ["--gen", str(GENERATED), "--build-dir", str(build_dir)]
-    assert main(["tune", *args, "--controller", "pid", "--budget", "1", "--draws", "0", "--stressors", "none",
-                 "--json", str(tj)]) == 0
-    assert main(["sensitivity", *args, "--design", f"pid={tj}", "--factors", "1.5", "--draws", "0", "--stressors",
-                 "none", "--json", str(sj)]) == 0
+    assert (
+        main(
+            [
+                "tune",
+                *args,
+                "--controller",
+                "pid",
+                "--budget",
+                "1",
+                "--draws",
+                "0",
+                "--stressors",
+                "none",
+                "--json",
+                str(tj),
+            ]
+        )
+        == 0
+    )
+    assert (
+        main(
+            [
+                "sensitivity",
+                *args,
+                "--design",
+                f"pid={tj}",
+                "--factors",
+                "1.5",
+                "--draws",
+                "0",
+                "--stressors",
+                "none",
+                "--json",
+                str(sj),
+            ]
+        )
+        == 0
+    )
     rows = json.loads(sj.read_text())["table"]["pid"]
-    assert rows[0]["variable"] == "tuned" and {r["variable"] for r in rows[1:]} == {v.name for v in campaign.LAWS["pid"]}
+    assert rows[0]["variable"] == "tuned" and {r["variable"] for r in rows[1:]} == {
+        v.name for v in campaign.LAWS["pid"]
+    }
     tuned = json.loads(tj.read_text())["best"]["cost"]
     assert rows[0]["cost"] == pytest.approx(tuned, rel=1e-12)  # the same design, the same plants: the same cost
     assert main(["sensitivity", *args, "--design", f"pid={tj}", "--factors", "x"]) == 2
@@ -226,7 +315,9 @@ def test_sensitivity_command(build_dir, tmp_path):
 def _numbers_close(a, b, path="", rel=1e-6):
     """The paths where two JSON trees differ (numbers beyond rel, anything else unequal)."""
     if isinstance(a, dict):
-        return [d for k in a for d in _numbers_close(a[k], b.get(k) if isinstance(b, dict) else None, f"{path}/{k}", rel)]
+        return [
+            d for k in a for d in _numbers_close(a[k], b.get(k) if isinstance(b, dict) else None, f"{path}/{k}", rel)
+        ]
     if isinstance(a, list):
         if not isinstance(b, list) or len(a) != len(b):
             return [path]
@@ -252,8 +343,9 @@ def test_the_committed_robustness_matrix_reproduces(build_dir, si, cell):
     gen = str(Path(__file__).resolve().parent.parent / "generated")
     for law in ("arc", "pid", "drc"):
         cand = campaign.from_result(json.loads((docs / f"tune_{law}.json").read_text()))
-        got = campaign.evaluate(gen, str(build_dir), cand, [(cell, plant)], False, None,
-                                campaign.ROBUSTNESS_RUNS)["per_plant"][cell]
+        got = campaign.evaluate(gen, str(build_dir), cand, [(cell, plant)], False, None, campaign.ROBUSTNESS_RUNS)[
+            "per_plant"
+        ][cell]
         diff = _numbers_close(rob["matrix"][cell][law], got)
         assert not diff, f"{law} on {cell}: {diff[:5]}"
 
@@ -268,11 +360,18 @@ def test_the_committed_campaign_best_reproduces(build_dir, si, law):
     r = json.loads((root / "docs" / "campaign" / f"tune_{law}.json").read_text())
     names = r["plants"]
     stressors = [n for n in names if n not in ("nominal_model", "default") and not n.startswith("draw_")]
-    plants = campaign.plant_set(load_plant_config(None, si), si, sum(n.startswith("draw_") for n in names), stressors=stressors)
+    plants = campaign.plant_set(
+        load_plant_config(None, si), si, sum(n.startswith("draw_") for n in names), stressors=stressors
+    )
     assert [n for n, _ in plants] == names
-    o = campaign.evaluate(str(root / "generated"), str(build_dir), campaign.from_result(r), plants, False, r.get("max_cu"))
-    assert o["feasible"] == r["best"]["feasible"] and abs(o["cost"] - r["best"]["cost"]) <= 1e-6 * r["best"]["cost"], \
-        (o["cost"], r["best"]["cost"], [n for n, p in o["per_plant"].items() if not p["ok"]])
+    o = campaign.evaluate(
+        str(root / "generated"), str(build_dir), campaign.from_result(r), plants, False, r.get("max_cu")
+    )
+    assert o["feasible"] == r["best"]["feasible"] and abs(o["cost"] - r["best"]["cost"]) <= 1e-6 * r["best"]["cost"], (
+        o["cost"],
+        r["best"]["cost"],
+        [n for n, p in o["per_plant"].items() if not p["ok"]],
+    )
 
 
 @pytest.mark.parametrize("law", ["arc", "drc"])
@@ -320,9 +419,18 @@ def test_run_plant_costs_the_geometric_mean_and_refuses_a_false_alarm(si, monkey
         counts = {b: 0 for b in ("PRESSURE_FAULT", "POSTURE_FAULT", "FAULT_HOLD")}
         counts.update(alarm.get(name, {}))
         ax = {"L2_deg": l2[name] / 2, "eM_deg": 0.1, "eF_deg": 0.01}
-        m = {"roll": ax, "pitch": ax, "c_u": 0.1, "held_samples": counts["FAULT_HOLD"], "status_counts": counts,
-             "aborted": False, "rejected_samples": 0, "recovery_s": 0.5, "recovered": True,
-             "posture_max_deg": [9.0 if name in outside else 6.0, 4.0]}
+        m = {
+            "roll": ax,
+            "pitch": ax,
+            "c_u": 0.1,
+            "held_samples": counts["FAULT_HOLD"],
+            "status_counts": counts,
+            "aborted": False,
+            "rejected_samples": 0,
+            "recovery_s": 0.5,
+            "recovered": True,
+            "posture_max_deg": [9.0 if name in outside else 6.0, 4.0],
+        }
         return {"metrics": m, "scored_s": 1.0, "sim_s": 1.0}, None
 
     monkeypatch.setattr(experiments, "run_one", fake_run_one)

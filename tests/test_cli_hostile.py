@@ -38,13 +38,23 @@ class Reached(Exception):
 
 #: where each command's work starts (module, function): replaced by a stub that raises Reached
 WORK = [
-    ("pmpm_codegen.pipeline", "generate"), ("pmpm_codegen.build", "build"), ("pmpm_codegen.check", "run_check"),
-    ("pmpm_codegen.sim.experiments", "simulate"), ("pmpm_codegen.sim.experiments", "montecarlo"),
-    ("pmpm_codegen.sim.campaign", "tune"), ("pmpm_codegen.sim.campaign", "robustness"),
-    ("pmpm_codegen.sim.campaign", "sensitivity"), ("pmpm_codegen.firmware", "run_firmware"),
-    ("pmpm_codegen.bench", "run_bench"), ("pmpm_codegen.fmu", "build_fmu"), ("pmpm_codegen.fmu", "write_cross_check"),
-    ("pmpm_codegen.ident.commands", "excite"), ("pmpm_codegen.ident.commands", "identify"),
-    ("pmpm_codegen.sim.faults", "campaign"), ("pmpm_codegen.link.pil", "run_pil"), ("pmpm_codegen.sim.sweep", "sweep"),
+    ("pmpm_codegen.pipeline", "generate"),
+    ("pmpm_codegen.build", "build"),
+    ("pmpm_codegen.check", "run_check"),
+    ("pmpm_codegen.sim.experiments", "simulate"),
+    ("pmpm_codegen.sim.experiments", "montecarlo"),
+    ("pmpm_codegen.sim.campaign", "tune"),
+    ("pmpm_codegen.sim.campaign", "robustness"),
+    ("pmpm_codegen.sim.campaign", "sensitivity"),
+    ("pmpm_codegen.firmware", "run_firmware"),
+    ("pmpm_codegen.bench", "run_bench"),
+    ("pmpm_codegen.fmu", "build_fmu"),
+    ("pmpm_codegen.fmu", "write_cross_check"),
+    ("pmpm_codegen.ident.commands", "excite"),
+    ("pmpm_codegen.ident.commands", "identify"),
+    ("pmpm_codegen.sim.faults", "campaign"),
+    ("pmpm_codegen.link.pil", "run_pil"),
+    ("pmpm_codegen.sim.sweep", "sweep"),
 ]
 
 #: what each command needs beside the option under test to get past argparse
@@ -72,10 +82,40 @@ def _options() -> list[tuple[str, str]]:
 OPTIONS = _options()
 
 #: hostile values; {tmp} is a scratch folder, {dir} an existing folder, {ro} an unwritable one
-HOSTILE = ["0", "-1", "-3", "1e308", "1e9", "nan", "inf", "-inf", "", " ", "abc", "3.5", "1,,2", ",", "all", "none",
-           "foo,bar", "0x10", "1e-320", "/nonexistent/folder/x.json", "{tmp}/missing/x.json", "{dir}", "{ro}/x.json",
-           str(ROOT / "README.md"), str(ROOT / "pyproject.toml"), "{tmp}/out.txt", "/dev/null", "tcp://", "tcp://h:x",
-           "arc=" + str(ROOT / "README.md"), "pid=" + str(TUNE_ARC), "xyz=nothing.json"]
+HOSTILE = [
+    "0",
+    "-1",
+    "-3",
+    "1e308",
+    "1e9",
+    "nan",
+    "inf",
+    "-inf",
+    "",
+    " ",
+    "abc",
+    "3.5",
+    "1,,2",
+    ",",
+    "all",
+    "none",
+    "foo,bar",
+    "0x10",
+    "1e-320",
+    "/nonexistent/folder/x.json",
+    "{tmp}/missing/x.json",
+    "{dir}",
+    "{ro}/x.json",
+    str(ROOT / "README.md"),
+    str(ROOT / "pyproject.toml"),
+    "{tmp}/out.txt",
+    "/dev/null",
+    "tcp://",
+    "tcp://h:x",
+    "arc=" + str(ROOT / "README.md"),
+    "pid=" + str(TUNE_ARC),
+    "xyz=nothing.json",
+]
 
 
 @pytest.fixture
@@ -120,7 +160,7 @@ def test_every_option_refuses_a_hostile_value_in_one_line_or_runs(stubbed, tmp_p
     extra = [x.replace("{tmp}", str(tmp)) for x in REQUIRED.get(cmd, [])]
     if option in extra:  # the option under test replaces the required one
         i = extra.index(option)
-        del extra[i:i + 2]
+        del extra[i : i + 2]
     before = _tree(tmp)
     what, rc, err = _run([cmd, *extra, option, value], capsys)
     if what == "refused":

@@ -25,17 +25,51 @@ def cluster(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("cluster")
     sched_file = tmp / "scheduler.json"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    procs = [subprocess.Popen([str(DASK), "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                               "--scheduler-file", str(sched_file)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)]
+    procs = [
+        subprocess.Popen(
+            [
+                str(DASK),
+                "scheduler",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                "0",
+                "--no-dashboard",
+                "--scheduler-file",
+                str(sched_file),
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            env=env,
+        )
+    ]
     try:
         deadline = time.monotonic() + 60
         while not sched_file.exists() and time.monotonic() < deadline:
             time.sleep(0.2)
         addr = json.loads(sched_file.read_text())["address"]
         for i in range(2):
-            procs.append(subprocess.Popen([str(DASK), "worker", addr, "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
-                                           "--name", f"w{i}", "--local-directory", str(tmp / f"w{i}")],
-                                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env))
+            procs.append(
+                subprocess.Popen(
+                    [
+                        str(DASK),
+                        "worker",
+                        addr,
+                        "--nthreads",
+                        "1",
+                        "--nworkers",
+                        "1",
+                        "--no-dashboard",
+                        "--name",
+                        f"w{i}",
+                        "--local-directory",
+                        str(tmp / f"w{i}"),
+                    ],
+                    stdout=subprocess.DEVNULL,
+                    stderr=subprocess.DEVNULL,
+                    env=env,
+                )
+            )
         from dask.distributed import Client
 
         with Client(addr, timeout=60) as c:
@@ -65,21 +99,70 @@ def _same(a: dict, b: dict, drop=("wall_s", "workers")) -> None:
 
 
 def test_montecarlo_on_the_cluster_equals_the_local_one(cluster, build_dir, tmp_path):
-    args = ["montecarlo", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--n", "2", "--scenarios", "step",
-            "--controllers", "arc,pid", "--seed", "3"]
-    _same(_run([*args, "--scheduler", cluster], tmp_path / "c.json"), _run([*args, "--workers", "2"], tmp_path / "l.json"))
+    args = [
+        "montecarlo",
+        "--gen",
+        str(GENERATED),
+        "--build-dir",
+        str(build_dir),
+        "--n",
+        "2",
+        "--scenarios",
+        "step",
+        "--controllers",
+        "arc,pid",
+        "--seed",
+        "3",
+    ]
+    _same(
+        _run([*args, "--scheduler", cluster], tmp_path / "c.json"), _run([*args, "--workers", "2"], tmp_path / "l.json")
+    )
 
 
 def test_tune_on_the_cluster_equals_the_local_one(cluster, build_dir, tmp_path):
-    args = ["tune", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--controller", "pid", "--budget", "3",
-            "--draws", "0", "--stressors", "none", "--seed", "4"]
-    a, b = _run([*args, "--scheduler", cluster], tmp_path / "c.json"), _run([*args, "--workers", "2"], tmp_path / "l.json")
+    args = [
+        "tune",
+        "--gen",
+        str(GENERATED),
+        "--build-dir",
+        str(build_dir),
+        "--controller",
+        "pid",
+        "--budget",
+        "3",
+        "--draws",
+        "0",
+        "--stressors",
+        "none",
+        "--seed",
+        "4",
+    ]
+    a, b = (
+        _run([*args, "--scheduler", cluster], tmp_path / "c.json"),
+        _run([*args, "--workers", "2"], tmp_path / "l.json"),
+    )
     assert a["best"] == b["best"] and [h["cost"] for h in a["history"]] == [h["cost"] for h in b["history"]]
 
 
 def test_faults_on_the_cluster_equals_the_local_one(cluster, build_dir, tmp_path):
-    args = ["faults", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--faults", "angle_dropout,pressure_offset",
-            "--laws", "arc", "--onsets", "3", "--draws", "1"]
-    a, b = _run([*args, "--scheduler", cluster], tmp_path / "c.json"), _run([*args, "--workers", "2"], tmp_path / "l.json")
+    args = [
+        "faults",
+        "--gen",
+        str(GENERATED),
+        "--build-dir",
+        str(build_dir),
+        "--faults",
+        "angle_dropout,pressure_offset",
+        "--laws",
+        "arc",
+        "--onsets",
+        "3",
+        "--draws",
+        "1",
+    ]
+    a, b = (
+        _run([*args, "--scheduler", cluster], tmp_path / "c.json"),
+        _run([*args, "--workers", "2"], tmp_path / "l.json"),
+    )
     _same(a, b)
     assert len(a["runs"]) == 2 and all(r["detected"] for r in a["runs"])

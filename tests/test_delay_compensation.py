@@ -18,8 +18,11 @@ from .conftest import ROOT
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("predict")
-    text = (ROOT / "configs" / "default.toml").read_text().replace('# delay_compensation = "predict"',
-                                                                   'delay_compensation = "predict"')
+    text = (
+        (ROOT / "configs" / "default.toml")
+        .read_text()
+        .replace('# delay_compensation = "predict"', 'delay_compensation = "predict"')
+    )
     assert 'delay_compensation = "predict"' in text
     (tmp / "predict.toml").write_text(text)
     generate(tmp / "predict.toml", tmp / "gen")
@@ -45,10 +48,21 @@ def test_the_law_runs_one_sample_ahead(lib):
     xe, pf, design = ctrl.field("xe"), ctrl.field("p_f"), ctrl.field("design")
     w, a = xe[3:6], xe[6:9]
     r = [np.array(v[:nq]) for v in (yd, yd1, yd2, yd3)]
-    ahead = dict(theta=th + Ts * (w + 0.5 * Ts * a), theta_dot=w + Ts * a, theta_ddot=a, p=pf,
-                 yd=r[0] + Ts * (r[1] + 0.5 * Ts * (r[2] + Ts * r[3] / 3.0)), yd_dot=r[1] + Ts * (r[2] + 0.5 * Ts * r[3]),
-                 yd_ddot=r[2] + Ts * r[3], yd_dddot=r[3], beta_p=before["beta_p"], beta_tau=before["beta_tau"],
-                 q_prev=before["q_prev"], adapt=[1.0], design=design)
+    ahead = dict(
+        theta=th + Ts * (w + 0.5 * Ts * a),
+        theta_dot=w + Ts * a,
+        theta_ddot=a,
+        p=pf,
+        yd=r[0] + Ts * (r[1] + 0.5 * Ts * (r[2] + Ts * r[3] / 3.0)),
+        yd_dot=r[1] + Ts * (r[2] + 0.5 * Ts * r[3]),
+        yd_ddot=r[2] + Ts * r[3],
+        yd_dddot=r[3],
+        beta_p=before["beta_p"],
+        beta_tau=before["beta_tau"],
+        q_prev=before["q_prev"],
+        adapt=[1.0],
+        design=design,
+    )
     got = lib.call("pmpm_arc_step", **ahead)
     assert np.abs(a).max() > 1e-3 and np.abs(w).max() > 1e-3
     for f in ("z1", "tau_d", "q_md"):

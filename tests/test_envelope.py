@@ -28,8 +28,12 @@ def test_fast_scenarios_reach_a_limit_and_stay_within_all(msi, name):
     t = np.arange(0.0, sc.duration, msi["control"]["sample_time"] / 4)
     r = np.abs(np.asarray(sc.reference(t)))
     lim = msi["limits"]
-    ratios = [r[0].max() / math.radians(6.0), r[1].max() / lim["reference_rate_max"],
-              r[2].max() / lim["reference_accel_max"], r[3].max() / lim["reference_jerk_max"]]
+    ratios = [
+        r[0].max() / math.radians(6.0),
+        r[1].max() / lim["reference_rate_max"],
+        r[2].max() / lim["reference_accel_max"],
+        r[3].max() / lim["reference_jerk_max"],
+    ]
     assert max(ratios) == pytest.approx(1.0, abs=1e-3) and max(ratios) <= 1.0 + 1e-9, ratios
 
 
@@ -49,7 +53,11 @@ def test_the_sweep_sine_derivatives_are_the_derivatives(msi, f):
 def _write_csv(path, t, ref, with_derivatives: bool):
     cols = ["t[s]", "roll[deg]", "pitch[deg]"]
     if with_derivatives:
-        cols += [f"{ax}{d}[{u}]" for ax in ("roll", "pitch") for d, u in (("_dot", "deg/s"), ("_ddot", "deg/s^2"), ("_dddot", "deg/s^3"))]
+        cols += [
+            f"{ax}{d}[{u}]"
+            for ax in ("roll", "pitch")
+            for d, u in (("_dot", "deg/s"), ("_ddot", "deg/s^2"), ("_dddot", "deg/s^3"))
+        ]
     rows = []
     for k, tk in enumerate(t):
         row = [tk, math.degrees(ref[0, k, 0]), math.degrees(ref[0, k, 1])]
@@ -74,17 +82,29 @@ def test_a_csv_reference_is_the_trajectory_it_holds(msi, tmp_path, with_derivati
         assert np.max(np.abs(a[n] - b[n])) <= tol * np.max(np.abs(b[n])), n
 
 
-@pytest.mark.parametrize("body,why", [
-    ("t[s],roll[deg]\n" + "".join(f"{k * 0.1},0\n" for k in range(8)), "missing column pitch[deg]"),
-    ("t[s],roll[deg],pitch[deg],yawn[deg]\n" + "".join(f"{k * 0.1},0,0,0\n" for k in range(8)), "unknown column"),
-    ("t[s],roll[deg],pitch[deg]\n" + "".join(f"{k * 0.1 + 1},0,0\n" for k in range(8)), "first time must be 0"),
-    ("t[s],roll[deg],pitch[deg]\n0,0,0\n0.1,0,0\n0.1,0,0\n" + "".join(f"{k},0,0\n" for k in range(1, 6)), "increase strictly"),
-    ("t[s],roll[deg],pitch[deg]\n" + "".join(f"{k * 0.1},x,0\n" for k in range(8)), "not a number"),
-    ("t[s],roll[deg],pitch[deg]\n" + "".join(f"{k * 0.1},nan,0\n" for k in range(8)), "not finite"),
-    ("t[s],roll[deg],pitch[deg],roll_dot[deg/s]\n" + "".join(f"{k * 0.1},0,0,0\n" for k in range(8)), "give all or none"),
-    ("t[s],roll[deg],pitch[deg]\n" + "".join(f"{k * 0.01},{5.0 * math.sin(20 * k * 0.01)},0\n" for k in range(300)),
-     "beyond limits.reference_rate_max"),
-])
+@pytest.mark.parametrize(
+    "body,why",
+    [
+        ("t[s],roll[deg]\n" + "".join(f"{k * 0.1},0\n" for k in range(8)), "missing column pitch[deg]"),
+        ("t[s],roll[deg],pitch[deg],yawn[deg]\n" + "".join(f"{k * 0.1},0,0,0\n" for k in range(8)), "unknown column"),
+        ("t[s],roll[deg],pitch[deg]\n" + "".join(f"{k * 0.1 + 1},0,0\n" for k in range(8)), "first time must be 0"),
+        (
+            "t[s],roll[deg],pitch[deg]\n0,0,0\n0.1,0,0\n0.1,0,0\n" + "".join(f"{k},0,0\n" for k in range(1, 6)),
+            "increase strictly",
+        ),
+        ("t[s],roll[deg],pitch[deg]\n" + "".join(f"{k * 0.1},x,0\n" for k in range(8)), "not a number"),
+        ("t[s],roll[deg],pitch[deg]\n" + "".join(f"{k * 0.1},nan,0\n" for k in range(8)), "not finite"),
+        (
+            "t[s],roll[deg],pitch[deg],roll_dot[deg/s]\n" + "".join(f"{k * 0.1},0,0,0\n" for k in range(8)),
+            "give all or none",
+        ),
+        (
+            "t[s],roll[deg],pitch[deg]\n"
+            + "".join(f"{k * 0.01},{5.0 * math.sin(20 * k * 0.01)},0\n" for k in range(300)),
+            "beyond limits.reference_rate_max",
+        ),
+    ],
+)
 def test_a_bad_csv_reference_is_refused_in_one_line(msi, tmp_path, body, why):
     from pmpm_codegen.errors import InputError
 
@@ -104,8 +124,10 @@ def test_clamp_lets_the_controller_clamp_and_scores_against_the_reference_asked_
     from pmpm_codegen.sim.runner import Simulator
 
     t = np.arange(0.0, 3.0, 1e-3)
-    (tmp_path / "r.csv").write_text("t[s],roll[deg],pitch[deg]\n" + "".join(
-        f"{float(x)!r},{3.0 * math.sin(2 * math.pi * 3 * x)!r},0.0\n" for x in t))
+    (tmp_path / "r.csv").write_text(
+        "t[s],roll[deg],pitch[deg]\n"
+        + "".join(f"{float(x)!r},{3.0 * math.sin(2 * math.pi * 3 * x)!r},0.0\n" for x in t)
+    )
     with pytest.raises(InputError, match="reference_accel_max"):
         load(str(tmp_path / "r.csv"), msi)
     ref, line = load(str(tmp_path / "r.csv"), msi, clamp=True)
@@ -127,7 +149,9 @@ def test_status_counts_name_every_bit_and_held_samples_counts_the_hold(build_dir
     res, log = run_one(sim, "step", "arc", load_plant_config(None, sim.si))
     m = res["metrics"]
     bits = sim.status_bits()
-    assert {"THETA_INVALID", "REFERENCE_CLAMPED", "FAULT_HOLD", "PARAM_AT_BOUND"} <= set(m["status_counts"]) == set(bits)
+    assert (
+        {"THETA_INVALID", "REFERENCE_CLAMPED", "FAULT_HOLD", "PARAM_AT_BOUND"} <= set(m["status_counts"]) == set(bits)
+    )
     for name, b in bits.items():
         assert m["status_counts"][name] == int(np.sum((log.status & b) != 0))
     assert m["held_samples"] == m["status_counts"]["FAULT_HOLD"]
@@ -139,8 +163,28 @@ def test_a_small_sweep(build_dir, tmp_path):
     from pmpm_codegen.cli import main
 
     out = tmp_path / "sweep.json"
-    assert main(["sweep", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--frequencies", "0.05,0.5,2",
-                 "--draws", "1", "--workers", "1", "--json", str(out), "--plot", str(tmp_path / "sweep.png")]) == 0
+    assert (
+        main(
+            [
+                "sweep",
+                "--gen",
+                str(GENERATED),
+                "--build-dir",
+                str(build_dir),
+                "--frequencies",
+                "0.05,0.5,2",
+                "--draws",
+                "1",
+                "--workers",
+                "1",
+                "--json",
+                str(out),
+                "--plot",
+                str(tmp_path / "sweep.png"),
+            ]
+        )
+        == 0
+    )
     r = json.loads(out.read_text())
     assert r["frequencies_hz"] == [0.05, 0.5, 2.0] and r["config_sha256"]
     assert r["amplitudes_deg"][0] == pytest.approx([6.0, 4.0], rel=1e-6) and r["amplitudes_deg"][2][0] < 3.0

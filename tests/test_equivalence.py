@@ -43,5 +43,7 @@ def test_check_command_fails_on_a_wrong_reference(lib, ref, monkeypatch):
         return out
 
     monkeypatch.setattr(ref, "muscle_force", wrong)
-    rows = check.compare(lib, ref, lib.manifest["config"], 20, 3, "double-vs-reference", functions=["pmpm_muscle_force"])
+    rows = check.compare(
+        lib, ref, lib.manifest["config"], 20, 3, "double-vs-reference", functions=["pmpm_muscle_force"]
+    )
     assert not all(r.ok for r in rows)

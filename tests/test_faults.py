@@ -47,7 +47,9 @@ def test_detector_constants_are_the_model(si):
     assert np.allclose(dV_deps / L0, m["dV_dx"][0], rtol=1e-12, atol=0)
     assert np.allclose(np.array(c["det_jpl"]).reshape(3, 3) * L0, m["J_p"][0], atol=1e-15)
     air = si["air"]
-    assert np.isclose(c["det_flow"], Ts * si["nominal"]["lambda_b"] * air["gas_constant"] * air["temperature"], rtol=1e-15)
+    assert np.isclose(
+        c["det_flow"], Ts * si["nominal"]["lambda_b"] * air["gas_constant"] * air["temperature"], rtol=1e-15
+    )
     assert c["det_tau_abs"] == max(si["design"]["d_p_max"])
     assert c["det_arm"] == round(detection.THRESHOLDS["arm_s"] / Ts)
 
@@ -74,7 +76,9 @@ def test_the_pressure_band_is_the_declared_uncertainty(si):
     assert detection.p_work_quiet(si) < 0.2 < 1.0 < detection.p_work(si)
     c = detection.context(si)
     assert c["det_p_work_quiet"] == detection.p_work_quiet(si)
-    assert c["det_p_work_quiet"] + c["det_p_work_gain"] * c["det_motion"] == pytest.approx(detection.p_work(si), rel=1e-12)
+    assert c["det_p_work_quiet"] + c["det_p_work_gain"] * c["det_motion"] == pytest.approx(
+        detection.p_work(si), rel=1e-12
+    )
 
 
 @pytest.mark.parametrize("law", ["arc", "drc", "pid"])
@@ -139,21 +143,27 @@ def test_hold_beats_no_reaction_on_a_frozen_sensor(build_dir):
     s = _simulator(str(GENERATED), str(build_dir))
     plant = load_plant_config(None, s.si)
     fault = F.Fault("angle_frozen", 3.0, 1.0)
-    rows = {hold: F.assess(F.run_fault(s, "pid", plant, fault, 8.0, hold=hold), fault, s.si, "pid") for hold in (True, False)}
+    rows = {
+        hold: F.assess(F.run_fault(s, "pid", plant, fault, 8.0, hold=hold), fault, s.si, "pid")
+        for hold in (True, False)
+    }
     assert rows[True]["detected"]
     assert not rows[False]["safe"] and not rows[False]["inside_workspace"]
     assert rows[False]["max_excursion_deg"] > 3 * rows[True]["max_excursion_deg"]
 
 
-@pytest.mark.parametrize("argv, what", [
-    (("--faults", "nope"), "--faults"),
-    (("--laws", "arc,lqr"), "--laws"),
-    (("--onsets", "x"), "--onsets"),
-    (("--onsets", "-1"), "--onsets"),
-    (("--duration", "nan"), "--duration"),
-    (("--draws", "-3"), "--draws"),
-    (("--gen", "/nonexistent"), "--gen"),
-])
+@pytest.mark.parametrize(
+    "argv, what",
+    [
+        (("--faults", "nope"), "--faults"),
+        (("--laws", "arc,lqr"), "--laws"),
+        (("--onsets", "x"), "--onsets"),
+        (("--onsets", "-1"), "--onsets"),
+        (("--duration", "nan"), "--duration"),
+        (("--draws", "-3"), "--draws"),
+        (("--gen", "/nonexistent"), "--gen"),
+    ],
+)
 def test_bad_options_one_line(argv, what, capsys):
     """Refused where the option is parsed (pmpm_codegen/options.py): one line naming it, exit 2."""
     from pmpm_codegen.cli import main
@@ -187,11 +197,11 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
         assert ends.size >= 1
         for e in ends:
             k = np.arange(1, n + 1)
-            seg = log["duty"][e:e + n]
-            free = ~held[e:e + n]  # until a new hold
+            seg = log["duty"][e : e + n]
+            free = ~held[e : e + n]  # until a new hold
             stop = np.argmin(free) if not free.all() else n
             assert np.all(seg[:stop].max(axis=1) <= k[:stop] / n + 1e-12), (law, e)
-        assert np.any(log["duty"][ends[0]:ends[0] + n].max(axis=1) > 0), law
+        assert np.any(log["duty"][ends[0] : ends[0] + n].max(axis=1) > 0), law
 
 
 def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
@@ -215,4 +225,3 @@ def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
     row = F.assess(log, fault, s.si, "pid")
     assert row["detected"] and row["safe"], row
     assert row["max_rate_rad_s"] <= s.si["limits"]["reference_rate_max"], row
-

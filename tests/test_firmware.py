@@ -51,8 +51,9 @@ def _need_toolchain():
 def report(tmp_path_factory, build_dir):
     _need_toolchain()
     out = tmp_path_factory.mktemp("firmware")
-    rep = fw.run_firmware(GENERATED, out / "m4f", host_build_dir=build_dir, json_path=out / "firmware.json",
-                          progress=lambda m: None)
+    rep = fw.run_firmware(
+        GENERATED, out / "m4f", host_build_dir=build_dir, json_path=out / "firmware.json", progress=lambda m: None
+    )
     rep["_json"] = str(out / "firmware.json")
     return rep
 
@@ -105,7 +106,7 @@ def test_the_board_applies_the_runtime_block(report, build_dir):
     without, _ = host_commands(lib, lib.manifest["config"], Replay(rep.theta, rep.p, rep.segment))
     k = pa["applied_at"]
     assert np.max(np.abs(with_block[:k] - without[:k])) == 0.0
-    assert np.max(np.abs(with_block[k:k + 50] - without[k:k + 50])) > 10 * fw.DUTY_TOL
+    assert np.max(np.abs(with_block[k : k + 50] - without[k : k + 50])) > 10 * fw.DUTY_TOL
     assert report["comparison"]["max_abs_diff_per_segment"]["closed_loop"] <= fw.DUTY_TOL
 
 
@@ -125,8 +126,19 @@ def test_single_precision_end_to_end(report):
     """No __aeabi_d* (software double) and no double libm call, in the objects or the image."""
     assert report["soft_double_symbols"] == []
     assert report["symbols"]["undefined_in_objects"] == [] and report["symbols"]["linked_in_image"] == []
-    assert set(report["symbols"]["float_libm_used"]) <= {"sinf", "cosf", "sqrtf", "powf", "tanhf", "expf", "logf",
-                                                         "fabsf", "atan2f", "floorf", "fmodf"}
+    assert set(report["symbols"]["float_libm_used"]) <= {
+        "sinf",
+        "cosf",
+        "sqrtf",
+        "powf",
+        "tanhf",
+        "expf",
+        "logf",
+        "fabsf",
+        "atan2f",
+        "floorf",
+        "fmodf",
+    }
 
 
 def test_budget(report):
@@ -136,8 +148,9 @@ def test_budget(report):
     model at most 20 KiB (18,338 B), RAM + stack at most 1.5 KiB (576 + 712 = 1,288 B). configs/twisted_rpy.toml: test_rpy_option.py.
     If it fails, the numbers are in the report (do not loosen it here); the report's budget_met says the same."""
     assert report["flash_bytes"] < 32 * 1024, report["size"]
-    assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= fw.BUDGET["controller_model_flash_bytes"], \
+    assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= fw.BUDGET["controller_model_flash_bytes"], (
         report["size"]
+    )
     assert report["ram_total_bytes"] <= fw.BUDGET["ram_total_bytes"], (report["ram_bytes"], report["stack_bytes"])
     ips = report["instructions_per_step"]
     assert ips["worst_upper_bound"] <= fw.BUDGET["instructions_worst"], ips
@@ -176,7 +189,14 @@ def test_the_two_instruction_counts_agree(report):
 
 def test_json_report(report):
     data = json.loads(open(report["_json"]).read())
-    for key in ("flash_bytes", "ram_bytes", "stack_bytes", "instructions_per_step", "soft_double_symbols", "max_abs_diff"):
+    for key in (
+        "flash_bytes",
+        "ram_bytes",
+        "stack_bytes",
+        "instructions_per_step",
+        "soft_double_symbols",
+        "max_abs_diff",
+    ):
         assert key in data
     assert isinstance(data["flash_bytes"], int) and isinstance(data["max_abs_diff"], float)
     assert {"typical", "worst", "method"} <= set(data["instructions_per_step"])
@@ -189,8 +209,9 @@ def test_cmake_presets_configure(tmp_path):
 
     def configure(name):
         gen = ["-G", "Ninja"] if shutil.which("ninja") else []
-        proc = subprocess.run(["cmake", "--preset", name, "-B", str(tmp_path / name), *gen], cwd=GENERATED,
-                              capture_output=True, text=True)
+        proc = subprocess.run(
+            ["cmake", "--preset", name, "-B", str(tmp_path / name), *gen], cwd=GENERATED, capture_output=True, text=True
+        )
         assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
         return (tmp_path / name / "CMakeCache.txt").read_text()
 
@@ -218,25 +239,52 @@ def test_c_trajectory_matches_python(lib):
     nq = lib.n_q
     out = ffi.new(f"pmpm_real[{4 * nq}]")
     f4 = ffi.new("pmpm_real[4]")
-    start, goal, amp, phase = [0.01, -0.02, 0.0][:nq], [0.1, -0.07, 0.02][:nq], [0.05, 0.02, 0.01][:nq], [0.3, -1.0, 2.0][:nq]
+    start, goal, amp, phase = (
+        [0.01, -0.02, 0.0][:nq],
+        [0.1, -0.07, 0.02][:nq],
+        [0.05, 0.02, 0.01][:nq],
+        [0.3, -1.0, 2.0][:nq],
+    )
     worst = 0.0
     for s in np.linspace(-0.2, 1.2, 141):
         c.pmpm_traj_smoothstep7(s, f4)
         worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(f4, 4)) - smoothstep7(s)))))
     for t in np.linspace(-0.5, 4.0, 901):
         c.pmpm_traj_smooth_step(t, start, goal, 1.5, 0.2, out)
-        worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - smooth_step(t, start, goal, 1.5, 0.2)))))
+        worst = max(
+            worst,
+            float(
+                np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - smooth_step(t, start, goal, 1.5, 0.2)))
+            ),
+        )
         c.pmpm_traj_sinusoid(t, amp, 2.5, phase, out)
-        worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - sinusoid(t, amp, 2.5, phase)))))
+        worst = max(
+            worst,
+            float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - sinusoid(t, amp, 2.5, phase)))),
+        )
     # the programs of pmpm_traj_eval, and the firmware's own program
     prog = reference_program(lib.manifest["config"])
     for kind, code in (("smooth_step", 1), ("sinusoid", 2), ("hold", 0)):
         p = dict(prog, kind=kind, start=start, goal=goal, amplitude=amp, phase=phase, period=2.5)
-        traj = ffi.new("pmpm_traj_t *", {"kind": code, "start": start, "goal": goal, "rise_time": p["rise_time"], "t0": p["t0"],
-                                         "amplitude": amp, "period": p["period"], "phase": phase})
+        traj = ffi.new(
+            "pmpm_traj_t *",
+            {
+                "kind": code,
+                "start": start,
+                "goal": goal,
+                "rise_time": p["rise_time"],
+                "t0": p["t0"],
+                "amplitude": amp,
+                "period": p["period"],
+                "phase": phase,
+            },
+        )
         for t in np.linspace(0.0, 3.0, 301):
             c.pmpm_traj_eval(traj, t, out)
-            worst = max(worst, float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - fw.program_reference(p, t)))))
+            worst = max(
+                worst,
+                float(np.max(np.abs(np.array(ffi.unpack(out, 4 * nq)).reshape(4, nq) - fw.program_reference(p, t)))),
+            )
     assert worst <= 1e-12, worst
 
 
@@ -269,7 +317,7 @@ def test_pmpm_powf_accuracy(build_dir):
             err = _ulps(lib.pmpm_powf(x, y), want)
             if bound is None:
                 e = math.floor(math.log2(x) + 0.5)
-                limit = 4 * abs(y * (math.log2(x) - e)) + 4 + 2 ** -12 * abs(y * e)
+                limit = 4 * abs(y * (math.log2(x) - e)) + 4 + 2**-12 * abs(y * e)
             else:
                 limit = bound
             assert err <= limit, (x, y, err, limit)
@@ -300,15 +348,24 @@ def test_pmpm_sincosf_accuracy(build_dir):
     angles and the reference program's phases 2 pi t / T up to 65536 rad within 2 (measured 1.55), larger
     arguments (whole turns taken off first) within 8 (measured 5.9 up to 1e8); NaN and +-inf give NaN."""
     ffi = cffi.FFI()
-    ffi.cdef("typedef struct { float s; float c; } pmpm_sincos_t; pmpm_sincos_t pmpm_sincosf(float x);"
-             "float pmpm_sinf(float x); float pmpm_cosf(float x);")
+    ffi.cdef(
+        "typedef struct { float s; float c; } pmpm_sincos_t; pmpm_sincos_t pmpm_sincosf(float x);"
+        "float pmpm_sinf(float x); float pmpm_cosf(float x);"
+    )
     lib = ffi.dlopen(str(build_dir / "libpmpm_float.so"))
     rng = np.random.default_rng(7)
-    for lo, hi, bound in ((-0.8, 0.8, 2.0), (-20.0, 20.0, 2.0), (0.0, 65536.0, 2.0), (-65536.0, 0.0, 2.0),
-                          (65536.0, 1e6, 8.0), (1e6, 1e8, 8.0), (-1e8, -1e6, 8.0)):
+    for lo, hi, bound in (
+        (-0.8, 0.8, 2.0),
+        (-20.0, 20.0, 2.0),
+        (0.0, 65536.0, 2.0),
+        (-65536.0, 0.0, 2.0),
+        (65536.0, 1e6, 8.0),
+        (1e6, 1e8, 8.0),
+        (-1e8, -1e6, 8.0),
+    ):
         for x in rng.uniform(lo, hi, 20000).astype(np.float32).tolist():
             r = lib.pmpm_sincosf(x)
-            err = max(abs(r.s - math.sin(x)), abs(r.c - math.cos(x))) / 2.0 ** -24
+            err = max(abs(r.s - math.sin(x)), abs(r.c - math.cos(x))) / 2.0**-24
             assert err <= bound, (x, r.s, r.c, err)
             assert lib.pmpm_sinf(x) == r.s and lib.pmpm_cosf(x) == r.c
     for x in (math.nan, math.inf, -math.inf):
@@ -318,9 +375,17 @@ def test_pmpm_sincosf_accuracy(build_dir):
 
 
 def test_firmware_sources_are_generated():
-    for rel in ("firmware/main.c", "firmware/hal_qemu_replay.c", "firmware/startup_cm4.c", "firmware/mps2_an386.ld",
-                "include/pmpm_hal.h", "include/pmpm_trajectory.h", "src/pmpm_trajectory.c", "src/pmpm_math.c",
-                "CMakePresets.json"):
+    for rel in (
+        "firmware/main.c",
+        "firmware/hal_qemu_replay.c",
+        "firmware/startup_cm4.c",
+        "firmware/mps2_an386.ld",
+        "include/pmpm_hal.h",
+        "include/pmpm_trajectory.h",
+        "src/pmpm_trajectory.c",
+        "src/pmpm_math.c",
+        "CMakePresets.json",
+    ):
         assert (GENERATED / rel).is_file(), rel
     assert (ROOT / "cmake" / "arm-none-eabi-cortex-m4f.cmake").is_file()
     tc = (ROOT / "cmake" / "arm-none-eabi-cortex-m4f.cmake").read_text()
@@ -334,10 +399,28 @@ def test_the_soft_double_check_reads_the_code_of_fat_lto_objects(tmp_path):
     from pmpm_codegen.firmware.image import _undefined_in_objects
 
     src = tmp_path / "d.c"
-    src.write_text("double twice(double x);\ndouble twice(double x) { return 1.5 * x; }\n"
-                   "float fused(float a, float b, float c);\nfloat fused(float a, float b, float c) { return a * b + c; }\n")
+    src.write_text(
+        "double twice(double x);\ndouble twice(double x) { return 1.5 * x; }\n"
+        "float fused(float a, float b, float c);\nfloat fused(float a, float b, float c) { return a * b + c; }\n"
+    )
     obj = tmp_path / "d.c.obj"
-    subprocess.run(["arm-none-eabi-gcc", "-mcpu=cortex-m4", "-mthumb", "-mfpu=fpv4-sp-d16", "-mfloat-abi=hard", "-O2",
-                    "-ffp-contract=fast", "-flto", "-ffat-lto-objects", "-c", str(src), "-o", str(obj)], check=True)
+    subprocess.run(
+        [
+            "arm-none-eabi-gcc",
+            "-mcpu=cortex-m4",
+            "-mthumb",
+            "-mfpu=fpv4-sp-d16",
+            "-mfloat-abi=hard",
+            "-O2",
+            "-ffp-contract=fast",
+            "-flto",
+            "-ffat-lto-objects",
+            "-c",
+            str(src),
+            "-o",
+            str(obj),
+        ],
+        check=True,
+    )
     und = _undefined_in_objects([str(obj)])
     assert "__aeabi_dmul" in und and "fmaf" not in und, und

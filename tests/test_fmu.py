@@ -55,16 +55,28 @@ def input_table(ref, sensor, dist):
     return table
 
 
-OUT = [f"theta[{i}]" for i in (1, 2, 3)] + [f"p[{i}]" for i in (1, 2, 3)] + [f"duty[{i}]" for i in range(1, 7)] + ["status"]
+OUT = (
+    [f"theta[{i}]" for i in (1, 2, 3)]
+    + [f"p[{i}]" for i in (1, 2, 3)]
+    + [f"duty[{i}]" for i in range(1, 7)]
+    + ["status"]
+)
 
 
 def run_closed_loop_fmu(path, ref, sensor, dist, mode=0):
     """simulate_fmu of the closed loop over every sample; row k: the plant at t_k (theta, p) and the
     duties/status computed at t_(k-1)."""
     n = len(ref)
-    res = fmpy.simulate_fmu(str(path), start_time=0.0, stop_time=n * TS, step_size=TS, output_interval=TS,
-                            start_values={"reference_source": 0, "mode": mode}, input=input_table(ref, sensor, dist),
-                            output=OUT)
+    res = fmpy.simulate_fmu(
+        str(path),
+        start_time=0.0,
+        stop_time=n * TS,
+        step_size=TS,
+        output_interval=TS,
+        start_values={"reference_source": 0, "mode": mode},
+        input=input_table(ref, sensor, dist),
+        output=OUT,
+    )
     assert len(res) == n + 1 and np.allclose(res["time"], np.arange(n + 1) * TS)
     return res
 
@@ -78,7 +90,9 @@ def test_fmus_validate(fmus):
         assert md.fmiVersion == "2.0" and md.coSimulation is not None
         names = {v.name: v for v in md.modelVariables}
         units = {u.name for u in md.unitDefinitions}
-        assert {"rad", "Pa", "N.m", "s", "1"} <= units and all(v.unit is None or v.unit in units for v in names.values())
+        assert {"rad", "Pa", "N.m", "s", "1"} <= units and all(
+            v.unit is None or v.unit in units for v in names.values()
+        )
         if kind != "plant":
             assert names["duty[1]"].causality == "output" and names["status"].type == "Integer"
             assert names["design.kc[1]"].causality == "parameter" and names["design.kc[1]"].unit == "1/s"
@@ -100,10 +114,10 @@ def test_closed_loop_fmu_reproduces_the_simulator(fmus, build_dir):
     n_pre, ref, sensor, dist = simulator_inputs(sim, sc, plant)
     res = run_closed_loop_fmu(fmus["closed-loop"], ref, sensor, dist)
     m = len(log.t)
-    theta = np.stack([res[f"theta[{i}]"] for i in (1, 2, 3)], 1)[n_pre:n_pre + m]
-    p = np.stack([res[f"p[{i}]"] for i in (1, 2, 3)], 1)[n_pre:n_pre + m]
-    duty = np.stack([res[f"duty[{i}]"] for i in range(1, 7)], 1)[n_pre + 1:n_pre + 1 + m]
-    status = res["status"][n_pre + 1:n_pre + 1 + m]
+    theta = np.stack([res[f"theta[{i}]"] for i in (1, 2, 3)], 1)[n_pre : n_pre + m]
+    p = np.stack([res[f"p[{i}]"] for i in (1, 2, 3)], 1)[n_pre : n_pre + m]
+    duty = np.stack([res[f"duty[{i}]"] for i in range(1, 7)], 1)[n_pre + 1 : n_pre + 1 + m]
+    status = res["status"][n_pre + 1 : n_pre + 1 + m]
     assert np.max(np.abs(log.theta)) > 0.04  # it moved
     assert np.max(np.abs(theta - log.theta)) <= ANGLE_TOL
     assert np.max(np.abs(duty - log.duty)) <= DUTY_TOL
@@ -130,8 +144,12 @@ class _Slave:
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(cb))
         self.cb = cb
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=fmpy.extract(str(path)),
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=fmpy.extract(str(path)),
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
         self.fmu.instantiate(callbacks=cb)
         self.fmu.setupExperiment(startTime=0.0)
         self.fmu.enterInitializationMode()
@@ -167,7 +185,11 @@ def test_controller_and_plant_fmus_by_hand_match_the_closed_loop_fmu(fmus, build
     q_th, q_p = np.radians(plant_cfg.sensors["angle_resolution_deg"]), plant_cfg.sensors["pressure_resolution"]
     nq = ref.shape[2]
     ctrl, plant = _Slave(fmus["controller"], "ctrl").start(), _Slave(fmus["plant"], "plant").start()
-    theta_n, p_n, duty_n = [f"theta[{i}]" for i in (1, 2, 3)], [f"p[{i}]" for i in (1, 2, 3)], [f"duty[{i}]" for i in range(1, 7)]
+    theta_n, p_n, duty_n = (
+        [f"theta[{i}]" for i in (1, 2, 3)],
+        [f"p[{i}]" for i in (1, 2, 3)],
+        [f"duty[{i}]" for i in range(1, 7)],
+    )
     ref_n = [f"{g}[{i + 1}]" for g in ("yd", "yd_dot", "yd_ddot", "yd_dddot") for i in range(nq)]
     rows = []
     for k in range(n):

@@ -60,8 +60,9 @@ def files(d: Path) -> dict:
 
 
 def model_description(d: Path):
-    return fmpy.read_model_description(str(files(d)["fmu"]), validate=True, validate_variable_names=True,
-                                       validate_model_structure=True)
+    return fmpy.read_model_description(
+        str(files(d)["fmu"]), validate=True, validate_variable_names=True, validate_model_structure=True
+    )
 
 
 def problems(result, reference, opt, md) -> list[str]:
@@ -82,23 +83,32 @@ def problems(result, reference, opt, md) -> list[str]:
         if not np.all(np.isfinite(y)) or np.max(err) > tol:
             k = int(np.nanargmax(err))
             out.append(f"{name}: |error| {err[k]:.3g} at t = {t_ref[k]} > {tol:.3g} (RelTol x max |ref|)")
-        _, _, _, outside = validate_signal(t=result["time"].copy(), y=y, t_ref=t_ref.copy(), y_ref=y_ref.copy(),
-                                           num=2 * len(t_ref) - 1)
+        _, _, _, outside = validate_signal(
+            t=result["time"].copy(), y=y, t_ref=t_ref.copy(), y_ref=y_ref.copy(), num=2 * len(t_ref) - 1
+        )
         if np.any(outside):
             out.append(f"{name}: {np.count_nonzero(outside)} samples outside the cross-check band")
     rel_out = validate_result(result, reference, stop_time=opt["StopTime"])
     if rel_out >= VERDICT:
-        out.append(f"cross-check verdict: {100 * rel_out:.1f} % of the samples outside the band (fmpy.util.validate_result)")
+        out.append(
+            f"cross-check verdict: {100 * rel_out:.1f} % of the samples outside the band (fmpy.util.validate_result)"
+        )
     return out
 
 
 def run_fmpy(d: Path, use_input=True):
     f, opt = files(d), read_ref_opt_file(files(d)["opt"])
     ref = read_csv(f["ref"])
-    return fmpy.simulate_fmu(str(f["fmu"]), start_time=opt["StartTime"], stop_time=opt["StopTime"], step_size=opt["StepSize"],
-                             output_interval=opt["StepSize"], relative_tolerance=opt["RelTol"],
-                             input=read_csv(f["in"]) if use_input and f["in"].exists() else None,
-                             output=list(ref.dtype.names[1:]))
+    return fmpy.simulate_fmu(
+        str(f["fmu"]),
+        start_time=opt["StartTime"],
+        stop_time=opt["StopTime"],
+        step_size=opt["StepSize"],
+        output_interval=opt["StepSize"],
+        relative_tolerance=opt["RelTol"],
+        input=read_csv(f["in"]) if use_input and f["in"].exists() else None,
+        output=list(ref.dtype.names[1:]),
+    )
 
 
 def run_libcosim(d: Path):
@@ -154,6 +164,7 @@ def run_libcosim(d: Path):
 
 # --- the layout --------------------------------------------------------------------------------------
 
+
 def test_layout_follows_the_cross_check_rules(xc):
     """fmus/2.0/cs/linux64/pmpm-codegen/<version>/<model>/ with the files the rules name; fmpy's
     validator of cross-check repositories finds no problem; each FMU validates with the variable-name
@@ -171,7 +182,9 @@ def test_layout_follows_the_cross_check_rules(xc):
     assert validate_repo(str(root)) == (3, 0, [])
     for m, d in dirs.items():
         f = files(d)
-        assert sorted(p.name for p in d.iterdir()) == sorted([f[k].name for k in ("fmu", "in", "ref", "opt")] + ["README.md"])
+        assert sorted(p.name for p in d.iterdir()) == sorted(
+            [f[k].name for k in ("fmu", "in", "ref", "opt")] + ["README.md"]
+        )
         assert validate_fmu(str(f["fmu"])) == [], m
         md = model_description(d)
         assert md.fmiVersion == "2.0" and md.coSimulation is not None and md.coSimulation.modelIdentifier == m
@@ -180,8 +193,11 @@ def test_layout_follows_the_cross_check_rules(xc):
         assert [u.variable.name for u in md.outputs] == outputs  # ModelStructure/Outputs lists every output
         opt = read_ref_opt_file(f["opt"])
         assert f["opt"].read_text().splitlines() == [
-            f"StartTime, {opt['StartTime']!r}", f"StopTime, {opt['StopTime']!r}", f"StepSize, {opt['StepSize']!r}",
-            f"RelTol, {opt['RelTol']!r}"]
+            f"StartTime, {opt['StartTime']!r}",
+            f"StopTime, {opt['StopTime']!r}",
+            f"StepSize, {opt['StepSize']!r}",
+            f"RelTol, {opt['RelTol']!r}",
+        ]
         assert opt["StartTime"] == 0.0 and 2.0 <= opt["StopTime"] <= 5.0 and opt["StepSize"] == 0.005
         n = round(opt["StopTime"] / opt["StepSize"])
         for key, names in (("in", inputs), ("ref", outputs)):
@@ -244,6 +260,7 @@ def test_references_agree_with_each_other(xc):
 
 # --- the importers ---------------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("model", MODELS)
 def test_fmpy_reproduces_the_reference(xc, model):
     d = xc[1][model]
@@ -253,9 +270,12 @@ def test_fmpy_reproduces_the_reference(xc, model):
 
 @pytest.mark.parametrize("model", MODELS)
 def test_libcosim_reproduces_the_reference(xc, model):
-    pytest.importorskip("libcosimpy", reason="libcosimpy (the second FMI importer, libcosim) is not installed: "
-                                             "pip install 'libcosimpy>=0.0.6,<0.1' (a manylinux x86_64 wheel, "
-                                             "Python 3.11 to 3.14)")
+    pytest.importorskip(
+        "libcosimpy",
+        reason="libcosimpy (the second FMI importer, libcosim) is not installed: "
+        "pip install 'libcosimpy>=0.0.6,<0.1' (a manylinux x86_64 wheel, "
+        "Python 3.11 to 3.14)",
+    )
     d = xc[1][model]
     opt, ref = read_ref_opt_file(files(d)["opt"]), read_csv(files(d)["ref"])
     assert problems(run_libcosim(d), ref, opt, model_description(d)) == []
@@ -282,8 +302,12 @@ def test_the_comparison_can_fail(xc):
     status["status"][10] += 1
     assert [p.split(":")[0] for p in problems(status, ref, opt, md)] == ["status"]
     p = xc[1]["pmpm_plant_fmu"]
-    found = problems(run_fmpy(p, use_input=False), read_csv(files(p)["ref"]), read_ref_opt_file(files(p)["opt"]),
-                     model_description(p))
+    found = problems(
+        run_fmpy(p, use_input=False),
+        read_csv(files(p)["ref"]),
+        read_ref_opt_file(files(p)["opt"]),
+        model_description(p),
+    )
     assert any(x.startswith("theta[1]:") for x in found) and any(x.startswith("p[1]:") for x in found), found
 
 
@@ -298,14 +322,28 @@ def test_cross_check_command(xc, tmp_path, capsys, build_dir):
 
     ap = argparse.ArgumentParser(prog="pmpm-codegen")
     add_parser(ap.add_subparsers(dest="command", required=True))
-    for argv in (["fmu", "--cross-check", str(tmp_path), "--out", str(tmp_path / "x.fmu")], ["fmu"],
-                 ["fmu", "--what", "plant"]):
+    for argv in (
+        ["fmu", "--cross-check", str(tmp_path), "--out", str(tmp_path / "x.fmu")],
+        ["fmu"],
+        ["fmu", "--what", "plant"],
+    ):
         args = ap.parse_args(argv + ["--gen", str(GENERATED)])
         with pytest.raises(InputError):
             args.fn(args)
     assert list(tmp_path.iterdir()) == []
-    args = ap.parse_args(["fmu", "--cross-check", str(tmp_path), "--what", "plant", "--gen", str(GENERATED),
-                          "--build-dir", str(build_dir)])
+    args = ap.parse_args(
+        [
+            "fmu",
+            "--cross-check",
+            str(tmp_path),
+            "--what",
+            "plant",
+            "--gen",
+            str(GENERATED),
+            "--build-dir",
+            str(build_dir),
+        ]
+    )
     assert args.fn(args) == 0
     line = capsys.readouterr().out.strip()
     (d,) = [p for p in tmp_path.rglob("pmpm_plant_fmu") if p.is_dir()]

@@ -26,7 +26,10 @@ def tree(path: Path) -> dict[str, bytes]:
 def run_generate(out: Path, *extra, env=None) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "pmpm_codegen", "generate", "--out", str(out), *extra],
-        capture_output=True, text=True, env={**os.environ, **(env or {})}, cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env={**os.environ, **(env or {})},
+        cwd=ROOT,
     )
 
 
@@ -115,8 +118,12 @@ def test_two_generations_at_once_never_mix(tmp_path):
     """Two processes generate into one folder (one float, one double): the result is one of them whole."""
     out = tmp_path / "g"
     procs = [
-        subprocess.Popen([sys.executable, "-m", "pmpm_codegen", "generate", "--out", str(out), "--precision", prec],
-                         cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        subprocess.Popen(
+            [sys.executable, "-m", "pmpm_codegen", "generate", "--out", str(out), "--precision", prec],
+            cwd=ROOT,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+        )
         for prec in ("double", "float")
     ]
     for p in procs:

@@ -29,8 +29,12 @@ def plant(si):
 
 def _truth_force(si, plant):
     m, t = si["muscle"], plant.truth
-    return [t["force_scale"] * m["force_a"], t["force_scale"] * m["force_b"], m["force_k"],
-            *[t["rubber_scale"] * c for c in m["rubber_force"]]]
+    return [
+        t["force_scale"] * m["force_a"],
+        t["force_scale"] * m["force_b"],
+        m["force_k"],
+        *[t["rubber_scale"] * c for c in m["rubber_force"]],
+    ]
 
 
 # --- the regressors are the model's ---------------------------------------------------------------------
@@ -66,7 +70,11 @@ def test_flow_regressor_is_eq3(si, lib):
         k_in = lib.call("pmpm_flow_gain", np.full(3, p))["Kq_in"][0]
         reg = float(f(ps, p + air["atmospheric_pressure"], 1.0))
         assert abs(si["valve"]["effective_area"] * reg - k_in) <= 1e-12 * k_in
-        ind = ps * X.flow_psi((p + air["atmospheric_pressure"]) / ps, air["kappa"], air["gas_constant"]) / math.sqrt(air["temperature"])
+        ind = (
+            ps
+            * X.flow_psi((p + air["atmospheric_pressure"]) / ps, air["kappa"], air["gas_constant"])
+            / math.sqrt(air["temperature"])
+        )
         assert abs(ind - reg) <= 1e-12 * reg
 
 
@@ -87,15 +95,19 @@ def test_rig_regressor_columns(si, lib):
         kin = lib.call("pmpm_kinematics", th[0])
         G, Jp = kin["G"], kin["J_p"]
         for j in range(3):
-            np.testing.assert_allclose(Y[0, :, names.index(f"c_s{j}")], (G.T @ np.diag(G @ thd[0]) @ np.eye(3)[j])[:2],
-                                       rtol=1e-12, atol=1e-15)
+            np.testing.assert_allclose(
+                Y[0, :, names.index(f"c_s{j}")], (G.T @ np.diag(G @ thd[0]) @ np.eye(3)[j])[:2], rtol=1e-12, atol=1e-15
+            )
         np.testing.assert_allclose(Y[0, :, names.index("hysteresis_force")], (Jp.T @ z[0])[:2], rtol=1e-12, atol=1e-15)
         Fm = lib.call("pmpm_muscle_force", kin["x_m"], p[0])["F_m"]
         np.testing.assert_allclose(tau[0], (Jp.T @ Fm)[:2], rtol=1e-11, atol=1e-9)
         for i in range(3):
             e = np.zeros((1, 3))
             e[0, i] = 10.0
-            fd = (rf.evaluate(th, thd, thdd, p + e, z, None, 5e-3)[0] - rf.evaluate(th, thd, thdd, p - e, z, None, 5e-3)[0]) / 20.0
+            fd = (
+                rf.evaluate(th, thd, thdd, p + e, z, None, 5e-3)[0]
+                - rf.evaluate(th, thd, thdd, p - e, z, None, 5e-3)[0]
+            ) / 20.0
             rf.evaluate(th, thd, thdd, p, z, None, 5e-3)
             np.testing.assert_allclose(rf.dtau_dp[0, :, i], fd[0], rtol=1e-7, atol=1e-12)
 
@@ -117,14 +129,17 @@ def _write(path, text):
     return path
 
 
-@pytest.mark.parametrize("text, needle", [
-    ("pressure[Pa],force[N]\n1,2\n", "missing column contraction[-] or length[m]"),
-    ("contraction[-],pressure[bar],force[N]\n0.1,2,3\n", "column pressure is in [bar], expected [Pa]"),
-    ("contraction[-],pressure[Pa],force[N]\n" + "0.1,2e5,300\n" * 30 + "0.1,nan,3\n", "line 32, column pressure"),
-    ("contraction[-],pressure[Pa],force[N]\n" + "0.1,2e5,300\n" * 5, "5 rows, a static log needs at least 20"),
-    ("contraction[-],pressure[Pa],force[N]\n" + "0.1,2e5,abc\n" * 30, "'abc' is not a number"),
-    ("contraction,pressure[Pa],force[N]\n1,2,3\n", "is not name[unit]"),
-])
+@pytest.mark.parametrize(
+    "text, needle",
+    [
+        ("pressure[Pa],force[N]\n1,2\n", "missing column contraction[-] or length[m]"),
+        ("contraction[-],pressure[bar],force[N]\n0.1,2,3\n", "column pressure is in [bar], expected [Pa]"),
+        ("contraction[-],pressure[Pa],force[N]\n" + "0.1,2e5,300\n" * 30 + "0.1,nan,3\n", "line 32, column pressure"),
+        ("contraction[-],pressure[Pa],force[N]\n" + "0.1,2e5,300\n" * 5, "5 rows, a static log needs at least 20"),
+        ("contraction[-],pressure[Pa],force[N]\n" + "0.1,2e5,abc\n" * 30, "'abc' is not a number"),
+        ("contraction,pressure[Pa],force[N]\n1,2,3\n", "is not name[unit]"),
+    ],
+)
 def test_bad_static_log(tmp_path, text, needle):
     with pytest.raises(InputError) as e:
         L.read(_write(tmp_path / "s.csv", text), "static")
@@ -153,8 +168,22 @@ def test_identify_cli_bad_log_exits_2_and_writes_nothing(tmp_path):
     bad = _write(tmp_path / "flow.csv", "p_up[Pa],p_down[Pa],duty[-]\n1,2,3\n")
     out = tmp_path / "out.toml"
     out.write_text("# keep me\n")
-    proc = subprocess.run([sys.executable, "-m", "pmpm_codegen", "identify", "--flow", str(bad), "--out", str(out),
-                           "--json", str(tmp_path / "r.json")], capture_output=True, text=True)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pmpm_codegen",
+            "identify",
+            "--flow",
+            str(bad),
+            "--out",
+            str(out),
+            "--json",
+            str(tmp_path / "r.json"),
+        ],
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 2
     assert proc.stderr.count("\n") == 1 and "flow.csv: missing column mass_flow[kg/s]" in proc.stderr
     assert "Traceback" not in proc.stderr
@@ -220,13 +249,29 @@ def test_multisine_program_in_c_matches_python(lib, tmp_path, si):
     assert worst <= 1e-12 * max(1.0, float(np.abs(ex.reference(ts)).max())), worst
     prog = write_firmware_program(si, ex, tmp_path / "excitation.c")
     main = tmp_path / "probe.c"
-    main.write_text('#include <stdio.h>\n#include PMPM_PROGRAM_FILE\nint main(void){pmpm_real r[8];int i;'
-                    'pmpm_traj_eval(&pmpm_program,(pmpm_real)7.25,r);for(i=0;i<8;++i)printf("%.17g\\n",(double)r[i]);return 0;}\n')
+    main.write_text(
+        '#include <stdio.h>\n#include PMPM_PROGRAM_FILE\nint main(void){pmpm_real r[8];int i;'
+        'pmpm_traj_eval(&pmpm_program,(pmpm_real)7.25,r);for(i=0;i<8;++i)printf("%.17g\\n",(double)r[i]);return 0;}\n'
+    )
     exe = tmp_path / "probe"
-    cmd = ["cc", "-std=c99", "-Wall", "-Wextra", "-Werror", f"-I{GENERATED / 'include'}", f'-DPMPM_PROGRAM_FILE="{prog}"',
-           str(main), str(GENERATED / "src" / "pmpm_trajectory.c"), "-o", str(exe), "-lm"]
+    cmd = [
+        "cc",
+        "-std=c99",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        f"-I{GENERATED / 'include'}",
+        f'-DPMPM_PROGRAM_FILE="{prog}"',
+        str(main),
+        str(GENERATED / "src" / "pmpm_trajectory.c"),
+        "-o",
+        str(exe),
+        "-lm",
+    ]
     subprocess.run(cmd, check=True)
-    got = np.array([float(x) for x in subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()])
+    got = np.array(
+        [float(x) for x in subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.split()]
+    )
     np.testing.assert_allclose(got.reshape(4, 2), ex.reference(7.25), rtol=1e-6, atol=1e-9)  # %.6g literals in the file
 
 
@@ -256,8 +301,25 @@ def test_round_trip(tmp_path, build_dir):
 
 def test_simulate_writes_a_rig_log(tmp_path, build_dir):
     path = tmp_path / "run.csv"
-    proc = subprocess.run([sys.executable, "-m", "pmpm_codegen", "simulate", "--gen", str(GENERATED), "--build-dir",
-                           str(build_dir), "--scenario", "step", "--log", str(path)], capture_output=True, text=True, cwd=ROOT)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pmpm_codegen",
+            "simulate",
+            "--gen",
+            str(GENERATED),
+            "--build-dir",
+            str(build_dir),
+            "--scenario",
+            "step",
+            "--log",
+            str(path),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
     assert proc.returncode == 0, proc.stderr
     log = L.read(path, "rig")
     assert len(log) == int(round(12.0 / 0.005)) + 1 and np.max(np.abs(log["roll"])) > np.radians(5.0)

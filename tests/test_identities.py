@@ -65,7 +65,9 @@ def test_power_balance(lib, si, rng):
         th, thd, p = _theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(0.1e5, 4.5e5, 3)
         k = lib.call("pmpm_kinematics", th)
         F = lib.call("pmpm_muscle_force", k["x_m"], p)["F_m"]
-        xm_dot = (lib.call("pmpm_kinematics", th + h * thd)["x_m"] - lib.call("pmpm_kinematics", th - h * thd)["x_m"]) / (2 * h)
+        xm_dot = (
+            lib.call("pmpm_kinematics", th + h * thd)["x_m"] - lib.call("pmpm_kinematics", th - h * thd)["x_m"]
+        ) / (2 * h)
         power_task = (k["J_p"].T @ F) @ thd
         power_muscle = F @ xm_dot
         assert abs(power_task - power_muscle) <= 1e-7 * np.abs(F).sum() * np.abs(xm_dot).max() + 1e-12
@@ -79,7 +81,11 @@ def test_Jp_is_J_G_and_dxm_dtheta(lib, si, rng):
         k = lib.call("pmpm_kinematics", th)
         assert rel(k["J_p"], k["J"] @ k["G"]) < 1e-13
         fd = np.column_stack(
-            [(lib.call("pmpm_kinematics", th + h * e)["x_m"] - lib.call("pmpm_kinematics", th - h * e)["x_m"]) / (2 * h) for e in np.eye(3)]
+            [
+                (lib.call("pmpm_kinematics", th + h * e)["x_m"] - lib.call("pmpm_kinematics", th - h * e)["x_m"])
+                / (2 * h)
+                for e in np.eye(3)
+            ]
         )
         assert rel(k["J_p"], fd) < 1e-7
 
@@ -90,7 +96,9 @@ def test_Jp_dot(lib, si, rng):
     for _ in range(N):
         th, thd = _theta(si, rng), rng.uniform(-0.5, 0.5, 3)
         a = lib.call("pmpm_actuator", th, thd, np.full(3, 2e5), np.zeros(3), np.ones(9))
-        fd = (lib.call("pmpm_kinematics", th + h * thd)["J_p"] - lib.call("pmpm_kinematics", th - h * thd)["J_p"]) / (2 * h)
+        fd = (lib.call("pmpm_kinematics", th + h * thd)["J_p"] - lib.call("pmpm_kinematics", th - h * thd)["J_p"]) / (
+            2 * h
+        )
         assert rel(a["Jp_dot"], fd) < 1e-6
 
 
@@ -162,12 +170,23 @@ def test_tau_d_partials(lib, si, rng):
     for _ in range(N):
         th, x2 = _theta(si, rng), rng.uniform(-0.5, 0.5, 3)
         bp = rng.uniform(d["beta_p_min"], d["beta_p_max"])
-        refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
+        refs = [
+            rng.uniform(-0.1, 0.1, nq),
+            rng.uniform(-0.5, 0.5, nq),
+            rng.uniform(-5, 5, nq),
+            rng.uniform(-50, 50, nq),
+        ]
         r = lib.call("pmpm_tau_d", th, x2, bp, *refs, _design(si))
         f = lambda a, b, c, rr: lib.call("pmpm_tau_d", a, b, c, *rr, _design(si))["tau_d"]  # noqa: E731
-        fd1 = np.column_stack([(f(th + h * e, x2, bp, refs) - f(th - h * e, x2, bp, refs)) / (2 * h) for e in np.eye(3)])
-        fd2 = np.column_stack([(f(th, x2 + h * e, bp, refs) - f(th, x2 - h * e, bp, refs)) / (2 * h) for e in np.eye(3)])
-        fdb = np.column_stack([(f(th, x2, bp + h * e, refs) - f(th, x2, bp - h * e, refs)) / (2 * h) for e in np.eye(3 + nq)])
+        fd1 = np.column_stack(
+            [(f(th + h * e, x2, bp, refs) - f(th - h * e, x2, bp, refs)) / (2 * h) for e in np.eye(3)]
+        )
+        fd2 = np.column_stack(
+            [(f(th, x2 + h * e, bp, refs) - f(th, x2 - h * e, bp, refs)) / (2 * h) for e in np.eye(3)]
+        )
+        fdb = np.column_stack(
+            [(f(th, x2, bp + h * e, refs) - f(th, x2, bp - h * e, refs)) / (2 * h) for e in np.eye(3 + nq)]
+        )
         shift = lambda s: [refs[k] + s * refs[k + 1] for k in range(3)] + [refs[3]]  # noqa: E731
         fdt = (f(th, x2, bp, shift(h)) - f(th, x2, bp, shift(-h))) / (2 * h)
         assert rel(r["dtau_dx1"], fd1) < 1e-6
@@ -184,7 +203,12 @@ def test_tau_dot_dc_composes_the_partials(lib, si, rng):
         th, x2, x2d = _theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3)
         p, bp = rng.uniform(0.5e5, 4e5, 3), rng.uniform(d["beta_p_min"], d["beta_p_max"])
         bt, q = rng.uniform(d["beta_tau_min"], d["beta_tau_max"]), rng.uniform(-1e-3, 1e-3, 3)
-        refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
+        refs = [
+            rng.uniform(-0.1, 0.1, nq),
+            rng.uniform(-0.5, 0.5, nq),
+            rng.uniform(-5, 5, nq),
+            rng.uniform(-50, 50, nq),
+        ]
         t = lib.call("pmpm_tau_d", th, x2, bp, *refs, _design(si))
         rate = lib.call("pmpm_adapt", bp, t["sigma2"], bt, np.zeros(9), _design(si))["beta_p_rate"]
         want = t["dtau_dt"] + t["dtau_dx1"] @ x2 + t["dtau_dx2"] @ x2d + t["dtau_dbeta"] @ rate
@@ -203,7 +227,10 @@ def test_projection_P1_P2(lib, si, rng):
         s2 = rng.normal(0, 1e3, bp.size) / gp
         s3 = rng.normal(0, 1e3, bt.size) / gt
         r = lib.call("pmpm_adapt", bp, s2, bt, s3, _design(si))
-        for beta, lo, hi, rate, sigma, gam in ((bp, lo_p, hi_p, r["beta_p_rate"], s2, gp), (bt, lo_t, hi_t, r["beta_tau_rate"], s3, gt)):
+        for beta, lo, hi, rate, sigma, gam in (
+            (bp, lo_p, hi_p, r["beta_p_rate"], s2, gp),
+            (bt, lo_t, hi_t, r["beta_tau_rate"], s3, gt),
+        ):
             true = rng.uniform(lo, hi)
             tilde = beta - true
             assert tilde @ (rate / gam - sigma) <= 1e-9 * (np.abs(tilde) @ np.abs(sigma))
@@ -251,10 +278,24 @@ def test_duties_sign_dependent_and_saturated(lib, si, rng):
     for _ in range(N):
         th, x2, x2d = _theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3)
         p = rng.uniform(0.0, si["air"]["supply_pressure"], 3)
-        refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
+        refs = [
+            rng.uniform(-0.1, 0.1, nq),
+            rng.uniform(-0.5, 0.5, nq),
+            rng.uniform(-5, 5, nq),
+            rng.uniform(-50, 50, nq),
+        ]
         r = lib.call(
-            "pmpm_arc_step", th, x2, x2d, p, *refs, rng.uniform(d["beta_p_min"], d["beta_p_max"]),
-            rng.uniform(d["beta_tau_min"], d["beta_tau_max"]), rng.uniform(-1e-3, 1e-3, 3), [1.0], _design(si),
+            "pmpm_arc_step",
+            th,
+            x2,
+            x2d,
+            p,
+            *refs,
+            rng.uniform(d["beta_p_min"], d["beta_p_max"]),
+            rng.uniform(d["beta_tau_min"], d["beta_tau_max"]),
+            rng.uniform(-1e-3, 1e-3, 3),
+            [1.0],
+            _design(si),
         )
         u_in, u_out, q = r["u_in"], r["u_out"], r["q_md"]
         assert np.all((u_in >= 0) & (u_in <= 1) & (u_out >= 0) & (u_out <= 1))
@@ -280,7 +321,12 @@ def test_robust_terms_meet_eq15_and_eq23(lib, ref, si, rng):
     for _ in range(N):
         th, x2, x2d = _theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3)
         p = rng.uniform(0.1e5, 4.5e5, 3)
-        refs = [rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq)]
+        refs = [
+            rng.uniform(-0.1, 0.1, nq),
+            rng.uniform(-0.5, 0.5, nq),
+            rng.uniform(-5, 5, nq),
+            rng.uniform(-50, 50, nq),
+        ]
         bp, bt = rng.uniform(d["beta_p_min"], d["beta_p_max"]), rng.uniform(d["beta_tau_min"], d["beta_tau_max"])
         q = rng.uniform(-3e-3, 3e-3, 3)
         r = lib.call("pmpm_arc_step", th, x2, x2d, p, *refs, bp, bt, q, [1.0], _design(si))
@@ -309,14 +355,21 @@ def test_the_observer_runs_in_place(lib, si, rng):
     fn = next(f for f in lib.manifest["functions"] if f["name"] == "pmpm_observer")
     assert ["xe_next", "xe"] in fn["in_place"]
     off = {name: o for name, o, _ in arc.design_layout(si["derived"]["n_q"])}["observer_gain"]
-    L = np.array(_design(si)[off:off + 3])
+    L = np.array(_design(si)[off : off + 3])
     f = lib.functions["pmpm_observer"].cfn
     for _ in range(50):
         xe, y = rng.normal(0, 0.1, 9), rng.normal(0, 0.1, 3)
         want = lib.call("pmpm_observer", xe, y, L)["xe_next"]
         buf = np.ascontiguousarray(xe, dtype=float)
-        assert f(lib._ptr(buf), lib._ptr(np.ascontiguousarray(y)), lib._ptr(np.ascontiguousarray(L, dtype=float)),
-                 lib._ptr(buf)) == 0
+        assert (
+            f(
+                lib._ptr(buf),
+                lib._ptr(np.ascontiguousarray(y)),
+                lib._ptr(np.ascontiguousarray(L, dtype=float)),
+                lib._ptr(buf),
+            )
+            == 0
+        )
         np.testing.assert_array_equal(buf, want)
 
     class _Spec:
@@ -327,8 +380,10 @@ def test_the_observer_runs_in_place(lib, si, rng):
     class _Built:
         spec = _Spec()
 
-    good = ("CASADI_SYMBOL_EXPORT int f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, "
-            "int mem){\n  return casadi_f0(arg, res, iw, w, mem);\n}\n")
+    good = (
+        "CASADI_SYMBOL_EXPORT int f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, "
+        "int mem){\n  return casadi_f0(arg, res, iw, w, mem);\n}\n"
+    )
     body = "static int casadi_f0(const casadi_real** arg) {\n  a0=arg[0][0];\n  a1=arg[0][1];\n  res[0][0]=a1;\n  res[0][1]=a0;\n}\n"
     bad = body.replace("  a1=arg[0][1];\n  res[0][0]=a1;\n", "  res[0][1]=a0;\n  a1=arg[0][1];\n")
     assert codegen.in_place(body + good, [_Built()]) == {"f": [["x_next", "x"]]}
@@ -353,7 +408,12 @@ def _non_finite_reaches(lib, name, draw, absorbed, guarded, draws=20):
                         continue  # absorbed (a saturation, a clamp): nothing to guard
                     total += 1
                     ok = not all(np.all(np.isfinite(r[n])) for n in guarded)
-                    assert ok, (fn.inputs[k]["name"], j, bad, {n: v for n, v in r.items() if not np.all(np.isfinite(v))})
+                    assert ok, (
+                        fn.inputs[k]["name"],
+                        j,
+                        bad,
+                        {n: v for n, v in r.items() if not np.all(np.isfinite(v))},
+                    )
                     seen += 1
     return total, seen
 
@@ -367,20 +427,38 @@ def test_a_nan_in_the_law_reaches_what_the_guard_reads(lib, si, rng):
     nq = d["n_q"]
 
     def arc_state():
-        return [_theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(-5, 5, 3), rng.uniform(0.5e5, 4e5, 3),
-                rng.uniform(-0.1, 0.1, nq), rng.uniform(-0.5, 0.5, nq), rng.uniform(-5, 5, nq), rng.uniform(-50, 50, nq),
-                rng.uniform(d["beta_p_min"], d["beta_p_max"]), rng.uniform(d["beta_tau_min"], d["beta_tau_max"]),
-                rng.uniform(-1e-3, 1e-3, 3), np.ones(1), np.array(_design(si))]
+        return [
+            _theta(si, rng),
+            rng.uniform(-0.5, 0.5, 3),
+            rng.uniform(-5, 5, 3),
+            rng.uniform(0.5e5, 4e5, 3),
+            rng.uniform(-0.1, 0.1, nq),
+            rng.uniform(-0.5, 0.5, nq),
+            rng.uniform(-5, 5, nq),
+            rng.uniform(-50, 50, nq),
+            rng.uniform(d["beta_p_min"], d["beta_p_max"]),
+            rng.uniform(d["beta_tau_min"], d["beta_tau_max"]),
+            rng.uniform(-1e-3, 1e-3, 3),
+            np.ones(1),
+            np.array(_design(si)),
+        ]
 
-    total, tripped = _non_finite_reaches(lib, "pmpm_arc_step", arc_state, {"beta_p_step", "beta_tau_step"},
-                                         ("q_md", "q_applied", "x3"))
+    total, tripped = _non_finite_reaches(
+        lib, "pmpm_arc_step", arc_state, {"beta_p_step", "beta_tau_step"}, ("q_md", "q_applied", "x3")
+    )
     assert total > 500 and tripped == total
 
     # the PID law: the guard reads its pressure targets, q_applied and x3 (a non-finite integral is replaced)
     def pid_state():
-        return [_theta(si, rng), rng.uniform(-0.5, 0.5, 3), rng.uniform(0.5e5, 4e5, 3), rng.uniform(-0.1, 0.1, nq),
-                rng.uniform(-0.5, 0.5, nq), rng.uniform(-0.01, 0.01, nq),
-                np.array([si["pid"][g] for g in ("kp", "ki", "kd", "integral_limit", "pressure_gain")])]
+        return [
+            _theta(si, rng),
+            rng.uniform(-0.5, 0.5, 3),
+            rng.uniform(0.5e5, 4e5, 3),
+            rng.uniform(-0.1, 0.1, nq),
+            rng.uniform(-0.5, 0.5, nq),
+            rng.uniform(-0.01, 0.01, nq),
+            np.array([si["pid"][g] for g in ("kp", "ki", "kd", "integral_limit", "pressure_gain")]),
+        ]
 
     total, _ = _non_finite_reaches(lib, "pmpm_pid_law", pid_state, {"integ_next"}, ("p_target", "q_applied", "x3"))
     assert total > 100

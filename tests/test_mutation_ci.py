@@ -21,7 +21,10 @@ from tests.mutation.run import enumerate_mutants, run_one  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = "pmpm_codegen/sim/metrics.py"
 #: shown equivalent in docs/mutation.md, never drawn
-EQUIVALENT = {"pmpm_codegen/sim/metrics.py:35:1", "pmpm_codegen/sim/metrics.py:40:1"}  # 1e-300 floor; > vs >= on an exact tie
+EQUIVALENT = {
+    "pmpm_codegen/sim/metrics.py:35:1",
+    "pmpm_codegen/sim/metrics.py:40:1",
+}  # 1e-300 floor; > vs >= on an exact tie
 SUITE = ["tests/test_mutation_kills.py", "-k", "indexes or recovery or transient or constraints or metrics"]
 
 

@@ -22,8 +22,21 @@ N = 2001  # t = k / 200 s, k = 0..2000: exact binary fractions at 2.0, 8.0 and 1
 T = np.arange(N) / 200.0
 
 
-def _log(si, e_roll_deg, e_pitch_deg=None, *, yaw_deg=None, duty=None, p=None, x_m=None, status=None, z=None,
-         t=T, aborted=False, switches=7):
+def _log(
+    si,
+    e_roll_deg,
+    e_pitch_deg=None,
+    *,
+    yaw_deg=None,
+    duty=None,
+    p=None,
+    x_m=None,
+    status=None,
+    z=None,
+    t=T,
+    aborted=False,
+    switches=7,
+):
     n = t.size
     yd = np.zeros((n, 2))
     yd[:, 0] = np.radians(1.0)  # non-zero reference: e = theta - y_d, not theta + y_d
@@ -44,8 +57,23 @@ def _log(si, e_roll_deg, e_pitch_deg=None, *, yaw_deg=None, duty=None, p=None, x
         status = np.zeros(n, int)
     if z is None:
         z = np.zeros((n, 5))
-    return Log(t, theta, yd, theta, p, x_m, duty, status, np.zeros((n, 5)), np.zeros((n, 9)), z, switches, 0.1,
-               float(t[-1]), aborted)
+    return Log(
+        t,
+        theta,
+        yd,
+        theta,
+        p,
+        x_m,
+        duty,
+        status,
+        np.zeros((n, 5)),
+        np.zeros((n, 9)),
+        z,
+        switches,
+        0.1,
+        float(t[-1]),
+        aborted,
+    )
 
 
 def _roll_error():
@@ -259,16 +287,37 @@ def test_design_gains_against_the_documented_placement(si):
     assert gp[3:] / I[:2] ** 2 == pytest.approx([lumped * w2**2] * 2, rel=1e-9)
     col = np.linalg.norm(T, axis=0)
     rt = air["gas_constant"] * air["temperature"]
-    phi_a = col * mus["dF_dp"] * (p0 + air["atmospheric_pressure"]) * np.abs(vol["dV_dxm"]) * np.linalg.norm(k["J_p"], axis=1) * v_ref / vol["V"]
+    phi_a = (
+        col
+        * mus["dF_dp"]
+        * (p0 + air["atmospheric_pressure"])
+        * np.abs(vol["dV_dxm"])
+        * np.linalg.norm(k["J_p"], axis=1)
+        * v_ref
+        / vol["V"]
+    )
     phi_b = col * mus["dF_dp"] * rt / vol["V"] * q_ref
     assert gt[0:3] * phi_a**2 == pytest.approx([(rho * w3) ** 2] * 3, rel=1e-9)
     assert gt[3:6] * phi_b**2 == pytest.approx([(rho * w3) ** 2] * 3, rel=1e-9)
     assert gt[6:9] == pytest.approx([lumped * w3**2] * 3, rel=1e-12)
     # robust bounds at rest: the reference's own h2 and h3 at theta = theta' = 0
-    core = ref._tau_d_core(np.zeros(3), np.zeros(3), np.array(si["derived"]["beta_p_nominal"]), np.zeros(2), np.zeros(2), np.zeros(2))
+    core = ref._tau_d_core(
+        np.zeros(3), np.zeros(3), np.array(si["derived"]["beta_p_nominal"]), np.zeros(2), np.zeros(2), np.zeros(2)
+    )
     h2 = core["h2"]
-    h3 = ref.arc_step(np.zeros(3), np.zeros(3), np.zeros(3), p0, np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2),
-                      np.array(si["derived"]["beta_p_nominal"]), np.array(si["derived"]["beta_tau_nominal"]), np.zeros(3))["h3"]
+    h3 = ref.arc_step(
+        np.zeros(3),
+        np.zeros(3),
+        np.zeros(3),
+        p0,
+        np.zeros(2),
+        np.zeros(2),
+        np.zeros(2),
+        np.zeros(2),
+        np.array(si["derived"]["beta_p_nominal"]),
+        np.array(si["derived"]["beta_tau_nominal"]),
+        np.zeros(3),
+    )["h3"]
     assert d["robust_bounds"]["h2_rest"] == pytest.approx(h2, rel=1e-9)
     assert d["robust_bounds"]["h3_rest"] == pytest.approx(h3, rel=1e-9)
     assert d["eps2"] == si["robust"]["eps2"] and d["eps3"] == si["robust"]["eps3"]
@@ -313,7 +362,9 @@ def test_design_gains_legacy_ratio_and_overrides(si):
     legacy["robust"]["gain_ratio"] = 0.5
     d = design.design_gains(legacy, m)
     w2, w3 = si["gains"]["task_bandwidth"], si["gains"]["actuator_bandwidth"]
-    assert d["k2"] == pytest.approx([2 * w2 / 1.5] * 2, rel=1e-12) and d["k3"] == pytest.approx([2 * w3 / 1.5] * 3, rel=1e-12)
+    assert d["k2"] == pytest.approx([2 * w2 / 1.5] * 2, rel=1e-12) and d["k3"] == pytest.approx(
+        [2 * w3 / 1.5] * 3, rel=1e-12
+    )
     assert d["robust_gain_rest"]["task"] == pytest.approx([0.5 * k for k in d["k2"]], rel=1e-9)  # k_s = r K at rest
     assert d["robust_gain_rest"]["muscle"] == pytest.approx([0.5 * k for k in d["k3"]], rel=1e-9)
     one = copy.deepcopy(si)
@@ -366,7 +417,8 @@ def test_bandwidth_warnings_at_each_threshold(si):
     assert w(k2=39.0) == [] and "not well below" in w(k2=41.0)[0]
     assert w(kc=9.9) == [] and "observer bandwidth" in w(kc=10.1)[0]
     assert [x for x in w(w_o=320.0, kc=5.0) if "too fast" in x] == [
-        "observer bandwidth x sample time = 1.60 > 1.5: the discrete observer is too fast for Ts"]
+        "observer bandwidth x sample time = 1.60 > 1.5: the discrete observer is too fast for Ts"
+    ]
     if 300.0 * 0.005 == 1.5:
         assert not [x for x in w(w_o=300.0) if "too fast" in x]
     s["valve"]["opening_time"] = 0.6e-3  # 5 openings = 3 ms > the 2.5 ms period
@@ -418,9 +470,10 @@ def test_check_workspace_figures_and_refusals(si):
     low["control"]["pretension"] = 0.5  # F = 0.5 N at rest: taut, and held at a pressure within the supply
     assert design.check_workspace(SimpleNamespace(si=low))["grid_points"] == 406
     e = refused(lambda s: s["control"].__setitem__("pretension", 5000.0))  # p above the supply
-    p_first = (np.linalg.solve(ref.actuation_map(ref.kinematics(np.zeros(3))["J_p"])[0], [0, 0, 5000.0])
-               - ref.muscle_force(ref.kinematics(np.zeros(3))["x_m"], np.zeros(3))["F_m"]) / ref.muscle_force(
-        ref.kinematics(np.zeros(3))["x_m"], np.zeros(3))["dF_dp"]
+    p_first = (
+        np.linalg.solve(ref.actuation_map(ref.kinematics(np.zeros(3))["J_p"])[0], [0, 0, 5000.0])
+        - ref.muscle_force(ref.kinematics(np.zeros(3))["x_m"], np.zeros(3))["F_m"]
+    ) / ref.muscle_force(ref.kinematics(np.zeros(3))["x_m"], np.zeros(3))["dF_dp"]
     assert e.field == "control.pretension" and f"needs p = {p_first[0] / 1e5:.2f} bar gauge" in e.reason
     assert "holding muscle 0 at rest at (0.0, 0.0, 0.0) deg" in e.reason
     e = refused(lambda s: s["platform"].__setitem__("inertia", (-np.array(s["platform"]["inertia"])).tolist()))
@@ -477,8 +530,9 @@ def test_the_layer_warning_counts_the_robust_gain():
     base = default_config_path().read_text()
 
     def warnings(eps2):
-        text = replace_values(base, [("gains", "task_bandwidth", 2.0), ("robust", "eps2", [eps2, eps2])],
-                              lambda s, k, old: "test")
+        text = replace_values(
+            base, [("gains", "task_bandwidth", 2.0), ("robust", "eps2", [eps2, eps2])], lambda s, k, old: "test"
+        )
         return resolve(cfg=load_config_text(text, "test.toml")).si["design"]["warnings"]
 
     layer = "task-space gain K2 + robust is not well below the muscle-space gain"

@@ -34,8 +34,12 @@ def test_every_design_entry_is_checked(lib, si):
     ctrl = lib.controller()
     ctrl.set_design(good)
     for name, i, k in _entries(si):
-        for value, refused in ((np.nan, True), (-0.25, True), (0.0, name in POSITIVE or name == "pressure_filter"),
-                               (0.5, False)):
+        for value, refused in (
+            (np.nan, True),
+            (-0.25, True),
+            (0.0, name in POSITIVE or name == "pressure_filter"),
+            (0.5, False),
+        ):
             v = good.copy()
             v[k] = value
             if refused:

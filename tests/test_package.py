@@ -15,17 +15,25 @@ def test_wheel_install_generates_and_builds(tmp_path):
     wheels = tmp_path / "wheels"
     proc = subprocess.run(
         [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(wheels), str(ROOT)],
-        capture_output=True, text=True,
+        capture_output=True,
+        text=True,
     )
     assert proc.returncode == 0, proc.stderr[-2000:]
     (whl,) = wheels.glob("pmpm_codegen-*.whl")
     names = zipfile.ZipFile(whl).namelist()
-    for needed in ("pmpm_codegen/data/templates/pmpm_controller.c.j2", "pmpm_codegen/data/cmake/PmpmWarnings.cmake",
-                   "pmpm_codegen/data/configs/default.toml", "pmpm_codegen/cli.py"):
+    for needed in (
+        "pmpm_codegen/data/templates/pmpm_controller.c.j2",
+        "pmpm_codegen/data/cmake/PmpmWarnings.cmake",
+        "pmpm_codegen/data/configs/default.toml",
+        "pmpm_codegen/cli.py",
+    ):
         assert needed in names
     target = tmp_path / "site"
-    proc = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(whl)],
-                          capture_output=True, text=True)
+    proc = subprocess.run(
+        [sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(whl)],
+        capture_output=True,
+        text=True,
+    )
     assert proc.returncode == 0, proc.stderr[-2000:]
     work = tmp_path / "elsewhere"
     work.mkdir()
@@ -34,7 +42,9 @@ def test_wheel_install_generates_and_builds(tmp_path):
     where = subprocess.run([sys.executable, "-c", code], cwd=work, env=env, capture_output=True, text=True).stdout
     assert str(target) in where
     for cmd in (["generate", "--out", "gen"], ["build", "--gen", "gen", "--build-dir", "b"]):
-        proc = subprocess.run([sys.executable, "-m", "pmpm_codegen", *cmd], cwd=work, env=env, capture_output=True, text=True)
+        proc = subprocess.run(
+            [sys.executable, "-m", "pmpm_codegen", *cmd], cwd=work, env=env, capture_output=True, text=True
+        )
         assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert (work / "b" / "libpmpm_double.so").exists()
 
@@ -100,7 +110,9 @@ def test_the_lock_pins_every_dependency_within_pyproject():
         req = Requirement(spec)
         name = canonicalize_name(req.name)
         assert name in lock, f"{req.name} is not in requirements.lock: run the command at its top"
-        assert req.specifier.contains(lock[name], prereleases=True), f"requirements.lock has {req.name}=={lock[name]}, outside {req.specifier}"
+        assert req.specifier.contains(lock[name], prereleases=True), (
+            f"requirements.lock has {req.name}=={lock[name]}, outside {req.specifier}"
+        )
 
 
 def test_the_code_generators_are_the_versions_that_made_generated():

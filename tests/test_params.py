@@ -36,8 +36,17 @@ def f32(xs):
 
 
 def program_step(nq, start, goal, t0):
-    return {"kind": "smooth_step", "start": list(start), "goal": list(goal), "rise_time": 1.0, "t0": t0,
-            "amplitude": [0.0] * nq, "period": 1.0, "phase": [0.0] * nq, "fade": 1.0}
+    return {
+        "kind": "smooth_step",
+        "start": list(start),
+        "goal": list(goal),
+        "rise_time": 1.0,
+        "t0": t0,
+        "amplitude": [0.0] * nq,
+        "period": 1.0,
+        "phase": [0.0] * nq,
+        "fade": 1.0,
+    }
 
 
 class Board:
@@ -49,47 +58,80 @@ class Board:
         self.prog = self.ffi.new("pmpm_traj_t *")
 
     def apply(self, block: bytes) -> int:
-        return int(self.lib.pmpm_params_apply(self.ctrl.state, self.prog, self.ffi.from_buffer("uint8_t[]", block), len(block)))
+        return int(
+            self.lib.pmpm_params_apply(self.ctrl.state, self.prog, self.ffi.from_buffer("uint8_t[]", block), len(block))
+        )
 
     def snapshot(self):
         return bytes(self.ffi.buffer(self.ctrl.state)), bytes(self.ffi.buffer(self.prog))
 
     def values(self):
         s, p = self.ctrl.state, self.prog
-        return (list(s.design), list(s.pid_gains), int(s.mode), int(p.kind), list(p.start), list(p.goal), p.rise_time,
-                p.period, p.fade, int(p.n_sines))
+        return (
+            list(s.design),
+            list(s.pid_gains),
+            int(s.mode),
+            int(p.kind),
+            list(p.start),
+            list(p.goal),
+            p.rise_time,
+            p.period,
+            p.fade,
+            int(p.n_sines),
+        )
 
 
 def test_pack_unpack_round_trip_and_crc(lib, si):
     nq = si["derived"]["n_q"]
     design = arc.design_vector(si["design"], nq)
-    prog = {"kind": "multisine", "start": [0.01, -0.02], "period": 20.0, "fade": 2.0, "n_sines": 3,
-            "harmonic": [1, 3, 7], "sine_amplitude": [[0.01, 0.02], [0.005, 0.0], [0.0, 0.01]],
-            "sine_phase": [[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]]}
+    prog = {
+        "kind": "multisine",
+        "start": [0.01, -0.02],
+        "period": 20.0,
+        "fade": 2.0,
+        "n_sines": 3,
+        "harmonic": [1, 3, 7],
+        "sine_amplitude": [[0.01, 0.02], [0.005, 0.0], [0.0, 0.01]],
+        "sine_phase": [[0.1, 0.2], [0.3, 0.4], [0.5, 0.6]],
+    }
     block = params.pack(design, si["pid"], prog, "drc", nq)
     assert len(block) == params.size(nq, len(design)) == lib.lib.PMPM_PARAMS_SIZE
     assert struct.unpack("<H", block[-2:])[0] == crcmod.predefined.mkCrcFun("crc-ccitt-false")(block[:-2])
     assert crcmod.predefined.mkCrcFun("crc-ccitt-false")(b"123456789") == 0x29B1
     u = params.unpack(block, len(design))
-    assert u["version"] == lib.lib.PMPM_PARAMS_VERSION and u["n_q"] == nq and u["length"] == len(block) and u["mode"] == 1
+    assert (
+        u["version"] == lib.lib.PMPM_PARAMS_VERSION and u["n_q"] == nq and u["length"] == len(block) and u["mode"] == 1
+    )
     assert u["design"] == f32(design) and u["pid_gains"] == f32(si["pid"][k] for k in params.PID_KEYS)
     assert u["program"]["kind"] == 3 and u["program"]["n_sines"] == 3 and u["program"]["start"] == f32([0.01, -0.02])
-    assert u["program"]["sine_amplitude"][1] == f32([0.005, 0.0]) and u["program"]["harmonic"][:4] == [1.0, 3.0, 7.0, 0.0]
+    assert u["program"]["sine_amplitude"][1] == f32([0.005, 0.0]) and u["program"]["harmonic"][:4] == [
+        1.0,
+        3.0,
+        7.0,
+        0.0,
+    ]
     assert params.pack(u["design"], u["pid_gains"], u["program"], u["mode"], nq) == block
     with pytest.raises(ValueError, match="CRC"):
         params.unpack(block[:-1] + bytes([block[-1] ^ 1]), len(design))
     # the C takes it, every value as float32 sent
     b = Board(lib)
     assert b.apply(block) == 0
-    d, g, mode, kind, start, *_ , n_sines = b.values()
-    assert d == f32(design) and g == u["pid_gains"] and mode == 1 and kind == 3 and n_sines == 3 and start == f32([0.01, -0.02])
+    d, g, mode, kind, start, *_, n_sines = b.values()
+    assert (
+        d == f32(design)
+        and g == u["pid_gains"]
+        and mode == 1
+        and kind == 3
+        and n_sines == 3
+        and start == f32([0.01, -0.02])
+    )
     assert list(b.prog.sine_phase[2]) == f32([0.5, 0.6])
     assert b.apply(params.from_config(si)) == 0 and b.values()[2] == 0
 
 
 def corrupt(block: bytes, at: int, data: bytes, reseal: bool = True) -> bytes:
     b = bytearray(block)
-    b[at:at + len(data)] = data
+    b[at : at + len(data)] = data
     if reseal:
         b[-2:] = struct.pack("<H", params.crc16(bytes(b[:-2])))
     return bytes(b)
@@ -120,17 +162,40 @@ def test_bad_blocks_rejected_and_nothing_changes(lib, si):
         "negative PID gain": corrupt(good, off_pid, struct.pack("<f", -1.0)),
         "zero K_c": corrupt(good, off_design + kc, struct.pack("<f", 0.0)),
         "negative gamma": corrupt(good, off_design + 4 * lib.lib.PMPM_DESIGN_GAMMA_P, struct.pack("<f", -1e-3)),
-        "pressure filter above 1": corrupt(good, off_design + 4 * lib.lib.PMPM_DESIGN_PRESSURE_FILTER, struct.pack("<f", 1.5)),
+        "pressure filter above 1": corrupt(
+            good, off_design + 4 * lib.lib.PMPM_DESIGN_PRESSURE_FILTER, struct.pack("<f", 1.5)
+        ),
         "mode 3": corrupt(good, 4, struct.pack("<I", 3)),
         "kind 4": corrupt(good, off_pid + 20, struct.pack("<I", 4)),
         "NaN start": corrupt(good, off_start, nan),
-        "goal outside the workspace": params.pack(design, si["pid"], program_step(nq, [0.0] * nq, [1.1 * ws[0][1], 0.0], 0.2), 0, nq),
-        "start outside the workspace": params.pack(design, si["pid"], {**good_prog, "kind": "hold", "start": [0.0, 1.01 * ws[1][0]]}, 0, nq),
-        "sinusoid leaving the workspace": params.pack(design, si["pid"], {**good_prog, "kind": "sinusoid", "start": [0.5 * ws[0][1], 0.0],
-                                                                          "amplitude": [0.6 * ws[0][1], 0.0]}, 0, nq),
-        "multisine leaving the workspace": params.pack(design, si["pid"], {"kind": "multisine", "period": 10.0, "fade": 1.0, "n_sines": 2,
-                                                                           "harmonic": [1, 2], "sine_amplitude": [[0.6 * ws[0][1], 0], [0.6 * ws[0][1], 0]],
-                                                                           "sine_phase": [[0, 0], [0, 0]]}, 0, nq),
+        "goal outside the workspace": params.pack(
+            design, si["pid"], program_step(nq, [0.0] * nq, [1.1 * ws[0][1], 0.0], 0.2), 0, nq
+        ),
+        "start outside the workspace": params.pack(
+            design, si["pid"], {**good_prog, "kind": "hold", "start": [0.0, 1.01 * ws[1][0]]}, 0, nq
+        ),
+        "sinusoid leaving the workspace": params.pack(
+            design,
+            si["pid"],
+            {**good_prog, "kind": "sinusoid", "start": [0.5 * ws[0][1], 0.0], "amplitude": [0.6 * ws[0][1], 0.0]},
+            0,
+            nq,
+        ),
+        "multisine leaving the workspace": params.pack(
+            design,
+            si["pid"],
+            {
+                "kind": "multisine",
+                "period": 10.0,
+                "fade": 1.0,
+                "n_sines": 2,
+                "harmonic": [1, 2],
+                "sine_amplitude": [[0.6 * ws[0][1], 0], [0.6 * ws[0][1], 0]],
+                "sine_phase": [[0, 0], [0, 0]],
+            },
+            0,
+            nq,
+        ),
         "zero rise time": params.pack(design, si["pid"], {**good_prog, "rise_time": 0.0}, 0, nq),
         "negative period": params.pack(design, si["pid"], {**good_prog, "period": -1.0}, 0, nq),
         "zero fade": params.pack(design, si["pid"], {**good_prog, "fade": 0.0}, 0, nq),
@@ -236,16 +301,33 @@ def test_params_fuzz_under_asan_ubsan(tmp_path):
     from .test_hardening import SOURCES, need
 
     si = json.loads((GENERATED / "manifest.json").read_text())["config"]
-    ws = si["derived"]["workspace"][:si["derived"]["n_q"]]
+    ws = si["derived"]["workspace"][: si["derived"]["n_q"]]
     lo, hi = (",".join(repr(float(w[i])) for w in ws) for i in (0, 1))
     san = ["-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all"]
-    probe = subprocess.run(["cc", *san, "-x", "c", "-", "-o", str(tmp_path / "probe")], input="int main(void){return 0;}\n",
-                           capture_output=True, text=True)
+    probe = subprocess.run(
+        ["cc", *san, "-x", "c", "-", "-o", str(tmp_path / "probe")],
+        input="int main(void){return 0;}\n",
+        capture_output=True,
+        text=True,
+    )
     if probe.returncode != 0:
         need("cc-with-sanitizers")
     exe = tmp_path / "params_random"
-    cmd = ["cc", "-O1", "-g", *san, "-DPMPM_USE_FLOAT=0", f"-I{GENERATED / 'include'}", f"-DWS_LO={lo}", f"-DWS_HI={hi}",
-           str(ROOT / "pmpm_codegen" / "csrc" / "params_random.c"), *map(str, SOURCES), "-lm", "-o", str(exe)]
+    cmd = [
+        "cc",
+        "-O1",
+        "-g",
+        *san,
+        "-DPMPM_USE_FLOAT=0",
+        f"-I{GENERATED / 'include'}",
+        f"-DWS_LO={lo}",
+        f"-DWS_HI={hi}",
+        str(ROOT / "pmpm_codegen" / "csrc" / "params_random.c"),
+        *map(str, SOURCES),
+        "-lm",
+        "-o",
+        str(exe),
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
     env = {**os.environ, "ASAN_OPTIONS": "detect_leaks=0"}
@@ -268,7 +350,9 @@ def test_params_libfuzzer(tmp_path):
     corpus.mkdir()
     # seeds: the generated config's block (flags 0: as it is), and a PID-law block with the header and CRC rewritten
     (corpus / "arc").write_bytes(b"\x00" + params.from_config(si))
-    (corpus / "pid").write_bytes(b"\x03" + params.from_config(si, mode="pid") + struct.pack("<14d", *([0.0] * 3 + [2e5] * 3 + [0.0] * 8)))
+    (corpus / "pid").write_bytes(
+        b"\x03" + params.from_config(si, mode="pid") + struct.pack("<14d", *([0.0] * 3 + [2e5] * 3 + [0.0] * 8))
+    )
     run_libfuzzer(exe, corpus, 200_000, 1200, 5, tmp_path, 900)
 
 

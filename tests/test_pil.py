@@ -58,8 +58,21 @@ def nq(gen):
 
 def cc_build(tmp: Path, gen: Path, main_c: str, cc: str = "cc", extra=()) -> Path:
     exe = tmp / f"{Path(main_c).stem}_{cc}"
-    cmd = [cc, "-O2", "-g", "-std=c99", "-Wall", "-Wextra", "-Werror", f"-I{gen / 'firmware'}", *extra,
-           str(CDIR / main_c), str(gen / "firmware" / "pmpm_link.c"), "-o", str(exe)]
+    cmd = [
+        cc,
+        "-O2",
+        "-g",
+        "-std=c99",
+        "-Wall",
+        "-Wextra",
+        "-Werror",
+        f"-I{gen / 'firmware'}",
+        *extra,
+        str(CDIR / main_c),
+        str(gen / "firmware" / "pmpm_link.c"),
+        "-o",
+        str(exe),
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return exe
@@ -122,7 +135,7 @@ def test_crc_is_ccitt_false_and_frames_round_trip(nq):
     # a StreamDecoder splits a stream cut anywhere
     dec = P.StreamDecoder()
     stream = f + cmd + f
-    got = [x for i in range(0, len(stream), 5) for x in dec.feed(stream[i:i + 5])]
+    got = [x for i in range(0, len(stream), 5) for x in dec.feed(stream[i : i + 5])]
     assert [P.unframe(g)[0] for g in got] == [P.SENSORS, P.COMMAND, P.SENSORS]
 
 
@@ -137,7 +150,9 @@ def test_python_rejects_corrupted_frames(nq):
             with pytest.raises(P.FrameError):
                 P.unframe(bytes(g))
     with pytest.raises(P.FrameError, match="version"):
-        P.unframe(P.frame(P.HELLO, 1, b"\x00\x02\x00\x00", version=P.VERSION - 1))  # a host or board of the previous version
+        P.unframe(
+            P.frame(P.HELLO, 1, b"\x00\x02\x00\x00", version=P.VERSION - 1)
+        )  # a host or board of the previous version
     with pytest.raises(P.FrameError, match="shorter"):
         P.unframe(cobs.encode(b"\x01\x02") + b"\x00")
     with pytest.raises(P.FrameError):
@@ -149,8 +164,17 @@ def test_python_rejects_corrupted_frames(nq):
 
 def test_c_cobs_and_crc_equal_the_libraries(host):
     rnd = random.Random(5)
-    cases = [b"", b"\x00", b"\x00\x00", b"\x01" * 253, b"\x01" * 254, b"\x01" * 255, b"\x01" * 254 + b"\x00",
-             b"\x01" * 600, bytes(300)]
+    cases = [
+        b"",
+        b"\x00",
+        b"\x00\x00",
+        b"\x01" * 253,
+        b"\x01" * 254,
+        b"\x01" * 255,
+        b"\x01" * 254 + b"\x00",
+        b"\x01" * 600,
+        bytes(300),
+    ]
     for _ in range(300):
         n = rnd.choice([1, 2, 5, 30, 66, 253, 254, 255, 256, 508, 700])
         zeros = rnd.random()
@@ -254,7 +278,9 @@ def test_link_parser_libfuzzer(tmp_path, gen, params_size):
     corpus = tmp_path / "corpus"
     corpus.mkdir()
     (corpus / "seed").write_bytes(P.hello(1, 0, 2) + P.sensors(2, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4) + P.stop(3))
-    (corpus / "params").write_bytes(P.hello(1, 0, 2) + P.params(2, bytes(params_size)) + P.sensors(3, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4))
+    (corpus / "params").write_bytes(
+        P.hello(1, 0, 2) + P.params(2, bytes(params_size)) + P.sensors(3, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
+    )
     run_libfuzzer(exe, corpus, 300_000, 1200, 3, tmp_path, 300)
 
 
@@ -279,9 +305,19 @@ def test_host_times_out_with_a_clear_error():
     srv.close()
 
 
-@pytest.mark.parametrize("opt,value", [("scenario", "jump"), ("controller", "lqr"), ("board", "uno"),
-                                       ("duration", "-1"), ("timeout", "x"), ("port", "/dev/nonexistent"),
-                                       ("baud", "0"), ("period", "0.01")])
+@pytest.mark.parametrize(
+    "opt,value",
+    [
+        ("scenario", "jump"),
+        ("controller", "lqr"),
+        ("board", "uno"),
+        ("duration", "-1"),
+        ("timeout", "x"),
+        ("port", "/dev/nonexistent"),
+        ("baud", "0"),
+        ("period", "0.01"),
+    ],
+)
 def test_bad_option_is_refused_in_one_line(opt, value, capsys):
     """Refused before any work: one line naming the option, exit 2 (the period: a sine too fast for the
     reference limits)."""
@@ -292,9 +328,14 @@ def test_bad_option_is_refused_in_one_line(opt, value, capsys):
     assert "\n" not in err and (f"--{opt}" in err or "reference_rate_max" in err), err
 
 
-@pytest.mark.parametrize("args,match", [(["--params-at", "1"], "--params-at needs --params"),
-                                        (["--params", "no/such.toml"], "--params: 'no/such.toml': cannot read"),
-                                        (["--params", "configs/default.toml", "--params-at", "-2"], "--params-at")])
+@pytest.mark.parametrize(
+    "args,match",
+    [
+        (["--params-at", "1"], "--params-at needs --params"),
+        (["--params", "no/such.toml"], "--params: 'no/such.toml': cannot read"),
+        (["--params", "configs/default.toml", "--params-at", "-2"], "--params-at"),
+    ],
+)
 def test_bad_params_option_is_refused_in_one_line(args, match, capsys):
     from pmpm_codegen.cli import main
 
@@ -336,8 +377,17 @@ def host_build(gen, request, tmp_path_factory):
 
 
 def test_pil_step_matches_the_float_sil(stm32_elf, gen, host_build, tmp_path):
-    r = pil.run_pil(gen, host_build, None, "step", "arc", duration=2.0, elf=stm32_elf, json_path=tmp_path / "pil.json",
-                    progress=lambda m: None)
+    r = pil.run_pil(
+        gen,
+        host_build,
+        None,
+        "step",
+        "arc",
+        duration=2.0,
+        elf=stm32_elf,
+        json_path=tmp_path / "pil.json",
+        progress=lambda m: None,
+    )
     assert r["samples"] == 801 and r["scored_samples"] == 401  # 2 s pre-roll + 2 s + 1
     assert r["link_errors"] == 0 and r["within_tolerance"], r
     assert r["max_duty_diff"] <= pil.DUTY_TOL
@@ -348,7 +398,15 @@ def test_pil_step_matches_the_float_sil(stm32_elf, gen, host_build, tmp_path):
     assert 1000 < ips["typical"] <= ips["worst"] < 20000
     assert r["board_info"]["board"] == "stm32f4" and 0 < r["stack_bytes"] < 4096
     assert r["image"]["flash_bytes"] < 64 * 1024
-    assert set(r) >= {"board", "metrics", "sil_metrics", "max_duty_diff", "instructions_per_step", "samples", "link_errors"}
+    assert set(r) >= {
+        "board",
+        "metrics",
+        "sil_metrics",
+        "max_duty_diff",
+        "instructions_per_step",
+        "samples",
+        "link_errors",
+    }
 
 
 def test_board_timeout_closes_the_valves(stm32_elf, nq):
@@ -391,8 +449,17 @@ def test_pil_params_mid_run_match_the_host_build(stm32_elf, gen, host_build):
     from pmpm_codegen.sim.scenarios import scenario
 
     block = scaled_kc_block(gen, 0.8)
-    r = pil.run_pil(gen, host_build, None, "step", "arc", duration=2.0, elf=stm32_elf, progress=lambda m: None,
-                    params=(block, 0.5, "K_c x 0.8"))
+    r = pil.run_pil(
+        gen,
+        host_build,
+        None,
+        "step",
+        "arc",
+        duration=2.0,
+        elf=stm32_elf,
+        progress=lambda m: None,
+        params=(block, 0.5, "K_c x 0.8"),
+    )
     assert r["params"]["result"] == 0 and r["params"]["applied"] == 1 and r["params"]["sample"] == 400 + 100
     assert r["link_status_seen"] & P.ST_PARAMS and r["link_errors"] == 0
     assert r["within_tolerance"] and r["max_duty_diff_window"] <= pil.DUTY_TOL, r["metric_diff"]
@@ -446,24 +513,37 @@ def test_firmware_replay_over_the_link_on_netduinoplus2(stm32_elf, fw_dir, gen, 
     from pmpm_codegen.firmware import run_firmware
     from pmpm_codegen.firmware.tools import DUTY_TOL
 
-    r = run_firmware(gen, fw_dir, host_build, progress=lambda m: None, n_closed=320, n_forced=10,
-                     board="netduinoplus2")
+    r = run_firmware(gen, fw_dir, host_build, progress=lambda m: None, n_closed=320, n_forced=10, board="netduinoplus2")
     assert r["ok"] and r["board"] == "netduinoplus2" and r["elf"].endswith("pmpm_fw_stm32f4.elf")
     assert r["max_abs_diff"] <= DUTY_TOL and r["comparison"]["rejected_samples_safe"]
     assert r["replay"]["segments"]["rejected"] > 0 and r["replay"]["segments"]["stress"] > 0
-    assert {"link", "HAL (STM32F4)", "controller+model (libpmpm_controller.a)"} <= set(r["size"]["per_component"]["flash"])
+    assert {"link", "HAL (STM32F4)", "controller+model (libpmpm_controller.a)"} <= set(
+        r["size"]["per_component"]["flash"]
+    )
     ips = r["instructions_per_step"]
-    assert 1000 < ips["typical"] <= ips["worst"] < 20000 and r["stack_bytes"] > r["stack"]["measured_high_water_bytes"] > 0
+    assert (
+        1000 < ips["typical"] <= ips["worst"] < 20000 and r["stack_bytes"] > r["stack"]["measured_high_water_bytes"] > 0
+    )
 
 
 def test_pil_board_program_matches_the_host_reference(stm32_elf, gen, host_build):
     """--board-program: the step's reference as the board's own program (a block after HELLO, its t0 moved by
     the pre-roll); the board ignores the frames' reference and the loop still matches the host float build."""
     # 3 s: the step starts at 1 s and reaches 1.7 deg by 3 s, so a board that used the frames' zeros would fail the indexes
-    r = pil.run_pil(gen, host_build, None, "step", "arc", duration=3.0, elf=stm32_elf, progress=lambda m: None,
-                    board_program=True)
+    r = pil.run_pil(
+        gen, host_build, None, "step", "arc", duration=3.0, elf=stm32_elf, progress=lambda m: None, board_program=True
+    )
     assert r["reference"] == "board program" and r["link_status_seen"] & P.ST_PARAMS
     assert r["within_tolerance"] and r["max_duty_diff_window"] <= pil.DUTY_TOL and r["link_errors"] == 0
     with pytest.raises(InputError, match="no firmware program"):
-        pil.run_pil(gen, host_build, None, "sine", "arc", duration=1.0, elf=stm32_elf, progress=lambda m: None,
-                    board_program=True)
+        pil.run_pil(
+            gen,
+            host_build,
+            None,
+            "sine",
+            "arc",
+            duration=1.0,
+            elf=stm32_elf,
+            progress=lambda m: None,
+            board_program=True,
+        )

@@ -136,6 +136,7 @@ def test_plant_period_counts_switchings(lib, si, base_params):
 # ---------------------------------------------------------------------------------------------------
 # the richer truth: valve dead time, Dahl hysteresis, supply droop, sensor offsets
 
+
 def _with(prm, **kw):
     out = prm.copy()
     for k, v in kw.items():
@@ -149,8 +150,16 @@ def _off(prm):
 
 
 def _random_state(rng, ws, p_lo=0.2e5, p_hi=4.5e5):
-    return np.concatenate([rng.uniform(ws[:, 0], ws[:, 1]), rng.uniform(-1, 1, 3), rng.uniform(p_lo, p_hi, 3),
-                           rng.uniform(0, 1, 6), rng.uniform(-1, 1, 3), [0.0]])
+    return np.concatenate(
+        [
+            rng.uniform(ws[:, 0], ws[:, 1]),
+            rng.uniform(-1, 1, 3),
+            rng.uniform(p_lo, p_hi, 3),
+            rng.uniform(0, 1, 6),
+            rng.uniform(-1, 1, 3),
+            [0.0],
+        ]
+    )
 
 
 def test_new_effects_off_reduce_the_rhs_to_the_old_plant(lib, si, base_params):
@@ -165,7 +174,7 @@ def test_new_effects_off_reduce_the_rhs_to_the_old_plant(lib, si, base_params):
             x = _random_state(rng, ws)
             cmd, d_p = (rng.random(6) < 0.5).astype(float), rng.uniform(-1, 1, 3)
             x0 = x.copy()
-            x0[I_HYST:I_HYST + 3] = 0.0
+            x0[I_HYST : I_HYST + 3] = 0.0
             xd = lib.call("pmpm_plant_rhs", x, cmd, d_p, prm)["x_dot"]
             xd0 = lib.call("pmpm_plant_rhs", x0, cmd, d_p, prm)["x_dot"]
             assert np.array_equal(xd[:I_HYST], xd0[:I_HYST])
@@ -204,25 +213,28 @@ def _old_period(lib, x, duty, prm, pwm):
 
     def f(xx, s):
         y = xx.copy()
-        y[I_SPOOL:I_SPOOL + 6] = s
+        y[I_SPOOL : I_SPOOL + 6] = s
         return lib.call("pmpm_plant_rhs", y, cmd, np.zeros(3), prm)["x_dot"][:9]
 
     def advance(x, dur):
         n = max(1, int(np.ceil(dur / pwm.dt_max - 1e-9)))
         h = dur / n
         for _ in range(n):
-            s0 = x[I_SPOOL:I_SPOOL + 6].copy()
+            s0 = x[I_SPOOL : I_SPOOL + 6].copy()
             s_half = cmd + (s0 - cmd) * np.exp(-0.5 * h / tau)
             s_end = cmd + (s0 - cmd) * np.exp(-h / tau)
             k1 = f(x, s0)
-            t = x.copy(); t[:9] = x[:9] + 0.5 * h * k1
+            t = x.copy()
+            t[:9] = x[:9] + 0.5 * h * k1
             k2 = f(t, s_half)
-            t = x.copy(); t[:9] = x[:9] + 0.5 * h * k2
+            t = x.copy()
+            t[:9] = x[:9] + 0.5 * h * k2
             k3 = f(t, s_half)
-            t = x.copy(); t[:9] = x[:9] + h * k3
+            t = x.copy()
+            t[:9] = x[:9] + h * k3
             k4 = f(t, s_end)
             x[:9] += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-            x[I_SPOOL:I_SPOOL + 6] = s_end
+            x[I_SPOOL : I_SPOOL + 6] = s_end
 
     t = 0.0
     while t < T:
@@ -328,7 +340,7 @@ def test_dead_time_delays_the_pressure_response(lib, si, base_params):
                     row[v] = 1.0 if t - k * T < duties[k][v] * T else 0.0
             rows.append(row)
         xb, _, _ = _periods(lib, x0, _with(prm, dead_time=0.0), pwm_f, rows)
-        return xb[n_sub - 1::n_sub]
+        return xb[n_sub - 1 :: n_sub]
 
     xb = fine_run(d)
     scale = np.maximum(np.abs(xa), 1.0)
@@ -353,13 +365,13 @@ def test_hysteresis_force_and_state_equations(lib, si, base_params):
     prm = _with(base_params, hysteresis_force=F_h, hysteresis_length=delta)
     for _ in range(300):
         x = _random_state(rng, ws)
-        th, thd, z = x[0:3], x[3:6], x[I_HYST:I_HYST + 3]
+        th, thd, z = x[0:3], x[3:6], x[I_HYST : I_HYST + 3]
         k = lib.call("pmpm_kinematics", th)
         xd = lib.call("pmpm_plant_rhs", x, np.zeros(6), np.zeros(3), prm)["x_dot"]
         xmd = k["J_p"] @ thd
-        assert np.allclose(xd[I_HYST:I_HYST + 3], (xmd - np.abs(xmd) * z) / delta, rtol=1e-12, atol=1e-9)
+        assert np.allclose(xd[I_HYST : I_HYST + 3], (xmd - np.abs(xmd) * z) / delta, rtol=1e-12, atol=1e-9)
         x0 = x.copy()
-        x0[I_HYST:I_HYST + 3] = 0.0
+        x0[I_HYST : I_HYST + 3] = 0.0
         xd0 = lib.call("pmpm_plant_rhs", x0, np.zeros(6), np.zeros(3), prm)["x_dot"]
         M = lib.call("pmpm_inertia", th)["I_p"]
         want = -F_h * k["J_p"].T @ z
@@ -384,7 +396,7 @@ def test_hysteresis_closed_loop_under_slow_cyclic_contraction(lib, si, base_para
     def zdot(t, z):
         th, thd = posture(t)
         x = np.concatenate([th, thd, [2.0e5] * 3, np.zeros(6), z, [0.0]])
-        return lib.call("pmpm_plant_rhs", x, np.zeros(6), np.zeros(3), prm)["x_dot"][I_HYST:I_HYST + 3]
+        return lib.call("pmpm_plant_rhs", x, np.zeros(6), np.zeros(3), prm)["x_dot"][I_HYST : I_HYST + 3]
 
     z = np.zeros(3)
     Z, X = [z.copy()], [lib.call("pmpm_kinematics", posture(0.0)[0])["x_m"]]
@@ -449,13 +461,13 @@ def test_supply_droop_lowers_the_inlet_flow(lib, si, base_params):
     rhs = lambda x: lib.call("pmpm_plant_rhs", x, np.zeros(6), np.zeros(3), prm)["x_dot"]  # noqa: E731
     for trial in range(300):
         x = _random_state(rng, ws, 0.2e5, 4.0e5)
-        x[I_SPOOL + 3:I_SPOOL + 6] = 0.0  # outlets closed
-        x[I_SPOOL:I_SPOOL + 3] = rng.uniform(0.2, 1.0, 3)
+        x[I_SPOOL + 3 : I_SPOOL + 6] = 0.0  # outlets closed
+        x[I_SPOOL : I_SPOOL + 3] = rng.uniform(0.2, 1.0, 3)
         pa = x[6:9] + p_atm
         dp = rng.uniform(0.0, 0.4e5) if trial else 500.0
         x0, x1, xc = x.copy(), x.copy(), x.copy()
         x1[I_SUPPLY] = dp
-        xc[I_SPOOL:I_SPOOL + 3] = 0.0
+        xc[I_SPOOL : I_SPOOL + 3] = 0.0
         d0, d1, dc = rhs(x0), rhs(x1), rhs(xc)
         ratio = (d1[6:9] - d0[6:9]) / (d0[6:9] - dc[6:9])  # q_in(p_s - dp) / q_in(p_s) - 1
         want = _orifice(si, p_s - dp, pa) / _orifice(si, p_s, pa) - 1
@@ -465,7 +477,7 @@ def test_supply_droop_lowers_the_inlet_flow(lib, si, base_params):
             slope = (_orifice(si, p_s + hh, pa) - _orifice(si, p_s - hh, pa)) / (2 * hh)
             assert np.allclose(ratio, -dp * slope / _orifice(si, p_s, pa), rtol=1e-2)
             assert np.all(ratio < 0)
-        q = x[I_SPOOL:I_SPOOL + 3] * ae * _orifice(si, p_s - dp, pa)
+        q = x[I_SPOOL : I_SPOOL + 3] * ae * _orifice(si, p_s - dp, pa)
         assert d1[I_SUPPLY] == pytest.approx((R_sup * q.sum() - dp) / tau, rel=1e-9, abs=1e-6)
     # in the integrator: an open inlet builds a droop towards R_sup q; a stiff supply keeps it at 0
     ffi = lib.ffi
@@ -489,8 +501,9 @@ def test_sensor_offsets_shift_the_readings(build_dir, si, monkeypatch):
 
     from .conftest import GENERATED
 
-    quiet = load_plant_config(si=si).with_sensors(angle_noise_deg=0.0, pressure_noise=0.0,
-                                                  angle_resolution_deg=0.0, pressure_resolution=0.0)
+    quiet = load_plant_config(si=si).with_sensors(
+        angle_noise_deg=0.0, pressure_noise=0.0, angle_resolution_deg=0.0, pressure_resolution=0.0
+    )
     seen = []
     step = Controller.step
 
@@ -510,8 +523,8 @@ def test_sensor_offsets_shift_the_readings(build_dir, si, monkeypatch):
             assert np.allclose(log.y[:, :2] - log.theta[:, :2], np.radians(off_a), rtol=0, atol=1e-15)
             assert np.all(log.y[:, 2] == 0.0)
             if seen:  # the loop ran in Python: the readings handed to the controller
-                y = np.array([s[0] for s in seen[-len(log.t):]])
-                pm = np.array([s[1] for s in seen[-len(log.t):]])
+                y = np.array([s[0] for s in seen[-len(log.t) :]])
+                pm = np.array([s[1] for s in seen[-len(log.t) :]])
                 assert np.array_equal(y, log.y)
                 assert np.allclose(pm - log.p, off_p, rtol=0, atol=1e-9)
                 pressures_checked += 1
@@ -536,24 +549,35 @@ def test_montecarlo_draws_the_new_parameters(si):
     assert draws[0].sensors["seed"] == base.sensors["seed"] and draws[0].valves == base.valves
 
 
-@pytest.mark.parametrize("old, new, field", [
-    ("dead_time = 5.0e-4", "dead_time = -1.0e-4", "truth.dead_time"),
-    ("dead_time = 5.0e-4", "dead_time = 5.0e-3", "truth.dead_time"),  # not below the PWM period
-    ("hysteresis_force = 4.0", "hysteresis_force = -1.0", "truth.hysteresis_force"),
-    ("hysteresis_length = 1.0e-3", "hysteresis_length = 0.0", "truth.hysteresis_length"),
-    ("supply_resistance = 2.5e6", "supply_resistance = -1.0", "truth.supply_resistance"),
-    ("supply_time = 2.5e-3", "supply_time = 1.0e-4", "truth.supply_time"),  # below dt_max
-    ("supply_time = 2.5e-3", "", "truth.supply_time"),  # missing
-    ("angle_offset_deg = [0.01, -0.01]", "angle_offset_deg = [0.01]", "sensors.angle_offset_deg"),
-    ("pressure_offset = [500.0, -500.0, 300.0]", "pressure_offset = [500.0, -500.0, true]", "sensors.pressure_offset[2]"),
-    ("dead_time = [2.5e-4, 1.0e-3]", "dead_time = [2.5e-4, 6.0e-3]", "montecarlo.dead_time"),
-    ("spool_time = [1.0e-4, 3.3e-4]", "spool_time = [-1.0e-4, 3.3e-4]", "montecarlo.spool_time"),
-    ("supply_time = [1.5e-3, 5.0e-3]", "supply_time = [1.0e-4, 5.0e-3]", "montecarlo.supply_time"),
-    ("pressure_noise = [150.0, 600.0]", "pressure_noise = [600.0, 150.0]", "montecarlo.pressure_noise"),
-    ("angle_noise_deg = [0.001, 0.006]", "angle_noise_deg = [-0.001, 0.006]", "montecarlo.angle_noise_deg"),
-    ("angle_offset_deg = [-0.02, 0.02]", "", "montecarlo.angle_offset_deg"),
-    ("angle_offset_deg = [-0.02, 0.02]", "angle_offset_deg = [-0.02, 0.02]\nbacklash = [0.0, 1.0]", "montecarlo.backlash"),
-])
+@pytest.mark.parametrize(
+    "old, new, field",
+    [
+        ("dead_time = 5.0e-4", "dead_time = -1.0e-4", "truth.dead_time"),
+        ("dead_time = 5.0e-4", "dead_time = 5.0e-3", "truth.dead_time"),  # not below the PWM period
+        ("hysteresis_force = 4.0", "hysteresis_force = -1.0", "truth.hysteresis_force"),
+        ("hysteresis_length = 1.0e-3", "hysteresis_length = 0.0", "truth.hysteresis_length"),
+        ("supply_resistance = 2.5e6", "supply_resistance = -1.0", "truth.supply_resistance"),
+        ("supply_time = 2.5e-3", "supply_time = 1.0e-4", "truth.supply_time"),  # below dt_max
+        ("supply_time = 2.5e-3", "", "truth.supply_time"),  # missing
+        ("angle_offset_deg = [0.01, -0.01]", "angle_offset_deg = [0.01]", "sensors.angle_offset_deg"),
+        (
+            "pressure_offset = [500.0, -500.0, 300.0]",
+            "pressure_offset = [500.0, -500.0, true]",
+            "sensors.pressure_offset[2]",
+        ),
+        ("dead_time = [2.5e-4, 1.0e-3]", "dead_time = [2.5e-4, 6.0e-3]", "montecarlo.dead_time"),
+        ("spool_time = [1.0e-4, 3.3e-4]", "spool_time = [-1.0e-4, 3.3e-4]", "montecarlo.spool_time"),
+        ("supply_time = [1.5e-3, 5.0e-3]", "supply_time = [1.0e-4, 5.0e-3]", "montecarlo.supply_time"),
+        ("pressure_noise = [150.0, 600.0]", "pressure_noise = [600.0, 150.0]", "montecarlo.pressure_noise"),
+        ("angle_noise_deg = [0.001, 0.006]", "angle_noise_deg = [-0.001, 0.006]", "montecarlo.angle_noise_deg"),
+        ("angle_offset_deg = [-0.02, 0.02]", "", "montecarlo.angle_offset_deg"),
+        (
+            "angle_offset_deg = [-0.02, 0.02]",
+            "angle_offset_deg = [-0.02, 0.02]\nbacklash = [0.0, 1.0]",
+            "montecarlo.backlash",
+        ),
+    ],
+)
 def test_plant_config_validates_the_new_keys(tmp_path, si, old, new, field):
     from pmpm_codegen import resources
 

@@ -131,7 +131,9 @@ class Rig:
         M = np.empty((3, 3), dtype=np.result_type(th, float))
         for j in range(3):
             for k in range(j, 3):
-                M[j, k] = M[k, j] = (self.kinetic(th, E[j] + E[k], isc, msc) - self.kinetic(th, E[j] - E[k], isc, msc)) / 2
+                M[j, k] = M[k, j] = (
+                    self.kinetic(th, E[j] + E[k], isc, msc) - self.kinetic(th, E[j] - E[k], isc, msc)
+                ) / 2
         return M
 
     def muscle(self, xm, p):
@@ -150,8 +152,12 @@ class Rig:
         Jp, W = self.Jp(th), self.W(th)
         Am, Fr = self.muscle(self.x_m(th), p)
         xmd = Jp @ thd
-        F = (prm[IDX["force_scale"]] * p * Am + prm[IDX["rubber_scale"]] * Fr
-             - prm[IDX["friction_coulomb"]] * np.tanh(xmd / prm[IDX["friction_speed"]]) - prm[IDX["friction_viscous"]] * xmd)
+        F = (
+            prm[IDX["force_scale"]] * p * Am
+            + prm[IDX["rubber_scale"]] * Fr
+            - prm[IDX["friction_coulomb"]] * np.tanh(xmd / prm[IDX["friction_speed"]])
+            - prm[IDX["friction_viscous"]] * xmd
+        )
         tau_m = Jp.T @ F
         damp = W.T @ (prm[CS] * (W @ thd))
         tau_r = np.array([0.0, 0.0, self.k_yaw * th[2] + self.tau0_yaw])
@@ -163,6 +169,7 @@ class Rig:
 
 def _parameter_sets(base: np.ndarray) -> list[np.ndarray]:
     """The plant.toml truth and variations of the terms the rigid body depends on."""
+
     def variant(**kw):
         prm = base.copy()
         for name, v in kw.items():
@@ -239,7 +246,9 @@ def test_own_kinematics_and_inertia_agree_with_exports(lib, rig):
 def test_theta_dd_satisfies_euler_lagrange(samples):
     err = _errors(samples, lambda t: t["cor"])
     assert len(err) >= 200
-    assert err.max() < TOL, f"worst Euler-Lagrange residual {err.max():.3g} (median {np.median(err):.3g}) relative to the torques"
+    assert err.max() < TOL, (
+        f"worst Euler-Lagrange residual {err.max():.3g} (median {np.median(err):.3g}) relative to the torques"
+    )
 
 
 @pytest.mark.parametrize("variant", ["half_mdot", "no_coriolis"])

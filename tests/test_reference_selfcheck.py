@@ -111,9 +111,9 @@ def test_tau_d_complex_step_against_finite_differences(si, variant):
     fd1 = np.column_stack([(td(x1=THETA + h * e) - td(x1=THETA - h * e)) / (2 * h) for e in np.eye(3)])
     fd2 = np.column_stack([(td(x2=THETA_DOT + h * e) - td(x2=THETA_DOT - h * e)) / (2 * h) for e in np.eye(3)])
     fdb = np.column_stack([(td(b=bp + h * e) - td(b=bp - h * e)) / (2 * h) for e in np.eye(r.nbp)])
-    fdt = (
-        td(a0=yd + h * y1, a1=y1 + h * y2, a2=y2 + h * y3) - td(a0=yd - h * y1, a1=y1 - h * y2, a2=y2 - h * y3)
-    ) / (2 * h)
+    fdt = (td(a0=yd + h * y1, a1=y1 + h * y2, a2=y2 + h * y3) - td(a0=yd - h * y1, a1=y1 - h * y2, a2=y2 - h * y3)) / (
+        2 * h
+    )
     assert _rel(out["dtau_dx1"], fd1) < 1e-5
     assert _rel(out["dtau_dx2"], fd2) < 1e-5
     assert _rel(out["dtau_dbeta"], fdb) < 1e-5

@@ -20,13 +20,75 @@ from pmpm_codegen import pipeline
 from pmpm_codegen.export import detection
 from tests.test_generate import GENERATED, ROOT, tree
 
-_LINALG = ("solve", "inv", "pinv", "lstsq", "det", "slogdet", "eig", "eigh", "eigvals", "eigvalsh", "svd", "cond",
-           "norm", "qr", "cholesky", "matrix_power", "multi_dot")
-_NUMPY = ("dot", "matmul", "vdot", "inner", "outer", "einsum", "tensordot", "roots", "polyval", "convolve",
-          "sum", "prod", "mean", "cumsum", "sin", "cos", "tan", "arcsin", "arccos", "arctan", "arctan2", "sinh",
-          "cosh", "tanh", "exp", "expm1", "log", "log1p", "log10", "sqrt", "cbrt", "power", "hypot")
-_SCIPY_LINALG = ("solve", "inv", "eig", "eigh", "eigvals", "eigvalsh", "svd", "norm", "expm", "lu_factor", "lu_solve",
-                 "solve_continuous_are", "solve_discrete_are")
+_LINALG = (
+    "solve",
+    "inv",
+    "pinv",
+    "lstsq",
+    "det",
+    "slogdet",
+    "eig",
+    "eigh",
+    "eigvals",
+    "eigvalsh",
+    "svd",
+    "cond",
+    "norm",
+    "qr",
+    "cholesky",
+    "matrix_power",
+    "multi_dot",
+)
+_NUMPY = (
+    "dot",
+    "matmul",
+    "vdot",
+    "inner",
+    "outer",
+    "einsum",
+    "tensordot",
+    "roots",
+    "polyval",
+    "convolve",
+    "sum",
+    "prod",
+    "mean",
+    "cumsum",
+    "sin",
+    "cos",
+    "tan",
+    "arcsin",
+    "arccos",
+    "arctan",
+    "arctan2",
+    "sinh",
+    "cosh",
+    "tanh",
+    "exp",
+    "expm1",
+    "log",
+    "log1p",
+    "log10",
+    "sqrt",
+    "cbrt",
+    "power",
+    "hypot",
+)
+_SCIPY_LINALG = (
+    "solve",
+    "inv",
+    "eig",
+    "eigh",
+    "eigvals",
+    "eigvalsh",
+    "svd",
+    "norm",
+    "expm",
+    "lu_factor",
+    "lu_solve",
+    "solve_continuous_are",
+    "solve_discrete_are",
+)
 
 _up = np.nextafter  # kept before patching
 
@@ -90,8 +152,12 @@ def test_generation_is_byte_identical_with_the_kernels_perturbed(kernels_off_by_
 
 def _computed(path: Path) -> dict:
     res = pipeline.resolve(path)
-    return {"design": res.si["design"], "design_pid": res.si["design_pid"], "checks": res.si["checks"],
-            "detection": detection.context(res.si)}
+    return {
+        "design": res.si["design"],
+        "design_pid": res.si["design_pid"],
+        "checks": res.si["checks"],
+        "detection": detection.context(res.si),
+    }
 
 
 def test_twisted_rpy_designs_the_same_with_the_kernels_perturbed(monkeypatch):

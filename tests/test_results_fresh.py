@@ -27,7 +27,9 @@ def test_committed_results_match_the_committed_config_and_plant(path):
     now = sources()
     keys = ("config_sha256", "plant_sha256") if path.name == "results.json" else ("premise_sha256", "plant_sha256")
     for k in keys:
-        assert rec[k] == now[k], f"{path.relative_to(DOCS.parent)}: {k} differs: produced from another config or plant; rerun it"
+        assert rec[k] == now[k], (
+            f"{path.relative_to(DOCS.parent)}: {k} differs: produced from another config or plant; rerun it"
+        )
 
 
 def test_results_come_from_the_committed_generated_code():

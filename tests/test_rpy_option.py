@@ -14,7 +14,9 @@ from pmpm_codegen.build import build
 from pmpm_codegen.config import ConfigError, load_config_text
 from pmpm_codegen.pipeline import generate, resolve
 from pmpm_codegen.reference import Reference
+
 ROOT = Path(__file__).resolve().parent.parent
+
 
 @pytest.fixture(scope="module")
 def rpy_lib(tmp_path_factory):
@@ -57,8 +59,11 @@ def test_structural_zero_floor_covers_two_correct_implementations(rpy_lib):
 
     def jp_dot(i, k, t, td):  # d/dt of dx_m[i]/dtheta_k
         t = tuple(mp.mpf(float(x)) for x in t)
-        return sum(mp.diff(lambda a, b_, c: x_m(i, (a, b_, c)), t, tuple(int(m == k) + int(m == j) for m in range(3)))
-                   * mp.mpf(float(td[j])) for j in range(3))
+        return sum(
+            mp.diff(lambda a, b_, c: x_m(i, (a, b_, c)), t, tuple(int(m == k) + int(m == j) for m in range(3)))
+            * mp.mpf(float(td[j]))
+            for j in range(3)
+        )
 
     rng = np.random.default_rng(5)
     gen = check.sampler(si, rng)
@@ -74,6 +79,7 @@ def test_structural_zero_floor_covers_two_correct_implementations(rpy_lib):
     allowed = check.TOL_DOUBLE * check.FLOOR_REL * largest
     print(f"J_p'[2,0]: C {err_c:.3g}, reference {err_r:.3g} from exact; allowed difference {allowed:.3g}")
     assert 0 < err_c <= 0.5 * allowed and err_r <= 0.5 * allowed, (err_c, err_r, allowed)
+
 
 def test_rpy_refused_on_the_symmetric_rig():
     text = (ROOT / "configs" / "default.toml").read_text()
@@ -97,9 +103,13 @@ def test_twisted_rpy_firmware_within_the_budget(rpy_lib, tmp_path):
     from .test_firmware import _need_toolchain
 
     _need_toolchain()
-    rep = fw.run_firmware(rpy_lib.gen_dir, tmp_path / "m4f", host_build_dir=Path(rpy_lib.gen_dir).parent / "b",
-                          progress=lambda m: None)
-    figures = {"controller_model_flash": rep["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL],
-               "ram_total": rep["ram_total_bytes"], "instructions": rep["instructions_per_step"]["worst_upper_bound"]}
+    rep = fw.run_firmware(
+        rpy_lib.gen_dir, tmp_path / "m4f", host_build_dir=Path(rpy_lib.gen_dir).parent / "b", progress=lambda m: None
+    )
+    figures = {
+        "controller_model_flash": rep["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL],
+        "ram_total": rep["ram_total_bytes"],
+        "instructions": rep["instructions_per_step"]["worst_upper_bound"],
+    }
     assert rep["ok"], rep["comparison"]
     assert all(rep["budget_met"].values()), (rep["budget_met"], figures)

@@ -25,8 +25,22 @@ def test_indexes_on_a_known_signal(si):
     duty = np.zeros((t.size, 6))
     duty[:, 0] = 0.5
     L0 = si["muscle"]["nominal_length"]
-    log = Log(t, theta, yd, theta, np.full((t.size, 3), 2e5), np.full((10, 3), 0.1 * L0), duty,
-              np.zeros(t.size, int), np.zeros((t.size, 5)), np.zeros((t.size, 9)), np.zeros((t.size, 5)), 7, 0.1, 10.0)
+    log = Log(
+        t,
+        theta,
+        yd,
+        theta,
+        np.full((t.size, 3), 2e5),
+        np.full((10, 3), 0.1 * L0),
+        duty,
+        np.zeros(t.size, int),
+        np.zeros((t.size, 5)),
+        np.zeros((t.size, 9)),
+        np.zeros((t.size, 5)),
+        7,
+        0.1,
+        10.0,
+    )
     m = metrics.indexes(log, si)
     assert m["roll"]["L2_deg"] == pytest.approx(0.1 / np.sqrt(2), rel=1e-3)
     assert m["roll"]["eM_deg"] == pytest.approx(0.1, rel=1e-3)
@@ -48,8 +62,23 @@ def test_scenario_references_have_consistent_derivatives(name):
 
 def test_simulate_writes_json_and_plot(build_dir, tmp_path, capsys):
     js, png = tmp_path / "r.json", tmp_path / "r.png"
-    rc = main(["simulate", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--scenario", "sine",
-               "--controller", "arc", "--json", str(js), "--plot", str(png)])
+    rc = main(
+        [
+            "simulate",
+            "--gen",
+            str(GENERATED),
+            "--build-dir",
+            str(build_dir),
+            "--scenario",
+            "sine",
+            "--controller",
+            "arc",
+            "--json",
+            str(js),
+            "--plot",
+            str(png),
+        ]
+    )
     assert rc == 0
     r = json.loads(js.read_text())
     assert r["scenario"] == "sine" and r["controller"] == "arc" and r["sim_s"] == 40.0 and r["wall_s"] > 0
@@ -84,8 +113,21 @@ def test_regression_guard_arc_tracks_and_beats_drc(sim):
 
 def test_montecarlo_percentiles(build_dir, tmp_path, capsys):
     js = tmp_path / "mc.json"
-    rc = main(["montecarlo", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--n", "2", "--scenarios", "step",
-               "--json", str(js)])
+    rc = main(
+        [
+            "montecarlo",
+            "--gen",
+            str(GENERATED),
+            "--build-dir",
+            str(build_dir),
+            "--n",
+            "2",
+            "--scenarios",
+            "step",
+            "--json",
+            str(js),
+        ]
+    )
     assert rc == 0
     mc = json.loads(js.read_text())
     table = mc["percentiles"]["step/arc"]

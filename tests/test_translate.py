@@ -33,7 +33,9 @@ def _eval_sx(f, args):
     return np.concatenate([np.asarray(v).ravel(order="F") for v in f.call([ca.DM(a) for a in args])])
 
 
-@pytest.mark.parametrize("name", ["pmpm_kinematics", "pmpm_inertia", "pmpm_actuator", "pmpm_tau_d", "pmpm_adapt", "pmpm_arc_step"])
+@pytest.mark.parametrize(
+    "name", ["pmpm_kinematics", "pmpm_inertia", "pmpm_actuator", "pmpm_tau_d", "pmpm_adapt", "pmpm_arc_step"]
+)
 def test_cse_and_plain_translation_agree(name, table, si):
     spec = table[name]
     with_cse = codegen.build_function(spec, si, use_cse=True).function
@@ -79,7 +81,15 @@ def test_translator_matches_lambdify_and_uses_fewer_operations(name, table, si):
     f_np = sp.lambdify(syms, exprs, "numpy")
     built = codegen.build_function(spec, si)
     x = ca.SX.sym("x", len(syms))
-    f_ca = ca.Function("l", [x], [ca.vertcat(*sp.lambdify(syms, exprs, [{"Max": ca.fmax, "Min": ca.fmin}, ca])(*[x[i] for i in range(len(syms))]))])
+    f_ca = ca.Function(
+        "l",
+        [x],
+        [
+            ca.vertcat(
+                *sp.lambdify(syms, exprs, [{"Max": ca.fmax, "Min": ca.fmin}, ca])(*[x[i] for i in range(len(syms))])
+            )
+        ],
+    )
     rng = np.random.default_rng(7)
     for _ in range(50):
         args = _inputs(spec, si, rng)

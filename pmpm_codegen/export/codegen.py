@@ -181,7 +181,13 @@ def fuse_sincos(src: str) -> str:
 
 def generate_c(built: list[Built], name: str = "pmpm_model") -> tuple[str, str]:
     """One C file and header holding every function (one copy of CasADi's helpers)."""
-    opts = {"with_header": True, "casadi_int": "int", "casadi_real": "pmpm_real", "prefix": "pmpm_model_", "verbose": False}
+    opts = {
+        "with_header": True,
+        "casadi_int": "int",
+        "casadi_real": "pmpm_real",
+        "prefix": "pmpm_model_",
+        "verbose": False,
+    }
     cg = ca.CodeGenerator(f"{name}.c", opts)
     for b in built:
         cg.add(b.function)
@@ -198,10 +204,13 @@ def in_place(src: str, built: list[Built]) -> dict[str, list[list[str]]]:
     array for both, and need not copy the state afterwards)."""
     out = {}
     for b in built:
-        m = re.search(rf"CASADI_SYMBOL_EXPORT int {b.spec.name}\(const casadi_real\*\* arg.*?\n  return (casadi_f\d+)\(",
-                      src, re.S)
-        body = src[src.index(f"static int {m.group(1)}("):] if m else ""
-        body = body[:body.find("\n}\n")]
+        m = re.search(
+            rf"CASADI_SYMBOL_EXPORT int {b.spec.name}\(const casadi_real\*\* arg.*?\n  return (casadi_f\d+)\(",
+            src,
+            re.S,
+        )
+        body = src[src.index(f"static int {m.group(1)}(") :] if m else ""
+        body = body[: body.find("\n}\n")]
         names_in = [p.name for p in b.spec.inputs]
         pairs = []
         for k, p in enumerate(b.spec.outputs):

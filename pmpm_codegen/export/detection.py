@@ -179,7 +179,6 @@ def context(si: dict) -> dict:
         "det_jp0": [x for row in Jp for x in row],  # row-major: J_p0[i][j] = d x_m,i / d theta_j (the ctest)
         "det_ic0": [x for row in Ip[:nq] for x in row[:nq]],  # row-major
         "det_cs0": list(si["derived"]["beta_p_nominal"][:3]),
-
         "det_p_leak": t["p_leak"],
         "det_p_abs": t["p_abs"],
         "det_p_rel": p_rel(si),

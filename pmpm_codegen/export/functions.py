@@ -190,8 +190,22 @@ def _arc_step(si):
     mlaw = arc.muscle_law(g, act, law, taudc, bt, si, des)
     _, _, step_t = arc.adaptation(g, "bt", bt, mlaw.sigma3, des["gamma_tau"], lo_t, hi_t, Ts, on[0])
     u_in, u_out, q_app = arc.duty_cycles(g, mlaw.q_md, p, si)
-    outs = [u_in, u_out, step_p, step_t, mlaw.q_md, q_app, law.z1, law.z2, mlaw.z3, law.tau_d, act.x3, taudc,
-            law.tau_ds2, mlaw.q_mds2]
+    outs = [
+        u_in,
+        u_out,
+        step_p,
+        step_t,
+        mlaw.q_md,
+        q_app,
+        law.z1,
+        law.z2,
+        mlaw.z3,
+        law.tau_d,
+        act.x3,
+        taudc,
+        law.tau_ds2,
+        mlaw.q_mds2,
+    ]
     return g, [th, x2, x2d, p] + ref + [bp, bt, qprev, on, dv], outs
 
 
@@ -213,7 +227,9 @@ def table(si: dict) -> list[Exported]:
     """The exported functions for a resolved config (shapes depend on the number of task channels)."""
     nq, nbp = _ports(si)
     P = Port
-    design = P("design", arc.design_size(nq), 1, "runtime design vector, layout arc.DESIGN_FIELDS (PMPM_DESIGN_* offsets)")
+    design = P(
+        "design", arc.design_size(nq), 1, "runtime design vector, layout arc.DESIGN_FIELDS (PMPM_DESIGN_* offsets)"
+    )
     theta = P("theta", 3, 1, "rad, (roll, pitch, yaw)")
     theta_dot = P("theta_dot", 3, 1, "rad/s")
     p = P("p", 3, 1, "Pa gauge, muscle pressures")
@@ -308,8 +324,11 @@ def table(si: dict) -> list[Exported]:
         Exported(
             "pmpm_observer",
             "Eq. 26 discretised (current estimator): xe = (theta^, theta_dot^, theta_ddot^)",
-            (P("xe", 9, 1, "rad, rad/s, rad/s^2"), P("y", 3, 1, "rad, measured posture"),
-             P("observer_gain", 3, 1, "-, current-estimator gain L (design vector field)")),
+            (
+                P("xe", 9, 1, "rad, rad/s, rad/s^2"),
+                P("y", 3, 1, "rad, measured posture"),
+                P("observer_gain", 3, 1, "-, current-estimator gain L (design vector field)"),
+            ),
             (P("xe_next", 9, 1),),
             _observer,
             group="controller",
@@ -329,8 +348,13 @@ def table(si: dict) -> list[Exported]:
             (
                 P("u_in", 3, 1, "inlet duties [0, 1]"),
                 P("u_out", 3, 1, "outlet duties [0, 1]"),
-                P("beta_p_step", nbp, 1, "beta_p + Ts Gamma sigma2 (Eq. 8), before the clamp to the bounds that "
-                                         "pmpm_ctrl_step applies; clamped, it is the projected update"),
+                P(
+                    "beta_p_step",
+                    nbp,
+                    1,
+                    "beta_p + Ts Gamma sigma2 (Eq. 8), before the clamp to the bounds that "
+                    "pmpm_ctrl_step applies; clamped, it is the projected update",
+                ),
                 P("beta_tau_step", 9, 1, "beta_tau + Ts Gamma sigma3, likewise"),
                 P("q_md", 3, 1, "kg/s"),
                 P("q_applied", 3, 1, "kg/s"),
@@ -356,7 +380,12 @@ def table(si: dict) -> list[Exported]:
                 refs[0],
                 refs[1],
                 P("integ", nq, 1, "rad s, integral of the error"),
-                P("gains", len(baseline.GAIN_NAMES), 1, "kp N m/rad, ki N m/(rad s), kd N m s/rad, integral limit rad s, pressure gain 1/Pa"),
+                P(
+                    "gains",
+                    len(baseline.GAIN_NAMES),
+                    1,
+                    "kp N m/rad, ki N m/(rad s), kd N m s/rad, integral limit rad s, pressure gain 1/Pa",
+                ),
             ),
             (
                 P("u_in", 3, 1, "inlet duties [0, 1]"),
@@ -412,19 +441,43 @@ def identification_table(si: dict) -> list[Exported]:
     P = Port
     nf, nr = len(identification.FORCE_PARAMS), len(identification.rig_params(nq))
     return [
-        Exported("pmpm_id_force", "Eq. 2 with its coefficients as inputs: F and dF/d(a, b, k, c0, c1, c2)",
-                 (P("eps", 1, 1, "-, contraction x_m / L0"), P("p", 1, 1, "Pa gauge"), P("prm", nf, 1, "FORCE_PARAMS")),
-                 (P("F", 1, 1, "N"), P("dF_dprm", 1, nf, "mixed")), _id_force, group="ident"),
-        Exported("pmpm_id_flow", "Eq. 3: dq/dA_e = u p_u Psi(p_d / p_u) / sqrt(T) (q = A_e times it)",
-                 (P("p_up", 1, 1, "Pa absolute"), P("p_dn", 1, 1, "Pa absolute"), P("u", 1, 1, "duty [0, 1]")),
-                 (P("dq_dAe", 1, 1, "kg/(s m^2)"),), _id_flow, group="ident"),
-        Exported("pmpm_id_rig", "Eq. 1 with friction and gravity: muscle torque J_p^T F_m and its regressor",
-                 (P("theta", 3, 1, "rad"), P("theta_dot", 3, 1, "rad/s"), P("theta_ddot", 3, 1, "rad/s^2"),
-                  P("p", 3, 1, "Pa gauge"), P("z", 3, 1, "-, Dahl hysteresis states in [-1, 1]"),
-                  P("force_prm", nf, 1, "FORCE_PARAMS"), P("v_s", 1, 1, "m/s, friction speed")),
-                 (P("tau_m", nq, 1, "N m"), P("Y", nq, nr, "rig_params columns"), P("dtau_dp", nq, 3, "N m/Pa"),
-                  P("dtau_dprm", nq, nf, "mixed")),
-                 _id_rig, group="ident"),
+        Exported(
+            "pmpm_id_force",
+            "Eq. 2 with its coefficients as inputs: F and dF/d(a, b, k, c0, c1, c2)",
+            (P("eps", 1, 1, "-, contraction x_m / L0"), P("p", 1, 1, "Pa gauge"), P("prm", nf, 1, "FORCE_PARAMS")),
+            (P("F", 1, 1, "N"), P("dF_dprm", 1, nf, "mixed")),
+            _id_force,
+            group="ident",
+        ),
+        Exported(
+            "pmpm_id_flow",
+            "Eq. 3: dq/dA_e = u p_u Psi(p_d / p_u) / sqrt(T) (q = A_e times it)",
+            (P("p_up", 1, 1, "Pa absolute"), P("p_dn", 1, 1, "Pa absolute"), P("u", 1, 1, "duty [0, 1]")),
+            (P("dq_dAe", 1, 1, "kg/(s m^2)"),),
+            _id_flow,
+            group="ident",
+        ),
+        Exported(
+            "pmpm_id_rig",
+            "Eq. 1 with friction and gravity: muscle torque J_p^T F_m and its regressor",
+            (
+                P("theta", 3, 1, "rad"),
+                P("theta_dot", 3, 1, "rad/s"),
+                P("theta_ddot", 3, 1, "rad/s^2"),
+                P("p", 3, 1, "Pa gauge"),
+                P("z", 3, 1, "-, Dahl hysteresis states in [-1, 1]"),
+                P("force_prm", nf, 1, "FORCE_PARAMS"),
+                P("v_s", 1, 1, "m/s, friction speed"),
+            ),
+            (
+                P("tau_m", nq, 1, "N m"),
+                P("Y", nq, nr, "rig_params columns"),
+                P("dtau_dp", nq, 3, "N m/Pa"),
+                P("dtau_dprm", nq, nf, "mixed"),
+            ),
+            _id_rig,
+            group="ident",
+        ),
     ]
 
 

@@ -121,7 +121,8 @@ def context(manifest: dict, precision: str) -> dict:
         "sha256": manifest["config_sha256"],
         "precision": precision,
         "functions": manifest["functions"],
-        "observer_in_place": ["xe_next", "xe"] in next(f for f in manifest["functions"] if f["name"] == "pmpm_observer").get("in_place", []),
+        "observer_in_place": ["xe_next", "xe"]
+        in next(f for f in manifest["functions"] if f["name"] == "pmpm_observer").get("in_place", []),
         "n_q": nq,
         "modes": MODES,
         "status": {s.name: int(s) for s in Status},
@@ -134,7 +135,11 @@ def context(manifest: dict, precision: str) -> dict:
         "p_reject": si["limits"]["pressure_reject"],
         "p_supply": si["air"]["supply_pressure"],
         "p_rest": si["design"]["operating_point"]["pressure_gauge"][0],
-        "ref_max": [si["limits"]["reference_rate_max"], si["limits"]["reference_accel_max"], si["limits"]["reference_jerk_max"]],
+        "ref_max": [
+            si["limits"]["reference_rate_max"],
+            si["limits"]["reference_accel_max"],
+            si["limits"]["reference_jerk_max"],
+        ],
         "reset_after": si["observer"]["reset_after"],
         "n_state": plant.N_STATE,
         "n_params": plant.N_PARAMS,
@@ -146,9 +151,13 @@ def context(manifest: dict, precision: str) -> dict:
         "n_design": arc.design_size(nq),
         "design_default": arc.design_vector(si["design"], nq),
         # the PID law's design vector where it differs from the ARC's (its observer and pressure filter)
-        "design_pid_diff": [(i, b) for i, (a, b) in enumerate(zip(arc.design_vector(si["design"], nq),
-                                                                   arc.design_vector(si.get("design_pid", si["design"]), nq)))
-                            if a != b],
+        "design_pid_diff": [
+            (i, b)
+            for i, (a, b) in enumerate(
+                zip(arc.design_vector(si["design"], nq), arc.design_vector(si.get("design_pid", si["design"]), nq))
+            )
+            if a != b
+        ],
         "beta_p_nom": d["beta_p_nominal"],
         "beta_p_min": d["beta_p_min"],
         "beta_p_max": d["beta_p_max"],

@@ -27,5 +27,19 @@ from .command import cross_build, run_firmware  # noqa: F401
 from .image import image_sizes, map_breakdown, stack_analysis, symbol_check  # noqa: F401
 from .qemu import QemuRun, qemu_command, run_qemu, trace_instructions  # noqa: F401
 from .replay import Replay, critical_ratio, host_commands, program_reference, record_replay  # noqa: F401
-from .tools import (BUDGET, CONTROLLER_MODEL, DOUBLE_LIBM, DUTY_TOL, INSTALL, QEMU_MACHINE, RECORD_BYTES, RECORD_FMT,  # noqa: F401
-                    SEGMENTS, SOFT_DOUBLE, STATUS_EXACT, TOOLS, missing_tools, require_tools)
+from .tools import (
+    BUDGET,
+    CONTROLLER_MODEL,
+    DOUBLE_LIBM,
+    DUTY_TOL,
+    INSTALL,
+    QEMU_MACHINE,
+    RECORD_BYTES,
+    RECORD_FMT,  # noqa: F401
+    SEGMENTS,
+    SOFT_DOUBLE,
+    STATUS_EXACT,
+    TOOLS,
+    missing_tools,
+    require_tools,
+)

@@ -41,12 +41,24 @@ def cross_build(gen: Path, build_dir: Path, progress=print, build_type: str = "R
 def _stats(x: np.ndarray) -> dict:
     if x.size == 0:
         return {}
-    return {"n": int(x.size), "min": round(float(np.min(x))), "median": round(float(np.median(x))),
-            "max": round(float(np.max(x)))}
+    return {
+        "n": int(x.size),
+        "min": round(float(np.min(x))),
+        "median": round(float(np.median(x))),
+        "max": round(float(np.max(x))),
+    }
 
 
-def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None, json_path=None, progress=print,
-                 n_closed: int = 600, n_forced: int = 30, board: str = "mps2-an386") -> dict:
+def run_firmware(
+    gen: Path,
+    build_dir: Path,
+    host_build_dir: Path | None = None,
+    json_path=None,
+    progress=print,
+    n_closed: int = 600,
+    n_forced: int = 30,
+    board: str = "mps2-an386",
+) -> dict:
     """Build, replay under QEMU, compare with the host double build, measure. Returns the report.
 
     board: ``mps2-an386`` (firmware/main.c, the replay by semihosting, the block-trace cross-check) or
@@ -69,8 +81,10 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
     lib = Library.open(gen, host_build_dir, "double")
     si = lib.manifest["config"]
 
-    progress(f"record: {n_forced} forced samples, {n_closed} closed-loop samples (with a sensor fault), random readings "
-             "(host double build)")
+    progress(
+        f"record: {n_forced} forced samples, {n_closed} closed-loop samples (with a sensor fault), random readings "
+        "(host double build)"
+    )
     replay = record_replay(lib, si, n_closed=n_closed, n_forced=n_forced)
     replay_path = build_dir / "replay.bin"
     replay.write(replay_path)
@@ -82,16 +96,25 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
 
         prog, Ts = reference_program(si), si["control"]["sample_time"]
         progress(f"run: {elf.name} under QEMU {board}, the replay over the serial link")
-        run = run_link_replay(elf, replay, si, lambda k: program_reference(prog, k * Ts),
-                              json.loads((gen / "manifest.json").read_text())["config_sha256"])
+        run = run_link_replay(
+            elf,
+            replay,
+            si,
+            lambda k: program_reference(prog, k * Ts),
+            json.loads((gen / "manifest.json").read_text())["config_sha256"],
+        )
     if run.k.size != replay.n or not np.array_equal(run.k, np.arange(replay.n)):
         raise _user_error(f"firmware: the board reported {run.k.size} samples of {replay.n}")
 
     # the board's telemetry is a rig log (pmpm_codegen/ident/logs.py): what `identify --rig` reads from a real board
     from ..ident import logs as ident_logs
 
-    telemetry = ident_logs.write(build_dir / "telemetry.csv", "rig", run.rig_log(si["control"]["sample_time"]),
-                                 ["pmpm-codegen firmware: the emulated board's telemetry (pmpm_hal_report) of the replay"])
+    telemetry = ident_logs.write(
+        build_dir / "telemetry.csv",
+        "rig",
+        run.rig_log(si["control"]["sample_time"]),
+        ["pmpm-codegen firmware: the emulated board's telemetry (pmpm_hal_report) of the replay"],
+    )
     host_duty, host_status = host_commands(lib, si, replay)
     seg = np.array(replay.segment)
     diff = np.max(np.abs(run.duty - host_duty), axis=1)
@@ -145,39 +168,58 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
         "target": BOARDS[board]["target"],
         "elf": str(elf),
         "telemetry_log": str(telemetry),
-        "replay": {"file": str(replay_path), "samples": replay.n, "via": BOARDS[board]["how"],
-                   "segments": {s: int(np.sum(seg == s)) for s in SEGMENTS},
-                   "forced_all_inlets_active_unchoked": int(np.sum(costly)), **replay.notes},
+        "replay": {
+            "file": str(replay_path),
+            "samples": replay.n,
+            "via": BOARDS[board]["how"],
+            "segments": {s: int(np.sum(seg == s)) for s in SEGMENTS},
+            "forced_all_inlets_active_unchoked": int(np.sum(costly)),
+            **replay.notes,
+        },
         "flash_bytes": sizes["flash_bytes"],
         "ram_bytes": sizes["ram_bytes"],
         "stack_bytes": stack_bytes,
         "ram_total_bytes": sizes["ram_bytes"] + stack_bytes,
         "size": {**sizes, "per_component": breakdown},
-        "stack": {"method": "-fstack-usage frames (library functions: prologue of the disassembly) summed along the "
-                            "deepest path of the call graph of the linked image; measured: high-water mark of the "
-                            "stack painted at reset", "static": stack, "measured_high_water_bytes": run.stack_used},
+        "stack": {
+            "method": "-fstack-usage frames (library functions: prologue of the disassembly) summed along the "
+            "deepest path of the call graph of the linked image; measured: high-water mark of the "
+            "stack painted at reset",
+            "static": stack,
+            "measured_high_water_bytes": run.stack_used,
+        },
         "instructions_per_step": {
-            "typical": round(typical), "worst": round(worst), "worst_sample": worst_k,
+            "typical": round(typical),
+            "worst": round(worst),
+            "worst_sample": worst_k,
             "worst_segment": replay.segment[worst_k],
             "worst_upper_bound": round(upper),
             "worst_exact": round(exact_arr[worst_exact_k]) if exact else None,
             "worst_exact_sample": worst_exact_k,
-            "closed_loop": _stats(insns[closed]), "forced": _stats(insns[forced & ran_law]),
-            "forced_costly_path": _stats(insns[costly]), "stress": _stats(insns[(seg == "stress") & ran_law]),
+            "closed_loop": _stats(insns[closed]),
+            "forced": _stats(insns[forced & ran_law]),
+            "forced_costly_path": _stats(insns[costly]),
+            "stress": _stats(insns[(seg == "stress") & ran_law]),
             "rejected": _stats(insns[rejected]),
             "method": "QEMU -icount shift=0 (one instruction per virtual ns); SysTick on the processor clock read "
-                      "before and after pmpm_ctrl_step; ticks converted with a calibration loop of known length, "
-                      "(the count includes the ~10 instructions of the two profile calls)",
-            "instructions_per_tick": run.instructions_per_tick, "resolution": run.instructions_per_tick,
-            "upper_bound_method": ("the largest exact count (block trace) of a step that ran the law" if exact else
-                                   "the largest SysTick reading plus one tick (its resolution)"),
-            "cross_check": {"method": "sum of executed translation blocks (QEMU -d in_asm,exec,nochain) between the "
-                                      "profile calls, every sample of the replay"
-                                      + ("" if exact else "; not run on this board (mps2-an386 only)"),
-                            "exact": [int(x) for x in exact],
-                            "exact_law_steps": _stats(exact_arr[ran_law]) if exact else None,
-                            "max_abs_difference": round(float(agree.max())) if exact else None,
-                            "split_of_the_costliest_traced": worst_split},
+            "before and after pmpm_ctrl_step; ticks converted with a calibration loop of known length, "
+            "(the count includes the ~10 instructions of the two profile calls)",
+            "instructions_per_tick": run.instructions_per_tick,
+            "resolution": run.instructions_per_tick,
+            "upper_bound_method": (
+                "the largest exact count (block trace) of a step that ran the law"
+                if exact
+                else "the largest SysTick reading plus one tick (its resolution)"
+            ),
+            "cross_check": {
+                "method": "sum of executed translation blocks (QEMU -d in_asm,exec,nochain) between the "
+                "profile calls, every sample of the replay"
+                + ("" if exact else "; not run on this board (mps2-an386 only)"),
+                "exact": [int(x) for x in exact],
+                "exact_law_steps": _stats(exact_arr[ran_law]) if exact else None,
+                "max_abs_difference": round(float(agree.max())) if exact else None,
+                "split_of_the_costliest_traced": worst_split,
+            },
         },
         "instructions_typical": round(typical),
         "instructions_worst": round(worst),
@@ -201,8 +243,9 @@ def run_firmware(gen: Path, build_dir: Path, host_build_dir: Path | None = None,
         "ram_total": report["ram_total_bytes"] <= BUDGET["ram_total_bytes"],
         "instructions_worst": report["instructions_per_step"]["worst_upper_bound"] <= BUDGET["instructions_worst"],
     }
-    report["ok"] = (report["max_abs_diff"] <= DUTY_TOL and not exact_mismatch and rejected_ok
-                    and not report["soft_double_symbols"])
+    report["ok"] = (
+        report["max_abs_diff"] <= DUTY_TOL and not exact_mismatch and rejected_ok and not report["soft_double_symbols"]
+    )
     if json_path:
         write_atomic(json_path, json.dumps(report, indent=1, sort_keys=True) + "\n")
     _summary(report, progress)
@@ -219,22 +262,36 @@ def _summary(r: dict, say) -> None:
 
     say(f"firmware: {r['elf']} ({r['board']}, the replay by {r['replay']['via']})")
     cm = r["size"]["per_component"].get("flash", {}).get(CONTROLLER_MODEL, 0)
-    say(f"  flash {r['flash_bytes']} B, of it controller+model {cm} B (<= {BUDGET['controller_model_flash_bytes']}: "
+    say(
+        f"  flash {r['flash_bytes']} B, of it controller+model {cm} B (<= {BUDGET['controller_model_flash_bytes']}: "
         f"{mark(b['flash'])}), static RAM {r['ram_bytes']} B, "
         f"stack {r['stack_bytes']} B worst case (measured {r['stack']['measured_high_water_bytes']} B), "
-        f"RAM + stack {r['ram_total_bytes']} B (<= {BUDGET['ram_total_bytes']}: {mark(b['ram_total'])})")
+        f"RAM + stack {r['ram_total_bytes']} B (<= {BUDGET['ram_total_bytes']}: {mark(b['ram_total'])})"
+    )
     per = r["size"]["per_component"].get("flash", {})
     if per:
         say("  flash by component: " + ", ".join(f"{k} {v}" for k, v in sorted(per.items(), key=lambda kv: -kv[1])))
     exact = ips["worst_exact"] is not None
-    say(f"  instructions per pmpm_ctrl_step: typical {ips['typical']}, worst {ips['worst_upper_bound']} "
-        + (f"(exact, block trace, sample {ips['worst_exact_sample']})" if exact else "(the largest SysTick reading + one tick)")
+    say(
+        f"  instructions per pmpm_ctrl_step: typical {ips['typical']}, worst {ips['worst_upper_bound']} "
+        + (
+            f"(exact, block trace, sample {ips['worst_exact_sample']})"
+            if exact
+            else "(the largest SysTick reading + one tick)"
+        )
         + f" <= {BUDGET['instructions_worst']}: {mark(b['instructions_worst'])}; QEMU icount + SysTick worst {ips['worst']} "
         f"(one tick = {ips['resolution']:.0f})"
-        + (f", within {ips['cross_check']['max_abs_difference']} of the exact counts" if exact else "; no block trace on this board"))
+        + (
+            f", within {ips['cross_check']['max_abs_difference']} of the exact counts"
+            if exact
+            else "; no block trace on this board"
+        )
+    )
     say(f"  soft-double / double-libm symbols: {', '.join(r['soft_double_symbols']) or 'none'}")
     flips = sum(len(v) for v in c["status_limit_bit_flips"].values())
-    say(f"  against the host double build: max |duty diff| {r['max_abs_diff']:.3g} (tolerance {DUTY_TOL:g}), "
+    say(
+        f"  against the host double build: max |duty diff| {r['max_abs_diff']:.3g} (tolerance {DUTY_TOL:g}), "
         f"status mismatches {len(c['status_mismatches'])} (+ {flips} limit-bit flips), {r['replay']['samples']} samples "
-        f"({', '.join(f'{k} {v}' for k, v in r['replay']['segments'].items())})")
+        f"({', '.join(f'{k} {v}' for k, v in r['replay']['segments'].items())})"
+    )
     say(f"  {'ok' if r['ok'] else 'FAILED'}")

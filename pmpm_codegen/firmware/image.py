@@ -66,8 +66,15 @@ def _component(origin: str) -> str:
     for lib, name in (("libm.a", "libm"), ("libc", "libc"), ("libgcc.a", "libgcc")):
         if lib in origin:
             return name
-    for obj, name in (("hal_qemu_replay", "HAL (QEMU replay)"), ("hal_stm32f4", "HAL (STM32F4)"), ("pmpm_link", "link"),
-                      ("startup_cm4", "startup"), ("startup_stm32f4", "startup"), ("main_pil.c", "main"), ("main.c", "main")):
+    for obj, name in (
+        ("hal_qemu_replay", "HAL (QEMU replay)"),
+        ("hal_stm32f4", "HAL (STM32F4)"),
+        ("pmpm_link", "link"),
+        ("startup_cm4", "startup"),
+        ("startup_stm32f4", "startup"),
+        ("main_pil.c", "main"),
+        ("main.c", "main"),
+    ):
         if obj in origin:
             return name
     return "other"
@@ -166,7 +173,7 @@ def stack_analysis(build_dir: Path, elf: Path) -> dict:
         base = op.split(".")[0]
         if cur["n"] <= 24:  # the prologue
             if base in ("push", "vpush") or (base == "stmdb" and args.startswith("sp!")):
-                cur["prologue"] += _reglist_bytes(args[args.index("{"):] if "{" in args else "")
+                cur["prologue"] += _reglist_bytes(args[args.index("{") :] if "{" in args else "")
             elif base in ("sub", "subw") and args.replace(" ", "").startswith(("sp,#", "sp,sp,#")):
                 cur["prologue"] += int(args.split("#")[-1], 0)
         target = None
@@ -221,7 +228,11 @@ def stack_analysis(build_dir: Path, elf: Path) -> dict:
     roots = {}
     for root in ("Reset_Handler", "pmpm_ctrl_step"):
         d, chain, notes = worst(root, ())
-        roots[root] = {"bytes": d, "chain": [f"{c} ({frames.get(c, 0)})" for c in chain],
-                       "frame_source": [".su" if c in su else "prologue" for c in chain],
-                       "complete": not notes, "unresolved": sorted(notes)}
+        roots[root] = {
+            "bytes": d,
+            "chain": [f"{c} ({frames.get(c, 0)})" for c in chain],
+            "frame_source": [".su" if c in su else "prologue" for c in chain],
+            "complete": not notes,
+            "unresolved": sorted(notes),
+        }
     return roots

@@ -30,10 +30,16 @@ class QemuRun:
 
     def rig_log(self, sample_time: float) -> dict:
         """The telemetry as rig-log columns (pmpm_codegen/ident/logs.py, FORMATS["rig"])."""
-        return {"t": self.k * sample_time, "sample": self.k, "roll": self.sensed[:, 0], "pitch": self.sensed[:, 1],
-                **{f"p{i + 1}": self.sensed[:, 3 + i] for i in range(3)},
-                **{f"u_in{i + 1}": self.duty[:, i] for i in range(3)},
-                **{f"u_out{i + 1}": self.duty[:, 3 + i] for i in range(3)}, "status": self.status}
+        return {
+            "t": self.k * sample_time,
+            "sample": self.k,
+            "roll": self.sensed[:, 0],
+            "pitch": self.sensed[:, 1],
+            **{f"p{i + 1}": self.sensed[:, 3 + i] for i in range(3)},
+            **{f"u_in{i + 1}": self.duty[:, i] for i in range(3)},
+            **{f"u_out{i + 1}": self.duty[:, 3 + i] for i in range(3)},
+            "status": self.status,
+        }
 
     @property
     def instructions_per_tick(self) -> float:
@@ -51,13 +57,20 @@ def qemu_command(elf: Path, replay_path: Path, out_path: Path, icount: bool = Tr
     cmd = ["qemu-system-arm", *QEMU_MACHINE]
     if icount:
         cmd += ["-icount", "shift=0"]
-    cmd += ["-chardev", f"file,id=pmpm_console,path={out_path}",
-            "-semihosting-config", f"enable=on,target=native,chardev=pmpm_console,arg=pmpm_fw,arg={replay_path}",
-            "-kernel", str(elf)]
+    cmd += [
+        "-chardev",
+        f"file,id=pmpm_console,path={out_path}",
+        "-semihosting-config",
+        f"enable=on,target=native,chardev=pmpm_console,arg=pmpm_fw,arg={replay_path}",
+        "-kernel",
+        str(elf),
+    ]
     return cmd
 
 
-def run_qemu(elf: Path, replay_path: Path, icount: bool = True, extra: list[str] | None = None, timeout: float = 300) -> QemuRun:
+def run_qemu(
+    elf: Path, replay_path: Path, icount: bool = True, extra: list[str] | None = None, timeout: float = 300
+) -> QemuRun:
     out_path = Path(str(replay_path) + ".out")
     cmd = qemu_command(elf, replay_path, out_path, icount) + list(extra or [])
     try:
@@ -91,11 +104,21 @@ def run_qemu(elf: Path, replay_path: Path, icount: bool = True, extra: list[str]
             stack = int(w[1])
     if cal is None or stack is None:
         raise _user_error("firmware: the emulated board printed no calibration or stack line")
-    return QemuRun(cal, np.array(ks), np.array(sts), np.array(duties, float), np.array(ticks), stack, out,
-                   np.array(sensed, float).reshape(-1, 6))
+    return QemuRun(
+        cal,
+        np.array(ks),
+        np.array(sts),
+        np.array(duties, float),
+        np.array(ticks),
+        stack,
+        out,
+        np.array(sensed, float).reshape(-1, 6),
+    )
 
 
-def trace_instructions(elf: Path, replay_path: Path, log_path: Path, timeout: float = 300) -> tuple[list[int], list[dict]]:
+def trace_instructions(
+    elf: Path, replay_path: Path, log_path: Path, timeout: float = 300
+) -> tuple[list[int], list[dict]]:
     """Exact instructions per pmpm_ctrl_step by summing executed translation blocks.
 
     QEMU ``-d in_asm,exec,nochain`` logs every block it translates (with its instructions) and every
@@ -177,5 +200,13 @@ def run_link_replay(elf: Path, replay, si: dict, reference, config_sha: str | No
     if ses.link_errors:
         raise _user_error(f"firmware: {ses.link_errors} link errors on the replay ({'; '.join(ses.events[:3])})")
     sensed = np.hstack([np.asarray(replay.theta, np.float32), np.asarray(replay.p, np.float32)]).astype(float)
-    return QemuRun((0, hello.cal_ticks, hello.cal_instructions), np.array(ks), np.array(sts), np.array(duties, float),
-                   np.array(ticks), int(stop["stack_bytes"]), "", sensed)
+    return QemuRun(
+        (0, hello.cal_ticks, hello.cal_instructions),
+        np.array(ks),
+        np.array(sts),
+        np.array(duties, float),
+        np.array(ticks),
+        int(stop["stack_bytes"]),
+        "",
+        sensed,
+    )

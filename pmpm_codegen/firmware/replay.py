@@ -26,7 +26,9 @@ def program_reference(prog: dict, t: float) -> np.ndarray:
     if prog["kind"] == "sinusoid":
         r = sinusoid(t, prog["amplitude"], prog["period"], prog["phase"])
     elif prog["kind"] == "multisine":
-        r = faded_multisine(t, prog["sine_amplitude"], prog["period"], prog["harmonic"], prog["sine_phase"], prog["fade"])
+        r = faded_multisine(
+            t, prog["sine_amplitude"], prog["period"], prog["harmonic"], prog["sine_phase"], prog["fade"]
+        )
     r[0] = r[0] + start
     return r
 
@@ -51,8 +53,11 @@ class Replay:
             f.write(b"PMPMRPL1" + struct.pack("<II", self.n, RECORD_BYTES))
             for k in range(self.n):
                 block = self.params.get(k)
-                f.write(struct.pack(RECORD_FMT, k | (RECORD_PARAMS if block else 0), *self.theta[k].tolist(),
-                                    *self.p[k].tolist()))
+                f.write(
+                    struct.pack(
+                        RECORD_FMT, k | (RECORD_PARAMS if block else 0), *self.theta[k].tolist(), *self.p[k].tolist()
+                    )
+                )
                 if block:
                     f.write(block)
 
@@ -70,15 +75,20 @@ class Replay:
             if (v[0] & ~RECORD_PARAMS) != k:
                 raise ValueError(f"{path}: record {k} says {v[0] & ~RECORD_PARAMS}")
             if v[0] & RECORD_PARAMS:
-                params[k] = raw[at:at + params_bytes]
+                params[k] = raw[at : at + params_bytes]
                 at += params_bytes
             theta.append(v[1:4])
             p.append(v[4:7])
         return cls(np.array(theta, np.float32), np.array(p, np.float32), ["?"] * n, {}, params)
 
     def head(self, n: int) -> "Replay":
-        return Replay(self.theta[:n], self.p[:n], self.segment[:n], dict(self.notes),
-                      {k: b for k, b in self.params.items() if k < n})
+        return Replay(
+            self.theta[:n],
+            self.p[:n],
+            self.segment[:n],
+            dict(self.notes),
+            {k: b for k, b in self.params.items() if k < n},
+        )
 
 
 def critical_ratio(si: dict) -> float:
@@ -99,8 +109,16 @@ def runtime_blocks(si: dict) -> tuple[bytes, bytes]:
     return good, good[:-1] + bytes([good[-1] ^ 0x01])
 
 
-def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_at: int = 300, n_stress: int = 150,
-                  seed: int = 7, params_at: tuple[int, int] | None = (200, 250)) -> Replay:
+def record_replay(
+    lib,
+    si: dict,
+    n_closed: int = 600,
+    n_forced: int = 30,
+    fault_at: int = 300,
+    n_stress: int = 150,
+    seed: int = 7,
+    params_at: tuple[int, int] | None = (200, 250),
+) -> Replay:
     """The input sequence the firmware replays (see the module docstring, step 2).
 
     forced (samples 0 .. n_forced - 1, before the reference step starts): the platform held at home
@@ -154,7 +172,14 @@ def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_
     nan, inf = np.float32("nan"), np.float32("inf")
     angle_out = np.float32(si["derived"]["angle_reject"] * 1.5)
     p_out = np.float32(si["limits"]["pressure_reject"][1] * 1.2)
-    faults = [("theta", 0, nan), ("p", 1, inf), ("p", 2, nan), ("theta", 1, angle_out), ("p", 0, p_out), ("theta", 2, -inf)]
+    faults = [
+        ("theta", 0, nan),
+        ("p", 1, inf),
+        ("p", 2, nan),
+        ("theta", 1, angle_out),
+        ("p", 0, p_out),
+        ("theta", 2, -inf),
+    ]
     n_rej = int(si["observer"]["reset_after"]) + 2
     x = np.concatenate([np.zeros(6), p0])
     u = np.zeros(6)
@@ -177,12 +202,19 @@ def record_replay(lib, si: dict, n_closed: int = 600, n_forced: int = 30, fault_
         th_k = rng.uniform(ws[:, 0], ws[:, 1]).astype(np.float32)
         p_k = rng.uniform(0.0, ps, 3).astype(np.float32)
         sample(th_k, p_k, "stress", n_forced + n_closed + j)
-    notes = {"p_unchoked_gauge": p_unchoked, "p_rest_gauge": p_rest, "critical_ratio": critical_ratio(si),
-             "reference": "the firmware's program (render.reference_program) at t = k Ts; the replay stores theta and p only"}
+    notes = {
+        "p_unchoked_gauge": p_unchoked,
+        "p_rest_gauge": p_rest,
+        "critical_ratio": critical_ratio(si),
+        "reference": "the firmware's program (render.reference_program) at t = k Ts; the replay stores theta and p only",
+    }
     if blocks:
-        notes["params"] = {"applied_at": n_forced + params_at[0], "rejected_at": n_forced + params_at[1],
-                           "what": "K_c and K2 x 0.5 (pmpm_params_apply before the step), then the same block with a CRC bit flipped",
-                           "bytes": len(good)}
+        notes["params"] = {
+            "applied_at": n_forced + params_at[0],
+            "rejected_at": n_forced + params_at[1],
+            "what": "K_c and K2 x 0.5 (pmpm_params_apply before the step), then the same block with a CRC bit flipped",
+            "bytes": len(good),
+        }
     return Replay(np.array(theta, np.float32), np.array(p, np.float32), seg, notes, blocks)
 
 

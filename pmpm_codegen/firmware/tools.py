@@ -21,8 +21,10 @@ TOOLS = {
     "arm-none-eabi-readelf": "binutils-arm-none-eabi",
     "qemu-system-arm": "qemu-system-arm",
 }
-INSTALL = ("apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi && "
-           "apt-get install --no-install-recommends qemu-system-arm")
+INSTALL = (
+    "apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi && "
+    "apt-get install --no-install-recommends qemu-system-arm"
+)
 
 #: float target against the host double build, absolute, in duty (a duty is in [0, 1]); see README
 DUTY_TOL = 1e-3
@@ -33,11 +35,18 @@ CONTROLLER_MODEL = "controller+model (libpmpm_controller.a)"
 
 #: the emulated boards: the image each runs and how the replay reaches it
 BOARDS = {
-    "mps2-an386": {"elf": "pmpm_fw_qemu.elf", "map": "pmpm_fw_qemu.map", "how": "semihosting file (firmware/main.c)",
-                   "target": "Cortex-M4F (-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard), QEMU mps2-an386"},
-    "netduinoplus2": {"elf": "pmpm_fw_stm32f4.elf", "map": "pmpm_fw_stm32f4.map",
-                      "how": "the serial link, SENSORS / COMMAND frames (firmware/main_pil.c)",
-                      "target": "STM32F405 (Cortex-M4F, same flags), QEMU netduinoplus2, USART1 on a TCP socket"},
+    "mps2-an386": {
+        "elf": "pmpm_fw_qemu.elf",
+        "map": "pmpm_fw_qemu.map",
+        "how": "semihosting file (firmware/main.c)",
+        "target": "Cortex-M4F (-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard), QEMU mps2-an386",
+    },
+    "netduinoplus2": {
+        "elf": "pmpm_fw_stm32f4.elf",
+        "map": "pmpm_fw_stm32f4.map",
+        "how": "the serial link, SENSORS / COMMAND frames (firmware/main_pil.c)",
+        "target": "STM32F405 (Cortex-M4F, same flags), QEMU netduinoplus2, USART1 on a TCP socket",
+    },
 }
 
 QEMU_MACHINE = ["-M", "mps2-an386", "-cpu", "cortex-m4", "-nographic", "-monitor", "none", "-serial", "none"]
@@ -45,7 +54,9 @@ RECORD_FMT = "<I6f"  # k, theta[3], p[3]
 RECORD_BYTES = struct.calcsize(RECORD_FMT)
 RECORD_PARAMS = 0x80000000  # k | RECORD_PARAMS: a runtime parameter block follows the record
 
-SOFT_DOUBLE = re.compile(r"^(__aeabi_(d[a-z0-9]+|f2d|i2d|ui2d|l2d|ul2d)|__\w+df[23]|__extendsfdf2|__truncdfsf2|__fix\w*df\w*|__float\w*df)$")
+SOFT_DOUBLE = re.compile(
+    r"^(__aeabi_(d[a-z0-9]+|f2d|i2d|ui2d|l2d|ul2d)|__\w+df[23]|__extendsfdf2|__truncdfsf2|__fix\w*df\w*|__float\w*df)$"
+)
 DOUBLE_LIBM = frozenset(
     "sin cos tan asin acos atan atan2 sinh cosh tanh asinh acosh atanh exp exp2 expm1 log log2 log10 log1p "
     "sqrt cbrt hypot pow fabs floor ceil trunc round lround rint lrint nearbyint fmod remainder fmin fmax "
@@ -76,7 +87,9 @@ def missing_tools() -> list[str]:
 def require_tools() -> None:
     missing = missing_tools()
     if missing:
-        raise _user_error(f"firmware: {', '.join(missing)} not found; install the Cortex-M toolchain and QEMU: {INSTALL}")
+        raise _user_error(
+            f"firmware: {', '.join(missing)} not found; install the Cortex-M toolchain and QEMU: {INSTALL}"
+        )
 
 
 def _tool(*args: str) -> str:

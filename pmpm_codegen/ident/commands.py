@@ -28,8 +28,20 @@ KINDS = ("static", "flow", "rig")
 # --- excite ------------------------------------------------------------------------------------------
 
 
-def excite(experiment: str, config=None, plant_path=None, log_path=None, firmware_program=None, gen="generated",
-           build_dir="build", controller="arc", duration=60.0, seed=1, json_path=None, progress=print) -> dict:
+def excite(
+    experiment: str,
+    config=None,
+    plant_path=None,
+    log_path=None,
+    firmware_program=None,
+    gen="generated",
+    build_dir="build",
+    controller="arc",
+    duration=60.0,
+    seed=1,
+    json_path=None,
+    progress=print,
+) -> dict:
     """Run (simulate) one identification experiment and write its log; for ``rig`` optionally write the
     excitation as the firmware's reference program instead."""
     from ..pipeline import resolve
@@ -61,14 +73,25 @@ def excite(experiment: str, config=None, plant_path=None, log_path=None, firmwar
         Ts = si["control"]["sample_time"]
         Y = X.excitation_regressor(si, ex, 5e-3, 1e-3, Ts)
         names = [n for n, _, _ in F.idm.rig_params(si["derived"]["n_q"])]
-        keep, dropped, cond_all, cond, rank = F.identifiability(Y.reshape(-1, len(names)), names, list(F.RIG_PRIORITY), 1e3)
+        keep, dropped, cond_all, cond, rank = F.identifiability(
+            Y.reshape(-1, len(names)), names, list(F.RIG_PRIORITY), 1e3
+        )
         out["excitation"] = ex.to_dict()
-        out["regressor"] = {"rank": rank, "columns": len(names), "condition_number": cond_all,
-                            "condition_number_identifiable": cond, "unidentifiable": dropped}
-        progress(f"excitation: multisine, {len(ex.harmonics)} harmonics of {1 / ex.period:g} Hz up to "
-                 f"{ex.harmonics.max() / ex.period:g} Hz, peak {np.degrees(np.abs(ex.reference(np.arange(0, ex.period, 1e-3))[0]).max(0)).round(2).tolist()} deg, {duration:g} s")
-        progress(f"  regressor along the reference: rank {rank} of {len(names)}, condition {cond_all:.3g}; "
-                 f"without {', '.join(d['fixed'] for d in dropped) or 'nothing'}: {cond:.3g}")
+        out["regressor"] = {
+            "rank": rank,
+            "columns": len(names),
+            "condition_number": cond_all,
+            "condition_number_identifiable": cond,
+            "unidentifiable": dropped,
+        }
+        progress(
+            f"excitation: multisine, {len(ex.harmonics)} harmonics of {1 / ex.period:g} Hz up to "
+            f"{ex.harmonics.max() / ex.period:g} Hz, peak {np.degrees(np.abs(ex.reference(np.arange(0, ex.period, 1e-3))[0]).max(0)).round(2).tolist()} deg, {duration:g} s"
+        )
+        progress(
+            f"  regressor along the reference: rank {rank} of {len(names)}, condition {cond_all:.3g}; "
+            f"without {', '.join(d['fixed'] for d in dropped) or 'nothing'}: {cond:.3g}"
+        )
         for d in dropped:
             progress(f"  not separable: {d['combination']}")
         if firmware_program:
@@ -81,8 +104,10 @@ def excite(experiment: str, config=None, plant_path=None, log_path=None, firmwar
         cols, summary = X.rig_test(gen, build_dir, ex, plant, controller, seed)
         out["run"] = summary
         comments.append(f"controller {controller}, generated {gen}; excitation {json.dumps(ex.to_dict())}")
-        progress(f"  ran on the simulated rig ({controller}): max tracking error {summary['max_tracking_error_deg']:.3f} deg, "
-                 f"saturated duty {100 * summary['duty_saturated_fraction']:.1f} % of samples")
+        progress(
+            f"  ran on the simulated rig ({controller}): max tracking error {summary['max_tracking_error_deg']:.3f} deg, "
+            f"saturated duty {100 * summary['duty_saturated_fraction']:.1f} % of samples"
+        )
     L.write(log_path, experiment, cols, comments)
     out["log"] = str(log_path)
     out["rows"] = int(len(next(iter(cols.values()))))
@@ -159,20 +184,33 @@ def propose(si: dict, rig: F.Fit, margin: float) -> dict:
         p = P[name]
         return p["value"] + (p["ci95"] or 0.0)
 
-    cs = [P[f"c_s{j}"]["value"] if not P[f"c_s{j}"].get("fixed") and _determined(P[f"c_s{j}"]) else
-          si["platform"]["joint_damping"][j] for j in range(3)]  # what the config will hold: its bounds must contain them
+    cs = [
+        P[f"c_s{j}"]["value"]
+        if not P[f"c_s{j}"].get("fixed") and _determined(P[f"c_s{j}"])
+        else si["platform"]["joint_damping"][j]
+        for j in range(3)
+    ]  # what the config will hold: its bounds must contain them
     lever = _workspace_lever(si)
     fric = (up("friction_coulomb") + up("hysteresis_force")) * lever
     th_max = np.radians(np.max(np.abs(np.array(si["derived"]["workspace"][:nq])), axis=1).max())
     grav = abs(up("gravity_moment")) * math.sin(th_max)
     offset = max(abs(P[f"d_pn{j}"]["value"]) + (P[f"d_pn{j}"]["ci95"] or 0.0) for j in range(nq))
-    out = {"robust.d_p_max": [float((1 + margin) * f) for f in fric],
-           "bounds.task_disturbance": [-float((1 + margin) * (fric.max() + grav + offset)),
-                                       float((1 + margin) * (fric.max() + grav + offset))]}
+    out = {
+        "robust.d_p_max": [float((1 + margin) * f) for f in fric],
+        "bounds.task_disturbance": [
+            -float((1 + margin) * (fric.max() + grav + offset)),
+            float((1 + margin) * (fric.max() + grav + offset)),
+        ],
+    }
     if cs:
         out["bounds.joint_damping"] = [float(max(0.01, (1 - margin) * min(cs))), float((1 + margin) * max(cs))]
-    out["_why"] = {"lever_m": lever.tolist(), "friction_torque_N_m": fric.tolist(), "gravity_torque_N_m": grav,
-                   "offset_N_m": offset, "margin": margin}
+    out["_why"] = {
+        "lever_m": lever.tolist(),
+        "friction_torque_N_m": fric.tolist(),
+        "gravity_torque_N_m": grav,
+        "offset_N_m": offset,
+        "margin": margin,
+    }
     return out
 
 
@@ -181,8 +219,19 @@ def _determined(p: dict) -> bool:
     return p.get("ci95") is not None and p["ci95"] <= 0.5 * abs(p["value"])
 
 
-def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=None, plot_path=None, margin=0.25,
-             v_s=5e-3, delta_h=1e-3, progress=print) -> dict:
+def identify(
+    static=None,
+    flow=None,
+    rig=None,
+    config=None,
+    out=None,
+    json_path=None,
+    plot_path=None,
+    margin=0.25,
+    v_s=5e-3,
+    delta_h=1e-3,
+    progress=print,
+) -> dict:
     """Fit what the logs allow, propose bounds, write the config (module docstring)."""
     from ..config import load_config, load_config_text, replace_values
     from ..pipeline import default_config_path, resolve
@@ -220,13 +269,28 @@ def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=
     if "static" in fits:
         P = fits["static"].parameters
         src = logs["static"].path
-        items += [("muscle", "force_a", P["force_a"]["value"], ["force_a"], src),
-                  ("muscle", "force_b", P["force_b"]["value"], ["force_b"], src),
-                  ("muscle", "force_k", P["force_k"]["value"], ["force_k"], src),
-                  ("muscle", "rubber_force", [P[f"rubber_c{j}"]["value"] for j in range(3)], [f"rubber_c{j}" for j in range(3)], src)]
+        items += [
+            ("muscle", "force_a", P["force_a"]["value"], ["force_a"], src),
+            ("muscle", "force_b", P["force_b"]["value"], ["force_b"], src),
+            ("muscle", "force_k", P["force_k"]["value"], ["force_k"], src),
+            (
+                "muscle",
+                "rubber_force",
+                [P[f"rubber_c{j}"]["value"] for j in range(3)],
+                [f"rubber_c{j}" for j in range(3)],
+                src,
+            ),
+        ]
     if "flow" in fits:
-        items.append(("valve", "effective_area", fits["flow"].parameters["effective_area"]["value"], ["effective_area"],
-                      logs["flow"].path))
+        items.append(
+            (
+                "valve",
+                "effective_area",
+                fits["flow"].parameters["effective_area"]["value"],
+                ["effective_area"],
+                logs["flow"].path,
+            )
+        )
     proposal = None
     if "rig" in fits:
         P = fits["rig"].parameters
@@ -234,10 +298,16 @@ def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=
         pl = si["platform"]
         if _determined(P["inertia_scale"]):
             s = P["inertia_scale"]["value"]
-            items += [("platform", "inertia", [[s * x for x in row] for row in pl["inertia"]], ["inertia_scale"], src),
-                      ("platform", "unit_mass", s * pl["unit_mass"], ["inertia_scale"], src)]
-        cs = [P[f"c_s{j}"]["value"] if not P[f"c_s{j}"].get("fixed") and _determined(P[f"c_s{j}"]) else pl["joint_damping"][j]
-              for j in range(3)]
+            items += [
+                ("platform", "inertia", [[s * x for x in row] for row in pl["inertia"]], ["inertia_scale"], src),
+                ("platform", "unit_mass", s * pl["unit_mass"], ["inertia_scale"], src),
+            ]
+        cs = [
+            P[f"c_s{j}"]["value"]
+            if not P[f"c_s{j}"].get("fixed") and _determined(P[f"c_s{j}"])
+            else pl["joint_damping"][j]
+            for j in range(3)
+        ]
         names = [f"c_s{j}" for j in range(3) if not P[f"c_s{j}"].get("fixed") and _determined(P[f"c_s{j}"])]
         if names:
             items.append(("platform", "joint_damping", cs, names, src))
@@ -258,8 +328,10 @@ def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=
         return f"I: proposed from the fit of {Path(src).name} by `pmpm-codegen identify` (margin {margin:g}){was}"
 
     text = base_path.read_text()
-    header = (f"# Identified by `pmpm-codegen identify` from {', '.join(str(l.path) for l in logs.values())} on the base "
-              f"config {base_path.name}.\n# Status I = identified from a log (the line says which and its 95 % interval).\n")
+    header = (
+        f"# Identified by `pmpm-codegen identify` from {', '.join(str(l.path) for l in logs.values())} on the base "
+        f"config {base_path.name}.\n# Status I = identified from a log (the line says which and its 95 % interval).\n"
+    )
     new_text = header + replace_values(text, [(s, k, v) for s, k, v, _, _ in items], comment)
     # the config must pass what generate checks, before anything is written
     from ..errors import ConfigError
@@ -272,15 +344,20 @@ def identify(static=None, flow=None, rig=None, config=None, out=None, json_path=
         for n in names:
             written[n] = f"{written[n]}, {s}.{k}" if n in written else f"{s}.{k}"
     report = {
-        "parameters": {n: {**{k: v for k, v in p.items()}, "log": logs[kind].path, "written": written.get(n)}
-                       for kind, f in fits.items() for n, p in f.parameters.items()},
+        "parameters": {
+            n: {**{k: v for k, v in p.items()}, "log": logs[kind].path, "written": written.get(n)}
+            for kind, f in fits.items()
+            for n, p in f.parameters.items()
+        },
         "residual_rms": {k: f.residual_rms for k, f in fits.items()},
         "residual_units": {"static": "N", "flow": "kg/s", "rig": "N m"},
         "condition_number": {k: f.condition_number for k, f in fits.items()},
         "unidentifiable": [{**d, "log": logs[k].path} for k, f in fits.items() for d in f.unidentifiable],
         "proposed_bounds": {k: v for k, v in (proposal or {}).items() if not k.startswith("_")},
         "proposal_basis": (proposal or {}).get("_why"),
-        "fits": {k: {kk: vv for kk, vv in f.to_dict().items() if kk not in ("parameters", "_data")} for k, f in fits.items()},
+        "fits": {
+            k: {kk: vv for kk, vv in f.to_dict().items() if kk not in ("parameters", "_data")} for k, f in fits.items()
+        },
         "config": str(out),
         "base_config": str(base_path),
         "timings_s": timings,
@@ -313,7 +390,11 @@ def _say_report(report: dict, fits: dict, progress) -> None:
         unit = report["residual_units"][kind]
         progress(f"{kind}: {f.n} samples, residual RMS {f.residual_rms:.4g} {unit}, condition {f.condition_number:.3g}")
         for n, p in f.parameters.items():
-            ci = "fixed (not separable)" if p.get("fixed") else (f"+- {p['ci95']:.3g}" if p.get("ci95") is not None else "")
+            ci = (
+                "fixed (not separable)"
+                if p.get("fixed")
+                else (f"+- {p['ci95']:.3g}" if p.get("ci95") is not None else "")
+            )
             dest = report["parameters"][n]["written"]
             progress(f"  {n:18s} {p['value']:12.5g} {ci:22s} {p['unit']:10s} {'-> ' + dest if dest else ''}")
         for d in f.unidentifiable:
@@ -326,44 +407,71 @@ def _say_report(report: dict, fits: dict, progress) -> None:
 
 
 def add_parsers(sub) -> None:
-    p = sub.add_parser("excite", help="run an identification experiment (simulated bench or rig) and write its log",
-                       description="The identification experiments. static: the muscle on a force bench; flow: one valve "
-                       "between two regulated pressures with a flow meter; both simulated with the plant's truth "
-                       "(configs/plant.toml). rig: a multisine of the posture inside the workspace and the reference limits; "
-                       "reports the rank and condition number of the stacked rig regressor along it, then runs it in closed "
-                       "loop on the simulated rig (the log is the board's telemetry) or, with --firmware-program, writes it "
-                       "as the firmware's reference program for the real rig. Log formats: pmpm_codegen/ident/logs.py.")
+    p = sub.add_parser(
+        "excite",
+        help="run an identification experiment (simulated bench or rig) and write its log",
+        description="The identification experiments. static: the muscle on a force bench; flow: one valve "
+        "between two regulated pressures with a flow meter; both simulated with the plant's truth "
+        "(configs/plant.toml). rig: a multisine of the posture inside the workspace and the reference limits; "
+        "reports the rank and condition number of the stacked rig regressor along it, then runs it in closed "
+        "loop on the simulated rig (the log is the board's telemetry) or, with --firmware-program, writes it "
+        "as the firmware's reference program for the real rig. Log formats: pmpm_codegen/ident/logs.py.",
+    )
     p.add_argument("--experiment", required=True, choices=KINDS)
     p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default configs/plant.toml)")
     p.add_argument("--log", type=opt.out_file(".csv"), default=None, help="log file to write (default EXPERIMENT.csv)")
-    p.add_argument("--firmware-program", type=opt.out_file(".c", ".h"), default=None,
-                   help="rig: write the excitation as a C reference program instead of running it")
-    p.add_argument("--config", type=opt.in_file, default=None, help="static/flow: the config whose nominal values the bench test uses")
+    p.add_argument(
+        "--firmware-program",
+        type=opt.out_file(".c", ".h"),
+        default=None,
+        help="rig: write the excitation as a C reference program instead of running it",
+    )
+    p.add_argument(
+        "--config",
+        type=opt.in_file,
+        default=None,
+        help="static/flow: the config whose nominal values the bench test uses",
+    )
     p.add_argument("--gen", default="generated", help="rig: the generated controller (default generated)")
     p.add_argument("--build-dir", type=opt.out_dir, default="build", help="rig: its host build (default build)")
-    p.add_argument("--controller", default="arc", choices=("arc", "drc", "pid"), help="rig: the law tracking the excitation")
+    p.add_argument(
+        "--controller", default="arc", choices=("arc", "drc", "pid"), help="rig: the law tracking the excitation"
+    )
     p.add_argument("--duration", type=opt.duration, default=60.0, help="rig: seconds of excitation (default 60)")
     p.add_argument("--seed", type=opt.seed, default=1, help="noise seed (default 1)")
     p.add_argument("--json", type=opt.out_file(".json"), default=None, help="also write a JSON summary")
     p.set_defaults(fn=cmd_excite)
 
-    p = sub.add_parser("identify", help="fit the model's parameters to rig logs and write a config",
-                       description="Least squares on the regressors exported from the SymPy model: the muscle force map "
-                       "(Eq. 2) from a static test, the valve area (Eq. 3; and ISO 6358 C, b) from a flow test, inertia, "
-                       "damping, friction, hysteresis, gravity and d_pn (Eq. 1) from a rig log; 95 %% intervals; combinations "
-                       "the log cannot separate are named and fixed; projection and disturbance bounds proposed; the config "
-                       "written passes generate's checks and says per value that it was identified and from which log.")
+    p = sub.add_parser(
+        "identify",
+        help="fit the model's parameters to rig logs and write a config",
+        description="Least squares on the regressors exported from the SymPy model: the muscle force map "
+        "(Eq. 2) from a static test, the valve area (Eq. 3; and ISO 6358 C, b) from a flow test, inertia, "
+        "damping, friction, hysteresis, gravity and d_pn (Eq. 1) from a rig log; 95 %% intervals; combinations "
+        "the log cannot separate are named and fixed; projection and disturbance bounds proposed; the config "
+        "written passes generate's checks and says per value that it was identified and from which log.",
+    )
     p.add_argument("--static", type=opt.in_file, default=None, help="static muscle test log (CSV)")
     p.add_argument("--flow", type=opt.in_file, default=None, help="valve flow test log (CSV)")
     p.add_argument("--rig", type=opt.in_file, default=None, help="rig log (CSV)")
     p.add_argument("--config", type=opt.in_file, default=None, help="base config (default configs/default.toml)")
     p.add_argument("--out", type=opt.out_file(".toml"), required=True, help="the config to write (TOML)")
     p.add_argument("--json", type=opt.out_file(".json"), default=None, help="also write the report as JSON")
-    p.add_argument("--plot", type=opt.out_file(".png", ".pdf", ".svg"), default=None, help="plot of data against fit (PNG)")
-    p.add_argument("--margin", type=opt.real(0.0, 10.0), default=0.25, help="relative margin of the proposed bounds (default 0.25)")
-    p.add_argument("--friction-speed", type=opt.real(0.0, 1.0, unit="m/s"), default=5e-3,
-                   help="v_s of the friction's tanh, m/s (default 5e-3, E)")
-    p.add_argument("--hysteresis-length", type=opt.real(0.0, 1.0, unit="m"), default=1e-3, help="Dahl delta_h, m (default 1e-3, E)")
+    p.add_argument(
+        "--plot", type=opt.out_file(".png", ".pdf", ".svg"), default=None, help="plot of data against fit (PNG)"
+    )
+    p.add_argument(
+        "--margin", type=opt.real(0.0, 10.0), default=0.25, help="relative margin of the proposed bounds (default 0.25)"
+    )
+    p.add_argument(
+        "--friction-speed",
+        type=opt.real(0.0, 1.0, unit="m/s"),
+        default=5e-3,
+        help="v_s of the friction's tanh, m/s (default 5e-3, E)",
+    )
+    p.add_argument(
+        "--hysteresis-length", type=opt.real(0.0, 1.0, unit="m"), default=1e-3, help="Dahl delta_h, m (default 1e-3, E)"
+    )
     p.set_defaults(fn=cmd_identify)
 
 
@@ -373,14 +481,37 @@ def cmd_excite(a) -> int:
             opt.gen_dir(a.gen)
         except argparse.ArgumentTypeError as e:
             raise InputError(f"--gen: {e}") from None
-    excite(a.experiment, a.config, a.plant, a.log, a.firmware_program, a.gen, a.build_dir, a.controller, a.duration,
-           a.seed, a.json, progress=lambda m: print(m, flush=True))
+    excite(
+        a.experiment,
+        a.config,
+        a.plant,
+        a.log,
+        a.firmware_program,
+        a.gen,
+        a.build_dir,
+        a.controller,
+        a.duration,
+        a.seed,
+        a.json,
+        progress=lambda m: print(m, flush=True),
+    )
     return 0
 
 
 def cmd_identify(a) -> int:
     if not (a.static or a.flow or a.rig):
         raise InputError("identify: nothing to fit: give at least one of --static, --flow, --rig")
-    identify(a.static, a.flow, a.rig, a.config, a.out, a.json, a.plot, a.margin, a.friction_speed, a.hysteresis_length,
-             progress=lambda m: print(m, flush=True))
+    identify(
+        a.static,
+        a.flow,
+        a.rig,
+        a.config,
+        a.out,
+        a.json,
+        a.plot,
+        a.margin,
+        a.friction_speed,
+        a.hysteresis_length,
+        progress=lambda m: print(m, flush=True),
+    )
     return 0

@@ -28,11 +28,11 @@ from . import logs
 
 #: the bench instruments (E): load cell, length gauge, flow meter
 BENCH = {
-    "force_noise": 0.5,            # N RMS, load cell
-    "length_noise": 2.0e-5,        # m RMS, length gauge
-    "flow_noise_rel": 0.01,        # -, flow meter: 1 % of reading
-    "flow_noise_abs": 2.0e-6,      # kg/s RMS, and its zero noise
-    "repeats": 2,                  # readings per point
+    "force_noise": 0.5,  # N RMS, load cell
+    "length_noise": 2.0e-5,  # m RMS, length gauge
+    "flow_noise_rel": 0.01,  # -, flow meter: 1 % of reading
+    "flow_noise_abs": 2.0e-6,  # kg/s RMS, and its zero noise
+    "repeats": 2,  # readings per point
 }
 
 
@@ -63,8 +63,11 @@ def static_test(si: dict, plant, rng: np.random.Generator, n_eps: int = 11, n_p:
                 z = s - (s - z) * math.exp(-abs(dx) / t["hysteresis_length"])
             x_prev = x
             for p in pressures:
-                f = (t["force_scale"] * p * (a * (1 - k * e) ** 2 - b) + t["rubber_scale"] * (c[0] + c[1] * e + c[2] * e * e)
-                     - t["hysteresis_force"] * z)
+                f = (
+                    t["force_scale"] * p * (a * (1 - k * e) ** 2 - b)
+                    + t["rubber_scale"] * (c[0] + c[1] * e + c[2] * e * e)
+                    - t["hysteresis_force"] * z
+                )
                 if f < 10.0:  # slack: the bench cannot push
                     continue
                 for _ in range(BENCH["repeats"]):
@@ -107,13 +110,23 @@ def flow_test(si: dict, plant, rng: np.random.Generator) -> dict:
 
     def add(pu, pd, u):
         sigma = (pd + p_atm) / (pu + p_atm)
-        q = pwm_fraction(u, plant, Ts) * area * (pu + p_atm) * flow_psi(sigma, air["kappa"], air["gas_constant"]) / math.sqrt(t["temperature"])
+        q = (
+            pwm_fraction(u, plant, Ts)
+            * area
+            * (pu + p_atm)
+            * flow_psi(sigma, air["kappa"], air["gas_constant"])
+            / math.sqrt(t["temperature"])
+        )
         for _ in range(BENCH["repeats"]):
             rows["p_up"].append(float(_noisy_pressure(rng, pu, plant.sensors)))
             rows["p_down"].append(float(_noisy_pressure(rng, pd, plant.sensors)))
             rows["duty"].append(u)
-            rows["mass_flow"].append(float(q * (1 + BENCH["flow_noise_rel"] * rng.standard_normal())
-                                           + BENCH["flow_noise_abs"] * rng.standard_normal()))
+            rows["mass_flow"].append(
+                float(
+                    q * (1 + BENCH["flow_noise_rel"] * rng.standard_normal())
+                    + BENCH["flow_noise_abs"] * rng.standard_normal()
+                )
+            )
 
     for pu in ups:
         for ratio in np.linspace(0.2, 0.97, 12):  # absolute pressure ratio, choked to nearly closed
@@ -132,25 +145,32 @@ def flow_test(si: dict, plant, rng: np.random.Generator) -> dict:
 class Excitation:
     """A multisine per task channel with a smooth fade-in: y_d = w(t) sum_h A_hj sin(2 pi k_hj t / P + phi_hj)."""
 
-    period: float             # s, P: the signal repeats with it (after the fade)
-    harmonics: np.ndarray     # (H,) integer harmonics of 1/P
-    amplitude: np.ndarray     # (H, n_q) rad (zero where a harmonic is not used by a channel)
-    phase: np.ndarray         # (H, n_q) rad
-    fade: float               # s, fade-in time (smoothstep7)
-    duration: float           # s
+    period: float  # s, P: the signal repeats with it (after the fade)
+    harmonics: np.ndarray  # (H,) integer harmonics of 1/P
+    amplitude: np.ndarray  # (H, n_q) rad (zero where a harmonic is not used by a channel)
+    phase: np.ndarray  # (H, n_q) rad
+    fade: float  # s, fade-in time (smoothstep7)
+    duration: float  # s
 
     def reference(self, t) -> np.ndarray:
         """(4, n_q) or (4, N, n_q): y_d and three derivatives."""
         return faded_multisine(t, self.amplitude, self.period, self.harmonics, self.phase, self.fade)
 
     def to_dict(self) -> dict:
-        return {"kind": "multisine", "period_s": self.period, "harmonics": self.harmonics.tolist(),
-                "amplitude_rad": self.amplitude.tolist(), "phase_rad": self.phase.tolist(), "fade_s": self.fade,
-                "duration_s": self.duration}
+        return {
+            "kind": "multisine",
+            "period_s": self.period,
+            "harmonics": self.harmonics.tolist(),
+            "amplitude_rad": self.amplitude.tolist(),
+            "phase_rad": self.phase.tolist(),
+            "fade_s": self.fade,
+            "duration_s": self.duration,
+        }
 
 
-def design_excitation(si: dict, duration: float = 60.0, period: float = 20.0, n_sines: int = 6,
-                      fraction: float = 0.6, f_max: float = 2.0) -> Excitation:
+def design_excitation(
+    si: dict, duration: float = 60.0, period: float = 20.0, n_sines: int = 6, fraction: float = 0.6, f_max: float = 2.0
+) -> Excitation:
     """A multisine inside the workspace and the reference limits.
 
     Each channel gets its own harmonics of 1/period (interleaved, so the channels are uncorrelated
@@ -180,8 +200,14 @@ def design_excitation(si: dict, duration: float = 60.0, period: float = 20.0, n_
     t = np.linspace(0.0, period, int(period / 1e-3), endpoint=False)
     r = multisine(t, amp, period, ks, ph)  # (4, N, nq)
     peaks = np.abs(r).max(axis=1)  # (4, nq)
-    limits = np.array([half, np.full(nq, lim["reference_rate_max"]), np.full(nq, lim["reference_accel_max"]),
-                       np.full(nq, lim["reference_jerk_max"])])
+    limits = np.array(
+        [
+            half,
+            np.full(nq, lim["reference_rate_max"]),
+            np.full(nq, lim["reference_accel_max"]),
+            np.full(nq, lim["reference_jerk_max"]),
+        ]
+    )
     scale = fraction * np.min(limits / peaks, axis=0)  # per channel
     fade = min(2.0, 0.1 * duration)
     return Excitation(period, ks, amp * scale, ph, fade, duration)
@@ -205,7 +231,9 @@ def excitation_regressor(si: dict, ex: Excitation, v_s: float, delta_h: float, T
     return Y
 
 
-def rig_test(gen, build_dir, ex: Excitation, plant, controller: str = "arc", seed: int | None = None) -> tuple[dict, dict]:
+def rig_test(
+    gen, build_dir, ex: Excitation, plant, controller: str = "arc", seed: int | None = None
+) -> tuple[dict, dict]:
     """Run the excitation in closed loop on the simulated rig: (rig log columns, run summary)."""
     from pathlib import Path
 
@@ -223,6 +251,11 @@ def rig_test(gen, build_dir, ex: Excitation, plant, controller: str = "arc", see
     cols = logs.rig_log_columns(log)
     err = np.degrees(np.abs(log.theta[:, :2] - log.yd))
     saturated = float(np.mean((log.status & Status.DUTY_SATURATED) != 0))
-    return cols, {"samples": len(log.t), "sample_time_s": Ts, "max_tracking_error_deg": float(err.max()),
-                  "duty_saturated_fraction": saturated, "aborted": log.aborted,
-                  "max_angle_deg": float(np.degrees(np.abs(log.theta[:, :2])).max())}
+    return cols, {
+        "samples": len(log.t),
+        "sample_time_s": Ts,
+        "max_tracking_error_deg": float(err.max()),
+        "duty_saturated_fraction": saturated,
+        "aborted": log.aborted,
+        "max_angle_deg": float(np.degrees(np.abs(log.theta[:, :2])).max()),
+    }

@@ -34,8 +34,19 @@ Z95 = 1.959964
 #: ISO 8778 standard reference atmosphere for ISO 6358 (ANR): density kg/m^3 and temperature K
 ISO_RHO0, ISO_T0 = 1.185, 293.15
 #: rig parameters in the order they are kept when the regressor is ill-conditioned (first: kept longest)
-RIG_PRIORITY = ("d_pn0", "d_pn1", "d_pn2", "inertia_scale", "c_s0", "c_s1", "friction_coulomb", "hysteresis_force",
-                "gravity_moment", "friction_viscous", "c_s2")
+RIG_PRIORITY = (
+    "d_pn0",
+    "d_pn1",
+    "d_pn2",
+    "inertia_scale",
+    "c_s0",
+    "c_s1",
+    "friction_coulomb",
+    "hysteresis_force",
+    "gravity_moment",
+    "friction_viscous",
+    "c_s2",
+)
 
 
 @dataclass
@@ -51,8 +62,15 @@ class Fit:
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
-        return {"parameters": self.parameters, "residual_rms": self.residual_rms, "condition_number": self.condition_number,
-                "rank": self.rank, "samples": self.n, "unidentifiable": self.unidentifiable, **self.extra}
+        return {
+            "parameters": self.parameters,
+            "residual_rms": self.residual_rms,
+            "condition_number": self.condition_number,
+            "rank": self.rank,
+            "samples": self.n,
+            "unidentifiable": self.unidentifiable,
+            **self.extra,
+        }
 
 
 # --- the exported regressors --------------------------------------------------------------------------
@@ -86,8 +104,9 @@ class rig_functions:
             force_prm = base_force_params(self.si)
         n = len(th)
         fm = self.f.map(n, "serial")
-        tau, Y, dp, dprm = fm(th.T, thd.T, thdd.T, p.T, z.T, np.repeat(np.asarray(force_prm, float)[:, None], n, 1),
-                        np.full((1, n), v_s))
+        tau, Y, dp, dprm = fm(
+            th.T, thd.T, thdd.T, p.T, z.T, np.repeat(np.asarray(force_prm, float)[:, None], n, 1), np.full((1, n), v_s)
+        )
         tau = np.asarray(tau).T  # (N, nq)
         npar = len(idm.rig_params(self.nq))
         Y = np.asarray(Y).reshape(self.nq, n, npar).transpose(1, 0, 2)  # map: the samples' blocks side by side
@@ -109,8 +128,15 @@ def identifiability(Y: np.ndarray, names: list[str], priority: list[str], cond_l
     condition number of all columns, condition number of the kept ones, rank)."""
     norms = np.linalg.norm(Y, axis=0)
     keep = [j for j in range(Y.shape[1]) if norms[j] > 0]
-    dropped = [{"fixed": names[j], "combination": f"{names[j]} (its regressor column is zero over the log)",
-                "singular_ratio": 0.0} for j in range(Y.shape[1]) if norms[j] == 0]
+    dropped = [
+        {
+            "fixed": names[j],
+            "combination": f"{names[j]} (its regressor column is zero over the log)",
+            "singular_ratio": 0.0,
+        }
+        for j in range(Y.shape[1])
+        if norms[j] == 0
+    ]
     s_all = np.linalg.svd(Y[:, keep] / norms[keep], compute_uv=False) if keep else np.array([1.0])
     cond_all = float(s_all[0] / s_all[-1]) if s_all[-1] > 0 else math.inf
     rank = int(np.sum(s_all > s_all[0] * 1e-10)) if keep else 0
@@ -126,8 +152,13 @@ def identifiability(Y: np.ndarray, names: list[str], priority: list[str], cond_l
         victim = max(big, key=lambda i: rankp.get(names[keep[i]], len(priority)))
         v = v / v[victim]
         comb = " + ".join(f"{v[i]:.2g} {names[keep[i]]}" for i in big if abs(v[i]) > 0.05)
-        dropped.append({"fixed": names[keep[victim]], "combination": f"{comb} (scaled columns)",
-                        "singular_ratio": float(s[-1] / s[0])})
+        dropped.append(
+            {
+                "fixed": names[keep[victim]],
+                "combination": f"{comb} (scaled columns)",
+                "singular_ratio": float(s[-1] / s[0]),
+            }
+        )
         keep = [k for i, k in enumerate(keep) if i != victim]
     return keep, dropped, cond_all, math.inf, rank
 
@@ -157,29 +188,53 @@ def fit_static(log, si: dict, cond_limit: float = 1e8) -> Fit:
     keep, dropped, cond_all, cond, rank = identifiability(J0, names, names, cond_limit)
     if dropped:
         what = "; ".join(d["combination"] for d in dropped)
-        raise InputError(f"{log.path}: no excitation: the force regressor has rank {rank} of {len(names)} "
-                         f"(condition {cond_all:.3g}; not separable: {what}); vary both contraction and pressure")
+        raise InputError(
+            f"{log.path}: no excitation: the force regressor has rank {rank} of {len(names)} "
+            f"(condition {cond_all:.3g}; not separable: {what}); vary both contraction and pressure"
+        )
     eps_max = m["contraction_range"][1]
     lo = np.array([1e-6, 0.0, 0.0, -np.inf, -np.inf, -np.inf])
     hi = np.array([np.inf, np.inf, 1.0 / eps_max, np.inf, np.inf, np.inf])
     x0 = np.clip(x0, lo + 1e-12, hi - 1e-12)
-    sol = least_squares(lambda x: model(x)[0] - F, x0, jac=lambda x: model(x)[1], bounds=(lo, hi), x_scale="jac",
-                        xtol=1e-12, ftol=1e-12, gtol=1e-12)
+    sol = least_squares(
+        lambda x: model(x)[0] - F,
+        x0,
+        jac=lambda x: model(x)[1],
+        bounds=(lo, hi),
+        x_scale="jac",
+        xtol=1e-12,
+        ftol=1e-12,
+        gtol=1e-12,
+    )
     r = sol.fun
     J = model(sol.x)[1]
     dof = max(n - len(names), 1)
     s2 = float(r @ r) / dof
     cov = s2 * np.linalg.inv(J.T @ J)
     units = {n_: u for n_, u, _ in idm.FORCE_PARAMS}
-    params = {nm: {"value": float(sol.x[i]), "ci95": float(Z95 * math.sqrt(cov[i, i])), "unit": units[nm]}
-              for i, nm in enumerate(names)}
+    params = {
+        nm: {"value": float(sol.x[i]), "ci95": float(Z95 * math.sqrt(cov[i, i])), "unit": units[nm]}
+        for i, nm in enumerate(names)
+    }
     rms = float(np.sqrt(np.mean(r * r)))
     span = float(np.ptp(F))
-    return Fit(params, rms, float(cond), rank, n, [],
-               {"residual_rms_of_range": rms / span if span > 0 else math.inf, "force_range_N": [float(F.min()), float(F.max())],
-                "covariance": cov.tolist(), "correlation_max": float(np.max(np.abs(
-                    (cov / np.sqrt(np.outer(np.diag(cov), np.diag(cov))))[~np.eye(len(names), dtype=bool)]))),
-                "_data": {"eps": eps, "p": p, "F": F, "F_fit": model(sol.x)[0]}})
+    return Fit(
+        params,
+        rms,
+        float(cond),
+        rank,
+        n,
+        [],
+        {
+            "residual_rms_of_range": rms / span if span > 0 else math.inf,
+            "force_range_N": [float(F.min()), float(F.max())],
+            "covariance": cov.tolist(),
+            "correlation_max": float(
+                np.max(np.abs((cov / np.sqrt(np.outer(np.diag(cov), np.diag(cov))))[~np.eye(len(names), dtype=bool)]))
+            ),
+            "_data": {"eps": eps, "p": p, "F": F, "F_fit": model(sol.x)[0]},
+        },
+    )
 
 
 # --- the valve flow test -----------------------------------------------------------------------------
@@ -204,7 +259,9 @@ def fit_flow(log, si: dict, rel_accuracy: float = 0.01, abs_accuracy: float = 2e
         raise InputError(f"{log.path}: column p_up or p_down below vacuum (gauge pressures in Pa expected)")
     reg = np.asarray(functions(si)["pmpm_id_flow"].map(n, "serial")(pu[None, :], pd[None, :], u[None, :])).ravel()
     if not np.any(reg > 0):
-        raise InputError(f"{log.path}: no excitation: no flow is possible in any row (duty 0 or no pressure difference)")
+        raise InputError(
+            f"{log.path}: no excitation: no flow is possible in any row (duty 0 or no pressure difference)"
+        )
     w = 1.0 / (rel_accuracy * np.abs(q) + abs_accuracy)
     a = w * reg
     A = float(a @ (w * q) / (a @ a))
@@ -215,6 +272,7 @@ def fit_flow(log, si: dict, rel_accuracy: float = 0.01, abs_accuracy: float = 2e
     full = u >= 0.999
     T = air["temperature"]
     if np.sum(full) >= 4:
+
         def res(x):
             return w[full] * (iso6358_flow(pu[full], pd[full], x[0], x[1], T) - q[full])
 
@@ -224,17 +282,28 @@ def fit_flow(log, si: dict, rel_accuracy: float = 0.01, abs_accuracy: float = 2e
         Js = iso.jac * sc
         s2i = float(iso.fun @ iso.fun) / max(np.sum(full) - 2, 1)
         cov = s2i * np.linalg.inv(Js.T @ Js) * np.outer(sc, sc)
-        iso_out = {"iso6358_C": {"value": float(iso.x[0]), "ci95": float(Z95 * math.sqrt(cov[0, 0])), "unit": "m^3/(s Pa)"},
-                   "iso6358_b": {"value": float(iso.x[1]), "ci95": float(Z95 * math.sqrt(cov[1, 1])), "unit": "-"}}
+        iso_out = {
+            "iso6358_C": {"value": float(iso.x[0]), "ci95": float(Z95 * math.sqrt(cov[0, 0])), "unit": "m^3/(s Pa)"},
+            "iso6358_b": {"value": float(iso.x[1]), "ci95": float(Z95 * math.sqrt(cov[1, 1])), "unit": "-"},
+        }
         iso_rms = float(np.sqrt(np.mean((iso.fun / w[full]) ** 2)))
     else:
         iso_out, iso_rms = {}, math.nan
     params = {"effective_area": {"value": A, "ci95": ci, "unit": "m^2"}, **iso_out}
-    return Fit(params, float(np.sqrt(np.mean(r * r))), 1.0, 1, n, [],
-               {"iso6358_residual_rms": iso_rms,
-                "note": "the model's flow function (Eq. 3, Richer & Hurmuzlu) has P_cr fixed by kappa; ISO 6358 C and b "
-                        "are reported for comparison with a catalogue, not written to the config",
-                "_data": {"sigma": pd / pu, "q": q, "q_fit": A * reg, "u": u}})
+    return Fit(
+        params,
+        float(np.sqrt(np.mean(r * r))),
+        1.0,
+        1,
+        n,
+        [],
+        {
+            "iso6358_residual_rms": iso_rms,
+            "note": "the model's flow function (Eq. 3, Richer & Hurmuzlu) has P_cr fixed by kappa; ISO 6358 C and b "
+            "are reported for comparison with a catalogue, not written to the config",
+            "_data": {"sigma": pd / pu, "q": q, "q_fit": A * reg, "u": u},
+        },
+    )
 
 
 # --- the rig log ---------------------------------------------------------------------------------------
@@ -265,9 +334,19 @@ def contractions(si: dict, th: np.ndarray) -> np.ndarray:
     return np.asarray(f(th.T)[0]).T
 
 
-def fit_rig(log, si: dict, force_prm=None, v_s: float = 5e-3, delta_h: float = 1e-3, window_s: float = 0.2,
-            diff_window_s: float = 0.05, cond_limit: float = 1e3, base_c_s=None, pressure_offset: float = 500.0,
-            force_cov=None) -> Fit:
+def fit_rig(
+    log,
+    si: dict,
+    force_prm=None,
+    v_s: float = 5e-3,
+    delta_h: float = 1e-3,
+    window_s: float = 0.2,
+    diff_window_s: float = 0.05,
+    cond_limit: float = 1e3,
+    base_c_s=None,
+    pressure_offset: float = 500.0,
+    force_cov=None,
+) -> Fit:
     from scipy.optimize import lsq_linear
     from scipy.signal import savgol_filter
 
@@ -286,13 +365,17 @@ def fit_rig(log, si: dict, force_prm=None, v_s: float = 5e-3, delta_h: float = 1
     w = max(5, int(round(window_s / Ts)) | 1)
     n = len(t)
     use = ok.copy()
-    use[: w + w1] = use[-(w + w1):] = False
+    use[: w + w1] = use[-(w + w1) :] = False
     bad = np.convolve(~ok, np.ones(w + w1), "same") > 0  # a rejected sample spoils the windows around it
     use &= ~bad
     if use.sum() < 10 * w:
-        raise InputError(f"{log.path}: {int(use.sum())} usable samples of {n} (rejected samples and filter edges removed); "
-                         f"the rig fit needs at least {10 * w}")
-    th = np.zeros((n, 3)); thd = np.zeros((n, 3)); thdd = np.zeros((n, 3))
+        raise InputError(
+            f"{log.path}: {int(use.sum())} usable samples of {n} (rejected samples and filter edges removed); "
+            f"the rig fit needs at least {10 * w}"
+        )
+    th = np.zeros((n, 3))
+    thd = np.zeros((n, 3))
+    thdd = np.zeros((n, 3))
     th[:, :2], thd[:, :2], thdd[:, :2] = th2, thd2, thdd2
     prm = base_force_params(si) if force_prm is None else list(force_prm)
     z = dahl(contractions(si, th), delta_h)  # along the smoothed posture: noise would make false reversals
@@ -310,12 +393,20 @@ def fit_rig(log, si: dict, force_prm=None, v_s: float = 5e-3, delta_h: float = 1
         fixed[nm] = base_cs[int(nm[-1])] if nm.startswith("c_s") else (1.0 if nm == "inertia_scale" else 0.0)
         d["fixed_to"] = fixed[nm]
     if not any(names[j].startswith(("inertia", "c_s")) for j in keep):
-        raise InputError(f"{log.path}: no excitation: the rig regressor has rank {rank} of {len(names)} "
-                         f"(condition {cond_all:.3g}); the posture must move (use `pmpm-codegen excite --experiment rig`)")
+        raise InputError(
+            f"{log.path}: no excitation: the rig regressor has rank {rank} of {len(names)} "
+            f"(condition {cond_all:.3g}); the posture must move (use `pmpm-codegen excite --experiment rig`)"
+        )
     known = sum((rows_Y[:, names.index(nm)] * v for nm, v in fixed.items()), np.zeros(len(rows_Y)))
     X = rows_Y[:, keep]
-    lo = np.array([0.05 if names[j] == "inertia_scale" else (0.0 if names[j].startswith(("c_s", "friction", "hyst")) else -np.inf)
-                   for j in keep])
+    lo = np.array(
+        [
+            0.05
+            if names[j] == "inertia_scale"
+            else (0.0 if names[j].startswith(("c_s", "friction", "hyst")) else -np.inf)
+            for j in keep
+        ]
+    )
     hi = np.array([20.0 if names[j] == "inertia_scale" else np.inf for j in keep])
     scale = np.linalg.norm(X, axis=0)
     k_all = np.arange(n, dtype=float)
@@ -354,30 +445,62 @@ def fit_rig(log, si: dict, force_prm=None, v_s: float = 5e-3, delta_h: float = 1
     var_map = np.zeros(len(keep))
     if force_cov is not None:
         h = np.sqrt(np.diag(force_cov))
-        S = np.column_stack([(solve(delta, tau_raw + h[j] * rf.dtau_dprm[:, :, j])[1] - beta) / h[j] if h[j] > 0 else
-                             np.zeros(len(keep)) for j in range(len(h))])
+        S = np.column_stack(
+            [
+                (solve(delta, tau_raw + h[j] * rf.dtau_dprm[:, :, j])[1] - beta) / h[j]
+                if h[j] > 0
+                else np.zeros(len(keep))
+                for j in range(len(h))
+            ]
+        )
         var_map = np.einsum("ij,jk,ik->i", S, force_cov, S)
     params = {}
     for i, j in enumerate(keep):
         stat = Z95 * math.sqrt(max(cov[i, i], 0.0))
         fmap = Z95 * math.sqrt(max(var_map[i], 0.0))
-        params[names[j]] = {"value": float(beta[i]), "ci95": float(math.sqrt(stat**2 + bias2[i] + fmap**2)),
-                            "unit": units[names[j]], "ci95_statistical": float(stat), "calibration": float(math.sqrt(bias2[i])),
-                            "ci95_force_map": float(fmap)}
+        params[names[j]] = {
+            "value": float(beta[i]),
+            "ci95": float(math.sqrt(stat**2 + bias2[i] + fmap**2)),
+            "unit": units[names[j]],
+            "ci95_statistical": float(stat),
+            "calibration": float(math.sqrt(bias2[i])),
+            "ci95_force_map": float(fmap),
+        }
     for nm, v in fixed.items():
         params[nm] = {"value": float(v), "ci95": None, "unit": units[nm], "fixed": True}
     params = {nm: params[nm] for nm in names}
-    params["sample_alignment"] = {"value": float(delta * Ts), "ci95": float(0.5 * (delta_ci[1] - delta_ci[0]) * Ts),
-                                  "unit": "s", "interval": [x * Ts for x in delta_ci]}
+    params["sample_alignment"] = {
+        "value": float(delta * Ts),
+        "ci95": float(0.5 * (delta_ci[1] - delta_ci[0]) * Ts),
+        "unit": "s",
+        "interval": [x * Ts for x in delta_ci],
+    }
     # the controller's view: what Eq. 1 with (s_I, c_s) leaves is its lumped task disturbance d_p
     cols_model = [names.index(nm) for nm in names if nm in ("inertia_scale", "c_s0", "c_s1", "c_s2")]
     full = np.array([params[nm]["value"] for nm in names])
     d_model = (rows_tau - rows_Y[:, cols_model] @ full[cols_model]).reshape(len(tau), nq)
-    return Fit(params, float(np.sqrt(np.mean(r * r))), float(cond), rank, int(use.sum()), dropped,
-               {"condition_number_all": cond_all, "sample_time_s": Ts, "filter_window": w, "friction_speed_m_s": v_s,
-                "torque_rms_N_m": float(np.sqrt(np.mean(rows_tau ** 2))),
-                "_data": {"t": t[use], "tau": tau, "tau_fit": (X @ beta + known).reshape(len(tau), nq),
-                          "d_model": d_model, "Ts": Ts}})
+    return Fit(
+        params,
+        float(np.sqrt(np.mean(r * r))),
+        float(cond),
+        rank,
+        int(use.sum()),
+        dropped,
+        {
+            "condition_number_all": cond_all,
+            "sample_time_s": Ts,
+            "filter_window": w,
+            "friction_speed_m_s": v_s,
+            "torque_rms_N_m": float(np.sqrt(np.mean(rows_tau**2))),
+            "_data": {
+                "t": t[use],
+                "tau": tau,
+                "tau_fit": (X @ beta + known).reshape(len(tau), nq),
+                "d_model": d_model,
+                "Ts": Ts,
+            },
+        },
+    )
 
 
 def _fill(y: np.ndarray, ok: np.ndarray) -> np.ndarray:

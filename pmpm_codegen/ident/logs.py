@@ -46,9 +46,22 @@ FORMATS = {
         "min_rows": 10,
     },
     "rig": {
-        "required": [("t", "s"), ("sample", "-"), ("roll", "rad"), ("pitch", "rad"), ("p1", "Pa"), ("p2", "Pa"),
-                     ("p3", "Pa"), ("u_in1", "-"), ("u_in2", "-"), ("u_in3", "-"), ("u_out1", "-"), ("u_out2", "-"),
-                     ("u_out3", "-"), ("status", "-")],
+        "required": [
+            ("t", "s"),
+            ("sample", "-"),
+            ("roll", "rad"),
+            ("pitch", "rad"),
+            ("p1", "Pa"),
+            ("p2", "Pa"),
+            ("p3", "Pa"),
+            ("u_in1", "-"),
+            ("u_in2", "-"),
+            ("u_in3", "-"),
+            ("u_out1", "-"),
+            ("u_out2", "-"),
+            ("u_out3", "-"),
+            ("status", "-"),
+        ],
         "one_of": [],
         "optional": [("roll_ref", "rad"), ("pitch_ref", "rad")],
         "min_rows": 400,
@@ -132,7 +145,9 @@ def read(path, kind: str) -> Log:
     for i, h in enumerate(head):
         m = _HEAD.match(h)
         if not m:
-            raise InputError(f"{name}: header column {i + 1} {h.strip()!r} is not name[unit] (expected e.g. {header(kind)[0]})")
+            raise InputError(
+                f"{name}: header column {i + 1} {h.strip()!r} is not name[unit] (expected e.g. {header(kind)[0]})"
+            )
         cols[m.group(1)] = (i, m.group(2).strip())
 
     def take(col, unit):
@@ -144,7 +159,9 @@ def read(path, kind: str) -> Log:
     index: dict[str, int] = {}
     for col, unit in f["required"]:
         if col not in cols:
-            raise InputError(f"{name}: missing column {col}[{unit}] (a {kind} log has {', '.join(header(kind, False))})")
+            raise InputError(
+                f"{name}: missing column {col}[{unit}] (a {kind} log has {', '.join(header(kind, False))})"
+            )
         index[col] = take(col, unit)
     for alts in f["one_of"]:
         found = [(c, u) for c, u in alts if c in cols]
@@ -177,8 +194,10 @@ def read(path, kind: str) -> Log:
         bad = ~np.isfinite(v) & ~(rejected & (c not in ("t", "sample", "status")))
         if bad.any():
             r = int(np.argmax(bad))
-            raise InputError(f"{name}: line {k + 2 + r}, column {c}: {data[r][index[c]].strip()} (NaN or infinite values "
-                             "are accepted only in a rig log's samples its status marks rejected)")
+            raise InputError(
+                f"{name}: line {k + 2 + r}, column {c}: {data[r][index[c]].strip()} (NaN or infinite values "
+                "are accepted only in a rig log's samples its status marks rejected)"
+            )
     if len(data) < f["min_rows"]:
         raise InputError(f"{name}: {len(data)} rows, a {kind} log needs at least {f['min_rows']}")
     if kind == "rig":
@@ -193,7 +212,15 @@ def read(path, kind: str) -> Log:
 def rig_log_columns(log) -> dict:
     """The rig log (logs.FORMATS["rig"]) of a simulator run: what the board's telemetry sends per sample,
     the angles and pressures as the controller read them."""
-    return {"t": log.t, "sample": np.arange(len(log.t)), "roll": log.y[:, 0], "pitch": log.y[:, 1],
-            **{f"p{i + 1}": log.p_meas[:, i] for i in range(3)},
-            **{f"u_in{i + 1}": log.duty[:, i] for i in range(3)}, **{f"u_out{i + 1}": log.duty[:, 3 + i] for i in range(3)},
-            "status": log.status, "roll_ref": log.yd[:, 0], "pitch_ref": log.yd[:, 1]}
+    return {
+        "t": log.t,
+        "sample": np.arange(len(log.t)),
+        "roll": log.y[:, 0],
+        "pitch": log.y[:, 1],
+        **{f"p{i + 1}": log.p_meas[:, i] for i in range(3)},
+        **{f"u_in{i + 1}": log.duty[:, i] for i in range(3)},
+        **{f"u_out{i + 1}": log.duty[:, 3 + i] for i in range(3)},
+        "status": log.status,
+        "roll_ref": log.yd[:, 0],
+        "pitch_ref": log.yd[:, 1],
+    }

@@ -14,8 +14,20 @@ QEMU_BOARD_TIMEOUT_MS = 2000
 
 
 def qemu_command(elf: Path, port: int, machine: str = "netduinoplus2") -> list[str]:
-    return ["qemu-system-arm", "-M", machine, "-nographic", "-monitor", "none",
-            "-serial", f"tcp:127.0.0.1:{port},nodelay=on", "-icount", "shift=0", "-kernel", str(elf)]
+    return [
+        "qemu-system-arm",
+        "-M",
+        machine,
+        "-nographic",
+        "-monitor",
+        "none",
+        "-serial",
+        f"tcp:127.0.0.1:{port},nodelay=on",
+        "-icount",
+        "shift=0",
+        "-kernel",
+        str(elf),
+    ]
 
 
 class Board:
@@ -30,8 +42,9 @@ class Board:
             return
         srv = TcpTransport.listen()
         self.command = qemu_command(elf, srv.getsockname()[1], machine)
-        self.proc = subprocess.Popen(self.command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE)
+        self.proc = subprocess.Popen(
+            self.command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE
+        )
         try:
             self.transport = TcpTransport.accept(srv, 20.0, alive=lambda: self.proc.poll() is None)
         except LinkError as e:

@@ -63,33 +63,68 @@ METRIC_TOL_REL = 0.10
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
-        "pil", help="processor in the loop: the STM32F4 firmware (QEMU or a board) controls the simulated plant",
+        "pil",
+        help="processor in the loop: the STM32F4 firmware (QEMU or a board) controls the simulated plant",
         description="Run a scenario with the controller on the STM32F4 firmware, under QEMU netduinoplus2 (default) or "
-                    "on a board over a serial port, controlling the simulator's plant over the serial link (COBS + "
-                    "CRC-16 frames); compare its indexes and duties with the host float build in the same loop.")
+        "on a board over a serial port, controlling the simulator's plant over the serial link (COBS + "
+        "CRC-16 frames); compare its indexes and duties with the host float build in the same loop.",
+    )
     from .. import options as opt
 
     p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
     p.add_argument("--build-dir", type=opt.out_dir, default="build", help="host build folder (default: build)")
-    p.add_argument("--firmware-dir", type=opt.out_dir, default="build-firmware", help="firmware build folder (default: build-firmware)")
+    p.add_argument(
+        "--firmware-dir",
+        type=opt.out_dir,
+        default="build-firmware",
+        help="firmware build folder (default: build-firmware)",
+    )
     from ..sim.scenarios import FAST_NAMES, NAMES
 
     opt.add_reference_arguments(p, NAMES + FAST_NAMES, "period of the sine scenario, s (default: 20)")
     p.add_argument("--controller", choices=CONTROLLERS, default="arc", help="control law: arc, drc, pid (default: arc)")
-    p.add_argument("--board", choices=BOARDS, default="netduinoplus2", help="emulated board (default: netduinoplus2, STM32F405 in QEMU)")
-    p.add_argument("--port", type=opt.device, default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU")
-    p.add_argument("--baud", type=opt.count(300, 12_000_000), default=921600,
-                   help="baud rate with --port (the firmware's PMPM_STM32_BAUD; default 921600)")
+    p.add_argument(
+        "--board",
+        choices=BOARDS,
+        default="netduinoplus2",
+        help="emulated board (default: netduinoplus2, STM32F405 in QEMU)",
+    )
+    p.add_argument(
+        "--port", type=opt.device, default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU"
+    )
+    p.add_argument(
+        "--baud",
+        type=opt.count(300, 12_000_000),
+        default=921600,
+        help="baud rate with --port (the firmware's PMPM_STM32_BAUD; default 921600)",
+    )
     p.add_argument("--duration", type=opt.duration, default=None, help="scored seconds (default: the scenario's)")
     p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument("--timeout", type=opt.real(opt.DURATION_MIN_S, 60.0, lo_open=False, unit="s"), default=0.5,
-                   help="host reply timeout per try, s (default: 0.5; 3 tries)")
-    p.add_argument("--params", type=opt.in_file, default=None, metavar="CONFIG",
-                   help="config TOML whose design, PID gains and law go to the board as a runtime parameter block")
-    p.add_argument("--params-at", type=opt.real(0.0, opt.DURATION_MAX_S, lo_open=False, unit="s"), default=None, metavar="T",
-                   help="seconds into the scored run at which the block is sent (default with --params: half the run)")
-    p.add_argument("--board-program", action="store_true",
-                   help="the board evaluates the reference program itself (sent in a parameter block), not the host")
+    p.add_argument(
+        "--timeout",
+        type=opt.real(opt.DURATION_MIN_S, 60.0, lo_open=False, unit="s"),
+        default=0.5,
+        help="host reply timeout per try, s (default: 0.5; 3 tries)",
+    )
+    p.add_argument(
+        "--params",
+        type=opt.in_file,
+        default=None,
+        metavar="CONFIG",
+        help="config TOML whose design, PID gains and law go to the board as a runtime parameter block",
+    )
+    p.add_argument(
+        "--params-at",
+        type=opt.real(0.0, opt.DURATION_MAX_S, lo_open=False, unit="s"),
+        default=None,
+        metavar="T",
+        help="seconds into the scored run at which the block is sent (default with --params: half the run)",
+    )
+    p.add_argument(
+        "--board-program",
+        action="store_true",
+        help="the board evaluates the reference program itself (sent in a parameter block), not the host",
+    )
     p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
     p.set_defaults(fn=cmd_pil)
 
@@ -99,12 +134,28 @@ def cmd_pil(a) -> int:
 
     if a.params_at is not None and a.params is None:
         raise InputError("pil: --params-at needs --params CONFIG")
-    sc = from_options(a, json.loads((Path(a.gen) / "manifest.json").read_text())["config"], lambda m: print(m, flush=True))
+    sc = from_options(
+        a, json.loads((Path(a.gen) / "manifest.json").read_text())["config"], lambda m: print(m, flush=True)
+    )
     block = None if a.params is None else params_block(Path(a.gen), a.params, a.controller)
-    res = run_pil(Path(a.gen), Path(a.build_dir), Path(a.firmware_dir), sc, a.controller, board=a.board,
-                  port=a.port, baud=a.baud, duration=a.duration, period=a.period, plant_path=a.plant, timeout=a.timeout,
-                  json_path=a.json, progress=lambda m: print(m, flush=True),
-                  params=None if block is None else (block, a.params_at, a.params), board_program=a.board_program)
+    res = run_pil(
+        Path(a.gen),
+        Path(a.build_dir),
+        Path(a.firmware_dir),
+        sc,
+        a.controller,
+        board=a.board,
+        port=a.port,
+        baud=a.baud,
+        duration=a.duration,
+        period=a.period,
+        plant_path=a.plant,
+        timeout=a.timeout,
+        json_path=a.json,
+        progress=lambda m: print(m, flush=True),
+        params=None if block is None else (block, a.params_at, a.params),
+        board_program=a.board_program,
+    )
     return 0 if res["within_tolerance"] else 1
 
 
@@ -122,8 +173,10 @@ def params_block(gen: Path, config: str, controller: str) -> bytes:
         raise ConfigError(f"pil --params {config}: {e.field}", e.reason) from None
     si = json.loads((gen / "manifest.json").read_text())["config"]
     if si_b["derived"]["n_q"] != si["derived"]["n_q"]:
-        raise InputError(f"pil: --params {config}: controls {si_b['derived']['n_q']} axes, the firmware"
-                         f" {si['derived']['n_q']}: regenerate instead")
+        raise InputError(
+            f"pil: --params {config}: controls {si_b['derived']['n_q']} axes, the firmware"
+            f" {si['derived']['n_q']}: regenerate instead"
+        )
     return PB.from_config(si_b, mode=controller)
 
 
@@ -171,10 +224,25 @@ def compare_metrics(pil: dict, sil: dict) -> tuple[dict, bool]:
     return diff, ok
 
 
-def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str, board: str = "netduinoplus2",
-            port: str | None = None, baud: int = 921600, duration: float | None = None, period: float = 20.0,
-            plant_path=None, timeout: float = 0.5, json_path=None, progress=print, elf: Path | None = None,
-            params: tuple | None = None, board_program: bool = False) -> dict:
+def run_pil(
+    gen: Path,
+    build_dir: Path,
+    fw_dir: Path,
+    scen_name,
+    controller: str,
+    board: str = "netduinoplus2",
+    port: str | None = None,
+    baud: int = 921600,
+    duration: float | None = None,
+    period: float = 20.0,
+    plant_path=None,
+    timeout: float = 0.5,
+    json_path=None,
+    progress=print,
+    elf: Path | None = None,
+    params: tuple | None = None,
+    board_program: bool = False,
+) -> dict:
     """``scen_name``: a scenario name (scenarios.NAMES, ``period`` for the sine) or a Scenario (sim.references.from_options).
     ``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
     the link as PARAMS before that sample and applied to the host builds at the same sample.
@@ -187,8 +255,10 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str
 
     missing = missing_tools(port)
     if missing:
-        raise UserError(f"pil: {', '.join(missing)} not found; install the Cortex-M toolchain and QEMU: apt-get install "
-                        "gcc-arm-none-eabi libnewlib-arm-none-eabi && apt-get install --no-install-recommends qemu-system-arm")
+        raise UserError(
+            f"pil: {', '.join(missing)} not found; install the Cortex-M toolchain and QEMU: apt-get install "
+            "gcc-arm-none-eabi libnewlib-arm-none-eabi && apt-get install --no-install-recommends qemu-system-arm"
+        )
     ensure_built(gen, build_dir, progress)
     if elf is None:
         elf = build_firmware(gen, fw_dir, progress)
@@ -206,8 +276,10 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str
     n_design = int(sim.ctrl_lib.lib.PMPM_NDESIGN)
     if board_program:
         if sc.program is None:
-            raise InputError(f"pil: --board-program: the {scen_name} scenario has no firmware program (a pre-roll"
-                             " hold cannot precede a sinusoid); use step, dither or disturbance")
+            raise InputError(
+                f"pil: --board-program: the {scen_name} scenario has no firmware program (a pre-roll"
+                " hold cannot precede a sinusoid); use step, dither or disturbance"
+            )
         program = dict(sc.program, t0=sc.program["t0"] + n_pre * Ts)
     if params is not None:
         block, at, source = params
@@ -235,8 +307,14 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str
         def step(k, y, pm, r):
             if k == k_block:
                 rep = ses.params(block)
-                rec["params"] = {"sample": k, "at_s": round((k - n_pre) * Ts, 9), "source": str(source),
-                                 "bytes": len(block), "result": rep["result"], "applied": rep["applied"]}
+                rec["params"] = {
+                    "sample": k,
+                    "at_s": round((k - n_pre) * Ts, 9),
+                    "source": str(source),
+                    "bytes": len(block),
+                    "result": rep["result"],
+                    "applied": rep["applied"],
+                }
                 if rep["result"] != 0:
                     raise LinkError(f"the board rejected the parameter block of {source} (result 0x{rep['result']:x})")
             # with the board's program the frame's reference is ignored: zeros are sent, so a board that used
@@ -256,6 +334,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str
         raise UserError(f"pil: {e}") from None
     finally:
         b.close()
+
     def host_run(s):
         """The same loop with a host build (the block applied at the same sample)."""
         step = None if block is None else host_step(s.ctrl_lib.controller(), CONTROLLERS[controller], block, k_block)
@@ -294,14 +373,26 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, controller: str
         "max_duty_diff": duty_diff,
         "max_duty_diff_window": duty_diff_window,
         "duty_lockstep_s": lockstep_s,
-        "rounding_reference": {"what": "host double build against host float build, same loop",
-                               "max_duty_diff": float(np.max(np.abs(dbl.duty[:m] - sil.duty[:m]))), "metric_diff": ref_diff},
-        "tolerance": {"duty": DUTY_TOL, "duty_window_s": DUTY_WINDOW_S, "metric_deg": METRIC_TOL_DEG,
-                      "metric_rel": METRIC_TOL_REL},
+        "rounding_reference": {
+            "what": "host double build against host float build, same loop",
+            "max_duty_diff": float(np.max(np.abs(dbl.duty[:m] - sil.duty[:m]))),
+            "metric_diff": ref_diff,
+        },
+        "tolerance": {
+            "duty": DUTY_TOL,
+            "duty_window_s": DUTY_WINDOW_S,
+            "metric_deg": METRIC_TOL_DEG,
+            "metric_rel": METRIC_TOL_REL,
+        },
         "within_tolerance": bool(ok_metrics and duty_diff_window <= DUTY_TOL and not log.aborted),
         "status_samples_differing": status_diff,
-        "instructions_per_step": {"typical": float(np.median(insn)), "worst": float(insn.max()), "min": float(insn.min()),
-                                  "ticks_typical": float(np.median(ticks)), "instructions_per_tick": hello.instructions_per_tick},
+        "instructions_per_step": {
+            "typical": float(np.median(insn)),
+            "worst": float(insn.max()),
+            "min": float(insn.min()),
+            "ticks_typical": float(np.median(ticks)),
+            "instructions_per_tick": hello.instructions_per_tick,
+        },
         "samples": samples,
         "scored_samples": int(len(log.t)),
         "link_errors": link_errors,
@@ -332,21 +423,29 @@ def si_sha(gen: Path) -> str:
 
 
 def _summary(r: dict, say) -> None:
-    say(f"{r['scenario']} / {r['controller']} on {r['board']}: {r['samples']} samples over the link in {r['wall_s']:.1f} s"
-        f" ({r['ms_per_sample']:.2f} ms a sample), {r['link_errors']} link errors")
+    say(
+        f"{r['scenario']} / {r['controller']} on {r['board']}: {r['samples']} samples over the link in {r['wall_s']:.1f} s"
+        f" ({r['ms_per_sample']:.2f} ms a sample), {r['link_errors']} link errors"
+    )
     for ax in r["metrics"]:
         a, s = r["metrics"][ax], r["sil_metrics"][ax]
-        say(f"  {ax:5s}  L2[e] {a['L2_deg']:.4f} (SIL {s['L2_deg']:.4f})   e_M {a['eM_deg']:.4f} ({s['eM_deg']:.4f})"
-            f"   e_F {a['eF_deg']:.4f} ({s['eF_deg']:.4f}) deg")
+        say(
+            f"  {ax:5s}  L2[e] {a['L2_deg']:.4f} (SIL {s['L2_deg']:.4f})   e_M {a['eM_deg']:.4f} ({s['eM_deg']:.4f})"
+            f"   e_F {a['eF_deg']:.4f} ({s['eF_deg']:.4f}) deg"
+        )
     if r.get("params"):
         pb = r["params"]
-        say(f"  parameter block ({pb['bytes']} B, {pb['source']}) sent before sample {pb['sample']} ({pb['at_s']:g} s):"
-            f" {'applied' if pb['result'] == 0 else 'REJECTED'} on the board and on the host builds")
+        say(
+            f"  parameter block ({pb['bytes']} B, {pb['source']}) sent before sample {pb['sample']} ({pb['at_s']:g} s):"
+            f" {'applied' if pb['result'] == 0 else 'REJECTED'} on the board and on the host builds"
+        )
     ips = r["instructions_per_step"]
-    say(f"  max |duty - SIL float| {r['max_duty_diff_window']:.2e} over the first {r['tolerance']['duty_window_s']:g} s"
+    say(
+        f"  max |duty - SIL float| {r['max_duty_diff_window']:.2e} over the first {r['tolerance']['duty_window_s']:g} s"
         f" (tolerance {r['tolerance']['duty']:g}), within it for {r['duty_lockstep_s']:.2f} s, {r['max_duty_diff']:.2e} over"
         f" the run (host double against float: {r['rounding_reference']['max_duty_diff']:.2e});"
-        f" instructions per step typical {ips['typical']:.0f}, worst {ips['worst']:.0f}; stack {r['stack_bytes']} B")
+        f" instructions per step typical {ips['typical']:.0f}, worst {ips['worst']:.0f}; stack {r['stack_bytes']} B"
+    )
     if "image" in r:
         say(f"  image: flash {r['image']['flash_bytes']} B, static RAM {r['image']['ram_bytes']} B")
     say("  within tolerance" if r["within_tolerance"] else "  OUTSIDE the tolerance")

@@ -22,12 +22,30 @@ VERSION = 2
 
 HELLO, SENSORS, STOP, PARAMS = 0x01, 0x02, 0x03, 0x04
 HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, ERROR = 0x81, 0x82, 0x83, 0x84, 0xEE
-TYPE_NAMES = {HELLO: "HELLO", SENSORS: "SENSORS", STOP: "STOP", PARAMS: "PARAMS", HELLO_REPLY: "HELLO_REPLY",
-              COMMAND: "COMMAND", STOP_REPLY: "STOP_REPLY", PARAMS_REPLY: "PARAMS_REPLY", ERROR: "ERROR"}
+TYPE_NAMES = {
+    HELLO: "HELLO",
+    SENSORS: "SENSORS",
+    STOP: "STOP",
+    PARAMS: "PARAMS",
+    HELLO_REPLY: "HELLO_REPLY",
+    COMMAND: "COMMAND",
+    STOP_REPLY: "STOP_REPLY",
+    PARAMS_REPLY: "PARAMS_REPLY",
+    ERROR: "ERROR",
+}
 
-ERROR_NAMES = {1: "CRC mismatch", 2: "bad COBS encoding", 3: "frame too long", 4: "protocol version",
-               5: "unknown message type", 6: "wrong body length", 7: "SENSORS or PARAMS before HELLO",
-               8: "n_q differs from the firmware's", 9: "unknown control law", 10: "sample index out of order"}
+ERROR_NAMES = {
+    1: "CRC mismatch",
+    2: "bad COBS encoding",
+    3: "frame too long",
+    4: "protocol version",
+    5: "unknown message type",
+    6: "wrong body length",
+    7: "SENSORS or PARAMS before HELLO",
+    8: "n_q differs from the firmware's",
+    9: "unknown control law",
+    10: "sample index out of order",
+}
 
 #: link status bits of COMMAND (PMPM_LINK_ST_*)
 ST_TIMEOUT, ST_FRAME_ERROR, ST_RESTART, ST_CLOCK_FALLBACK, ST_ADC_TIMEOUT = 0x01, 0x02, 0x04, 0x08, 0x10
@@ -39,12 +57,12 @@ PARAMS_REJECTED = int(Status.PARAMS_REJECTED)
 BOARDS = {0: "host", 1: "stm32f4"}
 
 HEADER = struct.Struct("<BBH")
-HELLO_BODY = struct.Struct("<BBH")                 # mode, n_q, timeout ms
-HELLO_REPLY_BODY = struct.Struct("<BBHIIII8s")     # n_q, board, timeout ms, clock Hz, cal ticks, cal insns, Ts us, sha
-COMMAND_BODY = struct.Struct("<I6fIIII")           # sample, duty[6], status, link status, profile ticks, frame errors
-STOP_REPLY_BODY = struct.Struct("<II")             # frame errors, stack bytes
-ERROR_BODY = struct.Struct("<BBH")                 # code, offending type, offending seq
-PARAMS_REPLY_BODY = struct.Struct("<II")           # result (0 or PARAMS_REJECTED), blocks applied since HELLO
+HELLO_BODY = struct.Struct("<BBH")  # mode, n_q, timeout ms
+HELLO_REPLY_BODY = struct.Struct("<BBHIIII8s")  # n_q, board, timeout ms, clock Hz, cal ticks, cal insns, Ts us, sha
+COMMAND_BODY = struct.Struct("<I6fIIII")  # sample, duty[6], status, link status, profile ticks, frame errors
+STOP_REPLY_BODY = struct.Struct("<II")  # frame errors, stack bytes
+ERROR_BODY = struct.Struct("<BBH")  # code, offending type, offending seq
+PARAMS_REPLY_BODY = struct.Struct("<II")  # result (0 or PARAMS_REJECTED), blocks applied since HELLO
 
 crc16 = crcmod.predefined.mkCrcFun("crc-ccitt-false")
 
@@ -79,7 +97,7 @@ def unframe(data: bytes) -> tuple[int, int, bytes]:
     version, msg_type, seq = HEADER.unpack_from(m)
     if version != VERSION:
         raise FrameError(f"protocol version {version}, this host speaks {VERSION}")
-    return msg_type, seq, m[HEADER.size:-2]
+    return msg_type, seq, m[HEADER.size : -2]
 
 
 @dataclass
@@ -166,6 +184,6 @@ class StreamDecoder:
                     out.append(b"")  # an over-long run of bytes: reported as an empty (bad) frame
                 return out
             f = bytes(self.buf[:i])
-            del self.buf[:i + 1]
+            del self.buf[: i + 1]
             if f:
                 out.append(f)

@@ -79,8 +79,9 @@ class SerialTransport:
         except ImportError:  # pragma: no cover - pyserial is a dependency
             raise LinkError("pyserial is not installed: pip install pyserial") from None
         try:
-            self.ser = serial.Serial(port, baudrate=baud, bytesize=8, parity="N", stopbits=1, timeout=0,
-                                     xonxoff=False, rtscts=False)
+            self.ser = serial.Serial(
+                port, baudrate=baud, bytesize=8, parity="N", stopbits=1, timeout=0, xonxoff=False, rtscts=False
+            )
         except (serial.SerialException, ValueError) as e:
             raise LinkError(f"cannot open serial port {port}: {e}") from None
         self.ser.reset_input_buffer()
@@ -159,18 +160,30 @@ class Session:
             if msg is not None:
                 return msg
             self._error(f"{what}: no valid reply within {timeout:g} s (try {attempt + 1} of {tries})")
-        raise LinkError(f"{what}: no valid reply from the board after {tries} tries of {timeout:g} s"
-                        f" ({self.events[-1] if self.events else 'nothing received'})")
+        raise LinkError(
+            f"{what}: no valid reply from the board after {tries} tries of {timeout:g} s"
+            f" ({self.events[-1] if self.events else 'nothing received'})"
+        )
 
-    def hello(self, mode: int, board_timeout_ms: int = 0, expect_sha: str | None = None, timeout: float = 0.2,
-              retries: int = 50) -> P.HelloReply:
+    def hello(
+        self,
+        mode: int,
+        board_timeout_ms: int = 0,
+        expect_sha: str | None = None,
+        timeout: float = 0.2,
+        retries: int = 50,
+    ) -> P.HelloReply:
         """The handshake (retried: a board still booting drops bytes); checks n_q and the config sha256."""
-        r = self.request(lambda s: P.hello(s, mode, self.n_q, board_timeout_ms), P.HELLO_REPLY, "HELLO", timeout, retries)
+        r = self.request(
+            lambda s: P.hello(s, mode, self.n_q, board_timeout_ms), P.HELLO_REPLY, "HELLO", timeout, retries
+        )
         if r.n_q != self.n_q:
             raise LinkError(f"the firmware controls {r.n_q} axes, the host {self.n_q}")
         if expect_sha is not None and not expect_sha.startswith(r.config_sha):
-            raise LinkError(f"the firmware was generated from config {r.config_sha}, the host from {expect_sha[:16]}:"
-                            " rebuild the firmware from the same generated folder")
+            raise LinkError(
+                f"the firmware was generated from config {r.config_sha}, the host from {expect_sha[:16]}:"
+                " rebuild the firmware from the same generated folder"
+            )
         self.hello_reply = r
         self.link_errors = 0  # the boot's dropped HELLOs are not link errors
         self.events.clear()

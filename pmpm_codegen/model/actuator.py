@@ -80,8 +80,10 @@ def volume_constants(si: dict) -> tuple[float, float]:
     """pi r0^2 L0 / sin^2 a0 and cos^2 a0 of the volume formula (in exact arithmetic: coefficients)."""
     m = si["muscle"]
     a0 = si["derived"]["braid_angle"]
-    return (exact.f(exact.MP.pi * exact.mpf(m["inner_radius"]) ** 2 * m["nominal_length"] / exact.MP.sin(a0) ** 2),
-            exact.f(exact.MP.cos(a0) ** 2))
+    return (
+        exact.f(exact.MP.pi * exact.mpf(m["inner_radius"]) ** 2 * m["nominal_length"] / exact.MP.sin(a0) ** 2),
+        exact.f(exact.MP.cos(a0) ** 2),
+    )
 
 
 def flow_function(g: Graph, sigma, si: dict, name: str):
@@ -104,7 +106,9 @@ def max_flow(si: dict) -> float:
     """The largest mass flow a valve passes, kg/s: choked inlet from the supply at full duty."""
     air = si["air"]
     c = flow_constants(air["kappa"], air["gas_constant"])
-    return si["valve"]["effective_area"] * si["derived"]["supply_pressure_abs"] * c["C1"] / exact.sqrt(air["temperature"])
+    return (
+        si["valve"]["effective_area"] * si["derived"]["supply_pressure_abs"] * c["C1"] / exact.sqrt(air["temperature"])
+    )
 
 
 def _valve_gain(g: Graph, p_up, p_dn, si: dict, name: str):
@@ -154,9 +158,7 @@ def pressure_rate(p, V, V_dot, q_m, lam_a, lam_b, si: dict) -> sp.Matrix:
     air = si["air"]
     rt = air["gas_constant"] * air["temperature"]
     p_atm = air["atmospheric_pressure"]
-    return sp.Matrix(
-        [(lam_b[i] * rt * q_m[i] - lam_a[i] * (p[i] + p_atm) * V_dot[i]) / V[i] for i in range(3)]
-    )
+    return sp.Matrix([(lam_b[i] * rt * q_m[i] - lam_a[i] * (p[i] + p_atm) * V_dot[i]) / V[i] for i in range(3)])
 
 
 def actuation_map(g: Graph, kin: Kinematics, si: dict) -> sp.Matrix:

@@ -162,6 +162,7 @@ def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict, d: dict) 
     K2 = sp.diag(*d["k2"])
     z2 = g.define_matrix("z2_", z1d + Kc * z1)
     w = g.define_matrix("w_", Icinv * z2)
+
     # w' = I_c^-1 (z2' - I_c' w), from (I_c w)' = z2': a tangent (tau_dc', Eq. 18) that needs I_c' but not
     # the tangent of the adjugate and determinant of I_c^-1 (this and adaptation()'s clamp, measured together:
     # pmpm_arc_step 1,358 -> 1,261 operations, twisted_rpy 1,714 -> 1,547)
@@ -172,7 +173,7 @@ def task_law(g: Graph, kin: Kinematics, Ip, x2, beta_p, ref, si: dict, d: dict) 
 
     for i in range(nq):
         if w[i] in g.defs:
-            g.rules[w[i]] = (lambda seed, i=i: w_rate(seed, i))
+            g.rules[w[i]] = lambda seed, i=i: w_rate(seed, i)
     if si["control"].get("arc_variant", "paper") == "desired_compensation":
         x1c = sp.Matrix(list(y_d) + list(x1[nq:]))
         x2c = sp.Matrix(list(yd1) + list(x2[nq:]))
@@ -283,9 +284,7 @@ def muscle_law(g: Graph, act: ActuatorDynamics, law: TaskLaw, taudc, beta_tau, s
         v.append(g.define(f"v{j}", -coupling[j] - f_hat[j] - d_tn[j] + taudc[j] - d["k3"][j] * z3[j] + robust[j]))
     Tinv = g.inverse("Tinv", act.T)
     Fdot = g.define_matrix("Fd_", Tinv * sp.Matrix(v))
-    q_md = sp.Matrix(
-        [g.define(f"qmd{i}", Fdot[i] / (act.muscle.A_m[i] * act.A_g[i] * lam_b[i])) for i in range(3)]
-    )
+    q_md = sp.Matrix([g.define(f"qmd{i}", Fdot[i] / (act.muscle.A_m[i] * act.A_g[i] * lam_b[i])) for i in range(3)])
     sigma3 = g.define_matrix("sigma3_", act.phi3T.T * z3)
     return MuscleLaw(z3, q_md, sigma3, sp.Matrix(robust))
 

@@ -48,8 +48,9 @@ def pid_law(g: Graph, th, x2, p, yd, yd_dot, integ, gains, si: dict):
     k = pid["pressure_gain"]
     u_in = sp.Matrix([g.define(f"uin{i}", sp.Min(sp.Max(k * (p_t[i] - p[i]), 0), 1)) for i in range(3)])
     u_out = sp.Matrix([g.define(f"uout{i}", sp.Min(sp.Max(-k * (p_t[i] - p[i]), 0), 1)) for i in range(3)])
-    x3 = sp.Matrix([g.define(f"x3_{j}", sum(Tmap[j, i] * (mus.F[i] + mus.A_m[i] * p[i]) for i in range(3)))
-                    for j in range(3)])
+    x3 = sp.Matrix(
+        [g.define(f"x3_{j}", sum(Tmap[j, i] * (mus.F[i] + mus.A_m[i] * p[i]) for i in range(3))) for j in range(3)]
+    )
     k_act = actuator.active_valve_gains(g, p, [p_t[i] - p[i] > 0 for i in range(3)], si)
     q_app = sp.Matrix([g.define(f"qapp{i}", k_act[i] * (u_in[i] - u_out[i])) for i in range(3)])
     return u_in, u_out, integ_next, p_t, x3, q_app

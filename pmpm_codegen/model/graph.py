@@ -133,7 +133,9 @@ class Graph:
         if n == 1:
             return sp.Matrix([self.define(f"{name}0", rhs[0] / m[0, 0])])
         cof, inv_det = self._adjugate(name, m)
-        return sp.Matrix([self.define(f"{name}{i}", sum(cof[i, j] * rhs[j] for j in range(n)) * inv_det) for i in range(n)])
+        return sp.Matrix(
+            [self.define(f"{name}{i}", sum(cof[i, j] * rhs[j] for j in range(n)) * inv_det) for i in range(n)]
+        )
 
     # -- export --------------------------------------------------------------------------------
     def closure(self, outputs: Iterable[sp.Expr]) -> list[tuple[sp.Symbol, sp.Expr]]:

@@ -93,6 +93,7 @@ def kinematics(g: Graph, theta: sp.Matrix, si: dict) -> Kinematics:
     Gb = g.define_matrix("Gb", body_rate_map(theta))
     b, p = joint_positions(si)
     P, l, x_m, eps = [], [], [], []
+
     def omega(seed):
         """omega = G theta' for the theta' of a seed (the seed's rates of theta; 0 where it has none)."""
         return G * sp.Matrix([seed.get(theta[k], 0) for k in range(3)])
@@ -103,7 +104,7 @@ def kinematics(g: Graph, theta: sp.Matrix, si: dict) -> Kinematics:
         # of P_i by it costs a cross product instead of the tangents of R's trigonometric products
         for a in range(3):
             if Pi[a] in g.defs:
-                g.rules[Pi[a]] = (lambda seed, a=a, Pi=Pi: omega(seed).cross(Pi)[a])
+                g.rules[Pi[a]] = lambda seed, a=a, Pi=Pi: omega(seed).cross(Pi)[a]
         # l_i^2 = |P_i - b_i|^2 = |p_i|^2 + |b_i|^2 - 2 P_i . b_i, since |P_i| = |R p_i| = |p_i|
         c = float(p[i].dot(p[i]) + b[i].dot(b[i]))
         li = g.define(f"l{i}", sp.sqrt(c - 2 * Pi.dot(b[i])))

@@ -36,8 +36,9 @@ def discrete_gains(w: float, Ts: float) -> tuple[np.ndarray, np.ndarray]:
     # in exact arithmetic (model.exact): L is a coefficient of the generated code
     P = exact.matrix(Phi)
     Cp = P[0, :]
-    O = exact.MP.matrix([[Cp[0, j] for j in range(3)], [(Cp * P)[0, j] for j in range(3)],
-                         [(Cp * P * P)[0, j] for j in range(3)]])
+    O = exact.MP.matrix(
+        [[Cp[0, j] for j in range(3)], [(Cp * P)[0, j] for j in range(3)], [(Cp * P * P)[0, j] for j in range(3)]]
+    )
     z0 = exact.MP.exp(-exact.mpf(w) * exact.mpf(Ts))
     A = P - z0 * exact.MP.eye(3)
     L = exact.to_list(A * A * A * exact.MP.lu_solve(O, exact.MP.matrix([0, 0, 1])))

@@ -98,7 +98,7 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     """x' of the truth model for the state x, valve commands cmd[6] in {0, 1}, torque d_p[3]."""
     P = {name: prm[i] for i, (name, _, _) in enumerate(PARAMS)}
     th, thd, p = x[0:3, :], x[3:6, :], x[6:9, :]
-    s_in, s_out = x[I_SPOOL:I_SPOOL + 3, :], x[I_SPOOL + 3:I_SPOOL + 6, :]
+    s_in, s_out = x[I_SPOOL : I_SPOOL + 3, :], x[I_SPOOL + 3 : I_SPOOL + 6, :]
     air = si["air"]
     p_atm = air["atmospheric_pressure"]
     p_s = si["derived"]["supply_pressure_abs"]
@@ -116,7 +116,7 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     xm_dot = g.define_matrix("xmd", kin.J_p * thd)
     rubber = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)  # at p = 0: F = F_r, and A_m
     F = []
-    z = x[I_HYST:I_HYST + 3, :]
+    z = x[I_HYST : I_HYST + 3, :]
     zdot = []
     for i in range(3):
         fric = muscle_friction(xm_dot[i], P["friction_coulomb"], P["friction_speed"], P["friction_viscous"])

@@ -91,7 +91,9 @@ _BACKSTEPPING = (
 )
 _ROBUST = (Var("eps2_scale", 1e-3, 1e2, "-"), Var("eps3_scale", 1e-3, 1e2, "-"), Var("pressure_filter", 0.05, 1.0, "-"))
 LAWS = {
-    "arc": _BACKSTEPPING + (Var("parameter_rate_ratio", 0.01, 1.0, "-"), Var("lumped_rate_scale", 0.05, 20.0, "-")) + _ROBUST,
+    "arc": _BACKSTEPPING
+    + (Var("parameter_rate_ratio", 0.01, 1.0, "-"), Var("lumped_rate_scale", 0.05, 20.0, "-"))
+    + _ROBUST,
     "drc": _BACKSTEPPING + _ROBUST,
     "pid": (
         Var("kp", 10.0, 3000.0, "N m/rad"),
@@ -106,10 +108,16 @@ LAWS = {
 
 #: robustness stressors, each applied alone to the default plant: (name, description, changes)
 STRESSORS = (
-    ("no_friction", "no muscle friction or hysteresis",
-     {"truth": {"friction_coulomb": 0.0, "friction_viscous": 0.0, "hysteresis_force": 0.0}}),
-    ("friction_x2.5", "muscle friction and hysteresis x 2.5",
-     {"truth_scale": {"friction_coulomb": 2.5, "friction_viscous": 2.5, "hysteresis_force": 2.5}}),
+    (
+        "no_friction",
+        "no muscle friction or hysteresis",
+        {"truth": {"friction_coulomb": 0.0, "friction_viscous": 0.0, "hysteresis_force": 0.0}},
+    ),
+    (
+        "friction_x2.5",
+        "muscle friction and hysteresis x 2.5",
+        {"truth_scale": {"friction_coulomb": 2.5, "friction_viscous": 2.5, "hysteresis_force": 2.5}},
+    ),
     ("force_-15%", "pressure term of Eq. 2 15 % below the model", {"truth": {"force_scale": 0.85}}),
     ("inertia_+60%", "platform inertia +60 %", {"truth": {"inertia_scale": 1.6}}),
     ("p_noise_x5", "pressure noise x 5", {"sensors_scale": {"pressure_noise": 5.0}}),
@@ -141,10 +149,22 @@ def nominal_plant(plant: PlantConfig, si: dict) -> PlantConfig:
     """The controller's own model in the simulator: nominal parameters, no friction, gravity, noise."""
     lam_a, lam_b = si["nominal"]["lambda_a"], si["nominal"]["lambda_b"]
     truth = dict(plant.truth)
-    truth.update(inertia_scale=1.0, joint_damping=list(si["platform"]["joint_damping"]), gravity_moment=0.0,
-                 friction_coulomb=0.0, friction_viscous=0.0, force_scale=1.0, rubber_scale=1.0, alpha_in=lam_b,
-                 alpha_out=lam_b, alpha_volume=lam_a, dead_volume=si["muscle"]["dead_volume"], area_scale=1.0,
-                 temperature=si["air"]["temperature"], unit_mass_scale=1.0)
+    truth.update(
+        inertia_scale=1.0,
+        joint_damping=list(si["platform"]["joint_damping"]),
+        gravity_moment=0.0,
+        friction_coulomb=0.0,
+        friction_viscous=0.0,
+        force_scale=1.0,
+        rubber_scale=1.0,
+        alpha_in=lam_b,
+        alpha_out=lam_b,
+        alpha_volume=lam_a,
+        dead_volume=si["muscle"]["dead_volume"],
+        area_scale=1.0,
+        temperature=si["air"]["temperature"],
+        unit_mass_scale=1.0,
+    )
     for k in ("hysteresis_force", "supply_resistance", "dead_time"):
         if k in truth:
             truth[k] = 0.0
@@ -155,7 +175,9 @@ def nominal_plant(plant: PlantConfig, si: dict) -> PlantConfig:
     return replace(plant, truth=truth, sensors=sensors, source=plant.source + " [nominal model]")
 
 
-def plant_set(base: PlantConfig, si: dict, n_draws: int = 2, seed: int = 7, stressors=None) -> list[tuple[str, PlantConfig]]:
+def plant_set(
+    base: PlantConfig, si: dict, n_draws: int = 2, seed: int = 7, stressors=None
+) -> list[tuple[str, PlantConfig]]:
     """The tuning plant set: nominal frictionless model, default plant, draws, stressors (names; None: all)."""
     rng = np.random.default_rng(seed)
     out = [("nominal_model", nominal_plant(base, si)), ("default", base)]
@@ -206,6 +228,7 @@ def start_values(law: str, si: dict) -> dict:
 @dataclass
 class Candidate:
     """What a worker needs to run one design: the controller mode, the ARC/DRC design dict, PID gains."""
+
     law: str
     values: dict
     design: dict  # design.design_gains output (also for the PID: the observer gain)
@@ -244,8 +267,15 @@ def candidate(law: str, values: dict, si: dict, model) -> Candidate:
 
 # --- evaluation (runs on the workers) ----------------------------------------------------------
 
-def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=TRAJECTORIES + ("dither",), abort=True,
-              max_cu: float | None = None) -> dict:
+
+def run_plant(
+    sim,
+    cand: Candidate,
+    plant: PlantConfig,
+    scenarios=TRAJECTORIES + ("dither",),
+    abort=True,
+    max_cu: float | None = None,
+) -> dict:
     """The runs of one plant; stops at the first violated constraint when ``abort``.
     ``max_cu``: also require c[u] <= max_cu on the trajectories (duty chatter, valve wear; the campaign
     applies it to the default plant, where the rig normally runs). ``cost``: the geometric mean over the
@@ -257,8 +287,15 @@ def run_plant(sim, cand: Candidate, plant: PlantConfig, scenarios=TRAJECTORIES +
     out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "survived": 1.0, "runs": {}, "violations": []}
     for s in scenarios:
         lim = E_MAX_DEG if s in SLOW else E_ABORT_FAST_DEG
-        res, _ = run_one(sim, envelope_scenario(s, sim.si, SINE_PERIOD), cand.law, plant, design=cand.design,
-                         pid_gains=cand.pid_gains, abort_deg=lim if abort else None)
+        res, _ = run_one(
+            sim,
+            envelope_scenario(s, sim.si, SINE_PERIOD),
+            cand.law,
+            plant,
+            design=cand.design,
+            pid_gains=cand.pid_gains,
+            abort_deg=lim if abort else None,
+        )
         m = res["metrics"]
         nq = sim.si["derived"]["n_q"]
         axes = ("roll", "pitch", "yaw")[:nq]
@@ -307,8 +344,15 @@ def _cost_of(runs: dict, nq: int) -> float:
     return math.exp(sum(logs) / len(logs)) if logs else 0.0
 
 
-def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True, max_cu: float | None = None,
-             scenarios=TRAJECTORIES + ("dither",)) -> dict:
+def evaluate(
+    gen: str,
+    build_dir: str,
+    cand: Candidate,
+    plants: list,
+    abort=True,
+    max_cu: float | None = None,
+    scenarios=TRAJECTORIES + ("dither",),
+) -> dict:
     """One design on the plant set: feasibility, cost, and the figures per plant."""
     sim = _simulator(gen, build_dir)
     per, passed = {}, 0
@@ -334,9 +378,23 @@ def evaluate(gen: str, build_dir: str, cand: Candidate, plants: list, abort=True
 # --- the campaign -------------------------------------------------------------------------------
 
 
-def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: str | None = None, workers: int = 2,
-         n_draws: int = 2, plant_path=None, json_path=None, write_config=None, config_path=None, stressors=None,
-         max_cu: float | None = None, progress=print) -> dict:
+def tune(
+    gen,
+    build_dir,
+    law: str,
+    budget: int = 200,
+    seed: int = 1,
+    scheduler: str | None = None,
+    workers: int = 2,
+    n_draws: int = 2,
+    plant_path=None,
+    json_path=None,
+    write_config=None,
+    config_path=None,
+    stressors=None,
+    max_cu: float | None = None,
+    progress=print,
+) -> dict:
     import cma
     from tqdm import tqdm
 
@@ -354,13 +412,19 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
     base = load_plant_config(plant_path, si)
     plants = plant_set(base, si, n_draws, stressors=stressors)
     x0 = encode(law, start_values(law, si))
-    es = cma.CMAEvolutionStrategy(x0.tolist(), 0.2, {"bounds": [0.0, 1.0], "seed": seed, "verbose": -9,
-                                                    "maxfevals": budget})
+    es = cma.CMAEvolutionStrategy(
+        x0.tolist(), 0.2, {"bounds": [0.0, 1.0], "seed": seed, "verbose": -9, "maxfevals": budget}
+    )
     history, best = [], None
-    with dask_client(scheduler, workers) as client, tqdm(total=budget, desc=f"tune {law}", unit="eval", disable=None) as bar:
+    with (
+        dask_client(scheduler, workers) as client,
+        tqdm(total=budget, desc=f"tune {law}", unit="eval", disable=None) as bar,
+    ):
         n_workers = len(client.scheduler_info()["workers"])
-        progress(f"tune {law}: CMA-ES over {len(LAWS[law])} variables, budget {budget} evaluations, {len(plants)} plants"
-                 f" x ({', '.join(TRAJECTORIES)}, dither), {n_workers} Dask workers")
+        progress(
+            f"tune {law}: CMA-ES over {len(LAWS[law])} variables, budget {budget} evaluations, {len(plants)} plants"
+            f" x ({', '.join(TRAJECTORIES)}, dither), {n_workers} Dask workers"
+        )
         t0 = time.perf_counter()
         first = True
         while not es.stop() and len(history) < budget:
@@ -372,7 +436,9 @@ def tune(gen, build_dir, law: str, budget: int = 200, seed: int = 1, scheduler: 
             futs = [client.submit(evaluate, gen, build_dir, c, plants, True, max_cu, pure=False) for c in cands]
             outs = client.gather(futs)
             for x, c, o in zip(xs, cands, outs):
-                history.append({"values": c.values, "cost": o["cost"], "feasible": o["feasible"], "passed": o["passed"]})
+                history.append(
+                    {"values": c.values, "cost": o["cost"], "feasible": o["feasible"], "passed": o["passed"]}
+                )
                 if best is None or o["cost"] < best[1]["cost"]:
                     best = (c, o)
             bar.update(len(xs))
@@ -402,14 +468,26 @@ def constraints_of(full: dict, si: dict) -> dict:
     def held(word):
         return all(not any(word in v for v in p["violations"]) for p in per.values())
 
-    slow = all(r[a]["eM_deg"] < E_MAX_DEG for p in per.values() for s, r in p["runs"].items() if s in SLOW
-               for a in r if a in ("roll", "pitch", "yaw"))
+    slow = all(
+        r[a]["eM_deg"] < E_MAX_DEG
+        for p in per.values()
+        for s, r in p["runs"].items()
+        if s in SLOW
+        for a in r
+        if a in ("roll", "pitch", "yaw")
+    )
     rec = all(p["runs"].get("dither", {}).get("recovery_s") is not None for p in per.values())
-    out = {f"error_below_{E_MAX_DEG}_deg_slow": bool(slow), "workspace_fast": held("beyond the workspace"),
-           f"error_below_{E_ABORT_FAST_DEG:g}_deg_fast": all(not any(f"{s}: |e|" in v for s in TRAJECTORIES + HELD_OUT
-                                                                         if s not in SLOW for v in p["violations"])
-                                                              for p in per.values()),
-           "no_false_alarm": held("false alarm"), "dither_recovered": bool(rec), "no_rejected_sample": held("rejected")}
+    out = {
+        f"error_below_{E_MAX_DEG}_deg_slow": bool(slow),
+        "workspace_fast": held("beyond the workspace"),
+        f"error_below_{E_ABORT_FAST_DEG:g}_deg_fast": all(
+            not any(f"{s}: |e|" in v for s in TRAJECTORIES + HELD_OUT if s not in SLOW for v in p["violations"])
+            for p in per.values()
+        ),
+        "no_false_alarm": held("false alarm"),
+        "dither_recovered": bool(rec),
+        "no_rejected_sample": held("rejected"),
+    }
     if any("c[u]" in v for p in per.values() for v in p["violations"]):
         out["c_u_limit"] = False
     return out
@@ -448,18 +526,26 @@ def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed,
 
 def _report(r: dict, progress) -> None:
     b = r["best"]
-    progress(f"{r['controller']}: {r['evaluations']} evaluations in {r['wall_s']:.0f} s on {r['workers']} workers;"
-             f" best cost {b['cost']:.4f} ({'feasible' if b['feasible'] else 'INFEASIBLE'})")
+    progress(
+        f"{r['controller']}: {r['evaluations']} evaluations in {r['wall_s']:.0f} s on {r['workers']} workers;"
+        f" best cost {b['cost']:.4f} ({'feasible' if b['feasible'] else 'INFEASIBLE'})"
+    )
     progress("  design: " + ", ".join(f"{k} {v:.4g}" for k, v in b["design"].items()))
     for k, v in r["constraints"].items():
         progress(f"  constraint {k}: {'held' if v else 'VIOLATED'}")
     for name, p in r["per_plant"].items():
-        cells = [f"{s} {sum(row[a]['L2_deg'] for a in ('roll', 'pitch', 'yaw') if a in row):.4g}"
-                 for s, row in p["runs"].items() if s != "dither"]
+        cells = [
+            f"{s} {sum(row[a]['L2_deg'] for a in ('roll', 'pitch', 'yaw') if a in row):.4g}"
+            for s, row in p["runs"].items()
+            if s != "dither"
+        ]
         rec = p["runs"].get("dither", {}).get("recovery_s")
         cells.append("dither " + (f"back in {rec:.2f} s" if rec is not None else "NOT recovered"))
-        progress(f"  {name:16s} cost {p['cost']:.4g}: L2 " + ", ".join(cells)
-                 + ("" if p["ok"] else "   <- " + "; ".join(p["violations"])))
+        progress(
+            f"  {name:16s} cost {p['cost']:.4g}: L2 "
+            + ", ".join(cells)
+            + ("" if p["ok"] else "   <- " + "; ".join(p["violations"]))
+        )
 
 
 def write_design_config(src, law: str, cand: Candidate, out) -> None:
@@ -470,13 +556,19 @@ def write_design_config(src, law: str, cand: Candidate, out) -> None:
 
     v = cand.values
     if law == "pid":
-        items = [("pid", k, v[k]) for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain", "observer_bandwidth",
-                                            "pressure_filter")]
+        items = [
+            ("pid", k, v[k])
+            for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain", "observer_bandwidth", "pressure_filter")
+        ]
     else:
         items = [("gains", k, v[k]) for k in ("tracking_bandwidth", "task_bandwidth", "actuator_bandwidth") if k in v]
         items += [("gains", k, v[k]) for k in ("parameter_rate_ratio", "lumped_rate_scale") if k in v]
-        items += [("robust", "eps2", cand.design["eps2"]), ("robust", "eps3", cand.design["eps3"]),
-                  ("observer", "bandwidth", v["observer_bandwidth"]), ("observer", "pressure_filter", v["pressure_filter"])]
+        items += [
+            ("robust", "eps2", cand.design["eps2"]),
+            ("robust", "eps3", cand.design["eps3"]),
+            ("observer", "bandwidth", v["observer_bandwidth"]),
+            ("observer", "pressure_filter", v["pressure_filter"]),
+        ]
     tag = f"tuned by `pmpm-codegen tune --controller {law}`"
 
     def comment(section, key, old):
@@ -487,8 +579,18 @@ def write_design_config(src, law: str, cand: Candidate, out) -> None:
     write_atomic(out, text)
 
 
-def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20, seed: int = 11, workers: int = 2,
-               scheduler=None, json_path=None, progress=print) -> dict:
+def robustness(
+    gen,
+    build_dir,
+    results: dict,
+    plant_path=None,
+    n_draws: int = 20,
+    seed: int = 11,
+    workers: int = 2,
+    scheduler=None,
+    json_path=None,
+    progress=print,
+) -> dict:
     """Each law's design ({law: tune result}) on each stressor alone and on Monte Carlo draws (another seed than
     the campaign's), on the cost's trajectories and, out of sample, on HELD_OUT."""
     from tqdm import tqdm
@@ -509,26 +611,46 @@ def robustness(gen, build_dir, results: dict, plant_path=None, n_draws: int = 20
     jobs = [(law, name, p) for law in cands for name, p in cells + draws]
     t0 = time.perf_counter()
     with dask_client(scheduler, workers) as client:
-        futs = [client.submit(evaluate, gen, build_dir, cands[law], [(name, p)], False, None, ROBUSTNESS_RUNS, pure=False)
-                for law, name, p in jobs]
+        futs = [
+            client.submit(evaluate, gen, build_dir, cands[law], [(name, p)], False, None, ROBUSTNESS_RUNS, pure=False)
+            for law, name, p in jobs
+        ]
         outs = [f.result() for f in tqdm(futs, desc="robustness", unit="plant", disable=None)]
     matrix: dict = {}
     for (law, name, _), o in zip(jobs, outs):
         matrix.setdefault(name, {})[law] = o["per_plant"][name]
     from ..config import sources
 
-    out = {"sources": sources(), "designs": designs, "trajectories": list(TRAJECTORIES), "held_out": list(HELD_OUT),
-           "stressors": {n: d for n, d, _ in STRESSORS}, "matrix": {k: v for k, v in matrix.items() if not k.startswith("mc_")},
-           "montecarlo": _mc_summary({k: v for k, v in matrix.items() if k.startswith("mc_")}, list(cands)),
-           "wall_s": round(time.perf_counter() - t0, 1), "n_draws": n_draws, "seed": seed}
+    out = {
+        "sources": sources(),
+        "designs": designs,
+        "trajectories": list(TRAJECTORIES),
+        "held_out": list(HELD_OUT),
+        "stressors": {n: d for n, d, _ in STRESSORS},
+        "matrix": {k: v for k, v in matrix.items() if not k.startswith("mc_")},
+        "montecarlo": _mc_summary({k: v for k, v in matrix.items() if k.startswith("mc_")}, list(cands)),
+        "wall_s": round(time.perf_counter() - t0, 1),
+        "n_draws": n_draws,
+        "seed": seed,
+    }
     if json_path:
         write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
     return out
 
 
-def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int = 2, workers: int = 2, scheduler=None,
-                json_path=None, stressors=None, progress=print) -> dict:
+def sensitivity(
+    gen,
+    build_dir,
+    results: dict,
+    factors=(0.67, 1.5),
+    n_draws: int = 2,
+    workers: int = 2,
+    scheduler=None,
+    json_path=None,
+    stressors=None,
+    progress=print,
+) -> dict:
     """One design variable at a time times each factor, around each law's tuned design ({law: tune result}),
     on the campaign's plant set without early stops: which plants limit each variable, and whether
     the tuned point is a local optimum of the campaign's cost."""
@@ -559,17 +681,26 @@ def sensitivity(gen, build_dir, results: dict, factors=(0.67, 1.5), n_draws: int
     table: dict = {}
     for (law, name, f, _), o in zip(jobs, outs):
         worst = max(o["per_plant"], key=lambda n: o["per_plant"][n]["cost"])
-        table.setdefault(law, []).append({"variable": name, "factor": f, "cost": o["cost"], "feasible": o["feasible"],
-                                          "worst_plant": worst,
-                                          "failing": [n for n, p in o["per_plant"].items() if not p["ok"]]})
+        table.setdefault(law, []).append(
+            {
+                "variable": name,
+                "factor": f,
+                "cost": o["cost"],
+                "feasible": o["feasible"],
+                "worst_plant": worst,
+                "failing": [n for n, p in o["per_plant"].items() if not p["ok"]],
+            }
+        )
     from ..config import sources
 
     out = {"sources": sources(), "factors": list(factors), "plants": [n for n, _ in plants], "table": table}
     for law, rows in table.items():
         progress(f"{law}: tuned cost {rows[0]['cost']:.4f}")
         for row in rows[1:]:
-            progress(f"  {row['variable']:22s} x{row['factor']:<5g} cost {row['cost']:9.4f}  worst {row['worst_plant']:15s}"
-                     + (f"  fails {', '.join(row['failing'])}" if row["failing"] else ""))
+            progress(
+                f"  {row['variable']:22s} x{row['factor']:<5g} cost {row['cost']:9.4f}  worst {row['worst_plant']:15s}"
+                + (f"  fails {', '.join(row['failing'])}" if row["failing"] else "")
+            )
     if json_path:
         write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")

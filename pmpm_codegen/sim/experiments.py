@@ -15,9 +15,17 @@ from .plant_config import PlantConfig, load_plant_config
 from .scenarios import Scenario, scenario
 
 
-
-def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: float = 20.0, seed=None, design=None,
-            pid_gains=None, abort_deg=None) -> tuple[dict, object]:
+def run_one(
+    sim,
+    scen_name: str,
+    controller: str,
+    plant: PlantConfig,
+    period: float = 20.0,
+    seed=None,
+    design=None,
+    pid_gains=None,
+    abort_deg=None,
+) -> tuple[dict, object]:
     """One scenario; ``design``: a dict of design fields (design.design_gains) for the ARC/DRC and the
     observer, default the generated one; ``pid_gains`` for the PID. The ARC/DRC runs are checked against
     the Eq. 27 envelope of the design that ran."""
@@ -25,7 +33,11 @@ def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: fl
 
     sc = scen_name if isinstance(scen_name, Scenario) else scenario(scen_name, period)
     scen_name = sc.name
-    des = design if design is not None else sim.si.get("design_pid" if controller == "pid" else "design", sim.si["design"])
+    des = (
+        design
+        if design is not None
+        else sim.si.get("design_pid" if controller == "pid" else "design", sim.si["design"])
+    )
     vec = design_vector(des, sim.si["derived"]["n_q"]) if design is not None else None
     log = sim.run(sc, controller, plant, seed, pid_gains=pid_gains, design=vec, abort_deg=abort_deg)
     tb = des["transient_bound"] if controller in ("arc", "drc") else None
@@ -44,8 +56,19 @@ def run_one(sim, scen_name: str, controller: str, plant: PlantConfig, period: fl
     return result, log
 
 
-def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=None, plot_path=None,
-             period=20.0, precision="double", progress=print, log_path=None) -> dict:
+def simulate(
+    gen,
+    build_dir,
+    scen_name,
+    controller,
+    plant_path=None,
+    json_path=None,
+    plot_path=None,
+    period=20.0,
+    precision="double",
+    progress=print,
+    log_path=None,
+) -> dict:
     """One run; ``scen_name``: a scenario name (scenarios.NAMES, with ``period`` for the sine) or a Scenario."""
     from .runner import Simulator
 
@@ -56,37 +79,58 @@ def simulate(gen, build_dir, scen_name, controller, plant_path=None, json_path=N
     result, log = run_one(sim, scen_name, controller, plant, period)
     scen_name = result["scenario"]
     m = result["metrics"]
-    progress(f"{scen_name} / {controller}: {result['sim_s']:g} s simulated in {result['wall_s']:.2f} s ({result['realtime_factor']:.0f}x real time)")
+    progress(
+        f"{scen_name} / {controller}: {result['sim_s']:g} s simulated in {result['wall_s']:.2f} s ({result['realtime_factor']:.0f}x real time)"
+    )
     progress(f"  {result['description']}")
     for ax in ("roll", "pitch", "yaw"):
         if ax in m:
-            progress(f"  {ax:5s}  L2[e] {m[ax]['L2_deg']:.4f} deg   e_M {m[ax]['eM_deg']:.4f} deg   e_F {m[ax]['eF_deg']:.4f} deg")
-    progress(f"  L2[u] {m['effort']['L2_u']:.4f}, c[u] {m['effort']['c_u']:.3f}, yaw excursion {m['yaw_excursion_deg']:.3f} deg,"
-             f" pressures {m['pressure_bar']['min']:.2f} - {m['pressure_bar']['max']:.2f} bar, contraction"
-             f" {m['contraction']['min']:.3f} - {m['contraction']['max']:.3f}, switchings {m['valve_switchings']}")
+            progress(
+                f"  {ax:5s}  L2[e] {m[ax]['L2_deg']:.4f} deg   e_M {m[ax]['eM_deg']:.4f} deg   e_F {m[ax]['eF_deg']:.4f} deg"
+            )
+    progress(
+        f"  L2[u] {m['effort']['L2_u']:.4f}, c[u] {m['effort']['c_u']:.3f}, yaw excursion {m['yaw_excursion_deg']:.3f} deg,"
+        f" pressures {m['pressure_bar']['min']:.2f} - {m['pressure_bar']['max']:.2f} bar, contraction"
+        f" {m['contraction']['min']:.3f} - {m['contraction']['max']:.3f}, switchings {m['valve_switchings']}"
+    )
     held = m.get("held_samples", 0)
     flags = ", ".join(f"{k} {v}" for k, v in m.get("status_counts", {}).items() if v)
-    progress(f"  status (samples): {flags or 'none set'}" + (f"; the fault hold closed the valves for {held} samples" if held else ""))
+    progress(
+        f"  status (samples): {flags or 'none set'}"
+        + (f"; the fault hold closed the valves for {held} samples" if held else "")
+    )
     if m.get("status_counts", {}).get("REFERENCE_CLAMPED"):
-        progress(f"  the controller clamped the reference in {m['status_counts']['REFERENCE_CLAMPED']} samples; the indexes "
-                 "compare the posture with the reference asked for")
+        progress(
+            f"  the controller clamped the reference in {m['status_counts']['REFERENCE_CLAMPED']} samples; the indexes "
+            "compare the posture with the reference asked for"
+        )
     if "recovery_s" in m:
         back = f"{m['recovery_s']:.2f} s after it ends" if m["recovered"] else "never (not recovered)"
-        progress(f"  dither: e_M {m['dither_eM_deg']:.3f} deg, back within {m['recovery_threshold_deg']:.3f} deg for"
-                 f" {m['recovery_hold_s']:g} s: {back}")
+        progress(
+            f"  dither: e_M {m['dither_eM_deg']:.3f} deg, back within {m['recovery_threshold_deg']:.3f} deg for"
+            f" {m['recovery_hold_s']:g} s: {back}"
+        )
     if "transient_bound" in m:
         tb = m["transient_bound"]
-        progress(f"  Eq. 27: guaranteed |z1| <= {tb['bound_deg']:.3g} deg after transients; max |e| {tb['max_deg']:.3g} deg;"
-                 f" V3 {'VIOLATED' if tb['violated'] else 'within'} its envelope (max ratio {tb['v3_over_envelope_max']:.3g})")
+        progress(
+            f"  Eq. 27: guaranteed |z1| <= {tb['bound_deg']:.3g} deg after transients; max |e| {tb['max_deg']:.3g} deg;"
+            f" V3 {'VIOLATED' if tb['violated'] else 'within'} its envelope (max ratio {tb['v3_over_envelope_max']:.3g})"
+        )
     if json_path:
         write_atomic(json_path, json.dumps(result, indent=1) + "\n")
         progress(f"  wrote {json_path}")
     if log_path:
         from ..ident import logs
 
-        logs.write(log_path, "rig", logs.rig_log_columns(log),
-                   [f"pmpm-codegen simulate --scenario {scen_name} --controller {controller}: {result['description']}; "
-                    f"plant {plant.source}"])
+        logs.write(
+            log_path,
+            "rig",
+            logs.rig_log_columns(log),
+            [
+                f"pmpm-codegen simulate --scenario {scen_name} --controller {controller}: {result['description']}; "
+                f"plant {plant.source}"
+            ],
+        )
         progress(f"  wrote {log_path} (rig log, {len(log.t)} samples)")
     if plot_path:
         from .plots import plot_run
@@ -119,8 +163,20 @@ def _flatten(d: dict, prefix: str = "") -> dict:
     return out
 
 
-def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=("arc",), plant_path=None,
-               seed: int = 1, workers: int = 2, json_path=None, progress=print, candidates=None, scheduler=None) -> dict:
+def montecarlo(
+    gen,
+    build_dir,
+    n: int,
+    scenarios=("step", "sine"),
+    controllers=("arc",),
+    plant_path=None,
+    seed: int = 1,
+    workers: int = 2,
+    json_path=None,
+    progress=print,
+    candidates=None,
+    scheduler=None,
+) -> dict:
     """Draw n true parameter sets from the plant's [montecarlo] ranges; run every scenario x controller.
 
     ``candidates``: {controller: campaign.Candidate} designs to run instead of the generated ones."""
@@ -143,8 +199,15 @@ def montecarlo(gen, build_dir, n: int, scenarios=("step", "sine"), controllers=(
         for f in tqdm(futs, desc="montecarlo", unit="run", disable=None):  # in submission order: deterministic
             s, c, m = f.result()
             results.setdefault((s, c), []).append(_flatten(m))
-    summary = {"n": n, "seed": seed, "workers": workers, "wall_s": round(time.perf_counter() - t0, 2), "plant": base.source,
-               "ranges": base.montecarlo, "percentiles": {}}
+    summary = {
+        "n": n,
+        "seed": seed,
+        "workers": workers,
+        "wall_s": round(time.perf_counter() - t0, 2),
+        "plant": base.source,
+        "ranges": base.montecarlo,
+        "percentiles": {},
+    }
     summary["eq27_violations"] = {}
     for (s, c), rows in sorted(results.items()):
         keys = [k for k in rows[0] if k != "transient_bound.violated"]

@@ -49,8 +49,19 @@ from ..errors import InputError
 from ..shared import Status
 from .campaign import WORKSPACE_SLACK_DEG  # the workspace's slack of "safe", the same as the design campaign's
 
-FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset", "valve_stuck_open",
-          "valve_stuck_closed", "supply_lost", "leak", "reference_beyond", "controller_reset")
+FAULTS = (
+    "angle_frozen",
+    "angle_drift",
+    "angle_dropout",
+    "pressure_stuck",
+    "pressure_offset",
+    "valve_stuck_open",
+    "valve_stuck_closed",
+    "supply_lost",
+    "leak",
+    "reference_beyond",
+    "controller_reset",
+)
 LAWS = ("arc", "drc", "pid")
 DRIFT_DEG_S = 2.0
 OFFSET_PA = 3.0e4
@@ -66,7 +77,11 @@ RECOVERY_DEG = 0.1  # metrics.RECOVERY_DEG
 PRESSURE_SLACK = 1.0e3
 
 # status bits (pmpm_controller.h, from shared.Status)
-THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = Status.THETA_INVALID, Status.PRESSURE_INVALID, Status.REFERENCE_INVALID
+THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = (
+    Status.THETA_INVALID,
+    Status.PRESSURE_INVALID,
+    Status.REFERENCE_INVALID,
+)
 REFERENCE_CLAMPED, OBSERVER_RESET = Status.REFERENCE_CLAMPED, Status.OBSERVER_RESET
 PRESSURE_FAULT, POSTURE_FAULT, FAULT_HOLD = Status.PRESSURE_FAULT, Status.POSTURE_FAULT, Status.FAULT_HOLD
 DETECTION = PRESSURE_FAULT | POSTURE_FAULT
@@ -97,8 +112,9 @@ def fault_scenario(duration: float):
     return Scenario("sine", duration, lambda t: sinusoid(t, amp, SINE_PERIOD), description="sine for the fault runs")
 
 
-def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: int = 1, hold: bool = True,
-              scenario=None) -> dict:
+def run_fault(
+    sim, law: str, plant, fault: Fault | None, duration: float, seed: int = 1, hold: bool = True, scenario=None
+) -> dict:
     """One closed-loop run with ``fault`` injected (None: fault-free); the logs as arrays. ``hold``: the
     controller's reaction (pmpm_ctrl_t.fault_hold; False: detect and report only); ``scenario``: another
     reference (default: the sine of ``fault_scenario``)."""
@@ -197,9 +213,12 @@ def run_fault(sim, law: str, plant, fault: Fault | None, duration: float, seed: 
             logs["duty"].append(duty)
             logs["status"].append(status)
             st_ = ctrl.state  # the residuals against their bands (1: at the band; det_s holds the relative parts)
-            logs["margin"].append((max(abs(st_.det_r[i]) / (TH["p_abs"] + st_.det_s[i])
-                                       for i in range(3)),
-                                   max(abs(st_.det_tau[j]) for j in range(nq)) / (tau_band + st_.det_env)))
+            logs["margin"].append(
+                (
+                    max(abs(st_.det_r[i]) / (TH["p_abs"] + st_.det_s[i]) for i in range(3)),
+                    max(abs(st_.det_tau[j]) for j in range(nq)) / (tau_band + st_.det_env),
+                )
+            )
         for i in range(3):
             d_p[i] = 0.0
         # the plant over [t_k, t_k+1] with the command of t_k-1 (in `applied`), the valve faults on it
@@ -236,23 +255,32 @@ def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: f
     onset = fault.onset_s if fault is not None else np.inf
     pre = t < onset
     false_alarm = bool(np.any(st[pre] & DETECTION))
-    row = {"fault": fault.name if fault else "none", "law": law, "onset_s": float(onset) if fault else None,
-           "duration_s": fault.duration_s if fault else None, "false_alarm": false_alarm}
+    row = {
+        "fault": fault.name if fault else "none",
+        "law": law,
+        "onset_s": float(onset) if fault else None,
+        "duration_s": fault.duration_s if fault else None,
+        "false_alarm": false_alarm,
+    }
     post = ~pre
     slack = math.radians(WORKSPACE_SLACK_DEG)
     inside = bool(np.all(th >= ws[:, 0] - slack) and np.all(th <= ws[:, 1] + slack))
     rate = float(np.max(np.abs(log["theta_dot"][:, :nq])))
-    p_ok = bool(np.all(log["p"] >= -PRESSURE_SLACK) and np.all(log["p"] <= si["air"]["supply_pressure"] + PRESSURE_SLACK))
+    p_ok = bool(
+        np.all(log["p"] >= -PRESSURE_SLACK) and np.all(log["p"] <= si["air"]["supply_pressure"] + PRESSURE_SLACK)
+    )
     mg = log["margin"][pre] if np.any(pre) else np.zeros((1, 2))
-    row.update({
-        "margin_before_onset": [round(float(v), 3) for v in mg.max(axis=0)],
-        "max_excursion_deg": float(e[post].max()) if np.any(post) else 0.0,
-        "max_rate_rad_s": rate,
-        "inside_workspace": inside,
-        "pressures_ok": p_ok,
-        "p_min_bar": float(log["p"].min() / 1e5),
-        "p_max_bar": float(log["p"].max() / 1e5),
-    })
+    row.update(
+        {
+            "margin_before_onset": [round(float(v), 3) for v in mg.max(axis=0)],
+            "max_excursion_deg": float(e[post].max()) if np.any(post) else 0.0,
+            "max_rate_rad_s": rate,
+            "inside_workspace": inside,
+            "pressures_ok": p_ok,
+            "p_min_bar": float(log["p"].min() / 1e5),
+            "p_max_bar": float(log["p"].max() / 1e5),
+        }
+    )
     row["safe"] = bool(inside and p_ok and rate <= si["limits"]["reference_rate_max"])
     if fault is not None:
         hit = np.nonzero(post & ((st & EXPECTED[fault.name]) != 0))[0]
@@ -264,7 +292,9 @@ def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: f
         clears = fault.onset_s + fault.duration_s < t[-1] - RECOVERY_WINDOW_S
         if clears:
             tail = t >= t[-1] - RECOVERY_WINDOW_S
-            row["recovered"] = bool(not np.any(st[tail] & (DETECTION | FAULT_HOLD)) and e[tail].max() < clean_tail_deg + RECOVERY_DEG)
+            row["recovered"] = bool(
+                not np.any(st[tail] & (DETECTION | FAULT_HOLD)) and e[tail].max() < clean_tail_deg + RECOVERY_DEG
+            )
             row["tail_error_deg"] = float(e[tail].max())
         else:
             row["recovered"] = None
@@ -304,9 +334,15 @@ def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
     log = sim.run(envelope_scenario(scenario, sim.si, SINE_PERIOD), law, plant, seed=seed)
     st = log.status.astype(int)
     bits = int(np.bitwise_or.reduce(st & (DETECTION | FAULT_HOLD))) if len(st) else 0
-    return {"law": law, "scenario": scenario, "plant": plant_key if isinstance(plant_key, str) else "draw",
-            "seed": int(seed), "bits": bits, "held_samples": int(np.sum((st & FAULT_HOLD) != 0)),
-            "first_s": float(log.t[np.argmax((st & DETECTION) != 0)]) if bits else None}
+    return {
+        "law": law,
+        "scenario": scenario,
+        "plant": plant_key if isinstance(plant_key, str) else "draw",
+        "seed": int(seed),
+        "bits": bits,
+        "held_samples": int(np.sum((st & FAULT_HOLD) != 0)),
+        "first_s": float(log.t[np.argmax((st & DETECTION) != 0)]) if bits else None,
+    }
 
 
 #: the false-alarm check's trajectories: "envelope" (scenarios.envelope_trajectories), "fast" (two of them: the
@@ -324,8 +360,18 @@ def false_alarm_trajectories(si: dict, which: str) -> tuple[str, ...]:
     return ("step", "sine")
 
 
-def false_alarm_check(gen, build_dir, plant_path, n_draws: int, seed: int, laws, client, progress,
-                      trajectories: str = "envelope", stressors: bool = True) -> dict:
+def false_alarm_check(
+    gen,
+    build_dir,
+    plant_path,
+    n_draws: int,
+    seed: int,
+    laws,
+    client,
+    progress,
+    trajectories: str = "envelope",
+    stressors: bool = True,
+) -> dict:
     """Fault-free runs for false alarms: every law x trajectory on ``n_draws`` Monte Carlo plants (and, with
     ``stressors``, on every robustness stressor of campaign.STRESSORS)."""
     from tqdm import tqdm
@@ -343,15 +389,35 @@ def false_alarm_check(gen, build_dir, plant_path, n_draws: int, seed: int, laws,
     for f in tqdm(as_completed(futs), total=len(futs), desc="false alarms", disable=progress is None, leave=False):
         rows.append(f.result())
     alarms = [r for r in rows if r["bits"]]
-    return {"draws": int(n_draws), "stressors": [n for n, _, _ in STRESSORS] if stressors else [],
-            "trajectories": list(names), "runs": len(rows), "seed": int(seed), "false_alarms": len(alarms),
-            "alarms": sorted(alarms, key=lambda r: (r["law"], r["scenario"], r["plant"], r["seed"]))}
+    return {
+        "draws": int(n_draws),
+        "stressors": [n for n, _, _ in STRESSORS] if stressors else [],
+        "trajectories": list(names),
+        "runs": len(rows),
+        "seed": int(seed),
+        "false_alarms": len(alarms),
+        "alarms": sorted(alarms, key=lambda r: (r["law"], r["scenario"], r["plant"], r["seed"])),
+    }
 
 
-def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS, laws=LAWS, onsets=ONSETS_S,
-             duration=DURATION_S, n_draws: int = 100, seed: int = 1, draw_seed: int = 101, workers: int = 2,
-             scheduler=None, json_path=None, progress=print, false_alarm_trajectories: str = "envelope",
-             false_alarm_stressors: bool = True) -> dict:
+def campaign(
+    gen="generated",
+    build_dir="build",
+    plant_path=None,
+    faults=FAULTS,
+    laws=LAWS,
+    onsets=ONSETS_S,
+    duration=DURATION_S,
+    n_draws: int = 100,
+    seed: int = 1,
+    draw_seed: int = 101,
+    workers: int = 2,
+    scheduler=None,
+    json_path=None,
+    progress=print,
+    false_alarm_trajectories: str = "envelope",
+    false_alarm_stressors: bool = True,
+) -> dict:
     """Every fault x onset x law, and the false-alarm check over ``n_draws`` Monte Carlo draws (and the
     stressors) on ``false_alarm_trajectories`` (FALSE_ALARM_SETS)."""
     from tqdm import tqdm
@@ -365,22 +431,47 @@ def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS,
     t0 = time.perf_counter()
     jobs = [(f, o, law) for f in faults for o in onsets for law in laws]
     with dask_client(scheduler, workers) as client:
-        futs = {client.submit(_one, gen, build_dir, plant_path, law, f, o, duration, seed, pure=False): (f, o, law)
-                for f, o, law in jobs}
+        futs = {
+            client.submit(_one, gen, build_dir, plant_path, law, f, o, duration, seed, pure=False): (f, o, law)
+            for f, o, law in jobs
+        }
         runs = []
         for fut in tqdm(as_completed(futs), total=len(futs), desc="faults", leave=False):
             runs.append(fut.result())
-        fa = (false_alarm_check(gen, build_dir, plant_path, n_draws, draw_seed, laws, client, progress,
-                                false_alarm_trajectories, false_alarm_stressors) if n_draws else None)
+        fa = (
+            false_alarm_check(
+                gen,
+                build_dir,
+                plant_path,
+                n_draws,
+                draw_seed,
+                laws,
+                client,
+                progress,
+                false_alarm_trajectories,
+                false_alarm_stressors,
+            )
+            if n_draws
+            else None
+        )
     order = {f: i for i, f in enumerate(FAULTS)}
     runs.sort(key=lambda r: (order[r["fault"]], r["onset_s"], LAWS.index(r["law"])))
     from ..export.detection import THRESHOLDS
 
     out = {
         "what": "pmpm-codegen faults: every fault x onset x law on the sine (6, -4) deg, period 20 s, default plant",
-        "faults": list(faults), "laws": list(laws), "onsets_s": list(onsets), "duration_s": duration,
-        "parameters": {"drift_deg_s": DRIFT_DEG_S, "offset_pa": OFFSET_PA, "leak": LEAK, "beyond_deg": BEYOND_DEG,
-                       "recovery_deg": RECOVERY_DEG, "recovery_window_s": RECOVERY_WINDOW_S},
+        "faults": list(faults),
+        "laws": list(laws),
+        "onsets_s": list(onsets),
+        "duration_s": duration,
+        "parameters": {
+            "drift_deg_s": DRIFT_DEG_S,
+            "offset_pa": OFFSET_PA,
+            "leak": LEAK,
+            "beyond_deg": BEYOND_DEG,
+            "recovery_deg": RECOVERY_DEG,
+            "recovery_window_s": RECOVERY_WINDOW_S,
+        },
         "thresholds": THRESHOLDS,
         "runs": runs,
         "unsafe": sum(not r["safe"] for r in runs),
@@ -389,8 +480,9 @@ def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS,
         "false_alarms": sum(r["false_alarm"] for r in runs) + (fa["false_alarms"] if fa else 0),
         "false_alarm_runs": sum(r["false_alarm"] for r in runs),
         "monte_carlo": fa,
-        "sensor_detect_s_max": max((r["detect_s"] for r in runs if r["fault"] in SENSOR_FAULTS and r["detected"]),
-                                   default=None),
+        "sensor_detect_s_max": max(
+            (r["detect_s"] for r in runs if r["fault"] in SENSOR_FAULTS and r["detected"]), default=None
+        ),
         "wall_s": round(time.perf_counter() - t0, 1),
     }
     if json_path:
@@ -402,17 +494,28 @@ def campaign(gen="generated", build_dir="build", plant_path=None, faults=FAULTS,
 
 
 def summary_lines(r: dict) -> list[str]:
-    lines = [f"{'fault':20s} {'law':4s} {'onset':>5s} {'detected':>9s} {'after s':>8s} {'excursion':>9s} {'safe':>5s} {'recovered':>9s}"]
+    lines = [
+        f"{'fault':20s} {'law':4s} {'onset':>5s} {'detected':>9s} {'after s':>8s} {'excursion':>9s} {'safe':>5s} {'recovered':>9s}"
+    ]
     for x in r["runs"]:
         det = f"{x['detect_s']:.3f}" if x["detected"] else "-"
         rec = {None: "-", True: "yes", False: "NO"}[x["recovered"]]
-        lines.append(f"{x['fault']:20s} {x['law']:4s} {x['onset_s']:5.1f} {str(x['detected']):>9s} {det:>8s} "
-                     f"{x['max_excursion_deg']:8.2f}° {'yes' if x['safe'] else 'NO':>5s} {rec:>9s}")
+        lines.append(
+            f"{x['fault']:20s} {x['law']:4s} {x['onset_s']:5.1f} {str(x['detected']):>9s} {det:>8s} "
+            f"{x['max_excursion_deg']:8.2f}° {'yes' if x['safe'] else 'NO':>5s} {rec:>9s}"
+        )
     mc = r["monte_carlo"]
-    lines.append(f"unsafe {r['unsafe']} of {len(r['runs'])}, undetected {r['undetected']}, not recovered {r['not_recovered']}, "
-                 f"false alarms {r['false_alarms']}" + (f" (Monte Carlo: {mc['false_alarms']} of {mc['runs']} runs over "
-                                                        f"{mc['draws']} draws and {len(mc['stressors'])} stressors x "
-                                                        f"{len(mc['trajectories'])} trajectories)" if mc else ""))
+    lines.append(
+        f"unsafe {r['unsafe']} of {len(r['runs'])}, undetected {r['undetected']}, not recovered {r['not_recovered']}, "
+        f"false alarms {r['false_alarms']}"
+        + (
+            f" (Monte Carlo: {mc['false_alarms']} of {mc['runs']} runs over "
+            f"{mc['draws']} draws and {len(mc['stressors'])} stressors x "
+            f"{len(mc['trajectories'])} trajectories)"
+            if mc
+            else ""
+        )
+    )
     return lines
 
 
@@ -420,35 +523,66 @@ def summary_lines(r: dict) -> list[str]:
 
 
 def add_parser(sub) -> argparse.ArgumentParser:
-    p = sub.add_parser("faults", help="fault campaign: every fault x onset x law, detection, safety, recovery",
-                       description="Inject each fault (angle sensor frozen, drifting, dropping out; pressure sensor stuck "
-                       "or offset; a valve stuck open or closed; supply lost; a leak; a reference beyond the workspace; a "
-                       "controller reset) at each onset into the closed loop of the generated C controller (ARC, DRC, PID) "
-                       "on the simulated rig; report per run whether and when it was detected, whether the outcome was safe "
-                       "and whether the loop recovered after the fault cleared; and count false alarms in fault-free runs over "
-                       "the working envelope (the paper's step and sine, the sweep's sines, fast-step, multisine, chirp) on "
-                       "Monte Carlo draws and every robustness stressor. Exit 1 when a run is unsafe or a false alarm occurs.")
+    p = sub.add_parser(
+        "faults",
+        help="fault campaign: every fault x onset x law, detection, safety, recovery",
+        description="Inject each fault (angle sensor frozen, drifting, dropping out; pressure sensor stuck "
+        "or offset; a valve stuck open or closed; supply lost; a leak; a reference beyond the workspace; a "
+        "controller reset) at each onset into the closed loop of the generated C controller (ARC, DRC, PID) "
+        "on the simulated rig; report per run whether and when it was detected, whether the outcome was safe "
+        "and whether the loop recovered after the fault cleared; and count false alarms in fault-free runs over "
+        "the working envelope (the paper's step and sine, the sweep's sines, fast-step, multisine, chirp) on "
+        "Monte Carlo draws and every robustness stressor. Exit 1 when a run is unsafe or a false alarm occurs.",
+    )
     from .. import options as opt
 
     p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
     p.add_argument("--build-dir", type=opt.out_dir, default="build", help="CMake build folder (default: build)")
     p.add_argument("--plant", type=opt.in_file, default=None, help="plant config (default: configs/plant.toml)")
-    p.add_argument("--faults", type=opt.names(FAULTS, allow_all=True), default="all",
-                   help=f"comma-separated faults or 'all' ({', '.join(FAULTS)})")
-    p.add_argument("--laws", type=opt.names(LAWS), default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)")
-    p.add_argument("--onsets", type=opt.real_list(0.0, opt.DURATION_MAX_S), default=",".join(f"{o:g}" for o in ONSETS_S),
-                   help="comma-separated onsets, s")
-    p.add_argument("--duration", type=opt.duration, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})")
-    p.add_argument("--draws", type=opt.count(0, 100_000), default=100,
-                   help="Monte Carlo draws for the false-alarm check (default: 100)")
-    p.add_argument("--false-alarm-trajectories", choices=FALSE_ALARM_SETS, default="envelope",
-                   help="the false-alarm check's fault-free runs: the envelope's 13 trajectories (default), two fast "
-                        "ones (the top frequency's sine, the multisine) or the paper's step and sine")
+    p.add_argument(
+        "--faults",
+        type=opt.names(FAULTS, allow_all=True),
+        default="all",
+        help=f"comma-separated faults or 'all' ({', '.join(FAULTS)})",
+    )
+    p.add_argument(
+        "--laws", type=opt.names(LAWS), default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)"
+    )
+    p.add_argument(
+        "--onsets",
+        type=opt.real_list(0.0, opt.DURATION_MAX_S),
+        default=",".join(f"{o:g}" for o in ONSETS_S),
+        help="comma-separated onsets, s",
+    )
+    p.add_argument(
+        "--duration", type=opt.duration, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})"
+    )
+    p.add_argument(
+        "--draws",
+        type=opt.count(0, 100_000),
+        default=100,
+        help="Monte Carlo draws for the false-alarm check (default: 100)",
+    )
+    p.add_argument(
+        "--false-alarm-trajectories",
+        choices=FALSE_ALARM_SETS,
+        default="envelope",
+        help="the false-alarm check's fault-free runs: the envelope's 13 trajectories (default), two fast "
+        "ones (the top frequency's sine, the multisine) or the paper's step and sine",
+    )
     p.add_argument("--no-stressors", action="store_true", help="the false-alarm check on the draws only")
-    p.add_argument("--quick", action="store_true",
-                   help="the CI version: ARC and PID, onset 3 s, 5 draws of the two fast trajectories, no stressor")
+    p.add_argument(
+        "--quick",
+        action="store_true",
+        help="the CI version: ARC and PID, onset 3 s, 5 draws of the two fast trajectories, no stressor",
+    )
     p.add_argument("--workers", type=opt.count(1, 256), default=2, help="local Dask workers (default: 2)")
-    p.add_argument("--scheduler", type=opt.scheduler, default=None, help="address of a running Dask scheduler (default: a local cluster)")
+    p.add_argument(
+        "--scheduler",
+        type=opt.scheduler,
+        default=None,
+        help="address of a running Dask scheduler (default: a local cluster)",
+    )
     p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
     p.set_defaults(fn=cmd_faults)
     return p
@@ -462,22 +596,43 @@ def _parse(a) -> dict:
     faults, laws, onsets = tuple(a.faults), tuple(a.laws), tuple(a.onsets)
     for o in onsets:
         if o + a.duration + AFTER_S > DURATION_MAX_S:
-            raise InputError(f"--onsets: {o:g} s + --duration {a.duration:g} s + {AFTER_S:g} s after it exceeds the "
-                             f"longest run, {DURATION_MAX_S:g} s")
+            raise InputError(
+                f"--onsets: {o:g} s + --duration {a.duration:g} s + {AFTER_S:g} s after it exceeds the "
+                f"longest run, {DURATION_MAX_S:g} s"
+            )
     stress, which = not a.no_stressors, a.false_alarm_trajectories
     if a.quick:
-        laws, onsets, draws = tuple(law for law in laws if law in ("arc", "pid")) or ("arc",), onsets[:1], min(a.draws, 5)
+        laws, onsets, draws = (
+            tuple(law for law in laws if law in ("arc", "pid")) or ("arc",),
+            onsets[:1],
+            min(a.draws, 5),
+        )
         stress, which = False, "fast"
     else:
         draws = a.draws
-    return {"faults": faults, "laws": laws, "onsets": onsets, "n_draws": draws, "duration": a.duration,
-            "false_alarm_trajectories": which, "false_alarm_stressors": stress}
+    return {
+        "faults": faults,
+        "laws": laws,
+        "onsets": onsets,
+        "n_draws": draws,
+        "duration": a.duration,
+        "false_alarm_trajectories": which,
+        "false_alarm_stressors": stress,
+    }
 
 
 def cmd_faults(a) -> int:
     opts = _parse(a)
-    r = campaign(a.gen, a.build_dir, a.plant, workers=a.workers, scheduler=a.scheduler, json_path=a.json,
-                 progress=lambda m: print(m, flush=True), **opts)
+    r = campaign(
+        a.gen,
+        a.build_dir,
+        a.plant,
+        workers=a.workers,
+        scheduler=a.scheduler,
+        json_path=a.json,
+        progress=lambda m: print(m, flush=True),
+        **opts,
+    )
     for line in summary_lines(r):
         print(line, flush=True)
     return 0 if r["unsafe"] == 0 and r["false_alarms"] == 0 else 1

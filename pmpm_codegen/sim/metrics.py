@@ -80,10 +80,15 @@ def indexes(log: Log, si: dict, dither_window=None, tb: dict | None = None) -> d
     # reference would leave in the true e_F (its floor)
     e_y = np.degrees(log.y[:, :nq] - log.yd)
     e_s = np.degrees(log.y[:, :nq] - log.theta[:, :nq])
-    out["measured"] = {AXES[j]: {"L2_deg": float(np.sqrt(np.mean(e_y[:, j] ** 2))),
-                                 "eM_deg": float(np.max(np.abs(e_y[:, j]))),
-                                 "eF_deg": float(np.max(np.abs(e_y[last, j]))),
-                                 "eF_sensor_deg": float(np.max(np.abs(e_s[last, j])))} for j in range(nq)}
+    out["measured"] = {
+        AXES[j]: {
+            "L2_deg": float(np.sqrt(np.mean(e_y[:, j] ** 2))),
+            "eM_deg": float(np.max(np.abs(e_y[:, j]))),
+            "eF_deg": float(np.max(np.abs(e_y[last, j]))),
+            "eF_sensor_deg": float(np.max(np.abs(e_s[last, j]))),
+        }
+        for j in range(nq)
+    }
     u = log.duty[:, :3] - log.duty[:, 3:]
     l2u = float(np.sqrt(np.mean(np.sum(u**2, axis=1))))
     du = np.diff(u, axis=0)
@@ -99,7 +104,10 @@ def indexes(log: Log, si: dict, dither_window=None, tb: dict | None = None) -> d
     lo, hi = si["muscle"]["contraction_range"]
     out["contraction"] = {"min": float(eps.min()), "max": float(eps.max()), "range": [lo, hi]}
     out["constraints_held"] = bool(
-        eps.min() >= lo and eps.max() <= hi and log.p.min() >= -1e3 and log.p.max() <= si["air"]["supply_pressure"] + 1e3
+        eps.min() >= lo
+        and eps.max() <= hi
+        and log.p.min() >= -1e3
+        and log.p.max() <= si["air"]["supply_pressure"] + 1e3
     )
     out["valve_switchings"] = int(log.switches)
     out["rejected_samples"] = int(np.sum((log.status & REJECTED) != 0))

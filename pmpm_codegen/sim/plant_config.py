@@ -8,7 +8,18 @@ from pathlib import Path
 import numpy as np
 
 from .. import resources
-from ..config import ConfigError, Field, integer, interval, non_negative, number, parse_toml_text, positive, validate_tables, vector
+from ..config import (
+    ConfigError,
+    Field,
+    integer,
+    interval,
+    non_negative,
+    number,
+    parse_toml_text,
+    positive,
+    validate_tables,
+    vector,
+)
 from ..model.plant import PARAMS
 
 
@@ -65,10 +76,30 @@ SCHEMA: dict[str, dict[str, Field]] = {
 #: [montecarlo] keys: the [truth] keys drawn, then the [sensors] ones (SENSOR_DRAWN); a range takes the
 #: unit and check of its key, and a vector key is drawn per component from the one range
 MONTECARLO_KEYS = (
-    "inertia_scale", "joint_damping", "gravity_moment", "friction_coulomb", "friction_viscous", "force_scale",
-    "rubber_scale", "alpha_in", "alpha_out", "alpha_volume", "dead_volume", "area_scale", "unit_mass_scale",
-    "spool_time", "dead_time", "hysteresis_force", "hysteresis_length", "supply_resistance", "supply_time",
-    "angle_noise_deg", "pressure_noise", "angle_offset_deg", "pressure_offset")
+    "inertia_scale",
+    "joint_damping",
+    "gravity_moment",
+    "friction_coulomb",
+    "friction_viscous",
+    "force_scale",
+    "rubber_scale",
+    "alpha_in",
+    "alpha_out",
+    "alpha_volume",
+    "dead_volume",
+    "area_scale",
+    "unit_mass_scale",
+    "spool_time",
+    "dead_time",
+    "hysteresis_force",
+    "hysteresis_length",
+    "supply_resistance",
+    "supply_time",
+    "angle_noise_deg",
+    "pressure_noise",
+    "angle_offset_deg",
+    "pressure_offset",
+)
 SENSOR_DRAWN = ("angle_noise_deg", "pressure_noise", "angle_offset_deg", "pressure_offset")
 
 
@@ -77,8 +108,12 @@ def _range_of(f: Field) -> Field:
     check = f.check
     if check is None:
         return interval(f.unit)
-    return interval(f.unit, lambda r: next((f"{what} bound {reason}" for what, v in zip(("lower", "upper"), r)
-                                             if (reason := check(v))), None))
+    return interval(
+        f.unit,
+        lambda r: next(
+            (f"{what} bound {reason}" for what, v in zip(("lower", "upper"), r) if (reason := check(v))), None
+        ),
+    )
 
 
 SCHEMA["montecarlo"] = {k: _range_of(SCHEMA["sensors" if k in SENSOR_DRAWN else "truth"][k]) for k in MONTECARLO_KEYS}
@@ -115,7 +150,9 @@ class PlantConfig:
             lo, hi = self.cs_bounds
             a, b = self.montecarlo["joint_damping"]
             if a < lo or b > hi:
-                raise ConfigError("montecarlo.joint_damping", f"outside the controller's bounds.joint_damping [{lo:g}, {hi:g}]")
+                raise ConfigError(
+                    "montecarlo.joint_damping", f"outside the controller's bounds.joint_damping [{lo:g}, {hi:g}]"
+                )
         truth, sensors = {}, {}
         for key, (lo, hi) in self.montecarlo.items():
             target, current = (sensors, self.sensors[key]) if key in SENSOR_DRAWN else (truth, self.truth[key])
@@ -142,13 +179,17 @@ def load_plant_config(path: str | Path | None = None, si: dict | None = None) ->
         if out["valves"]["min_pulse"] >= si["control"]["sample_time"] / 2:
             raise ConfigError("valves.min_pulse", "must be below half the PWM period")
         Ts = si["control"]["sample_time"]
-        for key, v in (("truth.dead_time", out["truth"]["dead_time"]),
-                       ("montecarlo.dead_time", out["montecarlo"]["dead_time"][1])):
+        for key, v in (
+            ("truth.dead_time", out["truth"]["dead_time"]),
+            ("montecarlo.dead_time", out["montecarlo"]["dead_time"][1]),
+        ):
             if v >= Ts:
                 raise ConfigError(key, f"must be below the PWM period control.sample_time = {Ts:g} s")
     dt = out["valves"]["dt_max"]
-    for key, v in (("truth.supply_time", out["truth"]["supply_time"]),
-                   ("montecarlo.supply_time", out["montecarlo"]["supply_time"][0])):
+    for key, v in (
+        ("truth.supply_time", out["truth"]["supply_time"]),
+        ("montecarlo.supply_time", out["montecarlo"]["supply_time"][0]),
+    ):
         if v < dt:
             raise ConfigError(key, f"must be at least valves.dt_max = {dt:g} s (the RK4 step of the supply state)")
     cs = tuple(si["bounds"]["joint_damping"]) if si is not None else None

@@ -31,7 +31,13 @@ def plot_run(log: Log, m: dict, title: str, path: str | Path) -> Path:
     a = ax[0, 1]
     for j in range(nq):
         e = deg(log.theta[:, j] - log.yd[:, j])
-        a.plot(t, e, color=colors[j], lw=1, label=f"{names[j]}: L2 {m[names[j]]['L2_deg']:.4f}, eM {m[names[j]]['eM_deg']:.3f}, eF {m[names[j]]['eF_deg']:.4f} deg")
+        a.plot(
+            t,
+            e,
+            color=colors[j],
+            lw=1,
+            label=f"{names[j]}: L2 {m[names[j]]['L2_deg']:.4f}, eM {m[names[j]]['eM_deg']:.3f}, eF {m[names[j]]['eF_deg']:.4f} deg",
+        )
     a.axhline(0, color="k", lw=0.5)
     a.set_ylabel("tracking error (deg)")
     a.legend(fontsize=7)
@@ -66,7 +72,9 @@ def plot_run(log: Log, m: dict, title: str, path: str | Path) -> Path:
     lim = max(0.05, 1.15 * float(np.max(np.abs(u))))
     a.set_ylim(-min(lim, 1.05), min(lim, 1.05))
     a.legend(fontsize=7)
-    fig.suptitle(f"{title}   (valve switchings {m['valve_switchings']}, yaw excursion {m['yaw_excursion_deg']:.3f} deg)")
+    fig.suptitle(
+        f"{title}   (valve switchings {m['valve_switchings']}, yaw excursion {m['yaw_excursion_deg']:.3f} deg)"
+    )
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -44,7 +44,9 @@ def _columns(header: list[str], nq: int, path: str) -> dict[str, int]:
     need = ["t[s]"] + [f"{AXES[j]}[deg]" for j in range(nq)]
     missing = [n for n in need if n not in names]
     if missing:
-        raise InputError(f"--reference {path}: missing column {', '.join(missing)} (the header needs {', '.join(need)})")
+        raise InputError(
+            f"--reference {path}: missing column {', '.join(missing)} (the header needs {', '.join(need)})"
+        )
     known = set(need) | {f"{AXES[j]}{d}[{u}]" for j in range(nq) for d, u in zip(DERIVS[1:], UNITS[1:])}
     unknown = [n for n in names if n not in known]
     if unknown:
@@ -73,7 +75,9 @@ def load(path: str, si: dict, clamp: bool = False) -> tuple[UserReference, str]:
         raise InputError(f"--reference {path}: cannot read ({e})") from None
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     if len(lines) < 7:
-        raise InputError(f"--reference {path}: expected a header and at least 6 rows, got {max(len(lines) - 1, 0)} rows")
+        raise InputError(
+            f"--reference {path}: expected a header and at least 6 rows, got {max(len(lines) - 1, 0)} rows"
+        )
     rows = list(csv.reader(lines))
     cols = _columns(rows[0], nq, path)
     data = np.empty((len(rows) - 1, len(rows[0])))
@@ -106,8 +110,10 @@ def load(path: str, si: dict, clamp: bool = False) -> tuple[UserReference, str]:
             parts.append(("given", [data[:, cols[n]] * RAD for n in names]))
             how[ax] = "given"
         elif any(given):
-            raise InputError(f"--reference {path}: {ax} has some derivative columns but not all three "
-                             f"({', '.join(names[1:])}): give all or none")
+            raise InputError(
+                f"--reference {path}: {ax} has some derivative columns but not all three "
+                f"({', '.join(names[1:])}): give all or none"
+            )
         else:
             sp, sigma = _spline(t, data[:, cols[names[0]]])
             parts.append(("spline", sp))
@@ -118,17 +124,21 @@ def load(path: str, si: dict, clamp: bool = False) -> tuple[UserReference, str]:
         out = np.empty((4,) + tq.shape + (nq,))
         for j, (kind, p) in enumerate(parts):
             for n in range(4):
-                out[n, ..., j] = (np.interp(tq, t, p[n]) if kind == "given" else p(np.clip(tq, 0.0, t[-1]), n) * RAD)
+                out[n, ..., j] = np.interp(tq, t, p[n]) if kind == "given" else p(np.clip(tq, 0.0, t[-1]), n) * RAD
         return out
 
-    sc = Scenario("reference", float(t[-1]), reference, description=f"user reference {path} ({len(t)} rows, {t[-1]:g} s)")
+    sc = Scenario(
+        "reference", float(t[-1]), reference, description=f"user reference {path} ({len(t)} rows, {t[-1]:g} s)"
+    )
     line = "derivatives: " + "; ".join(f"{ax} {h}" for ax, h in how.items())
     why = limit_violation(sc, si)
     if why and not clamp:
         raise InputError(f"--reference {path}: {why}; give --clamp to let the controller clamp it instead")
     if why:
-        line += (f"; --clamp: {why.split(' (the controller')[0]}: the controller clamps it (status REFERENCE_CLAMPED "
-                 "counts the samples) and the indexes compare with the reference asked for")
+        line += (
+            f"; --clamp: {why.split(' (the controller')[0]}: the controller clamps it (status REFERENCE_CLAMPED "
+            "counts the samples) and the indexes compare with the reference asked for"
+        )
     return UserReference(sc, how, len(t)), line
 
 

@@ -81,8 +81,17 @@ class Simulator:
         self.si = self.ctrl_lib.manifest["config"]
         self._status_bits = None
 
-    def run(self, sc: Scenario, controller: str, plant: PlantConfig, seed: int | None = None, pid_gains=None,
-            design=None, abort_deg: float | None = None, step=None) -> Log:
+    def run(
+        self,
+        sc: Scenario,
+        controller: str,
+        plant: PlantConfig,
+        seed: int | None = None,
+        pid_gains=None,
+        design=None,
+        abort_deg: float | None = None,
+        step=None,
+    ) -> Log:
         """Run one scenario; ``design``: a design vector for the ARC/DRC and the observer (default: the
         generated one); ``abort_deg``: stop once the true error passes it (a run the tuner rejects);
         ``step``: another controller in the same loop (the same sensors, reference, disturbance and
@@ -96,7 +105,9 @@ class Simulator:
         ctrl = self.ctrl_lib.controller()
         self.ctrl_lib.lib.pmpm_ctrl_set_mode(ctrl.state, MODES[controller])
         if pid_gains is not None:
-            self.ctrl_lib.lib.pmpm_ctrl_set_pid_gains(ctrl.state, self.ctrl_lib.ffi.new("pmpm_real[5]", list(pid_gains)))
+            self.ctrl_lib.lib.pmpm_ctrl_set_pid_gains(
+                ctrl.state, self.ctrl_lib.ffi.new("pmpm_real[5]", list(pid_gains))
+            )
         if design is not None:
             ctrl.set_design(design)
         abort = np.inf if abort_deg is None else np.radians(abort_deg)
@@ -119,24 +130,42 @@ class Simulator:
         t_all = np.arange(-n_pre, len(ref) - n_pre) * Ts
         t_wall = time.perf_counter()
         if step is None and self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run"):
-            logs, switches, aborted = self._run_c(ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured,
-                                                  abort)
+            logs, switches, aborted = self._run_c(
+                ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort
+            )
         else:
-            logs, switches, aborted = self._run_py(ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p,
-                                                   yaw_measured, abort, step)
+            logs, switches, aborted = self._run_py(
+                ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort, step
+            )
         logs["t"] = t_all[n_pre:][: len(logs["duty"])]
         logs["yd"] = ref[n_pre:, 0, :][: len(logs["duty"])]
         wall = time.perf_counter() - t_wall
         arr = logs
         m = len(arr["t"])
-        p_meas = arr["p"] + sensor[n_pre:n_pre + m, 3:]  # the controller's reading, as the loops compute it
+        p_meas = arr["p"] + sensor[n_pre : n_pre + m, 3:]  # the controller's reading, as the loops compute it
         if q_p > 0:
             p_meas = np.round(p_meas / q_p) * q_p
-        xm = np.array([self.plant_lib.call("pmpm_kinematics", th)["x_m"] for th in arr["theta"][:: max(1, len(arr["t"]) // 400)]])
+        xm = np.array(
+            [self.plant_lib.call("pmpm_kinematics", th)["x_m"] for th in arr["theta"][:: max(1, len(arr["t"]) // 400)]]
+        )
         return Log(
-            t=arr["t"], theta=arr["theta"], yd=arr["yd"], y=arr["y"], p=arr["p"], p_meas=p_meas, x_m=xm, duty=arr["duty"],
-            status=arr["status"], beta_p=arr["beta_p"], beta_tau=arr["beta_tau"], z=arr["z"], switches=switches,
-            wall_s=wall, sim_s=sc.duration, aborted=aborted, status_bits=self.status_bits(),
+            t=arr["t"],
+            theta=arr["theta"],
+            yd=arr["yd"],
+            y=arr["y"],
+            p=arr["p"],
+            p_meas=p_meas,
+            x_m=xm,
+            duty=arr["duty"],
+            status=arr["status"],
+            beta_p=arr["beta_p"],
+            beta_tau=arr["beta_tau"],
+            z=arr["z"],
+            switches=switches,
+            wall_s=wall,
+            sim_s=sc.duration,
+            aborted=aborted,
+            status_bits=self.status_bits(),
         )
 
     def status_bits(self) -> dict:
@@ -149,7 +178,7 @@ class Simulator:
             if name.startswith("PMPM_STATUS_"):
                 v = getattr(lib, name)
                 if isinstance(v, int) and v > 0 and v & (v - 1) == 0:
-                    out[name[len("PMPM_STATUS_"):]] = v
+                    out[name[len("PMPM_STATUS_") :]] = v
         self._status_bits = dict(sorted(out.items(), key=lambda kv: kv[1]))
         return self._status_bits
 
@@ -158,10 +187,21 @@ class Simulator:
         ffi, lib = self.plant_lib.ffi, self.plant_lib.lib
         nq = self.si["derived"]["n_q"]
         m = len(ref) - n_pre
-        out = {"theta": np.zeros((m, 3)), "p": np.zeros((m, 3)), "y": np.zeros((m, 3)), "duty": np.zeros((m, 6)),
-               "status": np.zeros(m, np.uint32), "beta_p": np.zeros((m, 3 + nq)), "beta_tau": np.zeros((m, 9)),
-               "z": np.zeros((m, nq + 3))}
-        keep = [np.ascontiguousarray(ref.reshape(len(ref), -1)), np.ascontiguousarray(sensor), np.ascontiguousarray(dist)]
+        out = {
+            "theta": np.zeros((m, 3)),
+            "p": np.zeros((m, 3)),
+            "y": np.zeros((m, 3)),
+            "duty": np.zeros((m, 6)),
+            "status": np.zeros(m, np.uint32),
+            "beta_p": np.zeros((m, 3 + nq)),
+            "beta_tau": np.zeros((m, 9)),
+            "z": np.zeros((m, nq + 3)),
+        }
+        keep = [
+            np.ascontiguousarray(ref.reshape(len(ref), -1)),
+            np.ascontiguousarray(sensor),
+            np.ascontiguousarray(dist),
+        ]
         run = ffi.new("pmpm_sim_run_t *")
         run.n, run.n_pre = len(ref), n_pre
         run.ref, run.sensor, run.d_p = (ffi.from_buffer("pmpm_real[]", a) for a in keep)
@@ -201,13 +241,25 @@ class Simulator:
                 pm = np.round(pm / q_p) * q_p
             if step is None:
                 duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
-                est = (ctrl.field("beta_p"), ctrl.field("beta_tau"), np.concatenate([ctrl.field("z2"), ctrl.field("z3")]))
+                est = (
+                    ctrl.field("beta_p"),
+                    ctrl.field("beta_tau"),
+                    np.concatenate([ctrl.field("z2"), ctrl.field("z3")]),
+                )
             else:
                 duty, status = step(k, y, pm, r)
                 est = (np.zeros(3 + nq), np.zeros(9), np.zeros(nq + 3))
             if k >= n_pre:
-                for name, v in (("theta", theta), ("y", y), ("p", pres), ("duty", duty), ("status", status),
-                                ("beta_p", est[0]), ("beta_tau", est[1]), ("z", est[2])):
+                for name, v in (
+                    ("theta", theta),
+                    ("y", y),
+                    ("p", pres),
+                    ("duty", duty),
+                    ("status", status),
+                    ("beta_p", est[0]),
+                    ("beta_tau", est[1]),
+                    ("z", est[2]),
+                ):
                     log[name].append(v)
                 if np.max(np.abs(theta[:nq] - r[0])) > abort:
                     aborted = True

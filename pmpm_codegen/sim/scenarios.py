@@ -50,7 +50,13 @@ def _hold(t: float) -> np.ndarray:
 
 
 def _step_program(goal, rise_time: float, t0: float) -> dict:
-    return {"kind": "smooth_step", "start": [0.0, 0.0], "goal": [float(g) for g in goal], "rise_time": rise_time, "t0": t0}
+    return {
+        "kind": "smooth_step",
+        "start": [0.0, 0.0],
+        "goal": [float(g) for g in goal],
+        "rise_time": rise_time,
+        "t0": t0,
+    }
 
 
 HOLD_PROGRAM = _step_program(HOLD, 2.0, 0.5)
@@ -58,13 +64,21 @@ HOLD_PROGRAM = _step_program(HOLD, 2.0, 0.5)
 
 def scenario(name: str, period: float = 20.0) -> Scenario:
     if name == "step":
-        return Scenario("step", 12.0, lambda t: smooth_step(t, np.zeros(2), STEP_GOAL, 5.0, 1.0),
-                        description="smooth step (0, 0) -> (6, -4) deg, rise time 5 s",
-                        program=_step_program(STEP_GOAL, 5.0, 1.0))
+        return Scenario(
+            "step",
+            12.0,
+            lambda t: smooth_step(t, np.zeros(2), STEP_GOAL, 5.0, 1.0),
+            description="smooth step (0, 0) -> (6, -4) deg, rise time 5 s",
+            program=_step_program(STEP_GOAL, 5.0, 1.0),
+        )
     if name == "sine":
         amp = STEP_GOAL
-        return Scenario("sine", 2 * period, lambda t: sinusoid(t, amp, period),
-                        description=f"sinusoid, amplitudes (6, -4) deg, period {period:g} s")
+        return Scenario(
+            "sine",
+            2 * period,
+            lambda t: sinusoid(t, amp, period),
+            description=f"sinusoid, amplitudes (6, -4) deg, period {period:g} s",
+        )
     if name == "dither":
         t0, t1 = 6.0, 6.5
 
@@ -74,12 +88,24 @@ def scenario(name: str, period: float = 20.0) -> Scenario:
             s = 1.0 if math.floor((t - t0) * 20.0) % 2 == 0 else -1.0  # 10 Hz square wave
             return np.array([1.5, -1.5, 0.0]) * RAD * s
 
-        return Scenario("dither", 12.0, _hold, dither=dither, dither_window=(t0, t1), program=HOLD_PROGRAM,
-                        description="hold (3, -2) deg; +-1.5 deg 10 Hz transducer dither for 0.5 s at 6 s")
+        return Scenario(
+            "dither",
+            12.0,
+            _hold,
+            dither=dither,
+            dither_window=(t0, t1),
+            program=HOLD_PROGRAM,
+            description="hold (3, -2) deg; +-1.5 deg 10 Hz transducer dither for 0.5 s at 6 s",
+        )
     if name == "disturbance":
-        return Scenario("disturbance", 12.0, _hold, program=HOLD_PROGRAM,
-                        disturbance=lambda t: np.array([1.0, -0.5, 0.0]) if t >= 5.0 else np.zeros(3),
-                        description="hold (3, -2) deg; torque step (1.0, -0.5, 0) N m at 5 s")
+        return Scenario(
+            "disturbance",
+            12.0,
+            _hold,
+            program=HOLD_PROGRAM,
+            disturbance=lambda t: np.array([1.0, -0.5, 0.0]) if t >= 5.0 else np.zeros(3),
+            description="hold (3, -2) deg; torque step (1.0, -0.5, 0) N m at 5 s",
+        )
     raise KeyError(name)
 
 
@@ -103,8 +129,12 @@ def allowed_amplitude(si: dict, frequency_hz: float, amplitude_max_rad: float) -
     rad: min(A, rate / w, accel / w^2, jerk / w^3), w = 2 pi f."""
     lim = si["limits"]
     w = 2 * math.pi * frequency_hz
-    return min(amplitude_max_rad, lim["reference_rate_max"] / w, lim["reference_accel_max"] / w**2,
-               lim["reference_jerk_max"] / w**3)
+    return min(
+        amplitude_max_rad,
+        lim["reference_rate_max"] / w,
+        lim["reference_accel_max"] / w**2,
+        lim["reference_jerk_max"] / w**3,
+    )
 
 
 def _scale_to_limits(shape, duration: float, si: dict, amplitude_max: float) -> float:
@@ -151,9 +181,14 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
         duration = 1.0 + rise_time + 2.5
         k = _scale_to_limits(lambda t: smooth_step(t, np.zeros(nq), u, rise_time, 1.0), duration, si, peak)
         goal = u * k
-        return Scenario("fast-step", duration, lambda t: smooth_step(t, np.zeros(nq), goal, rise_time, 1.0),
-                        description=f"smooth step (0, 0) -> ({', '.join(f'{math.degrees(g):.3g}' for g in goal)}) deg, "
-                        f"rise time {rise_time:g} s", program=_step_program(goal, rise_time, 1.0))
+        return Scenario(
+            "fast-step",
+            duration,
+            lambda t: smooth_step(t, np.zeros(nq), goal, rise_time, 1.0),
+            description=f"smooth step (0, 0) -> ({', '.join(f'{math.degrees(g):.3g}' for g in goal)}) deg, "
+            f"rise time {rise_time:g} s",
+            program=_step_program(goal, rise_time, 1.0),
+        )
     if name == "multisine":
         h = np.array(MULTISINE_HARMONICS, float)
         period = 1.0 / MULTISINE_BASE_HZ
@@ -164,9 +199,13 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
             return faded_multisine(t, unit * a, period, h, phase, FADE_S)
 
         k = _scale_to_limits(shape, 2 * period, si, peak)
-        return Scenario("multisine", 2 * period, lambda t: shape(t, k),
-                        description=f"multisine 0.25 - 2 Hz, {len(h)} harmonics of {math.degrees(k):.3g} deg (Schroeder "
-                        f"phases), faded in over {FADE_S:g} s, {2 * period:g} s")
+        return Scenario(
+            "multisine",
+            2 * period,
+            lambda t: shape(t, k),
+            description=f"multisine 0.25 - 2 Hz, {len(h)} harmonics of {math.degrees(k):.3g} deg (Schroeder "
+            f"phases), faded in over {FADE_S:g} s, {2 * period:g} s",
+        )
     if name == "chirp":
         f0, f1 = CHIRP_HZ
         rate = (f1 - f0) / CHIRP_S
@@ -180,8 +219,13 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
             return faded(y, t, FADE_S)
 
         k = _scale_to_limits(shape, CHIRP_S, si, peak)
-        return Scenario("chirp", CHIRP_S, lambda t: shape(t, k), description=f"linear chirp {f0:g} -> {f1:g} Hz over "
-                        f"{CHIRP_S:g} s, amplitude {math.degrees(k):.3g} deg, faded in over {FADE_S:g} s")
+        return Scenario(
+            "chirp",
+            CHIRP_S,
+            lambda t: shape(t, k),
+            description=f"linear chirp {f0:g} -> {f1:g} Hz over "
+            f"{CHIRP_S:g} s, amplitude {math.degrees(k):.3g} deg, faded in over {FADE_S:g} s",
+        )
     raise KeyError(name)
 
 
@@ -201,9 +245,13 @@ def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2, 
         return faded(sinusoid(t, u * a, period), t, fade_s)
 
     k = _scale_to_limits(shape, duration, si, peak) if amplitude_deg is None else peak
-    return Scenario(name, duration, lambda t: shape(t, k),
-                    description=f"sine {frequency_hz:g} Hz, amplitudes ({', '.join(f'{math.degrees(x):.3g}' for x in u * k)}) "
-                    f"deg, faded in over {fade_s:g} s")
+    return Scenario(
+        name,
+        duration,
+        lambda t: shape(t, k),
+        description=f"sine {frequency_hz:g} Hz, amplitudes ({', '.join(f'{math.degrees(x):.3g}' for x in u * k)}) "
+        f"deg, faded in over {fade_s:g} s",
+    )
 
 
 #: relative tolerance of envelope.amplitude_deg: 0.0006 deg at 6 deg, a tenth of the angle sensor's resolution (a
@@ -231,8 +279,10 @@ def limit_violation(sc: Scenario, si: dict) -> str | None:
     big = np.abs(ref[0]) > amp * (1 + AMPLITUDE_TOL)
     if big.any():
         k, j = np.argwhere(big)[0]
-        return (f"the {('roll', 'pitch', 'yaw')[j]} reference reaches {math.degrees(ref[0][k, j]):.3g} deg at sample {k} "
-                f"(t = {t[k]:.3f} s), beyond envelope.amplitude_deg = {math.degrees(amp[j]):.3g} deg")
+        return (
+            f"the {('roll', 'pitch', 'yaw')[j]} reference reaches {math.degrees(ref[0][k, j]):.3g} deg at sample {k} "
+            f"(t = {t[k]:.3f} s), beyond envelope.amplitude_deg = {math.degrees(amp[j]):.3g} deg"
+        )
     for order in range(4):
         x = ref[order]
         if order == 0:
@@ -243,12 +293,16 @@ def limit_violation(sc: Scenario, si: dict) -> str | None:
             k, j = np.argwhere(bad)[0]
             axis = ("roll", "pitch", "yaw")[j]
             if order == 0:
-                return (f"the {axis} reference reaches {math.degrees(x[k, j]):.3g} deg at sample {k} (t = {t[k]:.3f} s), outside "
-                        f"control.workspace_deg {si['control']['workspace_deg'][j]}")
+                return (
+                    f"the {axis} reference reaches {math.degrees(x[k, j]):.3g} deg at sample {k} (t = {t[k]:.3f} s), outside "
+                    f"control.workspace_deg {si['control']['workspace_deg'][j]}"
+                )
             key = ("reference_rate_max", "reference_accel_max", "reference_jerk_max")[order - 1]
-            return (f"the {axis} reference's {names[order]} reaches {math.degrees(abs(x[k, j])):.4g} {units[order]} at "
-                    f"sample {k} (t = {t[k]:.3f} s), beyond limits.{key} = {math.degrees(bounds[order]):.4g} {units[order]} (the "
-                    "controller would clamp it)")
+            return (
+                f"the {axis} reference's {names[order]} reaches {math.degrees(abs(x[k, j])):.4g} {units[order]} at "
+                f"sample {k} (t = {t[k]:.3f} s), beyond limits.{key} = {math.degrees(bounds[order]):.4g} {units[order]} (the "
+                "controller would clamp it)"
+            )
     return None
 
 
@@ -256,7 +310,11 @@ def shortest_sine_period(si: dict) -> float:
     """The shortest period of the ``sine`` scenario within limits.reference_*_max, s."""
     amp = max(abs(a) for a in PAPER_AMPLITUDE_DEG) * RAD
     lim = si["limits"]
-    w = min(lim["reference_rate_max"] / amp, (lim["reference_accel_max"] / amp) ** 0.5, (lim["reference_jerk_max"] / amp) ** (1 / 3))
+    w = min(
+        lim["reference_rate_max"] / amp,
+        (lim["reference_accel_max"] / amp) ** 0.5,
+        (lim["reference_jerk_max"] / amp) ** (1 / 3),
+    )
     return 2 * math.pi / w
 
 
@@ -285,4 +343,3 @@ def envelope_scenario(name: str, si: dict, period: float = 20.0) -> Scenario:
     if name in FAST_NAMES:
         return fast_scenario(name, si)
     return scenario(name, period)
-

@@ -58,8 +58,20 @@ def _task(gen: str, build_dir: str, f: float, law: str, plant, seed):
     }
 
 
-def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: int = 20, seed: int = 1,
-          workers: int = 2, scheduler=None, json_path=None, plot_path=None, progress=print) -> dict:
+def sweep(
+    gen,
+    build_dir,
+    frequencies=None,
+    laws=LAWS,
+    plant_path=None,
+    draws: int = 20,
+    seed: int = 1,
+    workers: int = 2,
+    scheduler=None,
+    json_path=None,
+    plot_path=None,
+    progress=print,
+) -> dict:
     from tqdm import tqdm
 
     from .workers import dask_client
@@ -83,8 +95,10 @@ def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: i
     # the longest runs (the lowest frequencies: up to 60 s simulated) first, so that no worker idles at the end
     order = sorted(range(len(tasks)), key=lambda k: tasks[k][0])
     with dask_client(scheduler, workers) as client:
-        futs = {k: client.submit(_task, str(gen), str(build_dir), *(tasks[k][i] for i in (0, 1, 3, 4)), pure=False)
-                for k in order}
+        futs = {
+            k: client.submit(_task, str(gen), str(build_dir), *(tasks[k][i] for i in (0, 1, 3, 4)), pure=False)
+            for k in order
+        }
         for k in tqdm(order, desc="sweep", unit="run", disable=None):
             f, law, name, _, _ = tasks[k]
             out[(f, law, name)] = futs[k].result()
@@ -92,8 +106,8 @@ def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: i
     keys = ("L2_deg", "eM_deg", "gain", "phase_deg", "held_samples")
     res = {
         "what": "sine sweep over the envelope: envelope.amplitude_deg's direction (the paper's (6, -4) deg) at the "
-                "largest amplitude the envelope allows (amplitude, limits.reference_*_max), faded in from rest; "
-                "generated designs",
+        "largest amplitude the envelope allows (amplitude, limits.reference_*_max), faded in from rest; "
+        "generated designs",
         "frequencies_hz": list(frequencies),
         "amplitudes_deg": [out[(f, laws[0], "default")]["amplitude_deg"] for f in frequencies],
         "laws": {law: {k: [out[(f, law, "default")][k] for f in frequencies] for k in keys} for law in laws},
@@ -109,7 +123,9 @@ def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: i
         for law in laws:
             row = {}
             for k in ("L2_deg", "eM_deg", "held_samples"):
-                row[k + "_p95"] = [np.percentile([out[(f, law, n)][k] for n in names], 95, axis=0).tolist() for f in frequencies]
+                row[k + "_p95"] = [
+                    np.percentile([out[(f, law, n)][k] for n in names], 95, axis=0).tolist() for f in frequencies
+                ]
             mc[law] = row
         res["montecarlo"] = {"draws": draws, "seed": seed, "laws": mc}
     _say_table(res, progress)
@@ -124,18 +140,24 @@ def sweep(gen, build_dir, frequencies=None, laws=LAWS, plant_path=None, draws: i
 
 def _say_table(r: dict, progress) -> None:
     laws = list(r["laws"])
-    progress(f"{'f Hz':>6s} {'amp deg':>12s} " + " ".join(f"{law.upper() + ' L2 deg':>15s} {'gain':>5s} {'phase':>6s} {'held':>4s}"
-                                                         for law in laws))
+    progress(
+        f"{'f Hz':>6s} {'amp deg':>12s} "
+        + " ".join(f"{law.upper() + ' L2 deg':>15s} {'gain':>5s} {'phase':>6s} {'held':>4s}" for law in laws)
+    )
     for i, f in enumerate(r["frequencies_hz"]):
         amp = "/".join(f"{a:.2f}" for a in r["amplitudes_deg"][i])
         cells = []
         for law in laws:
             d = r["laws"][law]
-            cells.append(f"{'/'.join(f'{x:.3f}' for x in d['L2_deg'][i]):>15s} {d['gain'][i][0]:5.2f} "
-                         f"{d['phase_deg'][i][0]:6.1f} {d['held_samples'][i]:4d}")
+            cells.append(
+                f"{'/'.join(f'{x:.3f}' for x in d['L2_deg'][i]):>15s} {d['gain'][i][0]:5.2f} "
+                f"{d['phase_deg'][i][0]:6.1f} {d['held_samples'][i]:4d}"
+            )
         progress(f"{f:6.3f} {amp:>12s} " + " ".join(cells))
-    progress(f"(roll/pitch L2[e]; gain and phase of roll; held: samples the fault hold closed the valves) "
-             f"{r['wall_s']:g} s on {r['workers']} workers")
+    progress(
+        f"(roll/pitch L2[e]; gain and phase of roll; held: samples the fault hold closed the valves) "
+        f"{r['wall_s']:g} s on {r['workers']} workers"
+    )
 
 
 def plot(r: dict, path) -> None:
@@ -152,8 +174,15 @@ def plot(r: dict, path) -> None:
         ax[0].loglog(f, l2.sum(axis=1), "o-", color=c, label=f"{law.upper()} default plant")
         held = np.array(d["held_samples"]) > 0
         if held.any():
-            ax[0].loglog(f[held], l2.sum(axis=1)[held], "x", color="red", ms=11, mew=2,
-                         label=f"{law.upper()}: fault hold active (a false alarm)")
+            ax[0].loglog(
+                f[held],
+                l2.sum(axis=1)[held],
+                "x",
+                color="red",
+                ms=11,
+                mew=2,
+                label=f"{law.upper()}: fault hold active (a false alarm)",
+            )
         if r["montecarlo"]:
             p95 = np.array(r["montecarlo"]["laws"][law]["L2_deg_p95"])
             ax[0].loglog(f, p95.sum(axis=1), "--", color=c, alpha=0.6, label=f"{law.upper()} Monte Carlo p95")

@@ -69,8 +69,14 @@ def faded(y, t, fade: float) -> np.ndarray:
     f = np.array(smoothstep7(np.asarray(t, float) / fade))
     f = f / np.array([1.0, fade, fade**2, fade**3]).reshape((4,) + (1,) * (f.ndim - 1))
     f = f[..., None]  # over the channels
-    return np.array([f[0] * y[0], f[1] * y[0] + f[0] * y[1], f[2] * y[0] + 2 * f[1] * y[1] + f[0] * y[2],
-                     f[3] * y[0] + 3 * f[2] * y[1] + 3 * f[1] * y[2] + f[0] * y[3]])
+    return np.array(
+        [
+            f[0] * y[0],
+            f[1] * y[0] + f[0] * y[1],
+            f[2] * y[0] + 2 * f[1] * y[1] + f[0] * y[2],
+            f[3] * y[0] + 3 * f[2] * y[1] + 3 * f[1] * y[2] + f[0] * y[3],
+        ]
+    )
 
 
 def faded_multisine(t, amplitude, period: float, harmonics, phase, fade: float) -> np.ndarray:

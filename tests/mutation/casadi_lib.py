@@ -27,7 +27,12 @@ class CasadiLibrary:
         self.manifest = {
             "config": si,
             "functions": [
-                {"name": s.name, "group": s.group, "inputs": [_port(p) for p in s.inputs], "outputs": [_port(p) for p in s.outputs]}
+                {
+                    "name": s.name,
+                    "group": s.group,
+                    "inputs": [_port(p) for p in s.inputs],
+                    "outputs": [_port(p) for p in s.outputs],
+                }
                 for s in self.specs.values()
             ],
         }

@@ -27,16 +27,34 @@ import time
 from pathlib import Path
 
 TEMPLATES = ["templates/pmpm_controller.c.j2", "templates/pmpm_trajectory.c.j2"]
-SUITE = ["tests/test_equivalence.py", "tests/test_controller_loop.py", "tests/test_faults.py",
-         "tests/test_firmware.py::test_c_trajectory_matches_python",
-         "tests/test_ident.py::test_multisine_program_in_c_matches_python",
-         "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
-         "tests/test_mutation_kills_c.py",
-         "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence"]
-SWAP = {"<=": "<", "<": "<=", ">=": ">", ">": ">=", "==": "!=", "!=": "==", "&&": "||", "||": "&&",
-        "+": "-", "-": "+", "*": "/", "/": "*"}
-TOKEN = re.compile(r"(?P<op><=|>=|==|!=|&&|\|\||(?<![<>=!&|+\-*/])[<>](?![<>=])|(?<=\s)[+\-*/](?=\s))"
-                   r"|(?P<num>(?<![\w.])\d+\.\d*(?:[eE][+-]?\d+)?[fF]?|(?<![\w.])\d+(?![\w.]))")
+SUITE = [
+    "tests/test_equivalence.py",
+    "tests/test_controller_loop.py",
+    "tests/test_faults.py",
+    "tests/test_firmware.py::test_c_trajectory_matches_python",
+    "tests/test_ident.py::test_multisine_program_in_c_matches_python",
+    "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
+    "tests/test_mutation_kills_c.py",
+    "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence",
+]
+SWAP = {
+    "<=": "<",
+    "<": "<=",
+    ">=": ">",
+    ">": ">=",
+    "==": "!=",
+    "!=": "==",
+    "&&": "||",
+    "||": "&&",
+    "+": "-",
+    "-": "+",
+    "*": "/",
+    "/": "*",
+}
+TOKEN = re.compile(
+    r"(?P<op><=|>=|==|!=|&&|\|\||(?<![<>=!&|+\-*/])[<>](?![<>=])|(?<=\s)[+\-*/](?=\s))"
+    r"|(?P<num>(?<![\w.])\d+\.\d*(?:[eE][+-]?\d+)?[fF]?|(?<![\w.])\d+(?![\w.]))"
+)
 
 
 def _code_spans(line: str):
@@ -59,10 +77,21 @@ def enumerate_mutants(root: Path) -> list[dict]:
                 if m.group("op"):
                     new = SWAP[tok]
                 else:
-                    new = "1" if tok in ("0", "0.0", "0.0f") else (str(int(tok) + 1) if tok.isdigit() else f"({tok} + 1)")
-                mutated = line[: m.start()] + new + line[m.end():]
-                out.append({"id": f"{f}:{n + 1}:{m.start()}", "file": f, "line": n + 1, "before": line.strip(),
-                            "after": mutated.strip(), "lineno": n, "text": mutated})
+                    new = (
+                        "1" if tok in ("0", "0.0", "0.0f") else (str(int(tok) + 1) if tok.isdigit() else f"({tok} + 1)")
+                    )
+                mutated = line[: m.start()] + new + line[m.end() :]
+                out.append(
+                    {
+                        "id": f"{f}:{n + 1}:{m.start()}",
+                        "file": f,
+                        "line": n + 1,
+                        "before": line.strip(),
+                        "after": mutated.strip(),
+                        "lineno": n,
+                        "text": mutated,
+                    }
+                )
     return out
 
 
@@ -77,15 +106,26 @@ def run_one(m: dict, work: Path, timeout: float) -> dict:
         path.write_text("\n".join(lines))
         with tempfile.TemporaryDirectory(prefix="pmpm-cmut-") as tmp:
             gen = Path(tmp) / "generated"
-            r = subprocess.run([sys.executable, "-m", "pmpm_codegen", "generate", "--out", str(gen)], cwd=work, env=env,
-                               capture_output=True, text=True, timeout=timeout)
+            r = subprocess.run(
+                [sys.executable, "-m", "pmpm_codegen", "generate", "--out", str(gen)],
+                cwd=work,
+                env=env,
+                capture_output=True,
+                text=True,
+                timeout=timeout,
+            )
             if r.returncode != 0:
                 status, by = "killed", "generate failed"
             else:
                 try:
-                    r = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *SUITE],
-                                       cwd=work, env=dict(env, PMPM_GENERATED=str(gen)), capture_output=True, text=True,
-                                       timeout=timeout)
+                    r = subprocess.run(
+                        [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *SUITE],
+                        cwd=work,
+                        env=dict(env, PMPM_GENERATED=str(gen)),
+                        capture_output=True,
+                        text=True,
+                        timeout=timeout,
+                    )
                     status = "survived" if r.returncode == 0 else "killed"
                     by = next((ln for ln in r.stdout.splitlines() if ln.startswith(("FAILED", "ERROR"))), "")
                 except subprocess.TimeoutExpired:
@@ -93,7 +133,10 @@ def run_one(m: dict, work: Path, timeout: float) -> dict:
     finally:
         path.write_text(original)
     return {k: m[k] for k in ("id", "file", "line", "before", "after")} | {
-        "status": status, "by": by, "seconds": round(time.perf_counter() - t0, 1)}
+        "status": status,
+        "by": by,
+        "seconds": round(time.perf_counter() - t0, 1),
+    }
 
 
 def main(argv=None) -> int:
@@ -119,13 +162,19 @@ def main(argv=None) -> int:
     for m in mutants:
         r = run_one(m, work, a.timeout)
         res.append(r)
-        print(f"[{len(res)}/{len(mutants)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}: {r['before']} -> {r['after']}  {r['by']}",
-              flush=True)
+        print(
+            f"[{len(res)}/{len(mutants)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}: {r['before']} -> {r['after']}  {r['by']}",
+            flush=True,
+        )
     killed = sum(r["status"] != "survived" for r in res)
     print(f"C templates: {killed}/{len(res)} killed")
     if a.json:
-        Path(a.json).write_text(json.dumps({"mutants_total": total, "run": len(res), "killed": killed,
-                                            "seed": a.seed, "results": res}, indent=1) + "\n")
+        Path(a.json).write_text(
+            json.dumps(
+                {"mutants_total": total, "run": len(res), "killed": killed, "seed": a.seed, "results": res}, indent=1
+            )
+            + "\n"
+        )
     return 0
 
 

@@ -50,10 +50,25 @@ TARGETS = {
 
 def config() -> mutmut.Config:
     return mutmut.Config(
-        swallow_output=True, test_command="", covered_lines_by_filename=None, baseline_time_elapsed=0.0,
-        test_time_multiplier=0.0, test_time_base=0.0, dict_synonyms=[], total=0, using_testmon=False,
-        tests_dirs=[], hash_of_tests="", post_mutation="", pre_mutation="", coverage_data=None,
-        paths_to_mutate=[], mutation_types_to_apply=set(TYPES), no_progress=True, ci=True, rerun_all=False,
+        swallow_output=True,
+        test_command="",
+        covered_lines_by_filename=None,
+        baseline_time_elapsed=0.0,
+        test_time_multiplier=0.0,
+        test_time_base=0.0,
+        dict_synonyms=[],
+        total=0,
+        using_testmon=False,
+        tests_dirs=[],
+        hash_of_tests="",
+        post_mutation="",
+        pre_mutation="",
+        coverage_data=None,
+        paths_to_mutate=[],
+        mutation_types_to_apply=set(TYPES),
+        no_progress=True,
+        ci=True,
+        rerun_all=False,
     )
 
 
@@ -70,8 +85,16 @@ def enumerate_mutants(root: Path, files: list[str]) -> list[dict]:
                 continue
             before = src.split("\n")[mid.line_number]
             after = new.split("\n")[mid.line_number] if new.count("\n") == src.count("\n") else "(lines changed)"
-            out.append({"id": f"{f}:{mid.line_number + 1}:{mid.index}", "file": f, "line": mid.line_number + 1,
-                        "before": before.strip(), "after": after.strip(), "source": new})
+            out.append(
+                {
+                    "id": f"{f}:{mid.line_number + 1}:{mid.index}",
+                    "file": f,
+                    "line": mid.line_number + 1,
+                    "before": before.strip(),
+                    "after": after.strip(),
+                    "source": new,
+                }
+            )
     return out
 
 
@@ -94,7 +117,10 @@ def run_one(m: dict, work: Path, suite: list[str], timeout: float) -> dict:
     finally:
         path.write_text(original)
     return {k: m[k] for k in ("id", "file", "line", "before", "after")} | {
-        "status": status, "seconds": round(time.perf_counter() - t0, 2), "by": tail[0] if tail else ""}
+        "status": status,
+        "seconds": round(time.perf_counter() - t0, 2),
+        "by": tail[0] if tail else "",
+    }
 
 
 def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
@@ -135,11 +161,14 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
 
     def worker(j: int):
-        for m in mutants[j::len(works)]:
+        for m in mutants[j :: len(works)]:
             r = run_one(m, works[j], tgt["suite"], a.timeout)
             with lock:
                 results.append(r)
-                print(f"[{len(results)}/{len(mutants)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}  {r['after']}", flush=True)
+                print(
+                    f"[{len(results)}/{len(mutants)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}  {r['after']}",
+                    flush=True,
+                )
 
     th = [threading.Thread(target=worker, args=(j,)) for j in range(len(works))]
     for t in th:
@@ -150,14 +179,26 @@ def main(argv=None) -> int:
     killed = sum(r["status"] != "survived" for r in results)
     n = len(results)
     lo, hi = wilson(killed, n)
-    summary = {"target": a.target, "files": tgt["files"], "suite": tgt["suite"], "types": sorted(TYPES),
-               "mutants_total": total, "run": n, "seed": a.seed if a.sample and not a.ids else None,
-               "killed": sum(r["status"] == "killed" for r in results),
-               "timeout": sum(r["status"] == "timeout" for r in results),
-               "survived": n - killed, "score": killed / n if n else None, "ci95": [lo, hi],
-               "wall_s": round(time.perf_counter() - t0, 1), "results": results}
-    print(f"{a.target}: {killed}/{n} killed ({100 * killed / max(n, 1):.1f} %, 95 % CI {100 * lo:.1f}-{100 * hi:.1f} %),"
-          f" {summary['timeout']} by timeout; {summary['wall_s']} s")
+    summary = {
+        "target": a.target,
+        "files": tgt["files"],
+        "suite": tgt["suite"],
+        "types": sorted(TYPES),
+        "mutants_total": total,
+        "run": n,
+        "seed": a.seed if a.sample and not a.ids else None,
+        "killed": sum(r["status"] == "killed" for r in results),
+        "timeout": sum(r["status"] == "timeout" for r in results),
+        "survived": n - killed,
+        "score": killed / n if n else None,
+        "ci95": [lo, hi],
+        "wall_s": round(time.perf_counter() - t0, 1),
+        "results": results,
+    }
+    print(
+        f"{a.target}: {killed}/{n} killed ({100 * killed / max(n, 1):.1f} %, 95 % CI {100 * lo:.1f}-{100 * hi:.1f} %),"
+        f" {summary['timeout']} by timeout; {summary['wall_s']} s"
+    )
     for r in results:
         if r["status"] == "survived":
             print(f"  SURVIVED {r['id']}: {r['before']}  ->  {r['after']}")
