@@ -231,7 +231,8 @@ def casadi_ad_counts(si: dict) -> dict:
 
     from .export import codegen, functions
     from .export.functions import Exported, Port
-    from .model import arc, kinematics, platform as plat
+    from .model import arc, kinematics
+    from .model import platform as plat
     from .model.graph import Graph, vec
 
     nq = si["derived"]["n_q"]

@@ -92,7 +92,7 @@ class Library:
         self.n_q = self.manifest["config"]["derived"]["n_q"]
 
     @classmethod
-    def open(cls, gen_dir="generated", build_dir="build", precision: str = "double") -> "Library":
+    def open(cls, gen_dir="generated", build_dir="build", precision: str = "double") -> Library:
         if precision not in LIB_NAMES:
             raise BindingError(f"precision must be double or float, got {precision!r}")
         return cls(Path(gen_dir), Path(build_dir) / LIB_NAMES[precision], precision)
@@ -133,7 +133,7 @@ class Library:
             p["name"]: (o.reshape(p["cols"], p["rows"]).T if p["cols"] > 1 else o) for p, o in zip(fn.outputs, outs)
         }
 
-    def controller(self) -> "Controller":
+    def controller(self) -> Controller:
         return Controller(self)
 
 

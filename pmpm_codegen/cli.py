@@ -169,9 +169,7 @@ def cmd_montecarlo(a) -> int:
 
 
 def cmd_tune(a) -> int:
-    from .sim.campaign import tune
-
-    from .sim.campaign import StressorError
+    from .sim.campaign import StressorError, tune
 
     stressors = _stressors(a)
     try:

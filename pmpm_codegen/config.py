@@ -17,11 +17,12 @@ import hashlib
 import json
 import math
 import tomllib
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
-from .errors import ConfigError  # noqa: F401  (re-exported: config.ConfigError)
+from .errors import ConfigError
 
 CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
@@ -172,7 +173,7 @@ def _symmetric_pd(m):
 
 def _ws_check(ranges):
     for i, (lo, hi) in enumerate(ranges):
-        if not (-60.0 <= lo and hi <= 60.0):
+        if not (lo >= -60.0 and hi <= 60.0):
             return f"axis {i} range [{lo:g}, {hi:g}] deg leaves the +-60 deg the kinematics supports"
     return None
 

@@ -31,7 +31,6 @@ from .config import Config, ConfigError
 from .model import actuator, exact, kinematics, observer, platform
 from .model.graph import Graph, mpmath_function, numpy_function, vec
 
-
 #: the model blocks the checks and the design read: name -> shape (one point)
 _BLOCKS = (
     ("eps", (3,)),

@@ -806,7 +806,8 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
     import numpy as np
 
     from .export.render import reference_program
-    from .sim.runner import MODES, inputs as sim_inputs
+    from .sim.runner import MODES
+    from .sim.runner import inputs as sim_inputs
     from .sim.scenarios import Scenario
 
     si = manifest["config"]

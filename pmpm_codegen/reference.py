@@ -678,7 +678,7 @@ class Reference:
         return theta_dot.copy(), theta_ddot, p_dot
 
 
-def plant_rk4(ref: "Reference", x, duty, h: float) -> np.ndarray:
+def plant_rk4(ref: Reference, x, duty, h: float) -> np.ndarray:
     """One RK4 step of length h of the nominal plant (plant_rhs) for x = (theta, theta_dot, p), duty[6] held.
 
     Used by the closed-loop tests, the firmware's recorded input sequence and the benchmark.

@@ -416,7 +416,7 @@ def test_run_plant_costs_the_geometric_mean_and_refuses_a_false_alarm(si, monkey
 
     def fake_run_one(sim, sc, law, plant, **kw):
         name = sc.name if sc.name in l2 else next(n for n in l2 if n.startswith(sc.name))
-        counts = {b: 0 for b in ("PRESSURE_FAULT", "POSTURE_FAULT", "FAULT_HOLD")}
+        counts = dict.fromkeys(("PRESSURE_FAULT", "POSTURE_FAULT", "FAULT_HOLD"), 0)
         counts.update(alarm.get(name, {}))
         ax = {"L2_deg": l2[name] / 2, "eM_deg": 0.1, "eF_deg": 0.01}
         m = {

@@ -218,10 +218,9 @@ def test_a_legal_value_runs(stubbed, capsys):
 
 def test_a_writer_that_fails_half_way_leaves_no_file(tmp_path):
     target = tmp_path / "r.json"
-    with pytest.raises(RuntimeError):
-        with opt.atomic_path(target) as tmp:
-            tmp.write_text('{"half":')
-            raise RuntimeError("the disk filled")
+    with pytest.raises(RuntimeError), opt.atomic_path(target) as tmp:
+        tmp.write_text('{"half":')
+        raise RuntimeError("the disk filled")
     assert list(tmp_path.iterdir()) == []
     opt.write_atomic(target, json.dumps({"ok": 1}))
     assert json.loads(target.read_text()) == {"ok": 1} and list(tmp_path.iterdir()) == [target]

@@ -137,8 +137,8 @@ def test_hold_beats_no_reaction_on_a_frozen_sensor(build_dir):
     the slow campaign's PID: 0.6 deg against 10.9 deg and a 4 rad/s whip; with the envelope's (ki 1.0e4 against
     4.4e3): 3.1 deg and 1.16 rad/s with the immediate release after the hold (2.5 deg and 0.88 rad/s with the gradual
     one) against 18.3 deg and 5.7 rad/s."""
-    from pmpm_codegen.sim.workers import _simulator
     from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.workers import _simulator
 
     s = _simulator(str(GENERATED), str(build_dir))
     plant = load_plant_config(None, s.si)
@@ -179,8 +179,8 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
     a reading 0.5 bar off) stays within limits.reference_rate_max for the ARC and the PID (measured 0.74 and 0.90 rad/s;
     1.01 and 1.37 with the immediate release)."""
     from pmpm_codegen.export import detection
-    from pmpm_codegen.sim.workers import _simulator
     from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.workers import _simulator
 
     s = _simulator(str(GENERATED), str(build_dir))
     assert s.si["control"].get("hold_release", HOLD_RELEASE_DEFAULT) == "gradual"
@@ -209,8 +209,8 @@ def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
     6.6 deg with the hold before); a reference that jumps back by 6 deg when the beyond-the-workspace
     fault clears: REFERENCE_CLAMPED and a return within limits.reference_rate_max (measured 2.6 rad/s
     before the continuity rule)."""
-    from pmpm_codegen.sim.workers import _simulator
     from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.workers import _simulator
 
     s = _simulator(str(GENERATED), str(build_dir))
     plant = load_plant_config(None, s.si)

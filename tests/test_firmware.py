@@ -17,8 +17,8 @@ import ctypes.util
 import json
 import math
 import os
-import shutil
 import re
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -75,9 +75,8 @@ def test_commands_match_the_host_double_build(report):
 def test_telemetry_is_a_rig_log(report):
     """The board's telemetry (pmpm_hal_report) reads back as a rig log: one row per sample, the readings the
     controller got (the replay's float32 inputs, exactly) and its duties."""
-    from pmpm_codegen.ident import logs
-
     from pmpm_codegen.firmware.replay import Replay
+    from pmpm_codegen.ident import logs
 
     log = logs.read(report["telemetry_log"], "rig")
     rep = Replay.read(report["replay"]["file"], report["replay"]["params"]["bytes"])

@@ -322,7 +322,7 @@ def test_simulate_writes_a_rig_log(tmp_path, build_dir):
     )
     assert proc.returncode == 0, proc.stderr
     log = L.read(path, "rig")
-    assert len(log) == int(round(12.0 / 0.005)) + 1 and np.max(np.abs(log["roll"])) > np.radians(5.0)
+    assert len(log) == round(12.0 / 0.005) + 1 and np.max(np.abs(log["roll"])) > np.radians(5.0)
 
 
 def test_identification_docs_are_fresh():

@@ -16,7 +16,7 @@ import pytest
 
 pytest.importorskip("mutmut")
 
-from tests.mutation.run import enumerate_mutants, run_one  # noqa: E402
+from tests.mutation.run import enumerate_mutants, run_one
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET = "pmpm_codegen/sim/metrics.py"

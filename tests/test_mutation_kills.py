@@ -547,7 +547,7 @@ def test_indexes_as_measured_and_the_sensor_floor(si):
     log = _log(si, np.full(T.size, 0.01))
     y = log.theta.copy()
     y[:, 0] += np.radians(0.02)
-    y[T < T[0] + 1.0, 0] += np.radians(0.05)  # outside e_F's window (the record is longer than 3 s)
+    y[T[0] + 1.0 > T, 0] += np.radians(0.05)  # outside e_F's window (the record is longer than 3 s)
     assert T[-1] - T[0] > 3.0
     log.y = y
     m = metrics.indexes(log, si)
@@ -555,6 +555,6 @@ def test_indexes_as_measured_and_the_sensor_floor(si):
     mr = m["measured"]["roll"]
     assert mr["eF_deg"] == pytest.approx(0.03, rel=1e-9) and mr["eF_sensor_deg"] == pytest.approx(0.02, rel=1e-9)
     assert mr["eM_deg"] == pytest.approx(0.08, rel=1e-9)
-    n1 = int(np.sum(T < T[0] + 1.0))
+    n1 = int(np.sum(T[0] + 1.0 > T))
     assert mr["L2_deg"] == pytest.approx(np.sqrt((n1 * 0.08**2 + (T.size - n1) * 0.03**2) / T.size), rel=1e-9)
     assert m["measured"]["pitch"] == {"L2_deg": 0.0, "eM_deg": 0.0, "eF_deg": 0.0, "eF_sensor_deg": 0.0}

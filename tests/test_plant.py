@@ -416,7 +416,7 @@ def test_hysteresis_closed_loop_under_slow_cyclic_contraction(lib, si, base_para
     for i in range(3):
         xm = x2[:, i]
         A = 0.5 * (xm.max() - xm.min())
-        assert A > 2 * delta
+        assert 2 * delta < A
         assert np.sum(np.diff(np.sign(np.diff(xm))) != 0) == 2  # one contraction, one extension
         dissipated = -np.sum(0.5 * (F[1:, i] + F[:-1, i]) * np.diff(xm))  # -closed integral of F dx_m
         want = 4 * F_h * (A - delta * np.tanh(A / delta))

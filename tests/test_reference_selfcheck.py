@@ -137,7 +137,7 @@ def test_flow_function_continuity_at_pcr(ref):
     assert ref.Psi(ref.P_cr * (1 + 1e-9)) == pytest.approx(ref.C1, rel=1e-9)
     assert ref.Psi(0.1) == ref.Psi(ref.P_cr)  # choked below P_cr
     assert ref.Psi(1.0) == 0.0 and ref.Psi(1.3) == 0.0
-    assert ref.C1 == pytest.approx(0.040418, rel=1e-4) and ref.C2 == pytest.approx(0.156174, rel=1e-5)
+    assert pytest.approx(0.040418, rel=1e-4) == ref.C1 and pytest.approx(0.156174, rel=1e-5) == ref.C2
     fg = ref.flow_gain(np.array([0.0, 2e5, ref.p_supply]))
     assert fg["Kq_in"][2] == ref.K_floor  # no inflow at supply pressure: floored
     assert fg["Kq_out"][0] == ref.K_floor  # no outflow at atmosphere: floored

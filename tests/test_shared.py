@@ -39,4 +39,4 @@ def test_the_header_has_the_status_bits_of_the_table(build_dir):
     sim = runner.Simulator.__new__(runner.Simulator)
     sim.ctrl_lib, sim._status_bits = Library.open(GENERATED, build_dir), None
     assert sim.status_bits() == {s.name: int(s) for s in shared.Status}
-    assert reference.STATUS == {k: int(shared.Status[k]) for k in reference.STATUS}
+    assert {k: int(shared.Status[k]) for k in reference.STATUS} == reference.STATUS

@@ -74,7 +74,7 @@ def p_rel(si: dict) -> float:
     return exact.f((1 + exact.mpf(d_lam)) * (1 + exact.mpf(d_t)) - 1)
 
 
-def _velocity_error(si: dict, omega) -> "exact.MP.mpf":
+def _velocity_error(si: dict, omega) -> exact.MP.mpf:
     """d_v = |1 - H(j omega)|: the relative error of Eq. 26's velocity estimate (triple pole at w, continuous form
     x_e2 / theta_dot = H = (3 w^2 s + w^3) / (s + w)^3) at omega (rad/s), w the slower of the laws' observers
     (observer.bandwidth, pid.observer_bandwidth)."""

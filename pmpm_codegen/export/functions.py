@@ -12,8 +12,8 @@ not written to C (nothing on the board fits parameters).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import sympy as sp
 

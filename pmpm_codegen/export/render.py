@@ -14,8 +14,8 @@ import jinja2
 
 from .. import resources
 from ..config import HOLD_RELEASE_DEFAULT
-from ..shared import MODES, Status
 from ..model import arc, plant
+from ..shared import MODES, Status
 from . import detection
 
 #: template -> output path inside the generated folder

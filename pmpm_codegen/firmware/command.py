@@ -16,7 +16,6 @@ from .qemu import qemu_command, run_link_replay, run_qemu, trace_instructions
 from .replay import critical_ratio, host_commands, program_reference, record_replay
 from .tools import BOARDS, BUDGET, CONTROLLER_MODEL, DUTY_TOL, SEGMENTS, STATUS_EXACT, _user_error, require_tools
 
-
 # --- the command -------------------------------------------------------------------------------------
 
 

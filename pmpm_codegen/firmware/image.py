@@ -8,7 +8,6 @@ from pathlib import Path
 
 from .tools import DOUBLE_LIBM, SOFT_DOUBLE, _tool
 
-
 # --- the image: sizes, symbols, stack ----------------------------------------------------------------
 
 
@@ -46,7 +45,7 @@ def map_breakdown(map_path: Path) -> dict:
         addr, size, origin = int(m.group(1), 16), int(m.group(2), 16), m.group(3).strip()
         sec = pending
         pending = None
-        if size == 0 or addr == 0 and not sec.startswith(".isr_vector"):
+        if size == 0 or (addr == 0 and not sec.startswith(".isr_vector")):
             continue
         comp = _component(origin)
         if sec.startswith((".text", ".rodata", ".isr_vector", ".ARM")):
@@ -188,9 +187,7 @@ def stack_analysis(build_dir: Path, elf: Path) -> dict:
         elif base == "b" or (base.startswith("b") and base[1:] in conds) or base in ("cbz", "cbnz"):
             if target is not None and target in starts:
                 cur["calls"].add(starts[target])  # a tail call
-        elif base == "bx" and args != "lr":
-            cur["indirect"] = True
-        elif base == "mov" and args.replace(" ", "").startswith("pc,"):
+        elif (base == "bx" and args != "lr") or (base == "mov" and args.replace(" ", "").startswith("pc,")):
             cur["indirect"] = True
     frames = {}
     for name, f in funcs.items():

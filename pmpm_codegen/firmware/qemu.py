@@ -13,7 +13,6 @@ import numpy as np
 
 from .tools import QEMU_MACHINE, _user_error
 
-
 # --- QEMU -------------------------------------------------------------------------------------------
 
 

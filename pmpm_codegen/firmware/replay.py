@@ -11,7 +11,6 @@ import numpy as np
 
 from .tools import RECORD_BYTES, RECORD_FMT, RECORD_PARAMS
 
-
 # --- the reference program (mirror of pmpm_traj_eval) ------------------------------------------------
 
 
@@ -62,7 +61,7 @@ class Replay:
                     f.write(block)
 
     @classmethod
-    def read(cls, path: Path, params_bytes: int) -> "Replay":
+    def read(cls, path: Path, params_bytes: int) -> Replay:
         """A replay file back (segments unknown: "?"), its parameter blocks of params_bytes each."""
         raw = Path(path).read_bytes()
         n, size = struct.unpack("<II", raw[8:16])
@@ -81,7 +80,7 @@ class Replay:
             p.append(v[4:7])
         return cls(np.array(theta, np.float32), np.array(p, np.float32), ["?"] * n, {}, params)
 
-    def head(self, n: int) -> "Replay":
+    def head(self, n: int) -> Replay:
         return Replay(
             self.theta[:n],
             self.p[:n],

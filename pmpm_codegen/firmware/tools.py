@@ -11,7 +11,6 @@ from pathlib import Path
 from ..errors import UserError
 from ..shared import REJECTED, Status
 
-
 #: the tools the command needs, and the Debian packages that provide them
 TOOLS = {
     "arm-none-eabi-gcc": "gcc-arm-none-eabi",
@@ -58,9 +57,57 @@ SOFT_DOUBLE = re.compile(
     r"^(__aeabi_(d[a-z0-9]+|f2d|i2d|ui2d|l2d|ul2d)|__\w+df[23]|__extendsfdf2|__truncdfsf2|__fix\w*df\w*|__float\w*df)$"
 )
 DOUBLE_LIBM = frozenset(
-    "sin cos tan asin acos atan atan2 sinh cosh tanh asinh acosh atanh exp exp2 expm1 log log2 log10 log1p "
-    "sqrt cbrt hypot pow fabs floor ceil trunc round lround rint lrint nearbyint fmod remainder fmin fmax "
-    "fdim fma erf erfc tgamma lgamma frexp ldexp scalbn modf copysign nan".split()
+    [
+        "sin",
+        "cos",
+        "tan",
+        "asin",
+        "acos",
+        "atan",
+        "atan2",
+        "sinh",
+        "cosh",
+        "tanh",
+        "asinh",
+        "acosh",
+        "atanh",
+        "exp",
+        "exp2",
+        "expm1",
+        "log",
+        "log2",
+        "log10",
+        "log1p",
+        "sqrt",
+        "cbrt",
+        "hypot",
+        "pow",
+        "fabs",
+        "floor",
+        "ceil",
+        "trunc",
+        "round",
+        "lround",
+        "rint",
+        "lrint",
+        "nearbyint",
+        "fmod",
+        "remainder",
+        "fmin",
+        "fmax",
+        "fdim",
+        "fma",
+        "erf",
+        "erfc",
+        "tgamma",
+        "lgamma",
+        "frexp",
+        "ldexp",
+        "scalbn",
+        "modf",
+        "copysign",
+        "nan",
+    ]
 )
 
 SEGMENTS = ("forced", "closed_loop", "rejected", "stress")

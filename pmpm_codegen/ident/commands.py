@@ -110,7 +110,7 @@ def excite(
         )
     L.write(log_path, experiment, cols, comments)
     out["log"] = str(log_path)
-    out["rows"] = int(len(next(iter(cols.values()))))
+    out["rows"] = len(next(iter(cols.values())))
     progress(f"wrote {log_path} ({out['rows']} rows)")
     if json_path:
         opt.write_atomic(json_path, json.dumps(out, indent=1) + "\n")

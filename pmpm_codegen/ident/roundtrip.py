@@ -20,11 +20,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from ..model import identification as idm
+from ..options import write_atomic
 from . import experiments as X
 from . import fit as F
 from . import logs as L
-from ..model import identification as idm
-from ..options import write_atomic
 
 #: the rig parameters a log from `excite --experiment rig` determines (the others are named unidentifiable
 #: or not determined: c_s2 acts on yaw only, friction_viscous is collinear with c_s, d_pn is not a plant value)

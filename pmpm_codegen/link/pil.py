@@ -394,7 +394,7 @@ def run_pil(
             "instructions_per_tick": hello.instructions_per_tick,
         },
         "samples": samples,
-        "scored_samples": int(len(log.t)),
+        "scored_samples": len(log.t),
         "link_errors": link_errors,
         "link_events": ses.events[:20],
         "link_status_seen": rec["link_status"],

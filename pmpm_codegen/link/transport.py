@@ -37,19 +37,19 @@ class TcpTransport:
         return srv
 
     @classmethod
-    def accept(cls, srv: socket.socket, timeout: float, alive=lambda: True) -> "TcpTransport":
+    def accept(cls, srv: socket.socket, timeout: float, alive=lambda: True) -> TcpTransport:
         t_end = time.monotonic() + timeout
         srv.settimeout(0.1)
         while True:
             try:
                 conn, _ = srv.accept()
                 return cls(conn)
-            except socket.timeout:
+            except TimeoutError:
                 if time.monotonic() > t_end or not alive():
                     raise LinkError(f"no connection on port {srv.getsockname()[1]} within {timeout:g} s") from None
 
     @classmethod
-    def connect(cls, host: str, port: int, timeout: float = 5.0) -> "TcpTransport":
+    def connect(cls, host: str, port: int, timeout: float = 5.0) -> TcpTransport:
         return cls(socket.create_connection((host, port), timeout=timeout))
 
     def write(self, data: bytes) -> None:
@@ -60,7 +60,7 @@ class TcpTransport:
         self.sock.settimeout(max(timeout, 1e-4))
         try:
             data = self.sock.recv(4096)
-        except socket.timeout:
+        except TimeoutError:
             return b""
         if not data:
             raise LinkError("the board closed the connection")

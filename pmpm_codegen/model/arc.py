@@ -25,7 +25,6 @@ from .graph import Graph, sabs
 from .kinematics import Kinematics
 from .platform import restoring_torque
 
-
 #: the runtime design vector: (name, size, unit, meaning); size "nq" = task channels, "nbp" = 3 + n_q
 DESIGN_FIELDS = (
     ("kc", "nq", "1/s", "K_c of Eq. 9"),

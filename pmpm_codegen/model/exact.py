@@ -49,7 +49,7 @@ def power(x, y) -> float:
     return f(MP.power(MP.mpf(x), MP.mpf(y)))
 
 
-def matrix(a) -> "mpmath.matrix":
+def matrix(a) -> mpmath.matrix:
     return MP.matrix([[MP.mpf(v) for v in row] for row in a])
 
 

@@ -11,8 +11,8 @@ tree took minutes, see the issue). Deliberately no ``simplify``: CSE at export d
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Iterable, Mapping
 
 import numpy as np
 import sympy as sp

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from . import actuator, kinematics, platform, plant
+from . import actuator, kinematics, plant, platform
 from .graph import Graph
 
 #: the coefficients of Eq. 2 as the static test fits them (config: muscle.force_a, force_b, force_k, rubber_force)

@@ -398,9 +398,9 @@ def tune(
     import cma
     from tqdm import tqdm
 
+    from ..build import ensure_built
     from ..design import model_at
     from ..pipeline import default_config_path
-    from ..build import ensure_built
     from .plant_config import load_plant_config
 
     if law not in LAWS:
@@ -494,9 +494,8 @@ def constraints_of(full: dict, si: dict) -> dict:
 
 
 def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed, budget, plants) -> dict:
-    from ..model.arc import design_vector
-
     from ..config import sources
+    from ..model.arc import design_vector
 
     return {
         "controller": law,
@@ -656,8 +655,8 @@ def sensitivity(
     the tuned point is a local optimum of the campaign's cost."""
     from tqdm import tqdm
 
-    from ..design import model_at
     from ..build import ensure_built
+    from ..design import model_at
     from .plant_config import load_plant_config
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())

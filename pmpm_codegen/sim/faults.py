@@ -87,7 +87,7 @@ PRESSURE_FAULT, POSTURE_FAULT, FAULT_HOLD = Status.PRESSURE_FAULT, Status.POSTUR
 DETECTION = PRESSURE_FAULT | POSTURE_FAULT
 SENSOR = THETA_INVALID | PRESSURE_INVALID | DETECTION
 #: the bits that count as detecting each fault
-EXPECTED = {f: SENSOR for f in FAULTS}
+EXPECTED = dict.fromkeys(FAULTS, SENSOR)
 EXPECTED["reference_beyond"] = REFERENCE_CLAMPED | REFERENCE_INVALID
 EXPECTED["controller_reset"] = OBSERVER_RESET
 SENSOR_FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset")
@@ -161,7 +161,8 @@ def run_fault(
     beyond = np.zeros(nq)
     beyond[0] = math.radians(BEYOND_DEG)
     logs = {k: [] for k in ("theta", "theta_dot", "p", "y", "duty", "status", "margin")}
-    from ..export.detection import THRESHOLDS as TH, tau_abs
+    from ..export.detection import THRESHOLDS as TH
+    from ..export.detection import tau_abs
 
     tau_band = tau_abs(si)
     was_active = False
@@ -321,9 +322,9 @@ def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
     """A fault-free run in the C loop, detector and hold on: the detection bits it raised (false alarms).
     ``plant_key``: a Monte Carlo draw's seed (int) or a stressor's name (campaign.STRESSORS)."""
     from .campaign import STRESSORS, stressed
-    from .workers import _simulator
     from .plant_config import load_plant_config
     from .scenarios import envelope_scenario
+    from .workers import _simulator
 
     sim = _simulator(gen, build_dir)
     base = load_plant_config(plant_path, sim.si)
@@ -374,8 +375,8 @@ def false_alarm_check(
 ) -> dict:
     """Fault-free runs for false alarms: every law x trajectory on ``n_draws`` Monte Carlo plants (and, with
     ``stressors``, on every robustness stressor of campaign.STRESSORS)."""
-    from tqdm import tqdm
     from dask.distributed import as_completed
+    from tqdm import tqdm
 
     from .campaign import STRESSORS
 
@@ -420,11 +421,11 @@ def campaign(
 ) -> dict:
     """Every fault x onset x law, and the false-alarm check over ``n_draws`` Monte Carlo draws (and the
     stressors) on ``false_alarm_trajectories`` (FALSE_ALARM_SETS)."""
-    from tqdm import tqdm
     from dask.distributed import as_completed
+    from tqdm import tqdm
 
-    from .workers import dask_client
     from ..build import ensure_built
+    from .workers import dask_client
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
@@ -501,7 +502,7 @@ def summary_lines(r: dict) -> list[str]:
         det = f"{x['detect_s']:.3f}" if x["detected"] else "-"
         rec = {None: "-", True: "yes", False: "NO"}[x["recovered"]]
         lines.append(
-            f"{x['fault']:20s} {x['law']:4s} {x['onset_s']:5.1f} {str(x['detected']):>9s} {det:>8s} "
+            f"{x['fault']:20s} {x['law']:4s} {x['onset_s']:5.1f} {x['detected']!s:>9s} {det:>8s} "
             f"{x['max_excursion_deg']:8.2f}° {'yes' if x['safe'] else 'NO':>5s} {rec:>9s}"
         )
     mc = r["monte_carlo"]

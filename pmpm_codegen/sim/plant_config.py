@@ -136,13 +136,13 @@ class PlantConfig:
         t.update({"c_s0": cs[0], "c_s1": cs[1], "c_s2": cs[2]})
         return np.array([float(t[name]) for name, _, _ in PARAMS])
 
-    def with_truth(self, **changes) -> "PlantConfig":
+    def with_truth(self, **changes) -> PlantConfig:
         return replace(self, truth={**self.truth, **changes})
 
-    def with_sensors(self, **changes) -> "PlantConfig":
+    def with_sensors(self, **changes) -> PlantConfig:
         return replace(self, sensors={**self.sensors, **changes})
 
-    def draw(self, rng: np.random.Generator) -> "PlantConfig":
+    def draw(self, rng: np.random.Generator) -> PlantConfig:
         """True parameters and sensor noise/offsets drawn uniformly from the [montecarlo] ranges (a vector
         such as c_s or the offsets per component); the sensor keys go to [sensors]. ConfigError when the
         c_s range is not inside the controller's projection bounds (the draw would be unfair to it)."""

@@ -20,7 +20,6 @@ import json
 import platform as host
 from pathlib import Path
 
-
 from ..build import ensure_built
 from .experiments import montecarlo, run_one
 from .plant_config import load_plant_config

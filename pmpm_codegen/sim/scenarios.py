@@ -16,8 +16,8 @@ controller holds the home posture (the rig settles before a test; the pre-roll i
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 

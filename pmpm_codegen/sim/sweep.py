@@ -34,9 +34,9 @@ def first_harmonic(t, x, f: float, t0: float):
 
 
 def _task(gen: str, build_dir: str, f: float, law: str, plant, seed):
-    from .workers import _simulator
     from .experiments import run_one
     from .scenarios import SINE_FADE_MIN_S, sine_at
+    from .workers import _simulator
 
     sim = _simulator(gen, build_dir)
     sc = sine_at(sim.si, f)
@@ -74,10 +74,10 @@ def sweep(
 ) -> dict:
     from tqdm import tqdm
 
-    from .workers import dask_client
     from ..build import ensure_built
     from .plant_config import load_plant_config
     from .scenarios import envelope_frequencies
+    from .workers import dask_client
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)

@@ -32,7 +32,13 @@ def test_pid_and_plant_are_finite(lib, si):
             assert all(np.all(np.isfinite(v)) for v in out.values()), name
 
 
-from tests.test_identities import *  # noqa: E402,F401,F403
+from tests.test_ident import (  # noqa: E402,F401
+    test_flow_regressor_is_eq3,
+    test_force_regressor_is_eq2_and_its_partials,
+    test_identifiability_names_the_collinear_pair,
+    test_rig_regressor_columns,
+)
+from tests.test_identities import *  # noqa: E402, F403
 from tests.test_plant import (  # noqa: E402,F401
     base_params,
     test_hysteresis_force_and_state_equations,
@@ -40,10 +46,4 @@ from tests.test_plant import (  # noqa: E402,F401
     test_pressure_rate_reduces_to_eq4,
     test_rigid_body_power_balance,
 )
-from tests.test_plant_lagrange import *  # noqa: E402,F401,F403
-from tests.test_ident import (  # noqa: E402,F401
-    test_flow_regressor_is_eq3,
-    test_force_regressor_is_eq2_and_its_partials,
-    test_identifiability_names_the_collinear_pair,
-    test_rig_regressor_columns,
-)
+from tests.test_plant_lagrange import *  # noqa: E402, F403
