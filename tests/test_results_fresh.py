@@ -1,7 +1,7 @@
 """The committed results are not stale: docs/results.json and the campaign's JSON record the sha256 of
 configs/default.toml and configs/plant.toml they were produced from, and these must be the committed files.
 
-When this fails, rerun what produced them (README, "Results"): the campaign (`pmpm-codegen tune` per law,
+When this fails, rerun what produced them (docs/user-guide/campaigns.md): the campaign (`pmpm-codegen tune` per law,
 `pmpm-codegen robustness`) and `python -m pmpm_codegen.sim.report`.
 """
 

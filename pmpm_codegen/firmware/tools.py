@@ -25,7 +25,7 @@ INSTALL = (
     "apt-get install --no-install-recommends qemu-system-arm"
 )
 
-#: float target against the host double build, absolute, in duty (a duty is in [0, 1]); see README
+#: float target against the host double build, absolute, in duty (a duty is in [0, 1]); see docs/user-guide/firmware.md
 DUTY_TOL = 1e-3
 #: the budget (issue 10): flash of the controller and model (libpmpm_controller.a, the runtime parameter
 #: code included), static RAM + worst-case stack, instructions of pmpm_ctrl_step in the worst case

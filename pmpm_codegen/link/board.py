@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .transport import LinkError, SerialTransport, TcpTransport
 
-#: the board's link timeout asked for under QEMU, ms of the board's clock (see README)
+#: the board's link timeout asked for under QEMU, ms of the board's clock (see docs/user-guide/pil.md)
 QEMU_BOARD_TIMEOUT_MS = 2000
 
 
