@@ -401,9 +401,9 @@ def _cross_checks(c: dict) -> None:
             )
     if m["nominal_length"] + m["fitting_length"] <= 0:
         raise ConfigError("muscle.nominal_length", "muscle plus fittings must have positive length")
-    if len(set(round(a % 360.0, 9) for a in g["base_angles_deg"])) < 3:
+    if len({round(a % 360.0, 9) for a in g["base_angles_deg"]}) < 3:
         raise ConfigError("geometry.base_angles_deg", "the three base joints must be distinct")
-    if len(set(round(a % 360.0, 9) for a in g["platform_angles_deg"])) < 3:
+    if len({round(a % 360.0, 9) for a in g["platform_angles_deg"]}) < 3:
         raise ConfigError("geometry.platform_angles_deg", "the three platform joints must be distinct")
     b = c["bounds"]
     cs_lo, cs_hi = b["joint_damping"]

@@ -387,7 +387,8 @@ def bandwidth_warnings(si: dict, kc, k2_eff, k3_eff, w_o) -> list[str]:
     out = []
     if max(k3_eff) > w_s / 10:
         out.append(
-            f"muscle-space gain K3 + robust = {max(k3_eff):.1f} rad/s exceeds 1/10 of the sample rate ({w_s / 10:.1f} rad/s)"
+            f"muscle-space gain K3 + robust = {max(k3_eff):.1f} rad/s exceeds 1/10 of the sample rate ({w_s / 10:.1f} "
+            "rad/s)"
         )
     if max(k3_eff) > w_pwm / 10:
         out.append(
@@ -395,7 +396,8 @@ def bandwidth_warnings(si: dict, kc, k2_eff, k3_eff, w_o) -> list[str]:
         )
     if max(k2_eff) > min(k3_eff) / 1.5:
         out.append(
-            "task-space gain K2 + robust is not well below the muscle-space gain: the backstepping layers are not separated"
+            "task-space gain K2 + robust is not well below the muscle-space gain: the backstepping layers are not "
+            "separated"
         )
     if max(kc) > w_o / 3:
         out.append(f"K_c = {max(kc):.1f} rad/s is above 1/3 of the observer bandwidth {w_o:.1f} rad/s")

@@ -247,7 +247,8 @@ def write_atomic(path, text: str) -> None:
 
 def add_reference_arguments(p, scenarios: tuple[str, ...], period_help: str) -> None:
     """The reference options of `simulate` and `pil` (read by sim.references.from_options): a scenario of the
-    paper's or the envelope's (``scenarios``), a sine of any frequency and amplitude, a fast step's rise, a user's CSV."""
+    paper's or the envelope's (``scenarios``), a sine of any frequency and amplitude, a fast step's rise, a user's
+    CSV."""
     p.add_argument(
         "--scenario",
         choices=scenarios,

@@ -331,7 +331,8 @@ def _numbers_close(a, b, path="", rel=1e-6):
 def test_the_committed_robustness_matrix_reproduces(build_dir, si, cell):
     """docs/campaign/robustness.json is what the committed code computes: each law's tuned design on a cell of
     the matrix, rerun here, gives the same figures (indexes, c_u, recovery, verdict) to 1e-6. When this fails,
-    rerun `pmpm-codegen robustness` as docs/user-guide/campaigns.md says (the figures in docs/results.md come from that file)."""
+    rerun `pmpm-codegen robustness` as docs/user-guide/campaigns.md says (the figures in docs/results.md come from that
+    file)."""
     from pathlib import Path
 
     docs = Path(__file__).resolve().parent.parent / "docs" / "campaign"
@@ -353,7 +354,8 @@ def test_the_committed_robustness_matrix_reproduces(build_dir, si, cell):
 @pytest.mark.parametrize("law", ["arc", "pid"])
 def test_the_committed_campaign_best_reproduces(build_dir, si, law):
     """The headline of docs/campaign/tune_<law>.json (the best design's worst-case cost over the campaign's
-    plant set and its feasibility, which docs/user-guide/campaigns.md quotes) is what the committed code computes now."""
+    plant set and its feasibility, which docs/user-guide/campaigns.md quotes) is what the committed code computes
+    now."""
     from pathlib import Path
 
     root = Path(__file__).resolve().parent.parent

@@ -3,9 +3,10 @@
 - the detector's volume, kinematics and flow constants against the model (design.model_at) at the
   home posture, 1e-12 relative;
 - the quick campaign (`faults --quick`: every fault at 3 s, ARC and PID, 5 Monte Carlo draws of
-  the envelope's two fast trajectories, the 2 Hz sine and the multisine, for false alarms): no false alarm, every sensor fault detected within 0.8 s (the
-  2 deg/s drift within 1.1 s; NaN dropout and the pressure offset at once), safe (but the PID after
-  the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace reference
+  the envelope's two fast trajectories, the 2 Hz sine and the multisine, for false alarms): no false alarm, every
+  sensor fault detected within 0.8 s (the 2 deg/s drift within 1.1 s; NaN dropout and the pressure offset at once),
+  safe (but the PID after the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace
+  reference
   seen by their bits, the JSON keys the issue asks for;
 - a leak keeps control (the bit, no hold); a reference step is smoothed within the rate limit;
 - bad options: one line naming the option, exit 2 (refused where parsed).
@@ -102,7 +103,7 @@ def quick(build_dir, tmp_path_factory):
 
 
 def test_quick_campaign_keys_and_false_alarms(quick):
-    r, js = quick
+    _r, js = quick
     assert {"runs", "unsafe", "false_alarms"} <= set(js)
     assert len(js["runs"]) == len(F.FAULTS) * 2  # ARC and PID, one onset
     for row in js["runs"]:

@@ -1,11 +1,11 @@
 """The firmware: the generated controller cross-built for the Cortex-M4F and run under QEMU.
 
-`pmpm-codegen firmware` end to end (pmpm_codegen/firmware/): the replayed closed-loop inputs give
-the same commands as the host double build within DUTY_TOL (1e-3 absolute in duty; measured 4.8e-5
-with the fault detection reworked, 9.6e-5 before), the status bits that must agree do, there is no soft-double or double-libm symbol, and the
-issue 10's budget holds (tools.BUDGET: controller and model at most 20 KiB of flash, static RAM + worst-case
-stack at most 1.5 KiB, at most 3,500 instructions per pmpm_ctrl_step in the worst case measured). Skipped without arm-none-eabi-gcc, newlib and
-qemu-system-arm, unless PMPM_REQUIRE_FIRMWARE=1 (CI): then it fails.
+`pmpm-codegen firmware` end to end (pmpm_codegen/firmware/): the replayed closed-loop inputs give the same commands
+as the host double build within DUTY_TOL (1e-3 absolute in duty; measured 4.8e-5 with the fault detection reworked,
+9.6e-5 before), the status bits that must agree do, there is no soft-double or double-libm symbol, and issue 10's
+budget holds (tools.BUDGET: controller and model at most 20 KiB of flash, static RAM + worst-case stack at most 1.5
+KiB, at most 3,500 instructions per pmpm_ctrl_step in the worst case measured). Skipped without arm-none-eabi-gcc,
+newlib and qemu-system-arm, unless PMPM_REQUIRE_FIRMWARE=1 (CI): then it fails.
 
 Also, on the host build: the C reference generator against pmpm_codegen/sim/trajectory.py (1e-12),
 and pmpm_powf (the float build's pow) against double pow.
@@ -144,7 +144,8 @@ def test_budget(report):
     """The issue's budget (issue 10; the runtime parameter code is linked into this image: main.c applies the
     replay's blocks), met with the controller library link-time optimised (PMPM_FIRMWARE_LTO): at most 3,500
     instructions a step (the exact block-trace count of every replayed step: worst 2,810), the controller and
-    model at most 20 KiB (18,338 B), RAM + stack at most 1.5 KiB (576 + 712 = 1,288 B). configs/twisted_rpy.toml: test_rpy_option.py.
+    model at most 20 KiB (18,338 B), RAM + stack at most 1.5 KiB (576 + 712 = 1,288 B). configs/twisted_rpy.toml:
+    test_rpy_option.py.
     If it fails, the numbers are in the report (do not loosen it here); the report's budget_met says the same."""
     assert report["flash_bytes"] < 32 * 1024, report["size"]
     assert report["size"]["per_component"]["flash"][fw.CONTROLLER_MODEL] <= fw.BUDGET["controller_model_flash_bytes"], (
@@ -187,7 +188,7 @@ def test_the_two_instruction_counts_agree(report):
 
 
 def test_json_report(report):
-    data = json.loads(open(report["_json"]).read())
+    data = json.loads(Path(report["_json"]).read_text())
     for key in (
         "flash_bytes",
         "ram_bytes",

@@ -275,12 +275,12 @@ def test_fmu_errors(tmp_path, monkeypatch):
     out.mkdir()
     with pytest.raises(InputError):
         build_fmu("nonsense", out / "x.fmu", GENERATED)
-    with pytest.raises(UserError, match="manifest.json not found"):
+    with pytest.raises(UserError, match=r"manifest\.json not found"):
         build_fmu("plant", out / "x.fmu", tmp_path / "nowhere")
     broken = tmp_path / "gen"
     shutil.copytree(GENERATED, broken)
     (broken / "src" / "pmpm_plant.c").write_text("this is not C;\n")
-    with pytest.raises(UserError, match="compiling pmpm_plant.c for the plant FMU failed") as e:
+    with pytest.raises(UserError, match=r"compiling pmpm_plant\.c for the plant FMU failed") as e:
         build_fmu("plant", out / "x.fmu", broken, progress=lambda m: None)
     assert "\n" not in str(e.value)
     with monkeypatch.context() as m:

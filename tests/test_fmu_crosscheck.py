@@ -2,11 +2,11 @@
 follow the cross-check rules (modelica/fmi-cross-check, FMI-CROSS-CHECK-RULES.md), and two importers,
 fmpy and libcosim (the Open Simulation Platform's C++ co-simulation library, FMI Library inside, through
 libcosimpy), reproduce the reference results from the _in.csv with the _ref.opt settings.
-
-Every FMU is validated by fmpy.validation.validate_fmu (its variable-name and model-structure checks
-on) and fmpy's validator of cross-check repositories. The references are computed by the generated C of the CMake build (pmpm_sim_run for the closed loop,
-pmpm_ctrl_step for the controller, pmpm_plant_period for the plant), not by an importer. Comparison
-of a result with its reference (:func:`problems`), on the communication grid StartTime + k StepSize:
+ Every FMU is validated by fmpy.validation.validate_fmu (its variable-name and model-structure checks on) and fmpy's
+validator of cross-check repositories. The references are computed by the generated C of the CMake build
+(pmpm_sim_run for the closed loop, pmpm_ctrl_step for the controller, pmpm_plant_period for the plant), not by an
+importer. Comparison of a result with its reference (:func:`problems`), on the communication grid StartTime + k
+StepSize:
 
 - strict: every Real output within RelTol (the .opt's, 1e-6) times the largest magnitude of its
   reference (~1e-7 rad on the angles, ~0.3 Pa on the pressures, 1e-6 on the duties), every Integer

@@ -49,7 +49,8 @@ def need_libfuzzer(tmp_path: Path) -> list[str]:
     need("clang")
     probe = subprocess.run(
         ["clang", *LIBFUZZER, "-x", "c", "-", "-o", str(tmp_path / "probe")],
-        input="#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t*d,size_t n){(void)d;(void)n;return 0;}\n",
+        input="#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t*d,size_t "
+        "n){(void)d;(void)n;return 0;}\n",
         capture_output=True,
         text=True,
     )

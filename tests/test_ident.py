@@ -116,7 +116,7 @@ def test_identifiability_names_the_collinear_pair():
     rng = np.random.default_rng(0)
     a = rng.normal(size=200)
     Y = np.column_stack([a, 2 * a + 1e-9 * rng.normal(size=200), rng.normal(size=200)])
-    keep, dropped, cond_all, cond, rank = F.identifiability(Y, ["x", "y", "w"], ["x", "w", "y"], 1e3)
+    keep, dropped, cond_all, cond, _rank = F.identifiability(Y, ["x", "y", "w"], ["x", "w", "y"], 1e3)
     assert keep == [0, 2] and dropped[0]["fixed"] == "y" and "x" in dropped[0]["combination"]
     assert cond_all > 1e6 and cond < 10
 
@@ -221,7 +221,7 @@ def test_excitation_within_workspace_and_limits(si):
     assert np.allclose(r[:, 0], 0.0)  # from rest: the fade-in
     Y = X.excitation_regressor(si, ex, 5e-3, 1e-3, si["control"]["sample_time"])
     names = [n for n, _, _ in idm.rig_params(2)]
-    keep, dropped, *_ = F.identifiability(Y.reshape(-1, len(names)), names, list(F.RIG_PRIORITY), 1e3)
+    _keep, dropped, *_ = F.identifiability(Y.reshape(-1, len(names)), names, list(F.RIG_PRIORITY), 1e3)
     assert [d["fixed"] for d in dropped] == ["friction_viscous"]  # collinear with c_s, and named
 
 

@@ -148,7 +148,7 @@ def test_eq5_is_the_derivative_of_x3(lib, si, rng):
         q, lam = rng.uniform(-3e-3, 3e-3, 3), rng.uniform(1.0, 1.4, 6)
         bt = np.concatenate([lam, np.zeros(3)])
         pd = lib.call("pmpm_pressure_rate", th, thd, p, q, lam[:3], lam[3:])["p_dot"]
-        x3 = lambda s: lib.call("pmpm_actuator", th + s * thd, thd, p + s * pd, q, bt)["x3"]  # noqa: E731
+        x3 = lambda s: lib.call("pmpm_actuator", th + s * thd, thd, p + s * pd, q, bt)["x3"]  # noqa: E731, B023
         fd = (x3(h) - x3(-h)) / (2 * h)
         a = lib.call("pmpm_actuator", th, thd, p, q, bt)
         assert rel(a["f_tau"] + a["g_tau"] @ q, fd) < 1e-6
@@ -187,7 +187,7 @@ def test_tau_d_partials(lib, si, rng):
         fdb = np.column_stack(
             [(f(th, x2, bp + h * e, refs) - f(th, x2, bp - h * e, refs)) / (2 * h) for e in np.eye(3 + nq)]
         )
-        shift = lambda s: [refs[k] + s * refs[k + 1] for k in range(3)] + [refs[3]]  # noqa: E731
+        shift = lambda s: [refs[k] + s * refs[k + 1] for k in range(3)] + [refs[3]]  # noqa: E731, B023
         fdt = (f(th, x2, bp, shift(h)) - f(th, x2, bp, shift(-h))) / (2 * h)
         assert rel(r["dtau_dx1"], fd1) < 1e-6
         assert rel(r["dtau_dx2"], fd2) < 1e-6
@@ -253,7 +253,7 @@ def test_the_clamped_update_is_the_projected_one(lib, si, rng):
     gam = np.concatenate([des["gamma_p"], des["gamma_tau"]])
     nbp = len(d["beta_p_min"])
     on_bound = outside = 0
-    for k in range(3000):
+    for _ in range(3000):
         beta = rng.uniform(lo - 0.2 * (hi - lo), hi + 0.2 * (hi - lo))
         pick = rng.integers(0, 3, beta.size)  # 0: as drawn, 1: on the lower bound, 2: on the upper bound
         beta = np.where(pick == 1, lo, np.where(pick == 2, hi, beta))
@@ -374,8 +374,8 @@ def test_the_observer_runs_in_place(lib, si, rng):
 
     class _Spec:
         name = "f"
-        inputs = [functions.Port("x", 2)]
-        outputs = [functions.Port("x_next", 2)]
+        inputs = [functions.Port("x", 2)]  # noqa: RUF012
+        outputs = [functions.Port("x_next", 2)]  # noqa: RUF012
 
     class _Built:
         spec = _Spec()
@@ -384,7 +384,10 @@ def test_the_observer_runs_in_place(lib, si, rng):
         "CASADI_SYMBOL_EXPORT int f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, "
         "int mem){\n  return casadi_f0(arg, res, iw, w, mem);\n}\n"
     )
-    body = "static int casadi_f0(const casadi_real** arg) {\n  a0=arg[0][0];\n  a1=arg[0][1];\n  res[0][0]=a1;\n  res[0][1]=a0;\n}\n"
+    body = (
+        "static int casadi_f0(const casadi_real** arg) {\n  a0=arg[0][0];\n  a1=arg[0][1];\n"
+        "  res[0][0]=a1;\n  res[0][1]=a0;\n}\n"
+    )
     bad = body.replace("  a1=arg[0][1];\n  res[0][0]=a1;\n", "  res[0][1]=a0;\n  a1=arg[0][1];\n")
     assert codegen.in_place(body + good, [_Built()]) == {"f": [["x_next", "x"]]}
     assert codegen.in_place(bad + good, [_Built()]) == {"f": []}

@@ -116,7 +116,8 @@ def test_the_lock_pins_every_dependency_within_pyproject():
 
 
 def test_the_code_generators_are_the_versions_that_made_generated():
-    """casadi and sympy write their version into generated/: pinned in pyproject.toml, the lock and the manifest alike."""
+    """casadi and sympy write their version into generated/: pinned in pyproject.toml, the lock and the manifest
+    alike."""
     import json
 
     import casadi

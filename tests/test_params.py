@@ -241,7 +241,7 @@ def test_mid_run_change_matches_a_generated_controller(lib, si, tmp_path):
     text = (ROOT / "configs" / "default.toml").read_text()
     kc_b = [0.8 * k for k in si["design"]["kc"]]
     cfg = tmp_path / "kc08.toml"
-    cfg.write_text(text.replace("[gains]\n", "[gains]\nkc = [%s]\n" % ", ".join(repr(k) for k in kc_b), 1))
+    cfg.write_text(text.replace("[gains]\n", "[gains]\nkc = [{}]\n".format(", ".join(repr(k) for k in kc_b)), 1))
     design_b = arc.design_vector(resolve(cfg).si["design"], nq)
     changed = [i for i in range(len(design_a)) if design_a[i] != design_b[i]]
     kc0 = lib.lib.PMPM_DESIGN_KC

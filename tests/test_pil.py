@@ -529,7 +529,8 @@ def test_firmware_replay_over_the_link_on_netduinoplus2(stm32_elf, fw_dir, gen, 
 def test_pil_board_program_matches_the_host_reference(stm32_elf, gen, host_build):
     """--board-program: the step's reference as the board's own program (a block after HELLO, its t0 moved by
     the pre-roll); the board ignores the frames' reference and the loop still matches the host float build."""
-    # 3 s: the step starts at 1 s and reaches 1.7 deg by 3 s, so a board that used the frames' zeros would fail the indexes
+    # 3 s: the step starts at 1 s and reaches 1.7 deg by 3 s, so a board that used the frames' zeros would fail the
+    # indexes
     r = pil.run_pil(
         gen, host_build, None, "step", "arc", duration=3.0, elf=stm32_elf, progress=lambda m: None, board_program=True
     )

@@ -32,8 +32,8 @@ def test_the_header_has_the_status_bits_of_the_table(build_dir):
     found = {m.group(1): int(m.group(2), 16) for m in re.finditer(r"#define PMPM_STATUS_(\w+) 0x([0-9a-f]+)u", text)}
     assert found == {s.name: int(s) for s in shared.Status}
     assert (
-        "#define PMPM_STATUS_REJECTED (PMPM_STATUS_THETA_INVALID | PMPM_STATUS_PRESSURE_INVALID | PMPM_STATUS_REFERENCE_INVALID)"
-        in text
+        "#define PMPM_STATUS_REJECTED (PMPM_STATUS_THETA_INVALID | PMPM_STATUS_PRESSURE_INVALID | "
+        "PMPM_STATUS_REFERENCE_INVALID)" in text
     )
     assert shared.REJECTED == 0x7
     sim = runner.Simulator.__new__(runner.Simulator)

@@ -102,7 +102,7 @@ def _actuator_common(g, si, th, thd, p, q):
 def _actuator(si):
     g = Graph()
     th, thd, p, q, bt = vec("theta", 3), vec("theta_dot", 3), vec("p", 3), vec("q_m", 3), vec("beta_tau", 9)
-    kin, Jpd, act = _actuator_common(g, si, th, thd, p, q)
+    _kin, Jpd, act = _actuator_common(g, si, th, thd, p, q)
     f_tau = act.f_tau0 + act.phi3T[:, 0:3] * bt[0:3, :]
     return g, [th, thd, p, q, bt], [act.x3, f_tau, actuator.g_tau(act, bt[3:6, :]), act.f_tau0, act.phi3T, act.T, Jpd]
 
@@ -111,7 +111,7 @@ def _pressure_rate(si):
     g = Graph()
     th, thd, p, q = vec("theta", 3), vec("theta_dot", 3), vec("p", 3), vec("q_m", 3)
     la, lb = vec("lambda_a", 3), vec("lambda_b", 3)
-    kin, Jpd, act = _actuator_common(g, si, th, thd, p, q)
+    _kin, _Jpd, act = _actuator_common(g, si, th, thd, p, q)
     return g, [th, thd, p, q, la, lb], [actuator.pressure_rate(p, act.V, act.V_dot, q, la, lb, si)]
 
 

@@ -97,8 +97,9 @@ def reference_program(si: dict) -> dict:
     ws = si["derived"]["workspace"][:nq]
     goal = [0.75 * ws[0][1], 0.5 * ws[1][0]] + [0.0] * (nq - 2)
     return {
-        "doc": "a smooth step from home to (%s) deg in 1.5 s from t = 0.2 s, then hold"
-        % ", ".join("%.3g" % math.degrees(g) for g in goal),
+        "doc": "a smooth step from home to ({}) deg in 1.5 s from t = 0.2 s, then hold".format(
+            ", ".join(f"{math.degrees(g):.3g}" for g in goal)
+        ),
         "kind": "smooth_step",
         "start": [0.0] * nq,
         "goal": goal,

@@ -23,10 +23,10 @@ the reference program), ``qemu`` (the emulated run and its telemetry), ``image``
 stack), ``command`` (the command and its report). The names below are re-exported for callers.
 """
 
-from .command import cross_build, run_firmware  # noqa: F401
-from .image import image_sizes, map_breakdown, stack_analysis, symbol_check  # noqa: F401
-from .qemu import QemuRun, qemu_command, run_qemu, trace_instructions  # noqa: F401
-from .replay import Replay, critical_ratio, host_commands, program_reference, record_replay  # noqa: F401
+from .command import cross_build, run_firmware
+from .image import image_sizes, map_breakdown, stack_analysis, symbol_check
+from .qemu import QemuRun, qemu_command, run_qemu, trace_instructions
+from .replay import Replay, critical_ratio, host_commands, program_reference, record_replay
 from .tools import (
     BUDGET,
     CONTROLLER_MODEL,
@@ -35,7 +35,7 @@ from .tools import (
     INSTALL,
     QEMU_MACHINE,
     RECORD_BYTES,
-    RECORD_FMT,  # noqa: F401
+    RECORD_FMT,
     SEGMENTS,
     SOFT_DOUBLE,
     STATUS_EXACT,
@@ -43,3 +43,35 @@ from .tools import (
     missing_tools,
     require_tools,
 )
+
+__all__ = [
+    "BUDGET",
+    "CONTROLLER_MODEL",
+    "DOUBLE_LIBM",
+    "DUTY_TOL",
+    "INSTALL",
+    "QEMU_MACHINE",
+    "RECORD_BYTES",
+    "RECORD_FMT",
+    "SEGMENTS",
+    "SOFT_DOUBLE",
+    "STATUS_EXACT",
+    "TOOLS",
+    "QemuRun",
+    "Replay",
+    "critical_ratio",
+    "cross_build",
+    "host_commands",
+    "image_sizes",
+    "map_breakdown",
+    "missing_tools",
+    "program_reference",
+    "qemu_command",
+    "record_replay",
+    "require_tools",
+    "run_firmware",
+    "run_qemu",
+    "stack_analysis",
+    "symbol_check",
+    "trace_instructions",
+]

@@ -278,7 +278,8 @@ def _summary(r: dict, say) -> None:
             if exact
             else "(the largest SysTick reading + one tick)"
         )
-        + f" <= {BUDGET['instructions_worst']}: {mark(b['instructions_worst'])}; QEMU icount + SysTick worst {ips['worst']} "
+        + f" <= {BUDGET['instructions_worst']}: {mark(b['instructions_worst'])}; QEMU icount + SysTick worst "
+        f"{ips['worst']} "
         f"(one tick = {ips['resolution']:.0f})"
         + (
             f", within {ips['cross_check']['max_abs_difference']} of the exact counts"
@@ -290,7 +291,8 @@ def _summary(r: dict, say) -> None:
     flips = sum(len(v) for v in c["status_limit_bit_flips"].values())
     say(
         f"  against the host double build: max |duty diff| {r['max_abs_diff']:.3g} (tolerance {DUTY_TOL:g}), "
-        f"status mismatches {len(c['status_mismatches'])} (+ {flips} limit-bit flips), {r['replay']['samples']} samples "
+        f"status mismatches {len(c['status_mismatches'])} (+ {flips} limit-bit flips), {r['replay']['samples']} "
+        "samples "
         f"({', '.join(f'{k} {v}' for k, v in r['replay']['segments'].items())})"
     )
     say(f"  {'ok' if r['ok'] else 'FAILED'}")

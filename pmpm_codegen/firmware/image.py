@@ -32,7 +32,7 @@ def map_breakdown(map_path: Path) -> dict:
         return {}
     pending = None
     for ln in lines[start:]:
-        if ln.startswith(" .") or ln.startswith(" COMMON"):
+        if ln.startswith((" .", " COMMON")):
             parts = ln.split()
             pending = parts[0]
             if len(parts) >= 4:

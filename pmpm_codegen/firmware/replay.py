@@ -205,7 +205,8 @@ def record_replay(
         "p_unchoked_gauge": p_unchoked,
         "p_rest_gauge": p_rest,
         "critical_ratio": critical_ratio(si),
-        "reference": "the firmware's program (render.reference_program) at t = k Ts; the replay stores theta and p only",
+        "reference": "the firmware's program (render.reference_program) at t = k Ts; the replay stores theta and p "
+        "only",
     }
     if blocks:
         notes["params"] = {

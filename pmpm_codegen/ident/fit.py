@@ -185,7 +185,7 @@ def fit_static(log, si: dict, cond_limit: float = 1e8) -> Fit:
 
     x0 = np.array(base_force_params(si), float)
     _, J0 = model(x0)
-    keep, dropped, cond_all, cond, rank = identifiability(J0, names, names, cond_limit)
+    _keep, dropped, cond_all, cond, rank = identifiability(J0, names, names, cond_limit)
     if dropped:
         what = "; ".join(d["combination"] for d in dropped)
         raise InputError(

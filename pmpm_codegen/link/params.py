@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import struct
 
+from ..shared import MODES
 from .protocol import crc16
 
 VERSION = 1
 MAX_SINES = 12  # PMPM_TRAJ_MAX_SINES (pmpm_codegen.export.render.MULTISINE_MAX)
 KINDS = {"hold": 0, "smooth_step": 1, "sinusoid": 2, "multisine": 3}
 PID_KEYS = ("kp", "ki", "kd", "integral_limit", "pressure_gain")
-from ..shared import MODES
 
 
 def layout(nq: int, n_design: int, max_sines: int = MAX_SINES) -> struct.Struct:

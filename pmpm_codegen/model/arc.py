@@ -52,7 +52,7 @@ def design_layout(nq: int) -> list[tuple[str, int, int]]:
 
 
 def design_size(nq: int) -> int:
-    name, off, n = design_layout(nq)[-1]
+    _name, off, n = design_layout(nq)[-1]
     return off + n
 
 

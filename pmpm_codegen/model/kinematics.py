@@ -34,7 +34,7 @@ def angular_velocity_map(theta) -> sp.Matrix:
     omega = theta_z' e_z + theta_y' Rz e_y + theta_x' Rz Ry e_x, so the columns of G are
     Rz Ry e_x, Rz e_y and e_z.
     """
-    tx, ty, tz = theta
+    _tx, ty, tz = theta
     cy, sy, cz, sz = sp.cos(ty), sp.sin(ty), sp.cos(tz), sp.sin(tz)
     return sp.Matrix([[cz * cy, -sz, 0], [sz * cy, cz, 0], [-sy, 0, 1]])
 

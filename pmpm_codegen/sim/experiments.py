@@ -80,16 +80,19 @@ def simulate(
     scen_name = result["scenario"]
     m = result["metrics"]
     progress(
-        f"{scen_name} / {controller}: {result['sim_s']:g} s simulated in {result['wall_s']:.2f} s ({result['realtime_factor']:.0f}x real time)"
+        f"{scen_name} / {controller}: {result['sim_s']:g} s simulated in {result['wall_s']:.2f} s "
+        f"({result['realtime_factor']:.0f}x real time)"
     )
     progress(f"  {result['description']}")
     for ax in ("roll", "pitch", "yaw"):
         if ax in m:
             progress(
-                f"  {ax:5s}  L2[e] {m[ax]['L2_deg']:.4f} deg   e_M {m[ax]['eM_deg']:.4f} deg   e_F {m[ax]['eF_deg']:.4f} deg"
+                f"  {ax:5s}  L2[e] {m[ax]['L2_deg']:.4f} deg   e_M {m[ax]['eM_deg']:.4f} deg   e_F "
+                f"{m[ax]['eF_deg']:.4f} deg"
             )
     progress(
-        f"  L2[u] {m['effort']['L2_u']:.4f}, c[u] {m['effort']['c_u']:.3f}, yaw excursion {m['yaw_excursion_deg']:.3f} deg,"
+        f"  L2[u] {m['effort']['L2_u']:.4f}, c[u] {m['effort']['c_u']:.3f}, yaw excursion {m['yaw_excursion_deg']:.3f} "
+        "deg,"
         f" pressures {m['pressure_bar']['min']:.2f} - {m['pressure_bar']['max']:.2f} bar, contraction"
         f" {m['contraction']['min']:.3f} - {m['contraction']['max']:.3f}, switchings {m['valve_switchings']}"
     )
@@ -114,7 +117,8 @@ def simulate(
         tb = m["transient_bound"]
         progress(
             f"  Eq. 27: guaranteed |z1| <= {tb['bound_deg']:.3g} deg after transients; max |e| {tb['max_deg']:.3g} deg;"
-            f" V3 {'VIOLATED' if tb['violated'] else 'within'} its envelope (max ratio {tb['v3_over_envelope_max']:.3g})"
+            f" V3 {'VIOLATED' if tb['violated'] else 'within'} its envelope (max ratio "
+            f"{tb['v3_over_envelope_max']:.3g})"
         )
     if json_path:
         write_atomic(json_path, json.dumps(result, indent=1) + "\n")

@@ -115,7 +115,7 @@ def indexes(log: Log, si: dict, dither_window=None, tb: dict | None = None) -> d
         out["status_counts"] = {n: int(np.sum((log.status & b) != 0)) for n, b in log.status_bits.items()}
         out["held_samples"] = out["status_counts"]["FAULT_HOLD"]
     if dither_window is not None:
-        t0, t1 = dither_window
+        _t0, t1 = dither_window
         rec = recovery(log.t, np.abs(e), t1) if not log.aborted else None
         out["recovery_threshold_deg"] = RECOVERY_DEG
         out["recovery_hold_s"] = RECOVERY_HOLD_S

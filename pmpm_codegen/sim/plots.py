@@ -36,7 +36,8 @@ def plot_run(log: Log, m: dict, title: str, path: str | Path) -> Path:
             e,
             color=colors[j],
             lw=1,
-            label=f"{names[j]}: L2 {m[names[j]]['L2_deg']:.4f}, eM {m[names[j]]['eM_deg']:.3f}, eF {m[names[j]]['eF_deg']:.4f} deg",
+            label=f"{names[j]}: L2 {m[names[j]]['L2_deg']:.4f}, eM {m[names[j]]['eM_deg']:.3f}, eF "
+            f"{m[names[j]]['eF_deg']:.4f} deg",
         )
     a.axhline(0, color="k", lw=0.5)
     a.set_ylabel("tracking error (deg)")

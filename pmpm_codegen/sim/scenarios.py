@@ -294,13 +294,15 @@ def limit_violation(sc: Scenario, si: dict) -> str | None:
             axis = ("roll", "pitch", "yaw")[j]
             if order == 0:
                 return (
-                    f"the {axis} reference reaches {math.degrees(x[k, j]):.3g} deg at sample {k} (t = {t[k]:.3f} s), outside "
+                    f"the {axis} reference reaches {math.degrees(x[k, j]):.3g} deg at sample {k} (t = {t[k]:.3f} s), "
+                    "outside "
                     f"control.workspace_deg {si['control']['workspace_deg'][j]}"
                 )
             key = ("reference_rate_max", "reference_accel_max", "reference_jerk_max")[order - 1]
             return (
                 f"the {axis} reference's {names[order]} reaches {math.degrees(abs(x[k, j])):.4g} {units[order]} at "
-                f"sample {k} (t = {t[k]:.3f} s), beyond limits.{key} = {math.degrees(bounds[order]):.4g} {units[order]} (the "
+                f"sample {k} (t = {t[k]:.3f} s), beyond limits.{key} = {math.degrees(bounds[order]):.4g} "
+                f"{units[order]} (the "
                 "controller would clamp it)"
             )
     return None

@@ -1,9 +1,9 @@
 """`pmpm-codegen sweep`: the paper's sinusoid "with different frequencies", over the working envelope.
 
-For each frequency (default: the config's [envelope], 8 from 0.05 to 2 Hz, log-spaced) a sine in the
-envelope's direction (the paper's (6, -4) deg) at the largest amplitude the envelope allows there (scenarios.sine_at: faded in from rest over one
-period or 1 s, then two periods), for each law (the generated designs): L2[e] and e_M per axis over the
-whole run, the closed-loop gain and phase from y_d to theta at that frequency (first harmonic over the two
+For each frequency (default: the config's [envelope], 8 from 0.05 to 2 Hz, log-spaced) a sine in the envelope's
+direction (the paper's (6, -4) deg) at the largest amplitude the envelope allows there (scenarios.sine_at: faded in
+from rest over one period or 1 s, then two periods), for each law (the generated designs): L2[e] and e_M per axis
+over the whole run, the closed-loop gain and phase from y_d to theta at that frequency (first harmonic over the two
 periods after the fade) and the samples the fault hold closed the valves; on the default plant and, over
 ``draws`` Monte Carlo plants, the 95th percentile of L2[e], e_M and the held samples (the gain and phase
 at the median draw).

@@ -163,7 +163,8 @@ def main(argv=None) -> int:
         r = run_one(m, work, a.timeout)
         res.append(r)
         print(
-            f"[{len(res)}/{len(mutants)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}: {r['before']} -> {r['after']}  {r['by']}",
+            f"[{len(res)}/{len(mutants)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}: {r['before']} -> "
+            f"{r['after']}  {r['by']}",
             flush=True,
         )
     killed = sum(r["status"] != "survived" for r in res)

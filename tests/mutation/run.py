@@ -111,7 +111,7 @@ def run_one(m: dict, work: Path, suite: list[str], timeout: float) -> dict:
             status = "survived" if r.returncode == 0 else "killed"
             if r.returncode not in (0, 1):
                 status = "killed"  # collection/import error: the mutant breaks the module
-            tail = [ln for ln in r.stdout.splitlines() if ln.startswith("FAILED") or ln.startswith("ERROR")][:1]
+            tail = [ln for ln in r.stdout.splitlines() if ln.startswith(("FAILED", "ERROR"))][:1]
         except subprocess.TimeoutExpired:
             status, tail = "timeout", []
     finally:
