@@ -22,7 +22,8 @@ def test_wheel_install_generates_and_builds(tmp_path):
     (whl,) = wheels.glob("pmpm_codegen-*.whl")
     names = zipfile.ZipFile(whl).namelist()
     for needed in (
-        "pmpm_codegen/data/templates/pmpm_controller.c.j2",
+        "pmpm_codegen/data/templates/src/pmpm_controller.c.j2",
+        "pmpm_codegen/data/templates/src/pmpm_math.c",
         "pmpm_codegen/data/cmake/PmpmWarnings.cmake",
         "pmpm_codegen/data/configs/default.toml",
         "pmpm_codegen/cli.py",

@@ -1,4 +1,4 @@
-"""Constants of the C controller's fault detection (templates/pmpm_controller.c.j2, docs/design-notes.md).
+"""Constants of the C controller's fault detection (templates/src/pmpm_controller.c.j2, docs/design-notes.md).
 
 Two residuals, each cheap enough for the valve board (no trigonometry, no power, no extra generated
 function in ARC/DRC mode):

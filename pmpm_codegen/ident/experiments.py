@@ -8,7 +8,7 @@
 - ``flow``: one valve between two regulated pressures with a flow meter, full duty over a grid of
   upstream pressures and pressure ratios and a duty sweep; q = u_eff s_A A_e p_u Psi(p_d/p_u)/sqrt(T)
   with the plant's true area and temperature and the PWM's realised on-time (quantisation, minimum
-  pulse, as templates/pmpm_plant.c.j2). Psi is Richer & Hurmuzlu's, reimplemented here in numpy.
+  pulse, as templates/src/pmpm_plant.c.j2). Psi is Richer & Hurmuzlu's, reimplemented here in numpy.
 - ``rig``: a multisine of the posture inside the workspace and the reference limits, tracked in
   closed loop by the generated controller on the simulated rig (the log is the board's telemetry),
   or written as the firmware's reference program for the real rig.
@@ -88,7 +88,7 @@ def flow_psi(sigma, kappa: float, R: float):
 
 
 def pwm_fraction(u, plant, Ts: float):
-    """The realised on-time / period of the PWM driver for duties u (templates/pmpm_plant.c.j2)."""
+    """The realised on-time / period of the PWM driver for duties u (templates/src/pmpm_plant.c.j2)."""
     v = plant.valves
     res, mp = v["resolution"], v["min_pulse"]
     d = np.clip(np.asarray(u, float), 0.0, 1.0)

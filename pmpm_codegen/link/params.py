@@ -1,4 +1,4 @@
-"""The runtime parameter block, host side: pack / unpack (layout and checks: templates/pmpm_params.h.j2).
+"""The runtime parameter block, host side: pack / unpack (layout and checks: templates/include/pmpm_params.h.j2).
 
 ``pack(...)`` gives the bytes ``pmpm_params_apply`` takes: version u8, n_q u8, length u16, mode u32,
 design f32[n_design], PID gains f32[5], the reference program (``pmpm_traj_t`` fields) and a

@@ -14,7 +14,7 @@ Differences from the model the controller is designed on (Eq. 1-5):
   true dead volume and valve area;
 - valve spools as first-order lags of their on/off command, s' = (c(t - t_d) - s)/tau_v, behind a
   pure dead time t_d (``dead_time``): the PWM and the delayed command edges are applied by the
-  integrator, templates/pmpm_plant.c.j2, which integrates the spools exactly between the edges;
+  integrator, templates/src/pmpm_plant.c.j2, which integrates the spools exactly between the edges;
 - muscle force hysteresis with shape (Dahl), one state z_i in [-1, 1] per muscle:
     z_i' = (x_m,i' - |x_m,i'| z_i) / delta_h,    F_i -= F_h z_i,
   rate-independent; after a reversal z moves from -+1 to +-1 as 1 - 2 exp(-|dx_m| / delta_h), so

@@ -1,6 +1,6 @@
 """Reference trajectories with the derivatives the controller needs (up to third order).
 
-The same formulas are implemented in C for the firmware (templates/pmpm_trajectory.c.j2); the tests
+The same formulas are implemented in C for the firmware (templates/src/pmpm_trajectory.c.j2); the tests
 compare the two.
 """
 

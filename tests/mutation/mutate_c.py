@@ -2,7 +2,7 @@
 
     python -m tests.mutation.mutate_c --work /tmp/mutc --sample 6 --seed 3 --json /tmp/c.json
 
-Each mutant changes one token of templates/pmpm_controller.c.j2 or templates/pmpm_trajectory.c.j2
+Each mutant changes one token of templates/src/pmpm_controller.c.j2 or templates/src/pmpm_trajectory.c.j2
 in the scratch copy ``--work`` (outside Jinja tags and comments): a comparison flipped (< <=, > >=,
 == !=), an arithmetic operator swapped (+ -, * /), && ||, or a numeric literal changed (0 -> 1,
 x -> x + 1). The copy regenerates into a temporary folder and the kill suite runs on it
@@ -26,7 +26,7 @@ import tempfile
 import time
 from pathlib import Path
 
-TEMPLATES = ["templates/pmpm_controller.c.j2", "templates/pmpm_trajectory.c.j2"]
+TEMPLATES = ["templates/src/pmpm_controller.c.j2", "templates/src/pmpm_trajectory.c.j2"]
 SUITE = [
     "tests/test_equivalence.py",
     "tests/test_controller_loop.py",

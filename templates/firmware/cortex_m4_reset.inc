@@ -1,6 +1,7 @@
-{#- The Cortex-M4F reset shared by every board's startup (included by firmware/startup_cm4.c.j2 and
-    firmware/stm32f4/startup_stm32f4.c.j2): FPU on, .data copied, .bss cleared, the unused stack
-    painted, main; the stack high-water mark; the weak fault handler. -#}
+/* cortex_m4_reset.inc: the Cortex-M4F reset shared by every board's startup (#included by
+ * firmware/startup_cm4.c and firmware/stm32f4/startup_stm32f4.c): FPU on, .data copied, .bss cleared,
+ * the unused stack painted, main; the stack high-water mark; the weak fault handler.
+ */
 #include <stdint.h>
 
 #define PMPM_STACK_PATTERN 0xA5A5A5A5u
