@@ -20,6 +20,13 @@
 #define PMPM_ROLLED
 #define PMPM_UNROLLED
 #endif
+/* a stage of pmpm_ctrl_step: written as a function to be read as one, compiled into the step (its frame and
+ * calls would cost stack and instructions on the board) */
+#if defined(__GNUC__)
+#define PMPM_STAGE static inline __attribute__((always_inline))
+#else
+#define PMPM_STAGE static inline
+#endif
 
 #define PMPM_ANGLE_REJECT PMPM_R(0.5235987755982988)
 #define PMPM_PRESSURE_REJECT_LO PMPM_R(-50000.0)
@@ -405,31 +412,27 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
     return bits;
 }
 
-uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_real duty[PMPM_NDUTY])
-{
-    uint32_t status = 0u;
-    uint32_t fault;
-    int i;
-    int p_clamped = 0;
-    int r_clamped = 0;
-    pmpm_real p[3];
-    pmpm_real yd[PMPM_NQ];
+/* The working values of one sample, passed from stage to stage of pmpm_ctrl_step. */
+typedef struct {
+    pmpm_real p[3];                          /* the pressure readings, conditioned to the physical range */
+    pmpm_real yd[PMPM_NQ];                   /* the law's reference and its derivatives */
     pmpm_real yd_dot[PMPM_NQ];
     pmpm_real yd_ddot[PMPM_NQ];
     pmpm_real yd_dddot[PMPM_NQ];
-    pmpm_real u_in[3];
+    pmpm_real u_in[3];                       /* the law's inlet and outlet duties, before the guard */
     pmpm_real u_out[3];
-    pmpm_real beta_p_step[PMPM_NBETA_P]; /* the estimates' Euler step, clamped at the commit */
+    pmpm_real beta_p_step[PMPM_NBETA_P];     /* the estimates' Euler step, clamped at the commit */
     pmpm_real beta_tau_step[PMPM_NBETA_TAU];
-    pmpm_real q_applied[3];
-    pmpm_real integ_next[PMPM_NQ];
-    pmpm_real p_target[3];
-    const pmpm_real *law_signal = ctrl->q_md;
-    int learn;
-    int at_bound;
-    pmpm_real *x3 = ctrl->x3;
+    pmpm_real q_applied[3];                  /* the flow of this command */
+    pmpm_real integ_next[PMPM_NQ];           /* the PID's integral after this sample */
+    pmpm_real p_target[3];                   /* the PID's pressure targets */
+} pmpm_sample_t;
 
-    /* 1. validate: a sample with an impossible reading is rejected as a whole */
+/* 1. validate: a sample with an impossible reading is rejected as a whole (its status bits; 0: accepted) */
+PMPM_STAGE uint32_t validate(const pmpm_ctrl_input_t *in)
+{
+    uint32_t status = 0u;
+    int i;
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
         /* written so that NaN fails the comparison and Inf is out of range: one test per reading */
@@ -444,46 +447,48 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
                                       in->yd_ddot, PMPM_NQ), in->yd_dddot, PMPM_NQ))) {
         status |= PMPM_STATUS_REFERENCE_INVALID;
     }
-    if (status != 0u) {
-        if (ctrl->invalid_count < 0xFFFFFFFFu) {
-            ctrl->invalid_count++;
-        }
-        ctrl->det_n = 0u; /* the detector restarts from the next accepted sample */
-        return safe_command(ctrl, duty, status | (ctrl->holding ? PMPM_STATUS_FAULT_HOLD : 0u));
-    }
+    return status;
+}
 
-    /* 2. condition: readings to the physical range, the reference to the workspace and limits */
+/* 2. condition: readings to the physical range, the reference to the workspace and limits */
+PMPM_STAGE uint32_t condition(const pmpm_ctrl_input_t *in, pmpm_sample_t *s, int *r_clamped)
+{
+    int p_clamped = 0;
+    int i;
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
-        p[i] = clamp(in->p[i], PMPM_R(0.0), PMPM_SUPPLY_GAUGE, &p_clamped);
+        s->p[i] = clamp(in->p[i], PMPM_R(0.0), PMPM_SUPPLY_GAUGE, &p_clamped);
     }
     for (i = 0; i < PMPM_NQ; ++i) {
         int at_edge = 0;
-        yd[i] = clamp(in->yd[i], workspace_lo[i], workspace_hi[i], &at_edge);
-        yd_dot[i] = clamp_sym(in->yd_dot[i], PMPM_REF_RATE_MAX, &r_clamped);
-        yd_ddot[i] = clamp_sym(in->yd_ddot[i], PMPM_REF_ACCEL_MAX, &r_clamped);
-        yd_dddot[i] = clamp_sym(in->yd_dddot[i], PMPM_REF_JERK_MAX, &r_clamped);
+        s->yd[i] = clamp(in->yd[i], workspace_lo[i], workspace_hi[i], &at_edge);
+        s->yd_dot[i] = clamp_sym(in->yd_dot[i], PMPM_REF_RATE_MAX, r_clamped);
+        s->yd_ddot[i] = clamp_sym(in->yd_ddot[i], PMPM_REF_ACCEL_MAX, r_clamped);
+        s->yd_dddot[i] = clamp_sym(in->yd_dddot[i], PMPM_REF_JERK_MAX, r_clamped);
         if (at_edge) { /* a posture held at the workspace edge: its derivatives are zero */
-            r_clamped = 1;
-            yd_dot[i] = PMPM_R(0.0);
-            yd_ddot[i] = PMPM_R(0.0);
-            yd_dddot[i] = PMPM_R(0.0);
+            *r_clamped = 1;
+            s->yd_dot[i] = PMPM_R(0.0);
+            s->yd_ddot[i] = PMPM_R(0.0);
+            s->yd_dddot[i] = PMPM_R(0.0);
         }
     }
-    if (p_clamped) {
-        status |= PMPM_STATUS_PRESSURE_CLAMPED;
-    }
+    return p_clamped ? PMPM_STATUS_PRESSURE_CLAMPED : 0u;
+}
 
-    /* 3. output differential observer (Eq. 26) */
+/* 3. observe: the output differential observer (Eq. 26) and the pressure filter (its status bit) */
+PMPM_STAGE uint32_t observe(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, const pmpm_sample_t *s)
+{
+    uint32_t status = 0u;
+    int i;
     if (!ctrl->initialised || ctrl->invalid_count > PMPM_OBSERVER_RESET_AFTER) {
         for (i = 0; i < PMPM_NQ; ++i) { /* after a rejected burst: resume from here (3b), as after a hold */
             ctrl->resume_off[i] = PMPM_R(0.0);
-            ctrl->yd_prev[i] = ctrl->initialised ? in->theta[i] : yd[i];
+            ctrl->yd_prev[i] = ctrl->initialised ? in->theta[i] : s->yd[i];
         }
         copy(ctrl->xe, in->theta, 3);
         zero(ctrl->xe + 3, 6);
         ctrl->initialised = 1u;
-        status |= PMPM_STATUS_OBSERVER_RESET;
+        status = PMPM_STATUS_OBSERVER_RESET;
     } else {
         /* in place: the generated observer reads each entry of xe before it writes that entry of xe_next
          * (checked at generation: manifest "in_place") */
@@ -491,80 +496,100 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
     ctrl->invalid_count = 0u;
     /* the pressure filter p_f += a (p - p_f) (a = 1: none), restarted with the observer */
-    if ((status & PMPM_STATUS_OBSERVER_RESET) != 0u) {
-        copy(ctrl->p_f, p, 3);
+    if (status != 0u) {
+        copy(ctrl->p_f, s->p, 3);
     } else {
         const pmpm_real a = ctrl->design[PMPM_DESIGN_PRESSURE_FILTER];
         PMPM_ROLLED
         for (i = 0; i < 3; ++i) {
-            ctrl->p_f[i] += a * (p[i] - ctrl->p_f[i]);
+            ctrl->p_f[i] += a * (s->p[i] - ctrl->p_f[i]);
         }
     }
-    /* 3b. the reference's continuity: a step beyond DET_JUMP in one sample (a reference released from
-     * the workspace edge, a new program; the held posture after a hold or a rejected burst) starts
-     * from where the last one was, and returns to the commanded one as y_d + o exp(-t r) with its
-     * derivatives, its rate o r limited so that the returning reference's own, y_d' - o r, stays within
-     * limits.reference_rate_max (linear while at the limit) */
+    return status;
+}
+
+/* 3b. the reference's continuity: a step beyond DET_JUMP in one sample (a reference released from
+ * the workspace edge, a new program; the held posture after a hold or a rejected burst) starts
+ * from where the last one was, and returns to the commanded one as y_d + o exp(-t r) with its
+ * derivatives, its rate o r limited so that the returning reference's own, y_d' - o r, stays within
+ * limits.reference_rate_max (linear while at the limit) */
+PMPM_STAGE int continue_reference(pmpm_ctrl_t *ctrl, pmpm_sample_t *s)
+{
+    int continued = 0;
+    int i;
     const pmpm_real lim = RAMPING(ctrl) ? PMPM_R(0.0) : PMPM_REF_RATE_MAX; /* it waits while the command ramps up */
     for (i = 0; i < PMPM_NQ; ++i) {
         pmpm_real o = ctrl->resume_off[i];
-        if (pmpm_fabs(yd[i] + o - ctrl->yd_prev[i]) > DET_JUMP) {
-            o = ctrl->yd_prev[i] - yd[i];
-            r_clamped = 1;
+        if (pmpm_fabs(s->yd[i] + o - ctrl->yd_prev[i]) > DET_JUMP) {
+            o = ctrl->yd_prev[i] - s->yd[i];
+            continued = 1;
         }
         if (o != PMPM_R(0.0)) {
             const pmpm_real r = DET_RESUME_RATE;
             int lin = 0;
-            const pmpm_real v = yd_dot[i] + clamp_sym(o * r - yd_dot[i], lim, &lin);
+            const pmpm_real v = s->yd_dot[i] + clamp_sym(o * r - s->yd_dot[i], lim, &lin);
             const pmpm_real w = lin ? PMPM_R(0.0) : r;
-            yd[i] += o;
-            yd_dot[i] -= v;
-            yd_ddot[i] += v * w;
-            yd_dddot[i] -= v * w * w;
+            s->yd[i] += o;
+            s->yd_dot[i] -= v;
+            s->yd_ddot[i] += v * w;
+            s->yd_dddot[i] -= v * w * w;
             o = lin ? o - v * PMPM_SAMPLE_TIME : (pmpm_fabs(o) > PMPM_R(1e-7) ? o * DET_RESUME_DECAY : PMPM_R(0.0));
         }
         ctrl->resume_off[i] = o;
-        ctrl->yd_prev[i] = yd[i];
+        ctrl->yd_prev[i] = s->yd[i];
     }
-    if (r_clamped) {
-        status |= PMPM_STATUS_REFERENCE_CLAMPED;
-    }
+    return continued;
+}
 
-    /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline */
+/* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline. Returns the law's signal
+ * (q_md, or the PID's pressure targets), which the guard checks before the saturations */
+PMPM_STAGE const pmpm_real *law(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_sample_t *s)
+{
+    pmpm_real *x3 = ctrl->x3;
     if (ctrl->mode == PMPM_MODE_PID) {
-        law_signal = p_target;
-        (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, ctrl->p_f, yd, yd_dot, ctrl->integ, ctrl->pid_gains, u_in, u_out,
-                                integ_next, p_target, x3, q_applied);
-        if (!isfinite(nonfinite(PMPM_R(0.0), integ_next, PMPM_NQ))) {
-            copy(integ_next, ctrl->integ, PMPM_NQ);
+        (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, ctrl->p_f, s->yd, s->yd_dot, ctrl->integ, ctrl->pid_gains,
+                                s->u_in, s->u_out, s->integ_next, s->p_target, x3, s->q_applied);
+        if (!isfinite(nonfinite(PMPM_R(0.0), s->integ_next, PMPM_NQ))) {
+            copy(s->integ_next, ctrl->integ, PMPM_NQ);
         }
+        return s->p_target;
     } else {
         const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
         pmpm_real q_mds2[3];
-        (void)pmpm_arc_step_call(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, yd, yd_dot, yd_ddot, yd_dddot, ctrl->beta_p,
-                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, u_in, u_out, beta_p_step, beta_tau_step,
-                 ctrl->q_md, q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3,
-                 ctrl->tau_dot_dc, tau_ds2, q_mds2);
+        (void)pmpm_arc_step_call(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, s->yd, s->yd_dot, s->yd_ddot,
+                                 s->yd_dddot, ctrl->beta_p,
+                                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, s->u_in, s->u_out, s->beta_p_step,
+                                 s->beta_tau_step, ctrl->q_md, s->q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d,
+                                 x3, ctrl->tau_dot_dc, tau_ds2, q_mds2);
+        return ctrl->q_md;
     }
+}
 
-    /* 5. guard the command: finite, in [0, 1], never both valves of a muscle open. Checked here: the law's
-     * signal before the saturations (q_md, or the PID's pressure targets: a NaN there would leave the
-     * saturated duties finite), the flows and x3 (the state of the next sample and of the detector). Made
-     * safe where they are used instead: the duties (unit() maps a NaN to 0) and the estimates' step
-     * (clamp_commit maps a NaN onto a bound) */
+/* 5. guard the command: finite, in [0, 1], never both valves of a muscle open. Checked here: the law's
+ * signal before the saturations (q_md, or the PID's pressure targets: a NaN there would leave the
+ * saturated duties finite), the flows and x3 (the state of the next sample and of the detector). Made
+ * safe where they are used instead: the duties (unit() maps a NaN to 0) and the estimates' step
+ * (clamp_commit maps a NaN onto a bound). 0: not finite (the observer and the detector restart) */
+PMPM_STAGE int command_finite(pmpm_ctrl_t *ctrl, const pmpm_sample_t *s, const pmpm_real *law_signal)
+{
     const int xe_bad = !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9));
-    if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, 3), q_applied, 3), x3, 3)) || xe_bad) {
+    if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, 3), s->q_applied, 3), ctrl->x3, 3)) ||
+        xe_bad) {
         if (xe_bad) {
             ctrl->initialised = 0u; /* restart the observer from the next measurement */
         }
         ctrl->det_n = 0u; /* and the detector, which has not seen this sample */
-        return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC | (ctrl->holding ? PMPM_STATUS_FAULT_HOLD : 0u));
+        return 0;
     }
+    return 1;
+}
 
-    /* 6. fault detection and the hold (the safe reaction: every valve closed) */
-    fault = detect(ctrl, in->theta, p, x3, yd_ddot);
-    status |= fault & ~PMPM_STATUS_FAULT_HOLD;
+/* 6. the hold (the safe reaction to a fault the detector calls for it: every valve closed): whether this
+ * sample holds */
+PMPM_STAGE int held(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, uint32_t fault)
+{
+    int i;
     if ((fault & PMPM_STATUS_FAULT_HOLD) != 0u && ctrl->fault_hold) {
         ctrl->holding = 1u;
         ctrl->hold_clear = 0u;
@@ -578,12 +603,19 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
                 ctrl->resume_off[i] = PMPM_R(0.0);
                 ctrl->yd_prev[i] = in->theta[i];
             }
-            return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
+            return 1;
         }
     }
-    if (ctrl->holding) {
-        return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
-    }
+    return ctrl->holding != 0u;
+}
+
+/* 7. commit: the duties, the estimates (or the PID's integral) and the flow history; the final status */
+PMPM_STAGE uint32_t commit(pmpm_ctrl_t *ctrl, pmpm_sample_t *s, uint32_t fault, uint32_t status,
+                       pmpm_real duty[PMPM_NDUTY])
+{
+    int learn;
+    int at_bound;
+    int i;
     /* control.hold_release = "gradual": after a hold the command ramps up over DET_RESUME_RAMP samples, the flows the
      * law and the detector count with it: the law resumes into a state the hold left (pressures it did not set, a
      * fault it no longer sees) at a flow the posture loop can follow; the returning reference waits meanwhile (3b).
@@ -595,14 +627,14 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
     PMPM_ROLLED
     for (i = 0; i < 3; ++i) {
-        const pmpm_real a = unit(u_in[i]);
-        const pmpm_real b = unit(u_out[i]);
+        const pmpm_real a = unit(s->u_in[i]);
+        const pmpm_real b = unit(s->u_out[i]);
         if (a > PMPM_R(0.0) && b > PMPM_R(0.0)) {
             return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC);
         }
         duty[i] = ctrl->duty[i] = ramp * a;
         duty[3 + i] = ctrl->duty[3 + i] = ramp * b;
-        q_applied[i] *= ramp;
+        s->q_applied[i] *= ramp;
         if (a + b >= PMPM_R(1.0)) { /* one of them is 0 here (exactly): the other at 1 */
             status |= PMPM_STATUS_DUTY_SATURATED;
         }
@@ -611,25 +643,58 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
      * report only) */
     learn = (fault == 0u || !ctrl->fault_hold) && ramp == PMPM_R(1.0); /* nor a command the ramp cut */
     if (learn && ctrl->mode != PMPM_MODE_PID) {
-        at_bound = clamp_commit(ctrl->beta_p, beta_p_step, beta_p_min, beta_p_max, PMPM_NBETA_P);
-        at_bound |= clamp_commit(ctrl->beta_tau, beta_tau_step, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
+        at_bound = clamp_commit(ctrl->beta_p, s->beta_p_step, beta_p_min, beta_p_max, PMPM_NBETA_P);
+        at_bound |= clamp_commit(ctrl->beta_tau, s->beta_tau_step, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
     } else {
         at_bound = any_at_bound(ctrl->beta_p, beta_p_min, beta_p_max, PMPM_NBETA_P) ||
                    any_at_bound(ctrl->beta_tau, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
         if (learn) {
-            copy(ctrl->integ, integ_next, PMPM_NQ);
+            copy(ctrl->integ, s->integ_next, PMPM_NQ);
         }
     }
     if (ctrl->mode == PMPM_MODE_PID) {
         zero(ctrl->q_prev, 3); /* the PID keeps no flow state; its flow goes to the detector only */
     } else {
-        copy(ctrl->q_prev, q_applied, 3);
+        copy(ctrl->q_prev, s->q_applied, 3);
     }
     copy(ctrl->det_q + 3, ctrl->det_q, 3);
-    copy(ctrl->det_q, q_applied, 3);
+    copy(ctrl->det_q, s->q_applied, 3);
     if (at_bound) {
         status |= PMPM_STATUS_PARAM_AT_BOUND;
     }
     ctrl->status = status;
     return status;
+}
+
+uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_real duty[PMPM_NDUTY])
+{
+    pmpm_sample_t s;
+    uint32_t status;
+    uint32_t fault;
+    int r_clamped = 0;
+    const pmpm_real *law_signal;
+
+    status = validate(in);
+    if (status != 0u) {
+        if (ctrl->invalid_count < 0xFFFFFFFFu) {
+            ctrl->invalid_count++;
+        }
+        ctrl->det_n = 0u; /* the detector restarts from the next accepted sample */
+        return safe_command(ctrl, duty, status | (ctrl->holding ? PMPM_STATUS_FAULT_HOLD : 0u));
+    }
+    status = condition(in, &s, &r_clamped);
+    status |= observe(ctrl, in, &s);
+    if (continue_reference(ctrl, &s) || r_clamped) {
+        status |= PMPM_STATUS_REFERENCE_CLAMPED;
+    }
+    law_signal = law(ctrl, in, &s);
+    if (!command_finite(ctrl, &s, law_signal)) {
+        return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC | (ctrl->holding ? PMPM_STATUS_FAULT_HOLD : 0u));
+    }
+    fault = detect(ctrl, in->theta, s.p, ctrl->x3, s.yd_ddot);
+    status |= fault & ~PMPM_STATUS_FAULT_HOLD;
+    if (held(ctrl, in, fault)) {
+        return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
+    }
+    return commit(ctrl, &s, fault, status, duty);
 }
