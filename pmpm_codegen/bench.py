@@ -116,7 +116,7 @@ def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
         for j in range(si["derived"]["n_q"]):
             inp.yd[j], inp.yd_dot[j], inp.yd_ddot[j], inp.yd_dddot[j] = r[0][j], r[1][j], r[2][j], r[3][j]
         f, st, duty = L.lib.pmpm_ctrl_step, c.state, c.duty_c
-        res[name] = _best(lambda: f(st, inp, duty), n)
+        res[name] = _best(lambda: f(st, inp, duty), n)  # noqa: B023  (called here, in this iteration)
     rc = ReferenceController(si)
     for th, pp, rr in samples[:50]:
         rc.step(th, pp, *rr)
@@ -345,11 +345,12 @@ class _Without:
 
 def campaign_scaling(gen: Path, build_dir: Path, budget: int = 20) -> dict:
     """Wall time of the same small `tune` campaign (same seed, same result) on 1 and on 2 Dask workers."""
-    from .sim.campaign import tune
+    from .sim.campaign import TuneOptions, tune
 
     out = {}
     for w in (1, 2):
-        r = tune(gen, build_dir, "arc", budget=budget, seed=3, workers=w, n_draws=1, progress=lambda m: None)
+        opts = TuneOptions(law="arc", budget=budget, seed=3, workers=w, n_draws=1)
+        r = tune(gen, build_dir, opts, progress=lambda m: None)
         out[f"workers_{w}"] = {"wall_s": r["wall_s"], "best_cost": r["best"]["cost"]}
     out["speedup_2_over_1"] = round(out["workers_1"]["wall_s"] / out["workers_2"]["wall_s"], 2)
     out["same_result"] = out["workers_1"]["best_cost"] == out["workers_2"]["best_cost"]
@@ -425,7 +426,8 @@ def _print(r: dict, say) -> None:
         say(f"  {k:18s} {v:10.2f}   ({v / r['step_us']['c_double']:.0f}x c_double)")
     for prec, v in r["c_loop_ns"].items():
         say(
-            f"C loop ({prec}): pmpm_ctrl_step {v['ctrl_step_ns']:.0f} ns, bare observer+law {v['bare_law_ns']:.0f} ns, ratio {v['ratio']:.2f}"
+            f"C loop ({prec}): pmpm_ctrl_step {v['ctrl_step_ns']:.0f} ns, bare observer+law {v['bare_law_ns']:.0f} "
+            f"ns, ratio {v['ratio']:.2f}"
         )
     say(
         f"generate: {r['generate_s']:.2f} s; simulator: {r['sim']['sim_s']:g} s in {r['sim']['wall_s']:.2f} s"
@@ -440,7 +442,8 @@ def _print(r: dict, say) -> None:
         f = r["firmware"]
         ips = f["instructions_per_step"]
         say(
-            f"firmware: {ips['typical']} instructions per step typical, {ips['worst']} worst; flash {f['flash_bytes']} B,"
+            f"firmware: {ips['typical']} instructions per step typical, {ips['worst']} worst; flash "
+            f"{f['flash_bytes']} B,"
             f" static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B"
         )
 
@@ -462,7 +465,8 @@ def render_markdown(r: dict) -> str:
     L += [
         "",
         f"Speedups of the generated C (double): {r['speedup_vs_numpy']:g}x the numpy reference,"
-        f" {r['speedup_vs_casadi_vm']:g}x CasADi's VM with DM inputs ({r['speedup_vs_casadi_vm_numpy_inputs']:g}x with numpy"
+        f" {r['speedup_vs_casadi_vm']:g}x CasADi's VM with DM inputs ({r['speedup_vs_casadi_vm_numpy_inputs']:g}x "
+        "with numpy"
         f" inputs), {r['speedup_vs_lambdify']:g}x SymPy lambdify with CSE. (Aims: 20x the VM, 200x lambdify.)",
         "",
     ]
@@ -488,7 +492,8 @@ def render_markdown(r: dict) -> str:
     for k, v in r["operations"].items():
         lam = v.get("lambdify_casadi_no_cse")
         L.append(
-            f"| {k} | {v.get('pipeline', v.get('pipeline_full_function', ''))} | {lam if lam is not None else 'n/a'} | {v.get('casadi_ad', '-')} |"
+            f"| {k} | {v.get('pipeline', v.get('pipeline_full_function', ''))} | {lam if lam is not None else 'n/a'} "
+            f"| {v.get('casadi_ad', '-')} |"
         )
     st = r["generation_stages_s"]
     L += [

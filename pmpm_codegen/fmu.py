@@ -18,7 +18,7 @@ advances by whole controller samples (control.sample_time), inputs held over the
   variable per entry, refused values rejected by pmpm_ctrl_set_design) and the five PID gains.
 - plant: inputs duty[6], d_p[3]; outputs theta, theta_dot, p (gauge); parameters the plant vector
   (model.plant.PARAMS, start values from configs/plant.toml), the PWM driver and the initial pressures.
-- closed-loop: the simulator's loop of templates/pmpm_sim.c.j2 sample for sample (sensors read the
+- closed-loop: the simulator's loop of templates/src/pmpm_sim.c sample for sample (sensors read the
   plant plus the offset inputs, quantised; pmpm_ctrl_step; the plant advances one period with the
   previous sample's duties), the reference from inputs or the firmware's reference program.
 
@@ -125,9 +125,11 @@ _PROJECT_UNITS = {
 }
 ANGLES = ("roll", "pitch", "yaw")
 DESCRIPTIONS = {
-    "controller": "pmpm-codegen valve-board controller (ARC, DRC or PID, pmpm_ctrl_step), one sample per control.sample_time",
+    "controller": "pmpm-codegen valve-board controller (ARC, DRC or PID, pmpm_ctrl_step), one sample per "
+    "control.sample_time",
     "plant": "pmpm-codegen simulator plant (truth model, PWM applied pulse by pulse, pmpm_plant_period)",
-    "closed-loop": "pmpm-codegen closed loop of pmpm-codegen simulate: sensors, controller, plant, one-sample computation delay",
+    "closed-loop": "pmpm-codegen closed loop of pmpm-codegen simulate: sensors, controller, plant, one-sample "
+    "computation delay",
 }
 
 
@@ -318,7 +320,8 @@ def _plant_vars(si: dict, plant_cfg, closed: bool) -> list[Var]:
                 "fixed",
                 p0[i],
                 "Pa",
-                f"initial gauge pressure of muscle {i + 1} (the design operating point; the rest of the state starts at 0)",
+                f"initial gauge pressure of muscle {i + 1} (the design operating point; the rest of the state "
+                "starts at 0)",
                 "p_start",
                 i,
             )
@@ -545,11 +548,8 @@ def render(kind: str, manifest: dict, plant_cfg) -> tuple[str, str, list[Var]]:
     ctx = context(manifest, "double")
     vs = variables(kind, si, plant_cfg)
     ident = IDENTIFIERS[kind]
-    guid = "{%s}" % uuid.uuid5(
-        uuid.NAMESPACE_URL,
-        "pmpm-codegen-fmu:%s:%s:%s"
-        % (kind, _version, hashlib.sha256(json.dumps(manifest, sort_keys=True).encode()).hexdigest()),
-    )
+    digest = hashlib.sha256(json.dumps(manifest, sort_keys=True).encode()).hexdigest()
+    guid = f"{{{uuid.uuid5(uuid.NAMESPACE_URL, f'pmpm-codegen-fmu:{kind}:{_version}:{digest}')}}}"
     used_units = sorted({v.unit for v in vs if v.unit} | set(BASE_UNITS))
     env = environment()
     env.filters["cstr"] = _c_string
@@ -951,9 +951,10 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
                 **_cols("duty", delayed(log["duty"])),
                 "status": delayed(log["status"].astype(float))[:, 0],
             },
-            "pmpm_sim_run (the simulator's closed loop in C, templates/pmpm_sim.c.j2) with the FMU's start values: "
+            "pmpm_sim_run (the simulator's closed loop in C, templates/src/pmpm_sim.c) with the FMU's start values: "
             f"ARC, the plant and sensors of the plant config, the firmware's reference program; the inputs are the "
-            f"sensor offsets and noise the simulator draws for that plant and a torque step d_p = {XC_DISTURBANCE} N m at "
+            f"sensor offsets and noise the simulator draws for that plant and a torque step d_p = {XC_DISTURBANCE} "
+            "N m at "
             f"t = {XC_DISTURBANCE_TIME} s (the ref.* inputs, unused with reference_source = 1, hold the same program)",
         ),
     }
@@ -1038,76 +1039,3 @@ def write_cross_check(
             (dirs[k] / name).write_text(text)
         progress(f"cross-check {k}: {dirs[k]}")
     return [dirs[k] for k in kinds]
-
-
-# --- command line -------------------------------------------------------------------------------
-
-
-def cmd_fmu(args) -> int:
-    """``pmpm-codegen fmu``: build the FMU and print one line (path, size, number of variables); with
-    ``--cross-check DIR``: write the cross-check layout and print one line per model folder."""
-    import fmpy
-
-    if getattr(args, "cross_check", None):
-        if args.out:
-            raise InputError("--out and --cross-check exclude each other (the cross-check layout names its FMUs)")
-        kinds = [args.what] if args.what else list(KINDS)
-        for d in write_cross_check(
-            Path(args.cross_check), args.gen, args.build_dir, kinds, args.plant, progress=lambda m: None
-        ):
-            files = sorted(f.name for f in d.iterdir())
-            print(f"wrote {d} ({', '.join(files)})", flush=True)
-        return 0
-    if not args.what or not args.out:
-        raise InputError("fmu: give --what and --out (one FMU), or --cross-check DIR (the cross-check layout)")
-    path = build_fmu(args.what, Path(args.out), args.gen, progress=lambda m: None, plant_config=args.plant)
-    md = fmpy.read_model_description(str(path))
-    print(
-        f"wrote {path} ({path.stat().st_size:,} B, FMI 2.0 co-simulation {md.coSimulation.modelIdentifier},"
-        f" {len(md.modelVariables)} variables)",
-        flush=True,
-    )
-    return 0
-
-
-def add_parser(sub) -> None:
-    """Register ``fmu`` on the CLI's subparsers object."""
-    p = sub.add_parser(
-        "fmu",
-        help="FMI 2.0 co-simulation FMU of the controller, the plant or the closed loop",
-        description="Pack the generated C into an FMI 2.0 co-simulation FMU (modelDescription.xml, sources/, "
-        "binaries/linux64/ compiled with the host cc, double precision): the controller (inputs theta, p and "
-        "the reference; outputs the six duties and the status; parameters the law, its design vector and the "
-        "PID gains), the simulator's plant (inputs duties and disturbance; outputs angles, rates and "
-        "pressures) or the closed loop of `pmpm-codegen simulate` with sensor offset inputs. A step advances "
-        "by whole sample times (control.sample_time). With --cross-check DIR: the three FMUs in the FMI "
-        "cross-check layout (DIR/fmus/2.0/cs/linux64/pmpm-codegen/VERSION/MODEL/: MODEL.fmu, MODEL_in.csv, "
-        "MODEL_ref.csv, MODEL_ref.opt, README.md), the reference results computed by the generated C of the "
-        "--build-dir build (pmpm_sim_run, pmpm_ctrl_step, pmpm_plant_period).",
-    )
-    from . import options as opt
-
-    p.add_argument("--what", choices=KINDS, help="which FMU (with --cross-check: only that one; default all three)")
-    p.add_argument("--out", type=opt.out_file(".fmu"), help="the .fmu file to write")
-    p.add_argument(
-        "--cross-check",
-        type=opt.out_dir,
-        metavar="DIR",
-        default=None,
-        help="write the FMI cross-check layout under DIR instead of one FMU",
-    )
-    p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
-    p.add_argument(
-        "--build-dir",
-        type=opt.out_dir,
-        default="build",
-        help="CMake build folder whose libpmpm_double.so computes the --cross-check references, built "
-        "when missing or stale (default: build)",
-    )
-    p.add_argument(
-        "--plant",
-        type=opt.in_file,
-        default=None,
-        help="plant TOML for the plant's start values (default: configs/plant.toml)",
-    )
-    p.set_defaults(fn=cmd_fmu)

@@ -50,11 +50,14 @@ WORK = [
     ("pmpm_codegen.bench", "run_bench"),
     ("pmpm_codegen.fmu", "build_fmu"),
     ("pmpm_codegen.fmu", "write_cross_check"),
-    ("pmpm_codegen.ident.commands", "excite"),
-    ("pmpm_codegen.ident.commands", "identify"),
+    ("pmpm_codegen.ident.workflow", "excite"),
+    ("pmpm_codegen.ident.workflow", "identify"),
     ("pmpm_codegen.sim.faults", "campaign"),
     ("pmpm_codegen.link.pil", "run_pil"),
     ("pmpm_codegen.sim.sweep", "sweep"),
+    ("pmpm_codegen.sim.report", "build_report"),
+    ("pmpm_codegen.sim.report", "rerender"),
+    ("pmpm_codegen.ident.roundtrip", "measure"),
 ]
 
 #: what each command needs beside the option under test to get past argparse

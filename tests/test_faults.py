@@ -20,6 +20,7 @@ import json
 import numpy as np
 import pytest
 
+from pmpm_codegen.commands import faults as faults_command
 from pmpm_codegen.config import HOLD_RELEASE_DEFAULT
 from pmpm_codegen.sim import faults as F
 
@@ -28,7 +29,7 @@ from .conftest import GENERATED
 
 def _args(*argv):
     ap = argparse.ArgumentParser()
-    F.add_parser(ap.add_subparsers())
+    faults_command.add_parser(ap.add_subparsers())
     return ap.parse_args(["faults", *argv])
 
 
@@ -97,7 +98,7 @@ def test_no_false_alarm_in_fast_motion_on_the_hardest_plant(build_dir, law):
 def quick(build_dir, tmp_path_factory):
     out = tmp_path_factory.mktemp("faults") / "faults.json"
     a = _args("--gen", str(GENERATED), "--build-dir", str(build_dir), "--quick", "--workers", "1", "--json", str(out))
-    opts = F._parse(a)
+    opts = faults_command.workload(a)
     r = F.campaign(a.gen, a.build_dir, None, workers=1, json_path=out, progress=lambda m: None, **opts)
     return r, json.loads(out.read_text())
 

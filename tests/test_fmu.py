@@ -295,7 +295,7 @@ def test_fmu_command(tmp_path, capsys):
     import argparse
     import re
 
-    from pmpm_codegen.fmu import add_parser
+    from pmpm_codegen.commands.fmu import add_parser
 
     ap = argparse.ArgumentParser(prog="pmpm-codegen")
     add_parser(ap.add_subparsers(dest="command", required=True))

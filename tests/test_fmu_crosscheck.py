@@ -317,8 +317,8 @@ def test_cross_check_command(xc, tmp_path, capsys, build_dir):
     is an InputError that writes nothing."""
     import argparse
 
+    from pmpm_codegen.commands.fmu import add_parser
     from pmpm_codegen.errors import InputError
-    from pmpm_codegen.fmu import add_parser
 
     ap = argparse.ArgumentParser(prog="pmpm-codegen")
     add_parser(ap.add_subparsers(dest="command", required=True))

@@ -228,7 +228,7 @@ def test_excitation_within_workspace_and_limits(si):
 def test_multisine_program_in_c_matches_python(lib, tmp_path, si):
     """pmpm_traj_eval of a multisine equals the Python reference; the --firmware-program file compiles
     into main.c's place and evaluates to the same reference (1e-12)."""
-    from pmpm_codegen.ident.commands import write_firmware_program
+    from pmpm_codegen.ident.workflow import write_firmware_program
 
     ffi, c = lib.ffi, lib.lib
     ex = X.design_excitation(si)

@@ -1,4 +1,5 @@
-"""The runtime parameter block (templates/include/pmpm_params.h.j2, templates/src/pmpm_params.c.j2, pmpm_codegen/link/params.py).
+"""The runtime parameter block (templates/include/pmpm_params.h.j2, templates/src/pmpm_params.c.j2,
+pmpm_codegen/link/params.py).
 
 (a) pack / unpack round trip, the CRC against crcmod, the C accepts the host's block;
 (b) every kind of bad block is rejected with PMPM_STATUS_PARAMS_REJECTED and changes nothing;

@@ -382,10 +382,7 @@ def test_pil_step_matches_the_float_sil(stm32_elf, gen, host_build, tmp_path):
         host_build,
         None,
         "step",
-        "arc",
-        duration=2.0,
-        elf=stm32_elf,
-        json_path=tmp_path / "pil.json",
+        pil.PilOptions("arc", duration=2.0, elf=stm32_elf, json_path=tmp_path / "pil.json"),
         progress=lambda m: None,
     )
     assert r["samples"] == 801 and r["scored_samples"] == 401  # 2 s pre-roll + 2 s + 1
@@ -454,11 +451,8 @@ def test_pil_params_mid_run_match_the_host_build(stm32_elf, gen, host_build):
         host_build,
         None,
         "step",
-        "arc",
-        duration=2.0,
-        elf=stm32_elf,
+        pil.PilOptions("arc", duration=2.0, elf=stm32_elf, params=(block, 0.5, "K_c x 0.8")),
         progress=lambda m: None,
-        params=(block, 0.5, "K_c x 0.8"),
     )
     assert r["params"]["result"] == 0 and r["params"]["applied"] == 1 and r["params"]["sample"] == 400 + 100
     assert r["link_status_seen"] & P.ST_PARAMS and r["link_errors"] == 0
@@ -532,7 +526,12 @@ def test_pil_board_program_matches_the_host_reference(stm32_elf, gen, host_build
     # 3 s: the step starts at 1 s and reaches 1.7 deg by 3 s, so a board that used the frames' zeros would fail the
     # indexes
     r = pil.run_pil(
-        gen, host_build, None, "step", "arc", duration=3.0, elf=stm32_elf, progress=lambda m: None, board_program=True
+        gen,
+        host_build,
+        None,
+        "step",
+        pil.PilOptions("arc", duration=3.0, elf=stm32_elf, board_program=True),
+        progress=lambda m: None,
     )
     assert r["reference"] == "board program" and r["link_status_seen"] & P.ST_PARAMS
     assert r["within_tolerance"] and r["max_duty_diff_window"] <= pil.DUTY_TOL and r["link_errors"] == 0
@@ -542,9 +541,6 @@ def test_pil_board_program_matches_the_host_reference(stm32_elf, gen, host_build
             host_build,
             None,
             "sine",
-            "arc",
-            duration=1.0,
-            elf=stm32_elf,
+            pil.PilOptions("arc", duration=1.0, elf=stm32_elf, board_program=True),
             progress=lambda m: None,
-            board_program=True,
         )

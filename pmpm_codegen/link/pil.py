@@ -61,104 +61,6 @@ METRIC_TOL_DEG = 0.03
 METRIC_TOL_REL = 0.10
 
 
-def add_parser(sub) -> None:
-    p = sub.add_parser(
-        "pil",
-        help="processor in the loop: the STM32F4 firmware (QEMU or a board) controls the simulated plant",
-        description="Run a scenario with the controller on the STM32F4 firmware, under QEMU netduinoplus2 (default) or "
-        "on a board over a serial port, controlling the simulator's plant over the serial link (COBS + "
-        "CRC-16 frames); compare its indexes and duties with the host float build in the same loop.",
-    )
-    from .. import options as opt
-
-    p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
-    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="host build folder (default: build)")
-    p.add_argument(
-        "--firmware-dir",
-        type=opt.out_dir,
-        default="build-firmware",
-        help="firmware build folder (default: build-firmware)",
-    )
-    from ..sim.scenarios import FAST_NAMES, NAMES
-
-    opt.add_reference_arguments(p, NAMES + FAST_NAMES, "period of the sine scenario, s (default: 20)")
-    p.add_argument("--controller", choices=CONTROLLERS, default="arc", help="control law: arc, drc, pid (default: arc)")
-    p.add_argument(
-        "--board",
-        choices=BOARDS,
-        default="netduinoplus2",
-        help="emulated board (default: netduinoplus2, STM32F405 in QEMU)",
-    )
-    p.add_argument(
-        "--port", type=opt.device, default=None, help="serial port of a real board (e.g. /dev/ttyUSB0) instead of QEMU"
-    )
-    p.add_argument(
-        "--baud",
-        type=opt.count(300, 12_000_000),
-        default=921600,
-        help="baud rate with --port (the firmware's PMPM_STM32_BAUD; default 921600)",
-    )
-    p.add_argument("--duration", type=opt.duration, default=None, help="scored seconds (default: the scenario's)")
-    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default: configs/plant.toml)")
-    p.add_argument(
-        "--timeout",
-        type=opt.real(opt.DURATION_MIN_S, 60.0, lo_open=False, unit="s"),
-        default=0.5,
-        help="host reply timeout per try, s (default: 0.5; 3 tries)",
-    )
-    p.add_argument(
-        "--params",
-        type=opt.in_file,
-        default=None,
-        metavar="CONFIG",
-        help="config TOML whose design, PID gains and law go to the board as a runtime parameter block",
-    )
-    p.add_argument(
-        "--params-at",
-        type=opt.real(0.0, opt.DURATION_MAX_S, lo_open=False, unit="s"),
-        default=None,
-        metavar="T",
-        help="seconds into the scored run at which the block is sent (default with --params: half the run)",
-    )
-    p.add_argument(
-        "--board-program",
-        action="store_true",
-        help="the board evaluates the reference program itself (sent in a parameter block), not the host",
-    )
-    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
-    p.set_defaults(fn=cmd_pil)
-
-
-def cmd_pil(a) -> int:
-    from ..sim.references import from_options
-
-    if a.params_at is not None and a.params is None:
-        raise InputError("pil: --params-at needs --params CONFIG")
-    sc = from_options(
-        a, json.loads((Path(a.gen) / "manifest.json").read_text())["config"], lambda m: print(m, flush=True)
-    )
-    block = None if a.params is None else params_block(Path(a.gen), a.params, a.controller)
-    res = run_pil(
-        Path(a.gen),
-        Path(a.build_dir),
-        Path(a.firmware_dir),
-        sc,
-        a.controller,
-        board=a.board,
-        port=a.port,
-        baud=a.baud,
-        duration=a.duration,
-        period=a.period,
-        plant_path=a.plant,
-        timeout=a.timeout,
-        json_path=a.json,
-        progress=lambda m: print(m, flush=True),
-        params=None if block is None else (block, a.params_at, a.params),
-        board_program=a.board_program,
-    )
-    return 0 if res["within_tolerance"] else 1
-
-
 def params_block(gen: Path, config: str, controller: str) -> bytes:
     """The runtime parameter block of another config for the firmware generated in gen: its design vector
     and PID gains, the law ``controller``; InputError/ConfigError when it does not fit that firmware."""
@@ -224,35 +126,45 @@ def compare_metrics(pil: dict, sil: dict) -> tuple[dict, bool]:
     return diff, ok
 
 
-def run_pil(
-    gen: Path,
-    build_dir: Path,
-    fw_dir: Path,
-    scen_name,
-    controller: str,
-    board: str = "netduinoplus2",
-    port: str | None = None,
-    baud: int = 921600,
-    duration: float | None = None,
-    period: float = 20.0,
-    plant_path=None,
-    timeout: float = 0.5,
-    json_path=None,
-    progress=print,
-    elf: Path | None = None,
-    params: tuple | None = None,
-    board_program: bool = False,
-) -> dict:
-    """``scen_name``: a scenario name (scenarios.NAMES, ``period`` for the sine) or a Scenario (sim.references.from_options).
-    ``params``: (block, T s into the scored run or None for half of it, where it came from), sent over
-    the link as PARAMS before that sample and applied to the host builds at the same sample.
-    ``board_program``: the board runs the scenario's reference as its own program (see the module doc)."""
+@dataclasses.dataclass(frozen=True)
+class PilOptions:
+    """How `run_pil` runs: the law, the board or port, the scored run, the parameter block, where the result goes.
+
+    ``board``: an emulated board of ``BOARDS`` (QEMU), unless ``port``: a real board's serial device at ``baud``;
+    ``duration``: scored seconds (None: the scenario's); ``period``: the sine scenario's, s (a scenario given by
+    name); ``timeout``: the host's reply timeout per try, s; ``elf``: a built firmware image (None: built into
+    the firmware folder); ``params``: (block, T s into the scored run or None for half of it, where it came
+    from), sent over the link as PARAMS before that sample and applied to the host builds at the same sample;
+    ``board_program``: the board runs the scenario's reference as its own program (see the module doc).
+    """
+
+    controller: str
+    board: str = "netduinoplus2"
+    port: str | None = None
+    baud: int = 921600
+    duration: float | None = None
+    period: float = 20.0
+    plant_path: str | Path | None = None
+    timeout: float = 0.5
+    json_path: str | Path | None = None
+    elf: Path | None = None
+    params: tuple | None = None
+    board_program: bool = False
+
+
+def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, opts: PilOptions, progress=print) -> dict:
+    """The scenario with the firmware in the loop, then with the host float and double builds (the module doc).
+
+    ``scen_name``: a scenario name (scenarios.NAMES, ``opts.period`` for the sine) or a Scenario
+    (sim.references.from_options)."""
     from ..build import ensure_built
     from ..sim.metrics import indexes
     from ..sim.plant_config import load_plant_config
     from ..sim.runner import Simulator, inputs
     from ..sim.scenarios import Scenario, scenario
 
+    controller, board, port, duration, params = opts.controller, opts.board, opts.port, opts.duration, opts.params
+    elf, board_program, json_path = opts.elf, opts.board_program, opts.json_path
     missing = missing_tools(port)
     if missing:
         raise UserError(
@@ -265,8 +177,8 @@ def run_pil(
     sim = Simulator(gen, build_dir, "float")
     si = sim.si
     nq = si["derived"]["n_q"]
-    plant = load_plant_config(plant_path, si)
-    sc = scen_name if isinstance(scen_name, Scenario) else scenario(scen_name, period)
+    plant = load_plant_config(opts.plant_path, si)
+    sc = scen_name if isinstance(scen_name, Scenario) else scenario(scen_name, opts.period)
     scen_name = sc.name
     if duration is not None:
         sc = dataclasses.replace(sc, duration=float(duration))
@@ -292,9 +204,9 @@ def run_pil(
         if sim.ctrl_lib.controller().apply_params(block) != 0:
             raise InputError(f"pil: --params {source}: the parameter block fails the controller's checks")
 
-    b = Board(elf, port, baud, board)
+    b = Board(elf, port, opts.baud, board)
     progress(f"pil: {b.name}" + (f" ({' '.join(b.command)})" if b.command else ""))
-    ses = Session(b.transport, nq, timeout=timeout)
+    ses = Session(b.transport, nq, timeout=opts.timeout)
     try:
         mode = CONTROLLERS[controller] | (P.HELLO_BOARD_PROGRAM if program is not None else 0)
         hello = ses.hello(mode, 0 if port else QEMU_BOARD_TIMEOUT_MS, si_sha(gen))
@@ -424,8 +336,8 @@ def si_sha(gen: Path) -> str:
 
 def _summary(r: dict, say) -> None:
     say(
-        f"{r['scenario']} / {r['controller']} on {r['board']}: {r['samples']} samples over the link in {r['wall_s']:.1f} s"
-        f" ({r['ms_per_sample']:.2f} ms a sample), {r['link_errors']} link errors"
+        f"{r['scenario']} / {r['controller']} on {r['board']}: {r['samples']} samples over the link in "
+        f"{r['wall_s']:.1f} s ({r['ms_per_sample']:.2f} ms a sample), {r['link_errors']} link errors"
     )
     for ax in r["metrics"]:
         a, s = r["metrics"][ax], r["sil_metrics"][ax]
@@ -442,8 +354,9 @@ def _summary(r: dict, say) -> None:
     ips = r["instructions_per_step"]
     say(
         f"  max |duty - SIL float| {r['max_duty_diff_window']:.2e} over the first {r['tolerance']['duty_window_s']:g} s"
-        f" (tolerance {r['tolerance']['duty']:g}), within it for {r['duty_lockstep_s']:.2f} s, {r['max_duty_diff']:.2e} over"
-        f" the run (host double against float: {r['rounding_reference']['max_duty_diff']:.2e});"
+        f" (tolerance {r['tolerance']['duty']:g}), within it for {r['duty_lockstep_s']:.2f} s, "
+        f"{r['max_duty_diff']:.2e} over the run (host double against float: "
+        f"{r['rounding_reference']['max_duty_diff']:.2e});"
         f" instructions per step typical {ips['typical']:.0f}, worst {ips['worst']:.0f}; stack {r['stack_bytes']} B"
     )
     if "image" in r:

@@ -35,6 +35,7 @@ from __future__ import annotations
 import json
 import math
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -378,23 +379,30 @@ def evaluate(
 # --- the campaign -------------------------------------------------------------------------------
 
 
-def tune(
-    gen,
-    build_dir,
-    law: str,
-    budget: int = 200,
-    seed: int = 1,
-    scheduler: str | None = None,
-    workers: int = 2,
-    n_draws: int = 2,
-    plant_path=None,
-    json_path=None,
-    write_config=None,
-    config_path=None,
-    stressors=None,
-    max_cu: float | None = None,
-    progress=print,
-) -> dict:
+@dataclass(frozen=True)
+class TuneOptions:
+    """What `tune` runs: the law and the evaluation budget, the optimiser's seed, the Dask cluster (``scheduler``,
+    else ``workers`` local ones), the plant set (``n_draws`` Monte Carlo plants, ``stressors`` by name, None:
+    all; around the plant config ``plant_path``), the optional c[u] constraint ``max_cu``, and where the result
+    goes: ``json_path``, and ``write_config``, a copy of ``config_path`` (default configs/default.toml) with the
+    tuned design."""
+
+    law: str
+    budget: int = 200
+    seed: int = 1
+    scheduler: str | None = None
+    workers: int = 2
+    n_draws: int = 2
+    plant_path: str | Path | None = None
+    json_path: str | Path | None = None
+    write_config: str | Path | None = None
+    config_path: str | Path | None = None
+    stressors: Sequence[str] | None = None
+    max_cu: float | None = None
+
+
+def tune(gen, build_dir, opts: TuneOptions, progress=print) -> dict:
+    """The fair design campaign for ``opts.law`` (module doc): CMA-ES over the law's design on the plant set."""
     import cma
     from tqdm import tqdm
 
@@ -403,21 +411,22 @@ def tune(
     from ..pipeline import default_config_path
     from .plant_config import load_plant_config
 
+    law, budget, seed, max_cu = opts.law, opts.budget, opts.seed, opts.max_cu
     if law not in LAWS:
         raise ValueError(f"--controller must be one of {', '.join(LAWS)}, got {law!r}")
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
     si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
     model = model_at(si)
-    base = load_plant_config(plant_path, si)
-    plants = plant_set(base, si, n_draws, stressors=stressors)
+    base = load_plant_config(opts.plant_path, si)
+    plants = plant_set(base, si, opts.n_draws, stressors=opts.stressors)
     x0 = encode(law, start_values(law, si))
     es = cma.CMAEvolutionStrategy(
         x0.tolist(), 0.2, {"bounds": [0.0, 1.0], "seed": seed, "verbose": -9, "maxfevals": budget}
     )
     history, best = [], None
     with (
-        dask_client(scheduler, workers) as client,
+        dask_client(opts.scheduler, opts.workers) as client,
         tqdm(total=budget, desc=f"tune {law}", unit="eval", disable=None) as bar,
     ):
         n_workers = len(client.scheduler_info()["workers"])
@@ -435,7 +444,7 @@ def tune(
             cands = [candidate(law, decode(law, x), si, model) for x in xs]
             futs = [client.submit(evaluate, gen, build_dir, c, plants, True, max_cu, pure=False) for c in cands]
             outs = client.gather(futs)
-            for x, c, o in zip(xs, cands, outs):
+            for _x, c, o in zip(xs, cands, outs):
                 history.append(
                     {"values": c.values, "cost": o["cost"], "feasible": o["feasible"], "passed": o["passed"]}
                 )
@@ -453,12 +462,12 @@ def tune(
     result["max_cu"] = max_cu
     result["history"] = history
     _report(result, progress)
-    if json_path:
-        write_atomic(json_path, json.dumps(result, indent=1) + "\n")
-        progress(f"wrote {json_path}")
-    if write_config:
-        write_design_config(config_path or default_config_path(), law, c, write_config)
-        progress(f"wrote {write_config} (the config with the tuned {law} design)")
+    if opts.json_path:
+        write_atomic(opts.json_path, json.dumps(result, indent=1) + "\n")
+        progress(f"wrote {opts.json_path}")
+    if opts.write_config:
+        write_design_config(opts.config_path or default_config_path(), law, c, opts.write_config)
+        progress(f"wrote {opts.write_config} (the config with the tuned {law} design)")
     return result
 
 

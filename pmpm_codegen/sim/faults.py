@@ -24,8 +24,8 @@ controller_reset     ``pmpm_ctrl_init`` at the onset (mode, design, PID gains re
 
 Per run: **detected** (the controller raised a bit that names the fault, ``EXPECTED``, at or after
 the onset) and after how many samples; **safe**: the true posture stays inside the checked
-workspace widened by ``WORKSPACE_SLACK_DEG``, its rate below ``limits.reference_rate_max`` (no whip), the true pressures inside
-[0, supply] (1 kPa slack); the largest excursion is the largest |true posture - fault-free reference|
+workspace widened by ``WORKSPACE_SLACK_DEG``, its rate below ``limits.reference_rate_max`` (no whip), the true
+pressures inside [0, supply] (1 kPa slack); the largest excursion is the largest |true posture - fault-free reference|
 after the onset, deg; **recovered** (a fault that clears before the end): in the last
 ``RECOVERY_WINDOW_S`` of the run no fault bit, no hold and |e| within ``RECOVERY_DEG`` of the same
 law's error over the same window of the fault-free run. False alarms: a
@@ -36,7 +36,6 @@ sines, fast-step, multisine, chirp) on Monte Carlo draws and on every robustness
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import time
@@ -45,7 +44,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
 from ..shared import Status
 from .campaign import WORKSPACE_SLACK_DEG  # the workspace's slack of "safe", the same as the design campaign's
 
@@ -329,7 +327,7 @@ def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
     sim = _simulator(gen, build_dir)
     base = load_plant_config(plant_path, sim.si)
     if isinstance(plant_key, str):
-        plant, seed = stressed(base, dict((n, ch) for n, _, ch in STRESSORS)[plant_key]), 1
+        plant, seed = stressed(base, {n: ch for n, _, ch in STRESSORS}[plant_key]), 1
     else:
         plant, seed = base.draw(np.random.default_rng(plant_key)), plant_key
     log = sim.run(envelope_scenario(scenario, sim.si, SINE_PERIOD), law, plant, seed=seed)
@@ -496,7 +494,8 @@ def campaign(
 
 def summary_lines(r: dict) -> list[str]:
     lines = [
-        f"{'fault':20s} {'law':4s} {'onset':>5s} {'detected':>9s} {'after s':>8s} {'excursion':>9s} {'safe':>5s} {'recovered':>9s}"
+        f"{'fault':20s} {'law':4s} {'onset':>5s} {'detected':>9s} {'after s':>8s} {'excursion':>9s} {'safe':>5s} "
+        f"{'recovered':>9s}"
     ]
     for x in r["runs"]:
         det = f"{x['detect_s']:.3f}" if x["detected"] else "-"
@@ -518,122 +517,3 @@ def summary_lines(r: dict) -> list[str]:
         )
     )
     return lines
-
-
-# --- command line (cli.py: faults.add_parser(sub)) ---------------------------------------------
-
-
-def add_parser(sub) -> argparse.ArgumentParser:
-    p = sub.add_parser(
-        "faults",
-        help="fault campaign: every fault x onset x law, detection, safety, recovery",
-        description="Inject each fault (angle sensor frozen, drifting, dropping out; pressure sensor stuck "
-        "or offset; a valve stuck open or closed; supply lost; a leak; a reference beyond the workspace; a "
-        "controller reset) at each onset into the closed loop of the generated C controller (ARC, DRC, PID) "
-        "on the simulated rig; report per run whether and when it was detected, whether the outcome was safe "
-        "and whether the loop recovered after the fault cleared; and count false alarms in fault-free runs over "
-        "the working envelope (the paper's step and sine, the sweep's sines, fast-step, multisine, chirp) on "
-        "Monte Carlo draws and every robustness stressor. Exit 1 when a run is unsafe or a false alarm occurs.",
-    )
-    from .. import options as opt
-
-    p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
-    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="CMake build folder (default: build)")
-    p.add_argument("--plant", type=opt.in_file, default=None, help="plant config (default: configs/plant.toml)")
-    p.add_argument(
-        "--faults",
-        type=opt.names(FAULTS, allow_all=True),
-        default="all",
-        help=f"comma-separated faults or 'all' ({', '.join(FAULTS)})",
-    )
-    p.add_argument(
-        "--laws", type=opt.names(LAWS), default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)"
-    )
-    p.add_argument(
-        "--onsets",
-        type=opt.real_list(0.0, opt.DURATION_MAX_S),
-        default=",".join(f"{o:g}" for o in ONSETS_S),
-        help="comma-separated onsets, s",
-    )
-    p.add_argument(
-        "--duration", type=opt.duration, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})"
-    )
-    p.add_argument(
-        "--draws",
-        type=opt.count(0, 100_000),
-        default=100,
-        help="Monte Carlo draws for the false-alarm check (default: 100)",
-    )
-    p.add_argument(
-        "--false-alarm-trajectories",
-        choices=FALSE_ALARM_SETS,
-        default="envelope",
-        help="the false-alarm check's fault-free runs: the envelope's 13 trajectories (default), two fast "
-        "ones (the top frequency's sine, the multisine) or the paper's step and sine",
-    )
-    p.add_argument("--no-stressors", action="store_true", help="the false-alarm check on the draws only")
-    p.add_argument(
-        "--quick",
-        action="store_true",
-        help="the CI version: ARC and PID, onset 3 s, 5 draws of the two fast trajectories, no stressor",
-    )
-    p.add_argument("--workers", type=opt.count(1, 256), default=2, help="local Dask workers (default: 2)")
-    p.add_argument(
-        "--scheduler",
-        type=opt.scheduler,
-        default=None,
-        help="address of a running Dask scheduler (default: a local cluster)",
-    )
-    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="write the results as JSON")
-    p.set_defaults(fn=cmd_faults)
-    return p
-
-
-def _parse(a) -> dict:
-    """The campaign's workload from the options (each already checked by its type): refused when a run
-    would not fit (an onset plus the fault beyond what one run holds)."""
-    from ..options import DURATION_MAX_S
-
-    faults, laws, onsets = tuple(a.faults), tuple(a.laws), tuple(a.onsets)
-    for o in onsets:
-        if o + a.duration + AFTER_S > DURATION_MAX_S:
-            raise InputError(
-                f"--onsets: {o:g} s + --duration {a.duration:g} s + {AFTER_S:g} s after it exceeds the "
-                f"longest run, {DURATION_MAX_S:g} s"
-            )
-    stress, which = not a.no_stressors, a.false_alarm_trajectories
-    if a.quick:
-        laws, onsets, draws = (
-            tuple(law for law in laws if law in ("arc", "pid")) or ("arc",),
-            onsets[:1],
-            min(a.draws, 5),
-        )
-        stress, which = False, "fast"
-    else:
-        draws = a.draws
-    return {
-        "faults": faults,
-        "laws": laws,
-        "onsets": onsets,
-        "n_draws": draws,
-        "duration": a.duration,
-        "false_alarm_trajectories": which,
-        "false_alarm_stressors": stress,
-    }
-
-
-def cmd_faults(a) -> int:
-    opts = _parse(a)
-    r = campaign(
-        a.gen,
-        a.build_dir,
-        a.plant,
-        workers=a.workers,
-        scheduler=a.scheduler,
-        json_path=a.json,
-        progress=lambda m: print(m, flush=True),
-        **opts,
-    )
-    for line in summary_lines(r):
-        print(line, flush=True)
-    return 0 if r["unsafe"] == 0 and r["false_alarms"] == 0 else 1

@@ -3,6 +3,7 @@ the fair design campaign and the robustness matrix.
 
     python -m pmpm_codegen.sim.report [--gen generated] [--build-dir build] [--n 50] [--out docs]
     python -m pmpm_codegen.sim.report --render-only [--out docs]   # results.md from the JSON, no runs
+    (the same as `pmpm-codegen report ...`; the options: pmpm_codegen/commands/report.py)
 
 Each law runs with its design from the campaign (docs/campaign/tune_<law>.json, written by
 `pmpm-codegen tune --json`) when there is one, else with the generated default; the robustness matrix
@@ -15,12 +16,12 @@ after a new fault campaign, say.
 
 from __future__ import annotations
 
-import argparse
 import json
 import platform as host
 from pathlib import Path
 
 from ..build import ensure_built
+from ..config import DESIGN_SECTIONS, sources  # noqa: F401  (where the campaign's files and tests read them)
 from .experiments import montecarlo, run_one
 from .plant_config import load_plant_config
 from .plots import plot_run
@@ -39,9 +40,6 @@ CONTROLLERS = ("arc", "drc", "pid")
 
 def _fmt(x: float) -> str:
     return f"{x:.4f}" if x < 10 else f"{x:.1f}"
-
-
-from ..config import DESIGN_SECTIONS, sources  # noqa: F401  (where the campaign's files and tests read them)
 
 
 def load_campaign(out: Path, si) -> tuple[dict, dict, dict | None]:
@@ -197,7 +195,8 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None, sw
     L.append("delay. Each law runs with its design from the fair campaign (below) where one exists. Errors are on the")
     L.append("true posture, in degrees; the 2 s pre-roll at home is")
     L.append(
-        f"not scored. Sample time {si['control']['sample_time'] * 1e3:g} ms, PWM {si['valve']['pwm_frequency']:g} Hz. Machine: {host.machine()}, Python {host.python_version()}.\n"
+        f"not scored. Sample time {si['control']['sample_time'] * 1e3:g} ms, PWM {si['valve']['pwm_frequency']:g} Hz. "
+        f"Machine: {host.machine()}, Python {host.python_version()}.\n"
     )
     L.append("## Against the paper's experimental table\n")
     L.append("| test | index | axis | paper | ARC | DRC | PID | sensor floor |")
@@ -208,7 +207,8 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None, sw
             ok = "" if row[0] <= vals[j] else " (above)"
             floor = _fmt(runs[(s, "arc")]["metrics"]["measured"][ax]["eF_sensor_deg"]) if idx == "eF_deg" else "-"
             L.append(
-                f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(row[0])}{ok} | {_fmt(row[1])} | {_fmt(row[2])} | {floor} |"
+                f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(row[0])}{ok} | {_fmt(row[1])} | "
+                f"{_fmt(row[2])} | {floor} |"
             )
     L.append("")
     L.append(
@@ -218,8 +218,8 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None, sw
     for s in NAMES:
         L.append(f"## {s}: {runs[(s, 'arc')]['description']}\n")
         L.append(
-            "| controller | roll L2 | roll e_M | roll e_F | pitch L2 | pitch e_M | pitch e_F | L2[u] | c[u] | yaw max | p min-max (bar) | eps min-max | switchings |"
-            + (" recovery (s) |" if s == "dither" else "")
+            "| controller | roll L2 | roll e_M | roll e_F | pitch L2 | pitch e_M | pitch e_F | L2[u] | c[u] | yaw max "
+            "| p min-max (bar) | eps min-max | switchings |" + (" recovery (s) |" if s == "dither" else "")
         )
         L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|" + ("---|" if s == "dither" else ""))
         for c in CONTROLLERS:
@@ -230,7 +230,8 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None, sw
                 f"| {c.upper()} | "
                 + " | ".join(cells)
                 + f" | {m['effort']['L2_u']:.3f} | {m['effort']['c_u']:.2f} | {m['yaw_excursion_deg']:.3f}"
-                f" | {m['pressure_bar']['min']:.2f}-{m['pressure_bar']['max']:.2f} | {m['contraction']['min']:.3f}-{m['contraction']['max']:.3f}"
+                f" | {m['pressure_bar']['min']:.2f}-{m['pressure_bar']['max']:.2f} | "
+                f"{m['contraction']['min']:.3f}-{m['contraction']['max']:.3f}"
                 f" | {m['valve_switchings']} |" + extra
             )
         L.append("")
@@ -255,7 +256,8 @@ def render(si, plant, runs, mc, tunes=None, rob=None, sens=None, faults=None, sw
             f = P[f"{s}/arc"].get(f"measured.{ax}.eF_sensor_deg") if idx == "eF_deg" else None
             floor = f"{_fmt(f['p50'])} / {_fmt(f['p95'])}" if f else "-"
             L.append(
-                f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(a['p50'])} | {_fmt(a['p95'])}{flag} | {_fmt(d['p95'])} | {_fmt(p['p50'])} | {_fmt(p['p95'])} | {floor} |"
+                f"| {s} | {idx.replace('_deg', '')} | {ax} | {vals[j]:.4f} | {_fmt(a['p50'])} | "
+                f"{_fmt(a['p95'])}{flag} | {_fmt(d['p95'])} | {_fmt(p['p50'])} | {_fmt(p['p95'])} | {floor} |"
             )
     L.append("")
     L += envelope_section(sweep)
@@ -288,18 +290,22 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
     traj = t0.get("trajectories", list(TRAJECTORIES))
     L = [
         "## The fair design campaign, over the working envelope\n",
-        "`pmpm-codegen tune --controller LAW --budget 300 --seed S --max-cu 0.5 --json docs/campaign/tune_LAW.json` for",
+        "`pmpm-codegen tune --controller LAW --budget 300 --seed S --max-cu 0.5 --json docs/campaign/tune_LAW.json` "
+        "for",
         "every law: CMA-ES over the law's design variables in a normalised log box, starting from the law's design of",
-        "the slow campaign before (docs/campaign/round*/), the same budget, plant set (the controller's own nominal model",
+        "the slow campaign before (docs/campaign/round*/), the same budget, plant set (the controller's own nominal "
+        "model",
         "without friction or noise, the default plant, 2 Monte Carlo draws and every stressor below), trajectories",
         f"({', '.join(traj)}: the paper's slow step and sine, a 1 Hz sine at the envelope's amplitude, a step with a",
         "0.5 s rise, a 0.25 - 2 Hz multisine; the fault detector and its hold on), hard constraints (|e| <",
         f"{E_MAX_DEG:g} deg on the slow two, the posture inside the workspace on the fast ones, no false alarm, dither",
         "recovery to 0.1 deg held for 1 s, no rejected sample, c[u] <= 0.5 on the default plant) and cost (worst case",
-        "over the plants of the geometric mean over the trajectories of L2[e], roll + pitch: each trajectory weighs the",
+        "over the plants of the geometric mean over the trajectories of L2[e], roll + pitch: each trajectory weighs "
+        "the",
         "same relative to its own scale). Earlier rounds on the slow step and sine only: docs/campaign/round*/ and",
         "docs/design-notes.md, \"The fair design campaign\".\n",
-        "| law | seed | evaluations | wall (s) | best cost | feasible | constraints held | Eq. 27 bound (deg) | design |",
+        "| law | seed | evaluations | wall (s) | best cost | feasible | constraints held | Eq. 27 bound (deg) | "
+        "design |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for law, t in tunes.items():
@@ -308,7 +314,8 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
         tb = f"{_eq27_bound_deg(b['design_fields']):.3g}" if b.get("transient_bound_deg") is not None else "-"
         des = ", ".join(f"{k} {v:.3g}" for k, v in b["design"].items())
         L.append(
-            f"| {law.upper()} | {t['seed']} | {t['evaluations']} | {t['wall_s']:.0f} | {b['cost']:.4f} | {'yes' if b['feasible'] else 'no'} | {held} | {tb} | {des} |"
+            f"| {law.upper()} | {t['seed']} | {t['evaluations']} | {t['wall_s']:.0f} | {b['cost']:.4f} | "
+            f"{'yes' if b['feasible'] else 'no'} | {held} | {tb} | {des} |"
         )
     L.append("")
     L.append(
@@ -331,10 +338,14 @@ def campaign_section(tunes: dict, rob: dict | None) -> list[str]:
         held = set(rob.get("held_out", []))
         L += [
             "## Robustness matrix: every plant, every trajectory\n",
-            "`pmpm-codegen robustness --design arc=... --design pid=... --design drc=... --draws 20 --json docs/campaign/robustness.json`:",
-            "each law's tuned design on each stressor alone (applied to the default plant), on the campaign's trajectories",
-            "and, out of sample (marked *), on trajectories that are not in the cost: the sweep's 0.25, 0.5 and 2 Hz sines",
-            "and the chirp. Per cell: ARC/PID of L2[e] (roll + pitch; below 1 the ARC tracks better); `x` after a law's",
+            "`pmpm-codegen robustness --design arc=... --design pid=... --design drc=... --draws 20 --json "
+            "docs/campaign/robustness.json`:",
+            "each law's tuned design on each stressor alone (applied to the default plant), on the campaign's "
+            "trajectories",
+            "and, out of sample (marked *), on trajectories that are not in the cost: the sweep's 0.25, 0.5 and 2 Hz "
+            "sines",
+            "and the chirp. Per cell: ARC/PID of L2[e] (roll + pitch; below 1 the ARC tracks better); `x` after a "
+            "law's",
             "name: that law broke a constraint on that plant (which, in the JSON).\n",
             "| plant | " + " | ".join(f"{c}{' *' if c in held else ''}" for c in cols) + " | verdicts |",
             "|---|" + "---|" * (len(cols) + 1),
@@ -378,7 +389,8 @@ def envelope_section(sweep: dict | None) -> list[str]:
     laws = list(sweep["laws"])
     L = [
         "## The sine over the envelope: `pmpm-codegen sweep`\n",
-        f"{sweep['what']}. From docs/sweep.json (`pmpm-codegen sweep --json docs/sweep.json --plot docs/img/sweep.png`);",
+        f"{sweep['what']}. From docs/sweep.json (`pmpm-codegen sweep --json docs/sweep.json --plot "
+        "docs/img/sweep.png`);",
         "L2[e] roll + pitch (deg), the roll gain from y_d to theta at the sine's frequency, the samples the fault hold",
         "closed the valves; default plant"
         + (
@@ -419,8 +431,10 @@ def sensitivity_section(sens: dict | None) -> list[str]:
     f = sens["factors"]
     L = [
         "## What limits each law: one variable at a time\n",
-        "`pmpm-codegen sensitivity --design arc=... --design pid=... --json docs/campaign/sensitivity.json`: each design",
-        f"variable of the tuned design times {' and '.join(f'{x:g}' for x in f)}, the rest held, on the campaign's plant set",
+        "`pmpm-codegen sensitivity --design arc=... --design pid=... --json docs/campaign/sensitivity.json`: each "
+        "design",
+        f"variable of the tuned design times {' and '.join(f'{x:g}' for x in f)}, the rest held, on the campaign's "
+        "plant set",
         "without early stops. Cost as in the campaign (100 + plants failed when infeasible); the plants that broke a",
         "constraint in brackets.\n",
         "| law | variable | " + " | ".join(f"x {x:g}" for x in f) + " |",
@@ -490,8 +504,10 @@ def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
         " e_F, the largest error over the last 2 s of the step, sits at the level of the simulated sensor chain"
         f" (noise, quantisation and an offset that no law can see): a law that held its reading exactly on the"
         f" reference would leave {floor_default} deg (roll, pitch) on the default plant against the ARC's {ef_default};"
-        f" over the Monte Carlo draws that floor's median is {floor_p50} and its 95th percentile {floor_p95} deg, against"
-        f" the paper's {PAPER[('step', 'eF_deg')][0]:g} / {PAPER[('step', 'eF_deg')][1]:g}: with the declared sensor ranges"
+        f" over the Monte Carlo draws that floor's median is {floor_p50} and its 95th percentile {floor_p95} deg, "
+        "against"
+        f" the paper's {PAPER[('step', 'eF_deg')][0]:g} / {PAPER[('step', 'eF_deg')][1]:g}: with the declared sensor "
+        "ranges"
         " ([montecarlo] of configs/plant.toml) the paper's step e_F is out of reach at the 95th percentile for any law."
         f" The sine's e_M occurs in the first half second: the reference starts at (0, 0) with its full"
         f" velocity while the platform is at rest; from t = 2 s on the error stays below {settle:.2f} of it."
@@ -505,12 +521,14 @@ def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
     rec = lambda c: f"{dit[c]['recovery_s']:.2f} s" if dit[c]["recovered"] else "never"  # noqa: E731
     L.append(
         f"- **The transducer dither.** Back under {dit['arc']['recovery_threshold_deg']:g} deg and held there for"
-        f" {dit['arc']['recovery_hold_s']:g} s after the dither ends: ARC {rec('arc')}, DRC {rec('drc')}, PID {rec('pid')}."
+        f" {dit['arc']['recovery_hold_s']:g} s after the dither ends: ARC {rec('arc')}, DRC {rec('drc')}, PID "
+        f"{rec('pid')}."
     )
     r_ax = {ax: a_sine[ax]["L2_deg"] / p_sine[ax]["L2_deg"] for ax in ("roll", "pitch")}
     L.append(
         "- **ARC against PID on the paper's slow sine (0.05 Hz), default plant**, both with the designs of the same"
-        f" campaign: ARC/PID L2[e] {r_ax['roll']:.2f} (roll), {r_ax['pitch']:.2f} (pitch); below 1 the ARC tracks better."
+        f" campaign: ARC/PID L2[e] {r_ax['roll']:.2f} (roll), {r_ax['pitch']:.2f} (pitch); below 1 the ARC tracks "
+        "better."
     )
     if sweep and "arc" in sweep["laws"] and "pid" in sweep["laws"]:
         fr = sweep["frequencies_hz"]
@@ -589,17 +607,20 @@ def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
         n_runs = mc["n"] * sum(1 for k in viol if k.endswith("/arc"))
         L.append(
             f"- **Eq. 27 with the ARC's design:** the guaranteed final bound on |z1| is {tb['bound_deg']:.3g} deg"
-            f" (eps_v / lambda_v = {tb['V3_inf']:.3g}); the largest error on the sine was {tb['max_deg']:.3g} deg and V3"
+            f" (eps_v / lambda_v = {tb['V3_inf']:.3g}); the largest error on the sine was {tb['max_deg']:.3g} deg and "
+            "V3"
             f" {'left' if tb['violated'] else 'stayed inside'} its envelope; over the Monte Carlo draws V3 left it in"
             f" {n_viol} of {n_runs} ARC runs. The bound holds but is far from the errors: with h sized by the declared"
             f" uncertainty (d_pn over +-6 N m, friction, force-model error) the robust gains h^2/(4 eps) stay"
             f" within what the 5 ms loop tolerates only for eps_v = {tb['eps_v']:.3g} rad^2/s^3"
             f" ({100 * dtb['eps_share_task']:.4g} % of it the task step's; V3's weights {dtb['rho']}, docs/model.md);"
-            f" a {dtb['target_deg']:g} deg bound would need robust gains of {dtb['robust_gain_needed_task']:.2g} rad/s where"
+            f" a {dtb['target_deg']:g} deg bound would need robust gains of {dtb['robust_gain_needed_task']:.2g} "
+            "rad/s where"
             f" the sampled loop allows about {dtb['sampled_loop_limit']:.3g} rad/s (`generate` prints both)."
         )
     L.append(
-        "- **The gains are a search result**, for every law: the ARC's bandwidths, adaptation rates, eps and pressure filter"
+        "- **The gains are a search result**, for every law: the ARC's bandwidths, adaptation rates, eps and pressure "
+        "filter"
         " come from the same CMA-ES campaign as the PID's gains (the pole placement of Sec. 3.4 maps the searched"
         " bandwidths to gains)."
     )
@@ -607,23 +628,11 @@ def analysis(si, runs, mc, tunes, rob, sens=None, sweep=None) -> list[str]:
     return L
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--gen", default="generated")
-    ap.add_argument("--build-dir", default="build")
-    ap.add_argument("--n", type=int, default=50)
-    ap.add_argument("--out", default="docs")
-    ap.add_argument(
-        "--render-only",
-        action="store_true",
-        help="write results.md from results.json, the campaign's JSON and faults.json; run nothing",
-    )
-    a = ap.parse_args()
-    if a.render_only:
-        print(f"wrote {rerender(a.gen, Path(a.out))}")
-    else:
-        build_report(a.gen, a.build_dir, Path(a.out), a.n)
+if __name__ == "__main__":  # pragma: no cover
+    import importlib
+    import sys
 
-
-if __name__ == "__main__":
-    main()
+    # `python -m pmpm_codegen.sim.report ARGS` runs `pmpm-codegen report ARGS` (one parser).
+    # The CLI is imported by name: no layer below the CLI imports it (tests/test_package.py); run with -m,
+    # this file is __main__, so the CLI's own import of pmpm_codegen.sim.report is a second module, no circle.
+    sys.exit(importlib.import_module("pmpm_codegen.cli").main(["report", *sys.argv[1:]]))

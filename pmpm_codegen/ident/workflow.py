@@ -1,4 +1,4 @@
-"""`pmpm-codegen excite` and `pmpm-codegen identify`: the experiments, the fits, the config they give.
+"""What `pmpm-codegen excite` and `pmpm-codegen identify` do: an experiment to its log, logs to a config.
 
 identify: static -> the force map (Eq. 2); flow -> the valve area (Eq. 3); rig -> inertia, damping,
 friction, hysteresis, gravity, d_pn (Eq. 1), with the force map of the static fit when there is one.
@@ -9,7 +9,6 @@ from the fits (`propose`); it is checked as `generate` checks it before anything
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import time
@@ -73,7 +72,7 @@ def excite(
         Ts = si["control"]["sample_time"]
         Y = X.excitation_regressor(si, ex, 5e-3, 1e-3, Ts)
         names = [n for n, _, _ in F.idm.rig_params(si["derived"]["n_q"])]
-        keep, dropped, cond_all, cond, rank = F.identifiability(
+        _keep, dropped, cond_all, cond, rank = F.identifiability(
             Y.reshape(-1, len(names)), names, list(F.RIG_PRIORITY), 1e3
         )
         out["excitation"] = ex.to_dict()
@@ -86,7 +85,9 @@ def excite(
         }
         progress(
             f"excitation: multisine, {len(ex.harmonics)} harmonics of {1 / ex.period:g} Hz up to "
-            f"{ex.harmonics.max() / ex.period:g} Hz, peak {np.degrees(np.abs(ex.reference(np.arange(0, ex.period, 1e-3))[0]).max(0)).round(2).tolist()} deg, {duration:g} s"
+            f"{ex.harmonics.max() / ex.period:g} Hz, peak "
+            f"{np.degrees(np.abs(ex.reference(np.arange(0, ex.period, 1e-3))[0]).max(0)).round(2).tolist()} deg, "
+            f"{duration:g} s"
         )
         progress(
             f"  regressor along the reference: rank {rank} of {len(names)}, condition {cond_all:.3g}; "
@@ -105,7 +106,8 @@ def excite(
         out["run"] = summary
         comments.append(f"controller {controller}, generated {gen}; excitation {json.dumps(ex.to_dict())}")
         progress(
-            f"  ran on the simulated rig ({controller}): max tracking error {summary['max_tracking_error_deg']:.3f} deg, "
+            f"  ran on the simulated rig ({controller}): max tracking error "
+            f"{summary['max_tracking_error_deg']:.3f} deg, "
             f"saturated duty {100 * summary['duty_saturated_fraction']:.1f} % of samples"
         )
     L.write(log_path, experiment, cols, comments)
@@ -129,10 +131,14 @@ def write_firmware_program(si: dict, ex, path) -> Path:
     k = list(map(float, ex.harmonics)) + [0.0] * pad
     amp = ex.amplitude.tolist() + [[0.0] * nq] * pad
     ph = ex.phase.tolist() + [[0.0] * nq] * pad
-    text = f"""/* Identification excitation for the rig (written by `pmpm-codegen excite --experiment rig --firmware-program`):
- * a multisine of {H} harmonics of 1/{ex.period:g} s with a {ex.fade:g} s fade-in, {ex.duration:g} s. Compile it instead of
- * the generated program: -DPMPM_PROGRAM_FILE='"{Path(path).name}"' (firmware/main.c includes it; with CMake,
- * cmake --preset firmware -DPMPM_PROGRAM_FILE=<absolute path of this file>). */
+    text = (
+        "/* Identification excitation for the rig (written by `pmpm-codegen excite --experiment rig "
+        "--firmware-program`):\n"
+        f" * a multisine of {H} harmonics of 1/{ex.period:g} s with a {ex.fade:g} s fade-in, {ex.duration:g} s. "
+        "Compile it instead of\n"
+        f" * the generated program: -DPMPM_PROGRAM_FILE='\"{Path(path).name}\"' (firmware/main.c includes it; with "
+        "CMake,\n"
+        f""" * cmake --preset firmware -DPMPM_PROGRAM_FILE=<absolute path of this file>). */
 #include "pmpm_trajectory.h"
 
 static const pmpm_traj_t pmpm_program = {{
@@ -146,6 +152,7 @@ static const pmpm_traj_t pmpm_program = {{
     .sine_phase = {{{', '.join('{' + c_list(a) + '}' for a in ph)}}},
 }};
 """
+    )
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     opt.write_atomic(path, text)
@@ -340,12 +347,12 @@ def identify(
         resolve(cfg=load_config_text(new_text, str(out)))
     except ConfigError as e:
         raise InputError(f"identify: the identified config is rejected ({e}); nothing written") from None
-    for s, k, v, names, src in items:
+    for s, k, _v, names, _src in items:
         for n in names:
             written[n] = f"{written[n]}, {s}.{k}" if n in written else f"{s}.{k}"
     report = {
         "parameters": {
-            n: {**{k: v for k, v in p.items()}, "log": logs[kind].path, "written": written.get(n)}
+            n: {**p, "log": logs[kind].path, "written": written.get(n)}
             for kind, f in fits.items()
             for n, p in f.parameters.items()
         },
@@ -401,117 +408,3 @@ def _say_report(report: dict, fits: dict, progress) -> None:
             progress(f"  not separable: {d['combination']}; {d['fixed']} fixed to {d.get('fixed_to')}")
     for k, v in report["proposed_bounds"].items():
         progress(f"  proposed {k} = {np.round(v, 4).tolist()}")
-
-
-# --- command line ---------------------------------------------------------------------------------------
-
-
-def add_parsers(sub) -> None:
-    p = sub.add_parser(
-        "excite",
-        help="run an identification experiment (simulated bench or rig) and write its log",
-        description="The identification experiments. static: the muscle on a force bench; flow: one valve "
-        "between two regulated pressures with a flow meter; both simulated with the plant's truth "
-        "(configs/plant.toml). rig: a multisine of the posture inside the workspace and the reference limits; "
-        "reports the rank and condition number of the stacked rig regressor along it, then runs it in closed "
-        "loop on the simulated rig (the log is the board's telemetry) or, with --firmware-program, writes it "
-        "as the firmware's reference program for the real rig. Log formats: pmpm_codegen/ident/logs.py.",
-    )
-    p.add_argument("--experiment", required=True, choices=KINDS)
-    p.add_argument("--plant", type=opt.in_file, default=None, help="plant TOML (default configs/plant.toml)")
-    p.add_argument("--log", type=opt.out_file(".csv"), default=None, help="log file to write (default EXPERIMENT.csv)")
-    p.add_argument(
-        "--firmware-program",
-        type=opt.out_file(".c", ".h"),
-        default=None,
-        help="rig: write the excitation as a C reference program instead of running it",
-    )
-    p.add_argument(
-        "--config",
-        type=opt.in_file,
-        default=None,
-        help="static/flow: the config whose nominal values the bench test uses",
-    )
-    p.add_argument("--gen", default="generated", help="rig: the generated controller (default generated)")
-    p.add_argument("--build-dir", type=opt.out_dir, default="build", help="rig: its host build (default build)")
-    p.add_argument(
-        "--controller", default="arc", choices=("arc", "drc", "pid"), help="rig: the law tracking the excitation"
-    )
-    p.add_argument("--duration", type=opt.duration, default=60.0, help="rig: seconds of excitation (default 60)")
-    p.add_argument("--seed", type=opt.seed, default=1, help="noise seed (default 1)")
-    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="also write a JSON summary")
-    p.set_defaults(fn=cmd_excite)
-
-    p = sub.add_parser(
-        "identify",
-        help="fit the model's parameters to rig logs and write a config",
-        description="Least squares on the regressors exported from the SymPy model: the muscle force map "
-        "(Eq. 2) from a static test, the valve area (Eq. 3; and ISO 6358 C, b) from a flow test, inertia, "
-        "damping, friction, hysteresis, gravity and d_pn (Eq. 1) from a rig log; 95 %% intervals; combinations "
-        "the log cannot separate are named and fixed; projection and disturbance bounds proposed; the config "
-        "written passes generate's checks and says per value that it was identified and from which log.",
-    )
-    p.add_argument("--static", type=opt.in_file, default=None, help="static muscle test log (CSV)")
-    p.add_argument("--flow", type=opt.in_file, default=None, help="valve flow test log (CSV)")
-    p.add_argument("--rig", type=opt.in_file, default=None, help="rig log (CSV)")
-    p.add_argument("--config", type=opt.in_file, default=None, help="base config (default configs/default.toml)")
-    p.add_argument("--out", type=opt.out_file(".toml"), required=True, help="the config to write (TOML)")
-    p.add_argument("--json", type=opt.out_file(".json"), default=None, help="also write the report as JSON")
-    p.add_argument(
-        "--plot", type=opt.out_file(".png", ".pdf", ".svg"), default=None, help="plot of data against fit (PNG)"
-    )
-    p.add_argument(
-        "--margin", type=opt.real(0.0, 10.0), default=0.25, help="relative margin of the proposed bounds (default 0.25)"
-    )
-    p.add_argument(
-        "--friction-speed",
-        type=opt.real(0.0, 1.0, unit="m/s"),
-        default=5e-3,
-        help="v_s of the friction's tanh, m/s (default 5e-3, E)",
-    )
-    p.add_argument(
-        "--hysteresis-length", type=opt.real(0.0, 1.0, unit="m"), default=1e-3, help="Dahl delta_h, m (default 1e-3, E)"
-    )
-    p.set_defaults(fn=cmd_identify)
-
-
-def cmd_excite(a) -> int:
-    if a.experiment == "rig" and a.firmware_program is None:
-        try:
-            opt.gen_dir(a.gen)
-        except argparse.ArgumentTypeError as e:
-            raise InputError(f"--gen: {e}") from None
-    excite(
-        a.experiment,
-        a.config,
-        a.plant,
-        a.log,
-        a.firmware_program,
-        a.gen,
-        a.build_dir,
-        a.controller,
-        a.duration,
-        a.seed,
-        a.json,
-        progress=lambda m: print(m, flush=True),
-    )
-    return 0
-
-
-def cmd_identify(a) -> int:
-    if not (a.static or a.flow or a.rig):
-        raise InputError("identify: nothing to fit: give at least one of --static, --flow, --rig")
-    identify(
-        a.static,
-        a.flow,
-        a.rig,
-        a.config,
-        a.out,
-        a.json,
-        a.plot,
-        a.margin,
-        a.friction_speed,
-        a.hysteresis_length,
-        progress=lambda m: print(m, flush=True),
-    )
-    return 0
