@@ -200,6 +200,32 @@ def test_small_campaign_is_deterministic_across_workers(build_dir, si, tmp_path,
     assert a["history"][0]["values"] == pytest.approx(campaign.start_values(law, si))
 
 
+def test_work_units_give_evaluate_on_any_number_of_workers(build_dir, si):
+    """tune's work units (one Dask task per design and plant, the plants after a design's first failure
+    cancelled) give `evaluate`'s outcome exactly: cost, feasibility, plants passed and the plants run, on 1 and 2
+    workers, for a feasible design and two that fail (all variables at the box's bounds)."""
+    from pmpm_codegen.design import model_at
+    from pmpm_codegen.sim.workers import dask_client
+    from tests.conftest import GENERATED
+
+    model = model_at(si)
+    plants = campaign.plant_set(load_plant_config(None, si), si, 1, stressors=["no_friction", "friction_x2.5"])
+    n = len(campaign.LAWS["arc"])
+    cands = [
+        campaign.candidate("arc", campaign.decode("arc", x), si, model)
+        for x in (campaign.encode("arc", campaign.start_values("arc", si)), np.zeros(n), np.ones(n))
+    ]
+    gen, bd = str(GENERATED), str(build_dir)
+    serial = [campaign.evaluate(gen, bd, c, plants, True) for c in cands]
+    assert serial[0]["feasible"] and not serial[1]["feasible"] and serial[1]["passed"] < len(plants)
+    for workers in (1, 2):
+        with dask_client(None, workers) as client:
+            units = campaign.evaluate_all(client, gen, bd, cands, plants)
+        for a, b in zip(serial, units):
+            assert (a["cost"], a["feasible"], a["passed"]) == (b["cost"], b["feasible"], b["passed"])
+            assert list(a["per_plant"]) == list(b["per_plant"])
+
+
 def test_robustness_matrix_command(build_dir, tmp_path):
     """`robustness` runs a tuned design (here: a 2-evaluation campaign's) on every stressor and draws."""
     from pmpm_codegen.cli import main

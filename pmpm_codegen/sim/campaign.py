@@ -356,24 +356,61 @@ def evaluate(
 ) -> dict:
     """One design on the plant set: feasibility, cost, and the figures per plant."""
     sim = _simulator(gen, build_dir)
-    per, passed = {}, 0
-    worst = 0.0
+    per = {}
     for name, plant in plants:
         r = run_plant(sim, cand, plant, scenarios, abort=abort, max_cu=max_cu if name == "default" else None)
         per[name] = r
-        if not r["ok"]:
-            if abort:
-                break
-            continue
-        passed += 1
-        worst = max(worst, r["cost"])
-    feasible = passed == len(plants)
+        if abort and not r["ok"]:
+            break
+    return _graded(per, len(plants))
+
+
+def _graded(per: dict, n_plants: int) -> dict:
+    """One design's outcome from its runs per plant (with early stops: up to the first plant it failed on):
+    feasible when it passed all ``n_plants``, its cost then the worst plant's; else graded, ``INFEASIBLE`` + the
+    plants not passed + how early the failing run broke the limit."""
+    passed = sum(1 for r in per.values() if r["ok"])
+    feasible = passed == n_plants
     if feasible:
-        cost = worst
-    else:  # graded: plants not passed, then how early the failing run broke the limit
+        cost = max((r["cost"] for r in per.values()), default=0.0)
+    else:
         failing = [r for r in per.values() if not r["ok"]]
-        cost = INFEASIBLE + (len(plants) - passed) + min(1.0 - r["survived"] for r in failing)
+        cost = INFEASIBLE + (n_plants - passed) + min(1.0 - r["survived"] for r in failing)
     return {"cost": float(cost), "feasible": feasible, "passed": passed, "per_plant": per}
+
+
+def plant_task(gen: str, build_dir: str, cand: Candidate, plant: PlantConfig, max_cu: float | None) -> dict:
+    """A work unit of `tune`: one design on one plant, stopping at its first violated constraint."""
+    return run_plant(_simulator(gen, build_dir), cand, plant, abort=True, max_cu=max_cu)
+
+
+def evaluate_all(client, gen: str, build_dir: str, cands: list, plants: list, max_cu: float | None = None) -> list:
+    """``evaluate(gen, build_dir, c, plants, abort=True, max_cu)`` of every candidate, as one Dask task per
+    (candidate, plant), so that a generation's designs (0.1 to 6 s each) keep every worker busy to its end. A
+    design that failed on a plant needs no plant after it (its graded cost counts the plants before the first
+    failure): those tasks are cancelled, or their results set aside when they had started. The outcome is
+    evaluate's, on any number of workers. Submitted plant by plant, so that failures show before later plants."""
+    from dask.distributed import as_completed
+
+    futs = {}
+    for k, (name, plant) in enumerate(plants):
+        cu = max_cu if name == "default" else None
+        for i, c in enumerate(cands):
+            futs[client.submit(plant_task, gen, build_dir, c, plant, cu, pure=False, priority=-k)] = (i, k)
+    runs = [{} for _ in cands]
+    first_failure = [len(plants)] * len(cands)
+    for fut in as_completed(list(futs)):
+        i, k = futs[fut]
+        if fut.cancelled():
+            continue
+        runs[i][k] = r = fut.result()
+        if not r["ok"] and k < first_failure[i]:
+            first_failure[i] = k
+            client.cancel([f for f, (j, m) in futs.items() if j == i and m > k and not f.done()])
+    return [
+        _graded({plants[k][0]: runs[i][k] for k in range(min(first_failure[i] + 1, len(plants)))}, len(plants))
+        for i in range(len(cands))
+    ]
 
 
 # --- the campaign -------------------------------------------------------------------------------
@@ -442,8 +479,7 @@ def tune(gen, build_dir, opts: TuneOptions, progress=print) -> dict:
                 xs[0], first = x0.copy(), False
             xs = xs[: budget - len(history)]
             cands = [candidate(law, decode(law, x), si, model) for x in xs]
-            futs = [client.submit(evaluate, gen, build_dir, c, plants, True, max_cu, pure=False) for c in cands]
-            outs = client.gather(futs)
+            outs = evaluate_all(client, gen, build_dir, cands, plants, max_cu)
             for _x, c, o in zip(xs, cands, outs):
                 history.append(
                     {"values": c.values, "cost": o["cost"], "feasible": o["feasible"], "passed": o["passed"]}
