@@ -30,6 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .manifest import Manifest
 from .options import write_atomic
 
 REPEATS = 5
@@ -367,7 +368,7 @@ def run_bench(
 
     gen, build_dir = Path(gen), Path(build_dir)
     ensure_built(gen, build_dir, progress)
-    si = json.loads((gen / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     progress("bench: one controller step through Python, per backend ...")
     step = step_backends(gen, build_dir, si, n)
     progress("bench: C loop ...")

@@ -12,13 +12,14 @@ exported functions (``manifest.json``) and the controller step are callable from
 
 from __future__ import annotations
 
-import json
 import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import cffi
 import numpy as np
+
+from .manifest import Manifest
 
 LIB_NAMES = {"double": "libpmpm_double.so", "float": "libpmpm_float.so"}
 
@@ -79,7 +80,7 @@ class Library:
             raise BindingError(f"{mf} not found: run `pmpm-codegen generate` first")
         if not Path(lib_path).exists():
             raise BindingError(f"{lib_path} not found: run `pmpm-codegen build` first")
-        self.manifest = json.loads(mf.read_text())
+        self.manifest = Manifest.load(self.gen_dir).data
         self.ffi = cffi.FFI()
         self.ffi.cdef(cdef_from_headers(self.gen_dir, "double" if precision == "double" else "float"))
         self.lib = self.ffi.dlopen(str(lib_path))

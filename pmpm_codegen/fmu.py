@@ -58,6 +58,7 @@ from pathlib import Path
 
 from . import __version__ as _version
 from .errors import InputError, UserError
+from .manifest import Manifest
 
 KINDS = ("controller", "plant", "closed-loop")
 #: model identifier (name of the shared library) of each kind
@@ -607,7 +608,7 @@ def _load(gen: Path, plant_config) -> tuple[dict, object]:
     mf = gen / "manifest.json"
     if not mf.is_file():
         raise UserError(f"{mf} not found: run `pmpm-codegen generate --out {gen}` first")
-    manifest = json.loads(mf.read_text())
+    manifest = Manifest.load(gen).data
     try:
         return manifest, load_plant_config(plant_config, manifest["config"])
     except ConfigError as e:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .. import options as opt
+from ..manifest import Manifest
 from .common import JSON, PLOT, add_gen_build, command, say
 
 NAME = "simulate"
@@ -10,12 +11,11 @@ NAME = "simulate"
 
 def scenario_of(a):
     """The run's reference from the reference options (sim.references.from_options) and the generated config."""
-    import json
     from pathlib import Path
 
     from ..sim.references import from_options
 
-    si = json.loads((Path(a.gen) / "manifest.json").read_text())["config"]
+    si = Manifest.load(Path(a.gen)).si
     return from_options(a, si=si, say=say)
 
 

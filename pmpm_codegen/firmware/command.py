@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import resources
+from ..manifest import Manifest
 from ..options import write_atomic
 from ..shared import REJECTED, Status
 from .image import image_sizes, map_breakdown, stack_analysis, symbol_check
@@ -100,7 +101,7 @@ def run_firmware(
             replay,
             si,
             lambda k: program_reference(prog, k * Ts),
-            json.loads((gen / "manifest.json").read_text())["config_sha256"],
+            Manifest.load(gen).config_sha256,
         )
     if run.k.size != replay.n or not np.array_equal(run.k, np.arange(replay.n)):
         raise _user_error(f"firmware: the board reported {run.k.size} samples of {replay.n}")

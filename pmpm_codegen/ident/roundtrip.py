@@ -19,6 +19,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from ..manifest import Manifest
 from ..model import identification as idm
 from ..options import write_atomic
 from . import experiments as X
@@ -87,7 +88,7 @@ def round_trip(
 
     quiet = lambda m: None  # noqa: E731
     work = Path(work)
-    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     plant = load_plant_config(plant_path, si)
     t0 = time.perf_counter()
     logs = {}
@@ -195,7 +196,7 @@ def speed(gen, build_dir, work: Path, minutes: float = 10.0, seed: int = 5) -> d
     t0 = time.perf_counter()
     excite("rig", log_path=log, gen=gen, build_dir=build_dir, duration=60.0 * minutes, seed=seed, progress=quiet)
     sim_s = time.perf_counter() - t0
-    F.functions(json.loads((Path(gen) / "manifest.json").read_text())["config"])  # built once per process, not timed
+    F.functions(Manifest.load(gen).si)  # built once per process, not timed
     t1 = time.perf_counter()
     rep = identify(rig=log, out=work / "long.toml", progress=quiet)
     return {
@@ -215,7 +216,7 @@ def sources(gen, plant_path=None) -> dict:
 
     plant = Path(plant_path) if plant_path else resources.path("configs") / "plant.toml"
     return {
-        "generated_config_sha256": json.loads((Path(gen) / "manifest.json").read_text())["config_sha256"],
+        "generated_config_sha256": Manifest.load(gen).config_sha256,
         "plant_sha256": hashlib.sha256(plant.read_bytes()).hexdigest(),
     }
 

@@ -18,6 +18,7 @@ import numpy as np
 
 from .. import options as opt
 from ..errors import InputError
+from ..manifest import Manifest
 from . import fit as F
 from . import logs as L
 
@@ -55,7 +56,7 @@ def excite(
         manifest = Path(gen) / "manifest.json"
         if not manifest.exists():
             raise InputError(f"--gen: {manifest} not found: run `pmpm-codegen generate --out {gen}` first")
-        si = json.loads(manifest.read_text())["config"]
+        si = Manifest.load(gen).si
     else:
         si = resolve(config).si
     plant = load_plant_config(plant_path, si)

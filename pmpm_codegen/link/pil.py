@@ -40,6 +40,7 @@ import numpy as np
 
 from ..errors import ConfigError, InputError, UserError
 from ..firmware.tools import DUTY_TOL
+from ..manifest import Manifest
 from ..shared import MODES
 from . import params as PB
 from . import protocol as P
@@ -73,7 +74,7 @@ def params_block(gen: Path, config: str, controller: str) -> bytes:
         si_b = resolve(path).si
     except ConfigError as e:  # the line names the option and the file, as the option checks do
         raise ConfigError(f"pil --params {config}: {e.field}", e.reason) from None
-    si = json.loads((gen / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     if si_b["derived"]["n_q"] != si["derived"]["n_q"]:
         raise InputError(
             f"pil: --params {config}: controls {si_b['derived']['n_q']} axes, the firmware"
@@ -331,7 +332,7 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, opts: PilOption
 
 
 def si_sha(gen: Path) -> str:
-    return json.loads((gen / "manifest.json").read_text())["config_sha256"]
+    return Manifest.load(gen).config_sha256
 
 
 def _summary(r: dict, say) -> None:

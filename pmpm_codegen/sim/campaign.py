@@ -42,6 +42,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config import replace_values
+from ..manifest import Manifest
 from ..options import write_atomic
 from .plant_config import PlantConfig
 from .workers import _simulator, dask_client
@@ -453,7 +454,7 @@ def tune(gen, build_dir, opts: TuneOptions, progress=print) -> dict:
         raise ValueError(f"--controller must be one of {', '.join(LAWS)}, got {law!r}")
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
-    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     model = model_at(si)
     base = load_plant_config(opts.plant_path, si)
     plants = plant_set(base, si, opts.n_draws, stressors=opts.stressors)
@@ -644,7 +645,7 @@ def robustness(
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
-    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     base = load_plant_config(plant_path, si)
     cells = [("nominal_model", nominal_plant(base, si)), ("default", base)]
     cells += [(n, p) for n, _, ch in STRESSORS if (p := stressed(base, ch)) is not None]
@@ -706,7 +707,7 @@ def sensitivity(
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
-    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     model = model_at(si)
     plants = plant_set(load_plant_config(None, si), si, n_draws, stressors=stressors)
     jobs = []

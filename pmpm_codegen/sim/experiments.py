@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from ..build import ensure_built
+from ..manifest import Manifest
 from ..options import write_atomic
 from .metrics import indexes
 from .plant_config import PlantConfig, load_plant_config
@@ -188,7 +189,7 @@ def montecarlo(
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)
-    si = json.loads((gen / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     base = load_plant_config(plant_path, si)
     rng = np.random.default_rng(seed)
     draws = [base.draw(rng) for _ in range(n)]

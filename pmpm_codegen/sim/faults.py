@@ -44,6 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..manifest import Manifest
 from ..shared import Status
 from .campaign import WORKSPACE_SLACK_DEG  # the workspace's slack of "safe", the same as the design campaign's
 
@@ -378,7 +379,7 @@ def false_alarm_check(
 
     from .campaign import STRESSORS
 
-    si = json.loads((Path(gen) / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     names = false_alarm_trajectories(si, trajectories)
     seeds = np.random.default_rng(seed).integers(0, 2**31 - 1, n_draws)
     keys = [int(d) for d in seeds] + ([n for n, _, _ in STRESSORS] if stressors else [])

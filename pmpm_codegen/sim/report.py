@@ -22,6 +22,7 @@ from pathlib import Path
 
 from ..build import ensure_built
 from ..config import DESIGN_SECTIONS, sources  # noqa: F401  (where the campaign's files and tests read them)
+from ..manifest import Manifest
 from .experiments import montecarlo, run_one
 from .plant_config import load_plant_config
 from .plots import plot_run
@@ -87,7 +88,7 @@ def build_report(gen, build_dir, out: Path, n_mc: int, progress=print) -> dict:
     text = render(sim.si, plant, runs, mc, tunes, rob, sens, load_faults(out), load_sweep(out))
     (out / "results.md").write_text(text)
     src = sources()
-    src["generated_config_sha256"] = json.loads((gen / "manifest.json").read_text())["config_sha256"]
+    src["generated_config_sha256"] = Manifest.load(gen).config_sha256
     (out / "results.json").write_text(
         json.dumps(
             {
@@ -122,7 +123,7 @@ def rerender(gen, out: Path) -> Path:
     (and the freshness test's comparison) stay as they are."""
     gen, out = Path(gen), Path(out)
     res = json.loads((out / "results.json").read_text())
-    si = json.loads((gen / "manifest.json").read_text())["config"]
+    si = Manifest.load(gen).si
     plant = load_plant_config(si=si)
     _, tunes, rob, sens = load_campaign(out, si)
     runs = {tuple(k.split("/")): v for k, v in res["runs"].items()}

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..manifest import Manifest
 from ..options import atomic_path, write_atomic
 
 LAWS = ("arc", "drc", "pid")
@@ -81,7 +82,7 @@ def sweep(
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)
-    manifest = json.loads((gen / "manifest.json").read_text())
+    manifest = Manifest.load(gen).data
     si = manifest["config"]
     frequencies = envelope_frequencies(si) if frequencies is None else tuple(frequencies)
     base = load_plant_config(plant_path, si)
