@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #define PMPM_STACK_PATTERN 0xA5A5A5A5u
+#define PMPM_CORE_VECTORS 16 /* a vector table's Cortex-M entries: initial SP, reset, 14 exceptions (the IRQs follow) */
 
 extern uint32_t _sidata, _sdata, _edata, _sbss, _ebss, _sstack, _estack;
 extern int main(void);

@@ -39,6 +39,12 @@
 #define RECORD_PARAMS 0x80000000u
 #define PARAMS_BYTES PMPM_PARAMS_SIZE
 #define CAL_LOOPS 50000u
+#define HEADER_BYTES 16u /* "PMPMRPL1", n_samples, record_bytes */
+#define U32_DIGITS 10    /* decimal digits of the largest uint32_t (4294967295) */
+/* words of the semihosting calls' argument blocks */
+#define SYS_OPEN_ARGS 3  /* name, mode, name length (SYS_GET_CMDLINE: buffer, length) */
+#define SYS_CLOSE_ARGS 1 /* handle */
+#define SYS_READ_ARGS 3  /* handle, buffer, length */
 
 uint32_t pmpm_stack_high_water(void); /* startup_cm4.c */
 void pmpm_fault_handler(void);
@@ -104,7 +110,7 @@ static char *put_hex(char *o, uint32_t v, int digits)
 
 static char *put_dec(char *o, uint32_t v)
 {
-    char tmp[10];
+    char tmp[U32_DIGITS];
     int n = 0;
     do {
         tmp[n++] = (char)('0' + (char)(v % 10u));
@@ -139,7 +145,7 @@ static pmpm_real read_f32(const uint8_t *b)
 
 static int read_exactly(void *buf, uint32_t n)
 {
-    uint32_t args[3];
+    uint32_t args[SYS_READ_ARGS];
     args[0] = (uint32_t)replay_file;
     args[1] = addr(buf);
     args[2] = n;
@@ -155,8 +161,8 @@ static void spin(uint32_t n)
 static void open_replay(void)
 {
     char cmdline[LINE_BYTES];
-    uint32_t args[3];
-    uint8_t header[16];
+    uint32_t args[SYS_OPEN_ARGS]; /* SYS_GET_CMDLINE's, then SYS_OPEN's */
+    uint8_t header[HEADER_BYTES];
     char *name = cmdline;
     char *end;
 
@@ -185,7 +191,7 @@ static void open_replay(void)
     if (replay_file < 0) {
         fail("cannot open the replay file");
     }
-    if (!read_exactly(header, 16u) || memcmp(header, "PMPMRPL1", 8u) != 0 || read_u32(header + 12) != RECORD_BYTES) {
+    if (!read_exactly(header, HEADER_BYTES) || memcmp(header, "PMPMRPL1", 8u) != 0 || read_u32(header + 12) != RECORD_BYTES) {
         fail("not a replay file (PMPMRPL1, 28-byte records)");
     }
     n_samples = read_u32(header + 8);
@@ -249,23 +255,23 @@ uint32_t pmpm_hal_read_params(uint8_t *block, uint32_t cap)
     return n;
 }
 
-void pmpm_hal_read_posture(pmpm_real theta[3])
+void pmpm_hal_read_posture(pmpm_real theta[PMPM_NAXES])
 {
     int i;
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NAXES; ++i) {
         theta[i] = read_f32(record + 4 + 4 * i);
     }
 }
 
-void pmpm_hal_read_pressures(pmpm_real p[3])
+void pmpm_hal_read_pressures(pmpm_real p[PMPM_NMUSCLES])
 {
     int i;
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         p[i] = read_f32(record + 16 + 4 * i);
     }
 }
 
-void pmpm_hal_write_duties(const pmpm_real duty[6])
+void pmpm_hal_write_duties(const pmpm_real duty[PMPM_NDUTY])
 {
     (void)duty; /* the emulated board has no valves: pmpm_hal_report sends the duties */
 }
@@ -280,8 +286,8 @@ uint32_t pmpm_hal_profile_end(void)
     return (profile_start - SYST_CVR) & SYST_MASK; /* SysTick counts down */
 }
 
-void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real duty[6],
-                     uint32_t status, uint32_t profile)
+void pmpm_hal_report(uint32_t sample, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
+                     const pmpm_real duty[PMPM_NDUTY], uint32_t status, uint32_t profile)
 {
     /* "S sample status duty[6] profile theta[3] p[3]", floats as their IEEE bits in hex (exact) */
     char line[LINE_BYTES];
@@ -292,17 +298,17 @@ void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real 
     o = put_dec(o, sample);
     *o++ = ' ';
     o = put_hex(o, status, 4);
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < PMPM_NDUTY; ++i) {
         *o++ = ' ';
         o = put_hex(o, float_bits(duty[i]), 8);
     }
     *o++ = ' ';
     o = put_dec(o, profile);
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NAXES; ++i) {
         *o++ = ' ';
         o = put_hex(o, float_bits(theta[i]), 8);
     }
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         *o++ = ' ';
         o = put_hex(o, float_bits(p[i]), 8);
     }
@@ -316,7 +322,7 @@ void pmpm_hal_stop(void)
 {
     char line[LINE_BYTES];
     char *o = line;
-    uint32_t args[1];
+    uint32_t args[SYS_CLOSE_ARGS];
     args[0] = (uint32_t)replay_file;
     (void)semihost(SYS_CLOSE, addr(args));
     memcpy(o, "STACK ", 6u);

@@ -4,9 +4,10 @@
  */
 #include "pmpm_link.h"
 
+#include <limits.h>
 #include <string.h>
 
-static const uint8_t config_sha[8] = { 0xf8u, 0xfcu, 0xbcu, 0xbfu, 0x0eu, 0xcau, 0xd1u, 0x8bu };
+static const uint8_t config_sha[PMPM_LINK_CONFIG_SHA_BYTES] = { 0xf8u, 0xfcu, 0xbcu, 0xbfu, 0x0eu, 0xcau, 0xd1u, 0x8bu };
 
 static uint16_t crc16_update(uint16_t crc, const uint8_t *data, size_t n)
 {
@@ -14,7 +15,7 @@ static uint16_t crc16_update(uint16_t crc, const uint8_t *data, size_t n)
     for (i = 0; i < n; ++i) {
         int b;
         crc = (uint16_t)(crc ^ (uint16_t)((uint16_t)data[i] << 8));
-        for (b = 0; b < 8; ++b) {
+        for (b = 0; b < CHAR_BIT; ++b) {
             crc = ((crc & 0x8000u) != 0u) ? (uint16_t)((uint32_t)((uint32_t)crc << 1) ^ 0x1021u)
                                           : (uint16_t)((uint32_t)crc << 1);
         }
@@ -236,12 +237,12 @@ static int parse_frame(pmpm_link_rx_t *rx, pmpm_link_msg_t *msg)
         }
         msg->sample = get_u32(p);
         p += 4;
-        for (i = 0; i < 3; ++i) {
+        for (i = 0; i < PMPM_LINK_NAXES; ++i) { /* theta and p: as many muscles as axes */
             msg->theta[i] = get_f32(p + 4 * i);
             msg->p[i] = get_f32(p + 12 + 4 * i);
         }
         p += 24;
-        for (i = 0; i < 4; ++i) {
+        for (i = 0; i < PMPM_LINK_NREF; ++i) {
             for (j = 0; j < PMPM_LINK_NQ; ++j) {
                 msg->ref[i][j] = get_f32(p);
                 p += 4;
@@ -385,13 +386,13 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte)
     }
 }
 
-void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[6], uint32_t status, uint32_t profile)
+void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[PMPM_LINK_NDUTY], uint32_t status, uint32_t profile)
 {
     uint8_t body[PMPM_LINK_COMMAND_BODY];
     uint8_t *o = body;
     int i;
     o = put_u32(o, b->msg.sample);
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < PMPM_LINK_NDUTY; ++i) {
         o = put_f32(o, duty[i]);
     }
     o = put_u32(o, status);

@@ -45,7 +45,13 @@ extern "C" {
 #define PMPM_LINK_VERSION 2u
 #define PMPM_LINK_NQ 2
 #define PMPM_LINK_SAMPLE_US 5000u
-#define PMPM_LINK_CONFIG_SHA "f8fcbcbf0ecad18b" /* first 8 bytes of the config sha256, hex */
+#define PMPM_LINK_CONFIG_SHA "f8fcbcbf0ecad18b" /* first PMPM_LINK_CONFIG_SHA_BYTES bytes of the config sha256, hex */
+#define PMPM_LINK_CONFIG_SHA_BYTES 8u
+/* the sizes of the frames' fields: the controller's (pmpm_model.h, pmpm_trajectory.h), here for a link without them */
+#define PMPM_LINK_NAXES 3     /* SENSORS theta: roll, pitch, yaw (PMPM_NAXES) */
+#define PMPM_LINK_NMUSCLES 3  /* SENSORS p: one pressure per muscle (PMPM_NMUSCLES) */
+#define PMPM_LINK_NREF 4      /* SENSORS ref: yd, yd_dot, yd_ddot, yd_dddot (PMPM_TRAJ_NORDERS) */
+#define PMPM_LINK_NDUTY 6     /* COMMAND duty: inlet 0..2, outlet 0..2 (PMPM_NDUTY) */
 
 #define PMPM_LINK_HELLO 0x01u
 #define PMPM_LINK_SENSORS 0x02u
@@ -63,7 +69,7 @@ extern "C" {
 
 #define PMPM_LINK_HEADER 4u
 #define PMPM_LINK_HELLO_BODY 4u
-#define PMPM_LINK_SENSORS_BODY (4u + 4u * (6u + 4u * PMPM_LINK_NQ))
+#define PMPM_LINK_SENSORS_BODY (4u + 4u * (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + PMPM_LINK_NREF * PMPM_LINK_NQ))
 #define PMPM_LINK_HELLO_REPLY_BODY 28u
 #define PMPM_LINK_COMMAND_BODY 44u
 #define PMPM_LINK_STOP_REPLY_BODY 8u
@@ -122,8 +128,8 @@ typedef struct pmpm_link_msg {
     uint8_t mode, n_q;          /* HELLO */
     uint16_t timeout_ms;        /* HELLO */
     uint32_t sample;            /* SENSORS */
-    float theta[3], p[3];       /* SENSORS */
-    float ref[4][PMPM_LINK_NQ]; /* SENSORS: yd, yd_dot, yd_ddot, yd_dddot */
+    float theta[PMPM_LINK_NAXES], p[PMPM_LINK_NMUSCLES]; /* SENSORS */
+    float ref[PMPM_LINK_NREF][PMPM_LINK_NQ];            /* SENSORS: yd, yd_dot, yd_ddot, yd_dddot */
     const uint8_t *block;       /* PARAMS: PMPM_LINK_PARAMS_BODY bytes in the receive buffer, valid until the next byte */
 } pmpm_link_msg_t;
 
@@ -173,7 +179,7 @@ typedef struct pmpm_link_board {
 void pmpm_link_board_init(pmpm_link_board_t *b, uint8_t board_id, uint16_t default_timeout_ms);
 int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte);
 /* The COMMAND of the sample in msg, into reply (and kept for a repeat); clears the sticky link status. */
-void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[6], uint32_t status, uint32_t profile);
+void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[PMPM_LINK_NDUTY], uint32_t status, uint32_t profile);
 /* The STOP_REPLY into reply (after the HAL set stack_bytes). */
 void pmpm_link_board_stop_reply(pmpm_link_board_t *b);
 /* The PARAMS_REPLY of the block in msg into reply: result 0 (applied) or PMPM_STATUS_PARAMS_REJECTED. */

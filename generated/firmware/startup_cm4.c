@@ -11,7 +11,7 @@ void Default_Handler(void)
     pmpm_fault_handler();
 }
 
-__attribute__((section(".isr_vector"), used)) static const pmpm_vector_t vectors[16] = {
+__attribute__((section(".isr_vector"), used)) static const pmpm_vector_t vectors[PMPM_CORE_VECTORS] = {
     (pmpm_vector_t)(uintptr_t)&_estack, /* initial stack pointer */
     Reset_Handler,
     Default_Handler, /* NMI */

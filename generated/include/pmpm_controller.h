@@ -19,7 +19,7 @@ extern "C" {
 #endif
 
 #define PMPM_SAMPLE_TIME PMPM_R(0.005)   /* s */
-#define PMPM_NDUTY 6
+#define PMPM_NPID_GAINS 5     /* PID gains: kp, ki, kd, integral limit, pressure gain (pmpm_ctrl_set_pid_gains) */
 
 /* status bits */
 #define PMPM_STATUS_THETA_INVALID 0x001u     /* angle non-finite or beyond 30 deg: sample rejected */
@@ -48,8 +48,8 @@ extern "C" {
 #define PMPM_STATUS_REJECTED (PMPM_STATUS_THETA_INVALID | PMPM_STATUS_PRESSURE_INVALID | PMPM_STATUS_REFERENCE_INVALID)
 
 typedef struct pmpm_ctrl_input {
-    pmpm_real theta[3];           /* rad, measured (roll, pitch, yaw; yaw 0 if not measured) */
-    pmpm_real p[3];               /* Pa gauge, measured muscle pressures */
+    pmpm_real theta[PMPM_NAXES];  /* rad, measured (roll, pitch, yaw; yaw 0 if not measured) */
+    pmpm_real p[PMPM_NMUSCLES];   /* Pa gauge, measured muscle pressures */
     pmpm_real yd[PMPM_NQ];        /* rad, reference posture */
     pmpm_real yd_dot[PMPM_NQ];    /* rad/s */
     pmpm_real yd_ddot[PMPM_NQ];   /* rad/s^2 */
@@ -57,28 +57,28 @@ typedef struct pmpm_ctrl_input {
 } pmpm_ctrl_input_t;
 
 typedef struct pmpm_ctrl {
-    pmpm_real xe[9];                      /* observer: theta^, theta_dot^, theta_ddot^ */
+    pmpm_real xe[PMPM_OBSERVER_XE_SIZE];  /* observer: theta^, theta_dot^, theta_ddot^ */
     pmpm_real beta_p[PMPM_NBETA_P];       /* c_s^, d_pn^ */
     pmpm_real beta_tau[PMPM_NBETA_TAU];   /* lambda_a^, lambda_b^, d_taun^ */
-    pmpm_real q_prev[3];                  /* kg/s, flow commanded last sample */
-    pmpm_real p_f[3];                     /* Pa gauge, filtered pressures (PMPM_DESIGN_PRESSURE_FILTER) */
+    pmpm_real q_prev[PMPM_NMUSCLES];      /* kg/s, flow commanded last sample */
+    pmpm_real p_f[PMPM_NMUSCLES];         /* Pa gauge, filtered pressures (PMPM_DESIGN_PRESSURE_FILTER) */
     pmpm_real duty[PMPM_NDUTY];           /* last command */
     pmpm_real integ[PMPM_NQ];             /* PID mode: integral of the posture error, rad s */
-    pmpm_real pid_gains[5];               /* PID mode: kp, ki, kd, integral limit, pressure gain */
+    pmpm_real pid_gains[PMPM_NPID_GAINS]; /* PID mode: kp, ki, kd, integral limit, pressure gain */
     pmpm_real design[PMPM_NDESIGN];       /* ARC/DRC design values and the observer gain (PMPM_DESIGN_*) */
     /* signals of the last sample that ran the law (diagnostics) */
     pmpm_real z1[PMPM_NQ];
     pmpm_real z2[PMPM_NQ];
-    pmpm_real z3[3];
-    pmpm_real tau_d[3];
-    pmpm_real x3[3];
-    pmpm_real q_md[3];
-    pmpm_real tau_dot_dc[3];
+    pmpm_real z3[PMPM_NMUSCLES];          /* the muscle channels' error, desired value, output x3 = T F */
+    pmpm_real tau_d[PMPM_NMUSCLES];
+    pmpm_real x3[PMPM_NMUSCLES];
+    pmpm_real q_md[PMPM_NMUSCLES];        /* kg/s, desired flow of each muscle */
+    pmpm_real tau_dot_dc[PMPM_NMUSCLES];
     /* fault detection (static, bounded: a few dozen operations per sample) */
-    pmpm_real det_p_prev[3];              /* Pa gauge, conditioned pressure of the last accepted sample */
-    pmpm_real det_q[6];                   /* kg/s, flow of the last command [0..2] and of the one before [3..5] */
-    pmpm_real det_r[3];                   /* Pa, leaky sum of the pressure residuals */
-    pmpm_real det_s[3];                   /* Pa, the prediction's band: leaky sum of p_rel |prediction| + p_work |its volume work's part| */
+    pmpm_real det_p_prev[PMPM_NMUSCLES];  /* Pa gauge, conditioned pressure of the last accepted sample */
+    pmpm_real det_q[2 * PMPM_NMUSCLES];   /* kg/s, flow of the last command [0..2] and of the one before [3..5] */
+    pmpm_real det_r[PMPM_NMUSCLES];       /* Pa, leaky sum of the pressure residuals */
+    pmpm_real det_s[PMPM_NMUSCLES];       /* Pa, the prediction's band: leaky sum of p_rel |prediction| + p_work |its volume work's part| */
     pmpm_real det_base[PMPM_NQ];          /* channel units, slow baseline of the torque residual */
     pmpm_real det_tau[PMPM_NQ];           /* channel units, torque residual minus its baseline */
     pmpm_real det_env;                    /* channel units, motion part of the torque band (all channels), decaying with the baseline */
@@ -100,7 +100,7 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl);
  * that law's generated design vector (the PID's differs only in its observer and pressure filter). */
 void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode);
 /* PID mode: kp (N m/rad), ki (N m/(rad s)), kd (N m s/rad), integral limit (rad s), pressure gain (1/Pa). */
-void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5]);
+void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[PMPM_NPID_GAINS]);
 /* Replace the design vector (layout PMPM_DESIGN_*; pmpm_ctrl_init loads the generated one). Every
  * value must be finite and >= 0, K_c, K2, K3, eps2, eps3 > 0, the pressure filter in (0, 1]: otherwise returns 1 and keeps the old. */
 int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN]);

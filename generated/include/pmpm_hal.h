@@ -11,7 +11,7 @@
 
 #include <stdint.h>
 
-#include "pmpm_config.h"
+#include "pmpm_model.h" /* pmpm_real; PMPM_NAXES, PMPM_NMUSCLES, PMPM_NDUTY */
 
 #ifdef __cplusplus
 extern "C" {
@@ -24,11 +24,11 @@ void pmpm_hal_init(void);
 /* Wait for the next tick; returns 1 to run one sample, 0 when the run should stop. */
 int pmpm_hal_wait_tick(void);
 /* The posture in rad: roll, pitch, yaw (0 when yaw is not measured). */
-void pmpm_hal_read_posture(pmpm_real theta[3]);
+void pmpm_hal_read_posture(pmpm_real theta[PMPM_NAXES]);
 /* The three muscle pressures in Pa gauge. */
-void pmpm_hal_read_pressures(pmpm_real p[3]);
+void pmpm_hal_read_pressures(pmpm_real p[PMPM_NMUSCLES]);
 /* The six PWM duties in [0, 1]: duty[0..2] inlet valves, duty[3..5] outlet valves of muscles 0..2. */
-void pmpm_hal_write_duties(const pmpm_real duty[6]);
+void pmpm_hal_write_duties(const pmpm_real duty[PMPM_NDUTY]);
 /* Profiling of the controller step: a free-running counter read at begin; end returns the
  * elapsed count in the board's unit (0 when the board has no counter). */
 void pmpm_hal_profile_begin(void);
@@ -36,8 +36,8 @@ uint32_t pmpm_hal_profile_end(void);
 /* After every sample: telemetry and watchdog. The telemetry is one rig-log row (pmpm_codegen/ident/logs.py):
  * the sample index, the posture and pressures the controller read, its six duties, status bits, and the
  * profile count of the step. */
-void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real duty[6],
-                     uint32_t status, uint32_t profile);
+void pmpm_hal_report(uint32_t sample, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
+                     const pmpm_real duty[PMPM_NDUTY], uint32_t status, uint32_t profile);
 /* The run is over: every valve closed (the emulated board also ends the emulation). */
 void pmpm_hal_stop(void);
 /* A runtime parameter block (pmpm_params.h) that arrived for this tick, copied into block (cap bytes):

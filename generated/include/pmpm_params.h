@@ -9,7 +9,7 @@
  *   2    u16                        length of the whole block, CRC included (PMPM_PARAMS_SIZE)
  *   4    u32                        mode (PMPM_MODE_ARC 0, _DRC 1, _PID 2)
  *   8    f32[PMPM_NDESIGN]          design vector (layout PMPM_DESIGN_*)
- *   .    f32[5]                     PID gains: kp, ki, kd, integral limit, pressure gain
+ *   .    f32[PMPM_NPID_GAINS]       PID gains: kp, ki, kd, integral limit, pressure gain
  *   .    u32                        program kind (PMPM_TRAJ_*)
  *   .    f32[n_q] start, f32[n_q] goal, f32 rise_time, f32 t0, f32[n_q] amplitude, f32 period,
  *        f32[n_q] phase, f32 fade, u32 n_sines, f32[PMPM_TRAJ_MAX_SINES] harmonic,

@@ -28,12 +28,12 @@ typedef struct pmpm_pwm {
     pmpm_real dt_max;      /* s, largest integration step */
 } pmpm_pwm_t;
 
-/* Advance x[PMPM_PLANT_NX] over one carrier period with the duties held. level[6] is the previous
+/* Advance x[PMPM_PLANT_NX] over one carrier period with the duties held. level[PMPM_NDUTY] is the previous
  * period's realised on-time / period of each valve, in [0, 1] (1: it was on at the end; 0: off all
  * period; all zero before the first period), updated to this period's: the dead time needs it.
  * Returns the number of commanded valve switchings. */
-int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[6], const pmpm_real duty[6], const pmpm_real d_p[3],
-                      const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm);
+int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[PMPM_NDUTY], const pmpm_real duty[PMPM_NDUTY],
+                      const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm);
 
 /* The on-time the PWM driver realises for a duty (quantisation and minimum pulse), s. */
 pmpm_real pmpm_pwm_on_time(pmpm_real duty, const pmpm_pwm_t *pwm);

@@ -23,21 +23,21 @@ typedef struct pmpm_sim_run {
     int32_t n;                 /* samples in all, the pre-roll included */
     int32_t n_pre;             /* pre-roll samples (run, not logged) */
     const pmpm_real *ref;      /* [n][4 PMPM_NQ]: y_d, y_d', y_d'', y_d''' of each sample */
-    const pmpm_real *sensor;   /* [n][6]: added to the angles (rad, 3) and pressures (Pa, 3) before quantising */
-    const pmpm_real *d_p;      /* [n][3]: disturbance torque, N m */
+    const pmpm_real *sensor;   /* [n][PMPM_NAXES + PMPM_NMUSCLES]: added to the angles (rad) and pressures (Pa) before quantising */
+    const pmpm_real *d_p;      /* [n][PMPM_NAXES]: disturbance torque, N m */
     pmpm_real q_theta;         /* rad, angle quantisation step (0: none) */
     pmpm_real q_p;             /* Pa, pressure quantisation step (0: none) */
     int32_t yaw_measured;      /* 0: the controller reads yaw = 0 */
     pmpm_real abort;           /* rad: stop once a task error passes it (<= 0: never) */
     /* logs of the scored samples, [n - n_pre][...] */
-    pmpm_real *theta;          /* [3] true posture */
-    pmpm_real *p;              /* [3] true pressures */
-    pmpm_real *y;              /* [3] measured posture */
-    pmpm_real *duty;           /* [6] */
+    pmpm_real *theta;          /* [PMPM_NAXES] true posture */
+    pmpm_real *p;              /* [PMPM_NMUSCLES] true pressures */
+    pmpm_real *y;              /* [PMPM_NAXES] measured posture */
+    pmpm_real *duty;           /* [PMPM_NDUTY] */
     uint32_t *status;          /* [1] */
     pmpm_real *beta_p;         /* [PMPM_NBETA_P] */
     pmpm_real *beta_tau;       /* [PMPM_NBETA_TAU] */
-    pmpm_real *z;              /* [PMPM_NQ + 3] the controller's z2, z3 */
+    pmpm_real *z;              /* [PMPM_NQ + PMPM_NMUSCLES] the controller's z2, z3 */
     /* results */
     int32_t logged;            /* scored samples written */
     int32_t aborted;           /* 1: stopped by abort */

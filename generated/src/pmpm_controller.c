@@ -36,10 +36,13 @@
 #define PMPM_REF_ACCEL_MAX PMPM_R(10.0)
 #define PMPM_REF_JERK_MAX PMPM_R(100.0)
 #define PMPM_OBSERVER_RESET_AFTER 5u
+/* the observer state xe = (theta^, theta_dot^, theta_ddot^), PMPM_NAXES each: where its rate and acceleration start */
+#define XE_RATE PMPM_NAXES
+#define XE_ACCEL (2 * PMPM_NAXES)
 
 static const pmpm_real workspace_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real workspace_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
-static const pmpm_real pid_gains_default[5] = { PMPM_R(224.918), PMPM_R(10130.4), PMPM_R(0.0171996), PMPM_R(0.0881781), PMPM_R(2.38598e-05) };
+static const pmpm_real pid_gains_default[PMPM_NPID_GAINS] = { PMPM_R(224.918), PMPM_R(10130.4), PMPM_R(0.0171996), PMPM_R(0.0881781), PMPM_R(2.38598e-05) };
 static const pmpm_real design_default[PMPM_NDESIGN] = { PMPM_R(48.2808), PMPM_R(48.2808), PMPM_R(65.752), PMPM_R(65.752), PMPM_R(11.87428), PMPM_R(11.87428), PMPM_R(11.87428), PMPM_R(5.324413772242738), PMPM_R(5.324413772242738), PMPM_R(2.1464001097476393), PMPM_R(2.605915343100883), PMPM_R(2.605915343100883), PMPM_R(0.0032488395966821255), PMPM_R(0.0032488395966821276), PMPM_R(0.0032488395966821255), PMPM_R(2.1207779717319646e-05), PMPM_R(2.120777971731966e-05), PMPM_R(2.1207779717319646e-05), PMPM_R(85.65166930403487), PMPM_R(85.65166930403487), PMPM_R(85.65166930403487), PMPM_R(3519550.0), PMPM_R(3519550.0), PMPM_R(769.448), PMPM_R(611.12), PMPM_R(26925.7), PMPM_R(3.0), PMPM_R(3.0), PMPM_R(2.0), PMPM_R(2.0), PMPM_R(20.0), PMPM_R(0.19521892896580523), PMPM_R(2.824108642793624), PMPM_R(13.624139815409205), PMPM_R(0.312374) };
 /* the PID mode's design vector: design_default with these entries (its observer and pressure filter) */
 #define PMPM_PID_DIFF 4
@@ -53,10 +56,10 @@ static const pmpm_real beta_tau_min[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0)
 static const pmpm_real beta_tau_max[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
 
 /* fault detection (pmpm_codegen/export/detection.py): the model at the home posture, the thresholds */
-static const pmpm_real det_one0[3] = { PMPM_R(0.9000000000000001), PMPM_R(0.9000000000000001), PMPM_R(0.9000000000000001) };          /* -, 1 - eps at theta = 0 */
-static const pmpm_real det_jpl[9] = { PMPM_R(-0.33333333333333337), PMPM_R(2.0410779985789222e-17), PMPM_R(0.0), PMPM_R(0.16666666666666674), PMPM_R(-0.2886751345948129), PMPM_R(0.0), PMPM_R(0.16666666666666682), PMPM_R(0.2886751345948128), PMPM_R(0.0) };            /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
+static const pmpm_real det_one0[PMPM_NMUSCLES] = { PMPM_R(0.9000000000000001), PMPM_R(0.9000000000000001), PMPM_R(0.9000000000000001) }; /* -, 1 - eps at theta = 0 */
+static const pmpm_real det_jpl[PMPM_NMUSCLES * PMPM_NAXES] = { PMPM_R(-0.33333333333333337), PMPM_R(2.0410779985789222e-17), PMPM_R(0.0), PMPM_R(0.16666666666666674), PMPM_R(-0.2886751345948129), PMPM_R(0.0), PMPM_R(0.16666666666666682), PMPM_R(0.2886751345948128), PMPM_R(0.0) }; /* 1/rad, J_p0 / L0 (d eps / d theta), row-major */
 static const pmpm_real det_ic0[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0315), PMPM_R(2.420187180866931e-20), PMPM_R(2.420187180866931e-20), PMPM_R(0.0315) }; /* kg m^2, I_c at theta = 0, row-major */
-static const pmpm_real det_cs0[3] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };            /* N m s/rad, nominal c_s */
+static const pmpm_real det_cs0[PMPM_NAXES] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(0.3) };  /* N m s/rad, nominal c_s */
 #define DET_VK PMPM_R(0.0005880219807518966)             /* m^3, V = VK (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead */
 #define DET_COS2 PMPM_R(0.8397206521307583)
 #define DET_VDEAD PMPM_R(1e-05)
@@ -185,7 +188,7 @@ static int any_at_bound(const pmpm_real *b, const pmpm_real *lo, const pmpm_real
 
 /* pmpm_observer_eval and pmpm_arc_step_eval of pmpm_model.c, rendered here static (eval_wrapper.c.j2) */
 
-static int pmpm_observer_call(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_real observer_gain[3], pmpm_real xe_next[9])
+static int pmpm_observer_call(const pmpm_real xe[PMPM_OBSERVER_XE_SIZE], const pmpm_real y[PMPM_OBSERVER_Y_SIZE], const pmpm_real observer_gain[PMPM_OBSERVER_OBSERVER_GAIN_SIZE], pmpm_real xe_next[PMPM_OBSERVER_XE_NEXT_SIZE])
 {
     const pmpm_real *arg[pmpm_observer_SZ_ARG + 1];
     pmpm_real *res[pmpm_observer_SZ_RES + 1];
@@ -198,7 +201,7 @@ static int pmpm_observer_call(const pmpm_real xe[9], const pmpm_real y[3], const
     return pmpm_observer(arg, res, iw, w, 0);
 }
 
-static int pmpm_arc_step_call(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_step[5], pmpm_real beta_tau_step[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
+static int pmpm_arc_step_call(const pmpm_real theta[PMPM_ARC_STEP_THETA_SIZE], const pmpm_real theta_dot[PMPM_ARC_STEP_THETA_DOT_SIZE], const pmpm_real theta_ddot[PMPM_ARC_STEP_THETA_DDOT_SIZE], const pmpm_real p[PMPM_ARC_STEP_P_SIZE], const pmpm_real yd[PMPM_ARC_STEP_YD_SIZE], const pmpm_real yd_dot[PMPM_ARC_STEP_YD_DOT_SIZE], const pmpm_real yd_ddot[PMPM_ARC_STEP_YD_DDOT_SIZE], const pmpm_real yd_dddot[PMPM_ARC_STEP_YD_DDDOT_SIZE], const pmpm_real beta_p[PMPM_ARC_STEP_BETA_P_SIZE], const pmpm_real beta_tau[PMPM_ARC_STEP_BETA_TAU_SIZE], const pmpm_real q_prev[PMPM_ARC_STEP_Q_PREV_SIZE], const pmpm_real adapt[PMPM_ARC_STEP_ADAPT_SIZE], const pmpm_real design[PMPM_ARC_STEP_DESIGN_SIZE], pmpm_real u_in[PMPM_ARC_STEP_U_IN_SIZE], pmpm_real u_out[PMPM_ARC_STEP_U_OUT_SIZE], pmpm_real beta_p_step[PMPM_ARC_STEP_BETA_P_STEP_SIZE], pmpm_real beta_tau_step[PMPM_ARC_STEP_BETA_TAU_STEP_SIZE], pmpm_real q_md[PMPM_ARC_STEP_Q_MD_SIZE], pmpm_real q_applied[PMPM_ARC_STEP_Q_APPLIED_SIZE], pmpm_real z1[PMPM_ARC_STEP_Z1_SIZE], pmpm_real z2[PMPM_ARC_STEP_Z2_SIZE], pmpm_real z3[PMPM_ARC_STEP_Z3_SIZE], pmpm_real tau_d[PMPM_ARC_STEP_TAU_D_SIZE], pmpm_real x3[PMPM_ARC_STEP_X3_SIZE], pmpm_real tau_dot_dc[PMPM_ARC_STEP_TAU_DOT_DC_SIZE], pmpm_real tau_ds2[PMPM_ARC_STEP_TAU_DS2_SIZE], pmpm_real q_mds2[PMPM_ARC_STEP_Q_MDS2_SIZE])
 {
     const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
     pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
@@ -241,7 +244,7 @@ PMPM_COLD void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
     memset(ctrl, 0, sizeof *ctrl);
     copy(ctrl->beta_p, beta_p_nominal, PMPM_NBETA_P);
     copy(ctrl->beta_tau, beta_tau_nominal, PMPM_NBETA_TAU);
-    copy(ctrl->pid_gains, pid_gains_default, 5);
+    copy(ctrl->pid_gains, pid_gains_default, PMPM_NPID_GAINS);
     copy(ctrl->design, design_default, PMPM_NDESIGN);
     ctrl->fault_hold = 1u;
     ctrl->mode = PMPM_MODE_ARC;
@@ -262,9 +265,9 @@ PMPM_COLD void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
     zero(ctrl->integ, PMPM_NQ);
 }
 
-PMPM_COLD void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[5])
+PMPM_COLD void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[PMPM_NPID_GAINS])
 {
-    copy(ctrl->pid_gains, gains, 5);
+    copy(ctrl->pid_gains, gains, PMPM_NPID_GAINS);
 }
 
 static int in_field(uint32_t i, uint32_t off, uint32_t n)
@@ -277,8 +280,8 @@ PMPM_COLD int pmpm_ctrl_design_value_ok(uint32_t i, pmpm_real v)
     /* every field is a gain, a rate, an eps or a bound: finite and >= 0; K and eps strictly > 0, the
      * pressure filter in (0, 1] */
     const int positive = in_field(i, PMPM_DESIGN_KC, PMPM_NQ) || in_field(i, PMPM_DESIGN_K2, PMPM_NQ) ||
-                         in_field(i, PMPM_DESIGN_K3, 3u) || in_field(i, PMPM_DESIGN_EPS2, PMPM_NQ) ||
-                         in_field(i, PMPM_DESIGN_EPS3, 3u) || i == PMPM_DESIGN_PRESSURE_FILTER;
+                         in_field(i, PMPM_DESIGN_K3, PMPM_NMUSCLES) || in_field(i, PMPM_DESIGN_EPS2, PMPM_NQ) ||
+                         in_field(i, PMPM_DESIGN_EPS3, PMPM_NMUSCLES) || i == PMPM_DESIGN_PRESSURE_FILTER;
     if (i >= PMPM_NDESIGN || !isfinite(v) || v < PMPM_R(0.0) || (positive && !(v > PMPM_R(0.0)))) {
         return 0;
     }
@@ -302,30 +305,30 @@ PMPM_COLD int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMP
 PMPM_COLD static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_NDUTY], uint32_t status)
 {
     zero(ctrl->duty, PMPM_NDUTY);
-    zero(ctrl->q_prev, 3);
-    copy(ctrl->det_q + 3, ctrl->det_q, 3);
-    zero(ctrl->det_q, 3);
+    zero(ctrl->q_prev, PMPM_NMUSCLES);
+    copy(ctrl->det_q + PMPM_NMUSCLES, ctrl->det_q, PMPM_NMUSCLES);
+    zero(ctrl->det_q, PMPM_NMUSCLES);
     copy(duty, ctrl->duty, PMPM_NDUTY);
     ctrl->status = status;
     return status;
 }
 
 /* Eq. 4's prediction of muscle i's pressure change over the last sample, Ts p_dot = (Ts lambda_b R T q - Ts lambda_a
- * p_abs dV/deps eps_dot) / V: the flow's part (the command that acted in it, det_q[3 + i]) less the volume work's,
+ * p_abs dV/deps eps_dot) / V: the flow's part (the command that acted in it, det_q[PMPM_NMUSCLES + i]) less the volume work's,
  * *work (eps_dot from the observer's rate); p_abs from the last accepted reading. Kinematics linearised at theta = 0. */
-static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real theta[3], int i, pmpm_real *work)
+static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], int i, pmpm_real *work)
 {
     pmpm_real one = det_one0[i];
     pmpm_real eps_dot = PMPM_R(0.0);
     int j;
-    for (j = 0; j < 3; ++j) {
-        one -= det_jpl[3 * i + j] * theta[j];
-        eps_dot += det_jpl[3 * i + j] * ctrl->xe[3 + j];
+    for (j = 0; j < PMPM_NAXES; ++j) {
+        one -= det_jpl[PMPM_NAXES * i + j] * theta[j];
+        eps_dot += det_jpl[PMPM_NAXES * i + j] * ctrl->xe[XE_RATE + j];
     }
     const pmpm_real c2 = one * one * DET_COS2;
     const pmpm_real vinv = PMPM_R(1.0) / (DET_VK * one * (PMPM_R(1.0) - c2) + DET_VDEAD);
     *work = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
-    return DET_FLOW * ctrl->det_q[3 + i] * vinv - *work;
+    return DET_FLOW * ctrl->det_q[PMPM_NMUSCLES + i] * vinv - *work;
 }
 
 /* Fault detection on an accepted sample, after the law (theta measured, p the conditioned unfiltered
@@ -342,8 +345,8 @@ static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real thet
  * The hold: a posture fault, a pressure above its prediction (a sensor reading high, a valve passing
  * air it was not commanded to) or more than one muscle short. One muscle alone short of its prediction
  * is air lost downstream of the valves (a leak, a blocked inlet): reported, and control continues. */
-static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real x3[3],
-                       const pmpm_real yd_ddot[PMPM_NQ])
+static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
+                       const pmpm_real x3[PMPM_NMUSCLES], const pmpm_real yd_ddot[PMPM_NQ])
 {
     uint32_t low = 0u;
     uint32_t high = 0u;
@@ -364,7 +367,7 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
     ctrl->det_env = m > decayed ? m : decayed;
     const pmpm_real p_work = DET_P_WORK_QUIET + DET_P_WORK_GAIN * ctrl->det_env; /* the work's band follows E */
     PMPM_ROLLED
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         if (start) {
             ctrl->det_r[i] = PMPM_R(0.0);
             ctrl->det_s[i] = PMPM_R(0.0);
@@ -385,9 +388,9 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
     }
     const pmpm_real band = DET_TAU_ABS + ctrl->det_env;
     for (j = 0; j < PMPM_NQ; ++j) {
-        pmpm_real e = x3[j] - det_cs0[j] * ctrl->xe[3 + j];
+        pmpm_real e = x3[j] - det_cs0[j] * ctrl->xe[XE_RATE + j];
         for (i = 0; i < PMPM_NQ; ++i) {
-            e -= det_ic0[PMPM_NQ * j + i] * ctrl->xe[6 + i];
+            e -= det_ic0[PMPM_NQ * j + i] * ctrl->xe[XE_ACCEL + i];
         }
         ctrl->det_base[j] = start ? e : ctrl->det_base[j] + DET_TAU_BETA * (e - ctrl->det_base[j]);
         ctrl->det_tau[j] = e - ctrl->det_base[j];
@@ -414,18 +417,18 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[3], const pmpm_r
 
 /* The working values of one sample, passed from stage to stage of pmpm_ctrl_step. */
 typedef struct {
-    pmpm_real p[3];                          /* the pressure readings, conditioned to the physical range */
+    pmpm_real p[PMPM_NMUSCLES];              /* the pressure readings, conditioned to the physical range */
     pmpm_real yd[PMPM_NQ];                   /* the law's reference and its derivatives */
     pmpm_real yd_dot[PMPM_NQ];
     pmpm_real yd_ddot[PMPM_NQ];
     pmpm_real yd_dddot[PMPM_NQ];
-    pmpm_real u_in[3];                       /* the law's inlet and outlet duties, before the guard */
-    pmpm_real u_out[3];
+    pmpm_real u_in[PMPM_NMUSCLES];           /* the law's inlet and outlet duties, before the guard */
+    pmpm_real u_out[PMPM_NMUSCLES];
     pmpm_real beta_p_step[PMPM_NBETA_P];     /* the estimates' Euler step, clamped at the commit */
     pmpm_real beta_tau_step[PMPM_NBETA_TAU];
-    pmpm_real q_applied[3];                  /* the flow of this command */
+    pmpm_real q_applied[PMPM_NMUSCLES];      /* the flow of this command */
     pmpm_real integ_next[PMPM_NQ];           /* the PID's integral after this sample */
-    pmpm_real p_target[3];                   /* the PID's pressure targets */
+    pmpm_real p_target[PMPM_NMUSCLES];       /* the PID's pressure targets */
 } pmpm_sample_t;
 
 /* 1. validate: a sample with an impossible reading is rejected as a whole (its status bits; 0: accepted) */
@@ -434,7 +437,7 @@ PMPM_STAGE uint32_t validate(const pmpm_ctrl_input_t *in)
     uint32_t status = 0u;
     int i;
     PMPM_ROLLED
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NAXES; ++i) { /* theta and p in one loop: PMPM_NMUSCLES == PMPM_NAXES (pmpm_model.h) */
         /* written so that NaN fails the comparison and Inf is out of range: one test per reading */
         if (!(pmpm_fabs(in->theta[i]) <= PMPM_ANGLE_REJECT)) {
             status |= PMPM_STATUS_THETA_INVALID;
@@ -456,7 +459,7 @@ PMPM_STAGE uint32_t condition(const pmpm_ctrl_input_t *in, pmpm_sample_t *s, int
     int p_clamped = 0;
     int i;
     PMPM_ROLLED
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         s->p[i] = clamp(in->p[i], PMPM_R(0.0), PMPM_SUPPLY_GAUGE, &p_clamped);
     }
     for (i = 0; i < PMPM_NQ; ++i) {
@@ -485,8 +488,8 @@ PMPM_STAGE uint32_t observe(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, cons
             ctrl->resume_off[i] = PMPM_R(0.0);
             ctrl->yd_prev[i] = ctrl->initialised ? in->theta[i] : s->yd[i];
         }
-        copy(ctrl->xe, in->theta, 3);
-        zero(ctrl->xe + 3, 6);
+        copy(ctrl->xe, in->theta, PMPM_NAXES);
+        zero(ctrl->xe + XE_RATE, PMPM_OBSERVER_XE_SIZE - XE_RATE);
         ctrl->initialised = 1u;
         status = PMPM_STATUS_OBSERVER_RESET;
     } else {
@@ -497,11 +500,11 @@ PMPM_STAGE uint32_t observe(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, cons
     ctrl->invalid_count = 0u;
     /* the pressure filter p_f += a (p - p_f) (a = 1: none), restarted with the observer */
     if (status != 0u) {
-        copy(ctrl->p_f, s->p, 3);
+        copy(ctrl->p_f, s->p, PMPM_NMUSCLES);
     } else {
         const pmpm_real a = ctrl->design[PMPM_DESIGN_PRESSURE_FILTER];
         PMPM_ROLLED
-        for (i = 0; i < 3; ++i) {
+        for (i = 0; i < PMPM_NMUSCLES; ++i) {
             ctrl->p_f[i] += a * (s->p[i] - ctrl->p_f[i]);
         }
     }
@@ -547,17 +550,17 @@ PMPM_STAGE const pmpm_real *law(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, 
 {
     pmpm_real *x3 = ctrl->x3;
     if (ctrl->mode == PMPM_MODE_PID) {
-        (void)pmpm_pid_law_eval(in->theta, ctrl->xe + 3, ctrl->p_f, s->yd, s->yd_dot, ctrl->integ, ctrl->pid_gains,
+        (void)pmpm_pid_law_eval(in->theta, ctrl->xe + XE_RATE, ctrl->p_f, s->yd, s->yd_dot, ctrl->integ, ctrl->pid_gains,
                                 s->u_in, s->u_out, s->integ_next, s->p_target, x3, s->q_applied);
         if (!isfinite(nonfinite(PMPM_R(0.0), s->integ_next, PMPM_NQ))) {
             copy(s->integ_next, ctrl->integ, PMPM_NQ);
         }
         return s->p_target;
     } else {
-        const pmpm_real adapt[1] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
+        const pmpm_real adapt[PMPM_ARC_STEP_ADAPT_SIZE] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
-        pmpm_real q_mds2[3];
-        (void)pmpm_arc_step_call(in->theta, ctrl->xe + 3, ctrl->xe + 6, ctrl->p_f, s->yd, s->yd_dot, s->yd_ddot,
+        pmpm_real q_mds2[PMPM_NMUSCLES];
+        (void)pmpm_arc_step_call(in->theta, ctrl->xe + XE_RATE, ctrl->xe + XE_ACCEL, ctrl->p_f, s->yd, s->yd_dot, s->yd_ddot,
                                  s->yd_dddot, ctrl->beta_p,
                                  ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, s->u_in, s->u_out, s->beta_p_step,
                                  s->beta_tau_step, ctrl->q_md, s->q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d,
@@ -573,8 +576,9 @@ PMPM_STAGE const pmpm_real *law(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, 
  * (clamp_commit maps a NaN onto a bound). 0: not finite (the observer and the detector restart) */
 PMPM_STAGE int command_finite(pmpm_ctrl_t *ctrl, const pmpm_sample_t *s, const pmpm_real *law_signal)
 {
-    const int xe_bad = !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, 9));
-    if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, 3), s->q_applied, 3), ctrl->x3, 3)) ||
+    const int xe_bad = !isfinite(nonfinite(PMPM_R(0.0), ctrl->xe, PMPM_OBSERVER_XE_SIZE));
+    if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, PMPM_NMUSCLES), s->q_applied, PMPM_NMUSCLES),
+                            ctrl->x3, PMPM_NMUSCLES)) ||
         xe_bad) {
         if (xe_bad) {
             ctrl->initialised = 0u; /* restart the observer from the next measurement */
@@ -626,14 +630,14 @@ PMPM_STAGE uint32_t commit(pmpm_ctrl_t *ctrl, pmpm_sample_t *s, uint32_t fault, 
         ramp = (pmpm_real)(ctrl->hold_clear - DET_HOLD_CLEAR) * DET_RESUME_RAMP_STEP;
     }
     PMPM_ROLLED
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         const pmpm_real a = unit(s->u_in[i]);
         const pmpm_real b = unit(s->u_out[i]);
         if (a > PMPM_R(0.0) && b > PMPM_R(0.0)) {
             return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC);
         }
         duty[i] = ctrl->duty[i] = ramp * a;
-        duty[3 + i] = ctrl->duty[3 + i] = ramp * b;
+        duty[PMPM_NMUSCLES + i] = ctrl->duty[PMPM_NMUSCLES + i] = ramp * b;
         s->q_applied[i] *= ramp;
         if (a + b >= PMPM_R(1.0)) { /* one of them is 0 here (exactly): the other at 1 */
             status |= PMPM_STATUS_DUTY_SATURATED;
@@ -653,12 +657,12 @@ PMPM_STAGE uint32_t commit(pmpm_ctrl_t *ctrl, pmpm_sample_t *s, uint32_t fault, 
         }
     }
     if (ctrl->mode == PMPM_MODE_PID) {
-        zero(ctrl->q_prev, 3); /* the PID keeps no flow state; its flow goes to the detector only */
+        zero(ctrl->q_prev, PMPM_NMUSCLES); /* the PID keeps no flow state; its flow goes to the detector only */
     } else {
-        copy(ctrl->q_prev, s->q_applied, 3);
+        copy(ctrl->q_prev, s->q_applied, PMPM_NMUSCLES);
     }
-    copy(ctrl->det_q + 3, ctrl->det_q, 3);
-    copy(ctrl->det_q, s->q_applied, 3);
+    copy(ctrl->det_q + PMPM_NMUSCLES, ctrl->det_q, PMPM_NMUSCLES);
+    copy(ctrl->det_q, s->q_applied, PMPM_NMUSCLES);
     if (at_bound) {
         status |= PMPM_STATUS_PARAM_AT_BOUND;
     }

@@ -5,7 +5,7 @@
 #include "pmpm_model_casadi.h"
 
 
-int pmpm_kinematics_eval(const pmpm_real theta[3], pmpm_real x_m[3], pmpm_real J_p[9], pmpm_real J[9], pmpm_real G[9])
+int pmpm_kinematics_eval(const pmpm_real theta[PMPM_KINEMATICS_THETA_SIZE], pmpm_real x_m[PMPM_KINEMATICS_X_M_SIZE], pmpm_real J_p[PMPM_KINEMATICS_J_P_SIZE], pmpm_real J[PMPM_KINEMATICS_J_SIZE], pmpm_real G[PMPM_KINEMATICS_G_SIZE])
 {
     const pmpm_real *arg[pmpm_kinematics_SZ_ARG + 1];
     pmpm_real *res[pmpm_kinematics_SZ_RES + 1];
@@ -19,7 +19,7 @@ int pmpm_kinematics_eval(const pmpm_real theta[3], pmpm_real x_m[3], pmpm_real J
     return pmpm_kinematics(arg, res, iw, w, 0);
 }
 
-int pmpm_inertia_eval(const pmpm_real theta[3], pmpm_real I_p[9])
+int pmpm_inertia_eval(const pmpm_real theta[PMPM_INERTIA_THETA_SIZE], pmpm_real I_p[PMPM_INERTIA_I_P_SIZE])
 {
     const pmpm_real *arg[pmpm_inertia_SZ_ARG + 1];
     pmpm_real *res[pmpm_inertia_SZ_RES + 1];
@@ -30,7 +30,7 @@ int pmpm_inertia_eval(const pmpm_real theta[3], pmpm_real I_p[9])
     return pmpm_inertia(arg, res, iw, w, 0);
 }
 
-int pmpm_muscle_force_eval(const pmpm_real x_m[3], const pmpm_real p[3], pmpm_real F_m[3], pmpm_real dF_dxm[3], pmpm_real dF_dp[3])
+int pmpm_muscle_force_eval(const pmpm_real x_m[PMPM_MUSCLE_FORCE_X_M_SIZE], const pmpm_real p[PMPM_MUSCLE_FORCE_P_SIZE], pmpm_real F_m[PMPM_MUSCLE_FORCE_F_M_SIZE], pmpm_real dF_dxm[PMPM_MUSCLE_FORCE_DF_DXM_SIZE], pmpm_real dF_dp[PMPM_MUSCLE_FORCE_DF_DP_SIZE])
 {
     const pmpm_real *arg[pmpm_muscle_force_SZ_ARG + 1];
     pmpm_real *res[pmpm_muscle_force_SZ_RES + 1];
@@ -44,7 +44,7 @@ int pmpm_muscle_force_eval(const pmpm_real x_m[3], const pmpm_real p[3], pmpm_re
     return pmpm_muscle_force(arg, res, iw, w, 0);
 }
 
-int pmpm_volume_eval(const pmpm_real x_m[3], pmpm_real V[3], pmpm_real dV_dxm[3])
+int pmpm_volume_eval(const pmpm_real x_m[PMPM_VOLUME_X_M_SIZE], pmpm_real V[PMPM_VOLUME_V_SIZE], pmpm_real dV_dxm[PMPM_VOLUME_DV_DXM_SIZE])
 {
     const pmpm_real *arg[pmpm_volume_SZ_ARG + 1];
     pmpm_real *res[pmpm_volume_SZ_RES + 1];
@@ -56,7 +56,7 @@ int pmpm_volume_eval(const pmpm_real x_m[3], pmpm_real V[3], pmpm_real dV_dxm[3]
     return pmpm_volume(arg, res, iw, w, 0);
 }
 
-int pmpm_flow_gain_eval(const pmpm_real p[3], pmpm_real Kq_in[3], pmpm_real Kq_out[3])
+int pmpm_flow_gain_eval(const pmpm_real p[PMPM_FLOW_GAIN_P_SIZE], pmpm_real Kq_in[PMPM_FLOW_GAIN_KQ_IN_SIZE], pmpm_real Kq_out[PMPM_FLOW_GAIN_KQ_OUT_SIZE])
 {
     const pmpm_real *arg[pmpm_flow_gain_SZ_ARG + 1];
     pmpm_real *res[pmpm_flow_gain_SZ_RES + 1];
@@ -68,7 +68,7 @@ int pmpm_flow_gain_eval(const pmpm_real p[3], pmpm_real Kq_in[3], pmpm_real Kq_o
     return pmpm_flow_gain(arg, res, iw, w, 0);
 }
 
-int pmpm_pressure_rate_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real q_m[3], const pmpm_real lambda_a[3], const pmpm_real lambda_b[3], pmpm_real p_dot[3])
+int pmpm_pressure_rate_eval(const pmpm_real theta[PMPM_PRESSURE_RATE_THETA_SIZE], const pmpm_real theta_dot[PMPM_PRESSURE_RATE_THETA_DOT_SIZE], const pmpm_real p[PMPM_PRESSURE_RATE_P_SIZE], const pmpm_real q_m[PMPM_PRESSURE_RATE_Q_M_SIZE], const pmpm_real lambda_a[PMPM_PRESSURE_RATE_LAMBDA_A_SIZE], const pmpm_real lambda_b[PMPM_PRESSURE_RATE_LAMBDA_B_SIZE], pmpm_real p_dot[PMPM_PRESSURE_RATE_P_DOT_SIZE])
 {
     const pmpm_real *arg[pmpm_pressure_rate_SZ_ARG + 1];
     pmpm_real *res[pmpm_pressure_rate_SZ_RES + 1];
@@ -84,7 +84,7 @@ int pmpm_pressure_rate_eval(const pmpm_real theta[3], const pmpm_real theta_dot[
     return pmpm_pressure_rate(arg, res, iw, w, 0);
 }
 
-int pmpm_actuator_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real q_m[3], const pmpm_real beta_tau[9], pmpm_real x3[3], pmpm_real f_tau[3], pmpm_real g_tau[9], pmpm_real f_tau0[3], pmpm_real phi3T[27], pmpm_real T[9], pmpm_real Jp_dot[9])
+int pmpm_actuator_eval(const pmpm_real theta[PMPM_ACTUATOR_THETA_SIZE], const pmpm_real theta_dot[PMPM_ACTUATOR_THETA_DOT_SIZE], const pmpm_real p[PMPM_ACTUATOR_P_SIZE], const pmpm_real q_m[PMPM_ACTUATOR_Q_M_SIZE], const pmpm_real beta_tau[PMPM_ACTUATOR_BETA_TAU_SIZE], pmpm_real x3[PMPM_ACTUATOR_X3_SIZE], pmpm_real f_tau[PMPM_ACTUATOR_F_TAU_SIZE], pmpm_real g_tau[PMPM_ACTUATOR_G_TAU_SIZE], pmpm_real f_tau0[PMPM_ACTUATOR_F_TAU0_SIZE], pmpm_real phi3T[PMPM_ACTUATOR_PHI3T_SIZE], pmpm_real T[PMPM_ACTUATOR_T_SIZE], pmpm_real Jp_dot[PMPM_ACTUATOR_JP_DOT_SIZE])
 {
     const pmpm_real *arg[pmpm_actuator_SZ_ARG + 1];
     pmpm_real *res[pmpm_actuator_SZ_RES + 1];
@@ -105,7 +105,7 @@ int pmpm_actuator_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     return pmpm_actuator(arg, res, iw, w, 0);
 }
 
-int pmpm_pressure_inverse_eval(const pmpm_real theta[3], const pmpm_real x3[3], pmpm_real p[3])
+int pmpm_pressure_inverse_eval(const pmpm_real theta[PMPM_PRESSURE_INVERSE_THETA_SIZE], const pmpm_real x3[PMPM_PRESSURE_INVERSE_X3_SIZE], pmpm_real p[PMPM_PRESSURE_INVERSE_P_SIZE])
 {
     const pmpm_real *arg[pmpm_pressure_inverse_SZ_ARG + 1];
     pmpm_real *res[pmpm_pressure_inverse_SZ_RES + 1];
@@ -117,7 +117,7 @@ int pmpm_pressure_inverse_eval(const pmpm_real theta[3], const pmpm_real x3[3], 
     return pmpm_pressure_inverse(arg, res, iw, w, 0);
 }
 
-int pmpm_tau_d_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real beta_p[5], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real design[35], pmpm_real tau_d[3], pmpm_real dtau_dx1[9], pmpm_real dtau_dx2[9], pmpm_real dtau_dbeta[15], pmpm_real dtau_dt[3], pmpm_real z2[2], pmpm_real sigma2[5], pmpm_real phi2T[10])
+int pmpm_tau_d_eval(const pmpm_real theta[PMPM_TAU_D_THETA_SIZE], const pmpm_real theta_dot[PMPM_TAU_D_THETA_DOT_SIZE], const pmpm_real beta_p[PMPM_TAU_D_BETA_P_SIZE], const pmpm_real yd[PMPM_TAU_D_YD_SIZE], const pmpm_real yd_dot[PMPM_TAU_D_YD_DOT_SIZE], const pmpm_real yd_ddot[PMPM_TAU_D_YD_DDOT_SIZE], const pmpm_real yd_dddot[PMPM_TAU_D_YD_DDDOT_SIZE], const pmpm_real design[PMPM_TAU_D_DESIGN_SIZE], pmpm_real tau_d[PMPM_TAU_D_TAU_D_SIZE], pmpm_real dtau_dx1[PMPM_TAU_D_DTAU_DX1_SIZE], pmpm_real dtau_dx2[PMPM_TAU_D_DTAU_DX2_SIZE], pmpm_real dtau_dbeta[PMPM_TAU_D_DTAU_DBETA_SIZE], pmpm_real dtau_dt[PMPM_TAU_D_DTAU_DT_SIZE], pmpm_real z2[PMPM_TAU_D_Z2_SIZE], pmpm_real sigma2[PMPM_TAU_D_SIGMA2_SIZE], pmpm_real phi2T[PMPM_TAU_D_PHI2T_SIZE])
 {
     const pmpm_real *arg[pmpm_tau_d_SZ_ARG + 1];
     pmpm_real *res[pmpm_tau_d_SZ_RES + 1];
@@ -142,7 +142,7 @@ int pmpm_tau_d_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], cons
     return pmpm_tau_d(arg, res, iw, w, 0);
 }
 
-int pmpm_adapt_eval(const pmpm_real beta_p[5], const pmpm_real sigma2[5], const pmpm_real beta_tau[9], const pmpm_real sigma3[9], const pmpm_real design[35], pmpm_real beta_p_rate[5], pmpm_real beta_p_next[5], pmpm_real beta_tau_rate[9], pmpm_real beta_tau_next[9])
+int pmpm_adapt_eval(const pmpm_real beta_p[PMPM_ADAPT_BETA_P_SIZE], const pmpm_real sigma2[PMPM_ADAPT_SIGMA2_SIZE], const pmpm_real beta_tau[PMPM_ADAPT_BETA_TAU_SIZE], const pmpm_real sigma3[PMPM_ADAPT_SIGMA3_SIZE], const pmpm_real design[PMPM_ADAPT_DESIGN_SIZE], pmpm_real beta_p_rate[PMPM_ADAPT_BETA_P_RATE_SIZE], pmpm_real beta_p_next[PMPM_ADAPT_BETA_P_NEXT_SIZE], pmpm_real beta_tau_rate[PMPM_ADAPT_BETA_TAU_RATE_SIZE], pmpm_real beta_tau_next[PMPM_ADAPT_BETA_TAU_NEXT_SIZE])
 {
     const pmpm_real *arg[pmpm_adapt_SZ_ARG + 1];
     pmpm_real *res[pmpm_adapt_SZ_RES + 1];
@@ -160,7 +160,7 @@ int pmpm_adapt_eval(const pmpm_real beta_p[5], const pmpm_real sigma2[5], const 
     return pmpm_adapt(arg, res, iw, w, 0);
 }
 
-int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_real observer_gain[3], pmpm_real xe_next[9])
+int pmpm_observer_eval(const pmpm_real xe[PMPM_OBSERVER_XE_SIZE], const pmpm_real y[PMPM_OBSERVER_Y_SIZE], const pmpm_real observer_gain[PMPM_OBSERVER_OBSERVER_GAIN_SIZE], pmpm_real xe_next[PMPM_OBSERVER_XE_NEXT_SIZE])
 {
     const pmpm_real *arg[pmpm_observer_SZ_ARG + 1];
     pmpm_real *res[pmpm_observer_SZ_RES + 1];
@@ -173,7 +173,7 @@ int pmpm_observer_eval(const pmpm_real xe[9], const pmpm_real y[3], const pmpm_r
     return pmpm_observer(arg, res, iw, w, 0);
 }
 
-int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real theta_ddot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real yd_ddot[2], const pmpm_real yd_dddot[2], const pmpm_real beta_p[5], const pmpm_real beta_tau[9], const pmpm_real q_prev[3], const pmpm_real adapt[1], const pmpm_real design[35], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real beta_p_step[5], pmpm_real beta_tau_step[9], pmpm_real q_md[3], pmpm_real q_applied[3], pmpm_real z1[2], pmpm_real z2[2], pmpm_real z3[3], pmpm_real tau_d[3], pmpm_real x3[3], pmpm_real tau_dot_dc[3], pmpm_real tau_ds2[2], pmpm_real q_mds2[3])
+int pmpm_arc_step_eval(const pmpm_real theta[PMPM_ARC_STEP_THETA_SIZE], const pmpm_real theta_dot[PMPM_ARC_STEP_THETA_DOT_SIZE], const pmpm_real theta_ddot[PMPM_ARC_STEP_THETA_DDOT_SIZE], const pmpm_real p[PMPM_ARC_STEP_P_SIZE], const pmpm_real yd[PMPM_ARC_STEP_YD_SIZE], const pmpm_real yd_dot[PMPM_ARC_STEP_YD_DOT_SIZE], const pmpm_real yd_ddot[PMPM_ARC_STEP_YD_DDOT_SIZE], const pmpm_real yd_dddot[PMPM_ARC_STEP_YD_DDDOT_SIZE], const pmpm_real beta_p[PMPM_ARC_STEP_BETA_P_SIZE], const pmpm_real beta_tau[PMPM_ARC_STEP_BETA_TAU_SIZE], const pmpm_real q_prev[PMPM_ARC_STEP_Q_PREV_SIZE], const pmpm_real adapt[PMPM_ARC_STEP_ADAPT_SIZE], const pmpm_real design[PMPM_ARC_STEP_DESIGN_SIZE], pmpm_real u_in[PMPM_ARC_STEP_U_IN_SIZE], pmpm_real u_out[PMPM_ARC_STEP_U_OUT_SIZE], pmpm_real beta_p_step[PMPM_ARC_STEP_BETA_P_STEP_SIZE], pmpm_real beta_tau_step[PMPM_ARC_STEP_BETA_TAU_STEP_SIZE], pmpm_real q_md[PMPM_ARC_STEP_Q_MD_SIZE], pmpm_real q_applied[PMPM_ARC_STEP_Q_APPLIED_SIZE], pmpm_real z1[PMPM_ARC_STEP_Z1_SIZE], pmpm_real z2[PMPM_ARC_STEP_Z2_SIZE], pmpm_real z3[PMPM_ARC_STEP_Z3_SIZE], pmpm_real tau_d[PMPM_ARC_STEP_TAU_D_SIZE], pmpm_real x3[PMPM_ARC_STEP_X3_SIZE], pmpm_real tau_dot_dc[PMPM_ARC_STEP_TAU_DOT_DC_SIZE], pmpm_real tau_ds2[PMPM_ARC_STEP_TAU_DS2_SIZE], pmpm_real q_mds2[PMPM_ARC_STEP_Q_MDS2_SIZE])
 {
     const pmpm_real *arg[pmpm_arc_step_SZ_ARG + 1];
     pmpm_real *res[pmpm_arc_step_SZ_RES + 1];
@@ -209,7 +209,7 @@ int pmpm_arc_step_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], c
     return pmpm_arc_step(arg, res, iw, w, 0);
 }
 
-int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], const pmpm_real p[3], const pmpm_real yd[2], const pmpm_real yd_dot[2], const pmpm_real integ[2], const pmpm_real gains[5], pmpm_real u_in[3], pmpm_real u_out[3], pmpm_real integ_next[2], pmpm_real p_target[3], pmpm_real x3[3], pmpm_real q_applied[3])
+int pmpm_pid_law_eval(const pmpm_real theta[PMPM_PID_LAW_THETA_SIZE], const pmpm_real theta_dot[PMPM_PID_LAW_THETA_DOT_SIZE], const pmpm_real p[PMPM_PID_LAW_P_SIZE], const pmpm_real yd[PMPM_PID_LAW_YD_SIZE], const pmpm_real yd_dot[PMPM_PID_LAW_YD_DOT_SIZE], const pmpm_real integ[PMPM_PID_LAW_INTEG_SIZE], const pmpm_real gains[PMPM_PID_LAW_GAINS_SIZE], pmpm_real u_in[PMPM_PID_LAW_U_IN_SIZE], pmpm_real u_out[PMPM_PID_LAW_U_OUT_SIZE], pmpm_real integ_next[PMPM_PID_LAW_INTEG_NEXT_SIZE], pmpm_real p_target[PMPM_PID_LAW_P_TARGET_SIZE], pmpm_real x3[PMPM_PID_LAW_X3_SIZE], pmpm_real q_applied[PMPM_PID_LAW_Q_APPLIED_SIZE])
 {
     const pmpm_real *arg[pmpm_pid_law_SZ_ARG + 1];
     pmpm_real *res[pmpm_pid_law_SZ_RES + 1];
@@ -231,7 +231,7 @@ int pmpm_pid_law_eval(const pmpm_real theta[3], const pmpm_real theta_dot[3], co
     return pmpm_pid_law(arg, res, iw, w, 0);
 }
 
-int pmpm_plant_rhs_eval(const pmpm_real x[19], const pmpm_real cmd[6], const pmpm_real d_p[3], const pmpm_real params[23], pmpm_real x_dot[19])
+int pmpm_plant_rhs_eval(const pmpm_real x[PMPM_PLANT_RHS_X_SIZE], const pmpm_real cmd[PMPM_PLANT_RHS_CMD_SIZE], const pmpm_real d_p[PMPM_PLANT_RHS_D_P_SIZE], const pmpm_real params[PMPM_PLANT_RHS_PARAMS_SIZE], pmpm_real x_dot[PMPM_PLANT_RHS_X_DOT_SIZE])
 {
     const pmpm_real *arg[pmpm_plant_rhs_SZ_ARG + 1];
     pmpm_real *res[pmpm_plant_rhs_SZ_RES + 1];

@@ -5,6 +5,7 @@
  */
 #include "pmpm_params.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -17,7 +18,7 @@ static const pmpm_real params_ws_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PM
 #define OFF_MODE 4u
 #define OFF_DESIGN 8u
 #define OFF_PID (OFF_DESIGN + 4u * PMPM_NDESIGN)
-#define OFF_KIND (OFF_PID + 20u)
+#define OFF_KIND (OFF_PID + 4u * PMPM_NPID_GAINS)
 #define OFF_START (OFF_KIND + 4u)
 #define OFF_GOAL (OFF_START + 4u * PMPM_NQ)
 #define OFF_RISE (OFF_GOAL + 4u * PMPM_NQ)
@@ -40,7 +41,7 @@ static uint16_t crc16_update(uint16_t crc, const uint8_t *data, size_t n)
     for (i = 0; i < n; ++i) {
         int b;
         crc = (uint16_t)(crc ^ (uint16_t)((uint16_t)data[i] << 8));
-        for (b = 0; b < 8; ++b) {
+        for (b = 0; b < CHAR_BIT; ++b) {
             crc = ((crc & 0x8000u) != 0u) ? (uint16_t)((uint32_t)((uint32_t)crc << 1) ^ 0x1021u)
                                           : (uint16_t)((uint32_t)crc << 1);
         }
@@ -138,7 +139,7 @@ static void program_at(const uint8_t *block, pmpm_traj_t *t)
 
 uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_t *block, uint32_t len)
 {
-    pmpm_real gains[5];
+    pmpm_real gains[PMPM_NPID_GAINS];
     uint32_t mode;
     uint32_t i;
     if (block == NULL || len != PMPM_PARAMS_SIZE || block[0] != PMPM_PARAMS_VERSION || block[1] != (uint8_t)PMPM_NQ ||
@@ -152,8 +153,8 @@ uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_
     if (mode > PMPM_MODE_PID || !program_valid(block)) {
         return PMPM_STATUS_PARAMS_REJECTED;
     }
-    reals_at(block, OFF_PID, gains, 5u);
-    for (i = 0u; i < 5u; ++i) {
+    reals_at(block, OFF_PID, gains, PMPM_NPID_GAINS);
+    for (i = 0u; i < PMPM_NPID_GAINS; ++i) {
         if (!isfinite(gains[i]) || gains[i] < PMPM_R(0.0)) {
             return PMPM_STATUS_PARAMS_REJECTED;
         }

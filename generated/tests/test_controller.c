@@ -19,7 +19,7 @@
 #include "pmpm_controller.h"
 
 static int failures = 0;
-
+enum { STEP_SAMPLES = 2, REST_SAMPLES = 200 }; /* samples of the reference step checked valve by valve, then at rest */
 #define CHECK(cond, what)                                                 \
     do {                                                                  \
         if (!(cond)) {                                                    \
@@ -31,10 +31,10 @@ static int failures = 0;
 static void check_command(const pmpm_real duty[PMPM_NDUTY])
 {
     int i;
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         CHECK(duty[i] >= 0 && duty[i] <= 1, "inlet duty in [0, 1]");
-        CHECK(duty[3 + i] >= 0 && duty[3 + i] <= 1, "outlet duty in [0, 1]");
-        CHECK(!(duty[i] > 0 && duty[3 + i] > 0), "inlet and outlet never both open");
+        CHECK(duty[PMPM_NMUSCLES + i] >= 0 && duty[PMPM_NMUSCLES + i] <= 1, "outlet duty in [0, 1]");
+        CHECK(!(duty[i] > 0 && duty[PMPM_NMUSCLES + i] > 0), "inlet and outlet never both open");
     }
 }
 
@@ -44,7 +44,7 @@ static const pmpm_real beta_tau_lo[PMPM_NBETA_TAU] = { PMPM_R(1.0), PMPM_R(1.0),
 static const pmpm_real beta_tau_hi[PMPM_NBETA_TAU] = { PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(1.4), PMPM_R(30.0), PMPM_R(30.0), PMPM_R(300.0) };
 /* the muscle forces of a pure roll torque at home (T0^-1 e_roll, pmpm_codegen/export/detection.py): the
  * sign says which valve raises the roll torque and keeps the other channels; 0: a muscle without a share */
-static const pmpm_real roll_alloc[3] = { PMPM_R(-6.666666666666665), PMPM_R(3.3333333333333317), PMPM_R(3.3333333333333335) };
+static const pmpm_real roll_alloc[PMPM_NMUSCLES] = { PMPM_R(-6.666666666666665), PMPM_R(3.3333333333333317), PMPM_R(3.3333333333333335) };
 
 static void check_estimates(const pmpm_ctrl_t *c)
 {
@@ -61,7 +61,7 @@ static void check_estimates(const pmpm_ctrl_t *c)
 static void home_input(pmpm_ctrl_input_t *in)
 {
     int i;
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NAXES; ++i) { /* theta and p: PMPM_NMUSCLES == PMPM_NAXES (pmpm_model.h) */
         in->theta[i] = PMPM_R(0.0);
         in->p[i] = PMPM_R(231972.47967248515);
     }
@@ -93,7 +93,7 @@ int main(void)
 
     /* a positive roll error: the reference at the roll edge, the posture at home */
     in.yd[0] = PMPM_R(0.13962634015954636);
-    for (k = 0; k < 2; ++k) {
+    for (k = 0; k < STEP_SAMPLES; ++k) {
         st = pmpm_ctrl_step(&ctrl, &in, duty);
         CHECK((st & (PMPM_STATUS_REJECTED | PMPM_STATUS_NUMERIC | PMPM_STATUS_FAULT_HOLD)) == 0u, "reference step accepted");
         check_command(duty);
@@ -101,20 +101,20 @@ int main(void)
         for (i = 0; i < PMPM_NDUTY; ++i) {
             dmax = duty[i] > dmax ? duty[i] : dmax;
         }
-        for (i = 0; i < 3; ++i) {
+        for (i = 0; i < PMPM_NMUSCLES; ++i) {
             if (roll_alloc[i] > 0) {
-                CHECK(duty[i] > 0 && duty[3 + i] == 0, "positive roll error: charge a muscle that raises roll");
+                CHECK(duty[i] > 0 && duty[PMPM_NMUSCLES + i] == 0, "positive roll error: charge a muscle that raises roll");
             } else if (roll_alloc[i] < 0) {
-                CHECK(duty[i] == 0 && duty[3 + i] > 0, "positive roll error: vent a muscle that lowers roll");
+                CHECK(duty[i] == 0 && duty[PMPM_NMUSCLES + i] > 0, "positive roll error: vent a muscle that lowers roll");
             } else { /* float round-off of the allocation: measured 2e-5 of the largest duty (twisted_rpy) */
-                CHECK(duty[i] <= PMPM_R(1e-3) * dmax && duty[3 + i] <= PMPM_R(1e-3) * dmax,
+                CHECK(duty[i] <= PMPM_R(1e-3) * dmax && duty[PMPM_NMUSCLES + i] <= PMPM_R(1e-3) * dmax,
                       "positive roll error: leave a muscle without a roll share");
             }
         }
         check_estimates(&ctrl);
     }
     /* the readings stay at rest while the valves are open: the pressure residual must see it */
-    for (k = 0; k < 200; ++k) {
+    for (k = 0; k < REST_SAMPLES; ++k) {
         st = pmpm_ctrl_step(&ctrl, &in, duty);
         CHECK((st & (PMPM_STATUS_REJECTED | PMPM_STATUS_NUMERIC)) == 0u, "reference step accepted");
         check_command(duty);

@@ -67,6 +67,9 @@ def environment() -> jinja2.Environment:
 
 #: sines a multisine reference program holds (PMPM_TRAJ_MAX_SINES)
 MULTISINE_MAX = 12
+#: bytes of the config's sha256 the link's HELLO_REPLY carries (PMPM_LINK_CONFIG_SHA_BYTES; the "8s" of
+#: pmpm_codegen/link/protocol.py HELLO_REPLY_BODY)
+LINK_CONFIG_SHA_BYTES = 8
 
 
 def params_size(nq: int, n_design: int) -> int:
@@ -152,6 +155,7 @@ def context(manifest: dict, precision: str) -> dict:
         "beta_tau_max": d["beta_tau_max"],
         "program": reference_program(si),
         "multisine_max": MULTISINE_MAX,
+        "link_sha_bytes": LINK_CONFIG_SHA_BYTES,
         "params_size": params_size(nq, arc.design_size(nq)),
         **detection.context(si),
     }

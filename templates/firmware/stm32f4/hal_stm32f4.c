@@ -49,6 +49,13 @@
 #define PWM_STEPS 5000u          /* timer counts per PWM period */
 #define CAL_LOOPS 50000u
 #define POLL_GAP 50u              /* spin passes between two polls of the USART */
+#define TIM_CHANNELS 4           /* capture/compare channels of a general-purpose timer (TIM3, TIM4) */
+#define PC_TIM3_FIRST 6u         /* PC6..PC9: TIM3 CH1..CH4 */
+#define PC_TIM3_LAST 9u
+
+#if PMPM_LINK_NAXES != PMPM_NAXES || PMPM_LINK_NMUSCLES != PMPM_NMUSCLES || PMPM_LINK_NDUTY != PMPM_NDUTY
+#error "pmpm_link.h and pmpm_model.h disagree on the sizes of the posture, the pressures or the duties"
+#endif
 
 uint32_t pmpm_stack_high_water(void); /* startup_stm32f4.c */
 void pmpm_fault_handler(void);
@@ -123,13 +130,13 @@ static void pins_init(void)
     gpio_af(GPIOA_BASE, 9u, 7u);  /* USART1 TX */
     gpio_af(GPIOA_BASE, 10u, 7u); /* USART1 RX */
     GPIO_PUPDR(GPIOA_BASE) = (GPIO_PUPDR(GPIOA_BASE) & ~(3u << 20)) | (1u << 20); /* RX pulled up */
-    for (pin = 6u; pin <= 9u; ++pin) {
+    for (pin = PC_TIM3_FIRST; pin <= PC_TIM3_LAST; ++pin) {
         gpio_af(GPIOC_BASE, pin, 2u); /* TIM3 CH1..CH4 */
     }
     gpio_af(GPIOB_BASE, 6u, 2u); /* TIM4 CH1 */
     gpio_af(GPIOB_BASE, 7u, 2u); /* TIM4 CH2 */
-    for (pin = 0u; pin <= 2u; ++pin) {
-        GPIO_MODER(GPIOA_BASE) |= GPIO_MODE_ANALOG << (2u * pin); /* ADC1 IN0..IN2 */
+    for (pin = 0u; pin < PMPM_NMUSCLES; ++pin) {
+        GPIO_MODER(GPIOA_BASE) |= GPIO_MODE_ANALOG << (2u * pin); /* ADC1 IN0..IN2: a pressure per muscle */
     }
 }
 
@@ -162,7 +169,7 @@ static void timer_pwm_init(uint32_t base, int channels)
     TIM_ARR(base) = PWM_STEPS - 1u;
     TIM_CCMR1(base) = TIM_CCMR_PWM1_PRELOAD | (TIM_CCMR_PWM1_PRELOAD << 8);
     TIM_CCMR2(base) = channels > 2 ? (TIM_CCMR_PWM1_PRELOAD | (TIM_CCMR_PWM1_PRELOAD << 8)) : 0u;
-    for (ch = 0; ch < 4; ++ch) {
+    for (ch = 0; ch < TIM_CHANNELS; ++ch) {
         TIM_CCR(base, ch) = 0u; /* closed */
     }
     TIM_CCER(base) = channels > 2 ? 0x1111u : 0x0011u;
@@ -173,7 +180,7 @@ static void timer_pwm_init(uint32_t base, int channels)
 static void close_valves(void)
 {
     int ch;
-    for (ch = 0; ch < 4; ++ch) {
+    for (ch = 0; ch < TIM_CHANNELS; ++ch) {
         TIM_CCR(TIM3_BASE, ch) = 0u;
     }
     TIM_CCR(TIM4_BASE, 0) = 0u;
@@ -307,24 +314,24 @@ const pmpm_link_msg_t *pmpm_hal_link_message(void)
     return &link.msg;
 }
 
-void pmpm_hal_read_posture(pmpm_real theta[3])
+void pmpm_hal_read_posture(pmpm_real theta[PMPM_NAXES])
 {
     int i;
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NAXES; ++i) {
         theta[i] = (pmpm_real)link.msg.theta[i];
     }
 }
 
-void pmpm_hal_read_pressures(pmpm_real p[3])
+void pmpm_hal_read_pressures(pmpm_real p[PMPM_NMUSCLES])
 {
     int i;
 #if PMPM_STM32_PRESSURE_ADC
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         p[i] = ((pmpm_real)adc_read((uint32_t)i) - (pmpm_real)PMPM_STM32_ADC_OFFSET_COUNTS) *
                (pmpm_real)PMPM_STM32_ADC_PA_PER_COUNT;
     }
 #else
-    for (i = 0; i < 3; ++i) {
+    for (i = 0; i < PMPM_NMUSCLES; ++i) {
         p[i] = (pmpm_real)link.msg.p[i];
     }
 #endif
@@ -341,7 +348,7 @@ static uint32_t counts(pmpm_real d)
     return (uint32_t)(d * (pmpm_real)PWM_STEPS + (pmpm_real)0.5);
 }
 
-void pmpm_hal_write_duties(const pmpm_real duty[6])
+void pmpm_hal_write_duties(const pmpm_real duty[PMPM_NDUTY])
 {
     TIM_CCR(TIM3_BASE, 0) = counts(duty[0]);
     TIM_CCR(TIM3_BASE, 1) = counts(duty[1]);
@@ -361,15 +368,15 @@ uint32_t pmpm_hal_profile_end(void)
     return (profile_start - SYST_CVR) & SYST_MASK; /* SysTick counts down */
 }
 
-void pmpm_hal_report(uint32_t sample, const pmpm_real theta[3], const pmpm_real p[3], const pmpm_real duty[6],
-                     uint32_t status, uint32_t profile)
+void pmpm_hal_report(uint32_t sample, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
+                     const pmpm_real duty[PMPM_NDUTY], uint32_t status, uint32_t profile)
 {
-    float d[6];
+    float d[PMPM_NDUTY];
     int i;
     (void)sample; /* the COMMAND carries the sample index of its SENSORS frame */
     (void)theta;
     (void)p;
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < PMPM_NDUTY; ++i) {
         d[i] = (float)duty[i];
     }
     if (adc_timeouts != 0u) {

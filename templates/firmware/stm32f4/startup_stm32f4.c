@@ -15,7 +15,7 @@ void Default_Handler(void)
 }
 
 #define D Default_Handler
-__attribute__((section(".isr_vector"), used)) static const pmpm_vector_t vectors[16 + PMPM_STM32F4_IRQ_LINES] = {
+__attribute__((section(".isr_vector"), used)) static const pmpm_vector_t vectors[PMPM_CORE_VECTORS + PMPM_STM32F4_IRQ_LINES] = {
     (pmpm_vector_t)(uintptr_t)&_estack, /* initial stack pointer */
     Reset_Handler,
     D, /* NMI */
