@@ -81,6 +81,17 @@ class Simulator:
         self.si = self.ctrl_lib.manifest["config"]
         self._status_bits = None
 
+    @classmethod
+    def from_library(cls, lib: Library) -> Simulator:
+        """A simulator on one already opened double library (controller and plant from it)."""
+        if lib.precision != "double":
+            raise ValueError("the plant runs in double precision")
+        sim = cls.__new__(cls)
+        sim.ctrl_lib = sim.plant_lib = lib
+        sim.si = lib.manifest["config"]
+        sim._status_bits = None
+        return sim
+
     def run(
         self,
         sc: Scenario,
