@@ -134,6 +134,32 @@ class Library:
             p["name"]: (o.reshape(p["cols"], p["rows"]).T if p["cols"] > 1 else o) for p, o in zip(fn.outputs, outs)
         }
 
+    def map_output(self, name: str, output: str, rows) -> np.ndarray:
+        """One vector output of a function of one vector input, evaluated at every row of ``rows``: the
+        same values as ``call`` row by row, through buffers allocated once (no per-call conversions)."""
+        fn = self.functions[name]
+        if len(fn.inputs) != 1 or fn.inputs[0]["cols"] != 1:
+            raise TypeError(f"{name}: map_output takes a function of one vector input")
+        names = [p["name"] for p in fn.outputs]
+        if output not in names:
+            raise KeyError(f"{name} has no output {output!r} (outputs: {', '.join(names)})")
+        k = names.index(output)
+        if fn.outputs[k]["cols"] != 1:
+            raise TypeError(f"{name}: output {output} is not a vector")
+        size = fn.inputs[0]["size"]
+        rows = np.asarray(rows, dtype=self.dtype).reshape(-1, size)
+        arg = np.zeros(size, dtype=self.dtype)
+        outs = [np.zeros(p["size"], dtype=self.dtype) for p in fn.outputs]
+        ptrs = [self._ptr(arg)] + [self._ptr(o) for o in outs]
+        res = np.empty((len(rows), fn.outputs[k]["size"]), dtype=self.dtype)
+        for j, r in enumerate(rows):
+            arg[:] = r
+            rc = fn.cfn(*ptrs)
+            if rc != 0:
+                raise RuntimeError(f"{name} returned {rc}")
+            res[j] = outs[k]
+        return res
+
     def controller(self) -> Controller:
         return Controller(self)
 

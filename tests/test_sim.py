@@ -144,3 +144,33 @@ def test_plant_config_errors_name_the_field(tmp_path, capsys, build_dir):
     rc = main(["simulate", "--gen", str(GENERATED), "--build-dir", str(build_dir), "--plant", str(bad)])
     assert rc == 2
     assert "truth.joint_damping" in capsys.readouterr().err
+
+
+def test_map_output_is_call_row_by_row(lib):
+    """The runner's contractions (Library.map_output): the values of `call`, bit for bit."""
+    rng = np.random.default_rng(4)
+    th = rng.uniform(-0.1, 0.1, (50, 3))
+    want = np.array([lib.call("pmpm_kinematics", t)["x_m"] for t in th])
+    assert np.array_equal(lib.map_output("pmpm_kinematics", "x_m", th), want)
+    with pytest.raises(KeyError):
+        lib.map_output("pmpm_kinematics", "y", th)
+    with pytest.raises(TypeError):
+        lib.map_output("pmpm_kinematics", "J_p", th)
+
+
+def test_inputs_skip_only_the_zero_defaults(si):
+    """inputs() does not evaluate a scenario's default (zero) dither and disturbance per sample, and the
+    arrays are the ones a per-sample evaluation gives."""
+    from dataclasses import replace
+
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.runner import inputs
+
+    plant = load_plant_config(si=si)
+    nq, Ts = si["derived"]["n_q"], si["control"]["sample_time"]
+    sc = scenario("step")
+    slow = replace(sc, dither=lambda t: np.zeros(3), disturbance=lambda t: np.zeros(3))
+    for a, b in zip(inputs(sc, plant, nq, Ts), inputs(slow, plant, nq, Ts)):
+        assert np.array_equal(a, b)
+    dist = scenario("disturbance")
+    assert np.abs(inputs(dist, plant, nq, Ts)[3]).max() == 1.0

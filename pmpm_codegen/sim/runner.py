@@ -19,7 +19,7 @@ import numpy as np
 from ..bindings import Library
 from ..shared import MODES
 from .plant_config import PlantConfig
-from .scenarios import Scenario
+from .scenarios import Scenario, no_disturbance, no_dither
 
 PREROLL_S = 2.0
 
@@ -65,10 +65,12 @@ def inputs(sc: Scenario, plant: PlantConfig, nq: int, Ts: float, seed: int | Non
     sensor = np.empty((n_pre + n, 6))
     off_th = np.radians(list(sens["angle_offset_deg"]) + [0.0])  # roll, pitch offsets; yaw none
     sensor[:, :3] = off_th + np.radians(sens["angle_noise_deg"]) * noise[:, :3]
-    sensor[n_pre:, :3] += [sc.dither(t) for t in t_all[n_pre:]]
+    if sc.dither is not no_dither:  # (the defaults are zero: not evaluated sample by sample)
+        sensor[n_pre:, :3] += [sc.dither(t) for t in t_all[n_pre:]]
     sensor[:, 3:] = np.array(sens["pressure_offset"], float) + sens["pressure_noise"] * noise[:, 3:]
     dist = np.zeros((n_pre + n, 3))
-    dist[n_pre:] = [sc.disturbance(t) for t in t_all[n_pre:]]
+    if sc.disturbance is not no_disturbance:
+        dist[n_pre:] = [sc.disturbance(t) for t in t_all[n_pre:]]
     return n_pre, ref, sensor, dist
 
 
@@ -156,9 +158,7 @@ class Simulator:
         p_meas = arr["p"] + sensor[n_pre : n_pre + m, 3:]  # the controller's reading, as the loops compute it
         if q_p > 0:
             p_meas = np.round(p_meas / q_p) * q_p
-        xm = np.array(
-            [self.plant_lib.call("pmpm_kinematics", th)["x_m"] for th in arr["theta"][:: max(1, len(arr["t"]) // 400)]]
-        )
+        xm = self.plant_lib.map_output("pmpm_kinematics", "x_m", arr["theta"][:: max(1, len(arr["t"]) // 400)])
         return Log(
             t=arr["t"],
             theta=arr["theta"],

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -26,13 +26,23 @@ from .trajectory import sinusoid, smooth_step
 RAD = math.pi / 180.0
 
 
+def no_disturbance(t: float) -> np.ndarray:
+    """A scenario's default disturbance: none (the runner skips evaluating it per sample)."""
+    return np.zeros(3)
+
+
+def no_dither(t: float) -> np.ndarray:
+    """A scenario's default transducer dither: none (the runner skips evaluating it per sample)."""
+    return np.zeros(3)
+
+
 @dataclass(frozen=True)
 class Scenario:
     name: str
     duration: float
     reference: Callable[[float], np.ndarray]  # t -> (4, 2): y_d and three derivatives
-    disturbance: Callable[[float], np.ndarray] = field(default=lambda t: np.zeros(3))  # t -> d_p[3], N m
-    dither: Callable[[float], np.ndarray] = field(default=lambda t: np.zeros(3))  # t -> added to the angles, rad
+    disturbance: Callable[[float], np.ndarray] = no_disturbance  # t -> d_p[3], N m
+    dither: Callable[[float], np.ndarray] = no_dither  # t -> added to the angles, rad
     dither_window: tuple[float, float] | None = None
     description: str = ""
     #: the reference as a firmware program (pmpm_traj_t fields, times of this clock), when one exists
