@@ -347,6 +347,7 @@ def bench_library(gen: Path, out_dir: Path):
     from .bindings import Library
 
     gen, out_dir = Path(gen), Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
     src = Path(__file__).resolve().parent / "csrc" / "bench_plant.c"
     so = out_dir / "libpmpm_bench.so"
     cmd = ["cc", "-O3", "-DNDEBUG", "-std=c99", "-fPIC", "-shared", "-DPMPM_USE_FLOAT=0", f"-I{gen / 'include'}"]
