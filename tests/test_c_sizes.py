@@ -32,12 +32,6 @@ ROOT = Path(__file__).resolve().parent.parent
 TEMPLATES = ROOT / "templates"
 C_SUFFIXES = (".c", ".h", ".inc", ".c.j2", ".h.j2")
 
-#: templates another change owns for now: checked by test_pending_templates (xfail) instead, until they
-#: follow the rules too; then their entry goes
-PENDING = {
-    "src/pmpm_plant.c.j2": "being reworked in a parallel change (issue 18 item 4 leaves it to that change)",
-}
-
 #: type names and qualifiers a declaration may start with (the code's own typedefs end in _t, or are
 #: pmpm_real / casadi_real / fmi2*)
 TYPE_WORD = (
@@ -224,10 +218,6 @@ def problems(path: Path, root: Path = TEMPLATES) -> list[str]:
     return out
 
 
-def _checked() -> list[Path]:
-    return [p for p in c_files() if p.relative_to(TEMPLATES).as_posix() not in PENDING]
-
-
 def test_the_scan_sees_the_c_templates():
     names = {p.relative_to(TEMPLATES).as_posix() for p in c_files()}
     for must in (
@@ -241,7 +231,6 @@ def test_the_scan_sees_the_c_templates():
     ):
         assert must in names, must
     assert not [n for n in names if n.endswith((".txt.j2", ".json.j2", ".xml.j2", ".ld"))]
-    assert set(PENDING) <= names, "a PENDING entry names no template: remove it"
 
 
 @pytest.mark.parametrize(
@@ -280,12 +269,5 @@ def test_the_rules_on_snippets(tmp_path, snippet, found):
 
 
 def test_every_c_array_size_and_loop_bound_is_a_named_macro():
-    found = [msg for p in _checked() for msg in problems(p)]
+    found = [msg for p in c_files() for msg in problems(p)]
     assert not found, f"{len(found)} C sizes or loop bounds not from a named macro:\n" + "\n".join(found)
-
-
-@pytest.mark.parametrize("rel", sorted(PENDING))
-def test_pending_templates(rel):
-    found = problems(TEMPLATES / rel)
-    if found:
-        pytest.xfail(f"templates/{rel}: {PENDING[rel]}; {len(found)} left:\n" + "\n".join(found))

@@ -4,9 +4,10 @@
 #include "pmpm_plant.h"
 
 #define NX PMPM_PLANT_NX
-#define SPOOL0 9 /* x[SPOOL0 .. SPOOL0+5]: the 6 spools, integrated exactly; the others by RK4 */
+#define SPOOL0 9 /* x[SPOOL0 ..]: the PMPM_NDUTY spools, integrated exactly; the others by RK4 */
 #define SPOOL_TIME_INDEX 15
 #define DEAD_TIME_INDEX 18
+#define EDGES 3 /* the instants a valve's delayed command can switch at in one period: e_prev, d, e_off */
 
 pmpm_real pmpm_pwm_on_time(pmpm_real duty, const pmpm_pwm_t *pwm)
 {
@@ -28,26 +29,27 @@ pmpm_real pmpm_pwm_on_time(pmpm_real duty, const pmpm_pwm_t *pwm)
     return t_on;
 }
 
-/* derivative of the state at spool positions s[6] (the spool entries of dx are not used) */
-static void rhs(const pmpm_real xv[NX], const pmpm_real s[6], const pmpm_real cmd[6], const pmpm_real d_p[3],
-                const pmpm_real params[PMPM_PLANT_NP], pmpm_real dx[NX])
+/* derivative of the state at spool positions s[PMPM_NDUTY] (the spool entries of dx are not used) */
+static void rhs(const pmpm_real xv[NX], const pmpm_real s[PMPM_NDUTY], const pmpm_real cmd[PMPM_NDUTY],
+                const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], pmpm_real dx[NX])
 {
     pmpm_real x[NX];
     int i;
     for (i = 0; i < NX; ++i) {
         x[i] = xv[i];
     }
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < PMPM_NDUTY; ++i) {
         x[SPOOL0 + i] = s[i];
     }
     (void)pmpm_plant_rhs_eval(x, cmd, d_p, params, dx);
 }
 
 /* spool positions a time t after s0 under constant commands (first-order lag, exact) */
-static void spools_at(const pmpm_real s0[6], const pmpm_real cmd[6], pmpm_real decay, pmpm_real s[6])
+static void spools_at(const pmpm_real s0[PMPM_NDUTY], const pmpm_real cmd[PMPM_NDUTY], pmpm_real decay,
+                      pmpm_real s[PMPM_NDUTY])
 {
     int i;
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < PMPM_NDUTY; ++i) {
         s[i] = cmd[i] + (s0[i] - cmd[i]) * decay;
     }
 }
@@ -57,14 +59,14 @@ static void axpy(const pmpm_real x[NX], pmpm_real c, const pmpm_real dx[NX], pmp
 {
     int i;
     for (i = 0; i < NX; ++i) {
-        out[i] = (i >= SPOOL0 && i < SPOOL0 + 6) ? x[i] : x[i] + c * dx[i];
+        out[i] = (i >= SPOOL0 && i < SPOOL0 + PMPM_NDUTY) ? x[i] : x[i] + c * dx[i];
     }
 }
 
 /* advance x over `duration` with the (effective) valve commands held: RK4 in steps of at most
  * dt_max for the body, pressures, hysteresis and supply; the spools exactly */
-static void advance(pmpm_real x[NX], const pmpm_real cmd[6], pmpm_real duration, const pmpm_real d_p[3],
-                    const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
+static void advance(pmpm_real x[NX], const pmpm_real cmd[PMPM_NDUTY], pmpm_real duration,
+                    const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
 {
     const pmpm_real tau = params[SPOOL_TIME_INDEX];
     int n = (int)pmpm_ceil(duration / pwm->dt_max - PMPM_R(1e-9));
@@ -75,9 +77,9 @@ static void advance(pmpm_real x[NX], const pmpm_real cmd[6], pmpm_real duration,
     }
     h = duration / (pmpm_real)n;
     for (k = 0; k < n; ++k) {
-        pmpm_real s0[6], s_half[6], s_end[6];
+        pmpm_real s0[PMPM_NDUTY], s_half[PMPM_NDUTY], s_end[PMPM_NDUTY];
         pmpm_real k1[NX], k2[NX], k3[NX], k4[NX], tmp[NX];
-        for (i = 0; i < 6; ++i) {
+        for (i = 0; i < PMPM_NDUTY; ++i) {
             s0[i] = x[SPOOL0 + i];
         }
         spools_at(s0, cmd, pmpm_exp(-PMPM_R(0.5) * h / tau), s_half);
@@ -90,12 +92,12 @@ static void advance(pmpm_real x[NX], const pmpm_real cmd[6], pmpm_real duration,
         axpy(x, h, k3, tmp);
         rhs(tmp, s_end, cmd, d_p, params, k4);
         for (i = 0; i < NX; ++i) {
-            if (i >= SPOOL0 && i < SPOOL0 + 6) {
+            if (i >= SPOOL0 && i < SPOOL0 + PMPM_NDUTY) {
                 continue;
             }
             x[i] += h / PMPM_R(6.0) * (k1[i] + PMPM_R(2.0) * k2[i] + PMPM_R(2.0) * k3[i] + k4[i]);
         }
-        for (i = 0; i < 6; ++i) {
+        for (i = 0; i < PMPM_NDUTY; ++i) {
             x[SPOOL0 + i] = s_end[i];
         }
     }
@@ -115,12 +117,12 @@ static int delayed_open(pmpm_real t, pmpm_real d, pmpm_real e_prev, pmpm_real e_
 /* the first instant in (t, T) at which that command differs from `open` (T if none) */
 static pmpm_real next_edge(pmpm_real t, pmpm_real T, pmpm_real d, pmpm_real e_prev, pmpm_real e_off, int open)
 {
-    pmpm_real cand[3]; /* ascending: e_prev <= d <= e_off */
+    pmpm_real cand[EDGES]; /* ascending: e_prev <= d <= e_off */
     int k;
     cand[0] = e_prev;
     cand[1] = d;
     cand[2] = e_off;
-    for (k = 0; k < 3; ++k) {
+    for (k = 0; k < EDGES; ++k) {
         if (cand[k] > t && cand[k] < T && delayed_open(cand[k], d, e_prev, e_off) != open) {
             return cand[k];
         }
@@ -128,13 +130,13 @@ static pmpm_real next_edge(pmpm_real t, pmpm_real T, pmpm_real d, pmpm_real e_pr
     return T;
 }
 
-int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[6], const pmpm_real duty[6], const pmpm_real d_p[3],
-                      const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
+int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[PMPM_NDUTY], const pmpm_real duty[PMPM_NDUTY],
+                      const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
 {
     const pmpm_real T = pwm->period;
     pmpm_real d = params[DEAD_TIME_INDEX];
-    pmpm_real t_on[6], e_prev[6], e_off[6];
-    pmpm_real cmd[6];
+    pmpm_real t_on[PMPM_NDUTY], e_prev[PMPM_NDUTY], e_off[PMPM_NDUTY];
+    pmpm_real cmd[PMPM_NDUTY];
     pmpm_real t = PMPM_R(0.0);
     int switches = 0;
     int i;
@@ -144,7 +146,7 @@ int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[6], const pmpm
     if (d > T) {
         d = T;
     }
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < PMPM_NDUTY; ++i) {
         /* level: the previous period's on-time / T (1: on at its end, 0: off all period) */
         pmpm_real prev = level[i] >= PMPM_R(1.0) ? T : (level[i] > PMPM_R(0.0) ? level[i] * T : PMPM_R(0.0));
         t_on[i] = pmpm_pwm_on_time(duty[i], pwm);
@@ -161,7 +163,7 @@ int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[6], const pmpm
     while (t < T) {
         /* next switching instant of the delayed commands */
         pmpm_real t_next = T;
-        for (i = 0; i < 6; ++i) {
+        for (i = 0; i < PMPM_NDUTY; ++i) {
             const int open = delayed_open(t, d, e_prev[i], e_off[i]);
             const pmpm_real te = next_edge(t, T, d, e_prev[i], e_off[i], open);
             cmd[i] = open ? PMPM_R(1.0) : PMPM_R(0.0);
@@ -172,7 +174,7 @@ int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[6], const pmpm
         advance(x, cmd, t_next - t, d_p, params, pwm);
         t = t_next;
     }
-    for (i = 0; i < 6; ++i) {
+    for (i = 0; i < PMPM_NDUTY; ++i) {
         level[i] = t_on[i] >= T ? PMPM_R(1.0) : t_on[i] / T;
     }
     return switches;
