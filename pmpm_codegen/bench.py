@@ -738,7 +738,7 @@ def render_markdown(r: dict) -> str:
             f"Instructions per `pmpm_ctrl_step`: {ips['typical']} typical,"
             f" {ips['worst']} worst (QEMU `-icount shift=0` with SysTick, cross-checked by block traces); flash"
             f" {f['flash_bytes']} B, static RAM {f['ram_bytes']} B, stack {f['stack_bytes']} B worst case"
-            " (method: README, Firmware).",
+            " (method: docs/user-guide/firmware.md).",
             "",
         ]
     return "\n".join(L) + "\n"
