@@ -80,17 +80,18 @@ class Library:
             raise BindingError(f"{mf} not found: run `pmpm-codegen generate` first")
         if not Path(lib_path).exists():
             raise BindingError(f"{lib_path} not found: run `pmpm-codegen build` first")
-        self.manifest = Manifest.load(self.gen_dir).data
+        m = Manifest.load(self.gen_dir)
+        self.manifest = m.data
         self.ffi = cffi.FFI()
         self.ffi.cdef(cdef_from_headers(self.gen_dir, "double" if precision == "double" else "float"))
         self.lib = self.ffi.dlopen(str(lib_path))
         self.functions: dict[str, _Fn] = {}
-        for f in self.manifest["functions"]:
+        for f in m.functions:
             bufs = [np.zeros(p["size"], dtype=self.dtype) for p in f["outputs"]]
             self.functions[f["name"]] = _Fn(
                 f["name"], f["inputs"], f["outputs"], getattr(self.lib, f["name"] + "_eval"), bufs
             )
-        self.n_q = self.manifest["config"]["derived"]["n_q"]
+        self.n_q = m.n_q
 
     @classmethod
     def open(cls, gen_dir="generated", build_dir="build", precision: str = "double") -> Library:

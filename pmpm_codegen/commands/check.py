@@ -10,11 +10,16 @@ from .common import JSON, add_gen_build, command, say
 NAME = "check"
 
 
-def _arguments(p) -> None:
-    add_gen_build(p)
+def add_check_args(p, json_help: str = "also write the results as JSON to this file") -> None:
+    """check's own options (also `all`'s)."""
     p.add_argument("--n", type=opt.count(1, 10**6), default=1000, help="random states per function (default: 1000)")
     p.add_argument("--seed", type=opt.seed, default=1, help="random seed (default: 1)")
-    p.add_argument("--json", type=JSON, default=None, help="also write the results as JSON to this file")
+    p.add_argument("--json", type=JSON, default=None, help=json_help)
+
+
+def _arguments(p) -> None:
+    add_gen_build(p)
+    add_check_args(p)
 
 
 def add_parser(sub):

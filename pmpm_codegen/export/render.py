@@ -22,7 +22,7 @@ from . import detection
 #: templates import
 NOT_OUTPUTS = ("fmu", "lib")
 #: the banner of a template copied as it is (a file with nothing to render), by the output's suffix
-COPY_BANNER = {".c": "/* {what} */\n", ".h": "/* {what} */\n", ".inc": "/* {what} */\n", ".ld": "/* {what} */\n"}
+COPY_BANNER = dict.fromkeys((".c", ".h", ".inc", ".ld"), "/* {what} */\n")
 
 
 def outputs() -> dict[str, str]:

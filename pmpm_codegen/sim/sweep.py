@@ -82,8 +82,8 @@ def sweep(
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)
-    manifest = Manifest.load(gen).data
-    si = manifest["config"]
+    manifest = Manifest.load(gen)
+    si = manifest.si
     frequencies = envelope_frequencies(si) if frequencies is None else tuple(frequencies)
     base = load_plant_config(plant_path, si)
     rng = np.random.default_rng(seed)
@@ -113,7 +113,7 @@ def sweep(
         "amplitudes_deg": [out[(f, laws[0], "default")]["amplitude_deg"] for f in frequencies],
         "laws": {law: {k: [out[(f, law, "default")][k] for f in frequencies] for k in keys} for law in laws},
         "plant": base.source,
-        "config_sha256": manifest["config_sha256"],
+        "config_sha256": manifest.config_sha256,
         "montecarlo": None,
         "wall_s": round(wall, 2),
         "workers": workers,
