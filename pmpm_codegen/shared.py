@@ -1,7 +1,7 @@
 """What the C controller and the Python tools share, defined once here and rendered into the C headers
 (templates/include/pmpm_controller.h.j2): the control laws' mode numbers of ``pmpm_ctrl_set_mode`` and the bits of the
 status word ``pmpm_ctrl_step`` returns. tests/test_shared.py reads the generated header back and compares; the
-numpy oracle (reference.py) keeps its own copy of the status bits on purpose, and the same test checks they agree."""
+numpy oracle (reference/) keeps its own copy of the status bits on purpose, and the same test checks they agree."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """Kill suite for mutants of pmpm_codegen/model/ (run by tests/mutation/run.py, not by the suite).
 
 The model, evaluated through CasADi (conftest ``lib``), against (1) the independent numpy
-reference (pmpm_codegen/reference.py) at random states over the workspace, with check.py's
+reference (pmpm_codegen/reference/) at random states over the workspace, with check.py's
 per-entry tolerance, and (2) the identities of tests/test_identities.py, tests/test_plant.py,
 tests/test_plant_lagrange.py and tests/test_ident.py, imported unchanged so that they run on this
 ``lib``. Ordered cheapest first; run with -x.
