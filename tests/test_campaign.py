@@ -18,7 +18,7 @@ import pytest
 
 from pmpm_codegen.design import transient_bound, v3_envelope
 from pmpm_codegen.model.arc import design_vector
-from pmpm_codegen.sim import campaign
+from pmpm_codegen.sim import campaign, designs, plant_set
 from pmpm_codegen.sim.metrics import recovery, transient_check
 from pmpm_codegen.sim.plant_config import load_plant_config
 from pmpm_codegen.sim.runner import Log
@@ -130,14 +130,14 @@ def test_recovery_needs_the_hold_window():
 
 def test_plant_set_and_stressors(si):
     base = load_plant_config(si=si)
-    names = dict(campaign.plant_set(base, si, n_draws=2))
+    names = dict(plant_set.plant_set(base, si, n_draws=2))
     assert {"nominal_model", "default", "draw_0", "draw_1", "no_friction", "force_-15%"} <= set(names)
     nom = names["nominal_model"]
     assert nom.truth["friction_coulomb"] == 0 and nom.truth["friction_viscous"] == 0
     assert nom.sensors["angle_noise_deg"] == 0 and nom.sensors["pressure_noise"] == 0
     assert nom.truth["force_scale"] == 1.0 and nom.truth["gravity_moment"] == 0.0
-    for name, _, ch in campaign.STRESSORS:
-        p = campaign.stressed(base, ch)
+    for name, _, ch in plant_set.STRESSORS:
+        p = plant_set.stressed(base, ch)
         if p is None:
             continue
         changed = {k for k in base.truth if p.truth[k] != base.truth[k]} | {
@@ -148,10 +148,10 @@ def test_plant_set_and_stressors(si):
 
 
 def test_encode_decode_round_trip(si):
-    for law in campaign.LAWS:
-        v = campaign.start_values(law, si)
-        back = campaign.decode(law, campaign.encode(law, v))
-        for var in campaign.LAWS[law]:
+    for law in designs.LAWS:
+        v = designs.start_values(law, si)
+        back = designs.decode(law, designs.encode(law, v))
+        for var in designs.LAWS[law]:
             assert back[var.name] == pytest.approx(min(max(v[var.name], var.lo), var.hi), rel=1e-12)
 
 
@@ -197,7 +197,7 @@ def test_small_campaign_is_deterministic_across_workers(build_dir, si, tmp_path,
     assert [h["cost"] for h in a["history"]] == [h["cost"] for h in b["history"]]
     assert set(a["per_plant"]) == {"nominal_model", "default", "no_friction"}
     # the shipped design is evaluated first, the same way for every law
-    assert a["history"][0]["values"] == pytest.approx(campaign.start_values(law, si))
+    assert a["history"][0]["values"] == pytest.approx(designs.start_values(law, si))
 
 
 def test_work_units_give_evaluate_on_any_number_of_workers(build_dir, si):
@@ -209,11 +209,11 @@ def test_work_units_give_evaluate_on_any_number_of_workers(build_dir, si):
     from tests.conftest import GENERATED
 
     model = model_at(si)
-    plants = campaign.plant_set(load_plant_config(None, si), si, 1, stressors=["no_friction", "friction_x2.5"])
-    n = len(campaign.LAWS["arc"])
+    plants = plant_set.plant_set(load_plant_config(None, si), si, 1, stressors=["no_friction", "friction_x2.5"])
+    n = len(designs.LAWS["arc"])
     cands = [
-        campaign.candidate("arc", campaign.decode("arc", x), si, model)
-        for x in (campaign.encode("arc", campaign.start_values("arc", si)), np.zeros(n), np.ones(n))
+        designs.candidate("arc", designs.decode("arc", x), si, model)
+        for x in (designs.encode("arc", designs.start_values("arc", si)), np.zeros(n), np.ones(n))
     ]
     gen, bd = str(GENERATED), str(build_dir)
     serial = [campaign.evaluate(gen, bd, c, plants, True) for c in cands]
@@ -254,7 +254,7 @@ def test_robustness_matrix_command(build_dir, tmp_path):
     )
     assert main(["robustness", *args, "--design", f"pid={tj}", "--draws", "1", "--json", str(rj)]) == 0
     r = json.loads(rj.read_text())
-    names = {"nominal_model", "default"} | {n for n, _, ch in campaign.STRESSORS}
+    names = {"nominal_model", "default"} | {n for n, _, ch in plant_set.STRESSORS}
     assert set(r["matrix"]) <= names and {"nominal_model", "default", "no_friction"} <= set(r["matrix"])
     for row in r["matrix"].values():
         assert set(campaign.ROBUSTNESS_RUNS) == set(row["pid"]["runs"])
@@ -270,12 +270,12 @@ def test_write_config_round_trip(si, tmp_path, law):
     from pmpm_codegen.design import model_at
     from pmpm_codegen.pipeline import default_config_path
 
-    values = {k: v * 0.7 if k != "pressure_filter" else 0.5 for k, v in campaign.start_values(law, si).items()}
-    cand = campaign.candidate(law, values, si, model_at(si))
+    values = {k: v * 0.7 if k != "pressure_filter" else 0.5 for k, v in designs.start_values(law, si).items()}
+    cand = designs.candidate(law, values, si, model_at(si))
     out = tmp_path / "tuned.toml"
-    campaign.write_design_config(default_config_path(), law, cand, out)
+    designs.write_design_config(default_config_path(), law, cand, out)
     back = load_config(out).si
-    got = campaign.start_values(law, back)
+    got = designs.start_values(law, back)
     for k in values:
         if k in ("eps2_scale", "eps3_scale"):
             continue  # written as the absolute eps
@@ -330,9 +330,7 @@ def test_sensitivity_command(build_dir, tmp_path):
         == 0
     )
     rows = json.loads(sj.read_text())["table"]["pid"]
-    assert rows[0]["variable"] == "tuned" and {r["variable"] for r in rows[1:]} == {
-        v.name for v in campaign.LAWS["pid"]
-    }
+    assert rows[0]["variable"] == "tuned" and {r["variable"] for r in rows[1:]} == {v.name for v in designs.LAWS["pid"]}
     tuned = json.loads(tj.read_text())["best"]["cost"]
     assert rows[0]["cost"] == pytest.approx(tuned, rel=1e-12)  # the same design, the same plants: the same cost
     assert main(["sensitivity", *args, "--design", f"pid={tj}", "--factors", "x"]) == 2
@@ -364,12 +362,12 @@ def test_the_committed_robustness_matrix_reproduces(build_dir, si, cell):
     docs = Path(__file__).resolve().parent.parent / "docs" / "campaign"
     rob = json.loads((docs / "robustness.json").read_text())
     base = load_plant_config(None, si)
-    plant = {"nominal_model": campaign.nominal_plant(base, si), "default": base}.get(cell)
+    plant = {"nominal_model": plant_set.nominal_plant(base, si), "default": base}.get(cell)
     if plant is None:
-        plant = campaign.stressed(base, next(ch for n, _, ch in campaign.STRESSORS if n == cell))
+        plant = plant_set.stressed(base, next(ch for n, _, ch in plant_set.STRESSORS if n == cell))
     gen = str(Path(__file__).resolve().parent.parent / "generated")
     for law in ("arc", "pid", "drc"):
-        cand = campaign.from_result(json.loads((docs / f"tune_{law}.json").read_text()))
+        cand = designs.from_result(json.loads((docs / f"tune_{law}.json").read_text()))
         got = campaign.evaluate(gen, str(build_dir), cand, [(cell, plant)], False, None, campaign.ROBUSTNESS_RUNS)[
             "per_plant"
         ][cell]
@@ -388,12 +386,12 @@ def test_the_committed_campaign_best_reproduces(build_dir, si, law):
     r = json.loads((root / "docs" / "campaign" / f"tune_{law}.json").read_text())
     names = r["plants"]
     stressors = [n for n in names if n not in ("nominal_model", "default") and not n.startswith("draw_")]
-    plants = campaign.plant_set(
+    plants = plant_set.plant_set(
         load_plant_config(None, si), si, sum(n.startswith("draw_") for n in names), stressors=stressors
     )
     assert [n for n, _ in plants] == names
     o = campaign.evaluate(
-        str(root / "generated"), str(build_dir), campaign.from_result(r), plants, False, r.get("max_cu")
+        str(root / "generated"), str(build_dir), designs.from_result(r), plants, False, r.get("max_cu")
     )
     assert o["feasible"] == r["best"]["feasible"] and abs(o["cost"] - r["best"]["cost"]) <= 1e-6 * r["best"]["cost"], (
         o["cost"],
@@ -405,10 +403,10 @@ def test_the_committed_campaign_best_reproduces(build_dir, si, law):
 @pytest.mark.parametrize("law", ["arc", "drc"])
 def test_sensitivity_rebuilds_the_tuned_design_at_factor_one(law):
     """On the config the campaign wrote back (it holds the tuned eps), a candidate rebuilt from the tuned values
-    on campaign.premise_config is the tuned design: eps2 and eps3 once scaled, not twice (the sensitivity's
+    on designs.premise_config is the tuned design: eps2 and eps3 once scaled, not twice (the sensitivity's
     eps2 was 92,217 instead of 1,181,997 before)."""
     from pmpm_codegen.design import model_at
-    from pmpm_codegen.sim.campaign import candidate, from_result, premise_config
+    from pmpm_codegen.sim.designs import candidate, from_result, premise_config
     from tests.conftest import GENERATED, ROOT
 
     r = json.loads((ROOT / "docs" / "campaign" / f"tune_{law}.json").read_text())
@@ -468,7 +466,7 @@ def test_run_plant_costs_the_geometric_mean_and_refuses_a_false_alarm(si, monkey
 
     sim = Sim()
     sim.si = si
-    cand = campaign.Candidate("pid", {}, {}, None)
+    cand = designs.Candidate("pid", {}, {}, None)
     names = ("step", "sine", "sine@1", "fast-step", "multisine")
     # envelope_scenario names a sweep sine "sine@1" and the paper's "sine": the stand-in maps them back
     out = campaign.run_plant(sim, cand, None, names + ("chirp", "dither"))

@@ -78,7 +78,7 @@ def add_dask(p) -> None:
 
 def add_plant_set(p) -> None:
     """The campaign's plant set: Monte Carlo draws and stressors beside the nominal and default plants."""
-    from ..sim.campaign import STRESSORS
+    from ..sim.plant_set import STRESSORS
 
     p.add_argument(
         "--draws",
@@ -110,7 +110,7 @@ def tune_results(items) -> dict:
     not a `tune --json` result, or one of another law)."""
     import json
 
-    from ..sim.campaign import LAWS as DESIGNS
+    from ..sim.designs import LAWS as DESIGNS
 
     designs = {}
     for item in items:

@@ -31,7 +31,7 @@ def add_parser(sub):
 
 
 def run(a) -> int:
-    from ..sim.campaign import robustness
+    from ..sim.robustness import robustness
 
     robustness(
         a.gen,

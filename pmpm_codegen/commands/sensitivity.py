@@ -37,7 +37,8 @@ def add_parser(sub):
 
 
 def run(a) -> int:
-    from ..sim.campaign import StressorError, sensitivity
+    from ..sim.plant_set import StressorError
+    from ..sim.robustness import sensitivity
 
     try:
         sensitivity(

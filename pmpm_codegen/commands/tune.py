@@ -63,7 +63,8 @@ def add_parser(sub):
 
 
 def run(a) -> int:
-    from ..sim.campaign import StressorError, TuneOptions, tune
+    from ..sim.campaign import TuneOptions, tune
+    from ..sim.plant_set import StressorError
 
     opts = TuneOptions(
         law=a.controller,

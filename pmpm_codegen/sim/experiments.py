@@ -182,7 +182,7 @@ def montecarlo(
 ) -> dict:
     """Draw n true parameter sets from the plant's [montecarlo] ranges; run every scenario x controller.
 
-    ``candidates``: {controller: campaign.Candidate} designs to run instead of the generated ones."""
+    ``candidates``: {controller: designs.Candidate} designs to run instead of the generated ones."""
     from tqdm import tqdm
 
     from .workers import dask_client

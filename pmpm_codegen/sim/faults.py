@@ -319,9 +319,9 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
 
 def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
     """A fault-free run in the C loop, detector and hold on: the detection bits it raised (false alarms).
-    ``plant_key``: a Monte Carlo draw's seed (int) or a stressor's name (campaign.STRESSORS)."""
-    from .campaign import STRESSORS, stressed
+    ``plant_key``: a Monte Carlo draw's seed (int) or a stressor's name (plant_set.STRESSORS)."""
     from .plant_config import load_plant_config
+    from .plant_set import STRESSORS, stressed
     from .scenarios import envelope_scenario
     from .workers import _simulator
 
@@ -373,11 +373,11 @@ def false_alarm_check(
     stressors: bool = True,
 ) -> dict:
     """Fault-free runs for false alarms: every law x trajectory on ``n_draws`` Monte Carlo plants (and, with
-    ``stressors``, on every robustness stressor of campaign.STRESSORS)."""
+    ``stressors``, on every robustness stressor of plant_set.STRESSORS)."""
     from dask.distributed import as_completed
     from tqdm import tqdm
 
-    from .campaign import STRESSORS
+    from .plant_set import STRESSORS
 
     si = Manifest.load(gen).si
     names = false_alarm_trajectories(si, trajectories)

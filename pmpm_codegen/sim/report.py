@@ -45,7 +45,7 @@ def _fmt(x: float) -> str:
 
 def load_campaign(out: Path, si) -> tuple[dict, dict, dict | None]:
     """The tuned designs ({law: Candidate}), the tune summaries and the robustness matrix, where present."""
-    from .campaign import from_result
+    from .designs import from_result
 
     folder = out / "campaign"
     cands, tunes = {}, {}
