@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import numpy as np
 
-from .. import resources
 from ..manifest import Manifest
 from ..options import write_atomic
 from ..shared import REJECTED, Status
@@ -20,19 +18,12 @@ from .tools import BOARDS, BUDGET, CONTROLLER_MODEL, DUTY_TOL, SEGMENTS, STATUS_
 # --- the command -------------------------------------------------------------------------------------
 
 
-def cross_build(gen: Path, build_dir: Path, progress=print, build_type: str = "Release") -> Path:
-    from ..build import _run
+def cross_build(gen: Path, build_dir: Path, progress=print, build_type: str | None = None) -> Path:
+    """The firmware images built with the generated ``firmware`` preset (build.cross_build); returns the
+    mps2-an386 ELF. ``build_type``: the preset's (Release) unless given."""
+    from .. import build
 
-    tc = resources.path("cmake") / "arm-none-eabi-cortex-m4f.cmake"
-    cmd = ["cmake", "-S", str(gen), "-B", str(build_dir), f"-DPMPM_CMAKE_DIR={resources.path('cmake')}"]
-    if not (build_dir / "CMakeCache.txt").exists():
-        cmd += [f"-DCMAKE_TOOLCHAIN_FILE={tc}", f"-DCMAKE_BUILD_TYPE={build_type}", "-DPMPM_USE_FLOAT=1"]
-        if shutil.which("ninja"):
-            cmd += ["-G", "Ninja"]
-    progress(f"configure (Cortex-M4F): {' '.join(cmd)}")
-    _run(cmd, "cmake configure (firmware)")
-    _run(["cmake", "--build", str(build_dir), "--parallel", "2"], "firmware build")
-    elf = build_dir / "pmpm_fw_qemu.elf"
+    elf = build.cross_build(gen, build_dir, progress, build_type) / BOARDS["mps2-an386"]["elf"]
     if not elf.exists():
         raise _user_error(f"firmware: {elf} was not built")
     return elf
