@@ -23,7 +23,8 @@ from .errors import UserError
 PRESETS = "CMakePresets.json"
 
 #: the flags of a C file compiled into a shared object outside CMake (the FMU's binary): C99, optimised,
-#: position independent, hidden symbols, double precision; the warnings are the caller's
+#: position independent, hidden symbols, double precision (never -ffast-math: the controller's input checks
+#: use isfinite); the warnings are the caller's
 OBJECT_CFLAGS = ["-std=c99", "-O2", "-fPIC", "-fvisibility=hidden", "-DPMPM_USE_FLOAT=0"]
 
 
