@@ -17,6 +17,7 @@ import subprocess
 from pathlib import Path
 
 from . import resources
+from .bindings import LIB_NAMES
 from .errors import UserError
 
 #: the presets file of a generated folder (rendered from templates/CMakePresets.json.j2)
@@ -110,8 +111,6 @@ def cross_build(gen: Path, build_dir: Path, progress=print, build_type: str | No
 
 def ensure_built(gen: Path, build_dir: Path, progress=print) -> None:
     """Build the host libraries if they are missing or older than the generated sources."""
-    from .bindings import LIB_NAMES
-
     libs = [build_dir / n for n in LIB_NAMES.values()]
     newest_src = max((p.stat().st_mtime for p in gen.rglob("*") if p.is_file()), default=0.0)
     if all(p.exists() and p.stat().st_mtime >= newest_src for p in libs):

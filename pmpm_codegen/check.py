@@ -25,8 +25,12 @@ from pathlib import Path
 
 import numpy as np
 
+from .bindings import BindingError, Library
 from .errors import UserError
+from .model.arc import design_vector
 from .options import write_atomic
+from .reference import Reference
+from .sim.plant_config import load_plant_config
 
 TOL_DOUBLE = 1e-9
 TOL_FLOAT = 2e-5
@@ -64,11 +68,7 @@ def sampler(si: dict, rng: np.random.Generator):
     ws = np.array(d["workspace"])
     L0 = si["muscle"]["nominal_length"]
     lo_e, hi_e = si["muscle"]["contraction_range"]
-    from .sim.plant_config import load_plant_config
-
     plant_params = load_plant_config().params()
-
-    from .model.arc import design_vector
 
     design0 = np.array(design_vector(si["design"], nq))
     obs_gain0 = np.array(si["design"]["observer_gain"])
@@ -177,9 +177,6 @@ def compare(lib, other, si: dict, n: int, seed: int, comparison: str, functions=
 
 
 def run_check(gen: Path, build_dir: Path, n: int = 1000, seed: int = 1, progress=print, json_path=None) -> bool:
-    from .bindings import BindingError, Library
-    from .reference import Reference
-
     try:
         dbl = Library.open(gen, build_dir, "double")
         flt = Library.open(gen, build_dir, "float")

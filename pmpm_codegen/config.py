@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from . import resources
 from .errors import ConfigError
 
 CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
@@ -546,8 +547,6 @@ DESIGN_SECTIONS = ("gains", "robust", "observer", "pid")
 def sources() -> dict:
     """sha256 of the committed config and plant files the results come from, and of the config less
     its design sections (``premise_sha256``: what a campaign's result depends on)."""
-    from . import resources
-
     cfg = resources.path("configs")
     out = {
         name: hashlib.sha256((cfg / f).read_bytes()).hexdigest()

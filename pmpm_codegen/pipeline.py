@@ -11,8 +11,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import design, resources
-from .config import Config, load_config
+from . import __version__, design, resources
+from .config import COMPUTED_SECTIONS, Config, canonical_json, config_hash, load_config
+from .export import codegen, functions, render
 
 
 @dataclass
@@ -50,17 +51,12 @@ class Generated:
 
 def build_all(si: dict, use_cse: bool = True):
     """Derive and translate every exported function (the table decides which)."""
-    from .export import codegen, functions
-
     return [codegen.build_function(spec, si, use_cse=use_cse) for spec in functions.table(si)]
 
 
 def manifest_for(si: dict, built, precision: str, in_place: dict | None = None) -> dict:
     import casadi
     import sympy
-
-    from . import __version__
-    from .config import COMPUTED_SECTIONS, config_hash
 
     def port(p):
         return {"name": p.name, "rows": p.rows, "cols": p.cols, "size": p.size, "doc": p.doc}
@@ -108,9 +104,6 @@ def generate(
     """Regenerate the controller code into ``out`` (atomically); raise ConfigError on a bad config."""
     import hashlib
     import json
-
-    from .config import canonical_json
-    from .export import codegen, render
 
     say = progress or (lambda msg: None)
     timings: dict[str, float] = {}

@@ -27,8 +27,11 @@ import os
 import platform
 from pathlib import Path
 
+from .. import firmware as fwmod
+from ..build import ensure_built
 from ..manifest import Manifest
 from ..options import write_atomic
+from ..sim.campaign import TuneOptions, tune
 from .loop import plant_speed, sim_speed
 from .ops import generation_stages, operation_counts
 from .step import c_loop, step_backends
@@ -36,8 +39,6 @@ from .step import c_loop, step_backends
 
 def campaign_scaling(gen: Path, build_dir: Path, budget: int = 20) -> dict:
     """Wall time of the same small `tune` campaign (same seed, same result) on 1 and on 2 Dask workers."""
-    from ..sim.campaign import TuneOptions, tune
-
     out = {}
     for w in (1, 2):
         opts = TuneOptions(law="arc", budget=budget, seed=3, workers=w, n_draws=1)
@@ -53,8 +54,6 @@ def run_bench(
     gen="generated", build_dir="build", n: int = 20000, json_path=None, markdown=None, firmware=True, progress=print
 ) -> dict:
     import tempfile
-
-    from ..build import ensure_built
 
     gen, build_dir = Path(gen), Path(build_dir)
     ensure_built(gen, build_dir, progress)
@@ -76,14 +75,11 @@ def run_bench(
     progress("bench: campaign on 1 and 2 Dask workers ...")
     scaling = campaign_scaling(gen, build_dir)
     fw = None
-    if firmware:
-        from .. import firmware as fwmod
-
-        if not fwmod.missing_tools():
-            progress("bench: firmware under QEMU ...")
-            with tempfile.TemporaryDirectory() as tmp:
-                r = fwmod.run_firmware(gen, Path(tmp) / "fw", build_dir, progress=lambda m: None)
-            fw = {k: r[k] for k in ("instructions_per_step", "flash_bytes", "ram_bytes", "stack_bytes") if k in r}
+    if firmware and not fwmod.missing_tools():
+        progress("bench: firmware under QEMU ...")
+        with tempfile.TemporaryDirectory() as tmp:
+            r = fwmod.run_firmware(gen, Path(tmp) / "fw", build_dir, progress=lambda m: None)
+        fw = {k: r[k] for k in ("instructions_per_step", "flash_bytes", "ram_bytes", "stack_bytes") if k in r}
     result = {
         "machine": {
             "cpu": platform.processor() or platform.machine(),

@@ -9,14 +9,15 @@ from pathlib import Path
 
 import numpy as np
 
+from ..bindings import Library
+from ..shared import MODES
+from ..sim.plant_config import load_plant_config
+from ..sim.runner import Simulator, inputs
+from ..sim.scenarios import scenario
 from .step import REPEATS
 
 
 def sim_speed(gen: Path, build_dir: Path) -> dict:
-    from ..sim.plant_config import load_plant_config
-    from ..sim.runner import Simulator
-    from ..sim.scenarios import scenario
-
     sim = Simulator(gen, build_dir)
     plant = load_plant_config(si=sim.si)
     sc = scenario("sine", period=10.0)  # 20 s of simulated time
@@ -48,8 +49,6 @@ def bench_library(gen: Path, out_dir: Path):
     """The generated sources and csrc/bench_plant.c in one shared library, compiled with the flags of
     the CMake Release build (-O3 -DNDEBUG), opened as a bindings.Library; the two replay functions are
     in its ``bench`` attribute."""
-    from ..bindings import Library
-
     gen, out_dir = Path(gen), Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     src = Path(__file__).resolve().parent.parent / "csrc" / "bench_plant.c"
@@ -69,9 +68,6 @@ def record_loop(lib, sc, law: str, plant, seed=None) -> dict:
     """One closed loop on ``lib``, recorded for the replays: the Python loop of the runner (the same
     sequence as pmpm_sim_run) with every sample's controller inputs, the duties the plant applied in
     every period (the previous sample's), the disturbances and the run's inputs for pmpm_sim_run."""
-    from ..shared import MODES
-    from ..sim.runner import Simulator, inputs
-
     sim = Simulator.from_library(lib)
     ctrl = lib.controller()
     lib.lib.pmpm_ctrl_set_mode(ctrl.state, MODES[law])
@@ -137,8 +133,6 @@ def plant_replay(lib, rec: dict, x0=None):
 
 def ctrl_replay(lib, rec: dict):
     """pmpm_ctrl_step over the recorded inputs from a fresh controller of the recorded law: (duty, wall_s)."""
-    from ..shared import MODES
-
     ffi = lib.ffi
     nq = lib.n_q
     n = rec["n"]
@@ -160,8 +154,6 @@ def ctrl_replay(lib, rec: dict):
 
 def loop_run(lib, rec: dict):
     """The closed loop of the recording in C (pmpm_sim_run through the runner): (Log, wall_s of the C loop)."""
-    from ..sim.runner import Simulator
-
     sim = Simulator.from_library(lib)
     log = sim.run(rec["sc"], rec["law"], rec["plant"], seed=rec["seed"])
     return log, log.wall_s
@@ -172,9 +164,6 @@ def plant_speed(gen: Path, tmp: Path, repeats: int = REPEATS, scenario_name: str
     a closed-loop run), the controller alone (pmpm_ctrl_step on its recorded inputs) and the closed loop
     (pmpm_sim_run), side by side in one library (csrc/bench_plant.c), best of ``repeats`` each,
     interleaved. The simulated time counts every period run, the 2 s pre-roll included."""
-    from ..sim.plant_config import load_plant_config
-    from ..sim.scenarios import scenario
-
     lib = bench_library(gen, tmp)
     plant = load_plant_config(si=lib.manifest["config"])
     sc = scenario(scenario_name, period=10.0) if scenario_name == "sine" else scenario(scenario_name)

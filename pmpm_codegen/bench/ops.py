@@ -6,14 +6,19 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+from ..build import build
+from ..export import codegen, functions
+from ..export.functions import Exported, Port, flat_colmajor
+from ..model import arc, kinematics
+from ..model import platform as plat
+from ..model.graph import Graph, vec
+from ..pipeline import generate
+
 
 def operation_counts(si: dict, timeout_s: float = 60.0) -> dict:
     """Ops per function: this pipeline, lambdify into CasADi without CSE (where it expands), CasADi AD."""
     import casadi as ca
     import sympy as sp
-
-    from ..export import codegen, functions
-    from ..export.functions import flat_colmajor
 
     out = {}
     for spec in functions.table(si):
@@ -45,12 +50,6 @@ def operation_counts(si: dict, timeout_s: float = 60.0) -> dict:
 def casadi_ad_counts(si: dict) -> dict:
     """The derivative blocks by CasADi's own AD of the translated primal, for comparison."""
     import casadi as ca
-
-    from ..export import codegen, functions
-    from ..export.functions import Exported, Port
-    from ..model import arc, kinematics
-    from ..model import platform as plat
-    from ..model.graph import Graph, vec
 
     nq = si["derived"]["n_q"]
 
@@ -106,9 +105,6 @@ def casadi_ad_counts(si: dict) -> dict:
 
 def generation_stages(config=None) -> dict:
     import tempfile
-
-    from ..build import build
-    from ..pipeline import generate
 
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()

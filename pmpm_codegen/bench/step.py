@@ -9,6 +9,13 @@ from pathlib import Path
 
 import numpy as np
 
+from ..bindings import Library
+from ..export import codegen, functions
+from ..export.functions import flat_colmajor
+from ..model.arc import design_layout
+from ..reference import Reference, ReferenceController, plant_rk4
+from ..sim.trajectory import smooth_step
+
 REPEATS = 5
 
 
@@ -25,9 +32,6 @@ def _best(fn, n: int) -> float:
 
 def _samples(lib, si, n: int = 200):
     """Controller inputs along a closed loop (the reference's plant), for every backend alike."""
-    from ..reference import Reference, plant_rk4
-    from ..sim.trajectory import smooth_step
-
     ref = Reference(si)
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
@@ -73,11 +77,6 @@ def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
     import casadi as ca
     import sympy as sp
 
-    from ..bindings import Library
-    from ..export import codegen, functions
-    from ..export.functions import flat_colmajor
-    from ..reference import ReferenceController
-
     lib = Library.open(gen, build_dir, "double")
     flt = Library.open(gen, build_dir, "float")
     samples = _samples(lib, si)
@@ -108,8 +107,6 @@ def step_backends(gen: Path, build_dir: Path, si: dict, n: int) -> dict:
     xe = c.field("xe")
     nbp = 3 + si["derived"]["n_q"]
     des = c.field("design")
-    from ..model.arc import design_layout
-
     off = {name: (o, n) for name, o, n in design_layout(si["derived"]["n_q"])}["observer_gain"]
     obs_gain = des[off[0] : off[0] + off[1]]
     law_in = [theta, xe[3:6], xe[6:9], p, *r, c.field("beta_p"), c.field("beta_tau"), c.field("q_prev"), [1.0], des]

@@ -29,6 +29,7 @@ trajectories on 100 further draws and every stressor.
 
 from __future__ import annotations
 
+from ..design import model_at
 from ..model import actuator, exact
 
 #: residual filter and thresholds (see the module docstring); HOLD_CLEAR: samples with both residuals
@@ -153,8 +154,6 @@ def motion_band(si: dict, m: dict) -> dict:
 
 def context(si: dict) -> dict:
     """Template values: the thresholds and the model at the home posture (theta = 0)."""
-    from ..design import model_at
-
     m = model_at(si).home()  # exact arithmetic (model.exact): these are coefficients of the generated C
     L0 = si["muscle"]["nominal_length"]
     Ts = si["control"]["sample_time"]

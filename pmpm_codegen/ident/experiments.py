@@ -22,9 +22,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..build import ensure_built
 from ..shared import Status
+from ..sim.runner import MODES, Simulator
+from ..sim.scenarios import Scenario
 from ..sim.trajectory import faded_multisine, multisine
 from . import logs
+from .fit import contractions, dahl, rig_functions
 
 #: the bench instruments (E): load cell, length gauge, flow meter
 BENCH = {
@@ -215,8 +219,6 @@ def design_excitation(
 
 def excitation_regressor(si: dict, ex: Excitation, v_s: float, delta_h: float, Ts: float) -> np.ndarray:
     """The rig regressor (stacked, rows = samples x channels) along the excitation's reference."""
-    from .fit import rig_functions
-
     t = np.arange(0.0, ex.duration, Ts)
     r = ex.reference(t)  # (4, N, nq)
     nq = si["derived"]["n_q"]
@@ -224,8 +226,6 @@ def excitation_regressor(si: dict, ex: Excitation, v_s: float, delta_h: float, T
     thd = np.zeros((len(t), 3))
     thdd = np.zeros((len(t), 3))
     th[:, :nq], thd[:, :nq], thdd[:, :nq] = r[0], r[1], r[2]
-    from .fit import contractions, dahl
-
     p = np.full((len(t), 3), si["design"]["operating_point"]["pressure_gauge"][0])
     _, Y = rig_functions(si).evaluate(th, thd, thdd, p, dahl(contractions(si, th), delta_h), None, v_s)
     return Y
@@ -236,10 +236,6 @@ def rig_test(
 ) -> tuple[dict, dict]:
     """Run the excitation in closed loop on the simulated rig: (rig log columns, run summary)."""
     from pathlib import Path
-
-    from ..build import ensure_built
-    from ..sim.runner import MODES, Simulator
-    from ..sim.scenarios import Scenario
 
     if controller not in MODES:
         raise ValueError(controller)

@@ -26,7 +26,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..config import config_hash
 from ..errors import InputError
+from ..export import codegen
+from ..export.functions import identification_table, table
 from ..model import identification as idm
 from ..shared import REJECTED
 
@@ -80,10 +83,6 @@ _CACHE: dict = {}
 
 def functions(si: dict) -> dict:
     """{name: casadi.Function} of the identification table for this config (built once per config)."""
-    from ..config import config_hash
-    from ..export import codegen
-    from ..export.functions import identification_table, table
-
     key = config_hash({k: v for k, v in si.items() if k not in ("design", "design_pid", "checks")})
     if key not in _CACHE:
         specs = identification_table(si) + [s for s in table(si) if s.name == "pmpm_kinematics"]

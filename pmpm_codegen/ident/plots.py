@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..options import atomic_path
+
 
 def plot_fits(fits: dict, path) -> None:
     import matplotlib
@@ -48,8 +50,6 @@ def plot_fits(fits: dict, path) -> None:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    from ..options import atomic_path
-
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=110)
     plt.close(fig)

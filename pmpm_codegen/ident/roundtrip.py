@@ -19,12 +19,19 @@ import tempfile
 import time
 from pathlib import Path
 
+from .. import resources
+from ..build import build, ensure_built
 from ..manifest import Manifest
 from ..model import identification as idm
 from ..options import write_atomic
+from ..pipeline import generate
+from ..sim.experiments import run_one
+from ..sim.plant_config import load_plant_config
+from ..sim.runner import Simulator
 from . import experiments as X
 from . import fit as F
 from . import logs as L
+from .workflow import excite, identify
 
 #: the rig parameters a log from `excite --experiment rig` determines (the others are named unidentifiable
 #: or not determined: c_s2 acts on yaw only, friction_viscous is collinear with c_s, d_pn is not a plant value)
@@ -64,10 +71,6 @@ def plant_truth(si: dict, plant) -> dict:
 
 def arc_cost(gen, build_dir, plant_path=None) -> dict:
     """Step + sine L2[e] over roll and pitch of the ARC on the truth plant (the campaign's cost)."""
-    from ..sim.experiments import run_one
-    from ..sim.plant_config import load_plant_config
-    from ..sim.runner import Simulator
-
     sim = Simulator(gen, build_dir)
     plant = load_plant_config(plant_path, sim.si)
     out = {}
@@ -81,11 +84,6 @@ def arc_cost(gen, build_dir, plant_path=None) -> dict:
 def round_trip(
     gen, build_dir, work: Path, seed: int = 3, duration: float = 60.0, plant_path=None, progress=print
 ) -> dict:
-    from ..build import build
-    from ..pipeline import generate
-    from ..sim.plant_config import load_plant_config
-    from .workflow import excite, identify
-
     quiet = lambda m: None  # noqa: E731
     work = Path(work)
     si = Manifest.load(gen).si
@@ -189,8 +187,6 @@ def round_trip(
 
 def speed(gen, build_dir, work: Path, minutes: float = 10.0, seed: int = 5) -> dict:
     """Wall time of `identify --rig` on a rig log of ``minutes`` at the controller's rate (read + fit)."""
-    from .workflow import excite, identify
-
     quiet = lambda m: None  # noqa: E731
     log = work / "long_rig.csv"
     t0 = time.perf_counter()
@@ -211,8 +207,6 @@ def speed(gen, build_dir, work: Path, minutes: float = 10.0, seed: int = 5) -> d
 def sources(gen, plant_path=None) -> dict:
     """What the figures depend on: the generated config and the plant file (tests/test_ident.py checks them)."""
     import hashlib
-
-    from .. import resources
 
     plant = Path(plant_path) if plant_path else resources.path("configs") / "plant.toml"
     return {
@@ -322,8 +316,6 @@ def measure(
     minutes of rig log (`speed`), with the sources; written as JSON (docs/ident/roundtrip.json), as the page
     (docs/identification.md) and the fit plot (docs/img/identify.png) where asked (``pmpm-codegen roundtrip``)."""
     import shutil
-
-    from ..build import ensure_built
 
     ensure_built(Path(gen), Path(build_dir), progress)
     with tempfile.TemporaryDirectory() as tmp:

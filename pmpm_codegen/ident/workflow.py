@@ -17,10 +17,17 @@ from pathlib import Path
 import numpy as np
 
 from .. import options as opt
+from ..config import load_config, load_config_text, replace_values
+from ..design import workspace_grid
 from ..errors import InputError
+from ..export.render import MULTISINE_MAX, c_list, c_literal
 from ..manifest import Manifest
+from ..pipeline import default_config_path, resolve
+from ..sim.plant_config import load_plant_config
+from . import experiments as X
 from . import fit as F
 from . import logs as L
+from .plots import plot_fits
 
 KINDS = ("static", "flow", "rig")
 
@@ -44,10 +51,6 @@ def excite(
 ) -> dict:
     """Run (simulate) one identification experiment and write its log; for ``rig`` optionally write the
     excitation as the firmware's reference program instead."""
-    from ..pipeline import resolve
-    from ..sim.plant_config import load_plant_config
-    from . import experiments as X
-
     if experiment not in KINDS:
         raise InputError(f"--experiment: {experiment!r} is not one of {', '.join(KINDS)}")
     if experiment == "rig" and config is not None:
@@ -122,8 +125,6 @@ def excite(
 
 def write_firmware_program(si: dict, ex, path) -> Path:
     """The excitation as a C initialiser of the firmware's reference program (pmpm_traj_t, kind multisine)."""
-    from ..export.render import MULTISINE_MAX, c_list, c_literal
-
     nq = si["derived"]["n_q"]
     H = len(ex.harmonics)
     if H > MULTISINE_MAX:
@@ -165,8 +166,6 @@ static const pmpm_traj_t pmpm_program = {{
 
 def _workspace_lever(si: dict) -> np.ndarray:
     """max over the workspace of sum_i |J_p,ji| per task channel, m: a muscle force's largest torque."""
-    from ..design import workspace_grid
-
     grid = workspace_grid(si)  # (3, N)
     n = grid.shape[1]
     f = F.functions(si)["pmpm_kinematics"].map(n, "serial")
@@ -241,9 +240,6 @@ def identify(
     progress=print,
 ) -> dict:
     """Fit what the logs allow, propose bounds, write the config (module docstring)."""
-    from ..config import load_config, load_config_text, replace_values
-    from ..pipeline import default_config_path, resolve
-
     if not (static or flow or rig):
         raise InputError("identify: give at least one log (--static, --flow or --rig)")
     if out is None:
@@ -378,8 +374,6 @@ def identify(
         opt.write_atomic(json_path, json.dumps(report, indent=1, default=_json_default) + "\n")
         progress(f"wrote {json_path}")
     if plot_path:
-        from .plots import plot_fits
-
         plot_fits(fits, plot_path)
         progress(f"wrote {plot_path}")
     return report

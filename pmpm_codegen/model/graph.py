@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
+from .exact import MP
+
 
 @dataclass
 class Graph:
@@ -168,8 +170,6 @@ def mpmath_function(g: Graph, inputs: list[sp.Symbol], outputs: list[sp.Expr]):
     """The same walk evaluated in mpmath (model.exact's context): the design's point evaluations,
     whose results must not depend on the machine's vector kernels or libm."""
     from sympy.printing.pycode import MpmathPrinter
-
-    from .exact import MP
 
     printer = MpmathPrinter({"fully_qualified_modules": True, "allow_unknown_functions": False})
     return _compile(g, inputs, outputs, printer, {"mpmath": MP})

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .exact import cos, sin
 from .graph import Graph
 
 
@@ -55,8 +56,6 @@ def body_rate_map(theta) -> sp.Matrix:
 
 def joint_positions(si: dict):
     """Base joints b_i (base frame) and platform joints p_i (platform frame), 3-vectors."""
-    from .exact import cos, sin
-
     g = si["geometry"]
     rb, rp, h = g["base_radius"], g["platform_radius"], g["pole_height"]
     phi = si["derived"]["base_angles"]

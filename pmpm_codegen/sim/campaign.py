@@ -39,11 +39,18 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..build import ensure_built
+from ..config import sources
+from ..design import model_at
 from ..manifest import Manifest
+from ..model.arc import design_vector
 from ..options import write_atomic
+from ..pipeline import default_config_path
+from . import experiments  # run_one through the module: a test replaces it there
 from .designs import LAWS, Candidate, candidate, decode, encode, start_values, write_design_config
-from .plant_config import PlantConfig
+from .plant_config import PlantConfig, load_plant_config
 from .plant_set import plant_set
+from .scenarios import envelope_scenario
 from .workers import _simulator, dask_client
 
 E_MAX_DEG = 0.5
@@ -90,13 +97,10 @@ def run_plant(
     applies it to the default plant, where the rig normally runs). ``cost``: the geometric mean over the
     cost's TRAJECTORIES run of L2[e] (summed over the axes); other trajectories (HELD_OUT) are checked
     against the same constraints and reported, not costed."""
-    from .experiments import run_one
-    from .scenarios import envelope_scenario
-
     out = {"ok": True, "cost": 0.0, "max_deg": 0.0, "survived": 1.0, "runs": {}, "violations": []}
     for s in scenarios:
         lim = E_MAX_DEG if s in SLOW else E_ABORT_FAST_DEG
-        res, _ = run_one(
+        res, _ = experiments.run_one(
             sim,
             envelope_scenario(s, sim.si, SINE_PERIOD),
             cand.law,
@@ -251,11 +255,6 @@ def tune(gen, build_dir, opts: TuneOptions, progress=print) -> dict:
     import cma
     from tqdm import tqdm
 
-    from ..build import ensure_built
-    from ..design import model_at
-    from ..pipeline import default_config_path
-    from .plant_config import load_plant_config
-
     law, budget, seed, max_cu = opts.law, opts.budget, opts.seed, opts.max_cu
     if law not in LAWS:
         raise ValueError(f"--controller must be one of {', '.join(LAWS)}, got {law!r}")
@@ -347,9 +346,6 @@ def constraints_of(full: dict, si: dict) -> dict:
 
 
 def summary(law, c: Candidate, full: dict, si, evaluations, wall, workers, seed, budget, plants) -> dict:
-    from ..config import sources
-    from ..model.arc import design_vector
-
     return {
         "controller": law,
         "sources": sources(),

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config import replace_values
+from ..design import design_gains
 from ..options import write_atomic
 
 
@@ -107,8 +108,6 @@ def premise_config(si: dict, tuned: Candidate) -> dict:
 
 
 def candidate(law: str, values: dict, si: dict, model) -> Candidate:
-    from ..design import design_gains
-
     ov = {k: v for k, v in values.items() if k not in ("kp", "ki", "kd", "integral_limit", "pressure_gain")}
     des = design_gains(si, model, ov)
     pid = [values[k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")] if law == "pid" else None

@@ -9,11 +9,16 @@ from pathlib import Path
 import numpy as np
 
 from ..build import ensure_built
+from ..ident import logs
 from ..manifest import Manifest
+from ..model.arc import design_vector
 from ..options import write_atomic
 from .metrics import indexes
 from .plant_config import PlantConfig, load_plant_config
+from .plots import plot_run
+from .runner import Simulator
 from .scenarios import Scenario, scenario
+from .workers import _simulator, dask_client
 
 
 def run_one(
@@ -30,8 +35,6 @@ def run_one(
     """One scenario; ``design``: a dict of design fields (design.design_gains) for the ARC/DRC and the
     observer, default the generated one; ``pid_gains`` for the PID. The ARC/DRC runs are checked against
     the Eq. 27 envelope of the design that ran."""
-    from ..model.arc import design_vector
-
     sc = scen_name if isinstance(scen_name, Scenario) else scenario(scen_name, period)
     scen_name = sc.name
     des = (
@@ -71,8 +74,6 @@ def simulate(
     log_path=None,
 ) -> dict:
     """One run; ``scen_name``: a scenario name (scenarios.NAMES, with ``period`` for the sine) or a Scenario."""
-    from .runner import Simulator
-
     gen, build_dir = Path(gen), Path(build_dir)
     ensure_built(gen, build_dir, progress)
     sim = Simulator(gen, build_dir, precision)
@@ -125,8 +126,6 @@ def simulate(
         write_atomic(json_path, json.dumps(result, indent=1) + "\n")
         progress(f"  wrote {json_path}")
     if log_path:
-        from ..ident import logs
-
         logs.write(
             log_path,
             "rig",
@@ -138,8 +137,6 @@ def simulate(
         )
         progress(f"  wrote {log_path} (rig log, {len(log.t)} samples)")
     if plot_path:
-        from .plots import plot_run
-
         plot_run(log, m, f"{scen_name} / {controller.upper()}: {result['description']}", plot_path)
         progress(f"  wrote {plot_path}")
     return result
@@ -147,8 +144,6 @@ def simulate(
 
 def _mc_task(gen: str, build_dir: str, args):
     """One Monte Carlo run on a Dask worker (the worker keeps its Simulator)."""
-    from .workers import _simulator
-
     scen_name, controller, plant, seed, cand = args
     kw = {} if cand is None else {"design": cand.design, "pid_gains": cand.pid_gains}
     res, _ = run_one(_simulator(gen, build_dir), scen_name, controller, plant, seed=seed, **kw)
@@ -184,8 +179,6 @@ def montecarlo(
 
     ``candidates``: {controller: designs.Candidate} designs to run instead of the generated ones."""
     from tqdm import tqdm
-
-    from .workers import dask_client
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)

@@ -44,9 +44,20 @@ from pathlib import Path
 
 import numpy as np
 
+from ..build import ensure_built
+from ..export.detection import THRESHOLDS, tau_abs
+from ..export.detection import THRESHOLDS as TH
 from ..manifest import Manifest
+from ..model.plant import PARAMS
+from ..options import write_atomic
 from ..shared import Status
 from .campaign import WORKSPACE_SLACK_DEG  # the workspace's slack of "safe", the same as the design campaign's
+from .plant_config import load_plant_config
+from .plant_set import STRESSORS, stressed
+from .runner import MODES, inputs
+from .scenarios import Scenario, envelope_frequencies, envelope_scenario, envelope_trajectories
+from .trajectory import sinusoid, smooth_step
+from .workers import _simulator, dask_client
 
 FAULTS = (
     "angle_frozen",
@@ -104,9 +115,6 @@ class Fault:
 
 def fault_scenario(duration: float):
     """The sine of the paper's Fig. 5 (amplitudes (6, -4) deg, period 20 s) for ``duration`` s."""
-    from .scenarios import Scenario
-    from .trajectory import sinusoid
-
     amp = np.radians([6.0, -4.0])
     return Scenario("sine", duration, lambda t: sinusoid(t, amp, SINE_PERIOD), description="sine for the fault runs")
 
@@ -117,8 +125,6 @@ def run_fault(
     """One closed-loop run with ``fault`` injected (None: fault-free); the logs as arrays. ``hold``: the
     controller's reaction (pmpm_ctrl_t.fault_hold; False: detect and report only); ``scenario``: another
     reference (default: the sine of ``fault_scenario``)."""
-    from .runner import MODES, inputs
-
     si = sim.si
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
@@ -155,14 +161,9 @@ def run_fault(
     d_p = ffi.new("pmpm_real[3]")
     p_supply = si["air"]["supply_pressure"]
     held_y = held_p = None
-    from .trajectory import smooth_step
-
     beyond = np.zeros(nq)
     beyond[0] = math.radians(BEYOND_DEG)
     logs = {k: [] for k in ("theta", "theta_dot", "p", "y", "duty", "status", "margin")}
-    from ..export.detection import THRESHOLDS as TH
-    from ..export.detection import tau_abs
-
     tau_band = tau_abs(si)
     was_active = False
     for k in range(n_pre + n):
@@ -238,8 +239,6 @@ def run_fault(
 
 
 def _params():
-    from ..model.plant import PARAMS
-
     return PARAMS
 
 
@@ -302,9 +301,6 @@ def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: f
 
 
 def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
-    from .plant_config import load_plant_config
-    from .workers import _simulator
-
     sim = _simulator(gen, build_dir)
     plant = load_plant_config(plant_path, sim.si)
     fault = Fault(fault_name, onset, duration)
@@ -320,11 +316,6 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
 def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
     """A fault-free run in the C loop, detector and hold on: the detection bits it raised (false alarms).
     ``plant_key``: a Monte Carlo draw's seed (int) or a stressor's name (plant_set.STRESSORS)."""
-    from .plant_config import load_plant_config
-    from .plant_set import STRESSORS, stressed
-    from .scenarios import envelope_scenario
-    from .workers import _simulator
-
     sim = _simulator(gen, build_dir)
     base = load_plant_config(plant_path, sim.si)
     if isinstance(plant_key, str):
@@ -351,8 +342,6 @@ FALSE_ALARM_SETS = ("envelope", "fast", "paper")
 
 
 def false_alarm_trajectories(si: dict, which: str) -> tuple[str, ...]:
-    from .scenarios import envelope_frequencies, envelope_trajectories
-
     if which == "envelope":
         return envelope_trajectories(si)
     if which == "fast":
@@ -376,8 +365,6 @@ def false_alarm_check(
     ``stressors``, on every robustness stressor of plant_set.STRESSORS)."""
     from dask.distributed import as_completed
     from tqdm import tqdm
-
-    from .plant_set import STRESSORS
 
     si = Manifest.load(gen).si
     names = false_alarm_trajectories(si, trajectories)
@@ -423,9 +410,6 @@ def campaign(
     from dask.distributed import as_completed
     from tqdm import tqdm
 
-    from ..build import ensure_built
-    from .workers import dask_client
-
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
     t0 = time.perf_counter()
@@ -456,8 +440,6 @@ def campaign(
         )
     order = {f: i for i, f in enumerate(FAULTS)}
     runs.sort(key=lambda r: (order[r["fault"]], r["onset_s"], LAWS.index(r["law"])))
-    from ..export.detection import THRESHOLDS
-
     out = {
         "what": "pmpm-codegen faults: every fault x onset x law on the sine (6, -4) deg, period 20 s, default plant",
         "faults": list(faults),
@@ -486,8 +468,6 @@ def campaign(
         "wall_s": round(time.perf_counter() - t0, 1),
     }
     if json_path:
-        from ..options import write_atomic
-
         write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
     return out

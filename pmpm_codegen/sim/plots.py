@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..options import atomic_path
 from .runner import Log
 
 
@@ -79,8 +80,6 @@ def plot_run(log: Log, m: dict, title: str, path: str | Path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    from ..options import atomic_path
-
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=90)
     plt.close(fig)

@@ -23,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from .scenarios import RAD, Scenario, limit_violation
+from ..options import DURATION_MAX_S
+from .scenarios import FAST_NAMES, RAD, Scenario, check_reference, fast_scenario, limit_violation, sine_at
 
 AXES = ("roll", "pitch", "yaw")
 DERIVS = ("", "_dot", "_ddot", "_dddot")
@@ -97,8 +98,6 @@ def load(path: str, si: dict, clamp: bool = False) -> tuple[UserReference, str]:
     bad = np.nonzero(np.diff(t) <= 0)[0]
     if len(bad):
         raise InputError(f"--reference {path}: line {bad[0] + 3}: times must increase strictly")
-    from ..options import DURATION_MAX_S
-
     if t[-1] > DURATION_MAX_S:
         raise InputError(f"--reference {path}: lasts {t[-1]:g} s, more than the longest run ({DURATION_MAX_S:g} s)")
     how, parts = {}, []
@@ -146,8 +145,6 @@ def from_options(a, si: dict, say=print):
     """The scenario of the reference options (options.add_reference_arguments: `simulate`, `pil`): a name of the
     paper's, an envelope scenario, a sine of a given frequency or a user's CSV; InputError when its reference
     would be clamped (unless --clamp, for a CSV)."""
-    from .scenarios import FAST_NAMES, check_reference, fast_scenario, sine_at
-
     if a.reference:
         ref, line = load(a.reference, si, clamp=a.clamp)
         say(f"reference {a.reference}: {ref.n_rows} rows, {ref.scenario.duration:g} s; {line}")

@@ -23,6 +23,7 @@ from pathlib import Path
 from ..build import ensure_built
 from ..config import DESIGN_SECTIONS, sources  # noqa: F401  (where the campaign's files and tests read them)
 from ..manifest import Manifest
+from .designs import from_result
 from .experiments import montecarlo, run_one
 from .plant_config import load_plant_config
 from .plots import plot_run
@@ -42,8 +43,6 @@ from .scenarios import NAMES
 
 def load_campaign(out: Path, si) -> tuple[dict, dict, dict | None]:
     """The tuned designs ({law: Candidate}), the tune summaries and the robustness matrix, where present."""
-    from .designs import from_result
-
     folder = out / "campaign"
     cands, tunes = {}, {}
     for f in sorted(folder.glob("tune_*.json")):

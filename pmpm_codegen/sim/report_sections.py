@@ -3,6 +3,7 @@ campaign and robustness matrix, the envelope sweep, the sensitivity, the fault c
 
 from __future__ import annotations
 
+from ..design import coupling_weights, transient_bound
 from .campaign import E_MAX_DEG, HELD_OUT, TRAJECTORIES, _cost_of
 
 #: the paper's experimental indexes (Sec. 4; ../shared/rig-data.md), deg
@@ -256,8 +257,6 @@ def sensitivity_section(sens: dict | None) -> list[str]:
 def _eq27_bound_deg(d: dict) -> float:
     """Eq. 27's bound of a tuned design, computed by today's code (design.transient_bound with the law's V3 weights)
     from the design's fields, not the figure the tune recorded."""
-    from ..design import coupling_weights, transient_bound
-
     return transient_bound(d["kc"], d["k2"], d["k3"], d["eps2"], d["eps3"], coupling_weights(len(d["kc"])))["bound_deg"]
 
 

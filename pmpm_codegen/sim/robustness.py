@@ -9,10 +9,14 @@ from pathlib import Path
 
 import numpy as np
 
+from ..build import ensure_built
+from ..config import sources
+from ..design import model_at
 from ..manifest import Manifest
 from ..options import write_atomic
 from .campaign import HELD_OUT, ROBUSTNESS_RUNS, TRAJECTORIES, evaluate
 from .designs import LAWS, candidate, from_result, premise_config
+from .plant_config import load_plant_config
 from .plant_set import STRESSORS, nominal_plant, plant_set, stressed
 from .workers import dask_client
 
@@ -32,9 +36,6 @@ def robustness(
     """Each law's design ({law: tune result}) on each stressor alone and on Monte Carlo draws (another seed than
     the campaign's), on the cost's trajectories and, out of sample, on HELD_OUT."""
     from tqdm import tqdm
-
-    from ..build import ensure_built
-    from .plant_config import load_plant_config
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
@@ -57,8 +58,6 @@ def robustness(
     matrix: dict = {}
     for (law, name, _), o in zip(jobs, outs):
         matrix.setdefault(name, {})[law] = o["per_plant"][name]
-    from ..config import sources
-
     out = {
         "sources": sources(),
         "designs": designs,
@@ -94,10 +93,6 @@ def sensitivity(
     the tuned point is a local optimum of the campaign's cost."""
     from tqdm import tqdm
 
-    from ..build import ensure_built
-    from ..design import model_at
-    from .plant_config import load_plant_config
-
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
     si = Manifest.load(gen).si
@@ -129,8 +124,6 @@ def sensitivity(
                 "failing": [n for n, p in o["per_plant"].items() if not p["ok"]],
             }
         )
-    from ..config import sources
-
     out = {"sources": sources(), "factors": list(factors), "plants": [n for n, _ in plants], "table": table}
     for law, rows in table.items():
         progress(f"{law}: tuned cost {rows[0]['cost']:.4f}")

@@ -21,7 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .trajectory import sinusoid, smooth_step
+from ..errors import InputError
+from .trajectory import faded, faded_multisine, sinusoid, smooth_step
 
 RAD = math.pi / 180.0
 
@@ -183,8 +184,6 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
       0.5 s, two 4 s periods;
     - ``chirp``: a linear sweep 0.05 -> 2 Hz over 20 s at one amplitude, faded in over 0.5 s.
     """
-    from .trajectory import faded, faded_multisine
-
     u, peak = _direction(si, amplitude_deg)
     nq = len(u)
     if name == "fast-step":
@@ -244,8 +243,6 @@ def sine_at(si: dict, frequency_hz: float, amplitude_deg=None, cycles: int = 2, 
     whose fade adds little to the rate, acceleration and jerk) and then ``cycles`` periods,
     at ``amplitude_deg`` or, by default, the largest amplitude in the paper's (6, -4) deg direction that
     limits.reference_*_max allow with the fade (the sweep's sines)."""
-    from .trajectory import faded, sinusoid
-
     u, peak = _direction(si, amplitude_deg)
     period = 1.0 / frequency_hz
     fade_s = max(period, SINE_FADE_MIN_S)
@@ -333,8 +330,6 @@ def shortest_sine_period(si: dict) -> float:
 def check_reference(name: str, period: float, si: dict) -> None:
     """InputError when the scenario's reference would be clamped by the controller (a sine too fast for its
     amplitude): the run would be scored against a reference the rig was not given."""
-    from ..errors import InputError
-
     why = limit_violation(scenario(name, period), si)
     if why:
         hint = f"; at (6, -4) deg the shortest period is {shortest_sine_period(si):.3g} s" if name == "sine" else ""

@@ -18,8 +18,13 @@ from pathlib import Path
 
 import numpy as np
 
+from ..build import ensure_built
 from ..manifest import Manifest
 from ..options import atomic_path, write_atomic
+from .experiments import run_one
+from .plant_config import load_plant_config
+from .scenarios import SINE_FADE_MIN_S, envelope_frequencies, sine_at
+from .workers import _simulator, dask_client
 
 LAWS = ("arc", "drc", "pid")
 AXES = ("roll", "pitch", "yaw")
@@ -35,10 +40,6 @@ def first_harmonic(t, x, f: float, t0: float):
 
 
 def _task(gen: str, build_dir: str, f: float, law: str, plant, seed):
-    from .experiments import run_one
-    from .scenarios import SINE_FADE_MIN_S, sine_at
-    from .workers import _simulator
-
     sim = _simulator(gen, build_dir)
     sc = sine_at(sim.si, f)
     res, log = run_one(sim, sc, law, plant, seed=seed)
@@ -74,11 +75,6 @@ def sweep(
     progress=print,
 ) -> dict:
     from tqdm import tqdm
-
-    from ..build import ensure_built
-    from .plant_config import load_plant_config
-    from .scenarios import envelope_frequencies
-    from .workers import dask_client
 
     gen, build_dir = Path(gen).resolve(), Path(build_dir).resolve()
     ensure_built(gen, build_dir, progress)

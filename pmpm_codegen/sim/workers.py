@@ -6,14 +6,14 @@ from __future__ import annotations
 
 from contextlib import contextmanager
 
+from .runner import Simulator
+
 _SIMS: dict = {}
 
 
 def _simulator(gen: str, build_dir: str):
     key = (gen, build_dir)
     if key not in _SIMS:
-        from .runner import Simulator
-
         _SIMS[key] = Simulator(gen, build_dir)
     return _SIMS[key]
 
