@@ -1,57 +1,92 @@
-"""The runtime parameter block, host side: pack / unpack (layout and checks: templates/include/pmpm_params.h.j2).
+"""The runtime parameter block, host side: pack / unpack (checks: templates/include/pmpm_params.h.j2).
 
-``pack(...)`` gives the bytes ``pmpm_params_apply`` takes: version u8, n_q u8, length u16, mode u32,
+The layout is params_layout.FIELDS, the one table the C's PMPM_PARAMS_SIZE and PMPM_PARAMS_OFF_* are rendered
+from: ``pack(...)`` gives the bytes ``pmpm_params_apply`` takes: version u8, n_q u8, length u16, mode u32,
 design f32[n_design], PID gains f32[5], the reference program (``pmpm_traj_t`` fields) and a
 CRC-16/CCITT-FALSE (crcmod's ``crc-ccitt-false``, the link's CRC) of everything before it, little-endian.
 """
 
 from __future__ import annotations
 
+import math
 import struct
 
 from ..shared import MODES
+from .params_layout import BODY, FIELDS, KINDS, MAX_SINES, PID_KEYS, VERSION, Field, count, dims, struct_format
 from .protocol import crc16
 
-VERSION = 1
-MAX_SINES = 12  # PMPM_TRAJ_MAX_SINES (pmpm_codegen.export.render.MULTISINE_MAX)
-KINDS = {"hold": 0, "smooth_step": 1, "sinusoid": 2, "multisine": 3}
-PID_KEYS = ("kp", "ki", "kd", "integral_limit", "pressure_gain")
+__all__ = [
+    "FIELDS",
+    "KINDS",
+    "MAX_SINES",
+    "MODES",
+    "PID_KEYS",
+    "VERSION",
+    "crc16",
+    "from_config",
+    "layout",
+    "pack",
+    "size",
+    "unpack",
+    "with_program",
+]
+
+#: a program field's value when the program dict has none (any other: zeros; n_sines: the harmonics given)
+PROGRAM_DEFAULTS = {"kind": "hold", "rise_time": 1.0, "period": 1.0, "fade": 1.0}
 
 
 def layout(nq: int, n_design: int, max_sines: int = MAX_SINES) -> struct.Struct:
-    """The block without its CRC."""
-    return struct.Struct(f"<BBHI{n_design}f5fI{2 * nq}f2f{nq}ff{nq}ffI{max_sines * (1 + 2 * nq)}f")
+    """The block without its CRC (params_layout.struct_format)."""
+    return struct.Struct(struct_format(nq, n_design, max_sines))
 
 
 def size(nq: int, n_design: int, max_sines: int = MAX_SINES) -> int:
+    """Bytes of the block, CRC included (PMPM_PARAMS_SIZE)."""
     return layout(nq, n_design, max_sines).size + 2
 
 
-def _program_fields(program: dict, nq: int, max_sines: int) -> list:
-    zeros = [0.0] * nq
-    kind = program.get("kind", "hold")
-    kind = KINDS[kind] if isinstance(kind, str) else int(kind)
-    n_sines = int(program.get("n_sines", len(program.get("harmonic", []))))
-    harm = list(program.get("harmonic", [])) + [0.0] * (max_sines - len(program.get("harmonic", [])))
-    amp = [list(r) for r in program.get("sine_amplitude", [])] + [zeros] * (
-        max_sines - len(program.get("sine_amplitude", []))
-    )
-    ph = [list(r) for r in program.get("sine_phase", [])] + [zeros] * (max_sines - len(program.get("sine_phase", [])))
-    return [
-        kind,
-        *map(float, program.get("start", zeros)),
-        *map(float, program.get("goal", zeros)),
-        float(program.get("rise_time", 1.0)),
-        float(program.get("t0", 0.0)),
-        *map(float, program.get("amplitude", zeros)),
-        float(program.get("period", 1.0)),
-        *map(float, program.get("phase", zeros)),
-        float(program.get("fade", 1.0)),
-        n_sines,
-        *map(float, harm),
-        *(float(x) for r in amp for x in r),
-        *(float(x) for r in ph for x in r),
-    ]
+def _zeros(shape: tuple[int, ...]):
+    return 0.0 if not shape else [_zeros(shape[1:]) for _ in range(shape[0])]
+
+
+def _flat(f: Field, value, d: dict[str, int]) -> list:
+    """A field's values in wire order (row-major), float32 fields as floats; ValueError on a wrong shape."""
+    shape = [d[s] for s in f.shape]
+
+    def walk(v, depth):
+        if depth == len(shape):
+            return [float(v) if f.type == "f32" else v]
+        v = list(v)
+        if len(v) != shape[depth]:
+            raise ValueError(
+                f"parameter block field {f.name!r}: {len(v)} values where {shape[depth]} go "
+                f"(shape {' x '.join(f.shape)} = {' x '.join(map(str, shape))})"
+            )
+        return [x for row in v for x in walk(row, depth + 1)]
+
+    return walk(value, 0)
+
+
+def _program_values(program: dict, d: dict[str, int]) -> dict:
+    """The program fields of a program dict, defaults filled in and the max_sines-long ones padded with zeros."""
+    out = {}
+    for f in FIELDS:
+        if not f.program:
+            continue
+        shape = [d[s] for s in f.shape]
+        if f.name in program:
+            v = program[f.name]
+        elif f.name in PROGRAM_DEFAULTS:
+            v = PROGRAM_DEFAULTS[f.name]
+        else:
+            v = [] if f.shape[:1] == ("max_sines",) else _zeros(tuple(shape))
+        if f.shape[:1] == ("max_sines",):
+            v = [list(r) if len(shape) > 1 else r for r in v] + [_zeros(tuple(shape[1:]))] * (shape[0] - len(v))
+        out[f.name] = v
+    kind = out["kind"]
+    out["kind"] = KINDS[kind] if isinstance(kind, str) else int(kind)
+    out["n_sines"] = int(program.get("n_sines", len(program.get("harmonic", []))))
+    return out
 
 
 def pack(
@@ -69,10 +104,18 @@ def pack(
     if isinstance(pid_gains, dict):
         pid_gains = [pid_gains[k] for k in PID_KEYS]
     mode = MODES[mode] if isinstance(mode, str) else int(mode)
+    d = dims(nq, len(design), max_sines)
     s = layout(nq, len(design), max_sines)
-    body = s.pack(
-        version, nq, s.size + 2, mode, *design, *map(float, pid_gains), *_program_fields(program, nq, max_sines)
-    )
+    values = {
+        "version": version,
+        "n_q": nq,
+        "length": s.size + 2,
+        "mode": mode,
+        "design": design,
+        "pid_gains": pid_gains,
+        **_program_values(program, d),
+    }
+    body = s.pack(*(x for f in BODY for x in _flat(f, values[f.name], d)))
     return body + struct.pack("<H", crc16(body))
 
 
@@ -87,8 +130,19 @@ def from_config(si: dict, program: dict | None = None, mode: int | str = 0) -> b
     return pack(arc.design_vector(design, nq), si["pid"], program or {"kind": "hold"}, mode, nq)
 
 
+def _nest(values: list, shape: list[int]):
+    """Flat wire values as the field's shape: a scalar, a list, a list of rows."""
+    if not shape:
+        return values[0]
+    if len(shape) == 1:
+        return values
+    n = math.prod(shape[1:])
+    return [_nest(values[i * n : (i + 1) * n], shape[1:]) for i in range(shape[0])]
+
+
 def unpack(block: bytes, n_design: int, max_sines: int = MAX_SINES) -> dict:
-    """The fields of a block (no range checks); ValueError on a wrong length or CRC."""
+    """The fields of a block (no range checks), by params_layout.FIELDS' names, the program's under "program";
+    ValueError on a wrong length or CRC."""
     if len(block) < 4:
         raise ValueError(f"parameter block of {len(block)} bytes")
     nq = block[1]
@@ -97,35 +151,13 @@ def unpack(block: bytes, n_design: int, max_sines: int = MAX_SINES) -> dict:
         raise ValueError(f"parameter block of {len(block)} bytes, expected {s.size + 2}")
     if struct.unpack_from("<H", block, s.size)[0] != crc16(block[: s.size]):
         raise ValueError("parameter block CRC mismatch")
-    v = list(s.unpack_from(block))
-    out = {"version": v[0], "n_q": nq, "length": v[2], "mode": v[3]}
-    i = 4
-    out["design"] = v[i : i + n_design]
-    i += n_design
-    out["pid_gains"] = v[i : i + 5]
-    i += 5
-
-    def take(n):
-        nonlocal i
-        r = v[i : i + n]
+    d = dims(nq, n_design, max_sines)
+    v = s.unpack_from(block)
+    out, prog, i = {}, {}, 0
+    for f in BODY:
+        n = count(f, d)
+        (prog if f.program else out)[f.name] = _nest(list(v[i : i + n]), [d[x] for x in f.shape])
         i += n
-        return r
-
-    prog = {
-        "kind": take(1)[0],
-        "start": take(nq),
-        "goal": take(nq),
-        "rise_time": take(1)[0],
-        "t0": take(1)[0],
-        "amplitude": take(nq),
-        "period": take(1)[0],
-        "phase": take(nq),
-        "fade": take(1)[0],
-        "n_sines": take(1)[0],
-        "harmonic": take(max_sines),
-    }
-    prog["sine_amplitude"] = [take(nq) for _ in range(max_sines)]
-    prog["sine_phase"] = [take(nq) for _ in range(max_sines)]
     out["program"] = prog
     return out
 
