@@ -13,27 +13,31 @@
 static const pmpm_real params_ws_lo[PMPM_NQ] = { PMPM_R(-0.13962634015954636), PMPM_R(-0.13962634015954636) };
 static const pmpm_real params_ws_hi[PMPM_NQ] = { PMPM_R(0.13962634015954636), PMPM_R(0.13962634015954636) };
 
-/* byte offsets of the fields (pmpm_params.h) */
 #define NS PMPM_TRAJ_MAX_SINES
-#define OFF_MODE 4u
-#define OFF_DESIGN 8u
-#define OFF_PID (OFF_DESIGN + 4u * PMPM_NDESIGN)
-#define OFF_KIND (OFF_PID + 4u * PMPM_NPID_GAINS)
-#define OFF_START (OFF_KIND + 4u)
-#define OFF_GOAL (OFF_START + 4u * PMPM_NQ)
-#define OFF_RISE (OFF_GOAL + 4u * PMPM_NQ)
-#define OFF_T0 (OFF_RISE + 4u)
-#define OFF_AMP (OFF_T0 + 4u)
-#define OFF_PERIOD (OFF_AMP + 4u * PMPM_NQ)
-#define OFF_PHASE (OFF_PERIOD + 4u)
-#define OFF_FADE (OFF_PHASE + 4u * PMPM_NQ)
-#define OFF_NS (OFF_FADE + 4u)
-#define OFF_HARM (OFF_NS + 4u)
-#define OFF_SAMP (OFF_HARM + 4u * NS)
-#define OFF_SPH (OFF_SAMP + 4u * NS * PMPM_NQ)
-#define OFF_CRC (OFF_SPH + 4u * NS * PMPM_NQ)
 
-typedef char params_layout_check[(OFF_CRC + 2u == PMPM_PARAMS_SIZE) ? 1 : -1];
+/* the generated offsets (pmpm_params.h) against the fields' sizes in this build's own macros: the block starts
+ * with its first field, each field starts where the one before it ends, and the last ends the block */
+typedef char params_layout_check[(PMPM_PARAMS_OFF_VERSION == 0u &&
+    PMPM_PARAMS_OFF_N_Q == PMPM_PARAMS_OFF_VERSION + 1u &&
+    PMPM_PARAMS_OFF_LENGTH == PMPM_PARAMS_OFF_N_Q + 1u &&
+    PMPM_PARAMS_OFF_MODE == PMPM_PARAMS_OFF_LENGTH + 2u &&
+    PMPM_PARAMS_OFF_DESIGN == PMPM_PARAMS_OFF_MODE + 4u &&
+    PMPM_PARAMS_OFF_PID_GAINS == PMPM_PARAMS_OFF_DESIGN + 4u * PMPM_NDESIGN &&
+    PMPM_PARAMS_OFF_KIND == PMPM_PARAMS_OFF_PID_GAINS + 4u * PMPM_NPID_GAINS &&
+    PMPM_PARAMS_OFF_START == PMPM_PARAMS_OFF_KIND + 4u &&
+    PMPM_PARAMS_OFF_GOAL == PMPM_PARAMS_OFF_START + 4u * PMPM_NQ &&
+    PMPM_PARAMS_OFF_RISE_TIME == PMPM_PARAMS_OFF_GOAL + 4u * PMPM_NQ &&
+    PMPM_PARAMS_OFF_T0 == PMPM_PARAMS_OFF_RISE_TIME + 4u &&
+    PMPM_PARAMS_OFF_AMPLITUDE == PMPM_PARAMS_OFF_T0 + 4u &&
+    PMPM_PARAMS_OFF_PERIOD == PMPM_PARAMS_OFF_AMPLITUDE + 4u * PMPM_NQ &&
+    PMPM_PARAMS_OFF_PHASE == PMPM_PARAMS_OFF_PERIOD + 4u &&
+    PMPM_PARAMS_OFF_FADE == PMPM_PARAMS_OFF_PHASE + 4u * PMPM_NQ &&
+    PMPM_PARAMS_OFF_N_SINES == PMPM_PARAMS_OFF_FADE + 4u &&
+    PMPM_PARAMS_OFF_HARMONIC == PMPM_PARAMS_OFF_N_SINES + 4u &&
+    PMPM_PARAMS_OFF_SINE_AMPLITUDE == PMPM_PARAMS_OFF_HARMONIC + 4u * PMPM_TRAJ_MAX_SINES &&
+    PMPM_PARAMS_OFF_SINE_PHASE == PMPM_PARAMS_OFF_SINE_AMPLITUDE + 4u * PMPM_TRAJ_MAX_SINES * PMPM_NQ &&
+    PMPM_PARAMS_OFF_CRC == PMPM_PARAMS_OFF_SINE_PHASE + 4u * PMPM_TRAJ_MAX_SINES * PMPM_NQ &&
+    PMPM_PARAMS_OFF_CRC + 2u == PMPM_PARAMS_SIZE) ? 1 : -1];
 
 static uint16_t crc16_update(uint16_t crc, const uint8_t *data, size_t n)
 {
@@ -90,50 +94,50 @@ static int inside(const uint8_t *block, uint32_t off, const pmpm_real *r)
 static int program_valid(const uint8_t *block)
 {
     pmpm_real r[PMPM_NQ];
-    uint32_t kind = u32_at(block, OFF_KIND), ns = u32_at(block, OFF_NS), off, h;
+    uint32_t kind = u32_at(block, PMPM_PARAMS_OFF_KIND), ns = u32_at(block, PMPM_PARAMS_OFF_N_SINES), off, h;
     int j;
     if (kind > PMPM_TRAJ_MULTISINE || ns > NS) {
         return 0;
     }
-    for (off = OFF_START; off < OFF_CRC; off += 4u) {
-        if (off != OFF_NS && !isfinite(real_at(block, off))) {
+    for (off = PMPM_PARAMS_OFF_START; off < PMPM_PARAMS_OFF_CRC; off += 4u) {
+        if (off != PMPM_PARAMS_OFF_N_SINES && !isfinite(real_at(block, off))) {
             return 0;
         }
     }
-    if (!(real_at(block, OFF_RISE) > PMPM_R(0.0)) || !(real_at(block, OFF_PERIOD) > PMPM_R(0.0)) ||
-        !(real_at(block, OFF_FADE) > PMPM_R(0.0)) || !inside(block, OFF_START, NULL)) {
+    if (!(real_at(block, PMPM_PARAMS_OFF_RISE_TIME) > PMPM_R(0.0)) || !(real_at(block, PMPM_PARAMS_OFF_PERIOD) > PMPM_R(0.0)) ||
+        !(real_at(block, PMPM_PARAMS_OFF_FADE) > PMPM_R(0.0)) || !inside(block, PMPM_PARAMS_OFF_START, NULL)) {
         return 0;
     }
     for (j = 0; j < PMPM_NQ; ++j) {
         r[j] = PMPM_R(0.0);
         if (kind == PMPM_TRAJ_SINUSOID) {
-            r[j] = (pmpm_real)fabs((double)real_at(block, OFF_AMP + 4u * (uint32_t)j));
+            r[j] = (pmpm_real)fabs((double)real_at(block, PMPM_PARAMS_OFF_AMPLITUDE + 4u * (uint32_t)j));
         }
         for (h = 0; kind == PMPM_TRAJ_MULTISINE && h < ns; ++h) {
-            r[j] += (pmpm_real)fabs((double)real_at(block, OFF_SAMP + 4u * (h * PMPM_NQ + (uint32_t)j)));
+            r[j] += (pmpm_real)fabs((double)real_at(block, PMPM_PARAMS_OFF_SINE_AMPLITUDE + 4u * (h * PMPM_NQ + (uint32_t)j)));
         }
     }
-    return kind == PMPM_TRAJ_SMOOTH_STEP ? inside(block, OFF_GOAL, NULL) : inside(block, OFF_START, r);
+    return kind == PMPM_TRAJ_SMOOTH_STEP ? inside(block, PMPM_PARAMS_OFF_GOAL, NULL) : inside(block, PMPM_PARAMS_OFF_START, r);
 }
 
 static void program_at(const uint8_t *block, pmpm_traj_t *t)
 {
     uint32_t h;
     memset(t, 0, sizeof *t);
-    t->kind = u32_at(block, OFF_KIND);
-    reals_at(block, OFF_START, t->start, PMPM_NQ);
-    reals_at(block, OFF_GOAL, t->goal, PMPM_NQ);
-    t->rise_time = real_at(block, OFF_RISE);
-    t->t0 = real_at(block, OFF_T0);
-    reals_at(block, OFF_AMP, t->amplitude, PMPM_NQ);
-    t->period = real_at(block, OFF_PERIOD);
-    reals_at(block, OFF_PHASE, t->phase, PMPM_NQ);
-    t->fade = real_at(block, OFF_FADE);
-    t->n_sines = u32_at(block, OFF_NS);
-    reals_at(block, OFF_HARM, t->harmonic, NS);
+    t->kind = u32_at(block, PMPM_PARAMS_OFF_KIND);
+    reals_at(block, PMPM_PARAMS_OFF_START, t->start, PMPM_NQ);
+    reals_at(block, PMPM_PARAMS_OFF_GOAL, t->goal, PMPM_NQ);
+    t->rise_time = real_at(block, PMPM_PARAMS_OFF_RISE_TIME);
+    t->t0 = real_at(block, PMPM_PARAMS_OFF_T0);
+    reals_at(block, PMPM_PARAMS_OFF_AMPLITUDE, t->amplitude, PMPM_NQ);
+    t->period = real_at(block, PMPM_PARAMS_OFF_PERIOD);
+    reals_at(block, PMPM_PARAMS_OFF_PHASE, t->phase, PMPM_NQ);
+    t->fade = real_at(block, PMPM_PARAMS_OFF_FADE);
+    t->n_sines = u32_at(block, PMPM_PARAMS_OFF_N_SINES);
+    reals_at(block, PMPM_PARAMS_OFF_HARMONIC, t->harmonic, NS);
     for (h = 0; h < NS; ++h) {
-        reals_at(block, OFF_SAMP + 4u * h * PMPM_NQ, t->sine_amplitude[h], PMPM_NQ);
-        reals_at(block, OFF_SPH + 4u * h * PMPM_NQ, t->sine_phase[h], PMPM_NQ);
+        reals_at(block, PMPM_PARAMS_OFF_SINE_AMPLITUDE + 4u * h * PMPM_NQ, t->sine_amplitude[h], PMPM_NQ);
+        reals_at(block, PMPM_PARAMS_OFF_SINE_PHASE + 4u * h * PMPM_NQ, t->sine_phase[h], PMPM_NQ);
     }
 }
 
@@ -142,18 +146,20 @@ uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_
     pmpm_real gains[PMPM_NPID_GAINS];
     uint32_t mode;
     uint32_t i;
-    if (block == NULL || len != PMPM_PARAMS_SIZE || block[0] != PMPM_PARAMS_VERSION || block[1] != (uint8_t)PMPM_NQ ||
-        ((uint32_t)block[2] | ((uint32_t)block[3] << 8)) != PMPM_PARAMS_SIZE) {
+    if (block == NULL || len != PMPM_PARAMS_SIZE || block[PMPM_PARAMS_OFF_VERSION] != PMPM_PARAMS_VERSION ||
+        block[PMPM_PARAMS_OFF_N_Q] != (uint8_t)PMPM_NQ ||
+        ((uint32_t)block[PMPM_PARAMS_OFF_LENGTH] | ((uint32_t)block[PMPM_PARAMS_OFF_LENGTH + 1u] << 8)) != PMPM_PARAMS_SIZE) {
         return PMPM_STATUS_PARAMS_REJECTED;
     }
-    if (crc16_update(0xFFFFu, block, OFF_CRC) != (uint16_t)((uint16_t)block[OFF_CRC] | (uint16_t)((uint16_t)block[OFF_CRC + 1u] << 8))) {
+    if (crc16_update(0xFFFFu, block, PMPM_PARAMS_OFF_CRC) !=
+        (uint16_t)((uint16_t)block[PMPM_PARAMS_OFF_CRC] | (uint16_t)((uint16_t)block[PMPM_PARAMS_OFF_CRC + 1u] << 8))) {
         return PMPM_STATUS_PARAMS_REJECTED;
     }
-    mode = u32_at(block, OFF_MODE);
+    mode = u32_at(block, PMPM_PARAMS_OFF_MODE);
     if (mode > PMPM_MODE_PID || !program_valid(block)) {
         return PMPM_STATUS_PARAMS_REJECTED;
     }
-    reals_at(block, OFF_PID, gains, PMPM_NPID_GAINS);
+    reals_at(block, PMPM_PARAMS_OFF_PID_GAINS, gains, PMPM_NPID_GAINS);
     for (i = 0u; i < PMPM_NPID_GAINS; ++i) {
         if (!isfinite(gains[i]) || gains[i] < PMPM_R(0.0)) {
             return PMPM_STATUS_PARAMS_REJECTED;
@@ -162,14 +168,14 @@ uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_
     /* the design vector, checked where it lies with pmpm_ctrl_set_design's own test (no decoded copy on the
      * stack: this was the deepest stack path of the firmware); the last check that can fail */
     for (i = 0u; i < PMPM_NDESIGN; ++i) {
-        if (!pmpm_ctrl_design_value_ok(i, real_at(block, OFF_DESIGN + 4u * i))) {
+        if (!pmpm_ctrl_design_value_ok(i, real_at(block, PMPM_PARAMS_OFF_DESIGN + 4u * i))) {
             return PMPM_STATUS_PARAMS_REJECTED;
         }
     }
     if (mode != ctrl->mode) {
         pmpm_ctrl_set_mode(ctrl, mode); /* resets the estimates, loads the default vector */
     }
-    reals_at(block, OFF_DESIGN, ctrl->design, PMPM_NDESIGN);
+    reals_at(block, PMPM_PARAMS_OFF_DESIGN, ctrl->design, PMPM_NDESIGN);
     pmpm_ctrl_set_pid_gains(ctrl, gains);
     if (program != NULL) {
         program_at(block, program);

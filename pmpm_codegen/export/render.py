@@ -14,6 +14,7 @@ import jinja2
 
 from .. import resources
 from ..config import HOLD_RELEASE_DEFAULT
+from ..link import params_layout
 from ..model import arc, plant
 from ..shared import MODES, Status
 from . import detection
@@ -65,16 +66,11 @@ def environment() -> jinja2.Environment:
     return env
 
 
-#: sines a multisine reference program holds (PMPM_TRAJ_MAX_SINES)
-MULTISINE_MAX = 12
+#: sines a multisine reference program holds (PMPM_TRAJ_MAX_SINES; the parameter block's max_sines)
+MULTISINE_MAX = params_layout.MAX_SINES
 #: bytes of the config's sha256 the link's HELLO_REPLY carries (PMPM_LINK_CONFIG_SHA_BYTES; the "8s" of
 #: pmpm_codegen/link/protocol.py HELLO_REPLY_BODY)
 LINK_CONFIG_SHA_BYTES = 8
-
-
-def params_size(nq: int, n_design: int) -> int:
-    """Bytes of the runtime parameter block (pmpm_params.h; pmpm_codegen/link/params.py packs it)."""
-    return 4 + 4 + 4 * n_design + 4 * 5 + 4 + 4 * (4 * nq + 4) + 4 + 4 * MULTISINE_MAX * (1 + 2 * nq) + 2
 
 
 def reference_program(si: dict) -> dict:
@@ -135,7 +131,7 @@ def context(manifest: dict, precision: str) -> dict:
         "plant_index": {"spools": plant.I_SPOOL, **{name: i for i, (name, _, _) in enumerate(plant.PARAMS)}},
         "ws_lo": [lo for lo, _ in ws],
         "ws_hi": [hi for _, hi in ws],
-        "pid_gains": [si["pid"][k] for k in ("kp", "ki", "kd", "integral_limit", "pressure_gain")],
+        "pid_gains": [si["pid"][k] for k in params_layout.PID_KEYS],
         "design_layout": arc.design_layout(nq),
         "n_design": arc.design_size(nq),
         "design_default": arc.design_vector(si["design"], nq),
@@ -156,7 +152,9 @@ def context(manifest: dict, precision: str) -> dict:
         "program": reference_program(si),
         "multisine_max": MULTISINE_MAX,
         "link_sha_bytes": LINK_CONFIG_SHA_BYTES,
-        "params_size": params_size(nq, arc.design_size(nq)),
+        # the runtime parameter block (pmpm_params.h), from link/params_layout.FIELDS
+        "params_size": params_layout.size(nq, arc.design_size(nq), MULTISINE_MAX),
+        "params_fields": params_layout.c_fields(nq, arc.design_size(nq), MULTISINE_MAX),
         **detection.context(si),
     }
 

@@ -58,19 +58,19 @@ FIELDS: tuple[Field, ...] = (
     Field("design", "f32", ("n_design",), "design vector (layout PMPM_DESIGN_*)"),
     Field("pid_gains", "f32", ("n_pid",), "PID gains: " + ", ".join(k.replace("_", " ") for k in PID_KEYS)),
     Field("kind", "u32", (), f"program kind (PMPM_TRAJ_*: {_named(KINDS)})", True),
-    Field("start", "f32", ("n_q",), "rad: initial posture (step), centre (sinusoid, multisine)", True),
-    Field("goal", "f32", ("n_q",), "rad: final posture of the step", True),
+    Field("start", "f32", ("n_q",), "rad: the posture held, the step's first, the sines' centre", True),
+    Field("goal", "f32", ("n_q",), "rad: the step's last posture", True),
     Field("rise_time", "f32", (), "s, > 0: the step's rise time", True),
-    Field("t0", "f32", (), "s: start of the step", True),
-    Field("amplitude", "f32", ("n_q",), "rad: the sinusoid's", True),
-    Field("period", "f32", (), "s, > 0", True),
-    Field("phase", "f32", ("n_q",), "rad: the sinusoid's", True),
+    Field("t0", "f32", (), "s: the step's start", True),
+    Field("amplitude", "f32", ("n_q",), "rad: the sinusoid's amplitude", True),
+    Field("period", "f32", (), "s, > 0: the sinusoid's and the multisine's period", True),
+    Field("phase", "f32", ("n_q",), "rad: the sinusoid's phase", True),
     Field("fade", "f32", (), "s, > 0: the multisine's fade-in time", True),
-    Field("n_sines", "u32", (), "sines of the multisine, <= PMPM_TRAJ_MAX_SINES", True),
-    Field("harmonic", "f32", ("max_sines",), "integer multiples of 1/period", True),
-    Field("sine_amplitude", "f32", ("max_sines", "n_q"), "rad", True),
-    Field("sine_phase", "f32", ("max_sines", "n_q"), "rad", True),
-    Field("crc", "u16", (), "CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF, the link's) of every byte before it"),
+    Field("n_sines", "u32", (), "the multisine's sines, <= PMPM_TRAJ_MAX_SINES", True),
+    Field("harmonic", "f32", ("max_sines",), "the multisine's harmonics: integer multiples of 1/period", True),
+    Field("sine_amplitude", "f32", ("max_sines", "n_q"), "rad: the multisine's amplitudes", True),
+    Field("sine_phase", "f32", ("max_sines", "n_q"), "rad: the multisine's phases", True),
+    Field("crc", "u16", (), "CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF; the link's) of the bytes before it"),
 )
 #: the fields the CRC covers (all but the last)
 BODY = FIELDS[:-1]
@@ -113,16 +113,16 @@ def struct_format(nq: int, n_design: int, max_sines: int = MAX_SINES) -> str:
 
 def c_fields(nq: int, n_design: int, max_sines: int = MAX_SINES) -> list[dict]:
     """The fields as the templates render them (pmpm_params.h's comment and offsets, pmpm_params.c's check):
-    ``macro`` (PMPM_PARAMS_OFF_<NAME>), ``offset``, ``bytes`` (one value's), ``count`` (the C expression of
-    the values, from ``DIMS``' macros), ``decl`` (e.g. ``f32[PMPM_TRAJ_MAX_SINES][PMPM_NQ]``) and ``meaning``."""
+    ``macro`` (PMPM_PARAMS_OFF_<NAME>), ``offset`` (this block's), ``size`` (the C expression of the field's
+    bytes in ``DIMS``' macros, e.g. ``4u * PMPM_TRAJ_MAX_SINES * PMPM_NQ``), ``decl`` (its type, e.g.
+    ``f32[PMPM_TRAJ_MAX_SINES][PMPM_NQ]``) and ``meaning``."""
     off = offsets(nq, n_design, max_sines)
     return [
         {
             "name": f.name,
             "macro": "PMPM_PARAMS_OFF_" + f.name.upper(),
             "offset": off[f.name],
-            "bytes": TYPES[f.type][1],
-            "count": " * ".join(DIMS[s] for s in f.shape) or "1",
+            "size": " * ".join([f"{TYPES[f.type][1]}u", *(DIMS[s] for s in f.shape)]),
             "decl": f.type + "".join(f"[{DIMS[s]}]" for s in f.shape),
             "meaning": f.meaning,
         }
