@@ -21,26 +21,9 @@ static const double ws_lo[PMPM_NQ] = {WS_LO};
 static const double ws_hi[PMPM_NQ] = {WS_HI};
 
 #define NS PMPM_TRAJ_MAX_SINES
-#define N_FLOATS (PMPM_NDESIGN + 5 + 4 * PMPM_NQ + 4 + NS * (1 + 2 * PMPM_NQ))
-#define OFF_MODE 4u
-#define OFF_DESIGN 8u
-#define OFF_PID (OFF_DESIGN + 4u * PMPM_NDESIGN)
-#define OFF_KIND (OFF_PID + 20u)
-#define OFF_START (OFF_KIND + 4u)
-#define OFF_GOAL (OFF_START + 4u * PMPM_NQ)
-#define OFF_RISE (OFF_GOAL + 4u * PMPM_NQ)
-#define OFF_T0 (OFF_RISE + 4u)
-#define OFF_AMP (OFF_T0 + 4u)
-#define OFF_PERIOD (OFF_AMP + 4u * PMPM_NQ)
-#define OFF_PHASE (OFF_PERIOD + 4u)
-#define OFF_FADE (OFF_PHASE + 4u * PMPM_NQ)
-#define OFF_NS (OFF_FADE + 4u)
-#define OFF_HARM (OFF_NS + 4u)
-#define OFF_SAMP (OFF_HARM + 4u * NS)
-#define OFF_SPH (OFF_SAMP + 4u * NS * PMPM_NQ)
-#define OFF_CRC (OFF_SPH + 4u * NS * PMPM_NQ)
-
-typedef char size_check[(OFF_CRC + 2u == PMPM_PARAMS_SIZE) ? 1 : -1];
+/* the block's offsets are the generated header's (PMPM_PARAMS_OFF_*, rendered from pmpm_codegen/link/params_layout.py);
+ * the real values: the 4-byte slots from the design vector to the CRC, less the two u32 (kind, n_sines) */
+#define N_FLOATS ((PMPM_PARAMS_OFF_CRC - PMPM_PARAMS_OFF_DESIGN) / 4u - 2u)
 
 #include "crc16_ref.h"
 #include "seeded_rng.h"
@@ -76,9 +59,9 @@ static double f_at(const uint8_t *b)
 
 static void seal(uint8_t *b)
 {
-    uint16_t c = crc16(b, OFF_CRC);
-    b[OFF_CRC] = (uint8_t)c;
-    b[OFF_CRC + 1u] = (uint8_t)(c >> 8);
+    uint16_t c = crc16(b, PMPM_PARAMS_OFF_CRC);
+    b[PMPM_PARAMS_OFF_CRC] = (uint8_t)c;
+    b[PMPM_PARAMS_OFF_CRC + 1u] = (uint8_t)(c >> 8);
 }
 
 static void valid_block(uint8_t *b)
@@ -87,42 +70,45 @@ static void valid_block(uint8_t *b)
     uint32_t kind = (uint32_t)(next_u64() % 4u);
     uint32_t ns = (uint32_t)(next_u64() % (NS + 1u));
     memset(b, 0, PMPM_PARAMS_SIZE);
-    b[0] = PMPM_PARAMS_VERSION;
-    b[1] = PMPM_NQ;
-    b[2] = (uint8_t)(PMPM_PARAMS_SIZE & 0xFFu);
-    b[3] = (uint8_t)(PMPM_PARAMS_SIZE >> 8);
-    put_u32(b + OFF_MODE, (uint32_t)(next_u64() % 3u));
+    b[PMPM_PARAMS_OFF_VERSION] = PMPM_PARAMS_VERSION;
+    b[PMPM_PARAMS_OFF_N_Q] = PMPM_NQ;
+    b[PMPM_PARAMS_OFF_LENGTH] = (uint8_t)(PMPM_PARAMS_SIZE & 0xFFu);
+    b[PMPM_PARAMS_OFF_LENGTH + 1u] = (uint8_t)(PMPM_PARAMS_SIZE >> 8);
+    put_u32(b + PMPM_PARAMS_OFF_MODE, (uint32_t)(next_u64() % 3u));
     for (i = 0; i < PMPM_NDESIGN; ++i) {
-        put_f(b + OFF_DESIGN + 4 * i, uniform(1e-3, 1e4));
+        put_f(b + PMPM_PARAMS_OFF_DESIGN + 4 * i, uniform(1e-3, 1e4));
     }
-    put_f(b + OFF_DESIGN + 4 * PMPM_DESIGN_PRESSURE_FILTER, uniform(0.01, 1.0));
-    for (i = 0; i < 5; ++i) {
-        put_f(b + OFF_PID + 4 * i, (next_u64() % 4u) == 0u ? 0.0 : uniform(0.0, 100.0));
+    put_f(b + PMPM_PARAMS_OFF_DESIGN + 4 * PMPM_DESIGN_PRESSURE_FILTER, uniform(0.01, 1.0));
+    for (i = 0; i < PMPM_NPID_GAINS; ++i) {
+        put_f(b + PMPM_PARAMS_OFF_PID_GAINS + 4 * i, (next_u64() % 4u) == 0u ? 0.0 : uniform(0.0, 100.0));
     }
-    put_u32(b + OFF_KIND, kind);
+    put_u32(b + PMPM_PARAMS_OFF_KIND, kind);
     for (j = 0; j < PMPM_NQ; ++j) {
         double c = 0.5 * (ws_lo[j] + ws_hi[j]), r = 0.5 * (ws_hi[j] - ws_lo[j]);
-        put_f(b + OFF_START + 4 * j, c + uniform(-0.4, 0.4) * r);
-        put_f(b + OFF_GOAL + 4 * j, c + uniform(-0.9, 0.9) * r);
-        put_f(b + OFF_AMP + 4 * j, uniform(-0.4, 0.4) * r);
-        put_f(b + OFF_PHASE + 4 * j, uniform(-7.0, 7.0));
+        put_f(b + PMPM_PARAMS_OFF_START + 4 * j, c + uniform(-0.4, 0.4) * r);
+        put_f(b + PMPM_PARAMS_OFF_GOAL + 4 * j, c + uniform(-0.9, 0.9) * r);
+        put_f(b + PMPM_PARAMS_OFF_AMPLITUDE + 4 * j, uniform(-0.4, 0.4) * r);
+        put_f(b + PMPM_PARAMS_OFF_PHASE + 4 * j, uniform(-7.0, 7.0));
         for (h = 0; h < NS; ++h) {
-            put_f(b + OFF_SAMP + 4 * (h * PMPM_NQ + j), ns ? uniform(-0.4, 0.4) * r / ns : 0.0);
-            put_f(b + OFF_SPH + 4 * (h * PMPM_NQ + j), uniform(-7.0, 7.0));
+            put_f(b + PMPM_PARAMS_OFF_SINE_AMPLITUDE + 4 * (h * PMPM_NQ + j), ns ? uniform(-0.4, 0.4) * r / ns : 0.0);
+            put_f(b + PMPM_PARAMS_OFF_SINE_PHASE + 4 * (h * PMPM_NQ + j), uniform(-7.0, 7.0));
         }
     }
-    put_f(b + OFF_RISE, uniform(0.01, 10.0));
-    put_f(b + OFF_T0, uniform(0.0, 10.0));
-    put_f(b + OFF_PERIOD, uniform(0.01, 100.0));
-    put_f(b + OFF_FADE, uniform(0.01, 10.0));
-    put_u32(b + OFF_NS, ns);
+    put_f(b + PMPM_PARAMS_OFF_RISE_TIME, uniform(0.01, 10.0));
+    put_f(b + PMPM_PARAMS_OFF_T0, uniform(0.0, 10.0));
+    put_f(b + PMPM_PARAMS_OFF_PERIOD, uniform(0.01, 100.0));
+    put_f(b + PMPM_PARAMS_OFF_FADE, uniform(0.01, 10.0));
+    put_u32(b + PMPM_PARAMS_OFF_N_SINES, ns);
     for (h = 0; h < NS; ++h) {
-        put_f(b + OFF_HARM + 4 * h, (double)(h + 1));
+        put_f(b + PMPM_PARAMS_OFF_HARMONIC + 4 * h, (double)(h + 1));
     }
     seal(b);
 }
 
 static int fin(double x) { return isfinite(x); }
+
+/* entry i of the block's design vector */
+static double design_at(const uint8_t *b, int i) { return f_at(b + PMPM_PARAMS_OFF_DESIGN + 4 * i); }
 
 static int in_ws(const uint8_t *c, const double *r)
 {
@@ -143,100 +129,105 @@ static int block_valid(const uint8_t *b, size_t len)
     int j, h;
     uint32_t kind, ns;
     double r[PMPM_NQ];
-    if (len != PMPM_PARAMS_SIZE || b[0] != PMPM_PARAMS_VERSION || b[1] != PMPM_NQ || b[2] != (PMPM_PARAMS_SIZE & 0xFFu) ||
-        b[3] != (PMPM_PARAMS_SIZE >> 8) || crc16(b, OFF_CRC) != (uint16_t)(b[OFF_CRC] | (b[OFF_CRC + 1u] << 8))) {
+    if (len != PMPM_PARAMS_SIZE || b[PMPM_PARAMS_OFF_VERSION] != PMPM_PARAMS_VERSION || b[PMPM_PARAMS_OFF_N_Q] != PMPM_NQ ||
+        b[PMPM_PARAMS_OFF_LENGTH] != (PMPM_PARAMS_SIZE & 0xFFu) || b[PMPM_PARAMS_OFF_LENGTH + 1u] != (PMPM_PARAMS_SIZE >> 8) ||
+        crc16(b, PMPM_PARAMS_OFF_CRC) != (uint16_t)(b[PMPM_PARAMS_OFF_CRC] | (b[PMPM_PARAMS_OFF_CRC + 1u] << 8))) {
         return 0;
     }
-    if (u32_at(b + OFF_MODE) > 2u) {
+    if (u32_at(b + PMPM_PARAMS_OFF_MODE) > 2u) {
         return 0;
     }
-    for (i = OFF_DESIGN; i < OFF_KIND; i += 4) {
+    for (i = PMPM_PARAMS_OFF_DESIGN; i < PMPM_PARAMS_OFF_KIND; i += 4) {
         if (!fin(f_at(b + i)) || f_at(b + i) < 0.0) {
             return 0;
         }
     }
     for (j = 0; j < PMPM_NQ; ++j) {
-        if (f_at(b + OFF_DESIGN + 4 * (PMPM_DESIGN_KC + j)) <= 0.0 || f_at(b + OFF_DESIGN + 4 * (PMPM_DESIGN_K2 + j)) <= 0.0 ||
-            f_at(b + OFF_DESIGN + 4 * (PMPM_DESIGN_EPS2 + j)) <= 0.0) {
+        if (design_at(b, PMPM_DESIGN_KC + j) <= 0.0 || design_at(b, PMPM_DESIGN_K2 + j) <= 0.0 ||
+            design_at(b, PMPM_DESIGN_EPS2 + j) <= 0.0) {
             return 0;
         }
     }
     for (j = 0; j < 3; ++j) {
-        if (f_at(b + OFF_DESIGN + 4 * (PMPM_DESIGN_K3 + j)) <= 0.0 || f_at(b + OFF_DESIGN + 4 * (PMPM_DESIGN_EPS3 + j)) <= 0.0) {
+        if (design_at(b, PMPM_DESIGN_K3 + j) <= 0.0 || design_at(b, PMPM_DESIGN_EPS3 + j) <= 0.0) {
             return 0;
         }
     }
-    if (f_at(b + OFF_DESIGN + 4 * PMPM_DESIGN_PRESSURE_FILTER) <= 0.0 || f_at(b + OFF_DESIGN + 4 * PMPM_DESIGN_PRESSURE_FILTER) > 1.0) {
+    if (design_at(b, PMPM_DESIGN_PRESSURE_FILTER) <= 0.0 || design_at(b, PMPM_DESIGN_PRESSURE_FILTER) > 1.0) {
         return 0;
     }
-    kind = u32_at(b + OFF_KIND);
-    ns = u32_at(b + OFF_NS);
+    kind = u32_at(b + PMPM_PARAMS_OFF_KIND);
+    ns = u32_at(b + PMPM_PARAMS_OFF_N_SINES);
     if (kind > 3u || ns > NS) {
         return 0;
     }
-    for (i = OFF_START; i < OFF_CRC; i += 4) {
-        if (i != OFF_NS && !fin(f_at(b + i))) {
+    for (i = PMPM_PARAMS_OFF_START; i < PMPM_PARAMS_OFF_CRC; i += 4) {
+        if (i != PMPM_PARAMS_OFF_N_SINES && !fin(f_at(b + i))) {
             return 0;
         }
     }
-    if (!(f_at(b + OFF_RISE) > 0.0) || !(f_at(b + OFF_PERIOD) > 0.0) || !(f_at(b + OFF_FADE) > 0.0)) {
+    if (!(f_at(b + PMPM_PARAMS_OFF_RISE_TIME) > 0.0) || !(f_at(b + PMPM_PARAMS_OFF_PERIOD) > 0.0) ||
+        !(f_at(b + PMPM_PARAMS_OFF_FADE) > 0.0)) {
         return 0;
     }
-    if (!in_ws(b + OFF_START, NULL)) {
+    if (!in_ws(b + PMPM_PARAMS_OFF_START, NULL)) {
         return 0;
     }
     if (kind == 1u) {
-        return in_ws(b + OFF_GOAL, NULL);
+        return in_ws(b + PMPM_PARAMS_OFF_GOAL, NULL);
     }
     for (j = 0; j < PMPM_NQ; ++j) {
         r[j] = 0.0;
         if (kind == 2u) {
-            r[j] = fabs(f_at(b + OFF_AMP + 4 * j));
+            r[j] = fabs(f_at(b + PMPM_PARAMS_OFF_AMPLITUDE + 4 * j));
         } else if (kind == 3u) {
             for (h = 0; h < (int)ns; ++h) {
-                r[j] += fabs(f_at(b + OFF_SAMP + 4 * (h * PMPM_NQ + j)));
+                r[j] += fabs(f_at(b + PMPM_PARAMS_OFF_SINE_AMPLITUDE + 4 * (h * PMPM_NQ + j)));
             }
         }
     }
-    return in_ws(b + OFF_START, r);
+    return in_ws(b + PMPM_PARAMS_OFF_START, r);
 }
 
 /* every value of an accepted block landed */
 static int landed(const pmpm_ctrl_t *c, const pmpm_traj_t *t, const uint8_t *b)
 {
     int i, j, h;
-    if (c->mode != u32_at(b + OFF_MODE) || t->kind != u32_at(b + OFF_KIND) || t->n_sines != u32_at(b + OFF_NS)) {
+    if (c->mode != u32_at(b + PMPM_PARAMS_OFF_MODE) || t->kind != u32_at(b + PMPM_PARAMS_OFF_KIND) ||
+        t->n_sines != u32_at(b + PMPM_PARAMS_OFF_N_SINES)) {
         return 0;
     }
     for (i = 0; i < PMPM_NDESIGN; ++i) {
-        if ((double)c->design[i] != f_at(b + OFF_DESIGN + 4 * i)) {
+        if ((double)c->design[i] != design_at(b, i)) {
             return 0;
         }
     }
-    for (i = 0; i < 5; ++i) {
-        if ((double)c->pid_gains[i] != f_at(b + OFF_PID + 4 * i)) {
+    for (i = 0; i < PMPM_NPID_GAINS; ++i) {
+        if ((double)c->pid_gains[i] != f_at(b + PMPM_PARAMS_OFF_PID_GAINS + 4 * i)) {
             return 0;
         }
     }
     for (j = 0; j < PMPM_NQ; ++j) {
-        if ((double)t->start[j] != f_at(b + OFF_START + 4 * j) || (double)t->goal[j] != f_at(b + OFF_GOAL + 4 * j) ||
-            (double)t->amplitude[j] != f_at(b + OFF_AMP + 4 * j) || (double)t->phase[j] != f_at(b + OFF_PHASE + 4 * j)) {
+        if ((double)t->start[j] != f_at(b + PMPM_PARAMS_OFF_START + 4 * j) ||
+            (double)t->goal[j] != f_at(b + PMPM_PARAMS_OFF_GOAL + 4 * j) ||
+            (double)t->amplitude[j] != f_at(b + PMPM_PARAMS_OFF_AMPLITUDE + 4 * j) ||
+            (double)t->phase[j] != f_at(b + PMPM_PARAMS_OFF_PHASE + 4 * j)) {
             return 0;
         }
         for (h = 0; h < NS; ++h) {
-            if ((double)t->sine_amplitude[h][j] != f_at(b + OFF_SAMP + 4 * (h * PMPM_NQ + j)) ||
-                (double)t->sine_phase[h][j] != f_at(b + OFF_SPH + 4 * (h * PMPM_NQ + j))) {
+            if ((double)t->sine_amplitude[h][j] != f_at(b + PMPM_PARAMS_OFF_SINE_AMPLITUDE + 4 * (h * PMPM_NQ + j)) ||
+                (double)t->sine_phase[h][j] != f_at(b + PMPM_PARAMS_OFF_SINE_PHASE + 4 * (h * PMPM_NQ + j))) {
                 return 0;
             }
         }
     }
     for (h = 0; h < NS; ++h) {
-        if ((double)t->harmonic[h] != f_at(b + OFF_HARM + 4 * h)) {
+        if ((double)t->harmonic[h] != f_at(b + PMPM_PARAMS_OFF_HARMONIC + 4 * h)) {
             return 0;
         }
     }
-    return (double)t->rise_time == f_at(b + OFF_RISE) && (double)t->t0 == f_at(b + OFF_T0) &&
-           (double)t->period == f_at(b + OFF_PERIOD) && (double)t->fade == f_at(b + OFF_FADE);
+    return (double)t->rise_time == f_at(b + PMPM_PARAMS_OFF_RISE_TIME) && (double)t->t0 == f_at(b + PMPM_PARAMS_OFF_T0) &&
+           (double)t->period == f_at(b + PMPM_PARAMS_OFF_PERIOD) && (double)t->fade == f_at(b + PMPM_PARAMS_OFF_FADE);
 }
 
 static const double special[] = {NAN, INFINITY, -INFINITY, 0.0, -0.0, -1.0, 1e-45, 3.0e38, -3.0e38, 1e30, 2.0, 0.5};
@@ -261,30 +252,32 @@ int main(int argc, char **argv)
             break;
         case 1: /* bit flips, CRC kept */
             for (r = 1u + (uint32_t)(next_u64() % 3u); r > 0u; --r) {
-                size_t at = (size_t)(next_u64() % OFF_CRC);
+                size_t at = (size_t)(next_u64() % PMPM_PARAMS_OFF_CRC);
                 buf[at] ^= (uint8_t)(1u << (next_u64() % 8u));
             }
             ++crc_kept;
             break;
         case 2: /* bit flips, CRC recomputed */
             for (r = 1u + (uint32_t)(next_u64() % 3u); r > 0u; --r) {
-                size_t at = (size_t)(next_u64() % OFF_CRC);
+                size_t at = (size_t)(next_u64() % PMPM_PARAMS_OFF_CRC);
                 buf[at] ^= (uint8_t)(1u << (next_u64() % 8u));
             }
             seal(buf);
             break;
         case 3: /* one real field special, CRC recomputed */
-            put_f(buf + OFF_DESIGN + 4u * (size_t)(next_u64() % N_FLOATS), special[next_u64() % (sizeof special / sizeof special[0])]);
+            put_f(buf + PMPM_PARAMS_OFF_DESIGN + 4u * (size_t)(next_u64() % N_FLOATS),
+                  special[next_u64() % (sizeof special / sizeof special[0])]);
             if (next_u64() % 4u == 0u) {
-                put_u32(buf + (next_u64() % 2u ? OFF_KIND : OFF_NS), (uint32_t)(next_u64() % 16u));
+                put_u32(buf + (next_u64() % 2u ? PMPM_PARAMS_OFF_KIND : PMPM_PARAMS_OFF_N_SINES),
+                        (uint32_t)(next_u64() % 16u));
             }
             if (next_u64() % 4u == 0u) {
-                put_u32(buf + OFF_MODE, (uint32_t)(next_u64() % 5u));
+                put_u32(buf + PMPM_PARAMS_OFF_MODE, (uint32_t)(next_u64() % 5u));
             }
             seal(buf);
             break;
-        case 4: /* the header */
-            buf[next_u64() % 4u] = (uint8_t)next_u64();
+        case 4: /* the header (the bytes before the mode) */
+            buf[next_u64() % PMPM_PARAMS_OFF_MODE] = (uint8_t)next_u64();
             seal(buf);
             break;
         case 5: /* truncated or extended */
@@ -298,18 +291,18 @@ int main(int argc, char **argv)
                 buf[r] = (uint8_t)next_u64();
             }
             if (next_u64() % 2u) {
-                buf[0] = PMPM_PARAMS_VERSION;
-                buf[1] = PMPM_NQ;
-                buf[2] = (uint8_t)(PMPM_PARAMS_SIZE & 0xFFu);
-                buf[3] = (uint8_t)(PMPM_PARAMS_SIZE >> 8);
+                buf[PMPM_PARAMS_OFF_VERSION] = PMPM_PARAMS_VERSION;
+                buf[PMPM_PARAMS_OFF_N_Q] = PMPM_NQ;
+                buf[PMPM_PARAMS_OFF_LENGTH] = (uint8_t)(PMPM_PARAMS_SIZE & 0xFFu);
+                buf[PMPM_PARAMS_OFF_LENGTH + 1u] = (uint8_t)(PMPM_PARAMS_SIZE >> 8);
                 seal(buf);
             }
             break;
         default: /* a program outside the workspace, a zero gain */
             if (next_u64() % 2u) {
-                put_f(buf + OFF_START + 4u * (size_t)(next_u64() % (4u * PMPM_NQ)), uniform(-1.0, 1.0));
+                put_f(buf + PMPM_PARAMS_OFF_START + 4u * (size_t)(next_u64() % (4u * PMPM_NQ)), uniform(-1.0, 1.0));
             } else {
-                put_f(buf + OFF_DESIGN + 4u * (size_t)(next_u64() % PMPM_NDESIGN), 0.0);
+                put_f(buf + PMPM_PARAMS_OFF_DESIGN + 4u * (size_t)(next_u64() % PMPM_NDESIGN), 0.0);
             }
             seal(buf);
             break;
