@@ -366,3 +366,152 @@ def test_set_mode_loads_each_laws_generated_design_vector(lib):
     for mode, key in ((2, "design_pid"), (0, "design"), (1, "design"), (2, "design_pid")):
         lib.lib.pmpm_ctrl_set_mode(c.state, mode)
         np.testing.assert_array_equal(c.field("design"), arc.design_vector(si.get(key, si["design"]), nq))
+
+
+# --- one table for the layout (issue 18 item 3) ------------------------------------------------------------------
+
+#: the block's fields the C knows from its own declarations: pmpm_ctrl_t's member (float build) of the two vectors,
+#: the header fields' and the CRC's C types; the program's fields are pmpm_traj_t's members of the same names
+C_OWN_SIZE = {
+    "version": "sizeof(uint8_t)",
+    "n_q": "sizeof(uint8_t)",
+    "length": "sizeof(uint16_t)",
+    "mode": "sizeof(((pmpm_ctrl_t *)0)->mode)",
+    "design": "sizeof(((pmpm_ctrl_t *)0)->design)",
+    "pid_gains": "sizeof(((pmpm_ctrl_t *)0)->pid_gains)",
+    "crc": "sizeof(uint16_t)",
+}
+
+
+def header_offsets() -> dict[str, int]:
+    text = (GENERATED / "include" / "pmpm_params.h").read_text()
+    return {m.group(1).lower(): int(m.group(2)) for m in re.finditer(r"#define PMPM_PARAMS_OFF_(\w+) (\d+)u\b", text)}
+
+
+def test_the_table_the_struct_and_the_c_agree(tmp_path):
+    """params_layout.FIELDS, the struct layout of link/params.py, the generated header's PMPM_PARAMS_SIZE and
+    PMPM_PARAMS_OFF_* and the C's own declarations agree, exactly (integers): a C program (the float build, where
+    pmpm_real is the wire's float32) prints, for every field, the header's offset and the field's size from the
+    C's own types (pmpm_ctrl_t's design and pid_gains, pmpm_traj_t's members for the program, whose offsets
+    relative to kind are the block's too); the fields tile the block without a gap."""
+    from pmpm_codegen.export import render
+    from pmpm_codegen.link import params_layout as L
+
+    si = json.loads((GENERATED / "manifest.json").read_text())["config"]
+    nq = si["derived"]["n_q"]
+    nd = arc.design_size(nq)
+    table = L.offsets(nq, nd)
+    size = table.pop("size")
+    header = (GENERATED / "include" / "pmpm_params.h").read_text()
+    assert header_offsets() == table
+    assert int(re.search(r"#define PMPM_PARAMS_SIZE (\d+)u", header).group(1)) == size == params.size(nq, nd)
+    assert params.layout(nq, nd).size + 2 == size and render.MULTISINE_MAX == L.MAX_SINES == params.MAX_SINES
+    u = params.unpack(params.pack([0.0] * nd, [0.0] * 5, {}), nd)
+    assert list(u) == [f.name for f in L.BODY if not f.program] + ["program"]
+    assert list(u["program"]) == [f.name for f in L.BODY if f.program] and L.FIELDS[-1].name == "crc"
+
+    lines = []
+    for f in L.FIELDS:
+        own = C_OWN_SIZE.get(f.name, f"sizeof(((pmpm_traj_t *)0)->{f.name})")
+        rel = f"offsetof(pmpm_traj_t, {f.name}) - offsetof(pmpm_traj_t, kind)" if f.program else "0"
+        macro = "PMPM_PARAMS_OFF_" + f.name.upper()
+        lines.append(f'    printf("{f.name} %u %u %u\\n", (unsigned){macro}, (unsigned)({own}), (unsigned)({rel}));')
+    src = tmp_path / "layout.c"
+    src.write_text(
+        '#include <stddef.h>\n#include <stdio.h>\n#include "pmpm_params.h"\n\nint main(void)\n{\n'
+        + "\n".join(lines)
+        + '\n    printf("size %u\\n", (unsigned)PMPM_PARAMS_SIZE);\n    return 0;\n}\n'
+    )
+    exe = tmp_path / "layout"
+    proc = subprocess.run(
+        [
+            "cc",
+            "-std=c99",
+            "-Wall",
+            "-Werror",
+            "-DPMPM_USE_FLOAT=1",
+            f"-I{GENERATED / 'include'}",
+            str(src),
+            "-o",
+            str(exe),
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rows = [
+        ln.split() for ln in subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout.splitlines()
+    ]
+    assert rows[-1] == ["size", str(size)]
+    c = {name: tuple(map(int, rest)) for name, *rest in rows[:-1]}
+    assert list(c) == [f.name for f in L.FIELDS]
+    ends = [off + own for off, own, _ in c.values()]
+    assert [off for off, _, _ in c.values()] == [0] + ends[:-1] and ends[-1] == size  # no gap, no overlap
+    assert {name: off for name, (off, _, _) in c.items()} == table
+    for f in L.FIELDS:
+        if f.program:
+            assert c[f.name][0] - c["kind"][0] == c[f.name][2], f.name
+
+
+def test_every_value_is_at_its_header_offset(si):
+    """A block with a distinct value in every slot: each field read at the generated header's offset (its own
+    wire type) is unpack's value of that name, bit for bit."""
+    from pmpm_codegen.link import params_layout as L
+
+    nq = si["derived"]["n_q"]
+    nd = arc.design_size(nq)
+    ms = params.MAX_SINES
+    prog = {
+        "kind": "multisine",
+        "n_sines": 7,
+        "start": [1.5, 2.5],
+        "goal": [3.5, 4.5],
+        "rise_time": 5.5,
+        "t0": 6.5,
+        "amplitude": [7.5, 8.5],
+        "period": 9.5,
+        "phase": [10.5, 11.5],
+        "fade": 12.5,
+        "harmonic": [100.0 + h for h in range(ms)],
+        "sine_amplitude": [[200.0 + 2 * h + j for j in range(nq)] for h in range(ms)],
+        "sine_phase": [[400.0 + 2 * h + j for j in range(nq)] for h in range(ms)],
+    }
+    block = params.pack([1000.0 + i for i in range(nd)], [2000.0 + i for i in range(5)], prog, "pid", nq)
+    u = params.unpack(block, nd)
+    off = header_offsets()
+    d = L.dims(nq, nd)
+    for f in L.FIELDS:
+        n = L.count(f, d)
+        got = list(struct.unpack_from(f"<{n}{L.TYPES[f.type][0]}", block, off[f.name]))
+        if f.name == "crc":
+            assert got == [params.crc16(block[: off["crc"]])]
+            continue
+        want = (u["program"] if f.program else u)[f.name]
+        flat = [x for row in want for x in row] if len(f.shape) > 1 else want if f.shape else [want]
+        assert got == flat, f.name
+    assert u["mode"] == 2 and u["program"]["kind"] == 3 and u["program"]["n_sines"] == 7
+
+
+def test_the_layout_check_rejects_a_wrong_offset(tmp_path):
+    """pmpm_params.c's compile-time check: a header whose offset of one field disagrees with the size of the
+    field before it (in the C's own macros) does not compile; the generated one does."""
+    header = (GENERATED / "include" / "pmpm_params.h").read_text()
+    src = GENERATED / "src" / "pmpm_params.c"
+    for name, shift in (("", 0), ("GOAL", 4), ("SINE_PHASE", -4), ("CRC", 4)):
+        inc = tmp_path / f"inc{name}"
+        inc.mkdir()
+        text = header
+        if name:
+            m = re.search(rf"#define PMPM_PARAMS_OFF_{name} (\d+)u", header)
+            text = header.replace(m.group(0), f"#define PMPM_PARAMS_OFF_{name} {int(m.group(1)) + shift}u")
+            assert text != header
+        (inc / "pmpm_params.h").write_text(text)
+        proc = subprocess.run(
+            ["cc", "-std=c99", "-fsyntax-only", f"-I{inc}", f"-I{GENERATED / 'include'}", str(src)],
+            capture_output=True,
+            text=True,
+        )
+        if name:
+            assert proc.returncode != 0 and "params_layout_check" in proc.stderr, name
+        else:
+            assert proc.returncode == 0, proc.stderr[-2000:]
