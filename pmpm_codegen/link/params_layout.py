@@ -17,6 +17,7 @@ The reals are IEEE-754 float32 (``pmpm_real`` on the wire); the program's fields
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass
 
 from ..shared import MODES
@@ -78,10 +79,15 @@ BODY = FIELDS[:-1]
 
 def dims(nq: int, n_design: int, max_sines: int = MAX_SINES) -> dict[str, int]:
     """The sizes of ``DIMS`` for a block of nq axes and a design vector of n_design entries."""
+    out = {}
     for name, v in (("n_q", nq), ("n_design", n_design), ("max_sines", max_sines)):
-        if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+        try:
+            out[name] = operator.index(v)  # an integer (numpy's too), never a float or a string
+        except TypeError:
+            out[name] = -1
+        if isinstance(v, bool) or out[name] < 0:
             raise ValueError(f"parameter block: {name} = {v!r}, expected an integer >= 0")
-    return {"n_q": nq, "n_design": n_design, "n_pid": len(PID_KEYS), "max_sines": max_sines}
+    return {**out, "n_pid": len(PID_KEYS)}
 
 
 def count(field: Field, d: dict[str, int]) -> int:
