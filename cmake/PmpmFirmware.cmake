@@ -4,9 +4,10 @@
 #   pmpm_controller      the controller as a static library, float, for the target (-fstack-usage)
 #   pmpm_fw_qemu         firmware/main.c + startup_cm4.c + the replaying HAL for QEMU mps2-an386
 #                        (semihosting); pmpm_fw_qemu.elf, .map, and the size after linking
-#   pmpm_fw_stm32f4      firmware/main_pil.c + the serial link (pmpm_link.c) + the STM32F405 startup,
-#                        linker script and HAL (firmware/stm32f4/): the processor-in-the-loop image, sensors
-#                        and reference over USART1 (`pmpm-codegen pil`; QEMU netduinoplus2 or a board)
+#   pmpm_fw_stm32f4      firmware/main_pil.c + the serial link (pmpm_link.c) + the watchdog's rule
+#                        (pmpm_watchdog.c) + the STM32F405 startup, linker script and HAL (firmware/stm32f4/):
+#                        the processor-in-the-loop image, sensors and reference over USART1 (`pmpm-codegen pil`;
+#                        QEMU netduinoplus2 or a board)
 #   pmpm_fw_stm32f4_adc  the same with the pressures from ADC1 (PMPM_STM32_PRESSURE_ADC=1): the rig image
 #
 # A real board links its own HAL (pmpm_hal.h), startup and linker script with main.c and pmpm_controller.
@@ -85,7 +86,8 @@ endfunction()
 set(PMPM_STM32_BAUD 921600 CACHE STRING "USART1 baud rate of the STM32F4 link")
 function(pmpm_stm32f4_target name pressure_adc)
   set(fw "${CMAKE_CURRENT_SOURCE_DIR}/firmware")
-  set(sources "${fw}/main_pil.c" "${fw}/pmpm_link.c" "${fw}/stm32f4/startup_stm32f4.c" "${fw}/stm32f4/hal_stm32f4.c")
+  set(sources "${fw}/main_pil.c" "${fw}/pmpm_link.c" "${fw}/pmpm_watchdog.c" "${fw}/stm32f4/startup_stm32f4.c"
+              "${fw}/stm32f4/hal_stm32f4.c")
   pmpm_handwritten_warnings(${sources})
   add_executable(${name} ${sources})
   set_target_properties(${name} PROPERTIES SUFFIX ".elf" C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF

@@ -207,6 +207,11 @@ def test_c_board_session(host, nq):
     assert _replies(host.board(P.hello(3, 7, nq)), nq)[0][3]["code"] == 9
     (r,) = _replies(host.board(P.hello(4, 2, nq, 250)), nq)
     assert r[1] == P.HELLO_REPLY and r[3].n_q == nq and r[3].timeout_ms == 250 and r[3].sample_us == 5000
+    assert (r[3].reset_cause, r[3].reset_flags, r[3].watchdog_ms) == ("power-on", 0x0E, 270)  # link_host.c's
+    # a longer timeout than the board's watchdog outlasts: the board grants its longest, and says so
+    (r2,) = _replies(host.board(P.hello(4, 2, nq, 60000)), nq)
+    assert (r2[3].timeout_ms, r2[3].watchdog_ms) == (30000, 30020)
+    (r,) = _replies(host.board(P.hello(4, 2, nq, 250)), nq)
     # samples 0, 1: COMMAND with the frame's values (link_host.c echoes theta, p / 1e6)
     (r,) = _replies(host.board(P.sensors(5, 0, [0.01, 0.02, 0.03], [1e5, 2e5, 3e5], ref)), nq)
     assert r[1] == P.COMMAND and r[2] == 5 and r[3].sample == 0 and r[3].profile_ticks == 1000
@@ -422,6 +427,46 @@ def test_board_timeout_closes_the_valves(stm32_elf, nq):
         assert ses.stop()["frame_errors"] == 0
     finally:
         b.close()
+
+
+def test_board_reports_its_reset_cause_and_drives_the_watchdog(stm32_elf, nq, tmp_path):
+    """The image runs with its watchdog and says why it started: QEMU 7.2 models neither the RCC (RCC_CSR
+    reads 0: no flag, cause "unknown") nor the IWDG (never bites; the rule is tested on the host,
+    tests/test_watchdog.py). QEMU logs the accesses to what it does not model (``-d unimp``; the IWDG's address
+    is its "I2S2ext" there): the reset flags read and cleared first, no watchdog before the first step, then
+    start, program (2,020 ms for the 2,000 ms link timeout asked under QEMU: /32, reload 2966), feed; a HELLO
+    asking a longer timeout than the watchdog outlasts gets the longest (22,290 ms) and the next step programs
+    22,310 ms (/256, reload 4095)."""
+    log = tmp_path / "unimp.log"
+    b = pil.Board(stm32_elf, extra=["-d", "unimp", "-D", str(log)])
+    try:
+        ses = Session(b.transport, nq, timeout=2.0)
+        h = ses.hello(0, 0)
+        assert (h.reset_cause, h.reset_flags, h.timeout_ms, h.watchdog_ms) == ("unknown", 0, 50, 70)
+        assert ses.hello(0, 2000).watchdog_ms == 2020  # QEMU's board clock is 10.5x fast: a 2 s link timeout
+        ref = [[0.0] * nq] * 4
+        before = log.read_text() if log.exists() else ""
+        for k in range(3):
+            ses.step(k, [0, 0, 0], [2e5, 2e5, 2e5], ref)
+        h2 = ses.hello(0, 60000)
+        assert (h2.reset_cause, h2.timeout_ms, h2.watchdog_ms) == ("unknown", 22290, 22310)
+        ses.step(0, [0, 0, 0], [2e5, 2e5, 2e5], ref)
+        assert ses.stop()["frame_errors"] == 0
+    finally:
+        b.close()
+    text = log.read_text()
+    rcc = re.findall(
+        r"^RCC: unimplemented device (read|write) +\(size 4, offset 0x(\w+)(?:, value 0x(\w+))?\)", text, re.M
+    )
+    assert rcc[:2] == [("read", "074", ""), ("write", "074", "01000000")]  # RCC_CSR read, then RMVF
+    iwdg = r"^(?:IWDG|I2S2ext): unimplemented device write \(size 4, offset 0x(\w+), value 0x(\w+)\)"
+    assert not re.search(iwdg, before, re.M)  # not started before the first step
+    w = [(int(o, 16), int(v, 16)) for o, v in re.findall(iwdg, text, re.M)]
+    kr, pr, rlr = 0x0, 0x4, 0x8
+    assert w[:6] == [(kr, 0xCCCC), (kr, 0xAAAA), (kr, 0x5555), (pr, 3), (rlr, 2966), (kr, 0xAAAA)]
+    assert w[6:8] == [(kr, 0xAAAA), (kr, 0xAAAA)]  # steps 1 and 2: fed
+    assert w[8:12] == [(kr, 0xAAAA), (kr, 0x5555), (pr, 6), (rlr, 4095)]  # the new session's first step
+    assert set(w[12:]) == {(kr, 0xAAAA)}  # then fed only: the step, and after STOP the safe steps
 
 
 def scaled_kc_block(gen, factor: float) -> bytes:

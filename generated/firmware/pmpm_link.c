@@ -313,6 +313,8 @@ static void reply_hello(pmpm_link_board_t *b)
 {
     uint8_t body[PMPM_LINK_HELLO_REPLY_BODY];
     uint8_t *o = body;
+    uint32_t wd = b->watchdog_margin_ms != 0u ? (uint32_t)b->timeout_ms + b->watchdog_margin_ms : 0u;
+    uint16_t watchdog_ms = (uint16_t)(wd > 0xFFFFu ? 0xFFFFu : wd);
     *o++ = (uint8_t)PMPM_LINK_NQ;
     *o++ = b->board_id;
     *o++ = (uint8_t)(b->timeout_ms & 0xFFu);
@@ -322,6 +324,11 @@ static void reply_hello(pmpm_link_board_t *b)
     o = put_u32(o, b->cal_instructions);
     o = put_u32(o, PMPM_LINK_SAMPLE_US);
     memcpy(o, config_sha, sizeof config_sha);
+    o += sizeof config_sha;
+    *o++ = b->reset_cause;
+    *o++ = b->reset_flags;
+    *o++ = (uint8_t)(watchdog_ms & 0xFFu);
+    *o = (uint8_t)(watchdog_ms >> 8);
     b->reply_len = pmpm_link_frame(PMPM_LINK_HELLO_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
 }
 
@@ -352,6 +359,9 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte)
         b->restart = 1;
         b->mode = b->msg.mode;
         b->timeout_ms = b->msg.timeout_ms != 0u ? b->msg.timeout_ms : b->default_timeout_ms;
+        if (b->max_timeout_ms != 0u && b->timeout_ms > b->max_timeout_ms) {
+            b->timeout_ms = b->max_timeout_ms; /* the longest the board's watchdog outlasts */
+        }
         b->have_command = 0;
         b->command_len = 0u;
         b->params_applied = 0u;

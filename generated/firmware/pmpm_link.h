@@ -17,7 +17,9 @@
  *                                        its own version, length and CRC inside), after HELLO
  *   HELLO_REPLY  0x81      board->host   u8 n_q, u8 board id, u16 timeout ms, u32 profile clock Hz,
  *                                        u32 calibration ticks, u32 calibration instructions,
- *                                        u32 sample time us, u8 config sha256[8]
+ *                                        u32 sample time us, u8 config sha256[8], u8 reset cause (PMPM_LINK_RESET_*),
+ *                                        u8 reset flags (the board's own: STM32F4 RCC_CSR bits 31..24 at start),
+ *                                        u16 watchdog timeout ms of this session (0: no watchdog)
  *   COMMAND      0x82      board->host   u32 sample, f32 duty[6], u32 controller status, u32 link status,
  *                                        u32 profile ticks of pmpm_ctrl_step, u32 frame errors so far
  *   STOP_REPLY   0x83      board->host   u32 frame errors, u32 stack bytes used
@@ -29,7 +31,12 @@
  * repeated PARAMS is applied again (the same block twice is the same as once: same law, bumpless).
  * A PARAMS is applied between two samples, never inside a step; the next COMMAND's link status says
  * PMPM_LINK_ST_PARAMS or PMPM_LINK_ST_PARAMS_REJECTED.
- * Version 2 added PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
+ * The timeout in HELLO_REPLY is the one granted: a board with a watchdog grants at most max_timeout_ms (the
+ * watchdog must outlast it, pmpm_watchdog.h). The reset cause is the board's last reset's, the same in
+ * every HELLO_REPLY until the next reset (a watchdog reset: the firmware hung and the board restarted with
+ * every valve closed).
+ * Version 3 added the reset cause, the reset flags and the watchdog timeout to HELLO_REPLY; version 2 added
+ * PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
  * Everything is static: the parser holds one frame buffer and decodes in place, no malloc.
  */
 #ifndef PMPM_LINK_H
@@ -42,7 +49,7 @@
 extern "C" {
 #endif
 
-#define PMPM_LINK_VERSION 2u
+#define PMPM_LINK_VERSION 3u
 #define PMPM_LINK_NQ 2
 #define PMPM_LINK_SAMPLE_US 5000u
 #define PMPM_LINK_CONFIG_SHA "f8fcbcbf0ecad18b" /* first PMPM_LINK_CONFIG_SHA_BYTES bytes of the config sha256, hex */
@@ -70,7 +77,7 @@ extern "C" {
 #define PMPM_LINK_HEADER 4u
 #define PMPM_LINK_HELLO_BODY 4u
 #define PMPM_LINK_SENSORS_BODY (4u + 4u * (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + PMPM_LINK_NREF * PMPM_LINK_NQ))
-#define PMPM_LINK_HELLO_REPLY_BODY 28u
+#define PMPM_LINK_HELLO_REPLY_BODY 32u
 #define PMPM_LINK_COMMAND_BODY 44u
 #define PMPM_LINK_STOP_REPLY_BODY 8u
 #define PMPM_LINK_ERROR_BODY 4u
@@ -112,6 +119,16 @@ extern "C" {
 /* board ids (HELLO_REPLY) */
 #define PMPM_LINK_BOARD_HOST 0u
 #define PMPM_LINK_BOARD_STM32F4 1u
+
+/* reset causes (HELLO_REPLY): why the board last started */
+#define PMPM_LINK_RESET_UNKNOWN 0u         /* the board reports none (QEMU, the host board) */
+#define PMPM_LINK_RESET_POWER_ON 1u
+#define PMPM_LINK_RESET_PIN 2u             /* the reset pin (NRST), e.g. a debugger or the reset button */
+#define PMPM_LINK_RESET_BROWN_OUT 3u
+#define PMPM_LINK_RESET_SOFTWARE 4u        /* the firmware asked for it (SYSRESETREQ) */
+#define PMPM_LINK_RESET_WATCHDOG 5u        /* the independent watchdog: the firmware hung */
+#define PMPM_LINK_RESET_WINDOW_WATCHDOG 6u
+#define PMPM_LINK_RESET_LOW_POWER 7u
 
 uint16_t pmpm_link_crc16(const uint8_t *data, size_t n);
 /* COBS: encode n bytes (no delimiter written); returns the encoded length, 0 if cap is too small. */
@@ -162,6 +179,9 @@ typedef struct pmpm_link_board {
     uint8_t board_id;
     uint16_t default_timeout_ms;
     uint32_t clock_hz, cal_ticks, cal_instructions, stack_bytes;
+    uint8_t reset_cause, reset_flags; /* PMPM_LINK_RESET_*, the board's own flags */
+    uint16_t watchdog_margin_ms; /* the watchdog's timeout beyond the link's (0: no watchdog) */
+    uint16_t max_timeout_ms;     /* the longest link timeout granted (0: any) */
     uint32_t params_applied;     /* blocks applied since HELLO */
     uint8_t reply[PMPM_LINK_MAX_TX_ENCODED];
     size_t reply_len;            /* bytes of reply to send (0: nothing) */

@@ -8,6 +8,8 @@
  *                   is answered with duty[i] = theta/p of the frame (i < 3: theta[i], else p[i-3] / 1e6),
  *                   status = sample, profile = 1000 + sample; a PARAMS event with result = the block's
  *                   first four bytes (little-endian u32); then "END"
+ * The board grants a link timeout up to 30000 ms, reports a watchdog 20 ms beyond it and the reset cause
+ * power-on with the flags 0x0e (an STM32F4's after a power-on reset), as a board with a watchdog would.
  * Every output line ends with a newline; the program flushes after each.
  */
 #include <stdio.h>
@@ -48,6 +50,10 @@ int main(void)
     board.clock_hz = 1u;
     board.cal_ticks = 1u;
     board.cal_instructions = 1u;
+    board.max_timeout_ms = 30000u;
+    board.watchdog_margin_ms = 20u;
+    board.reset_cause = PMPM_LINK_RESET_POWER_ON;
+    board.reset_flags = 0x0Eu;
     while (fgets(line, sizeof line, stdin)) {
         char *arg = strchr(line, ' ');
         size_t n;

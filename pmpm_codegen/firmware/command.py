@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..link.protocol import reset_summary
 from ..manifest import Manifest
 from ..options import write_atomic
 from ..shared import REJECTED, Status
@@ -229,6 +230,13 @@ def run_firmware(
         },
         "budget": BUDGET,
     }
+    if run.board_info is not None:  # the board's own account over the link: why it last started, its watchdog
+        report["board_reset"] = {
+            "reset_cause": run.board_info["reset_cause"],
+            "reset_flags": run.board_info["reset_flags"],
+            "watchdog_ms": run.board_info["watchdog_ms"],
+            "link_timeout_ms": run.board_info["timeout_ms"],
+        }
     report["budget_met"] = {
         "flash": breakdown.get("flash", {}).get(CONTROLLER_MODEL, 0) <= BUDGET["controller_model_flash_bytes"],
         "ram_total": report["ram_total_bytes"] <= BUDGET["ram_total_bytes"],
@@ -280,6 +288,9 @@ def _summary(r: dict, say) -> None:
         )
     )
     say(f"  soft-double / double-libm symbols: {', '.join(r['soft_double_symbols']) or 'none'}")
+    if "board_reset" in r:
+        b = r["board_reset"]
+        say("  board: " + reset_summary(b["reset_cause"], b["reset_flags"], b["watchdog_ms"], b["link_timeout_ms"]))
     flips = sum(len(v) for v in c["status_limit_bit_flips"].values())
     say(
         f"  against the host double build: max |duty diff| {r['max_abs_diff']:.3g} (tolerance {DUTY_TOL:g}), "

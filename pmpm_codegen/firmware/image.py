@@ -69,6 +69,7 @@ def _component(origin: str) -> str:
         ("hal_qemu_replay", "HAL (QEMU replay)"),
         ("hal_stm32f4", "HAL (STM32F4)"),
         ("pmpm_link", "link"),
+        ("pmpm_watchdog", "watchdog"),
         ("startup_cm4", "startup"),
         ("startup_stm32f4", "startup"),
         ("main_pil.c", "main"),

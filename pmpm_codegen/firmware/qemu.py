@@ -3,6 +3,7 @@ cross-check; the telemetry it prints, parsed."""
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import struct
 import subprocess
@@ -26,6 +27,7 @@ class QemuRun:
     stack_used: int
     stdout: str
     sensed: np.ndarray  # (n, 6): the posture (rad) and pressures (Pa) the controller read, from the telemetry
+    board_info: dict | None = None  # the board's HELLO_REPLY (over the link only): reset cause, watchdog, clock
 
     def rig_log(self, sample_time: float) -> dict:
         """The telemetry as rig-log columns (pmpm_codegen/ident/logs.py, FORMATS["rig"])."""
@@ -208,4 +210,5 @@ def run_link_replay(elf: Path, replay, si: dict, reference, config_sha: str | No
         int(stop["stack_bytes"]),
         "",
         sensed,
+        dataclasses.asdict(hello),
     )

@@ -13,7 +13,9 @@ from .transport import LinkError, SerialTransport, TcpTransport
 QEMU_BOARD_TIMEOUT_MS = 2000
 
 
-def qemu_command(elf: Path, port: int, machine: str = "netduinoplus2") -> list[str]:
+def qemu_command(elf: Path, port: int, machine: str = "netduinoplus2", extra: list[str] | None = None) -> list[str]:
+    """The emulated board, its USART1 on the host's socket at ``port``; ``extra``: more QEMU options (e.g. ``-d
+    unimp -D FILE``: the accesses to the devices QEMU does not model, such as the IWDG and the RCC, logged)."""
     return [
         "qemu-system-arm",
         "-M",
@@ -27,13 +29,21 @@ def qemu_command(elf: Path, port: int, machine: str = "netduinoplus2") -> list[s
         "shift=0",
         "-kernel",
         str(elf),
+        *(extra or []),
     ]
 
 
 class Board:
     """A board to talk to: QEMU started here (and stopped at close), or a serial port."""
 
-    def __init__(self, elf: Path | None, port: str | None = None, baud: int = 921600, machine: str = "netduinoplus2"):
+    def __init__(
+        self,
+        elf: Path | None,
+        port: str | None = None,
+        baud: int = 921600,
+        machine: str = "netduinoplus2",
+        extra: list[str] | None = None,
+    ):
         self.proc = None
         self.command = None
         if port:
@@ -41,7 +51,7 @@ class Board:
             self.name = f"serial {port} @ {baud}"
             return
         srv = TcpTransport.listen()
-        self.command = qemu_command(elf, srv.getsockname()[1], machine)
+        self.command = qemu_command(elf, srv.getsockname()[1], machine, extra)
         self.proc = subprocess.Popen(
             self.command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE
         )

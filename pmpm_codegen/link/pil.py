@@ -360,6 +360,8 @@ def _summary(r: dict, say) -> None:
         f"{r['rounding_reference']['max_duty_diff']:.2e});"
         f" instructions per step typical {ips['typical']:.0f}, worst {ips['worst']:.0f}; stack {r['stack_bytes']} B"
     )
+    bi = r["board_info"]
+    say("  board: " + P.reset_summary(bi["reset_cause"], bi["reset_flags"], bi["watchdog_ms"], bi["timeout_ms"]))
     if "image" in r:
         say(f"  image: flash {r['image']['flash_bytes']} B, static RAM {r['image']['ram_bytes']} B")
     say("  within tolerance" if r["within_tolerance"] else "  OUTSIDE the tolerance")

@@ -17,8 +17,9 @@ from cobs import cobs
 
 from ..shared import Status
 
-#: 2: PARAMS / PARAMS_REPLY added (1: HELLO, SENSORS, STOP and their replies)
-VERSION = 2
+#: 3: the reset cause, reset flags and watchdog timeout added to HELLO_REPLY; 2: PARAMS / PARAMS_REPLY added
+#: (1: HELLO, SENSORS, STOP and their replies)
+VERSION = 3
 
 HELLO, SENSORS, STOP, PARAMS = 0x01, 0x02, 0x03, 0x04
 HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, ERROR = 0x81, 0x82, 0x83, 0x84, 0xEE
@@ -55,10 +56,22 @@ HELLO_BOARD_PROGRAM = 0x80
 #: PARAMS_REPLY result of a block that failed a check (PMPM_STATUS_PARAMS_REJECTED)
 PARAMS_REJECTED = int(Status.PARAMS_REJECTED)
 BOARDS = {0: "host", 1: "stm32f4"}
+#: why the board last started (PMPM_LINK_RESET_*; the STM32F4 reads RCC_CSR: firmware/pmpm_watchdog.c)
+RESET_CAUSES = {
+    0: "unknown",
+    1: "power-on",
+    2: "pin",
+    3: "brown-out",
+    4: "software",
+    5: "watchdog",
+    6: "window watchdog",
+    7: "low-power",
+}
 
 HEADER = struct.Struct("<BBH")
 HELLO_BODY = struct.Struct("<BBH")  # mode, n_q, timeout ms
-HELLO_REPLY_BODY = struct.Struct("<BBHIIII8s")  # n_q, board, timeout ms, clock Hz, cal ticks, cal insns, Ts us, sha
+#: n_q, board, timeout ms, clock Hz, cal ticks, cal insns, Ts us, sha, reset cause, reset flags, watchdog ms
+HELLO_REPLY_BODY = struct.Struct("<BBHIIII8sBBH")
 COMMAND_BODY = struct.Struct("<I6fIIII")  # sample, duty[6], status, link status, profile ticks, frame errors
 STOP_REPLY_BODY = struct.Struct("<II")  # frame errors, stack bytes
 ERROR_BODY = struct.Struct("<BBH")  # code, offending type, offending seq
@@ -110,6 +123,9 @@ class HelloReply:
     cal_instructions: int
     sample_us: int
     config_sha: str
+    reset_cause: str = "unknown"  #: why the board last started (RESET_CAUSES)
+    reset_flags: int = 0  #: the board's own reset flags (STM32F4: RCC_CSR bits 31..24 at start)
+    watchdog_ms: int = 0  #: the board's watchdog timeout in this session (0: none)
 
     @property
     def instructions_per_tick(self) -> float:
@@ -131,7 +147,8 @@ def decode(msg_type: int, body: bytes, n_q: int):
     try:
         if msg_type == HELLO_REPLY:
             v = HELLO_REPLY_BODY.unpack(body)
-            return HelloReply(v[0], BOARDS.get(v[1], f"board {v[1]}"), v[2], v[3], v[4], v[5], v[6], v[7].hex())
+            board, cause = BOARDS.get(v[1], f"board {v[1]}"), RESET_CAUSES.get(v[8], f"cause {v[8]}")
+            return HelloReply(v[0], board, v[2], v[3], v[4], v[5], v[6], v[7].hex(), cause, v[9], v[10])
         if msg_type == COMMAND:
             v = COMMAND_BODY.unpack(body)
             return Command(v[0], tuple(v[1:7]), v[7], v[8], v[9], v[10])
@@ -145,6 +162,12 @@ def decode(msg_type: int, body: bytes, n_q: int):
     except struct.error:
         raise FrameError(f"{TYPE_NAMES.get(msg_type, hex(msg_type))} body of {len(body)} bytes") from None
     raise FrameError(f"unexpected message type 0x{msg_type:02x}")
+
+
+def reset_summary(cause: str, flags: int, watchdog_ms: int, timeout_ms: int) -> str:
+    """A HELLO_REPLY's reset cause and watchdog in one line (the pil and firmware reports)."""
+    dog = f"watchdog {watchdog_ms} ms (link timeout {timeout_ms} ms)" if watchdog_ms else "no watchdog"
+    return f"reset cause {cause}" + (f" (flags 0x{flags:02x})" if flags else "") + f", {dog}"
 
 
 def hello(seq: int, mode: int, n_q: int, timeout_ms: int = 0) -> bytes:

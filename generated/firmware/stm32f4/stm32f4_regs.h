@@ -17,6 +17,7 @@
 #define RCC_AHB1ENR PMPM_REG(RCC_BASE + 0x30u)
 #define RCC_APB1ENR PMPM_REG(RCC_BASE + 0x40u)
 #define RCC_APB2ENR PMPM_REG(RCC_BASE + 0x44u)
+#define RCC_CSR PMPM_REG(RCC_BASE + 0x74u) /* reset flags 31..25 (pmpm_watchdog.h), RMVF 24, LSIRDY 1, LSION 0 */
 #define RCC_CR_HSEON (1u << 16)
 #define RCC_CR_HSERDY (1u << 17)
 #define RCC_CR_PLLON (1u << 24)
@@ -34,6 +35,19 @@
 #define RCC_APB1ENR_TIM4 (1u << 2)
 #define RCC_APB2ENR_USART1 (1u << 4)
 #define RCC_APB2ENR_ADC1 (1u << 8)
+#define RCC_CSR_RMVF (1u << 24)
+
+/* independent watchdog IWDG (19.4), clocked by the LSI; not modelled by QEMU 7.2 (reads 0, writes ignored) */
+#define IWDG_BASE 0x40003000u
+#define IWDG_KR PMPM_REG(IWDG_BASE + 0x00u)
+#define IWDG_PR PMPM_REG(IWDG_BASE + 0x04u)
+#define IWDG_RLR PMPM_REG(IWDG_BASE + 0x08u)
+#define IWDG_SR PMPM_REG(IWDG_BASE + 0x0Cu)
+#define IWDG_KR_UNLOCK 0x5555u /* write access to PR and RLR */
+#define IWDG_KR_RELOAD 0xAAAAu /* the counter back to RLR (the feed) */
+#define IWDG_KR_START 0xCCCCu  /* start (the LSI is forced on); nothing stops it but a reset */
+#define IWDG_SR_PVU (1u << 0)  /* a prescaler update in progress */
+#define IWDG_SR_RVU (1u << 1)  /* a reload update in progress */
 
 /* Flash interface (3.9) */
 #define FLASH_ACR PMPM_REG(0x40023C00u)

@@ -17,12 +17,26 @@
  *            (processor in the loop).
  *   profile  SysTick free running on the processor clock (24 bit); HELLO_REPLY carries a calibration (the
  *            ticks of a loop of known instruction count) so the host converts ticks to instructions.
+ *   watchdog the IWDG, fed only by a completed step (the rule, the timeout and why: pmpm_watchdog.h): started
+ *            and fed by the first COMMAND sent, fed by every COMMAND after it, and, while every valve is
+ *            closed (the link's timeout, STOP), by the safe step of the wait loop once a sample period; its
+ *            timeout is the session's link timeout + PMPM_WDG_MARGIN_SAMPLES samples at the fastest LSI
+ *            (70 ms for 50 ms at Ts 5 ms). The fault handler closes every valve and stops feeding it, so a
+ *            fault after the first step ends in a watchdog reset.
+ *   reset    RCC_CSR's reset flags are read first thing at init and cleared (RMVF); HELLO_REPLY reports
+ *            the cause (pmpm_wdg_reset_cause) and the flags. The valves are closed from reset: the pins are
+ *            inputs until pins_init (the valve drivers' pull-downs hold them closed), then TIM3/TIM4
+ *            outputs with every compare register 0 (timer_pwm_init); the safe state is every valve closed
+ *            (the config has no venting option). QEMU 7.2 models neither the IWDG nor the RCC: the
+ *            registers read 0 (no flag: cause unknown; every bounded wait ends at once) and the watchdog
+ *            never bites there, so its rule is tested on the host (tests/test_watchdog.py).
  */
 #include <stdint.h>
 #include <string.h>
 
 #include "pmpm_hal.h"
 #include "pmpm_link.h"
+#include "pmpm_watchdog.h"
 #include "stm32f4_regs.h"
 
 #ifndef PMPM_STM32_BAUD
@@ -64,6 +78,7 @@ const pmpm_link_msg_t *pmpm_hal_link_message(void);
 uint32_t pmpm_link_params(const uint8_t *block, uint32_t len); /* main_pil.c */
 
 static pmpm_link_board_t link;
+static pmpm_wdg_t wdg;
 static uint32_t core_hz = HSI_HZ;
 static uint32_t apb1_hz = HSI_HZ;
 static uint32_t apb2_hz = HSI_HZ;
@@ -213,6 +228,29 @@ static uint32_t adc_read(uint32_t channel)
 }
 #endif
 
+/* what pmpm_watchdog.c decided (PMPM_WDG_*), in its order */
+static void watchdog(uint32_t act)
+{
+    if (act & PMPM_WDG_SAFE_STEP) {
+        close_valves();
+    }
+    if (act & PMPM_WDG_START) {
+        IWDG_KR = IWDG_KR_START;
+    }
+    if (act & PMPM_WDG_PROGRAM) {
+        IWDG_KR = IWDG_KR_RELOAD; /* a full count at the old values for the update's few LSI cycles */
+        (void)wait_set(&IWDG_SR, IWDG_SR_PVU | IWDG_SR_RVU, 0u); /* a previous update done (bounded) */
+        IWDG_KR = IWDG_KR_UNLOCK;
+        IWDG_PR = wdg.pr;
+        IWDG_RLR = wdg.rlr;
+        (void)wait_set(&IWDG_SR, IWDG_SR_PVU | IWDG_SR_RVU, 0u); /* in effect before the feed below */
+    }
+    if (act & PMPM_WDG_FEED) {
+        IWDG_KR = IWDG_KR_RELOAD;
+    }
+}
+
+/* every valve closed, and the watchdog fed no more: once it runs, the board resets with the valves closed */
 void pmpm_fault_handler(void)
 {
     close_valves();
@@ -224,6 +262,8 @@ void pmpm_hal_init(void)
 {
     uint32_t t0;
     uint32_t loop;
+    uint32_t csr = RCC_CSR; /* why this start: the flags of the reset, read before anything else */
+    RCC_CSR = csr | RCC_CSR_RMVF; /* cleared, so the next start reads only its own */
     SCB_CPACR |= 0xFu << 20; /* the FPU (startup did it already; harmless) */
     clock_init();
     pins_init();
@@ -236,6 +276,11 @@ void pmpm_hal_init(void)
     SYST_CSR = SYST_CSR_ENABLE_CPUCLK;
     usart_init();
     pmpm_link_board_init(&link, PMPM_LINK_BOARD_STM32F4, PMPM_STM32_LINK_TIMEOUT_MS);
+    link.reset_cause = pmpm_wdg_reset_cause(csr);
+    link.reset_flags = (uint8_t)((csr & PMPM_WDG_CSR_FLAGS) >> 24);
+    link.watchdog_margin_ms = (uint16_t)pmpm_wdg_timeout_ms(0u, PMPM_LINK_SAMPLE_US);
+    link.max_timeout_ms = pmpm_wdg_max_link_timeout_ms(PMPM_LINK_SAMPLE_US);
+    pmpm_wdg_init(&wdg, PMPM_LINK_SAMPLE_US, core_hz / PMPM_HAL_TICK_HZ);
     t0 = SYST_CVR;
     spin(CAL_LOOPS);
     loop = (t0 - SYST_CVR) & SYST_MASK;
@@ -258,18 +303,22 @@ int pmpm_hal_wait_tick(void)
         int ev;
         if ((sr & USART_SR_RXNE) == 0u) {
             uint32_t now;
+            uint32_t dt;
             /* poll the USART at most every POLL_GAP loop passes (~0.6 us at 168 MHz, a 20th of a byte at
              * 921600 baud): under QEMU every peripheral read takes the emulator's global lock, and a tight
              * polling loop starves the thread that delivers the received bytes (measured: 0.7 ms a byte) */
             spin(POLL_GAP);
             now = SYST_CVR;
-            idle_ticks += (last - now) & SYST_MASK;
+            dt = (last - now) & SYST_MASK;
+            idle_ticks += dt;
             last = now;
             if (link.running && !timed_out && idle_ticks / (core_hz / 1000u) >= link.timeout_ms) {
                 close_valves();
+                pmpm_wdg_safe_state(&wdg);
                 link.link_status |= PMPM_LINK_ST_TIMEOUT;
                 timed_out = 1;
             }
+            watchdog(pmpm_wdg_idle(&wdg, dt)); /* a safe step once a sample period while every valve is closed */
             continue;
         }
         byte = (uint8_t)(USART_DR(USART1_BASE) & 0xFFu); /* also clears ORE/FE/NE: the CRC rejects the frame */
@@ -289,6 +338,7 @@ int pmpm_hal_wait_tick(void)
         }
         if (ev == PMPM_LINK_EV_STOP) {
             close_valves();
+            pmpm_wdg_safe_state(&wdg);
             link.stack_bytes = pmpm_stack_high_water();
             pmpm_link_board_stop_reply(&link);
         }
@@ -385,11 +435,12 @@ void pmpm_hal_report(uint32_t sample, const pmpm_real theta[PMPM_NAXES], const p
     }
     pmpm_link_board_command(&link, d, status, profile);
     send(link.reply, link.reply_len);
+    watchdog(pmpm_wdg_control_step(&wdg, link.timeout_ms)); /* a control step completed */
 }
 
 void pmpm_hal_stop(void)
 {
-    close_valves();
+    close_valves(); /* (main never ends: its loop has no exit; were it to, the watchdog would reset the board) */
     for (;;) {
     }
 }
