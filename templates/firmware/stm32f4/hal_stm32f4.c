@@ -24,12 +24,14 @@
  *            (70 ms for 50 ms at Ts 5 ms). The fault handler closes every valve and stops feeding it, so a
  *            fault after the first step ends in a watchdog reset.
  *   reset    RCC_CSR's reset flags are read first thing at init and cleared (RMVF); HELLO_REPLY reports
- *            the cause (pmpm_wdg_reset_cause) and the flags. The valves are closed from reset: the pins are
- *            inputs until pins_init (the valve drivers' pull-downs hold them closed), then TIM3/TIM4
- *            outputs with every compare register 0 (timer_pwm_init); the safe state is every valve closed
- *            (the config has no venting option). QEMU 7.2 models neither the IWDG nor the RCC: the
- *            registers read 0 (no flag: cause unknown; every bounded wait ends at once) and the watchdog
- *            never bites there, so its rule is tested on the host (tests/test_watchdog.py).
+ *            the cause (pmpm_wdg_reset_cause) and the flags. Every start, a watchdog reset's too, is in the
+ *            safe state, every valve closed (the config has no venting option): from reset to pins_init the
+ *            valve pins are undriven GPIO inputs (a valve driver must read that as closed, e.g. by a
+ *            pull-down), then the outputs of TIM3/TIM4, disabled until timer_pwm_init has set every compare
+ *            register to 0 (closed) and started them. QEMU 7.2 models neither the IWDG nor the RCC: the
+ *            registers read 0 (no flag: cause unknown; IWDG_SR never busy) and the watchdog never bites
+ *            there, so its rule is tested on the host (tests/test_watchdog.py). It stops while a debugger
+ *            halts the core (DBGMCU_APB1_FZ.DBG_IWDG_STOP), so a breakpoint causes no reset.
  */
 #include <stdint.h>
 #include <string.h>
@@ -235,6 +237,7 @@ static void watchdog(uint32_t act)
         close_valves();
     }
     if (act & PMPM_WDG_START) {
+        DBGMCU_APB1_FZ |= DBGMCU_APB1_FZ_IWDG_STOP; /* frozen while a debugger halts the core */
         IWDG_KR = IWDG_KR_START;
     }
     if (act & PMPM_WDG_PROGRAM) {

@@ -125,5 +125,8 @@
 #define SYST_MASK 0x00FFFFFFu
 #define SYST_CSR_ENABLE_CPUCLK 5u /* ENABLE | CLKSOURCE (processor clock), no interrupt */
 #define SCB_CPACR PMPM_REG(0xE000ED88u)
+/* debug support (RM0090 38.16.4): the IWDG frozen while the core is halted by a debugger */
+#define DBGMCU_APB1_FZ PMPM_REG(0xE0042008u)
+#define DBGMCU_APB1_FZ_IWDG_STOP (1u << 12)
 
 #endif /* PMPM_STM32F4_REGS_H */
