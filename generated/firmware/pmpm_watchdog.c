@@ -40,10 +40,10 @@ int pmpm_wdg_reload(uint32_t timeout_ms, uint32_t lsi_hz, uint32_t *pr, uint32_t
 {
     /* LSI cycles to wait (rounded up), then the counts of the smallest prescaler that fits them in the 12-bit
      * reload; a product beyond 32 bits is far beyond the IWDG's 2^20 cycles */
-    uint32_t p;
     if (lsi_hz != 0u && timeout_ms <= 0xFFFFFFFFu / lsi_hz) {
         uint32_t prod = timeout_ms * lsi_hz;
         uint32_t cycles = prod / MS_US + (prod % MS_US != 0u ? 1u : 0u);
+        uint32_t p;
         for (p = 0u; p <= PMPM_WDG_PR_MAX; ++p) {
             uint32_t shift = p + DIV_MIN_SHIFT; /* the divider PMPM_WDG_DIV_MIN << p */
             uint32_t counts = (cycles >> shift) + ((cycles & ((1u << shift) - 1u)) != 0u ? 1u : 0u);
