@@ -310,6 +310,22 @@ def test_host_times_out_with_a_clear_error():
     srv.close()
 
 
+def test_a_board_that_restarted_mid_session_is_named():
+    """A board that answers a sample with "SENSORS before HELLO" after the handshake lost its session (a
+    watchdog reset, a power cut): the error says so and where to read the cause."""
+    srv = TcpTransport.listen()
+    client = socket.create_connection(srv.getsockname())
+    tr = TcpTransport.accept(srv, 2.0)
+    ses = Session(tr, 2, timeout=0.2, retries=2)
+    ses.in_session = True  # as after a HELLO
+    client.sendall(P.frame(P.ERROR, 1, P.ERROR_BODY.pack(P.E_NOT_RUNNING, P.SENSORS, 1)) * 2)  # both tries
+    with pytest.raises(LinkError, match=re.escape("sample 0: the board restarted since HELLO and lost the session")):
+        ses.step(0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
+    client.close()
+    tr.close()
+    srv.close()
+
+
 @pytest.mark.parametrize(
     "opt,value",
     [

@@ -48,6 +48,8 @@ ERROR_NAMES = {
     10: "sample index out of order",
 }
 
+#: the ERROR code of a SENSORS or PARAMS before HELLO: after a HELLO, the board restarted (PMPM_LINK_E_NOT_RUNNING)
+E_NOT_RUNNING = 7
 #: link status bits of COMMAND (PMPM_LINK_ST_*)
 ST_TIMEOUT, ST_FRAME_ERROR, ST_RESTART, ST_CLOCK_FALLBACK, ST_ADC_TIMEOUT = 0x01, 0x02, 0x04, 0x08, 0x10
 ST_PARAMS, ST_PARAMS_REJECTED = 0x20, 0x40

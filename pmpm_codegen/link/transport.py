@@ -6,7 +6,8 @@ the host listening) and :class:`SerialTransport` (a real board on a serial port 
 and the config sha256 of the firmware against the host's generated code), one SENSORS -> COMMAND
 exchange per sample with a reply timeout and retries (a repeated sample is answered by the board
 without a second controller step), STOP. Every rejected or unexpected frame counts as a link error;
-a sample that gets no valid answer after ``retries`` tries raises :class:`LinkError`.
+a sample that gets no valid answer after ``retries`` tries raises :class:`LinkError` (naming a board that
+restarted inside the session, e.g. by its watchdog: it answers as if there had been no HELLO).
 """
 
 from __future__ import annotations
@@ -113,6 +114,8 @@ class Session:
         self.link_errors = 0  # frames rejected on the host, ERROR replies, timeouts, stale replies
         self.events: list[str] = []
         self.hello_reply: P.HelloReply | None = None
+        self.in_session = False  # a HELLO was answered and no STOP since: the board must know the session
+        self.board_restarted = False  # in the session the board answered as if it had not had the HELLO
 
     def _next_seq(self) -> int:
         self.seq = (self.seq + 1) & 0xFFFF
@@ -137,6 +140,7 @@ class Session:
                     continue
                 if typ == P.ERROR:
                     self._error(f"board ERROR: {msg['reason']} (type 0x{msg['type']:02x}, seq {msg['seq']})")
+                    self.board_restarted |= msg["code"] == P.E_NOT_RUNNING and self.in_session
                     if s == seq or msg["seq"] == 0xFFFF:
                         return None  # retry now
                     continue
@@ -160,6 +164,11 @@ class Session:
             if msg is not None:
                 return msg
             self._error(f"{what}: no valid reply within {timeout:g} s (try {attempt + 1} of {tries})")
+        if self.board_restarted:
+            raise LinkError(
+                f"{what}: the board restarted since HELLO and lost the session (a watchdog reset? a new HELLO"
+                " reports the cause)"
+            )
         raise LinkError(
             f"{what}: no valid reply from the board after {tries} tries of {timeout:g} s"
             f" ({self.events[-1] if self.events else 'nothing received'})"
@@ -185,6 +194,7 @@ class Session:
                 " rebuild the firmware from the same generated folder"
             )
         self.hello_reply = r
+        self.in_session, self.board_restarted = True, False
         self.link_errors = 0  # the boot's dropped HELLOs are not link errors
         self.events.clear()
         return r
@@ -196,7 +206,9 @@ class Session:
         return cmd
 
     def stop(self) -> dict:
-        return self.request(P.stop, P.STOP_REPLY, "STOP")
+        r = self.request(P.stop, P.STOP_REPLY, "STOP")
+        self.in_session = False
+        return r
 
     def params(self, block: bytes) -> dict:
         """Send a runtime parameter block between two samples: {"result": 0 (applied) or P.PARAMS_REJECTED,
