@@ -33,6 +33,7 @@ from .commands import (
 )
 from .commands.common import LazyParser
 from .errors import ConfigError, InputError, UserError
+from .link.transport import LinkError
 
 #: the commands, in the order of ``pmpm-codegen --help``
 COMMANDS = (
@@ -59,8 +60,6 @@ def parser(lazy: bool = False) -> opt.Parser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from .link.transport import LinkError
-
     try:
         args = parser(lazy=True).parse_args(argv)
     except SystemExit as e:  # a refused option: one line printed, status 2 (--help exits as argparse does)

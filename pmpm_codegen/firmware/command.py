@@ -7,6 +7,11 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import build
+from ..bindings import Library
+from ..build import build as host_build
+from ..export.render import reference_program
+from ..ident import logs as ident_logs
 from ..link.protocol import reset_summary
 from ..manifest import Manifest
 from ..options import write_atomic
@@ -22,8 +27,6 @@ from .tools import BOARDS, BUDGET, CONTROLLER_MODEL, DUTY_TOL, SEGMENTS, STATUS_
 def cross_build(gen: Path, build_dir: Path, progress=print, build_type: str | None = None) -> Path:
     """The firmware images built with the generated ``firmware`` preset (build.cross_build); returns the
     mps2-an386 ELF. ``build_type``: the preset's (Release) unless given."""
-    from .. import build
-
     elf = build.cross_build(gen, build_dir, progress, build_type) / BOARDS["mps2-an386"]["elf"]
     if not elf.exists():
         raise _user_error(f"firmware: {elf} was not built")
@@ -55,9 +58,6 @@ def run_firmware(
 
     board: ``mps2-an386`` (firmware/main.c, the replay by semihosting, the block-trace cross-check) or
     ``netduinoplus2`` (the STM32F405 image, the same replay over the serial link; no block trace)."""
-    from ..bindings import Library
-    from ..build import build as host_build
-
     require_tools()
     gen, build_dir = Path(gen), Path(build_dir)
     host_build_dir = Path(host_build_dir) if host_build_dir else build_dir / "host"
@@ -84,8 +84,6 @@ def run_firmware(
         progress(f"run: {' '.join(qemu_command(elf, replay_path, Path(str(replay_path) + '.out')))}")
         run = run_qemu(elf, replay_path)
     else:
-        from ..export.render import reference_program
-
         prog, Ts = reference_program(si), si["control"]["sample_time"]
         progress(f"run: {elf.name} under QEMU {board}, the replay over the serial link")
         run = run_link_replay(
@@ -99,8 +97,6 @@ def run_firmware(
         raise _user_error(f"firmware: the board reported {run.k.size} samples of {replay.n}")
 
     # the board's telemetry is a rig log (pmpm_codegen/ident/logs.py): what `identify --rig` reads from a real board
-    from ..ident import logs as ident_logs
-
     telemetry = ident_logs.write(
         build_dir / "telemetry.csv",
         "rig",

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..link.board import QEMU_BOARD_TIMEOUT_MS, Board
+from ..link.transport import LinkError, Session
 from .tools import QEMU_MACHINE, _user_error
 
 # --- QEMU -------------------------------------------------------------------------------------------
@@ -174,9 +176,6 @@ def run_link_replay(elf: Path, replay, si: dict, reference, config_sha: str | No
     frame when the replay has a parameter block there, its result ORed into the sample's status), the COMMAND
     brings the duties, the status and the SysTick count of the step; the count is converted with the board's
     calibration loop (HELLO_REPLY), the stack is the high-water mark STOP_REPLY reports."""
-    from ..link.board import QEMU_BOARD_TIMEOUT_MS, Board
-    from ..link.transport import LinkError, Session
-
     nq = si["derived"]["n_q"]
     try:
         b = Board(elf)

@@ -9,6 +9,12 @@ from pathlib import Path
 
 import numpy as np
 
+from ..export.render import reference_program
+from ..link import params as PB
+from ..model import arc
+from ..model.actuator import flow_constants
+from ..reference import Reference, plant_rk4
+from ..sim.trajectory import faded_multisine, sinusoid, smooth_step
 from .tools import RECORD_BYTES, RECORD_FMT, RECORD_PARAMS
 
 # --- the reference program (mirror of pmpm_traj_eval) ------------------------------------------------
@@ -16,8 +22,6 @@ from .tools import RECORD_BYTES, RECORD_FMT, RECORD_PARAMS
 
 def program_reference(prog: dict, t: float) -> np.ndarray:
     """(4, n_q): the reference of the firmware's program at t, as pmpm_traj_eval computes it."""
-    from ..sim.trajectory import faded_multisine, sinusoid, smooth_step
-
     start = np.asarray(prog["start"], float)
     if prog["kind"] == "smooth_step":
         return smooth_step(t, start, prog["goal"], prog["rise_time"], prog["t0"])
@@ -91,17 +95,12 @@ class Replay:
 
 
 def critical_ratio(si: dict) -> float:
-    from ..model.actuator import flow_constants
-
     return flow_constants(si["air"]["kappa"], si["air"]["gas_constant"])["P_cr"]
 
 
 def runtime_blocks(si: dict) -> tuple[bytes, bytes]:
     """The replay's two parameter blocks: K_c and K2 halved (valid: the law changes mid-run, by about 1e-2 in
     duty along the recorded loop) and the same with one CRC bit flipped (rejected: nothing may change)."""
-    from ..link import params as PB
-    from ..model import arc
-
     nq = si["derived"]["n_q"]
     design = dict(si["design"], kc=[0.5 * k for k in si["design"]["kc"]], k2=[0.5 * k for k in si["design"]["k2"]])
     good = PB.pack(arc.design_vector(design, nq), si["pid"], {"kind": "hold"}, "arc", nq)
@@ -134,9 +133,6 @@ def record_replay(
     params_at: closed-loop samples (j) before which a runtime parameter block arrives: K_c, K2 halved (applied,
     here and on the board), then a corrupted one (rejected); None for none.
     """
-    from ..export.render import reference_program
-    from ..reference import Reference, plant_rk4
-
     ref = Reference(si)
     prog = reference_program(si)
     Ts = si["control"]["sample_time"]
@@ -220,8 +216,6 @@ def record_replay(
 
 def host_commands(lib, si: dict, replay: Replay) -> tuple[np.ndarray, np.ndarray]:
     """The host build of ``lib`` on the replayed inputs with the same reference: duties (n, 6), status (n,)."""
-    from ..export.render import reference_program
-
     prog = reference_program(si)
     Ts = si["control"]["sample_time"]
     ctrl = lib.controller()

@@ -19,7 +19,7 @@ import numpy as np
 from .. import options as opt
 from ..config import load_config, load_config_text, replace_values
 from ..design import workspace_grid
-from ..errors import InputError
+from ..errors import ConfigError, InputError
 from ..export.render import MULTISINE_MAX, c_list, c_literal
 from ..manifest import Manifest
 from ..pipeline import default_config_path, resolve
@@ -338,8 +338,6 @@ def identify(
     )
     new_text = header + replace_values(text, [(s, k, v) for s, k, v, _, _ in items], comment)
     # the config must pass what generate checks, before anything is written
-    from ..errors import ConfigError
-
     try:
         resolve(cfg=load_config_text(new_text, str(out)))
     except ConfigError as e:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import struct
 
+from ..model import arc
 from ..shared import MODES
 from .params_layout import BODY, FIELDS, KINDS, MAX_SINES, PID_KEYS, VERSION, Field, count, dims, struct_format
 from .protocol import crc16
@@ -122,8 +123,6 @@ def pack(
 def from_config(si: dict, program: dict | None = None, mode: int | str = 0) -> bytes:
     """The block of a resolved config (si): its design vector (the PID law's own, ``design_pid``, for mode
     pid) and PID gains, and a program (default: hold home)."""
-    from ..model import arc
-
     nq = si["derived"]["n_q"]
     mode = MODES[mode] if isinstance(mode, str) else int(mode)
     design = si.get("design_pid", si["design"]) if mode == MODES["pid"] else si["design"]

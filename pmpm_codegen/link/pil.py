@@ -38,10 +38,18 @@ from pathlib import Path
 
 import numpy as np
 
+from ..build import ensure_built
 from ..errors import ConfigError, InputError, UserError
+from ..firmware import cross_build, image_sizes
 from ..firmware.tools import DUTY_TOL
 from ..manifest import Manifest
+from ..options import write_atomic
+from ..pipeline import resolve
 from ..shared import MODES
+from ..sim.metrics import indexes
+from ..sim.plant_config import load_plant_config
+from ..sim.runner import Simulator, inputs
+from ..sim.scenarios import Scenario, scenario
 from . import params as PB
 from . import protocol as P
 from .board import QEMU_BOARD_TIMEOUT_MS, Board
@@ -65,8 +73,6 @@ METRIC_TOL_REL = 0.10
 def params_block(gen: Path, config: str, controller: str) -> bytes:
     """The runtime parameter block of another config for the firmware generated in gen: its design vector
     and PID gains, the law ``controller``; InputError/ConfigError when it does not fit that firmware."""
-    from ..pipeline import resolve
-
     path = Path(config)
     if not path.is_file():
         raise InputError(f"pil: --params {config}: no such file")
@@ -101,8 +107,6 @@ def missing_tools(port) -> list[str]:
 
 
 def build_firmware(gen: Path, fw_dir: Path, progress=print) -> Path:
-    from ..firmware import cross_build
-
     if not (gen / "firmware" / "stm32f4" / "hal_stm32f4.c").exists():
         raise UserError(f"pil: {gen}/firmware/stm32f4/ is missing: regenerate (`pmpm-codegen generate --out {gen}`)")
     cross_build(gen, fw_dir, progress)
@@ -158,12 +162,6 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, opts: PilOption
 
     ``scen_name``: a scenario name (scenarios.NAMES, ``opts.period`` for the sine) or a Scenario
     (sim.references.from_options)."""
-    from ..build import ensure_built
-    from ..sim.metrics import indexes
-    from ..sim.plant_config import load_plant_config
-    from ..sim.runner import Simulator, inputs
-    from ..sim.scenarios import Scenario, scenario
-
     controller, board, port, duration, params = opts.controller, opts.board, opts.port, opts.duration, opts.params
     elf, board_program, json_path = opts.elf, opts.board_program, opts.json_path
     missing = missing_tools(port)
@@ -319,13 +317,9 @@ def run_pil(gen: Path, build_dir: Path, fw_dir: Path, scen_name, opts: PilOption
         "ms_per_sample": round(1e3 * wall / max(samples, 1), 3),
     }
     if elf is not None:
-        from ..firmware import image_sizes
-
         result["image"] = image_sizes(elf)
     _summary(result, progress)
     if json_path:
-        from ..options import write_atomic
-
         write_atomic(json_path, json.dumps(result, indent=1) + "\n")
         progress(f"  wrote {json_path}")
     return result
