@@ -5,7 +5,8 @@
  * precomputed offsets, noise and dither added, then quantised; yaw read as 0 when not measured),
  * pmpm_ctrl_step computes the duties from them and the reference, and the plant advances one carrier
  * period with the duties of sample k-1 (the one-sample computation delay). The same sequence as
- * pmpm_codegen/sim/runner.py's Python loop, without its per-sample call overhead.
+ * pmpm_codegen/sim/runner.py's Python loop, without its per-sample call overhead. One sample of it is
+ * pmpm_sim_sample, which the closed-loop FMU (templates/fmu/kind_closed_loop.c.j2) calls too.
  */
 #ifndef PMPM_SIM_H
 #define PMPM_SIM_H
@@ -44,8 +45,34 @@ typedef struct pmpm_sim_run {
     int64_t switches;          /* valve switchings over the scored samples */
 } pmpm_sim_run_t;
 
-/* Run the experiment from the plant state x (updated) with ctrl as set up by the caller (mode,
- * design). Returns 0, or 1 for an invalid run description. */
+/* The closed loop between samples, the controller aside: the plant, its sensors and the duties in flight. Plain
+ * values (no pointers): a copy is a copy of the loop (the FMU's fmi2GetFMUstate). */
+typedef struct pmpm_sim_loop {
+    /* set by the caller */
+    pmpm_real params[PMPM_PLANT_NP]; /* the truth plant's parameter vector (pmpm_plant.h) */
+    pmpm_pwm_t pwm;                  /* the valve driver: carrier period = the sample time */
+    pmpm_real q_theta;               /* rad, angle quantisation step (0: none) */
+    pmpm_real q_p;                   /* Pa, pressure quantisation step (0: none) */
+    int32_t yaw_measured;            /* 0: the controller reads yaw = 0 */
+    /* carried from sample to sample (the caller starts them) */
+    pmpm_real x[PMPM_PLANT_NX];      /* plant state (theta, theta_dot, p, spools) */
+    pmpm_real level[PMPM_NDUTY];     /* the previous period's realised on-times / period (pmpm_plant_period) */
+    pmpm_real applied[PMPM_NDUTY];   /* the duties of the previous sample: what the plant applies in this one */
+} pmpm_sim_loop_t;
+
+/* One controller sample of the closed loop, the sequence of pmpm_sim_run: the sensors read the plant
+ * (in->theta = loop->x's angles + theta_offset, in->p = its pressures + p_offset, quantised by q_theta and
+ * q_p, round half to even; in->theta[2] = 0 unless yaw_measured); pmpm_ctrl_step computes duty from them and
+ * the reference the caller put in in->yd .. in->yd_dddot, its status in *status; the plant advances one
+ * carrier period with loop->applied (the duties of the sample before: the one-sample computation delay) and
+ * d_p held; then loop->applied = duty. Returns the valve switchings of the period (pmpm_plant_period). */
+int pmpm_sim_sample(pmpm_ctrl_t *ctrl, pmpm_sim_loop_t *loop, const pmpm_real theta_offset[PMPM_NAXES],
+                    const pmpm_real p_offset[PMPM_NMUSCLES], const pmpm_real d_p[PMPM_NAXES], pmpm_ctrl_input_t *in,
+                    pmpm_real duty[PMPM_NDUTY], uint32_t *status);
+
+/* Run the experiment, pmpm_sim_sample per sample, from the plant state x (updated: the plant after the
+ * last sample, or at the sample that aborted) with ctrl as set up by the caller (mode, design). Returns 0,
+ * or 1 for an invalid run description. */
 int pmpm_sim_run(pmpm_ctrl_t *ctrl, pmpm_real x[PMPM_PLANT_NX], const pmpm_real params[PMPM_PLANT_NP],
                  const pmpm_pwm_t *pwm, pmpm_sim_run_t *run);
 

@@ -3,6 +3,7 @@
 #include "pmpm_sim.h"
 
 #include <math.h>
+#include <string.h>
 
 /* the plant state x = (theta, theta_dot, p, spools) (pmpm_codegen/model/plant.py): where the pressures start */
 #define X_P (2 * PMPM_NAXES)
@@ -15,46 +16,76 @@ static pmpm_real quantise(pmpm_real v, pmpm_real q)
     return q > PMPM_R(0.0) ? (pmpm_real)nearbyint((double)(v / q)) * q : v;
 }
 
+int pmpm_sim_sample(pmpm_ctrl_t *ctrl, pmpm_sim_loop_t *loop, const pmpm_real theta_offset[PMPM_NAXES],
+                    const pmpm_real p_offset[PMPM_NMUSCLES], const pmpm_real d_p[PMPM_NAXES], pmpm_ctrl_input_t *in,
+                    pmpm_real duty[PMPM_NDUTY], uint32_t *status)
+{
+    int i, sw;
+    for (i = 0; i < PMPM_NAXES; ++i) { /* theta and p: PMPM_NMUSCLES == PMPM_NAXES (pmpm_model.h) */
+        in->theta[i] = quantise(loop->x[i] + theta_offset[i], loop->q_theta);
+        in->p[i] = quantise(loop->x[X_P + i] + p_offset[i], loop->q_p);
+    }
+    if (!loop->yaw_measured) {
+        in->theta[2] = PMPM_R(0.0);
+    }
+    *status = pmpm_ctrl_step(ctrl, in, duty);
+    sw = pmpm_plant_period(loop->x, loop->level, loop->applied, d_p, loop->params, &loop->pwm);
+    for (i = 0; i < PMPM_NDUTY; ++i) {
+        loop->applied[i] = duty[i];
+    }
+    return sw;
+}
+
 int pmpm_sim_run(pmpm_ctrl_t *ctrl, pmpm_real x[PMPM_PLANT_NX], const pmpm_real params[PMPM_PLANT_NP],
                  const pmpm_pwm_t *pwm, pmpm_sim_run_t *run)
 {
-    pmpm_real level[PMPM_NDUTY] = {PMPM_R(0.0)};
-    pmpm_real applied[PMPM_NDUTY] = {PMPM_R(0.0)};
+    pmpm_sim_loop_t loop;
     int32_t k;
     int i;
     if (run->n < 1 || run->n_pre < 0 || run->n_pre >= run->n) {
         return 1;
     }
+    memcpy(loop.params, params, sizeof loop.params);
+    loop.pwm = *pwm;
+    loop.q_theta = run->q_theta;
+    loop.q_p = run->q_p;
+    loop.yaw_measured = run->yaw_measured;
+    memcpy(loop.x, x, sizeof loop.x);
+    memset(loop.level, 0, sizeof loop.level);
+    memset(loop.applied, 0, sizeof loop.applied);
     run->logged = 0;
     run->aborted = 0;
     run->switches = 0;
     for (k = 0; k < run->n; ++k) {
         const pmpm_real *r = run->ref + (long)k * 4 * PMPM_NQ;
         const pmpm_real *s = run->sensor + (long)k * SENSOR_ROW;
+        const long j = run->logged;
+        const int scored = k >= run->n_pre;
         pmpm_ctrl_input_t in;
         pmpm_real duty[PMPM_NDUTY];
         uint32_t status;
         int sw;
-        for (i = 0; i < PMPM_NAXES; ++i) { /* theta and p: PMPM_NMUSCLES == PMPM_NAXES (pmpm_model.h) */
-            in.theta[i] = quantise(x[i] + s[i], run->q_theta);
-            in.p[i] = quantise(x[X_P + i] + s[PMPM_NAXES + i], run->q_p);
-        }
-        if (!run->yaw_measured) {
-            in.theta[2] = PMPM_R(0.0);
-        }
+        int worst = 0;
         for (i = 0; i < PMPM_NQ; ++i) {
             in.yd[i] = r[i];
             in.yd_dot[i] = r[PMPM_NQ + i];
             in.yd_ddot[i] = r[2 * PMPM_NQ + i];
             in.yd_dddot[i] = r[3 * PMPM_NQ + i];
         }
-        status = pmpm_ctrl_step(ctrl, &in, duty);
-        if (k >= run->n_pre) {
-            const long j = run->logged;
-            int worst = 0;
+        if (scored) { /* the plant at sample k, before the sample advances it */
             for (i = 0; i < PMPM_NAXES; ++i) { /* theta and p: PMPM_NMUSCLES == PMPM_NAXES */
-                run->theta[PMPM_NAXES * j + i] = x[i];
-                run->p[PMPM_NMUSCLES * j + i] = x[X_P + i];
+                run->theta[PMPM_NAXES * j + i] = loop.x[i];
+                run->p[PMPM_NMUSCLES * j + i] = loop.x[X_P + i];
+            }
+            for (i = 0; i < PMPM_NQ; ++i) {
+                if (run->abort > PMPM_R(0.0) && fabs((double)(loop.x[i] - r[i])) > (double)run->abort) {
+                    worst = 1;
+                }
+            }
+        }
+        sw = pmpm_sim_sample(ctrl, &loop, s, s + PMPM_NAXES, run->d_p + (long)k * PMPM_NAXES, &in, duty, &status);
+        if (scored) {
+            for (i = 0; i < PMPM_NAXES; ++i) {
                 run->y[PMPM_NAXES * j + i] = in.theta[i];
             }
             for (i = 0; i < PMPM_NDUTY; ++i) {
@@ -69,26 +100,18 @@ int pmpm_sim_run(pmpm_ctrl_t *ctrl, pmpm_real x[PMPM_PLANT_NX], const pmpm_real 
             }
             for (i = 0; i < PMPM_NQ; ++i) {
                 run->z[(PMPM_NQ + PMPM_NMUSCLES) * j + i] = ctrl->z2[i];
-                if (run->abort > PMPM_R(0.0) && fabs((double)(x[i] - r[i])) > (double)run->abort) {
-                    worst = 1;
-                }
             }
             for (i = 0; i < PMPM_NMUSCLES; ++i) {
                 run->z[(PMPM_NQ + PMPM_NMUSCLES) * j + PMPM_NQ + i] = ctrl->z3[i];
             }
             run->logged++;
-            if (worst) {
+            if (worst) { /* stopped at sample k: x stays the plant at it (the sample's period is not kept) */
                 run->aborted = 1;
                 return 0;
             }
-        }
-        sw = pmpm_plant_period(x, level, applied, run->d_p + (long)k * PMPM_NAXES, params, pwm);
-        if (k >= run->n_pre) {
             run->switches += sw;
         }
-        for (i = 0; i < PMPM_NDUTY; ++i) {
-            applied[i] = duty[i];
-        }
+        memcpy(x, loop.x, sizeof loop.x);
     }
     return 0;
 }
