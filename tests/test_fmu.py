@@ -1,4 +1,4 @@
-"""FMI 2.0 co-simulation FMUs (pmpm_codegen/fmu.py): valid, the closed loop reproduces the simulator,
+"""FMI 2.0 co-simulation FMUs (pmpm_codegen/fmu/): valid, the closed loop reproduces the simulator,
 the controller and plant FMUs connected by hand reproduce the closed-loop FMU, refused design values.
 
 Tolerance: the FMUs compile the same generated C as the simulator's library (double, no -ffast-math,

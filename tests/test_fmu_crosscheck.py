@@ -1,4 +1,4 @@
-"""The FMI cross-check layout (`pmpm-codegen fmu --cross-check DIR`, pmpm_codegen/fmu.py): the files
+"""The FMI cross-check layout (`pmpm-codegen fmu --cross-check DIR`, pmpm_codegen/fmu/crosscheck.py): the files
 follow the cross-check rules (modelica/fmi-cross-check, FMI-CROSS-CHECK-RULES.md), and two importers,
 fmpy and libcosim (the Open Simulation Platform's C++ co-simulation library, FMI Library inside, through
 libcosimpy), reproduce the reference results from the _in.csv with the _ref.opt settings.

@@ -19,7 +19,7 @@ from ..model import arc, plant
 from ..shared import MODES, Status
 from . import detection
 
-#: folders of templates/ that are not outputs: the FMU's own (fmu.py renders them) and the macros other
+#: folders of templates/ that are not outputs: the FMU's own (pmpm_codegen/fmu/ renders them) and the macros other
 #: templates import
 NOT_OUTPUTS = ("fmu", "lib")
 #: the banner of a template copied as it is (a file with nothing to render), by the output's suffix
