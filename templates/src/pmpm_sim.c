@@ -16,9 +16,13 @@ static pmpm_real quantise(pmpm_real v, pmpm_real q)
     return q > PMPM_R(0.0) ? (pmpm_real)nearbyint((double)(v / q)) * q : v;
 }
 
-int pmpm_sim_sample(pmpm_ctrl_t *ctrl, pmpm_sim_loop_t *loop, const pmpm_real theta_offset[PMPM_NAXES],
-                    const pmpm_real p_offset[PMPM_NMUSCLES], const pmpm_real d_p[PMPM_NAXES], pmpm_ctrl_input_t *in,
-                    pmpm_real duty[PMPM_NDUTY], uint32_t *status)
+/* The sample of the loop (pmpm_sim_sample, pmpm_sim.h). pmpm_sim_run calls it here, not through
+ * pmpm_sim_sample: a call to an exported function inside a shared library goes through the library's PLT,
+ * whose extra entry shifts the plant's code behind it (measured: the loop about 8 % slower with
+ * pmpm_plant_rhs 16 bytes further on). */
+static int sample(pmpm_ctrl_t *ctrl, pmpm_sim_loop_t *loop, const pmpm_real theta_offset[PMPM_NAXES],
+                  const pmpm_real p_offset[PMPM_NMUSCLES], const pmpm_real d_p[PMPM_NAXES], pmpm_ctrl_input_t *in,
+                  pmpm_real duty[PMPM_NDUTY], uint32_t *status)
 {
     int i, sw;
     for (i = 0; i < PMPM_NAXES; ++i) { /* theta and p: PMPM_NMUSCLES == PMPM_NAXES (pmpm_model.h) */
@@ -34,6 +38,13 @@ int pmpm_sim_sample(pmpm_ctrl_t *ctrl, pmpm_sim_loop_t *loop, const pmpm_real th
         loop->applied[i] = duty[i];
     }
     return sw;
+}
+
+int pmpm_sim_sample(pmpm_ctrl_t *ctrl, pmpm_sim_loop_t *loop, const pmpm_real theta_offset[PMPM_NAXES],
+                    const pmpm_real p_offset[PMPM_NMUSCLES], const pmpm_real d_p[PMPM_NAXES], pmpm_ctrl_input_t *in,
+                    pmpm_real duty[PMPM_NDUTY], uint32_t *status)
+{
+    return sample(ctrl, loop, theta_offset, p_offset, d_p, in, duty, status);
 }
 
 int pmpm_sim_run(pmpm_ctrl_t *ctrl, pmpm_real x[PMPM_PLANT_NX], const pmpm_real params[PMPM_PLANT_NP],
@@ -83,7 +94,7 @@ int pmpm_sim_run(pmpm_ctrl_t *ctrl, pmpm_real x[PMPM_PLANT_NX], const pmpm_real 
                 }
             }
         }
-        sw = pmpm_sim_sample(ctrl, &loop, s, s + PMPM_NAXES, run->d_p + (long)k * PMPM_NAXES, &in, duty, &status);
+        sw = sample(ctrl, &loop, s, s + PMPM_NAXES, run->d_p + (long)k * PMPM_NAXES, &in, duty, &status);
         if (scored) {
             for (i = 0; i < PMPM_NAXES; ++i) {
                 run->y[PMPM_NAXES * j + i] = in.theta[i];
