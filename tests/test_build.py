@@ -98,7 +98,7 @@ def test_run_reports_the_tail_of_a_failure():
 
 
 def test_compile_object_is_the_fmu_compile(tmp_path):
-    """build.compile_object against the command fmu.py:_compile runs today (its CFLAGS and its warnings of a
+    """build.compile_object against the command fmu.py:_compile ran before it (its CFLAGS and its warnings of a
     generated source, spelled out here): the same bytes."""
     cc = shutil.which("cc")
     if cc is None:

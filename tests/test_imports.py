@@ -88,7 +88,49 @@ def test_the_circle_finder_finds_a_circle():
     """The check can fail: a graph with a circle a -> b -> c -> a beside an acyclic d -> a."""
     assert circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
     assert circles({"a": {"b"}, "b": set()}) == []
-    # and the package's graph is read, function-local imports included (campaign imports run_one in run_plant)
+    # and the package's graph is read (campaign imports the experiments module for run_one)
     g = import_graph()
     assert "pmpm_codegen.build" in g["pmpm_codegen.sim.experiments"]
     assert "pmpm_codegen.sim.experiments" in g["pmpm_codegen.sim.campaign"]
+
+
+#: the command modules import their domain inside `run`, so that `--help` starts without numpy or SymPy
+#: (pmpm_codegen/commands/__init__.py says so); everywhere else the package's modules are imported at the top
+LOCAL_IMPORTS_ALLOWED = ("pmpm_codegen.commands",)
+
+
+def local_imports(source: str) -> list[int]:
+    """Lines of the imports of the package's own modules (relative, or ``pmpm_codegen...``) inside a function."""
+    out = []
+    for fn in ast.walk(ast.parse(source)):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for node in ast.walk(fn):
+                own = isinstance(node, ast.ImportFrom) and (
+                    node.level or (node.module or "").startswith("pmpm_codegen")
+                )
+                own = own or (
+                    isinstance(node, ast.Import) and any(a.name.startswith("pmpm_codegen") for a in node.names)
+                )
+                if own:
+                    out.append(node.lineno)
+    return sorted(set(out))
+
+
+def test_own_modules_are_imported_at_the_top():
+    """No function-local import of the package's own modules (they hide the import graph), but in commands/."""
+    found = [
+        f"{path.relative_to(PKG.parent)}:{line}"
+        for m, path in sorted(_modules().items())
+        if not m.startswith(LOCAL_IMPORTS_ALLOWED)
+        for line in local_imports(path.read_text())
+    ]
+    assert not found, found
+
+
+def test_the_local_import_finder_finds_one():
+    """The check can fail: a relative and an absolute import inside functions, not one at the top or of numpy."""
+    src = (
+        "from . import a\nimport numpy\n\ndef f():\n    from .b import c\n    import numpy\n\n\n"
+        "def g():\n    import pmpm_codegen.x\n"
+    )
+    assert local_imports(src) == [5, 10]

@@ -36,7 +36,7 @@ the wrapper C), :mod:`.build` (compiling, linking, zipping: :func:`build_fmu`), 
 
 from __future__ import annotations
 
-from .build import CFLAGS, FMI_HEADERS, WARNINGS, build_fmu
+from .build import FMI_HEADERS, WARNINGS, build_fmu
 from .build import _load as _load  # (manifest, plant config) of a generated folder: tests read it
 from .crosscheck import (
     XC_DISTURBANCE,
@@ -58,7 +58,6 @@ from .variables import ANGLES, BASE_UNITS, UNITS, Var, variables
 __all__ = [
     "ANGLES",
     "BASE_UNITS",
-    "CFLAGS",
     "DESCRIPTIONS",
     "FMI_HEADERS",
     "GENERATED_HEADERS",

@@ -13,14 +13,15 @@ import zipfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from ..build import compile_object
+from ..config import ConfigError
 from ..errors import InputError, UserError
 from ..manifest import Manifest
+from ..sim.plant_config import load_plant_config
 from .kinds import GENERATED_HEADERS, GENERATED_SOURCES, IDENTIFIERS, KINDS, WRAPPER
 from .render import render
 
 FMI_HEADERS = ("fmi2Functions.h", "fmi2FunctionTypes.h", "fmi2TypesPlatform.h")
-#: flags of every object (double precision; never -ffast-math: the controller's input checks use isfinite)
-CFLAGS = ["-std=c99", "-O2", "-fPIC", "-fvisibility=hidden", "-DPMPM_USE_FLOAT=0"]
 WARNINGS = {
     "wrapper": ["-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Wconversion", "-Werror"],
     "pmpm_model_casadi.c": ["-Wall", "-Wextra", "-Wno-unused-parameter"],  # CasADi's unused iw, w, mem
@@ -30,8 +31,7 @@ WARNINGS = {
 
 def _compile(cc: str, src: Path, obj: Path, inc: Path) -> tuple[Path, subprocess.CompletedProcess]:
     warn = WARNINGS["wrapper"] if src.name == WRAPPER else WARNINGS.get(src.name, WARNINGS["other"])
-    cmd = [cc, *CFLAGS, *warn, "-I", str(inc), "-c", str(src), "-o", str(obj)]
-    return src, subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return src, compile_object(cc, src, obj, inc, warn)  # build.OBJECT_CFLAGS: the flags of every object
 
 
 def _first_error(text: str) -> str:
@@ -52,9 +52,6 @@ def _zip_add(zf: zipfile.ZipFile, path: Path, name: str, mode: int = 0o644) -> N
 
 def _load(gen: Path, plant_config) -> tuple[dict, object]:
     """(manifest, plant config) of a generated folder; UserError when the manifest is missing."""
-    from ..config import ConfigError
-    from ..sim.plant_config import load_plant_config
-
     mf = gen / "manifest.json"
     if not mf.is_file():
         raise UserError(f"{mf} not found: run `pmpm-codegen generate --out {gen}` first")

@@ -24,7 +24,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import __version__ as _version
+from ..bindings import Library
+from ..build import ensure_built
 from ..errors import InputError, UserError
+from ..export.render import reference_program
+from ..sim.runner import MODES
+from ..sim.runner import inputs as sim_inputs
+from ..sim.scenarios import Scenario
 from .build import _load, build_fmu
 from .kinds import DESCRIPTIONS, IDENTIFIERS, KINDS
 from .variables import Var, variables
@@ -126,11 +132,6 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
     Row k of a reference is what the FMU shows at t_k: the plant after k periods, the duties, status,
     readings and reference of sample k - 1 (zero at t_0)."""
     import numpy as np
-
-    from ..export.render import reference_program
-    from ..sim.runner import MODES
-    from ..sim.runner import inputs as sim_inputs
-    from ..sim.scenarios import Scenario
 
     si = manifest["config"]
     nq = si["derived"]["n_q"]
@@ -323,9 +324,6 @@ def write_cross_check(
     """Write the FMUs ``kinds`` in the FMI cross-check layout under ``root`` (see the module docstring);
     returns the model folders. The reference results come from ``build_dir``'s libpmpm_double.so
     (built there when missing or stale; None: a temporary build)."""
-    from ..bindings import Library
-    from ..build import ensure_built
-
     gen, root = Path(gen_dir), Path(root)
     kinds = list(kinds)
     bad = [k for k in kinds if k not in KINDS]

@@ -10,6 +10,7 @@ import json
 import uuid
 
 from .. import __version__ as _version
+from ..export.render import c_literal, context, environment
 from .kinds import DESCRIPTIONS, GENERATED_SOURCES, IDENTIFIERS, TEMPLATES, WRAPPER
 from .variables import BASE_UNITS, UNITS, Var, groups, variables
 
@@ -20,8 +21,6 @@ def _c_string(s: str) -> str:
 
 def render(kind: str, manifest: dict, plant_cfg) -> tuple[str, str, list[Var]]:
     """(modelDescription.xml, wrapper C, variables) for one kind."""
-    from ..export.render import c_literal, context, environment
-
     si = manifest["config"]
     ctx = context(manifest, "double")
     vs = variables(kind, si, plant_cfg)

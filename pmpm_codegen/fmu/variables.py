@@ -11,6 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..model import arc, plant
+
 #: FMI unit name -> SI base-unit exponents (UnitDefinitions); the project's unit strings map onto them
 UNITS = {
     "1": {},
@@ -87,8 +89,6 @@ def _unit(u: str) -> str | None:
 
 def _controller_vars(si: dict, closed: bool) -> list[Var]:
     """mode, the design vector, the PID gains; then (controller only) the measured inputs."""
-    from ..model import arc
-
     nq = si["derived"]["n_q"]
     v: list[Var] = [
         Var(
@@ -201,8 +201,6 @@ def _controller_vars(si: dict, closed: bool) -> list[Var]:
 
 def _plant_vars(si: dict, plant_cfg, closed: bool) -> list[Var]:
     """The plant parameter vector, the PWM driver, the initial pressures; (plant only) the duty inputs."""
-    from ..model import plant
-
     v: list[Var] = []
     values = plant_cfg.params()
     for i, (name, unit, doc) in enumerate(plant.PARAMS):
