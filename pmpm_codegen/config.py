@@ -16,14 +16,28 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-import tomllib
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from . import resources
 from .errors import ConfigError
+from .fields import (
+    Field,
+    between,
+    choice,
+    integer,
+    interval,
+    intervals,
+    matrix,
+    non_negative,
+    number,
+    parse_toml_text,
+    parse_vector,
+    positive,
+    validate_tables,
+    vector,
+)
 
 CHANNELS = ("roll_pitch_pretension", "roll_pitch_yaw")
 ARC_VARIANTS = ("paper", "desired_compensation")
@@ -35,121 +49,6 @@ HOLD_RELEASES = ("immediate", "gradual")
 HOLD_RELEASE_DEFAULT = "gradual"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
-
-
-# --- field kinds -------------------------------------------------------------------------------
-
-
-def _num(field: str, v: Any) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise ConfigError(field, f"expected a number, got {type(v).__name__} {v!r}")
-    x = float(v)
-    if not math.isfinite(x):
-        raise ConfigError(field, f"must be finite, got {v!r}")
-    return x
-
-
-def _vec(field: str, v: Any, n: int) -> list[float]:
-    if not isinstance(v, list):
-        raise ConfigError(field, f"expected a list of {n} numbers, got {type(v).__name__}")
-    if len(v) != n:
-        raise ConfigError(field, f"expected {n} values, got {len(v)}")
-    return [_num(f"{field}[{i}]", x) for i, x in enumerate(v)]
-
-
-def _mat(field: str, v: Any, n: int, m: int) -> list[list[float]]:
-    if not isinstance(v, list) or len(v) != n:
-        raise ConfigError(field, f"expected a {n}x{m} matrix (list of {n} rows)")
-    return [_vec(f"{field}[{i}]", row, m) for i, row in enumerate(v)]
-
-
-def _range(field: str, v: Any) -> list[float]:
-    lo, hi = _vec(field, v, 2)
-    if not lo < hi:
-        raise ConfigError(field, f"lower bound {lo:g} must be below upper bound {hi:g}")
-    return [lo, hi]
-
-
-@dataclass(frozen=True)
-class Field:
-    """One configuration key: how to parse it, its unit, an optional check, optionality."""
-
-    parse: Callable[[str, Any, int], Any]  # (field, value, n_q) -> parsed
-    unit: str
-    check: Callable[[Any], str | None] | None = None  # returns a reason when invalid
-    optional: bool = False
-
-
-def number(unit: str, check=None, optional=False) -> Field:
-    return Field(lambda f, v, nq: _num(f, v), unit, check, optional)
-
-
-def integer(unit: str, check=None) -> Field:
-    def parse(f, v, nq):
-        if isinstance(v, bool) or not isinstance(v, int):
-            raise ConfigError(f, f"expected an integer, got {type(v).__name__} {v!r}")
-        return v
-
-    return Field(parse, unit, check)
-
-
-def vector(n: int | str, unit: str, check=None, optional=False) -> Field:
-    """A vector of ``n`` numbers; ``n`` may be 'nq' (number of task channels) or 'nch' (3)."""
-
-    def parse(f, v, nq):
-        size = {"nq": nq, "nch": 3}.get(n, n) if isinstance(n, str) else n
-        return _vec(f, v, size)
-
-    return Field(parse, unit, check, optional)
-
-
-def matrix(n: int, m: int, unit: str, check=None) -> Field:
-    return Field(lambda f, v, nq: _mat(f, v, n, m), unit, check)
-
-
-def interval(unit: str, check=None) -> Field:
-    return Field(lambda f, v, nq: _range(f, v), unit, check)
-
-
-def intervals(n: int, unit: str, check=None) -> Field:
-    def parse(f, v, nq):
-        if not isinstance(v, list) or len(v) != n:
-            raise ConfigError(f, f"expected {n} [lower, upper] pairs")
-        return [_range(f"{f}[{i}]", x) for i, x in enumerate(v)]
-
-    return Field(parse, unit, check)
-
-
-def choice(options: tuple[str, ...], optional=False) -> Field:
-    def parse(f, v, nq):
-        if not isinstance(v, str):
-            raise ConfigError(f, f"expected a string, got {type(v).__name__}")
-        if v not in options:
-            raise ConfigError(f, f"must be one of {', '.join(options)}, got {v!r}")
-        return v
-
-    return Field(parse, "-", optional=optional)
-
-
-def positive(x):
-    vals = x if isinstance(x, list) else [x]
-    flat = [y for v in vals for y in (v if isinstance(v, list) else [v])]
-    return None if all(y > 0 for y in flat) else "must be positive"
-
-
-def non_negative(x):
-    vals = x if isinstance(x, list) else [x]
-    return None if all(y >= 0 for y in vals) else "must not be negative"
-
-
-def between(lo: float, hi: float, *, closed: bool = False):
-    def check(x):
-        vals = x if isinstance(x, list) else [x]
-        ok = all((lo <= y <= hi) if closed else (lo < y < hi) for y in vals)
-        br = "[]" if closed else "()"
-        return None if ok else f"must lie in {br[0]}{lo:g}, {hi:g}{br[1]}"
-
-    return check
 
 
 def _symmetric_pd(m):
@@ -242,7 +141,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "kc": vector("nq", "1/s", positive, optional=True),
         "k2": vector("nq", "1/s", positive, optional=True),
         "k3": vector("nch", "1/s", positive, optional=True),
-        "gamma_p": Field(lambda f, v, nq: _vec(f, v, 3 + nq), "mixed", positive, optional=True),
+        "gamma_p": Field(lambda f, v, nq: parse_vector(f, v, 3 + nq), "mixed", positive, optional=True),
         "gamma_tau": vector(9, "mixed", positive, optional=True),
     },
     "robust": {
@@ -329,51 +228,6 @@ def config_hash(si: dict) -> str:
     """sha256 of the canonical JSON of what the user wrote (``user_config``): the computed sections
     are left out, so the hash names the input, whatever machine derived the design from it."""
     return hashlib.sha256(canonical_json(user_config(si)).encode()).hexdigest()
-
-
-def parse_toml_text(text: bytes | str, source: str = "<config>") -> dict:
-    if isinstance(text, bytes):
-        try:
-            text = text.decode("utf-8")
-        except UnicodeDecodeError as e:
-            raise ConfigError(source, f"not UTF-8 text (byte {e.start}: {e.reason})") from None
-    try:
-        return tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        raise ConfigError(source, f"not valid TOML: {e}") from None
-
-
-def validate_tables(doc: dict, schema: dict[str, dict[str, Field]], n_q: int = 2) -> dict:
-    """Check every section and key of ``doc`` against ``schema``; return the parsed values."""
-    if not isinstance(doc, dict):
-        raise ConfigError("<config>", "top level must be a table")
-    for sec in doc:
-        if sec not in schema:
-            raise ConfigError(sec, f"unknown section (known: {', '.join(schema)})")
-    out: dict[str, dict] = {}
-    for sec, fields in schema.items():
-        if sec not in doc:
-            raise ConfigError(sec, "missing section")
-        table = doc[sec]
-        if not isinstance(table, dict):
-            raise ConfigError(sec, f"must be a table, got {type(table).__name__}")
-        for key in table:
-            if key not in fields:
-                raise ConfigError(f"{sec}.{key}", f"unknown key (known: {', '.join(fields)})")
-        out[sec] = {}
-        for key, fld in fields.items():
-            name = f"{sec}.{key}"
-            if key not in table:
-                if fld.optional:
-                    continue
-                raise ConfigError(name, f"missing key ({fld.unit})")
-            val = fld.parse(name, table[key], n_q)
-            if fld.check is not None:
-                reason = fld.check(val)
-                if reason:
-                    raise ConfigError(name, reason)
-            out[sec][key] = val
-    return out
 
 
 def validate(doc: dict) -> dict:

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 
 from .. import resources
-from ..config import (
-    ConfigError,
+from ..errors import ConfigError
+from ..fields import (
     Field,
     integer,
     interval,
