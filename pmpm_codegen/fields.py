@@ -153,20 +153,58 @@ def validate_tables(doc: dict, schema: dict[str, dict[str, Field]], n_q: int = 2
         table = doc[sec]
         if not isinstance(table, dict):
             raise ConfigError(sec, f"must be a table, got {type(table).__name__}")
-        for key in table:
-            if key not in fields:
-                raise ConfigError(f"{sec}.{key}", f"unknown key (known: {', '.join(fields)})")
-        out[sec] = {}
-        for key, fld in fields.items():
-            name = f"{sec}.{key}"
-            if key not in table:
-                if fld.optional:
-                    continue
-                raise ConfigError(name, f"missing key ({fld.unit})")
-            val = fld.parse(name, table[key], n_q)
-            if fld.check is not None:
-                reason = fld.check(val)
-                if reason:
-                    raise ConfigError(name, reason)
-            out[sec][key] = val
+        out[sec] = validate_keys(sec, table, fields, n_q)
+    return out
+
+
+def boolean(optional=False) -> Field:
+    def parse(f, v, nq):
+        if not isinstance(v, bool):
+            raise ConfigError(f, f"expected true or false, got {v!r}")
+        return v
+
+    return Field(parse, "-", optional=optional)
+
+
+def text(check=None) -> Field:
+    """A string (a name); ``check`` returns a reason when it is not one the schema takes."""
+
+    def parse(f, v, nq):
+        if not isinstance(v, str) or not v.strip():
+            raise ConfigError(f, f"expected a non-empty string, got {type(v).__name__} {v!r}")
+        return v
+
+    return Field(parse, "-", check)
+
+
+def table(fields: dict[str, Field], optional=False) -> Field:
+    """A sub-table with its own keys (``[section.name]`` in TOML), read as strictly as a section: an unknown or
+    missing key, or a bad value, names ``section.name.key``."""
+
+    def parse(f, v, nq):
+        if not isinstance(v, dict):
+            raise ConfigError(f, f"must be a table, got {type(v).__name__}")
+        return validate_keys(f, v, fields, nq)
+
+    return Field(parse, "table", optional=optional)
+
+
+def validate_keys(name: str, table: dict, fields: dict[str, Field], n_q: int = 2) -> dict:
+    """The keys of one table (named ``name``) against ``fields``; the parsed values."""
+    for key in table:
+        if key not in fields:
+            raise ConfigError(f"{name}.{key}", f"unknown key (known: {', '.join(fields)})")
+    out = {}
+    for key, fld in fields.items():
+        field = f"{name}.{key}"
+        if key not in table:
+            if fld.optional:
+                continue
+            raise ConfigError(field, f"missing key ({fld.unit})")
+        val = fld.parse(field, table[key], n_q)
+        if fld.check is not None:
+            reason = fld.check(val)
+            if reason:
+                raise ConfigError(field, reason)
+        out[key] = val
     return out

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import __version__, design, resources
+from .boardfile import load_board
 from .config import COMPUTED_SECTIONS, Config, canonical_json, config_hash, load_config
 from .export import codegen, functions, render
 
@@ -54,7 +55,7 @@ def build_all(si: dict, use_cse: bool = True):
     return [codegen.build_function(spec, si, use_cse=use_cse) for spec in functions.table(si)]
 
 
-def manifest_for(si: dict, built, precision: str, in_place: dict | None = None) -> dict:
+def manifest_for(si: dict, built, precision: str, in_place: dict | None = None, board=None) -> dict:
     import casadi
     import sympy
 
@@ -68,6 +69,8 @@ def manifest_for(si: dict, built, precision: str, in_place: dict | None = None) 
         "precision_default": precision,
         "config": si,
         "config_sha256": config_hash(si),
+        # the board file the STM32F4 HAL is rendered for (boardfile.load_board): its name, sha256 and tables
+        **({"board": board.manifest()} if board is not None else {}),
         # what the hashes cover, and how the numbers in this folder are computed (docs/model.md)
         "reproducibility": {
             "config_sha256": "sha256 of the canonical JSON (sorted keys, indent 1) of the config as written: "
@@ -100,17 +103,21 @@ def generate(
     out: str | Path = "generated",
     precision: str = "double",
     progress=None,
+    board: str | Path | None = None,
 ) -> Generated:
-    """Regenerate the controller code into ``out`` (atomically); raise ConfigError on a bad config."""
+    """Regenerate the controller code into ``out`` (atomically) for the board file ``board`` (default:
+    configs/boards/netduinoplus2.toml); raise ConfigError on a bad config or board file (nothing written)."""
     import hashlib
     import json
 
     say = progress or (lambda msg: None)
     timings: dict[str, float] = {}
     t0 = time.perf_counter()
+    hw = load_board(board)  # refused before the config's longer checks
     res = resolve(config)
     timings["check_and_design"] = time.perf_counter() - t0
     say(f"config {res.config.source}: checked over {res.si['checks']['grid_points']} workspace points")
+    say(f"board file {hw.source}: {hw.name}, checked against the {hw.data['board']['part']}")
     built = build_all(res.si)
     timings["derive"] = sum(b.derive_s for b in built)
     timings["cse"] = sum(b.cse_s for b in built)
@@ -118,7 +125,7 @@ def generate(
     t1 = time.perf_counter()
     c_src, c_hdr = codegen.generate_c(built, "pmpm_model_casadi")
     timings["casadi_codegen"] = time.perf_counter() - t1
-    manifest = manifest_for(res.si, built, precision, codegen.in_place(c_src, built))
+    manifest = manifest_for(res.si, built, precision, codegen.in_place(c_src, built), hw)
     t2 = time.perf_counter()
     out = Path(out)
     with _staging(out) as stage:

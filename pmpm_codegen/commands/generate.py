@@ -11,9 +11,18 @@ NAME = "generate"
 
 
 def add_config_args(p) -> None:
-    """--config, --out, --precision (also `all`'s)."""
+    """--config, --board, --out, --precision (also `all`'s)."""
     p.add_argument(
         "--config", type=opt.in_file, default=None, help="TOML configuration (default: configs/default.toml)"
+    )
+    p.add_argument(
+        "--board",
+        type=opt.in_file,
+        default=None,
+        metavar="FILE",
+        help="board file: the STM32F4 HAL's valve timers and pins, pressure ADC channels and transducer scaling, "
+        "angle sensors (default: configs/boards/netduinoplus2.toml, beside the default config; "
+        "docs/user-guide/firmware.md)",
     )
     p.add_argument("--out", type=opt.out_dir, default="generated", help="output folder (default: generated)")
     p.add_argument(
@@ -39,11 +48,11 @@ def add_parser(sub):
 def run(a) -> int:
     from ..pipeline import generate
 
-    g = generate(config=a.config, out=a.out, precision=a.precision, progress=say)
+    g = generate(config=a.config, out=a.out, precision=a.precision, progress=say, board=a.board)
     m = g.manifest
     say(
-        f"wrote {g.out}  (config sha256 {m['config_sha256'][:12]}, precision {a.precision}, casadi {m['casadi']}, "
-        f"sympy {m['sympy']})"
+        f"wrote {g.out}  (config sha256 {m['config_sha256'][:12]}, board {m['board']['board']['name']} sha256 "
+        f"{m['board']['sha256'][:12]}, precision {a.precision}, casadi {m['casadi']}, sympy {m['sympy']})"
     )
     say(f"  {'function':24s} {'ops':>6s}  {'defs':>5s}  inputs -> outputs")
     for f in m["functions"]:

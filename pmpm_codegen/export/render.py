@@ -13,6 +13,7 @@ from pathlib import Path
 import jinja2
 
 from .. import resources
+from ..boardfile.hal import hal_context
 from ..config import HOLD_RELEASE_DEFAULT
 from ..link import params_layout
 from ..model import arc, plant
@@ -155,6 +156,8 @@ def context(manifest: dict, precision: str) -> dict:
         # the runtime parameter block (pmpm_params.h), from link/params_layout.FIELDS
         "params_size": params_layout.size(nq, arc.design_size(nq), MULTISINE_MAX),
         "params_fields": params_layout.c_fields(nq, arc.design_size(nq), MULTISINE_MAX),
+        # the STM32F4 HAL's board (templates/firmware/stm32f4/hal_stm32f4.c.j2): the board file the manifest records
+        "board": hal_context(manifest["board"]) if "board" in manifest else None,
         **detection.context(si),
     }
 

@@ -30,8 +30,14 @@
 #define RCC_AHB1ENR_GPIOA (1u << 0)
 #define RCC_AHB1ENR_GPIOB (1u << 1)
 #define RCC_AHB1ENR_GPIOC (1u << 2)
+#define RCC_AHB1ENR_GPIOD (1u << 3)
+#define RCC_AHB1ENR_GPIOE (1u << 4)
+#define RCC_APB1ENR_TIM2 (1u << 0)
 #define RCC_APB1ENR_TIM3 (1u << 1)
 #define RCC_APB1ENR_TIM4 (1u << 2)
+#define RCC_APB1ENR_TIM5 (1u << 3)
+#define RCC_APB2ENR_TIM1 (1u << 0)
+#define RCC_APB2ENR_TIM8 (1u << 1)
 #define RCC_APB2ENR_USART1 (1u << 4)
 #define RCC_APB2ENR_ADC1 (1u << 8)
 #define RCC_CSR_RMVF (1u << 24)
@@ -59,6 +65,8 @@
 #define GPIOA_BASE 0x40020000u
 #define GPIOB_BASE 0x40020400u
 #define GPIOC_BASE 0x40020800u
+#define GPIOD_BASE 0x40020C00u
+#define GPIOE_BASE 0x40021000u
 #define GPIO_MODER(b) PMPM_REG((b) + 0x00u)
 #define GPIO_OSPEEDR(b) PMPM_REG((b) + 0x08u)
 #define GPIO_PUPDR(b) PMPM_REG((b) + 0x0Cu)
@@ -86,10 +94,16 @@
 #define USART_CR1_UE (1u << 13)
 #define USART_CR1_OVER8 (1u << 15)
 
-/* general-purpose timers TIM3, TIM4 (18.4) */
+/* the timers the board file may name: advanced-control TIM1, TIM8 (17.4), general-purpose TIM2..TIM5 (18.4; TIM2
+ * and TIM5 32 bit); the same register layout for what the HAL uses */
+#define TIM1_BASE 0x40010000u
+#define TIM2_BASE 0x40000000u
 #define TIM3_BASE 0x40000400u
 #define TIM4_BASE 0x40000800u
+#define TIM5_BASE 0x40000C00u
+#define TIM8_BASE 0x40010400u
 #define TIM_CR1(b) PMPM_REG((b) + 0x00u)
+#define TIM_SMCR(b) PMPM_REG((b) + 0x08u)
 #define TIM_EGR(b) PMPM_REG((b) + 0x14u)
 #define TIM_CCMR1(b) PMPM_REG((b) + 0x18u)
 #define TIM_CCMR2(b) PMPM_REG((b) + 0x1Cu)
@@ -98,16 +112,23 @@
 #define TIM_PSC(b) PMPM_REG((b) + 0x28u)
 #define TIM_ARR(b) PMPM_REG((b) + 0x2Cu)
 #define TIM_CCR(b, ch) PMPM_REG((b) + 0x34u + 4u * (uint32_t)(ch)) /* ch 0..3 = CCR1..CCR4 */
+#define TIM_BDTR(b) PMPM_REG((b) + 0x44u) /* TIM1, TIM8 only */
 #define TIM_CR1_CEN (1u << 0)
 #define TIM_CR1_ARPE (1u << 7)
 #define TIM_EGR_UG (1u << 0)
 #define TIM_CCMR_PWM1_PRELOAD 0x68u /* OCxM = 110 (PWM mode 1), OCxPE: for channel 1/3 (<< 8 for 2/4) */
+#define TIM_SMCR_SMS_ENCODER3 3u     /* encoder mode 3: counts on both edges of TI1 and TI2 */
+#define TIM_CCMR1_CC1S_TI1 1u        /* CC1 an input, on TI1 */
+#define TIM_CCMR1_CC2S_TI2 (1u << 8) /* CC2 an input, on TI2 */
+#define TIM_CCER_CC1P (1u << 1)      /* TI1 inverted: in an encoder mode, the count's direction */
+#define TIM_BDTR_MOE (1u << 15)      /* main output enable of an advanced-control timer */
 
 /* ADC1 (13.13) */
 #define ADC1_BASE 0x40012000u
 #define ADC_SR(b) PMPM_REG((b) + 0x00u)
 #define ADC_CR1(b) PMPM_REG((b) + 0x04u)
 #define ADC_CR2(b) PMPM_REG((b) + 0x08u)
+#define ADC_SMPR1(b) PMPM_REG((b) + 0x0Cu)
 #define ADC_SMPR2(b) PMPM_REG((b) + 0x10u)
 #define ADC_SQR1(b) PMPM_REG((b) + 0x2Cu)
 #define ADC_SQR3(b) PMPM_REG((b) + 0x34u)
