@@ -163,10 +163,11 @@ def check(b: dict) -> dict:
             raise ConfigError(field, f"{pin} is already {owner[pin]}")
         owner[pin] = field
 
-    def take_channel(field: str, timer: str, ch: int) -> None:
-        if (timer, ch) in channels:
-            raise ConfigError(field, f"{timer} CH{ch} is already {channels[(timer, ch)]}")
-        channels[(timer, ch)] = field
+    def take_channel(field: str, unit: str, ch: int) -> None:
+        if (unit, ch) in channels:
+            what = f"{unit} IN{ch}" if unit == "ADC1" else f"{unit} CH{ch}"
+            raise ConfigError(field, f"{what} is already {channels[(unit, ch)]}")
+        channels[(unit, ch)] = field
 
     def timer_pin(field: str, timer: str, ch: int, pin: str) -> None:
         if pin not in chip.TIMER_PINS[(timer, ch)]:
