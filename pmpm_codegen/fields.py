@@ -1,8 +1,8 @@
-"""The field kinds of a strict TOML schema (numbers, integers, vectors, matrices, intervals, choices, with
-their units and range checks) and the strict reading of a document against a schema: an unknown section
-or key, a missing key, a wrong type or shape, a non-finite number or a value outside its range raises
-`ConfigError` naming the field (``section.key``) and the reason. Used by the controller's config (config.py)
-and the plant's (sim/plant_config.py)."""
+"""The field kinds of a strict TOML schema (numbers, integers, vectors, matrices, intervals, choices, strings,
+booleans, sub-tables, with their units and range checks) and the strict reading of a document against a schema:
+an unknown section or key, a missing key, a wrong type or shape, a non-finite number or a value outside its range
+raises `ConfigError` naming the field (``section.key``, ``section.table.key``) and the reason. Used by the
+controller's config (config.py), the plant's (sim/plant_config.py) and the board file (boardfile/load.py)."""
 
 from __future__ import annotations
 

@@ -51,6 +51,12 @@ class Manifest:
         return self.data["config_sha256"]
 
     @property
+    def board(self) -> dict | None:
+        """The board file the STM32F4 HAL was rendered for (boardfile.Board.manifest: file, sha256, its tables);
+        None in a folder generated before there was one."""
+        return self.data.get("board")
+
+    @property
     def functions(self) -> list[dict]:
         """The exported functions (export/functions.py's table): name, inputs and outputs with their sizes, ..."""
         return self.data["functions"]

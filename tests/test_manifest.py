@@ -21,6 +21,7 @@ def test_fields_are_the_manifest_json():
     assert m.config_sha256 == raw["config_sha256"] and len(m.config_sha256) == 64
     assert [f["name"] for f in m.functions] == [f["name"] for f in raw["functions"]]
     assert m.function("pmpm_observer")["name"] == "pmpm_observer"
+    assert m.board == raw["board"] and m.board["file"] == "netduinoplus2.toml"
 
 
 def test_a_missing_or_broken_manifest_names_the_file(tmp_path):
