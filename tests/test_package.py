@@ -26,6 +26,7 @@ def test_wheel_install_generates_and_builds(tmp_path):
         "pmpm_codegen/data/templates/src/pmpm_math.c",
         "pmpm_codegen/data/cmake/PmpmWarnings.cmake",
         "pmpm_codegen/data/configs/default.toml",
+        "pmpm_codegen/data/configs/boards/netduinoplus2.toml",
         "pmpm_codegen/cli.py",
     ):
         assert needed in names
