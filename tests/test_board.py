@@ -139,6 +139,13 @@ def test_an_encoder_board_renders_a_hal_that_cross_compiles(tmp_path, board):
             assert math.isclose(float(lit), 2 * math.pi / b["angles"][ax]["counts_per_revolution"], rel_tol=1e-15)
     for v, duty in zip(b["valves"].values(), range(6)):
         assert f"TIM_CCR({v['timer']}_BASE, {v['channel'] - 1}) = counts(duty[{duty}]);" in text
+    if board == "scattered":  # muscle 2's own transducer: a scaling per muscle
+        assert (
+            "static const float ADC_PA_PER_COUNT[PMPM_NMUSCLES]" in text and "PMPM_STM32_ADC_PA_PER_COUNT" not in text
+        )
+        assert "static const uint8_t ADC_CHANNEL[PMPM_NMUSCLES] = {3u, 8u, 13u};" in text
+    else:
+        assert "#define PMPM_STM32_ADC_PA_PER_COUNT" in text
     for defines in (["PMPM_STM32_PRESSURE_ADC=0"], ["PMPM_STM32_PRESSURE_ADC=1"], ["PMPM_STM32_ANGLE_ENCODER=0"]):
         dis = cross_compile(gen / HAL, gen, tmp_path / "hal.o", *defines)
         assert "<pmpm_hal_read_posture>:" in dis
@@ -149,11 +156,12 @@ def test_scaling_against_the_transducer_line():
     output through the divider (counts = V r 2^bits / VREF+)."""
     for board in (default_board_path(), BOARDS / "remapped.toml", BOARDS / "scattered.toml"):
         p = load_board(board).data["pressure"]
-        t = p["transducer"]
-        k, c0 = scaling(p)
-        for v, want in zip(t["output"], t["range"]):
-            counts = v * t["divider"] * 2 ** p["resolution_bits"] / p["reference_voltage"]
-            assert math.isclose((counts - c0) * k, want, rel_tol=1e-9, abs_tol=1e-6), (board, v)
+        for m in ("muscle_0", "muscle_1", "muscle_2"):
+            t = p[m].get("transducer", p["transducer"])
+            k, c0 = scaling(p, m)
+            for v, want in zip(t["output"], t["range"]):
+                counts = v * t["divider"] * 2 ** p["resolution_bits"] / p["reference_voltage"]
+                assert math.isclose((counts - c0) * k, want, rel_tol=1e-9, abs_tol=1e-6), (board, m, v)
     assert scaling(load_board().data["pressure"]) == (244.140625, 0.0)  # 0 .. 10 bar over the 12-bit range
 
 
@@ -202,6 +210,10 @@ REFUSED = [
     ("a transducer beyond the ADC's range", _sub("output = [0.0, 3.3]", "output = [0.5, 4.5]"),
      "pressure.transducer.output",
      "0.5 .. 4.5 V x divider 1 = 0.5 .. 4.5 V at the ADC: outside its input range 0 .. 3.3 V"),
+    ("a muscle's own transducer beyond the ADC's range",
+     _sub('channel = 2\npin = "PA2"\n', 'channel = 2\npin = "PA2"\n\n[pressure.muscle_2.transducer]\n'
+          'range = [0.0, 1.0e6]\noutput = [1.0, 5.0]\ndivider = 0.7\n'),
+     "pressure.muscle_2.transducer.output", "1 .. 5 V x divider 0.7 = 0.7 .. 3.5 V at the ADC"),
     ("a transducer below 0 V", _sub("output = [0.0, 3.3]", "output = [-1.0, 3.0]"),
      "pressure.transducer.output", "outside its input range 0 .. 3.3 V"),
     ("a resolution the ADC lacks", _sub("resolution_bits = 12", "resolution_bits = 16"),

@@ -14,7 +14,7 @@ import math
 import textwrap
 
 from . import stm32f405 as chip
-from .load import AXES, MUSCLES, VALVES, scaling
+from .load import AXES, MUSCLES, VALVES, scaling, transducer
 
 #: pins in a run before it is configured in a loop
 LOOP_RUN = 3
@@ -136,8 +136,9 @@ def hal_context(board: dict) -> dict:
         muscles.append({"channel": p[m]["channel"], "pin": p[m]["pin"], "port": port, "pin_number": pin})
     c0 = muscles[0]["channel"]
     first_port, first_pin = muscles[0]["port"], muscles[0]["pin_number"]
-    pa_per_count, offset = scaling(p)
-    t = p["transducer"]
+    scales = [scaling(p, m) for m in MUSCLES]
+    uniform = all(sc == scales[0] for sc in scales)
+    pa_per_count, offset = scales[0]
     encoders = []
     for k, ax in enumerate(AXES):
         d = board["angles"].get(ax)
@@ -175,11 +176,20 @@ def hal_context(board: dict) -> dict:
     inputs = ", ".join(f"ADC1 IN{m['channel']} on {m['pin']}" for m in muscles)
     pressure_doc = (
         f"{inputs} (muscles 0, 1, 2), 84-cycle sampling, one software-started conversion each, "
-        f"{p['resolution_bits']} bit, VREF+ {p['reference_voltage']:g} V; "
-        f"the transducer {_num(t['range'][0])} .. {_num(t['range'][1])} Pa gauge over {t['output'][0]:g} .. "
-        f"{t['output'][1]:g} V, divider {t['divider']:g}: PMPM_STM32_ADC_PA_PER_COUNT {pa_per_count:g}, "
-        f"PMPM_STM32_ADC_OFFSET_COUNTS {offset:g}"
+        f"{p['resolution_bits']} bit, VREF+ {p['reference_voltage']:g} V"
     )
+    for k, m in enumerate(MUSCLES):
+        t = transducer(p, m)[1]
+        if uniform and k:
+            break
+        who = "the transducer" if uniform else f"muscle {k}'s transducer"
+        pressure_doc += (
+            f"; {who} {_num(t['range'][0])} .. {_num(t['range'][1])} Pa gauge over {t['output'][0]:g} .. "
+            f"{t['output'][1]:g} V, divider {t['divider']:g}: {scales[k][0]:g} Pa per count, offset "
+            f"{scales[k][1]:g} counts"
+        )
+    if uniform:
+        pressure_doc += " (PMPM_STM32_ADC_PA_PER_COUNT, PMPM_STM32_ADC_OFFSET_COUNTS)"
     if encoders:
         angle_doc = "quadrature encoders, timers in encoder mode 3 (x4: counts on both edges of CH1 and CH2), 0 at "
         angle_doc += "init: " + "; ".join(
@@ -226,6 +236,10 @@ def hal_context(board: dict) -> dict:
             "mask": f"0x{(1 << p['resolution_bits']) - 1:X}u",
             "pa_per_count": _float_literal(pa_per_count),
             "offset": _float_literal(offset),
+            # one scaling for the three (the two macros), else one per muscle (two arrays)
+            "uniform": uniform,
+            "pa_per_counts": [_float_literal(k) for k, _ in scales],
+            "offsets": [_float_literal(c) for _, c in scales],
         },
         "encoders": encoders,
         "doc": {

@@ -59,6 +59,11 @@ def _resolution(x: int) -> str | None:
     return None if x in chip.ADC_RESOLUTIONS else f"must be one of the ADC's resolutions {ok} bits, got {x}"
 
 
+TRANSDUCER = {
+    "range": interval("Pa gauge"),
+    "output": interval("V"),
+    "divider": number("-", lambda x: None if 0.0 < x <= 1.0 else "must lie in (0, 1] (a resistive divider)"),
+}
 VALVE = {"timer": text(_timer), "channel": integer("-", _channel), "pin": text(_pin)}
 ENCODER = {
     "timer": text(_timer),
@@ -73,16 +78,12 @@ SCHEMA: dict[str, dict[str, Field]] = {
     "pressure": {
         "reference_voltage": number("V", between(*chip.ADC_VREF_RANGE, closed=True)),
         "resolution_bits": integer("bit", _resolution),
-        "transducer": table(
-            {
-                "range": interval("Pa gauge"),
-                "output": interval("V"),
-                "divider": number(
-                    "-", lambda x: None if 0.0 < x <= 1.0 else "must lie in (0, 1] (a resistive divider)"
-                ),
-            }
-        ),
-        **{m: table({"channel": integer("-", _adc_channel), "pin": text(_pin)}) for m in MUSCLES},
+        "transducer": table(TRANSDUCER),
+        # a muscle's own transducer, when it is not [pressure.transducer]
+        **{
+            m: table({"channel": integer("-", _adc_channel), "pin": text(_pin), "transducer": table(TRANSDUCER, True)})
+            for m in MUSCLES
+        },
     },
     # [angles]: interface, then per axis a table when the interface is "encoder" (yaw optional)
     "angles": {"interface": choice(INTERFACES)},
@@ -189,7 +190,7 @@ def check(b: dict) -> dict:
             )
         take_channel(f"pressure.{m}.channel", "ADC1", d["channel"])
         take_pin(f"pressure.{m}.pin", d["pin"])
-    _check_transducer(b["pressure"])
+        _check_transducer(b["pressure"], m)
     for ax in AXES:
         d = b["angles"].get(ax)
         if d is None:
@@ -212,23 +213,31 @@ def check(b: dict) -> dict:
     return b
 
 
-def _check_transducer(p: dict) -> None:
-    """The transducer's output range through the divider inside the ADC's input range 0 .. VREF+."""
-    t, vref = p["transducer"], p["reference_voltage"]
+def transducer(p: dict, muscle: str) -> tuple[str, dict]:
+    """(its field, the transducer) of a muscle: its own [pressure.muscle_N.transducer], else [pressure.transducer]."""
+    if "transducer" in p[muscle]:
+        return f"pressure.{muscle}.transducer", p[muscle]["transducer"]
+    return "pressure.transducer", p["transducer"]
+
+
+def _check_transducer(p: dict, muscle: str) -> None:
+    """The muscle's transducer's output range through the divider inside the ADC's input range 0 .. VREF+."""
+    field, t = transducer(p, muscle)
+    vref = p["reference_voltage"]
     lo, hi = (v * t["divider"] for v in t["output"])
     if lo < 0.0 or hi > vref:
         raise ConfigError(
-            "pressure.transducer.output",
+            f"{field}.output",
             f"{t['output'][0]:g} .. {t['output'][1]:g} V x divider {t['divider']:g} = {lo:g} .. {hi:g} V at the "
             f"ADC: outside its input range 0 .. {vref:g} V (pressure.reference_voltage)",
         )
 
 
-def scaling(p: dict) -> tuple[float, float]:
-    """(Pa per count, offset in counts) of the pressures: p = (counts - offset) * Pa per count, from the
+def scaling(p: dict, muscle: str = MUSCLES[0]) -> tuple[float, float]:
+    """(Pa per count, offset in counts) of a muscle's pressure: p = (counts - offset) * Pa per count, from the
     transducer's line p = p_lo + (v - v_lo) (p_hi - p_lo) / (v_hi - v_lo) at v = counts * VREF+ / (2^bits divider)
     (the ADC's ideal transfer, RM0090 13.3.2: 1 LSB = VREF+ / 2^bits); exact (fractions), one rounding each."""
-    t = p["transducer"]
+    t = transducer(p, muscle)[1]
     (p_lo, p_hi), (v_lo, v_hi) = (map(Fraction, t["range"]), map(Fraction, t["output"]))
     volts_per_count = Fraction(p["reference_voltage"]) / (2 ** p["resolution_bits"] * Fraction(t["divider"]))
     pa_per_volt = (p_hi - p_lo) / (v_hi - v_lo)

@@ -17,8 +17,8 @@
  *            PWM mode 1 at PMPM_HAL_TICK_HZ (one period per sample), 1 us steps (PWM_STEPS per period).
  *   pressure ADC1 IN0 on PA0, ADC1 IN1 on PA1, ADC1 IN2 on PA2 (muscles 0, 1, 2), 84-cycle sampling, one
  *            software-started conversion each, 12 bit, VREF+ 3.3 V;
- *            the transducer 0 .. 1000000 Pa gauge over 0 .. 3.3 V, divider 1: PMPM_STM32_ADC_PA_PER_COUNT 244.141,
- *            PMPM_STM32_ADC_OFFSET_COUNTS 0;
+ *            the transducer 0 .. 1000000 Pa gauge over 0 .. 3.3 V, divider 1: 244.141 Pa per count, offset 0 counts
+ *            (PMPM_STM32_ADC_PA_PER_COUNT, PMPM_STM32_ADC_OFFSET_COUNTS);
  *            used when PMPM_STM32_PRESSURE_ADC=1 (the rig image), else the pressures come in the SENSORS
  *            frame (processor in the loop).
  *   angles   from the link: the SENSORS frame's.
