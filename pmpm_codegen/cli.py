@@ -22,6 +22,7 @@ from .commands import (
     generate,
     identify,
     montecarlo,
+    mutate,
     pil,
     report,
     robustness,
@@ -41,6 +42,7 @@ COMMANDS = (
     simulate, sweep, montecarlo, tune, robustness, sensitivity,  # the closed loop and the campaigns
     firmware, bench, excite, identify, fmu, faults, pil,  # the board, speed, identification, FMUs, faults, PIL
     report, roundtrip,  # docs/results.md, docs/identification.md
+    mutate,  # the C templates' mutation testing
 )  # fmt: skip
 
 

@@ -33,6 +33,8 @@ from pmpm_codegen.link import pil
 from pmpm_codegen.link import protocol as P
 from pmpm_codegen.link.transport import LinkError, Session, TcpTransport
 
+from .conftest import GENERATED
+
 ROOT = Path(__file__).resolve().parent.parent
 CDIR = ROOT / "pmpm_codegen" / "csrc"
 REQUIRE_FW = os.environ.get("PMPM_REQUIRE_FIRMWARE") == "1"
@@ -40,9 +42,10 @@ REQUIRE_FW = os.environ.get("PMPM_REQUIRE_FIRMWARE") == "1"
 
 @pytest.fixture(scope="module")
 def gen(tmp_path_factory):
-    """The committed generated/ when it has the link code, else the templates rendered afresh."""
-    if (ROOT / "generated" / "firmware" / "stm32f4" / "hal_stm32f4.c").exists():
-        return ROOT / "generated"
+    """The generated folder of tests/conftest.py (the committed generated/, or PMPM_GENERATED's) when it has the
+    link code, else the templates rendered afresh."""
+    if (GENERATED / "firmware" / "stm32f4" / "hal_stm32f4.c").exists():
+        return GENERATED
     out = tmp_path_factory.mktemp("gen")
     proc = subprocess.run(["pmpm-codegen", "generate", "--out", str(out)], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr[-2000:]
