@@ -43,6 +43,7 @@ CONTROLLER_SUITE = (
     "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
     "tests/test_mutation_kills_c.py",
     "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence",
+    "tests/test_delay_compensation.py",  # the control.delay_compensation = "predict" branch, off by default
 )
 #: the link code built for the host (no QEMU): COBS and CRC against the libraries, the board's session, the
 #: parameter frames, the seeded random corruption, libFuzzer
@@ -50,6 +51,7 @@ LINK_SUITE = (
     "tests/test_pil.py::test_c_cobs_and_crc_equal_the_libraries",
     "tests/test_pil.py::test_c_board_session",
     "tests/test_pil.py::test_c_board_params",
+    "tests/test_pil.py::test_c_board_link_status_reports_each_event_once",
     "tests/test_pil.py::test_link_parser_seeded_random",
     "tests/test_pil.py::test_link_parser_libfuzzer",
 )
@@ -75,8 +77,12 @@ TEMPLATES = {
     "params": ("templates/src/pmpm_params.c.j2", PARAMS_SUITE),
 }
 
-#: mutants argued equivalent in docs/mutation.md (no input can observe them), by id
-EQUIVALENT: dict[str, str] = {}
+#: mutants argued equivalent in docs/mutation.md (no input can observe them), by id: what they change
+EQUIVALENT = {
+    "templates/firmware/pmpm_link.c.j2:306:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
+    "templates/firmware/pmpm_link.c.j2:351:53": "timeout >= max: at equality both leave the maximum",
+    "templates/src/pmpm_controller.c.j2:360:18": "out = 2: out is read only as a truth value",
+}
 
 #: what a checkout must hold for the engine and the kill suites
 NEEDED = ("templates", "tests/conftest.py", "tests/test_params.py", "pyproject.toml")

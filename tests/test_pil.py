@@ -269,6 +269,34 @@ def test_c_board_params(host, nq, params_size):
     host.board(P.stop(9))
 
 
+def test_c_board_link_status_reports_each_event_once(host, nq, params_size):
+    """COMMAND's link status (protocol.ST_*, pmpm_link.h) names what happened since the COMMAND before, once
+    (exact bit sets, no tolerance): ST_RESTART on the first sample after HELLO and on no later one, a rejected
+    frame's ST_FRAME_ERROR and an applied block's ST_PARAMS on the next COMMAND only; nothing else set."""
+    ref = [[0.0] * nq] * 4
+
+    def status(seq, sample):
+        (r,) = _replies(host.board(P.sensors(seq, sample, [0, 0, 0], [0, 0, 0], ref)), nq)
+        assert r[1] == P.COMMAND and r[3].sample == sample, r
+        return r[3].link_status
+
+    host.board(P.stop(1))
+    assert _replies(host.board(P.hello(2, 0, nq, 250)), nq)[0][1] == P.HELLO_REPLY
+    assert status(3, 0) == P.ST_RESTART
+    assert status(4, 1) == 0
+    assert status(5, 2) == 0
+    (r,) = _replies(host.board(P.frame(0x42, 6, b"")), nq)  # an unknown type: rejected
+    assert r[1] == P.ERROR
+    assert status(7, 3) == P.ST_FRAME_ERROR
+    assert status(8, 4) == 0
+    block = struct.pack("<I", 0) + bytes(params_size - 4)  # link_host.c applies a block whose first u32 is 0
+    (r,) = _replies(host.board(P.params(9, block)), nq)
+    assert r[1] == P.PARAMS_REPLY and r[3]["result"] == 0
+    assert status(10, 5) == P.ST_PARAMS
+    assert status(11, 6) == 0
+    host.board(P.stop(12))
+
+
 def test_link_parser_seeded_random(tmp_path, gen):
     exe = cc_build(tmp_path, gen, "link_random.c")
     proc = subprocess.run([str(exe), "300000", "11"], capture_output=True, text=True, timeout=120)

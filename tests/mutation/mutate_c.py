@@ -11,132 +11,34 @@ the numpy reference (tests/test_equivalence.py), the closed loop against the ref
 (tests/test_controller_loop.py), the fault detection and its campaign (tests/test_faults.py) and the
 C reference generator against Python (the trajectory tests of test_firmware.py and test_ident.py).
 A mutant that fails to render, compile or pass is killed.
+
+A thin shim over pmpm_codegen/mutation.py (what ``pmpm-codegen mutate --c`` runs, over four templates and
+more operators), kept for the runs docs/mutation.md reports: the same mutants and draws as before (the
+suite is the engine's controller suite, which has grown).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import os
 import random
-import re
-import subprocess
 import sys
-import tempfile
-import time
 from pathlib import Path
 
-TEMPLATES = ["templates/src/pmpm_controller.c.j2", "templates/src/pmpm_trajectory.c.j2"]
-SUITE = [
-    "tests/test_equivalence.py",
-    "tests/test_controller_loop.py",
-    "tests/test_faults.py",
-    "tests/test_firmware.py::test_c_trajectory_matches_python",
-    "tests/test_ident.py::test_multisine_program_in_c_matches_python",
-    "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
-    "tests/test_mutation_kills_c.py",
-    "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence",
-]
-SWAP = {
-    "<=": "<",
-    "<": "<=",
-    ">=": ">",
-    ">": ">=",
-    "==": "!=",
-    "!=": "==",
-    "&&": "||",
-    "||": "&&",
-    "+": "-",
-    "-": "+",
-    "*": "/",
-    "/": "*",
-}
-TOKEN = re.compile(
-    r"(?P<op><=|>=|==|!=|&&|\|\||(?<![<>=!&|+\-*/])[<>](?![<>=])|(?<=\s)[+\-*/](?=\s))"
-    r"|(?P<num>(?<![\w.])\d+\.\d*(?:[eE][+-]?\d+)?[fF]?|(?<![\w.])\d+(?![\w.]))"
-)
+from pmpm_codegen import mutation
 
-
-def _code_spans(line: str):
-    """The line with Jinja tags ({{ }}, {% %}, {# #}) and C comments blanked (same length), "" for an
-    #include or a comment line: only what is left can be mutated."""
-    masked = re.sub(r"\{\{.*?\}\}|\{%.*?%\}|\{#.*?#\}|/\*.*?\*/|//.*$", lambda m: " " * len(m.group(0)), line)
-    if masked.lstrip().startswith(("#include", "*", "/*")):
-        return ""
-    return masked
+TEMPLATES = [mutation.TEMPLATES["controller"][0], mutation.TEMPLATES["trajectory"][0]]
+SUITE = list(mutation.CONTROLLER_SUITE)
 
 
 def enumerate_mutants(root: Path) -> list[dict]:
-    out = []
-    for f in TEMPLATES:
-        lines = (root / f).read_text().split("\n")
-        for n, line in enumerate(lines):
-            code = _code_spans(line)
-            for m in TOKEN.finditer(code):
-                tok = m.group(0)
-                if m.group("op"):
-                    new = SWAP[tok]
-                else:
-                    new = (
-                        "1" if tok in ("0", "0.0", "0.0f") else (str(int(tok) + 1) if tok.isdigit() else f"({tok} + 1)")
-                    )
-                mutated = line[: m.start()] + new + line[m.end() :]
-                out.append(
-                    {
-                        "id": f"{f}:{n + 1}:{m.start()}",
-                        "file": f,
-                        "line": n + 1,
-                        "before": line.strip(),
-                        "after": mutated.strip(),
-                        "lineno": n,
-                        "text": mutated,
-                    }
-                )
-    return out
+    """The historical token set (mutation.TOKEN, no unsigned or hex literal, no bitwise operator) over the
+    controller and trajectory templates: the ids and draws of the runs docs/mutation.md reports."""
+    return mutation.enumerate_mutants(root, TEMPLATES, extended=False)
 
 
 def run_one(m: dict, work: Path, timeout: float) -> dict:
-    path = work / m["file"]
-    original = path.read_text()
-    lines = original.split("\n")
-    lines[m["lineno"]] = m["text"]
-    t0 = time.perf_counter()
-    env = dict(os.environ, PYTHONPATH=str(work), PYTHONDONTWRITEBYTECODE="1")
-    try:
-        path.write_text("\n".join(lines))
-        with tempfile.TemporaryDirectory(prefix="pmpm-cmut-") as tmp:
-            gen = Path(tmp) / "generated"
-            r = subprocess.run(
-                [sys.executable, "-m", "pmpm_codegen", "generate", "--out", str(gen)],
-                cwd=work,
-                env=env,
-                capture_output=True,
-                text=True,
-                timeout=timeout,
-            )
-            if r.returncode != 0:
-                status, by = "killed", "generate failed"
-            else:
-                try:
-                    r = subprocess.run(
-                        [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *SUITE],
-                        cwd=work,
-                        env=dict(env, PMPM_GENERATED=str(gen)),
-                        capture_output=True,
-                        text=True,
-                        timeout=timeout,
-                    )
-                    status = "survived" if r.returncode == 0 else "killed"
-                    by = next((ln for ln in r.stdout.splitlines() if ln.startswith(("FAILED", "ERROR"))), "")
-                except subprocess.TimeoutExpired:
-                    status, by = "timeout", ""
-    finally:
-        path.write_text(original)
-    return {k: m[k] for k in ("id", "file", "line", "before", "after")} | {
-        "status": status,
-        "by": by,
-        "seconds": round(time.perf_counter() - t0, 1),
-    }
+    return mutation.run_one(m, work, SUITE, timeout)
 
 
 def main(argv=None) -> int:
