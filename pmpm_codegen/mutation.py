@@ -49,6 +49,7 @@ CONTROLLER_SUITE = (
 #: parameter frames, the seeded random corruption, libFuzzer
 LINK_SUITE = (
     "tests/test_pil.py::test_c_cobs_and_crc_equal_the_libraries",
+    "tests/test_pil.py::test_c_cobs_and_frame_respect_the_capacity",
     "tests/test_pil.py::test_c_board_session",
     "tests/test_pil.py::test_c_board_params",
     "tests/test_pil.py::test_c_board_link_status_reports_each_event_once",
@@ -82,6 +83,8 @@ EQUIVALENT = {
     "templates/firmware/pmpm_link.c.j2:306:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
     "templates/firmware/pmpm_link.c.j2:351:53": "timeout >= max: at equality both leave the maximum",
     "templates/src/pmpm_controller.c.j2:360:18": "out = 2: out is read only as a truth value",
+    "templates/src/pmpm_controller.c.j2:149:17": "at = 2: clamp_commit's result is read only as a truth value",
+    "templates/src/pmpm_controller.c.j2:152:17": "at = 2: clamp_commit's result is read only as a truth value",
 }
 
 #: what a checkout must hold for the engine and the kill suites
@@ -365,6 +368,28 @@ def run(
             shutil.rmtree(base, ignore_errors=True)
     write()
     return head | summary(results) | {"results": sorted(results, key=lambda r: r["id"])}
+
+
+def merge(first: dict, *reruns: dict) -> dict:
+    """A run's JSON with mutants run again (``--ids``, after new kill tests) folded in: each rerun result replaces
+    the first one of its id, which is kept as ``when_drawn`` (status and first failing test); the equivalents
+    are judged again by today's `EQUIVALENT`; the counts recomputed, with ``killed_when_drawn`` beside them."""
+    by_id = {r["id"]: dict(r) for r in first["results"]}
+    for r in by_id.values():
+        r.setdefault("when_drawn", {"status": r["status"], "by": r["by"]})
+    for doc in reruns:
+        for r in doc["results"]:
+            if r["id"] not in by_id:
+                raise InputError(f"merge: {r['id']} was not in the first run")
+            by_id[r["id"]] = dict(r, when_drawn=by_id[r["id"]]["when_drawn"])
+    results = sorted(by_id.values(), key=lambda r: r["id"])
+    for r in results:
+        r["equivalent"] = r["status"] == "survived" and r["id"] in EQUIVALENT
+        if r["equivalent"]:
+            r["why_equivalent"] = EQUIVALENT[r["id"]]
+    head = {k: v for k, v in first.items() if k not in ("results", "by_file") and k not in summary([])}
+    drawn_killed = sum(r["when_drawn"]["status"] != "survived" for r in results)
+    return head | summary(results) | {"killed_when_drawn": drawn_killed, "results": results}
 
 
 def summary_lines(r: dict) -> list[str]:

@@ -58,6 +58,7 @@ WORK = [
     ("pmpm_codegen.sim.report", "build_report"),
     ("pmpm_codegen.sim.report", "rerender"),
     ("pmpm_codegen.ident.roundtrip", "measure"),
+    ("pmpm_codegen.mutation", "run"),
 ]
 
 #: what each command needs beside the option under test to get past argparse
@@ -67,6 +68,7 @@ REQUIRED = {
     "identify": ["--out", "{tmp}/id.toml", "--static", str(ROOT / "docs" / "ident" / "roundtrip.json")],
     "robustness": ["--design", f"arc={TUNE_ARC}"],
     "sensitivity": ["--design", f"pid={TUNE_PID}"],
+    "mutate": ["--c"],
 }
 
 

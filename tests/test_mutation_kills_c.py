@@ -146,3 +146,79 @@ def test_pid_mode_wires_the_law_as_exported(lib, si, ref):
             x = plant_rk4(ref, x, u, Ts / 10)
         u = duty
     assert moved > 0.01 and worst < 1e-12, (moved, worst)
+
+
+def test_detector_pressure_residual_follows_eq4(lib, si, ref):
+    """The detector's pressure residual (pmpm_controller.c detect, eq4_change) against Eq. 4 evaluated here in numpy
+    with the model's constants at home (export/detection.context, each checked against the model in
+    tests/test_faults.py): in closed loop on the controller's own model with a moving reference, at every sample
+    after the first, from the state the step started from, R' = P_LEAK R + (p - p_prev) - pred and
+    S' = P_LEAK S + P_REL |pred| + (P_WORK_QUIET + P_WORK_GAIN E) |w|, where
+    pred = (FLOW q_(k-2) - WORK (p_prev + p_atm)(3 c2 - 1) eps_dot) / V, eps_dot = J_p0 theta_dot^ / L0 (the
+    observer's rate of this sample), c2 = (1 - eps)^2 cos^2 a0, V = VK (1 - eps)(1 - c2) + V_dead; relative 1e-9
+    of the largest term. The volume work's part must matter (it reaches 10 % of the flow's)."""
+    from pmpm_codegen.export import detection
+    from pmpm_codegen.reference import plant_rk4
+    from pmpm_codegen.sim.trajectory import smooth_step
+
+    c = detection.context(si)
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    jpl = np.array(c["det_jpl"]).reshape(3, 3)
+    ctrl = lib.controller()
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    x = np.concatenate([np.zeros(6), p0])
+    u = np.zeros(6)
+    worst, work_max, flow_max, checked = 0.0, 0.0, 0.0, 0
+    for k in range(int(1.5 / Ts)):
+        r = smooth_step(k * Ts, np.zeros(nq), np.radians([4.0, -3.0, 0.0][:nq]), 0.2, 0.5)
+        theta, p = x[0:3].copy(), x[6:9].copy()
+        before = {f: ctrl.field(f).copy() for f in ("det_r", "det_s", "det_q", "det_p_prev")}
+        n0 = int(ctrl.state.det_n)
+        duty, st = ctrl.step(theta, p, *r)
+        if n0 > 0 and st & 0x7 == 0:
+            one = np.array(c["det_one0"]) - jpl @ theta
+            eps_dot = jpl @ ctrl.field("xe")[3:6]
+            c2 = one * one * c["det_cos2"]
+            v = c["det_vk"] * one * (1.0 - c2) + c["det_vdead"]
+            w = c["det_work"] * (before["det_p_prev"] + c["det_patm"]) * (3.0 * c2 - 1.0) * eps_dot / v
+            flow = c["det_flow"] * before["det_q"][3:6] / v
+            pred = flow - w
+            r_want = c["det_p_leak"] * before["det_r"] + (p - before["det_p_prev"]) - pred
+            p_work = c["det_p_work_quiet"] + c["det_p_work_gain"] * float(ctrl.state.det_env)
+            s_want = c["det_p_leak"] * before["det_s"] + c["det_p_rel"] * np.abs(pred) + p_work * np.abs(w)
+            scale = max(1.0, np.abs(before["det_r"]).max(), np.abs(p - before["det_p_prev"]).max(), np.abs(pred).max())
+            worst = max(worst, np.abs(ctrl.field("det_r") - r_want).max() / scale)
+            worst = max(worst, np.abs(ctrl.field("det_s") - s_want).max() / max(1.0, np.abs(s_want).max()))
+            work_max, flow_max = max(work_max, np.abs(w).max()), max(flow_max, np.abs(flow).max())
+            checked += 1
+        for _ in range(10):
+            x = plant_rk4(ref, x, u, Ts / 10)
+        u = duty
+    assert checked > 200 and work_max > 0.1 * flow_max > 0, (checked, work_max, flow_max)
+    assert worst < 1e-9, worst
+
+
+@pytest.mark.parametrize("short", [(0,), (0, 1), (0, 1, 2)])
+def test_more_than_one_muscle_short_is_held_one_is_a_leak(lib, si, short):
+    """After the arming time, the muscles of ``short`` read 0.5 bar less than a moment ago with no flow to explain it:
+    on the first sample that raises PMPM_STATUS_PRESSURE_FAULT (before the torque residual's count can raise the
+    posture fault), the hold (PMPM_STATUS_FAULT_HOLD) is set exactly when more than one muscle is short (detect's
+    rule: one muscle alone short is air lost downstream of its valves, and control continues)."""
+    nq = si["derived"]["n_q"]
+    ctrl = lib.controller()
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    ref = [np.zeros(nq)] * 4
+    first = None
+    for k in range(100):
+        p = p0.copy()
+        if k >= 80:
+            p[list(short)] -= 5e4
+        _, st = ctrl.step(np.zeros(3), p, *ref)
+        if k < 80:
+            assert st & 0xE00 == 0, (k, hex(st))
+        elif st & 0x200:
+            first = st
+            break
+    assert first is not None and first & 0x400 == 0, hex(first or 0)
+    assert bool(first & 0x800) == (len(short) > 1), (short, hex(first))

@@ -192,6 +192,103 @@ def test_c_cobs_and_crc_equal_the_libraries(host):
     assert host.ask("uncobs", b"\x05\x01\x02") == "ERR"
 
 
+#: a harness of the link's encoders with an output buffer of exactly the capacity it is given (malloc'd, under ASan:
+#: one byte written past it is an error): "enc CAP HEX", "dec CAP HEX", "frame CAP TYPE SEQ HEX" -> HEX | "0" | "ERR"
+CAPACITY_C = r"""
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "pmpm_link.h"
+#define LINE_MAX_CHARS 8192
+#define OP_CHARS 8
+int main(void)
+{
+    char *line = malloc(LINE_MAX_CHARS), *hex = malloc(LINE_MAX_CHARS);
+    uint8_t *in = malloc(LINE_MAX_CHARS);
+    char op[OP_CHARS];
+    unsigned long cap, type, seq;
+    while (fgets(line, LINE_MAX_CHARS, stdin)) {
+        size_t n = 0, i;
+        uint8_t *out;
+        long r;
+        hex[0] = 0;
+        type = seq = 0;
+        if (sscanf(line, "%7s %lu", op, &cap) != 2) return 2;
+        if (strcmp(op, "frame") == 0) sscanf(line, "%*s %*u %lu %lu %8000s", &type, &seq, hex);
+        else sscanf(line, "%*s %*u %8000s", hex);
+        for (; hex[2 * n] && hex[2 * n + 1]; ++n) { unsigned v; sscanf(hex + 2 * n, "%2x", &v); in[n] = (uint8_t)v; }
+        out = malloc(cap ? cap : 1u);
+        if (strcmp(op, "enc") == 0) r = (long)pmpm_cobs_encode(in, n, out, cap);
+        else if (strcmp(op, "dec") == 0) r = pmpm_cobs_decode(in, n, out, cap);
+        else r = (long)pmpm_link_frame((uint8_t)type, (uint16_t)seq, in, n, out, cap);
+        if (r < 0) printf("ERR");
+        else if (r == 0 && strcmp(op, "dec") != 0) printf("0");
+        for (i = 0; r > 0 && i < (size_t)r; ++i) printf("%02x", out[i]);
+        printf("\n");
+        fflush(stdout);
+        free(out);
+    }
+    return 0;
+}
+"""
+
+
+def test_c_cobs_and_frame_respect_the_capacity(tmp_path, gen):
+    """pmpm_cobs_encode, pmpm_cobs_decode and pmpm_link_frame given an output of exactly CAP bytes (ASan + UBSan:
+    nothing written past it), CAP from below to above what the output needs: the libraries' bytes (cobs,
+    protocol.frame) when it fits, else 0 (encoders) or an error (decoder); exact, on zero-free runs across the
+    254-byte block boundary too."""
+    if subprocess.run(
+        ["cc", "-fsanitize=address,undefined", "-x", "c", "-", "-o", str(tmp_path / "probe")],
+        input="int main(void){return 0;}\n",
+        capture_output=True,
+        text=True,
+    ).returncode:
+        pytest.skip("cc without sanitizers")
+    (tmp_path / "capacity.c").write_text(CAPACITY_C)
+    exe = tmp_path / "capacity"
+    cmd = [
+        "cc",
+        "-O1",
+        "-g",
+        "-std=c99",
+        "-fsanitize=address,undefined",
+        "-fno-sanitize-recover=all",
+        f"-I{gen / 'firmware'}",
+        str(tmp_path / "capacity.c"),
+        str(gen / "firmware" / "pmpm_link.c"),
+        "-o",
+        str(exe),
+    ]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rnd = random.Random(9)
+    datas = [b"", b"\x00", b"\x11\x00\x22", b"\x01" * 253, b"\x01" * 254, b"\x01" * 255, b"\x01" * 254 + b"\x00"]
+    datas += [bytes(rnd.choice([0, rnd.randrange(1, 256)]) for _ in range(rnd.choice([3, 40, 300]))) for _ in range(12)]
+    lines, want = [], []
+    for d in datas:
+        enc = cobs.encode(d)
+        for cap in sorted({0, max(len(enc) - 1, 0), len(enc), len(enc) + 1}):
+            lines.append(f"enc {cap} {d.hex()}")
+            want.append(enc.hex() if cap >= len(enc) else "0")
+        for cap in sorted({max(len(d) - 1, 0), len(d), len(d) + 1}):
+            lines.append(f"dec {cap} {enc.hex()}")
+            want.append(d.hex() if cap >= len(d) else "ERR")
+        if len(d) <= 300:
+            fr = P.frame(0x82, 0x1234, d)
+            for cap in sorted({0, len(fr) - 2, len(fr) - 1, len(fr), len(fr) + 1}):
+                lines.append(f"frame {cap} {0x82} {0x1234} {d.hex()}")
+                want.append(fr.hex() if cap >= len(fr) else "0")
+    env = {**os.environ, "ASAN_OPTIONS": "detect_leaks=0"}
+    proc = subprocess.run(
+        [str(exe)], input="\n".join(lines) + "\n", capture_output=True, text=True, env=env, timeout=60
+    )
+    assert proc.returncode == 0 and "runtime error" not in proc.stderr, proc.stderr[-3000:]
+    got = proc.stdout.splitlines()
+    bad = [(q, g[:40], w[:40]) for q, g, w in zip(lines, got, want) if g != w]
+    assert len(got) == len(want) and not bad, bad[:5]
+
+
 def _replies(events, nq):
     out = []
     for ev, raw in events:
