@@ -37,13 +37,19 @@ from .errors import InputError, UserError
 CONTROLLER_SUITE = (
     "tests/test_equivalence.py",
     "tests/test_controller_loop.py",
+    "tests/test_mutation_kills_c.py",
     "tests/test_faults.py",
     "tests/test_firmware.py::test_c_trajectory_matches_python",
     "tests/test_ident.py::test_multisine_program_in_c_matches_python",
     "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
-    "tests/test_mutation_kills_c.py",
     "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence",
     "tests/test_delay_compensation.py",  # the control.delay_compensation = "predict" branch, off by default
+)
+#: the reference generator against Python first (what a trajectory mutant breaks), then the controller's suite
+TRAJECTORY_SUITE = (
+    "tests/test_firmware.py::test_c_trajectory_matches_python",
+    "tests/test_ident.py::test_multisine_program_in_c_matches_python",
+    *(t for t in CONTROLLER_SUITE if "trajectory" not in t and "multisine" not in t),
 )
 #: the link code built for the host (no QEMU): COBS and CRC against the libraries, the board's session, the
 #: parameter frames, the seeded random corruption, libFuzzer
@@ -73,7 +79,7 @@ PARAMS_SUITE = (
 #: template name -> (path in the checkout, kill suite)
 TEMPLATES = {
     "controller": ("templates/src/pmpm_controller.c.j2", CONTROLLER_SUITE),
-    "trajectory": ("templates/src/pmpm_trajectory.c.j2", CONTROLLER_SUITE),
+    "trajectory": ("templates/src/pmpm_trajectory.c.j2", TRAJECTORY_SUITE),
     "link": ("templates/firmware/pmpm_link.c.j2", LINK_SUITE),
     "params": ("templates/src/pmpm_params.c.j2", PARAMS_SUITE),
 }
@@ -313,23 +319,36 @@ def run(
     work=None,
     root=None,
     extended: bool = True,
+    resume=None,
     progress=print,
 ) -> dict:
     """Run the drawn mutants of ``templates`` (names of `TEMPLATES`) on ``workers`` scratch copies of the
     checkout (under ``work``, default a temporary folder, removed after), in parallel; ``progress`` gets one
-    line per mutant; ``json_path`` is rewritten after each one (a run cut short keeps what it did)."""
+    line per mutant; ``json_path`` is rewritten after each one (a run cut short keeps what it did); ``resume``: a
+    JSON of an earlier run of the same draw whose results are kept and whose mutants are not run again."""
     root = checkout(root)
     files = [TEMPLATES[t][0] for t in templates]
     mutants = enumerate_mutants(root, files, extended)
     drawn = draw(mutants, n, seed, ids)
+    results: list[dict] = []
+    if resume:
+        try:
+            results = list(json.loads(Path(resume).read_text())["results"])
+        except (OSError, ValueError, KeyError) as e:
+            raise InputError(f"--resume: {resume}: not a mutate --json result ({e})") from None
+        wanted = {m["id"] for m in drawn}
+        if not {r["id"] for r in results} <= wanted:
+            raise InputError(f"--resume: {resume} holds mutants this draw does not (another seed, --n or --templates)")
+        done = {r["id"] for r in results}
+        drawn = [m for m in drawn if m["id"] not in done]
     progress(f"C templates ({', '.join(templates)}): {len(mutants)} mutants, running {len(drawn)} on {workers} workers")
     base = Path(work) if work else Path(tempfile.mkdtemp(prefix="pmpm-mutate-"))
     base.mkdir(parents=True, exist_ok=True)
     copies: queue.Queue = queue.Queue()
     for w in range(min(workers, max(len(drawn), 1))):
         copies.put((scratch_copy(root, base / f"copy{w}"), base / f"pytest{w}"))
-    results: list[dict] = []
     lock = threading.Lock()
+    first = len(results)
     head = {
         "mutants_total": len(mutants),
         "by_file_total": {f: sum(m["file"] == f for m in mutants) for f in files},
@@ -355,8 +374,8 @@ def run(
             results.append(r)
             write()
             progress(
-                f"[{len(results)}/{len(drawn)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}: {r['before']} -> "
-                f"{r['after']}  {r['by']}"
+                f"[{len(results)}/{first + len(drawn)}] {r['status']:8s} {r['seconds']:6.1f}s {r['id']}: "
+                f"{r['before']} -> {r['after']}  {r['by']}"
             )
         return r
 

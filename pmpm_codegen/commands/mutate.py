@@ -45,6 +45,12 @@ def _arguments(p) -> None:
         default=None,
         help="folder for the workers' scratch copies (default: a temporary folder, removed after)",
     )
+    p.add_argument(
+        "--resume",
+        type=opt.in_file,
+        default=None,
+        help="a --json of an interrupted run of the same draw: its results are kept, its mutants not run again",
+    )
     p.add_argument("--json", type=JSON, default=None, help="write the results as JSON (rewritten after each mutant)")
 
 
@@ -78,6 +84,7 @@ def run(a) -> int:
         timeout=a.timeout,
         json_path=a.json,
         work=a.work,
+        resume=a.resume,
         progress=say,
     )
     for line in mutation.summary_lines(r):
