@@ -44,6 +44,7 @@ CONTROLLER_SUITE = (
     "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
     "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence",
     "tests/test_delay_compensation.py",  # the control.delay_compensation = "predict" branch, off by default
+    "tests/test_hold_release_immediate.py",  # the control.hold_release = "immediate" branches, off by default
 )
 #: the reference generator against Python first (what a trajectory mutant breaks), then the controller's suite
 TRAJECTORY_SUITE = (

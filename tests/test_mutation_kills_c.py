@@ -222,3 +222,24 @@ def test_more_than_one_muscle_short_is_held_one_is_a_leak(lib, si, short):
             break
     assert first is not None and first & 0x400 == 0, hex(first or 0)
     assert bool(first & 0x800) == (len(short) > 1), (short, hex(first))
+
+
+def test_observer_restarts_after_more_than_reset_after_rejected_samples(lib, si):
+    """observer.reset_after N: after N rejected samples in a row (a NaN angle) the observer runs on; after N + 1 it
+    restarts from the measurement (PMPM_STATUS_OBSERVER_RESET, 0x040, on the next accepted sample). invalid_count
+    (pmpm_ctrl_t: consecutive rejected samples) counts them and an accepted sample sets it back to 0."""
+    nq = si["derived"]["n_q"]
+    n_reset = si["observer"]["reset_after"]
+    ref = [np.zeros(nq)] * 4
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    for burst, restarts in ((n_reset, False), (n_reset + 1, True)):
+        ctrl = lib.controller()
+        for _ in range(10):
+            _, st = ctrl.step(np.zeros(3), p0, *ref)
+        assert st & 0x040 == 0 and int(ctrl.state.invalid_count) == 0
+        for k in range(burst):
+            _, st = ctrl.step(np.array([np.nan, 0.0, 0.0]), p0, *ref)
+            assert int(ctrl.state.invalid_count) == k + 1
+        _, st = ctrl.step(np.zeros(3), p0, *ref)
+        assert bool(st & 0x040) == restarts, (burst, hex(st))
+        assert int(ctrl.state.invalid_count) == 0
