@@ -289,6 +289,54 @@ def test_c_cobs_and_frame_respect_the_capacity(tmp_path, gen):
     assert len(got) == len(want) and not bad, bad[:5]
 
 
+#: a board as pmpm_link_board_init leaves it (no watchdog: max_timeout_ms and watchdog_margin_ms 0), fed the frame
+#: bytes of argv[1] (hex): the hex of every reply
+BARE_BOARD_C = r"""
+#include <stdio.h>
+#include "pmpm_link.h"
+static pmpm_link_board_t board;
+int main(int argc, char **argv)
+{
+    const char *s = argc > 1 ? argv[1] : "";
+    size_t i;
+    pmpm_link_board_init(&board, 7u, 100u);
+    for (; s[0] && s[1]; s += 2) {
+        unsigned v;
+        sscanf(s, "%2x", &v);
+        if (pmpm_link_board_byte(&board, (uint8_t)v) == PMPM_LINK_EV_REPLY) {
+            for (i = 0; i < board.reply_len; ++i) printf("%02x", board.reply[i]);
+            printf("\n");
+        }
+    }
+    return 0;
+}
+"""
+
+
+def test_c_board_without_a_watchdog_grants_the_asked_timeout(tmp_path, gen, nq):
+    """A board with no watchdog (max_timeout_ms 0: no longest timeout, as pmpm_link_board_init leaves it) grants
+    the link timeout HELLO asks for, whatever it is (250 ms, 60 s), or its default (100 ms) for 0, and reports no
+    watchdog (0); exact values of the HELLO_REPLY decoded by the Python protocol."""
+    (tmp_path / "bare.c").write_text(BARE_BOARD_C)
+    exe = tmp_path / "bare"
+    cmd = [
+        "cc",
+        "-std=c99",
+        "-O1",
+        f"-I{gen / 'firmware'}",
+        str(tmp_path / "bare.c"),
+        str(gen / "firmware" / "pmpm_link.c"),
+    ]
+    proc = subprocess.run([*cmd, "-o", str(exe)], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    for asked, granted in ((250, 250), (60000, 60000), (0, 100)):
+        out = subprocess.run([str(exe), P.hello(1, 0, nq, asked).hex()], capture_output=True, text=True, timeout=10)
+        (line,) = out.stdout.split()
+        typ, _, body = P.unframe(bytes.fromhex(line))
+        r = P.decode(typ, body, nq)
+        assert typ == P.HELLO_REPLY and (r.timeout_ms, r.watchdog_ms, r.n_q) == (granted, 0, nq), (asked, r)
+
+
 def _replies(events, nq):
     out = []
     for ev, raw in events:
