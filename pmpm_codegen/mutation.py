@@ -93,6 +93,7 @@ EQUIVALENT = {
     "templates/src/pmpm_controller.c.j2:360:18": "out = 2: out is read only as a truth value",
     "templates/src/pmpm_controller.c.j2:149:17": "at = 2: clamp_commit's result is read only as a truth value",
     "templates/src/pmpm_controller.c.j2:152:17": "at = 2: clamp_commit's result is read only as a truth value",
+    "templates/src/pmpm_controller.c.j2:595:24": "holding = 2: the flag is read only as a truth value",
 }
 
 #: what a checkout must hold for the engine and the kill suites
