@@ -85,3 +85,24 @@ def test_the_operators_on_known_lines():
     assert mutants('#include "a1.h"') == [] and mutants(" * 2 + 3 comment") == []
     assert mutants("x = a << 8u;", extended=False) == []
     assert not re.search(r"\d", mutation._code_spans("{# 1 + 2 #}"))
+
+
+def test_merge_folds_reruns_in_and_judges_the_equivalents():
+    """merge: a rerun replaces its mutant's first result (kept as when_drawn); a survivor listed in EQUIVALENT counts
+    apart; the score is killed / (run - equivalent). Counted by hand on four made-up results."""
+    eq = next(iter(mutation.EQUIVALENT))
+
+    def res(i, status):
+        return {"id": i, "file": "f", "line": 1, "before": "", "after": "", "status": status, "by": "", "seconds": 1}
+
+    first = {
+        "seed": 1,
+        "results": [res("a", "killed"), res("b", "survived"), res("c", "survived"), res(eq, "survived")],
+    }
+    doc = mutation.merge(first, {"results": [res("b", "killed")]})
+    assert (doc["run"], doc["killed"], doc["equivalent"], doc["survived"]) == (4, 2, 1, 1)
+    assert doc["killed_when_drawn"] == 1 and doc["score_non_equivalent"] == round(2 / 3, 4)
+    b = next(r for r in doc["results"] if r["id"] == "b")
+    assert b["status"] == "killed" and b["when_drawn"]["status"] == "survived"
+    with pytest.raises(mutation.InputError, match="not in the first run"):
+        mutation.merge(first, {"results": [res("z", "killed")]})
