@@ -243,3 +243,72 @@ def test_observer_restarts_after_more_than_reset_after_rejected_samples(lib, si)
         _, st = ctrl.step(np.zeros(3), p0, *ref)
         assert bool(st & 0x040) == restarts, (burst, hex(st))
         assert int(ctrl.state.invalid_count) == 0
+
+
+def test_traj_to_input_is_the_programs_four_rows(lib):
+    """pmpm_traj_to_input fills the controller input's yd, yd_dot, yd_ddot, yd_dddot with the four rows of
+    pmpm_traj_eval (itself checked against Python in tests/test_firmware.py), channel by channel, exactly, on a
+    sinusoid whose channels differ in every derivative."""
+    ffi, c = lib.ffi, lib.lib
+    nq = lib.n_q
+    traj = ffi.new(
+        "pmpm_traj_t *",
+        {
+            "kind": 2,
+            "start": [0.01, -0.02, 0.03][:nq],
+            "amplitude": [0.05, 0.02, 0.01][:nq],
+            "period": 2.5,
+            "phase": [0.3, -1.0, 2.0][:nq],
+            "rise_time": 1.0,
+        },
+    )
+    ref = ffi.new(f"pmpm_real[{4 * nq}]")
+    inp = ffi.new("pmpm_ctrl_input_t *")
+    for t in np.linspace(0.0, 3.0, 31):
+        c.pmpm_traj_eval(traj, t, ref)
+        c.pmpm_traj_to_input(traj, t, inp)
+        rows = np.array(ffi.unpack(ref, 4 * nq)).reshape(4, nq)
+        got = np.array([ffi.unpack(getattr(inp, f), nq) for f in ("yd", "yd_dot", "yd_ddot", "yd_dddot")])
+        assert np.array_equal(got, rows), (t, got, rows)
+        assert len({float(x) for x in rows.ravel()}) == rows.size  # every entry distinct: a wrong index shows
+
+
+def test_detector_torque_residual_is_the_measured_minus_the_models(lib, si, ref):
+    """The detector's torque residual (detect, Eq. 1 at home): per task channel e = x3 - c_s0 theta_dot^ -
+    I_c0 theta_ddot^ (the law's x3, the observer's rate and acceleration of this sample; I_c0 and c_s0 from
+    export/detection.context, checked against the model in tests/test_faults.py), its slow baseline
+    b' = b + TAU_BETA (e - b) (b = e at a (re)start) and det_tau = e - b', in numpy from the state the step started
+    from, in closed loop on a moving reference; relative 1e-9 of the largest term."""
+    from pmpm_codegen.export import detection
+    from pmpm_codegen.reference import plant_rk4
+    from pmpm_codegen.sim.trajectory import smooth_step
+
+    c = detection.context(si)
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    ic0 = np.array(c["det_ic0"]).reshape(nq, nq)
+    cs0 = np.array(c["det_cs0"])[:nq]
+    ctrl = lib.controller()
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    x = np.concatenate([np.zeros(6), p0])
+    u = np.zeros(6)
+    worst, rate_part, checked = 0.0, 0.0, 0
+    for k in range(int(1.5 / Ts)):
+        r = smooth_step(k * Ts, np.zeros(nq), np.radians([4.0, -3.0, 0.0][:nq]), 0.2, 0.5)
+        base = ctrl.field("det_base").copy()
+        n0 = int(ctrl.state.det_n)
+        duty, st = ctrl.step(x[0:3].copy(), x[6:9].copy(), *r)
+        if st & 0x7 == 0:
+            xe = ctrl.field("xe")
+            e = ctrl.field("x3")[:nq] - cs0 * xe[3 : 3 + nq] - ic0 @ xe[6 : 6 + nq]
+            b = e if n0 == 0 else base[:nq] + c["det_tau_beta"] * (e - base[:nq])
+            scale = max(1e-3, np.abs(ctrl.field("x3")[:nq]).max(), np.abs(e).max())
+            worst = max(worst, np.abs(ctrl.field("det_base")[:nq] - b).max() / scale)
+            worst = max(worst, np.abs(ctrl.field("det_tau")[:nq] - (e - b)).max() / scale)
+            rate_part = max(rate_part, np.abs(cs0 * xe[3 : 3 + nq]).max() / scale)
+            checked += 1
+        for _ in range(10):
+            x = plant_rk4(ref, x, u, Ts / 10)
+        u = duty
+    assert checked > 200 and rate_part > 1e-3, (checked, rate_part)
+    assert worst < 1e-9, worst

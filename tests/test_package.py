@@ -49,6 +49,16 @@ def test_wheel_install_generates_and_builds(tmp_path):
         )
         assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert (work / "b" / "libpmpm_double.so").exists()
+    # mutate needs the kill suites of a source checkout, which a wheel has not: one line naming what is missing
+    proc = subprocess.run(
+        [sys.executable, "-m", "pmpm_codegen", "mutate", "--c", "--n", "1"],
+        cwd=work,
+        env=env,
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 1 and "source checkout" in proc.stderr and "tests" in proc.stderr, proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
 
 
 def test_one_cmake_minimum_everywhere():
