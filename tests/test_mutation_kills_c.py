@@ -278,7 +278,8 @@ def test_detector_torque_residual_is_the_measured_minus_the_models(lib, si, ref)
     I_c0 theta_ddot^ (the law's x3, the observer's rate and acceleration of this sample; I_c0 and c_s0 from
     export/detection.context, checked against the model in tests/test_faults.py), its slow baseline
     b' = b + TAU_BETA (e - b) (b = e at a (re)start) and det_tau = e - b', in numpy from the state the step started
-    from, in closed loop on a moving reference; relative 1e-9 of the largest term."""
+    from, in closed loop on a moving reference with three samples of a wrong angle reading; relative 1e-9 of the largest
+    term; and det_tau_n, the count of consecutive samples out of band, by its rule (exact)."""
     from pmpm_codegen.export import detection
     from pmpm_codegen.reference import plant_rk4
     from pmpm_codegen.sim.trajectory import smooth_step
@@ -286,19 +287,27 @@ def test_detector_torque_residual_is_the_measured_minus_the_models(lib, si, ref)
     c = detection.context(si)
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
+    count = c["det_tau_count"]
     ic0 = np.array(c["det_ic0"]).reshape(nq, nq)
     cs0 = np.array(c["det_cs0"])[:nq]
     ctrl = lib.controller()
     p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
     x = np.concatenate([np.zeros(6), p0])
     u = np.zeros(6)
-    worst, rate_part, checked = 0.0, 0.0, 0
+    worst, rate_part, checked, outs = 0.0, 0.0, 0, set()
     for k in range(int(1.5 / Ts)):
         r = smooth_step(k * Ts, np.zeros(nq), np.radians([4.0, -3.0, 0.0][:nq]), 0.2, 0.5)
         base = ctrl.field("det_base").copy()
-        n0 = int(ctrl.state.det_n)
-        duty, st = ctrl.step(x[0:3].copy(), x[6:9].copy(), *r)
+        n0, tau_n0 = int(ctrl.state.det_n), int(ctrl.state.det_tau_n)
+        theta = x[0:3].copy()
+        if 150 <= k < 153:  # three samples of a measured angle 3 deg off: the torque residual leaves its band
+            theta[0] += 0.05
+        duty, st = ctrl.step(theta, x[6:9].copy(), *r)
         if st & 0x7 == 0:
+            # det_tau_n: consecutive samples with a channel out of band (TAU_ABS + the motion part det_env), capped
+            out = bool(np.any(np.abs(ctrl.field("det_tau")[:nq]) > c["det_tau_abs"] + float(ctrl.state.det_env)))
+            assert int(ctrl.state.det_tau_n) == (min(tau_n0 + 1, count) if out else 0), (k, tau_n0, out)
+            outs.add(out)
             xe = ctrl.field("xe")
             e = ctrl.field("x3")[:nq] - cs0 * xe[3 : 3 + nq] - ic0 @ xe[6 : 6 + nq]
             b = e if n0 == 0 else base[:nq] + c["det_tau_beta"] * (e - base[:nq])
@@ -310,5 +319,5 @@ def test_detector_torque_residual_is_the_measured_minus_the_models(lib, si, ref)
         for _ in range(10):
             x = plant_rk4(ref, x, u, Ts / 10)
         u = duty
-    assert checked > 200 and rate_part > 1e-3, (checked, rate_part)
+    assert checked > 200 and rate_part > 1e-3 and outs == {False, True}, (checked, rate_part, outs)
     assert worst < 1e-9, worst
