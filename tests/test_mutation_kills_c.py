@@ -321,3 +321,40 @@ def test_detector_torque_residual_is_the_measured_minus_the_models(lib, si, ref)
         u = duty
     assert checked > 200 and rate_part > 1e-3 and outs == {False, True}, (checked, rate_part, outs)
     assert worst < 1e-9, worst
+
+
+def test_smoothstep7_writes_every_order_outside_its_ramp(lib):
+    """pmpm_traj_smoothstep7 before and after its ramp (s <= 0, s >= 1) writes all four orders, whatever the
+    buffer held (filled with NaN before each call): 0, 0, 0, 0 and 1, 0, 0, 0 as sim.trajectory.smoothstep7 gives,
+    exactly; inside the ramp, the Python reference to 1e-12."""
+    from pmpm_codegen.sim.trajectory import smoothstep7
+
+    ffi, c = lib.ffi, lib.lib
+    f = ffi.new("pmpm_real[4]")
+    for s in (-1.0, -0.2, 0.0, 0.3, 0.5, 0.9, 1.0, 1.5):
+        for i in range(4):
+            f[i] = float("nan")
+        c.pmpm_traj_smoothstep7(s, f)
+        got, want = np.array(ffi.unpack(f, 4)), np.asarray(smoothstep7(s), float).ravel()
+        if 0.0 < s < 1.0:
+            assert np.allclose(got, want, rtol=1e-12, atol=1e-12), (s, got, want)
+        else:
+            assert np.array_equal(got, want), (s, got, want)
+
+
+def test_the_detector_starts_from_zero_sums(lib, si):
+    """At a (re)start (the first accepted sample, and the first after a rejected one) the detector's leaky sums R and
+    S are 0 (pmpm_controller.c detect: the residuals run from there) and its baseline is the residual itself."""
+    nq = si["derived"]["n_q"]
+    ref = [np.zeros(nq)] * 4
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    ctrl = lib.controller()
+    for k in range(12):
+        theta = np.array([np.nan, 0.0, 0.0]) if k == 6 else np.array([0.001 * k, 0.0, 0.0])
+        ctrl.step(theta, p0 + 1e3 * k, *ref)
+        if k in (0, 7):
+            assert np.array_equal(ctrl.field("det_r"), np.zeros(3)), (k, ctrl.field("det_r"))
+            assert np.array_equal(ctrl.field("det_s"), np.zeros(3)), (k, ctrl.field("det_s"))
+            assert np.array_equal(ctrl.field("det_tau")[:nq], np.zeros(nq)), (k, ctrl.field("det_tau"))
+        elif k != 6:
+            assert np.any(ctrl.field("det_r") != 0.0), k  # the sums do move once running
