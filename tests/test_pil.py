@@ -442,6 +442,26 @@ def test_c_board_link_status_reports_each_event_once(host, nq, params_size):
     host.board(P.stop(12))
 
 
+def test_c_board_names_each_malformed_frame_exactly(host, nq):
+    """The parser's error code (pmpm_link.h PMPM_LINK_E_*) for each way a frame can be malformed, exactly: a zero
+    inside a COBS block (E_COBS 2), frames that decode to 0, 1 and header + 1 bytes (E_LENGTH 6: shorter than a
+    header and CRC), a whole frame with its CRC off by one (E_CRC 1)."""
+    host.board(P.stop(1))
+    good = P.frame(P.STOP, 9, b"")
+    m = cobs.decode(good[:-1])
+    cases = [
+        (b"\x03\x01\x00", 2),  # a code byte promising two data bytes, the delimiter after one
+        (cobs.encode(b"") + b"\x00", 6),
+        (cobs.encode(b"\x01") + b"\x00", 6),
+        (cobs.encode(m[:5]) + b"\x00", 6),
+        (cobs.encode(m[:-2] + struct.pack("<H", (P.crc16(m[:-2]) + 1) & 0xFFFF)) + b"\x00", 1),
+    ]
+    for data, code in cases:
+        (r,) = _replies(host.board(data), nq)
+        assert r[1] == P.ERROR and r[3]["code"] == code, (data.hex(), r)
+    assert _replies(host.board(good), nq)[0][1] == P.STOP_REPLY
+
+
 def test_link_parser_seeded_random(tmp_path, gen):
     exe = cc_build(tmp_path, gen, "link_random.c")
     proc = subprocess.run([str(exe), "300000", "11"], capture_output=True, text=True, timeout=120)
