@@ -358,3 +358,20 @@ def test_the_detector_starts_from_zero_sums(lib, si):
             assert np.array_equal(ctrl.field("det_tau")[:nq], np.zeros(nq)), (k, ctrl.field("det_tau"))
         elif k != 6:
             assert np.any(ctrl.field("det_r") != 0.0), k  # the sums do move once running
+
+
+def test_pid_mode_reports_an_estimate_on_its_bound_only_then(lib, si):
+    """In PID mode the ARC's estimates are kept, not learnt, and PMPM_STATUS_PARAM_AT_BOUND (0x100) says whether one
+    of them sits on its projection bound: clear with the nominal estimates (inside their bounds), set when one
+    beta_p or beta_tau entry is put beyond its upper or its lower bound (1e30, -1e30)."""
+    nq = si["derived"]["n_q"]
+    ref = [np.zeros(nq)] * 4
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    for field, value in ((None, None), ("beta_p", 1e30), ("beta_p", -1e30), ("beta_tau", 1e30), ("beta_tau", -1e30)):
+        ctrl = lib.controller()
+        lib.lib.pmpm_ctrl_set_mode(ctrl.state, 2)
+        if field:
+            getattr(ctrl.state, field)[0] = value
+        for _ in range(3):
+            _, st = ctrl.step(np.zeros(3), p0, *ref)
+        assert bool(st & 0x100) == (field is not None), (field, value, hex(st))
