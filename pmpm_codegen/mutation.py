@@ -72,6 +72,7 @@ PARAMS_SUITE = (
     "tests/test_params.py::test_the_table_the_struct_and_the_c_agree",
     "tests/test_params.py::test_pack_unpack_round_trip_and_crc",
     "tests/test_params.py::test_bad_blocks_rejected_and_nothing_changes",
+    "tests/test_params.py::test_a_program_on_the_workspace_edge_is_accepted_one_ulp_beyond_refused",
     "tests/test_params.py::test_set_mode_loads_each_laws_generated_design_vector",
     "tests/test_params.py::test_mid_run_change_matches_a_generated_controller",
     "tests/test_pil.py::test_c_board_params",

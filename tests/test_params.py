@@ -515,3 +515,29 @@ def test_the_layout_check_rejects_a_wrong_offset(tmp_path):
             assert proc.returncode != 0 and "params_layout_check" in proc.stderr, name
         else:
             assert proc.returncode == 0, proc.stderr[-2000:]
+
+
+def test_a_program_on_the_workspace_edge_is_accepted_one_ulp_beyond_refused(lib_float, si):
+    """The workspace check of the block's program (pmpm_params.c inside: lo <= c - r and c + r <= hi) at its edges,
+    in the float build (pmpm_real is the wire's float32, so a value can sit exactly on the edge): a smooth step from
+    the lower corner to the upper corner (float32 of the generated workspace) is applied; one float32 step beyond
+    either corner, on either channel, is refused."""
+    nq = si["derived"]["n_q"]
+    ws = lib_float.manifest["config"]["derived"]["workspace"][:nq]
+    lo = np.array([w[0] for w in ws], np.float32)
+    hi = np.array([w[1] for w in ws], np.float32)
+    design = arc.design_vector(si["design"], nq)
+    board = Board(lib_float)
+
+    def result(start, goal):
+        block = params.pack(
+            design, si["pid"], program_step(nq, [float(x) for x in start], [float(x) for x in goal], 0.2), 0, nq
+        )
+        return board.apply(block)
+
+    assert result(lo, hi) == 0 and result(hi, lo) == 0
+    for j in range(nq):
+        below, above = lo.copy(), hi.copy()
+        below[j] = np.nextafter(lo[j], np.float32(-np.inf))
+        above[j] = np.nextafter(hi[j], np.float32(np.inf))
+        assert result(below, hi) == REJECTED and result(lo, above) == REJECTED, j
