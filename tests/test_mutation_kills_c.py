@@ -375,3 +375,26 @@ def test_pid_mode_reports_an_estimate_on_its_bound_only_then(lib, si):
         for _ in range(3):
             _, st = ctrl.step(np.zeros(3), p0, *ref)
         assert bool(st & 0x100) == (field is not None), (field, value, hex(st))
+
+
+def test_drc_mode_reports_an_estimate_sitting_on_its_bound(lib, si):
+    """In DRC mode the estimates are not adapted (their Euler step is zero) but still pass the commit's clamp: an
+    estimate put exactly on its lower or upper bound (derived beta_p_min / _max, beta_tau_min / _max) stays there
+    and PMPM_STATUS_PARAM_AT_BOUND (0x100) is raised on every sample; with the nominal estimates it is not."""
+    nq = si["derived"]["n_q"]
+    d = si["derived"]
+    ref = [np.zeros(nq)] * 4
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    cases = [(None, 0, None)]
+    for field in ("beta_p", "beta_tau"):
+        cases += [(field, 0, d[f"{field}_min"][0]), (field, 0, d[f"{field}_max"][0])]
+    for field, i, value in cases:
+        ctrl = lib.controller()
+        lib.lib.pmpm_ctrl_set_mode(ctrl.state, 1)
+        if field:
+            getattr(ctrl.state, field)[i] = value
+        for _ in range(3):
+            _, st = ctrl.step(np.zeros(3), p0, *ref)
+            assert bool(st & 0x100) == (field is not None), (field, value, hex(st))
+        if field:
+            assert ctrl.field(field)[i] == value
