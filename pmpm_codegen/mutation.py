@@ -403,11 +403,11 @@ def run(
 
 def merge(first: dict, *reruns: dict) -> dict:
     """A run's JSON with mutants run again (``--ids``, after new kill tests) folded in: each rerun result replaces
-    the first one of its id, which is kept as ``when_drawn`` (status and first failing test); the equivalents
+    the first one of its id, which is kept as ``when_drawn`` (status, first failing test, seconds); the equivalents
     are judged again by today's `EQUIVALENT`; the counts recomputed, with ``killed_when_drawn`` beside them."""
     by_id = {r["id"]: dict(r) for r in first["results"]}
     for r in by_id.values():
-        r.setdefault("when_drawn", {"status": r["status"], "by": r["by"]})
+        r.setdefault("when_drawn", {"status": r["status"], "by": r["by"], "seconds": r["seconds"]})
     for doc in reruns:
         for r in doc["results"]:
             if r["id"] not in by_id:
