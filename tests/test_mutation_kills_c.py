@@ -398,3 +398,20 @@ def test_drc_mode_reports_an_estimate_sitting_on_its_bound(lib, si):
             assert bool(st & 0x100) == (field is not None), (field, value, hex(st))
         if field:
             assert ctrl.field(field)[i] == value
+
+
+@pytest.mark.parametrize("field", ["beta_p", "beta_tau"])
+def test_a_non_finite_law_alone_gives_the_safe_command(lib, si, field):
+    """An estimate made NaN (the observer's state still finite): the law's signal is not finite, so the step returns
+    the safe command (every duty 0) with PMPM_STATUS_NUMERIC (0x020), and restarts the detector (det_n 0), though
+    nothing else is wrong (command_finite: the law's signal, the flows or x3, or the observer's state)."""
+    nq = si["derived"]["n_q"]
+    ref = [np.zeros(nq)] * 4
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    ctrl = lib.controller()
+    for _ in range(5):
+        ctrl.step(np.zeros(3), p0, *ref)
+    getattr(ctrl.state, field)[0] = float("nan")
+    duty, st = ctrl.step(np.zeros(3), p0, *ref)
+    assert np.all(np.isfinite(ctrl.field("xe")))
+    assert st & 0x020 and np.array_equal(duty, np.zeros(6)) and int(ctrl.state.det_n) == 0, (hex(st), duty)
