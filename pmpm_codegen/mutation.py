@@ -101,6 +101,7 @@ EQUIVALENT = {
     "templates/src/pmpm_controller.c.j2:595:24": "holding = 2: the flag is read only as a truth value",
     "templates/src/pmpm_trajectory.c.j2:77:31": "n <= MAX ? n : MAX: a minimum, the same value at equality",
     "templates/src/pmpm_controller.c.j2:17:38": "__GNUC__ >= 9: only which compilers get the unroll pragmas",
+    "templates/src/pmpm_controller.c.j2:18:40": "GCC unroll 2, not 1: a loop's unrolling, never what it computes",
     "templates/src/pmpm_controller.c.j2:17:40": "__GNUC__ >= 8 && clang: only which compilers get the unroll pragmas",
     "templates/src/pmpm_controller.c.j2:329:22": "m >= decayed ? m : decayed: at equality both arms are the same value",
     "templates/src/pmpm_controller.c.j2:577:55": "nonfinite from 1, not 0: the sum is only tested by isfinite",

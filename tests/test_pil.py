@@ -445,7 +445,8 @@ def test_c_board_link_status_reports_each_event_once(host, nq, params_size):
 def test_c_board_names_each_malformed_frame_exactly(host, nq):
     """The parser's error code (pmpm_link.h PMPM_LINK_E_*) for each way a frame can be malformed, exactly: a zero
     inside a COBS block (E_COBS 2), frames that decode to 0, 1 and header + 1 bytes (E_LENGTH 6: shorter than a
-    header and CRC), a whole frame with its CRC off by one (E_CRC 1)."""
+    header and CRC), a whole frame with its CRC off by one (E_CRC 1); and a frame whose CRC holds but whose type or
+    body does not (E_TYPE 5, E_LENGTH): the ERROR carries that frame's type and sequence number."""
     host.board(P.stop(1))
     good = P.frame(P.STOP, 9, b"")
     m = cobs.decode(good[:-1])
@@ -459,6 +460,10 @@ def test_c_board_names_each_malformed_frame_exactly(host, nq):
     for data, code in cases:
         (r,) = _replies(host.board(data), nq)
         assert r[1] == P.ERROR and r[3]["code"] == code, (data.hex(), r)
+    # a frame that passes its CRC but not its type's checks: the ERROR names the frame's own type and sequence number
+    for typ, seq, body, code in ((P.STOP, 0x1234, b"x", 6), (0x42, 0x0A0B, b"", 5), (P.HELLO, 0xBEEF, b"", 6)):
+        (r,) = _replies(host.board(P.frame(typ, seq, body)), nq)
+        assert r[1] == P.ERROR and (r[3]["code"], r[3]["type"], r[3]["seq"]) == (code, typ, seq), r
     assert _replies(host.board(good), nq)[0][1] == P.STOP_REPLY
 
 
