@@ -415,3 +415,20 @@ def test_a_non_finite_law_alone_gives_the_safe_command(lib, si, field):
     duty, st = ctrl.step(np.zeros(3), p0, *ref)
     assert np.all(np.isfinite(ctrl.field("xe")))
     assert st & 0x020 and np.array_equal(duty, np.zeros(6)) and int(ctrl.state.det_n) == 0, (hex(st), duty)
+
+
+def test_a_non_finite_observer_restarts_from_the_next_measurement(lib, si):
+    """The observer's state made NaN: that sample gives the safe command with PMPM_STATUS_NUMERIC, and the next one
+    restarts the observer from the measurement (PMPM_STATUS_OBSERVER_RESET 0x040, xe finite again, no NUMERIC)."""
+    nq = si["derived"]["n_q"]
+    ref = [np.zeros(nq)] * 4
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    ctrl = lib.controller()
+    for _ in range(5):
+        ctrl.step(np.zeros(3), p0, *ref)
+    ctrl.state.xe[3] = float("nan")
+    duty, st = ctrl.step(np.zeros(3), p0, *ref)
+    assert st & 0x020 and np.array_equal(duty, np.zeros(6)), hex(st)
+    _, st = ctrl.step(np.array([0.01, 0.0, 0.0]), p0, *ref)
+    assert st & 0x040 and not st & 0x020 and np.all(np.isfinite(ctrl.field("xe"))), hex(st)
+    assert ctrl.field("xe")[0] == 0.01
