@@ -50,3 +50,20 @@ def ref(lib):
     from pmpm_codegen.reference import Reference
 
     return Reference(lib.manifest["config"])
+
+
+def variant_library(tmp_path_factory, name: str, setting: str):
+    """The default config with one of its commented-out settings switched on (``setting``, e.g.
+    ``'hold_release = "immediate"'``: the line ``# setting`` in configs/default.toml), generated and built for the
+    host; its Library. For the variants whose branches the default config does not render."""
+    from pmpm_codegen.bindings import Library
+    from pmpm_codegen.build import build
+    from pmpm_codegen.pipeline import generate
+
+    tmp = tmp_path_factory.mktemp(name)
+    text = (ROOT / "configs" / "default.toml").read_text().replace(f"# {setting}", setting)
+    assert setting in text
+    (tmp / f"{name}.toml").write_text(text)
+    generate(tmp / f"{name}.toml", tmp / "gen")
+    build(tmp / "gen", tmp / "b", run_tests=False, progress=lambda m: None)
+    return Library.open(tmp / "gen", tmp / "b")

@@ -8,26 +8,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pmpm_codegen.bindings import Library
-from pmpm_codegen.build import build
-from pmpm_codegen.pipeline import generate
-
-from .conftest import ROOT
+from .conftest import variant_library
 
 
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("predict")
-    text = (
-        (ROOT / "configs" / "default.toml")
-        .read_text()
-        .replace('# delay_compensation = "predict"', 'delay_compensation = "predict"')
-    )
-    assert 'delay_compensation = "predict"' in text
-    (tmp / "predict.toml").write_text(text)
-    generate(tmp / "predict.toml", tmp / "gen")
-    build(tmp / "gen", tmp / "b", run_tests=False, progress=lambda m: None)
-    return Library.open(tmp / "gen", tmp / "b")
+    return variant_library(tmp_path_factory, "predict", 'delay_compensation = "predict"')
 
 
 def test_the_law_runs_one_sample_ahead(lib):

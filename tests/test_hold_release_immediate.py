@@ -8,28 +8,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from pmpm_codegen.bindings import Library
-from pmpm_codegen.build import build
-from pmpm_codegen.pipeline import generate
 from pmpm_codegen.reference import Reference, ReferenceController, plant_rk4
 from pmpm_codegen.sim.trajectory import smooth_step
 
-from .conftest import ROOT
+from .conftest import variant_library
 
 
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("immediate")
-    text = (
-        (ROOT / "configs" / "default.toml")
-        .read_text()
-        .replace('# hold_release = "immediate"', 'hold_release = "immediate"')
-    )
-    assert 'hold_release = "immediate"' in text
-    (tmp / "immediate.toml").write_text(text)
-    generate(tmp / "immediate.toml", tmp / "gen")
-    build(tmp / "gen", tmp / "b", run_tests=False, progress=lambda m: None)
-    return Library.open(tmp / "gen", tmp / "b")
+    return variant_library(tmp_path_factory, "immediate", 'hold_release = "immediate"')
 
 
 def test_immediate_release_matches_the_numpy_controller(lib):

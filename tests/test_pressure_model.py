@@ -9,21 +9,14 @@ import numpy as np
 import pytest
 
 from pmpm_codegen.bindings import Library
-from pmpm_codegen.build import build
-from pmpm_codegen.pipeline import generate, resolve
+from pmpm_codegen.pipeline import resolve
 
-from .conftest import ROOT
+from .conftest import ROOT, variant_library
 
 
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("eq4")
-    text = (ROOT / "configs" / "default.toml").read_text().replace('# pressure_model = "eq4"', 'pressure_model = "eq4"')
-    assert 'pressure_model = "eq4"' in text
-    (tmp / "eq4.toml").write_text(text)
-    generate(tmp / "eq4.toml", tmp / "gen")
-    build(tmp / "gen", tmp / "b", run_tests=False, progress=lambda m: None)
-    return Library.open(tmp / "gen", tmp / "b")
+    return variant_library(tmp_path_factory, "eq4", 'pressure_model = "eq4"')
 
 
 def _eq4_change(si, c, theta, theta_dot, p_prev, q):
@@ -74,7 +67,6 @@ def test_the_filter_predicts_with_eq4(lib):
 
 
 def test_the_default_filter_does_not_predict(build_dir):
-    from pmpm_codegen.bindings import Library
 
     lib = Library.open(ROOT / "generated", build_dir)
     si = lib.manifest["config"]
