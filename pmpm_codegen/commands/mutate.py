@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from .. import options as opt
 from ..errors import InputError
+from ..mutation import TEMPLATES
 from .common import JSON, command, say
 
 NAME = "mutate"
-#: the templates a run mutates by default (pmpm_codegen/mutation.py TEMPLATES, without importing it)
-TEMPLATE_NAMES = ("controller", "trajectory", "link", "params")
+#: the templates a run mutates by default (mutation.py imports only the standard library: --help stays fast)
+TEMPLATE_NAMES = tuple(TEMPLATES)
 
 
 def _arguments(p) -> None:

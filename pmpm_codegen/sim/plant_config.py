@@ -11,6 +11,7 @@ from .. import resources
 from ..errors import ConfigError
 from ..fields import (
     Field,
+    boolean,
     integer,
     interval,
     non_negative,
@@ -21,12 +22,6 @@ from ..fields import (
     vector,
 )
 from ..model.plant import PARAMS
-
-
-def _boolean(f, v, nq):
-    if not isinstance(v, bool):
-        raise ConfigError(f, f"expected true or false, got {v!r}")
-    return v
 
 
 def _at_least_one(x):
@@ -69,7 +64,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "pressure_noise": number("Pa", non_negative),
         "angle_offset_deg": vector(2, "deg"),
         "pressure_offset": vector(3, "Pa"),
-        "yaw_measured": Field(_boolean, "-"),
+        "yaw_measured": boolean(),
         "seed": integer("-"),
     },
 }
