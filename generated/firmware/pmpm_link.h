@@ -13,8 +13,9 @@
  *   SENSORS      0x02      host->board   u32 sample, f32 theta[3] (rad), f32 p[3] (Pa gauge),
  *                                        f32 yd[n_q], yd_dot[n_q], yd_ddot[n_q], yd_dddot[n_q]
  *   STOP         0x03      host->board   (empty)
- *   PARAMS       0x04      host->board   the runtime parameter block (pmpm_params.h; PMPM_LINK_PARAMS_BODY bytes,
- *                                        its own version, length and CRC inside), after HELLO
+ *   PARAMS       0x04      host->board   a piece of the runtime parameter block (pmpm_params.h; PMPM_LINK_PARAMS_BODY
+ *                                        bytes, its own version, length and CRC inside), after HELLO: u16 offset
+ *                                        of the piece in the block, u8 data[1..PMPM_LINK_PIECE_MAX] (see below)
  *   HELLO_REPLY  0x81      board->host   u8 n_q, u8 board id, u16 timeout ms, u32 profile clock Hz,
  *                                        u32 calibration ticks, u32 calibration instructions,
  *                                        u32 sample time us, u8 config sha256[8], u8 reset cause (PMPM_LINK_RESET_*),
@@ -25,19 +26,33 @@
  *   STOP_REPLY   0x83      board->host   u32 frame errors, u32 stack bytes used
  *   PARAMS_REPLY 0x84      board->host   u32 result (0: applied, PMPM_STATUS_PARAMS_REJECTED: failed a check, the
  *                                        controller runs on unchanged), u32 blocks applied since HELLO
+ *                                        (the answer to the piece that completed the block)
+ *   PIECE_REPLY  0x85      board->host   u16 bytes of the block received so far, u16 PMPM_LINK_PARAMS_BODY
+ *                                        (the answer to a piece that did not complete it)
  *   ERROR        0xEE      board->host   u8 code (PMPM_LINK_E_*), u8 offending type, u16 offending seq
  * A reply carries the sequence number of the request. A SENSORS frame that repeats the last sample
- * (the host retrying after a lost reply) is answered with the same COMMAND, without a second step; a
- * repeated PARAMS is applied again (the same block twice is the same as once: same law, bumpless).
- * A PARAMS is applied between two samples, never inside a step; the next COMMAND's link status says
- * PMPM_LINK_ST_PARAMS or PMPM_LINK_ST_PARAMS_REJECTED.
+ * (the host retrying after a lost reply) is answered with the same COMMAND, without a second step.
+ * A parameter block comes in pieces, each in its own PARAMS frame and answered before the next is sent
+ * (PIECE_REPLY, the last PARAMS_REPLY): the board assembles them in a staging buffer of its link loop
+ * (pmpm_link_board_stage; on the STM32F4 in the wait loop's stack frame, which never overlaps the control
+ * step's, so the block costs no static RAM and the receive buffer holds one SENSORS frame). A piece at
+ * offset 0 starts a block; every other piece must start where the block received so far ends and stay
+ * inside the block (else ERROR PMPM_LINK_E_PIECE). Any other frame, a rejected one too, and the end of the
+ * wait for a sample abandon a partial block: a block is only ever the concatenation of consecutive valid
+ * pieces between two samples, and nothing is applied until its last byte came; then the block's own
+ * checks (its CRC over the whole block first, pmpm_params.h) decide, all or nothing. The host sends a
+ * block again from offset 0 after any failed piece; a block sent twice is applied twice, the same as
+ * once (same law, bumpless). A block is applied between two samples, never inside a step; the next
+ * COMMAND's link status says PMPM_LINK_ST_PARAMS or PMPM_LINK_ST_PARAMS_REJECTED.
  * The timeout in HELLO_REPLY is the one granted: a board with a watchdog grants at most max_timeout_ms (the
  * watchdog must outlast it, pmpm_watchdog.h). The reset cause is the board's last reset's, the same in
  * every HELLO_REPLY until the next reset (a watchdog reset: the firmware hung and the board restarted with
  * every valve closed).
- * Version 3 added the reset cause, the reset flags and the watchdog timeout to HELLO_REPLY; version 2 added
+ * Version 4 sends the parameter block in pieces (PARAMS: offset and data; PIECE_REPLY; PMPM_LINK_E_PIECE);
+ * version 3 added the reset cause, the reset flags and the watchdog timeout to HELLO_REPLY; version 2 added
  * PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
- * Everything is static: the parser holds one frame buffer and decodes in place, no malloc.
+ * Everything is static: the parser holds one frame buffer (the longest host->board frame, SENSORS) and
+ * decodes in place, no malloc; the block's staging buffer is the caller's.
  */
 #ifndef PMPM_LINK_H
 #define PMPM_LINK_H
@@ -49,7 +64,7 @@
 extern "C" {
 #endif
 
-#define PMPM_LINK_VERSION 3u
+#define PMPM_LINK_VERSION 4u
 #define PMPM_LINK_NQ 2
 #define PMPM_LINK_SAMPLE_US 5000u
 #define PMPM_LINK_CONFIG_SHA "f8fcbcbf0ecad18b" /* first PMPM_LINK_CONFIG_SHA_BYTES bytes of the config sha256, hex */
@@ -68,6 +83,7 @@ extern "C" {
 #define PMPM_LINK_COMMAND 0x82u
 #define PMPM_LINK_STOP_REPLY 0x83u
 #define PMPM_LINK_PARAMS_REPLY 0x84u
+#define PMPM_LINK_PIECE_REPLY 0x85u
 #define PMPM_LINK_ERROR 0xEEu
 
 /* HELLO mode flag: the board evaluates its reference program (hold at home, or the program of the last
@@ -83,10 +99,13 @@ extern "C" {
 #define PMPM_LINK_ERROR_BODY 4u
 #define PMPM_LINK_PARAMS_BODY 466u /* PMPM_PARAMS_SIZE */
 #define PMPM_LINK_PARAMS_REPLY_BODY 8u
+#define PMPM_LINK_PIECE_REPLY_BODY 4u
+/* the longest piece of a block in one PARAMS frame: its frame (offset and data) no longer than a SENSORS frame */
+#define PMPM_LINK_PIECE_MAX (PMPM_LINK_SENSORS_BODY - 2u)
 /* COBS of n message bytes (CRC included) with the delimiter: at most n + n / 254 + 2 */
 #define PMPM_LINK_ENCODED(n) ((n) + (n) / 254u + 2u)
-/* the longest host->board message (PARAMS) with its CRC, and its encoding */
-#define PMPM_LINK_MAX_BODY 466u
+/* the longest host->board message (SENSORS; a PARAMS piece is at most as long) with its CRC, and its encoding */
+#define PMPM_LINK_MAX_BODY PMPM_LINK_SENSORS_BODY
 #define PMPM_LINK_MAX_MESSAGE (PMPM_LINK_HEADER + PMPM_LINK_MAX_BODY)
 #define PMPM_LINK_MAX_DECODED (PMPM_LINK_MAX_MESSAGE + 2u)
 #define PMPM_LINK_MAX_ENCODED PMPM_LINK_ENCODED(PMPM_LINK_MAX_DECODED)
@@ -104,8 +123,10 @@ extern "C" {
 #define PMPM_LINK_E_NQ 8u         /* HELLO with another n_q than the firmware's */
 #define PMPM_LINK_E_MODE 9u       /* HELLO with an unknown control law */
 #define PMPM_LINK_E_SAMPLE 10u    /* SENSORS sample index neither the next nor a repeat of the last */
-/* (a PARAMS before HELLO is PMPM_LINK_E_NOT_RUNNING; a block that fails its own checks is not a link
- * error: PARAMS_REPLY says PMPM_STATUS_PARAMS_REJECTED) */
+#define PMPM_LINK_E_PIECE 11u     /* PARAMS piece neither at 0 nor where the block so far ends (or no staging buffer) */
+/* (a PARAMS before HELLO is PMPM_LINK_E_NOT_RUNNING, a piece empty, longer than PMPM_LINK_PIECE_MAX or past
+ * the block's end PMPM_LINK_E_LENGTH; a block that fails its own checks is not a link error: PARAMS_REPLY says
+ * PMPM_STATUS_PARAMS_REJECTED) */
 
 /* link status bits (COMMAND): sticky since the previous COMMAND */
 #define PMPM_LINK_ST_TIMEOUT 0x01u     /* no frame within the timeout: every valve was closed */
@@ -147,7 +168,8 @@ typedef struct pmpm_link_msg {
     uint32_t sample;            /* SENSORS */
     float theta[PMPM_LINK_NAXES], p[PMPM_LINK_NMUSCLES]; /* SENSORS */
     float ref[PMPM_LINK_NREF][PMPM_LINK_NQ];            /* SENSORS: yd, yd_dot, yd_ddot, yd_dddot */
-    const uint8_t *block;       /* PARAMS: PMPM_LINK_PARAMS_BODY bytes in the receive buffer, valid until the next byte */
+    uint16_t offset, piece_len; /* PARAMS: the piece's place in the block and its bytes */
+    const uint8_t *piece;       /* PARAMS: piece_len bytes in the receive buffer, valid until the next byte */
 } pmpm_link_msg_t;
 
 typedef struct pmpm_link_rx {
@@ -183,6 +205,8 @@ typedef struct pmpm_link_board {
     uint16_t watchdog_margin_ms; /* the watchdog's timeout beyond the link's (0: no watchdog) */
     uint16_t max_timeout_ms;     /* the longest link timeout granted (0: any) */
     uint32_t params_applied;     /* blocks applied since HELLO */
+    uint8_t *block;              /* the staging buffer of a block (PMPM_LINK_PARAMS_BODY bytes, the caller's; NULL: none) */
+    uint16_t block_n;            /* bytes of the block received so far, from consecutive valid pieces */
     uint8_t reply[PMPM_LINK_MAX_TX_ENCODED];
     size_t reply_len;            /* bytes of reply to send (0: nothing) */
     uint8_t command[PMPM_LINK_MAX_TX_ENCODED]; /* the last COMMAND frame (for a repeated sample) */
@@ -193,11 +217,15 @@ typedef struct pmpm_link_board {
 #define PMPM_LINK_EV_REPLY 1   /* send reply[0..reply_len) */
 #define PMPM_LINK_EV_SENSORS 2 /* a new sample in msg: run the step, then pmpm_link_board_command */
 #define PMPM_LINK_EV_STOP 3    /* close every valve, then send reply (STOP_REPLY; the HAL fills stack_bytes first) */
-#define PMPM_LINK_EV_PARAMS 4  /* a parameter block in msg.block: apply it (pmpm_params_apply), then
-                                * pmpm_link_board_params_reply with the result, then send reply */
+#define PMPM_LINK_EV_PARAMS 4  /* a complete parameter block in block[0..PMPM_LINK_PARAMS_BODY): apply it
+                                * (pmpm_params_apply), then pmpm_link_board_params_reply with the result, then
+                                * send reply (a piece that did not complete a block: PMPM_LINK_EV_REPLY) */
 
 void pmpm_link_board_init(pmpm_link_board_t *b, uint8_t board_id, uint16_t default_timeout_ms);
 int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte);
+/* The staging buffer of the blocks to come (PMPM_LINK_PARAMS_BODY bytes; NULL: none, every piece is refused),
+ * with no bytes received: a partial block is abandoned. Valid until the next call. */
+void pmpm_link_board_stage(pmpm_link_board_t *b, uint8_t *block);
 /* The COMMAND of the sample in msg, into reply (and kept for a repeat); clears the sticky link status. */
 void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[PMPM_LINK_NDUTY], uint32_t status, uint32_t profile);
 /* The STOP_REPLY into reply (after the HAL set stack_bytes). */

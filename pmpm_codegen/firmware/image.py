@@ -141,7 +141,13 @@ def stack_analysis(build_dir: Path, elf: Path) -> dict:
     su: dict[str, tuple[int, str]] = {}
     # the objects' frames, and those of the link-time optimised code (PMPM_FIRMWARE_LTO): its ltrans units,
     # when the map shows this link made them (a stale file of an earlier LTO link would otherwise count)
-    files = list(build_dir.glob("CMakeFiles/**/*.su"))
+    # (not another image's objects: the build folder holds every image, and a function of the same name, e.g. the
+    # other image's main, would otherwise count with the larger of the two frames)
+    files = [
+        p
+        for p in build_dir.glob("CMakeFiles/**/*.su")
+        if not any(d.startswith("pmpm_fw_") and d != elf.stem + ".dir" for d in p.relative_to(build_dir).parts)
+    ]
     map_path = elf.with_suffix(".map")
     if map_path.exists() and ".ltrans" in map_path.read_text(errors="replace"):
         files += sorted(elf.parent.glob(elf.name + ".ltrans*.su"))

@@ -17,12 +17,13 @@ from cobs import cobs
 
 from ..shared import Status
 
-#: 3: the reset cause, reset flags and watchdog timeout added to HELLO_REPLY; 2: PARAMS / PARAMS_REPLY added
-#: (1: HELLO, SENSORS, STOP and their replies)
-VERSION = 3
+#: 4: the parameter block in pieces (PARAMS: offset and data, PIECE_REPLY, error 11); 3: the reset cause, reset
+#: flags and watchdog timeout added to HELLO_REPLY; 2: PARAMS / PARAMS_REPLY added (1: HELLO, SENSORS, STOP and
+#: their replies)
+VERSION = 4
 
 HELLO, SENSORS, STOP, PARAMS = 0x01, 0x02, 0x03, 0x04
-HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, ERROR = 0x81, 0x82, 0x83, 0x84, 0xEE
+HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, PIECE_REPLY, ERROR = 0x81, 0x82, 0x83, 0x84, 0x85, 0xEE
 TYPE_NAMES = {
     HELLO: "HELLO",
     SENSORS: "SENSORS",
@@ -32,6 +33,7 @@ TYPE_NAMES = {
     COMMAND: "COMMAND",
     STOP_REPLY: "STOP_REPLY",
     PARAMS_REPLY: "PARAMS_REPLY",
+    PIECE_REPLY: "PIECE_REPLY",
     ERROR: "ERROR",
 }
 
@@ -46,10 +48,13 @@ ERROR_NAMES = {
     8: "n_q differs from the firmware's",
     9: "unknown control law",
     10: "sample index out of order",
+    11: "parameter piece out of order",
 }
 
 #: the ERROR code of a SENSORS or PARAMS before HELLO: after a HELLO, the board restarted (PMPM_LINK_E_NOT_RUNNING)
 E_NOT_RUNNING = 7
+#: the ERROR code of a PARAMS piece neither at offset 0 nor where the block so far ends (PMPM_LINK_E_PIECE)
+E_PIECE = 11
 #: link status bits of COMMAND (PMPM_LINK_ST_*)
 ST_TIMEOUT, ST_FRAME_ERROR, ST_RESTART, ST_CLOCK_FALLBACK, ST_ADC_TIMEOUT = 0x01, 0x02, 0x04, 0x08, 0x10
 ST_PARAMS, ST_PARAMS_REJECTED = 0x20, 0x40
@@ -78,6 +83,8 @@ COMMAND_BODY = struct.Struct("<I6fIIII")  # sample, duty[6], status, link status
 STOP_REPLY_BODY = struct.Struct("<II")  # frame errors, stack bytes
 ERROR_BODY = struct.Struct("<BBH")  # code, offending type, offending seq
 PARAMS_REPLY_BODY = struct.Struct("<II")  # result (0 or PARAMS_REJECTED), blocks applied since HELLO
+PIECE_REPLY_BODY = struct.Struct("<HH")  # bytes of the block received so far, bytes of the block
+PIECE_OFFSET = struct.Struct("<H")  # PARAMS: the piece's offset in the block, then its bytes
 
 crc16 = crcmod.predefined.mkCrcFun("crc-ccitt-false")
 
@@ -85,6 +92,17 @@ crc16 = crcmod.predefined.mkCrcFun("crc-ccitt-false")
 def sensors_body(n_q: int) -> struct.Struct:
     """sample u32, theta[3], p[3], yd[n_q], yd_dot[n_q], yd_ddot[n_q], yd_dddot[n_q] (float32)."""
     return struct.Struct(f"<I{6 + 4 * n_q}f")
+
+
+def piece_max(n_q: int) -> int:
+    """The most block bytes in one PARAMS frame (PMPM_LINK_PIECE_MAX): its frame no longer than a SENSORS frame."""
+    return sensors_body(n_q).size - PIECE_OFFSET.size
+
+
+def pieces(block: bytes, n_q: int) -> list[tuple[int, bytes]]:
+    """The (offset, bytes) pieces a block is sent in, in order, each of at most piece_max(n_q) bytes."""
+    k = piece_max(n_q)
+    return [(o, bytes(block[o : o + k])) for o in range(0, len(block), k)]
 
 
 class FrameError(ValueError):
@@ -158,6 +176,8 @@ def decode(msg_type: int, body: bytes, n_q: int):
             return dict(zip(("frame_errors", "stack_bytes"), STOP_REPLY_BODY.unpack(body)))
         if msg_type == PARAMS_REPLY:
             return dict(zip(("result", "applied"), PARAMS_REPLY_BODY.unpack(body)))
+        if msg_type == PIECE_REPLY:
+            return dict(zip(("received", "size"), PIECE_REPLY_BODY.unpack(body)))
         if msg_type == ERROR:
             code, t, s = ERROR_BODY.unpack(body)
             return {"code": code, "reason": ERROR_NAMES.get(code, f"error {code}"), "type": t, "seq": s}
@@ -186,9 +206,14 @@ def stop(seq: int) -> bytes:
     return frame(STOP, seq)
 
 
-def params(seq: int, block: bytes) -> bytes:
-    """A PARAMS frame: the runtime parameter block (pmpm_codegen.link.params.pack) as its body."""
-    return frame(PARAMS, seq, bytes(block))
+def params(seq: int, offset: int, data: bytes) -> bytes:
+    """A PARAMS frame: a piece of the runtime parameter block (pmpm_codegen.link.params.pack), its offset and bytes."""
+    return frame(PARAMS, seq, PIECE_OFFSET.pack(offset) + bytes(data))
+
+
+def params_frames(seq: int, block: bytes, n_q: int) -> bytes:
+    """Every PARAMS frame of a block, back to back, sequence numbers from seq (the C tests' byte streams)."""
+    return b"".join(params(seq + i, o, d) for i, (o, d) in enumerate(pieces(block, n_q)))
 
 
 @dataclass

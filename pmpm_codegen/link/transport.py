@@ -212,5 +212,29 @@ class Session:
 
     def params(self, block: bytes) -> dict:
         """Send a runtime parameter block between two samples: {"result": 0 (applied) or P.PARAMS_REJECTED,
-        "applied": blocks applied since HELLO}. A retry after a lost reply applies the same block again."""
-        return self.request(lambda s: P.params(s, block), P.PARAMS_REPLY, "PARAMS")
+        "applied": blocks applied since HELLO}. The block goes in pieces (P.pieces), each answered before the
+        next: PIECE_REPLY with the bytes received so far, the last PARAMS_REPLY. After a piece without a valid
+        answer the whole block is sent again from offset 0 (the board drops a partial block at any other
+        frame, so a retry after a lost PARAMS_REPLY applies the same block again); LinkError after the last try."""
+        parts = P.pieces(block, self.n_q)
+        for attempt in range(self.retries):
+            for i, (offset, data) in enumerate(parts):
+                last = i == len(parts) - 1
+                seq = self._next_seq()
+                self.t.write(P.params(seq, offset, data))
+                msg = self._await(seq, P.PARAMS_REPLY if last else P.PIECE_REPLY, self.timeout)
+                if msg is None:
+                    self._error(f"PARAMS piece at {offset}: no valid reply within {self.timeout:g} s")
+                    break
+                if last:
+                    return msg
+                if msg["received"] != offset + len(data) or msg["size"] != len(block):
+                    self._error(f"PARAMS piece at {offset}: the board has {msg['received']} of {msg['size']} bytes")
+                    break
+            self._error(f"PARAMS: try {attempt + 1} of {self.retries} failed, the block is sent again")
+        if self.board_restarted:
+            raise LinkError("PARAMS: the board restarted since HELLO and lost the session (a watchdog reset?)")
+        raise LinkError(
+            f"PARAMS: no valid reply from the board after {self.retries} tries"
+            f" ({self.events[-1] if self.events else 'nothing received'})"
+        )

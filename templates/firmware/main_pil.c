@@ -5,7 +5,7 @@
  * sample (pmpm_hal_wait_tick returns when it arrives); the frame carries the readings and the
  * reference with its three derivatives (so the board runs no reference program of its own), the
  * COMMAND reply the six duties, the status and the profile count of the step. A HELLO restarts the
- * controller with the law it names. A PARAMS frame between two samples loads a runtime parameter block
+ * controller with the law it names. The PARAMS pieces of a block between two samples load a runtime parameter block
  * (pmpm_params.h: the design vector, the PID gains, the law) through pmpm_link_params below, which the
  * HAL's link loop calls; a block that fails a check changes nothing. The reference comes with every
  * SENSORS frame, unless the HELLO set PMPM_LINK_HELLO_BOARD_PROGRAM: then the board evaluates its own
@@ -45,36 +45,44 @@ uint32_t pmpm_link_params(const uint8_t *block, uint32_t len)
     return pmpm_params_apply(&controller, &program, block, len);
 }
 
-int main(void)
+#if defined(__GNUC__)
+__attribute__((noinline)) /* the input and the duties live on the stack only during the sample, not under the wait
+                           * for the next one (pmpm_hal_wait_tick's frame holds a parameter block's staging buffer) */
+#endif
+static void run_sample(void)
 {
+    const pmpm_link_msg_t *m = pmpm_hal_link_message();
     pmpm_ctrl_input_t in;
     pmpm_real duty[PMPM_NDUTY];
+    uint32_t status;
+    uint32_t profile;
+    int j;
+    take_restart();
+    pmpm_hal_read_posture(in.theta);
+    pmpm_hal_read_pressures(in.p);
+    if (board_program) {
+        pmpm_traj_to_input(&program, (pmpm_real)m->sample * PMPM_SAMPLE_TIME, &in);
+    } else {
+        for (j = 0; j < PMPM_NQ; ++j) {
+            in.yd[j] = (pmpm_real)m->ref[0][j];
+            in.yd_dot[j] = (pmpm_real)m->ref[1][j];
+            in.yd_ddot[j] = (pmpm_real)m->ref[2][j];
+            in.yd_dddot[j] = (pmpm_real)m->ref[3][j];
+        }
+    }
+    pmpm_hal_profile_begin();
+    status = pmpm_ctrl_step(&controller, &in, duty);
+    profile = pmpm_hal_profile_end();
+    pmpm_hal_write_duties(duty);
+    pmpm_hal_report(m->sample, in.theta, in.p, duty, status, profile);
+}
 
+int main(void)
+{
     pmpm_hal_init();
     pmpm_ctrl_init(&controller);
     while (pmpm_hal_wait_tick()) {
-        const pmpm_link_msg_t *m = pmpm_hal_link_message();
-        uint32_t status;
-        uint32_t profile;
-        int j;
-        take_restart();
-        pmpm_hal_read_posture(in.theta);
-        pmpm_hal_read_pressures(in.p);
-        if (board_program) {
-            pmpm_traj_to_input(&program, (pmpm_real)m->sample * PMPM_SAMPLE_TIME, &in);
-        } else {
-            for (j = 0; j < PMPM_NQ; ++j) {
-                in.yd[j] = (pmpm_real)m->ref[0][j];
-                in.yd_dot[j] = (pmpm_real)m->ref[1][j];
-                in.yd_ddot[j] = (pmpm_real)m->ref[2][j];
-                in.yd_dddot[j] = (pmpm_real)m->ref[3][j];
-            }
-        }
-        pmpm_hal_profile_begin();
-        status = pmpm_ctrl_step(&controller, &in, duty);
-        profile = pmpm_hal_profile_end();
-        pmpm_hal_write_duties(duty);
-        pmpm_hal_report(m->sample, in.theta, in.p, duty, status, profile);
+        run_sample();
     }
     pmpm_hal_stop();
     return 0;

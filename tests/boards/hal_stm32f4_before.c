@@ -297,9 +297,13 @@ void pmpm_hal_init(void)
 
 int pmpm_hal_wait_tick(void)
 {
+    /* a parameter block's pieces are assembled here, in this frame: the wait never overlaps the control step,
+     * so the block costs no static RAM (a block not complete when the sample comes is abandoned) */
+    uint8_t block[PMPM_LINK_PARAMS_BODY];
     uint32_t last = SYST_CVR;
     uint32_t idle_ticks = 0u; /* since the last valid frame */
     int timed_out = 0;
+    pmpm_link_board_stage(&link, block);
     for (;;) {
         uint32_t sr = USART_SR(USART1_BASE);
         uint8_t byte;
@@ -337,6 +341,7 @@ int pmpm_hal_wait_tick(void)
             link.link_status |= PMPM_LINK_ST_CLOCK_FALLBACK;
         }
         if (ev == PMPM_LINK_EV_SENSORS) {
+            pmpm_link_board_stage(&link, NULL); /* the buffer ends with this frame */
             return 1;
         }
         if (ev == PMPM_LINK_EV_STOP) {
@@ -346,7 +351,7 @@ int pmpm_hal_wait_tick(void)
             pmpm_link_board_stop_reply(&link);
         }
         if (ev == PMPM_LINK_EV_PARAMS) {
-            pmpm_link_board_params_reply(&link, pmpm_link_params(link.msg.block, PMPM_LINK_PARAMS_BODY));
+            pmpm_link_board_params_reply(&link, pmpm_link_params(block, PMPM_LINK_PARAMS_BODY));
         }
         send(link.reply, link.reply_len);
     }
