@@ -90,11 +90,11 @@ TEMPLATES = {
 
 #: mutants argued equivalent in docs/mutation.md (no input can observe them), by id: what they change
 EQUIVALENT = {
-    "templates/firmware/pmpm_link.c.j2:306:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
-    "templates/firmware/pmpm_link.c.j2:351:53": "timeout >= max: at equality both leave the maximum",
-    "templates/firmware/pmpm_link.c.j2:130:12": "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
-    "templates/firmware/pmpm_link.c.j2:44:18": "full = 2: the COBS writer's flag is read only as a truth value",
-    "templates/firmware/pmpm_link.c.j2:66:18": "full = 2: the COBS writer's flag is read only as a truth value",
+    "templates/firmware/pmpm_link.c.j2:318:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
+    "templates/firmware/pmpm_link.c.j2:401:53": "timeout >= max: at equality both leave the maximum",
+    "templates/firmware/pmpm_link.c.j2:131:12": "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
+    "templates/firmware/pmpm_link.c.j2:45:18": "full = 2: the COBS writer's flag is read only as a truth value",
+    "templates/firmware/pmpm_link.c.j2:67:18": "full = 2: the COBS writer's flag is read only as a truth value",
     "templates/src/pmpm_controller.c.j2:360:18": "out = 2: out is read only as a truth value",
     "templates/src/pmpm_controller.c.j2:149:17": "at = 2: clamp_commit's result is read only as a truth value",
     "templates/src/pmpm_controller.c.j2:152:17": "at = 2: clamp_commit's result is read only as a truth value",

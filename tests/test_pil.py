@@ -393,25 +393,82 @@ def test_c_board_session(host, nq):
 
 
 def test_c_board_params(host, nq, params_size):
+    """A block in pieces (protocol v4): each piece but the last answered by PIECE_REPLY with the bytes so far, the
+    last by PARAMS_REPLY; the board's staging buffer then holds exactly the block sent (byte for byte)."""
     ref = [[0.0] * nq] * 4
     block = struct.pack("<I", 0) + bytes(i % 251 for i in range(params_size - 4))  # zeros too: COBS runs
     assert len(block) == params_size
+    parts = P.pieces(block, nq)
+    assert len(parts) > 2 and all(len(d) <= P.piece_max(nq) for _, d in parts) and b"".join(d for _, d in parts) == block
+    # a piece's frame is no longer than a SENSORS frame: the receive buffer holds one SENSORS frame
+    assert max(len(P.params(0xFFFF, o, d)) for o, d in parts) <= len(P.sensors(0xFFFF, 0, [1, 1, 1], [1, 1, 1], ref))
     host.board(P.stop(1))  # a fresh session: not running
-    (r,) = _replies(host.board(P.params(2, block)), nq)
+    (r,) = _replies(host.board(P.params(2, 0, parts[0][1])), nq)
     assert r[1] == P.ERROR and r[3]["code"] == 7  # PARAMS before HELLO
     assert _replies(host.board(P.hello(3, 0, nq)), nq)[0][1] == P.HELLO_REPLY
-    (r,) = _replies(host.board(P.params(4, block[:-1])), nq)
-    assert r[1] == P.ERROR and r[3]["code"] == 6  # a block of the wrong length is a link error
     # link_host.c answers with result = the block's first u32: 0 (applied), then 0x1000 (rejected)
-    (r,) = _replies(host.board(P.params(5, block)), nq)
-    assert (r[0], r[1], r[2], r[3]) == (4, P.PARAMS_REPLY, 5, {"result": 0, "applied": 1})
-    (r,) = _replies(host.board(P.sensors(6, 0, [0, 0, 0], [0, 0, 0], ref)), nq)
+    replies = _replies(host.board(P.params_frames(4, block, nq)), nq)
+    assert [r[1] for r in replies] == [P.PIECE_REPLY] * (len(parts) - 1) + [P.PARAMS_REPLY]
+    assert [r[3]["received"] for r in replies[:-1]] == [o + len(d) for o, d in parts[:-1]]
+    assert all(r[3]["size"] == params_size for r in replies[:-1])
+    assert (replies[-1][0], replies[-1][2], replies[-1][3]) == (4, 4 + len(parts) - 1, {"result": 0, "applied": 1})
+    assert bytes.fromhex(host.ask("staged", b"")) == block
+    (r,) = _replies(host.board(P.sensors(20, 0, [0, 0, 0], [0, 0, 0], ref)), nq)
     assert r[3].link_status & P.ST_PARAMS and not r[3].link_status & P.ST_PARAMS_REJECTED
-    (r,) = _replies(host.board(P.params(7, struct.pack("<I", P.PARAMS_REJECTED) + block[4:])), nq)
-    assert r[3] == {"result": P.PARAMS_REJECTED, "applied": 1}
-    (r,) = _replies(host.board(P.sensors(8, 1, [0, 0, 0], [0, 0, 0], ref)), nq)
+    rejected = struct.pack("<I", P.PARAMS_REJECTED) + block[4:]
+    replies = _replies(host.board(P.params_frames(21, rejected, nq)), nq)
+    assert replies[-1][1] == P.PARAMS_REPLY and replies[-1][3] == {"result": P.PARAMS_REJECTED, "applied": 1}
+    (r,) = _replies(host.board(P.sensors(40, 1, [0, 0, 0], [0, 0, 0], ref)), nq)
     assert r[3].link_status & P.ST_PARAMS_REJECTED and not r[3].link_status & P.ST_PARAMS
-    host.board(P.stop(9))
+    # the same block again: applied again (a host retry after a lost PARAMS_REPLY)
+    assert _replies(host.board(P.params_frames(41, block, nq)), nq)[-1][3] == {"result": 0, "applied": 2}
+    host.board(P.stop(60))
+
+
+def test_c_board_refuses_a_disturbed_block(host, nq, params_size):
+    """A block whose pieces are not consecutive valid frames is never completed (no PARAMS event: nothing applied):
+    a piece lost, repeated or out of order (E_PIECE 11, the partial block dropped), a piece corrupted or cut (a
+    frame error, the partial dropped: the pieces after it are out of order), any other frame between two pieces
+    (a SENSORS: answered, the partial dropped); a piece empty, too long or past the block's end (E_LENGTH 6).
+    After each, the whole block sent again from offset 0 is applied, and staged byte for byte."""
+    ref = [[0.0] * nq] * 4
+    block = struct.pack("<I", 0) + bytes((7 * i + 3) % 256 for i in range(params_size - 4))
+    parts = P.pieces(block, nq)
+    frames = [P.params(10 + i, o, d) for i, (o, d) in enumerate(parts)]
+    host.board(P.stop(1))
+    assert _replies(host.board(P.hello(2, 0, nq)), nq)[0][1] == P.HELLO_REPLY
+    flipped = bytearray(frames[1])
+    flipped[5] ^= 0x10 if flipped[5] ^ 0x10 else 0x20
+    disturbed = {
+        "lost": frames[:1] + frames[2:],
+        "repeated": frames[:2] + frames[1:],
+        "swapped": frames[:1] + [frames[2], frames[1]] + frames[3:],
+        "last first": frames[-1:] + frames[:-1][:1] + frames[2:],
+        "corrupted": frames[:1] + [bytes(flipped)] + frames[1:],
+        "cut": frames[:1] + [frames[1][:9] + b"\x00"] + frames[1:],
+        "sensors between": frames[:2] + [P.sensors(90, 0, [0, 0, 0], [0, 0, 0], ref)] + frames[2:],
+        "hello between": frames[:2] + [P.hello(91, 0, nq)] + frames[2:],
+    }
+    applied = 0
+    for what, stream in disturbed.items():
+        events = host.board(b"".join(stream))
+        replies = _replies(events, nq)
+        assert P.PARAMS_REPLY not in [r[1] for r in replies] and 4 not in [e for e, _ in events], what
+        assert any(r[1] == P.ERROR and r[3]["code"] in (P.E_PIECE, 1, 2, 6) for r in replies), what
+        if what == "hello between":
+            applied = 0  # HELLO restarts the count of applied blocks
+        replies = _replies(host.board(P.params_frames(30, block, nq)), nq)
+        applied += 1
+        assert replies[-1][1] == P.PARAMS_REPLY and replies[-1][3] == {"result": 0, "applied": applied}, what
+        assert bytes.fromhex(host.ask("staged", b"")) == block, what
+    o_last = parts[-1][0]
+    for offset, data in ((0, b""), (0, bytes(P.piece_max(nq) + 1)), (params_size - 1, b"\x01\x02"), (0xFFFF, b"\x01")):
+        (r,) = _replies(host.board(P.params(50, offset, data)), nq)
+        assert r[1] == P.ERROR and r[3]["code"] == 6, (offset, len(data))
+    # a piece neither at 0 nor where the block so far ends: E_PIECE, nothing staged counts
+    (r,) = _replies(host.board(P.params(51, o_last, parts[-1][1])), nq)
+    assert r[1] == P.ERROR and r[3]["code"] == P.E_PIECE
+    host.board(P.stop(52))
 
 
 def test_c_board_link_status_reports_each_event_once(host, nq, params_size):
@@ -435,11 +492,11 @@ def test_c_board_link_status_reports_each_event_once(host, nq, params_size):
     assert status(7, 3) == P.ST_FRAME_ERROR
     assert status(8, 4) == 0
     block = struct.pack("<I", 0) + bytes(params_size - 4)  # link_host.c applies a block whose first u32 is 0
-    (r,) = _replies(host.board(P.params(9, block)), nq)
+    r = _replies(host.board(P.params_frames(9, block, nq)), nq)[-1]
     assert r[1] == P.PARAMS_REPLY and r[3]["result"] == 0
-    assert status(10, 5) == P.ST_PARAMS
-    assert status(11, 6) == 0
-    host.board(P.stop(12))
+    assert status(30, 5) == P.ST_PARAMS
+    assert status(31, 6) == 0
+    host.board(P.stop(32))
 
 
 def test_c_board_names_each_malformed_frame_exactly(host, nq):
@@ -475,6 +532,10 @@ def test_link_parser_seeded_random(tmp_path, gen):
     assert c["frames"] == 300000 and c["violations"] == 0 and c["resync_failures"] == 0 and c["bitflip_escapes"] == 0
     assert c["accepted"] > 140000 and c["rejected"] > 140000
     assert c["false_accepts"] < 0.001 * c["corrupted"]  # CRC-16: about 2^-16 of the structural corruptions
+    # a parameter block in pieces: 30,000 blocks, about half disturbed (a piece lost, repeated, swapped, one bit
+    # flipped, cut, a SENSORS between two pieces): none of those completes, every completed block is the one sent
+    assert c["blocks"] == 30000 and c["blocks_intact"] > 14000 and c["blocks_disturbed"] > 14000
+    assert c["disturbed_applied"] == 0 and c["block_mismatches"] == 0 and c["block_resync_failures"] == 0
 
 
 def test_link_parser_libfuzzer(tmp_path, gen, params_size):
@@ -485,7 +546,7 @@ def test_link_parser_libfuzzer(tmp_path, gen, params_size):
     corpus.mkdir()
     (corpus / "seed").write_bytes(P.hello(1, 0, 2) + P.sensors(2, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4) + P.stop(3))
     (corpus / "params").write_bytes(
-        P.hello(1, 0, 2) + P.params(2, bytes(params_size)) + P.sensors(3, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
+        P.hello(1, 0, 2) + P.params_frames(2, bytes(params_size), 2) + P.sensors(30, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
     )
     run_libfuzzer(exe, corpus, 300_000, 1200, 3, tmp_path, 300)
 

@@ -3,7 +3,10 @@
  * The fuzz input is a byte stream fed to one board session, as the USART would deliver it; a SENSORS
  * event is answered (pmpm_link_board_command), a STOP and a PARAMS too. After every event: the reply is a
  * well-formed frame (COBS decodes, CRC holds, this version, a board->host type); an accepted message re-framed by
- * pmpm_link_frame parses back to the same fields; the buffers never overflow (ASan). A violation aborts.
+ * pmpm_link_frame parses back to the same fields; the buffers never overflow (ASan). The parameter block's
+ * assembly against a model of the rule (pmpm_link.h): a piece is taken (PIECE_REPLY, or the PARAMS event at the
+ * block's last byte) only when it starts at 0 or where the block so far ends, and only after consecutive taken
+ * pieces; at the PARAMS event the staging buffer holds exactly the model's block. A violation aborts.
  *   clang -fsanitize=fuzzer,address,undefined ... ; ./fuzz_link -runs=1000000
  */
 #include <stdint.h>
@@ -42,8 +45,10 @@ static void check_roundtrip(const pmpm_link_msg_t *msg)
     pmpm_link_msg_t back;
     int r = 0;
     if (msg->type == PMPM_LINK_PARAMS) {
-        memcpy(body, msg->block, PMPM_LINK_PARAMS_BODY);
-        n = PMPM_LINK_PARAMS_BODY;
+        body[0] = (uint8_t)(msg->offset & 0xFFu);
+        body[1] = (uint8_t)(msg->offset >> 8);
+        memcpy(body + 2, msg->piece, msg->piece_len);
+        n = 2u + msg->piece_len;
     } else if (msg->type == PMPM_LINK_HELLO) {
         body[0] = msg->mode;
         body[1] = msg->n_q;
@@ -72,28 +77,63 @@ static void check_roundtrip(const pmpm_link_msg_t *msg)
         abort();
     }
     if (msg->type == PMPM_LINK_PARAMS) {
-        if (back.block != rx.buf + PMPM_LINK_HEADER || memcmp(back.block, body, n) != 0) {
+        if (back.piece != rx.buf + PMPM_LINK_HEADER + 2u || memcmp(back.piece, body + 2, back.piece_len) != 0) {
             abort();
         }
-        back.block = msg->block;
+        back.piece = msg->piece;
     }
     if (memcmp(&back, msg, sizeof back) != 0) {
         abort();
     }
 }
 
+/* the reply's type (the reply was checked well-formed) */
+static uint8_t reply_type(const pmpm_link_board_t *b)
+{
+    uint8_t m[PMPM_LINK_MAX_ENCODED];
+    return pmpm_cobs_decode(b->reply, b->reply_len - 1u, m, sizeof m) >= 2 ? m[1] : 0u;
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static pmpm_link_board_t b;
-    size_t i;
+    static uint8_t staging[PMPM_LINK_PARAMS_BODY], model[PMPM_LINK_PARAMS_BODY];
+    size_t model_n = 0, i; /* the model: the block so far from consecutive taken pieces */
     pmpm_link_board_init(&b, PMPM_LINK_BOARD_HOST, 100u);
+    pmpm_link_board_stage(&b, size > 0u && data[0] == 0xA5u ? NULL : staging); /* now and then, no staging buffer */
     for (i = 0; i < size; ++i) {
         int ev = pmpm_link_board_byte(&b, data[i]);
+        int taken;
         if (ev == PMPM_LINK_EV_NONE) {
             if (b.reply_len != 0u) {
                 abort();
             }
             continue;
+        }
+        /* a taken piece: the PARAMS event, or a PIECE_REPLY; it must be a valid piece that the rule allows */
+        taken = ev == PMPM_LINK_EV_PARAMS || (ev == PMPM_LINK_EV_REPLY && b.reply_len != 0u && reply_type(&b) == PMPM_LINK_PIECE_REPLY);
+        if (taken) {
+            const pmpm_link_msg_t *m = &b.msg;
+            if (m->type != PMPM_LINK_PARAMS || !b.running || b.block == NULL || (m->offset != 0u && m->offset != model_n) ||
+                m->piece_len == 0u || m->piece_len > PMPM_LINK_PIECE_MAX || (size_t)m->offset + m->piece_len > sizeof model) {
+                abort();
+            }
+            memcpy(model + m->offset, m->piece, m->piece_len);
+            model_n = (size_t)m->offset + m->piece_len;
+            if ((ev == PMPM_LINK_EV_PARAMS) != (model_n == sizeof model)) {
+                abort(); /* the event comes exactly at the block's last byte */
+            }
+            if (ev == PMPM_LINK_EV_PARAMS && memcmp(b.block, model, sizeof model) != 0) {
+                abort();
+            }
+            if (ev == PMPM_LINK_EV_PARAMS) {
+                model_n = 0u;
+            }
+        } else {
+            model_n = 0u; /* any other frame (a rejected one, a piece refused) ends the block so far */
+        }
+        if (b.block_n != model_n) {
+            abort();
         }
         if (b.restart) { /* a HELLO was accepted */
             check_roundtrip(&b.msg);
@@ -113,7 +153,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (!b.running) {
                 abort();
             }
-            pmpm_link_board_params_reply(&b, b.msg.block[0] == 0u ? 0x1000u : 0u);
+            pmpm_link_board_params_reply(&b, b.block[0] == 0u ? 0x1000u : 0u);
         }
         if (b.reply_len == 0u) {
             abort();

@@ -6,8 +6,9 @@
  *   uncobs HEX   -> "HEX" | "ERR" COBS decoding
  *   board HEX    -> the bytes fed to one board session: per event "EV <n> <reply HEX>"; a SENSORS event
  *                   is answered with duty[i] = theta/p of the frame (i < 3: theta[i], else p[i-3] / 1e6),
- *                   status = sample, profile = 1000 + sample; a PARAMS event with result = the block's
- *                   first four bytes (little-endian u32); then "END"
+ *                   status = sample, profile = 1000 + sample; a PARAMS event (the piece that completed a
+ *                   block) with result = the assembled block's first four bytes (little-endian u32); then "END"
+ *   staged           -> "HEX"      the staging buffer (the last block assembled, or the pieces so far)
  * The board grants a link timeout up to 30000 ms, reports a watchdog 20 ms beyond it and the reset cause
  * power-on with the flags 0x0e (an STM32F4's after a power-on reset), as a board with a watchdog would.
  * Every output line ends with a newline; the program flushes after each.
@@ -19,6 +20,7 @@
 #include "pmpm_link.h"
 
 static pmpm_link_board_t board;
+static uint8_t staging[PMPM_LINK_PARAMS_BODY]; /* the board's staging buffer of a parameter block (the HAL's) */
 
 static size_t unhex(const char *s, uint8_t *out, size_t cap)
 {
@@ -54,6 +56,7 @@ int main(void)
     board.watchdog_margin_ms = 20u;
     board.reset_cause = PMPM_LINK_RESET_POWER_ON;
     board.reset_flags = 0x0Eu;
+    pmpm_link_board_stage(&board, staging);
     while (fgets(line, sizeof line, stdin)) {
         char *arg = strchr(line, ' ');
         size_t n;
@@ -96,7 +99,7 @@ int main(void)
                     board.stack_bytes = 42u;
                     pmpm_link_board_stop_reply(&board);
                 } else if (ev == PMPM_LINK_EV_PARAMS) {
-                    const uint8_t *k = board.msg.block;
+                    const uint8_t *k = board.block;
                     pmpm_link_board_params_reply(&board, (uint32_t)k[0] | ((uint32_t)k[1] << 8) |
                                                              ((uint32_t)k[2] << 16) | ((uint32_t)k[3] << 24));
                 }
@@ -105,6 +108,9 @@ int main(void)
                 printf("\n");
             }
             printf("END\n");
+        } else if (strcmp(line, "staged\n") == 0 || strcmp(line, "staged") == 0) {
+            puthex(staging, sizeof staging);
+            printf("\n");
         } else {
             printf("?\n");
         }
