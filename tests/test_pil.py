@@ -399,7 +399,9 @@ def test_c_board_params(host, nq, params_size):
     block = struct.pack("<I", 0) + bytes(i % 251 for i in range(params_size - 4))  # zeros too: COBS runs
     assert len(block) == params_size
     parts = P.pieces(block, nq)
-    assert len(parts) > 2 and all(len(d) <= P.piece_max(nq) for _, d in parts) and b"".join(d for _, d in parts) == block
+    assert (
+        len(parts) > 2 and all(len(d) <= P.piece_max(nq) for _, d in parts) and b"".join(d for _, d in parts) == block
+    )
     # a piece's frame is no longer than a SENSORS frame: the receive buffer holds one SENSORS frame
     assert max(len(P.params(0xFFFF, o, d)) for o, d in parts) <= len(P.sensors(0xFFFF, 0, [1, 1, 1], [1, 1, 1], ref))
     host.board(P.stop(1))  # a fresh session: not running
@@ -546,7 +548,9 @@ def test_link_parser_libfuzzer(tmp_path, gen, params_size):
     corpus.mkdir()
     (corpus / "seed").write_bytes(P.hello(1, 0, 2) + P.sensors(2, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4) + P.stop(3))
     (corpus / "params").write_bytes(
-        P.hello(1, 0, 2) + P.params_frames(2, bytes(params_size), 2) + P.sensors(30, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
+        P.hello(1, 0, 2)
+        + P.params_frames(2, bytes(params_size), 2)
+        + P.sensors(30, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
     )
     run_libfuzzer(exe, corpus, 300_000, 1200, 3, tmp_path, 300)
 
