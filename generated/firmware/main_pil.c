@@ -65,10 +65,10 @@ static void run_sample(void)
         pmpm_traj_to_input(&program, (pmpm_real)m->sample * PMPM_SAMPLE_TIME, &in);
     } else {
         for (j = 0; j < PMPM_NQ; ++j) {
-            in.yd[j] = (pmpm_real)m->ref[0][j];
-            in.yd_dot[j] = (pmpm_real)m->ref[1][j];
-            in.yd_ddot[j] = (pmpm_real)m->ref[2][j];
-            in.yd_dddot[j] = (pmpm_real)m->ref[3][j];
+            in.yd[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(0u, (unsigned)j));
+            in.yd_dot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(1u, (unsigned)j));
+            in.yd_ddot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(2u, (unsigned)j));
+            in.yd_dddot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(3u, (unsigned)j));
         }
     }
     pmpm_hal_profile_begin();

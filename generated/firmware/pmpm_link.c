@@ -187,6 +187,11 @@ static uint8_t *put_f32(uint8_t *b, float f)
     return put_u32(b, u);
 }
 
+float pmpm_link_sensor(const pmpm_link_msg_t *msg, unsigned i)
+{
+    return i < (unsigned)PMPM_LINK_NSENSORS ? get_f32(msg->sensors + 4u * i) : 0.0f;
+}
+
 void pmpm_link_rx_init(pmpm_link_rx_t *rx)
 {
     memset(rx, 0, sizeof *rx);
@@ -200,7 +205,6 @@ static int parse_frame(pmpm_link_rx_t *rx, pmpm_link_msg_t *msg)
     size_t body;
     uint16_t crc;
     const uint8_t *p;
-    int i, j;
     rx->last_type = 0u;
     rx->last_seq = 0xFFFFu;
     if (len < 0) {
@@ -237,18 +241,7 @@ static int parse_frame(pmpm_link_rx_t *rx, pmpm_link_msg_t *msg)
             return -(int)PMPM_LINK_E_LENGTH;
         }
         msg->sample = get_u32(p);
-        p += 4;
-        for (i = 0; i < PMPM_LINK_NAXES; ++i) { /* theta and p: as many muscles as axes */
-            msg->theta[i] = get_f32(p + 4 * i);
-            msg->p[i] = get_f32(p + 12 + 4 * i);
-        }
-        p += 24;
-        for (i = 0; i < PMPM_LINK_NREF; ++i) {
-            for (j = 0; j < PMPM_LINK_NQ; ++j) {
-                msg->ref[i][j] = get_f32(p);
-                p += 4;
-            }
-        }
+        msg->sensors = p + 4; /* theta, p, ref: read where they lie (pmpm_link_sensor) */
         return 1;
     case PMPM_LINK_STOP:
         if (body != 0u) {

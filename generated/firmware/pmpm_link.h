@@ -52,7 +52,8 @@
  * version 3 added the reset cause, the reset flags and the watchdog timeout to HELLO_REPLY; version 2 added
  * PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
  * Everything is static: the parser holds one frame buffer (the longest host->board frame, SENSORS) and
- * decodes in place, no malloc; the block's staging buffer is the caller's.
+ * decodes in place (a SENSORS message's values are read where they lie, pmpm_link_sensor), no malloc; the
+ * block's staging buffer is the caller's.
  */
 #ifndef PMPM_LINK_H
 #define PMPM_LINK_H
@@ -92,7 +93,7 @@ extern "C" {
 
 #define PMPM_LINK_HEADER 4u
 #define PMPM_LINK_HELLO_BODY 4u
-#define PMPM_LINK_SENSORS_BODY (4u + 4u * (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + PMPM_LINK_NREF * PMPM_LINK_NQ))
+#define PMPM_LINK_SENSORS_BODY (4u + 4u * (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + PMPM_LINK_NREF * PMPM_LINK_NQ)) /* 4 + 4 PMPM_LINK_NSENSORS */
 #define PMPM_LINK_HELLO_REPLY_BODY 32u
 #define PMPM_LINK_COMMAND_BODY 44u
 #define PMPM_LINK_STOP_REPLY_BODY 8u
@@ -166,8 +167,8 @@ typedef struct pmpm_link_msg {
     uint8_t mode, n_q;          /* HELLO */
     uint16_t timeout_ms;        /* HELLO */
     uint32_t sample;            /* SENSORS */
-    float theta[PMPM_LINK_NAXES], p[PMPM_LINK_NMUSCLES]; /* SENSORS */
-    float ref[PMPM_LINK_NREF][PMPM_LINK_NQ];            /* SENSORS: yd, yd_dot, yd_ddot, yd_dddot */
+    const uint8_t *sensors;     /* SENSORS: the PMPM_LINK_NSENSORS float32 after the sample, in the receive buffer
+                                 * (valid until the next byte; read them with pmpm_link_sensor) */
     uint16_t offset, piece_len; /* PARAMS: the piece's place in the block and its bytes */
     const uint8_t *piece;       /* PARAMS: piece_len bytes in the receive buffer, valid until the next byte */
 } pmpm_link_msg_t;
@@ -179,6 +180,16 @@ typedef struct pmpm_link_rx {
     uint8_t last_type; /* header of the last rejected frame, when it could be read (for ERROR) */
     uint16_t last_seq;
 } pmpm_link_rx_t;
+
+/* the values of a SENSORS frame after its sample, by index: theta[3], p[3], then ref[k][j] (k: yd, yd_dot, yd_ddot,
+ * yd_dddot; j < n_q), as in the frame */
+#define PMPM_LINK_SENSOR_THETA(i) (i)
+#define PMPM_LINK_SENSOR_P(i) (PMPM_LINK_NAXES + (i))
+#define PMPM_LINK_SENSOR_REF(k, j) (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + (k) * PMPM_LINK_NQ + (j))
+#define PMPM_LINK_NSENSORS (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + PMPM_LINK_NREF * PMPM_LINK_NQ)
+/* Value i (PMPM_LINK_SENSOR_*) of the SENSORS message in msg, read where it lies in the receive buffer (so the
+ * message is not kept twice): valid until the next byte is fed. */
+float pmpm_link_sensor(const pmpm_link_msg_t *msg, unsigned i);
 
 void pmpm_link_rx_init(pmpm_link_rx_t *rx);
 /* Feed one received byte. Returns 0 (no complete frame yet), 1 (a valid host->board message in *msg),

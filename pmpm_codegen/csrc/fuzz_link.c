@@ -57,9 +57,7 @@ static void check_roundtrip(const pmpm_link_msg_t *msg)
         n = 4u;
     } else if (msg->type == PMPM_LINK_SENSORS) {
         memcpy(body, &msg->sample, 4u); /* the host and the board are little-endian */
-        memcpy(body + 4, msg->theta, 12u);
-        memcpy(body + 16, msg->p, 12u);
-        memcpy(body + 28, msg->ref, sizeof msg->ref);
+        memcpy(body + 4, msg->sensors, PMPM_LINK_SENSORS_BODY - 4u);
         n = PMPM_LINK_SENSORS_BODY;
     }
     len = pmpm_link_frame(msg->type, msg->seq, body, n, f, sizeof f);
@@ -81,6 +79,19 @@ static void check_roundtrip(const pmpm_link_msg_t *msg)
             abort();
         }
         back.piece = msg->piece;
+    }
+    if (msg->type == PMPM_LINK_SENSORS) {
+        unsigned k;
+        if (back.sensors != rx.buf + PMPM_LINK_HEADER + 4u || memcmp(back.sensors, body + 4, PMPM_LINK_SENSORS_BODY - 4u) != 0) {
+            abort();
+        }
+        for (k = 0; k < PMPM_LINK_NSENSORS; ++k) { /* the accessor reads the same bits */
+            float v = pmpm_link_sensor(&back, k);
+            if (memcmp(&v, body + 4 + 4 * k, 4u) != 0) {
+                abort();
+            }
+        }
+        back.sensors = msg->sensors;
     }
     if (memcmp(&back, msg, sizeof back) != 0) {
         abort();

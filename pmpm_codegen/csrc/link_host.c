@@ -91,8 +91,8 @@ int main(void)
                     float d[6];
                     int j;
                     for (j = 0; j < 3; ++j) {
-                        d[j] = board.msg.theta[j];
-                        d[3 + j] = board.msg.p[j] / 1e6f;
+                        d[j] = pmpm_link_sensor(&board.msg, PMPM_LINK_SENSOR_THETA((unsigned)j));
+                        d[3 + j] = pmpm_link_sensor(&board.msg, PMPM_LINK_SENSOR_P((unsigned)j)) / 1e6f;
                     }
                     pmpm_link_board_command(&board, d, board.msg.sample, 1000u + board.msg.sample);
                 } else if (ev == PMPM_LINK_EV_STOP) {

@@ -35,6 +35,7 @@ static uint32_t rnd(void)
 }
 
 static uint8_t want_piece[PMPM_LINK_PIECE_MAX];
+static uint8_t want_sensors[PMPM_LINK_SENSORS_BODY - 4u];
 
 /* the same message: every field, and a PARAMS piece's bytes (got's points into the receive buffer) */
 static int same(const pmpm_link_msg_t *got, const pmpm_link_msg_t *want)
@@ -45,6 +46,19 @@ static int same(const pmpm_link_msg_t *got, const pmpm_link_msg_t *want)
             return 0;
         }
         a.piece = want->piece;
+    }
+    if (got->type == PMPM_LINK_SENSORS && want->type == PMPM_LINK_SENSORS) {
+        unsigned k;
+        if (got->sensors == NULL || memcmp(got->sensors, want_sensors, sizeof want_sensors) != 0) {
+            return 0;
+        }
+        for (k = 0; k < PMPM_LINK_NSENSORS; ++k) { /* the accessor reads the same bits */
+            float v = pmpm_link_sensor(got, k);
+            if (memcmp(&v, want_sensors + 4u * k, 4u) != 0) {
+                return 0;
+            }
+        }
+        a.sensors = want->sensors;
     }
     return memcmp(&a, want, sizeof a) == 0;
 }
@@ -88,9 +102,8 @@ static size_t make_frame(uint8_t *f, size_t cap, pmpm_link_msg_t *want)
         }
         n = PMPM_LINK_SENSORS_BODY;
         memcpy(&want->sample, body, 4u);
-        memcpy(want->theta, body + 4, 12u);
-        memcpy(want->p, body + 16, 12u);
-        memcpy(want->ref, body + 28, sizeof want->ref);
+        memcpy(want_sensors, body + 4, sizeof want_sensors);
+        want->sensors = want_sensors; /* compared by content (same) */
     }
     return pmpm_link_frame(want->type, want->seq, body, n, f, cap);
 }

@@ -376,7 +376,7 @@ void pmpm_hal_read_posture(pmpm_real theta[PMPM_NAXES])
 {
     int i;
     for (i = 0; i < PMPM_NAXES; ++i) {
-        theta[i] = (pmpm_real)link.msg.theta[i];
+        theta[i] = (pmpm_real)pmpm_link_sensor(&link.msg, PMPM_LINK_SENSOR_THETA((unsigned)i));
     }
 }
 
@@ -390,7 +390,7 @@ void pmpm_hal_read_pressures(pmpm_real p[PMPM_NMUSCLES])
     }
 #else
     for (i = 0; i < PMPM_NMUSCLES; ++i) {
-        p[i] = (pmpm_real)link.msg.p[i];
+        p[i] = (pmpm_real)pmpm_link_sensor(&link.msg, PMPM_LINK_SENSOR_P((unsigned)i));
     }
 #endif
 }
