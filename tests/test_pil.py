@@ -576,6 +576,42 @@ def test_host_times_out_with_a_clear_error():
     srv.close()
 
 
+class _LossyBoard:
+    """A transport into link_host.c's board session that loses the board's replies whose index is in ``lose``."""
+
+    def __init__(self, host, lose=()):
+        self.host, self.lose, self.n, self.inbox = host, set(lose), 0, b""
+
+    def write(self, data: bytes) -> None:
+        for _, raw in self.host.board(data):
+            if self.n not in self.lose:
+                self.inbox += raw
+            self.n += 1
+
+    def read(self, timeout: float) -> bytes:
+        out, self.inbox = self.inbox, b""
+        return out
+
+
+def test_host_sends_a_block_in_pieces_and_starts_it_again_after_a_lost_reply(host, nq, params_size):
+    """Session.params over link_host.c's board: the block in its pieces, each answered; when the answer to a piece is
+    lost, the host sends the whole block again from offset 0 (the board took that piece: a repeat of it would be out
+    of order) and the block is applied once, staged byte for byte; a board that never completes it is a LinkError."""
+    block = struct.pack("<I", 0) + bytes((5 * i + 1) % 256 for i in range(params_size - 4))
+    host.board(P.stop(1))
+    tr = _LossyBoard(host, lose={3})  # 0: HELLO_REPLY, 1 and 2: the first two pieces, 3: the third's answer
+    ses = Session(tr, nq, timeout=0.01, retries=3)
+    assert ses.hello(0).n_q == nq
+    assert ses.params(block) == {"result": 0, "applied": 1}
+    assert ses.link_errors >= 1 and any("sent again" in e for e in ses.events)
+    assert tr.n == 1 + 3 + len(P.pieces(block, nq))  # HELLO, three pieces, then the whole block again
+    assert bytes.fromhex(host.ask("staged", b"")) == block
+    tr.lose = set(range(tr.n, tr.n + 100))  # from now on every answer is lost
+    with pytest.raises(LinkError, match="PARAMS: no valid reply from the board after 3 tries"):
+        ses.params(block)
+    host.board(P.stop(2))
+
+
 def test_a_board_that_restarted_mid_session_is_named():
     """A board that answers a sample with "SENSORS before HELLO" after the handshake lost its session (a
     watchdog reset, a power cut): the error says so and where to read the cause."""
