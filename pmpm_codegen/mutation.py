@@ -90,8 +90,8 @@ TEMPLATES = {
 
 #: mutants argued equivalent in docs/mutation.md (no input can observe them), by id: what they change
 EQUIVALENT = {
-    "templates/firmware/pmpm_link.c.j2:318:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
-    "templates/firmware/pmpm_link.c.j2:401:53": "timeout >= max: at equality both leave the maximum",
+    "templates/firmware/pmpm_link.c.j2:311:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
+    "templates/firmware/pmpm_link.c.j2:394:53": "timeout >= max: at equality both leave the maximum",
     "templates/firmware/pmpm_link.c.j2:131:12": "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
     "templates/firmware/pmpm_link.c.j2:45:18": "full = 2: the COBS writer's flag is read only as a truth value",
     "templates/firmware/pmpm_link.c.j2:67:18": "full = 2: the COBS writer's flag is read only as a truth value",
