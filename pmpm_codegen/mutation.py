@@ -59,6 +59,8 @@ LINK_SUITE = (
     "tests/test_pil.py::test_c_cobs_and_frame_respect_the_capacity",
     "tests/test_pil.py::test_c_board_session",
     "tests/test_pil.py::test_c_board_params",
+    "tests/test_pil.py::test_c_board_refuses_a_disturbed_block",
+    "tests/test_pil.py::test_host_sends_a_block_in_pieces_and_starts_it_again_after_a_lost_reply",
     "tests/test_pil.py::test_c_board_link_status_reports_each_event_once",
     "tests/test_pil.py::test_c_board_without_a_watchdog_grants_the_asked_timeout",
     "tests/test_pil.py::test_c_board_names_each_malformed_frame_exactly",
