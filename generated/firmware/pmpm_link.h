@@ -188,7 +188,7 @@ typedef struct pmpm_link_rx {
 #define PMPM_LINK_SENSOR_REF(k, j) (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + (k) * PMPM_LINK_NQ + (j))
 #define PMPM_LINK_NSENSORS (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + PMPM_LINK_NREF * PMPM_LINK_NQ)
 /* Value i (PMPM_LINK_SENSOR_*) of the SENSORS message in msg, read where it lies in the receive buffer (so the
- * message is not kept twice): valid until the next byte is fed. */
+ * message is not kept twice): valid until the next byte is fed; 0 for i >= PMPM_LINK_NSENSORS. */
 float pmpm_link_sensor(const pmpm_link_msg_t *msg, unsigned i);
 
 void pmpm_link_rx_init(pmpm_link_rx_t *rx);

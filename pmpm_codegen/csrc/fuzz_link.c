@@ -91,6 +91,9 @@ static void check_roundtrip(const pmpm_link_msg_t *msg)
                 abort();
             }
         }
+        if (pmpm_link_sensor(&back, PMPM_LINK_NSENSORS) != 0.0f) { /* out of range: 0, not a read past the values */
+            abort();
+        }
         back.sensors = msg->sensors;
     }
     if (memcmp(&back, msg, sizeof back) != 0) {

@@ -58,6 +58,9 @@ static int same(const pmpm_link_msg_t *got, const pmpm_link_msg_t *want)
                 return 0;
             }
         }
+        if (pmpm_link_sensor(got, PMPM_LINK_NSENSORS) != 0.0f) { /* an index out of range reads 0, not past the values */
+            return 0;
+        }
         a.sensors = want->sensors;
     }
     return memcmp(&a, want, sizeof a) == 0;
