@@ -470,6 +470,11 @@ def test_c_board_refuses_a_disturbed_block(host, nq, params_size):
     # a piece neither at 0 nor where the block so far ends: E_PIECE, nothing staged counts
     (r,) = _replies(host.board(P.params(51, o_last, parts[-1][1])), nq)
     assert r[1] == P.ERROR and r[3]["code"] == P.E_PIECE
+    # the buffer lent again (the HAL's wait loop, at each sample) holds no block: a block's second piece is refused
+    host.board(P.params_frames(60, block, nq)[: len(P.params(60, *parts[0]))])  # the first piece: taken
+    assert host.ask("stage", b"") == "OK"
+    (r,) = _replies(host.board(P.params(62, *parts[1])), nq)
+    assert r[1] == P.ERROR and r[3]["code"] == P.E_PIECE
     host.board(P.stop(52))
 
 

@@ -115,6 +115,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     size_t model_n = 0, i; /* the model: the block so far from consecutive taken pieces */
     pmpm_link_board_init(&b, PMPM_LINK_BOARD_HOST, 100u);
     pmpm_link_board_stage(&b, size > 0u && data[0] == 0xA5u ? NULL : staging); /* now and then, no staging buffer */
+    if (b.block_n != 0u) {
+        abort(); /* a buffer lent holds no block yet */
+    }
     for (i = 0; i < size; ++i) {
         int ev = pmpm_link_board_byte(&b, data[i]);
         int taken;

@@ -9,6 +9,7 @@
  *                   status = sample, profile = 1000 + sample; a PARAMS event (the piece that completed a
  *                   block) with result = the assembled block's first four bytes (little-endian u32); then "END"
  *   staged           -> "HEX"      the staging buffer (the last block assembled, or the pieces so far)
+ *   stage            -> "OK"       the staging buffer lent again (pmpm_link_board_stage, as the HAL's wait loop does)
  * The board grants a link timeout up to 30000 ms, reports a watchdog 20 ms beyond it and the reset cause
  * power-on with the flags 0x0e (an STM32F4's after a power-on reset), as a board with a watchdog would.
  * Every output line ends with a newline; the program flushes after each.
@@ -108,6 +109,9 @@ int main(void)
                 printf("\n");
             }
             printf("END\n");
+        } else if (strcmp(line, "stage\n") == 0 || strcmp(line, "stage") == 0) {
+            pmpm_link_board_stage(&board, staging);
+            printf("OK\n");
         } else if (strcmp(line, "staged\n") == 0 || strcmp(line, "staged") == 0) {
             puthex(staging, sizeof staging);
             printf("\n");
