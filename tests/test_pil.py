@@ -475,6 +475,9 @@ def test_c_board_refuses_a_disturbed_block(host, nq, params_size):
     assert host.ask("stage", b"") == "OK"
     (r,) = _replies(host.board(P.params(62, *parts[1])), nq)
     assert r[1] == P.ERROR and r[3]["code"] == P.E_PIECE
+    assert host.ask("stage", b"") == "OK"  # and none of a byte: a piece at offset 1 is refused too
+    (r,) = _replies(host.board(P.params(63, 1, parts[0][1][1:])), nq)
+    assert r[1] == P.ERROR and r[3]["code"] == P.E_PIECE
     host.board(P.stop(52))
 
 
