@@ -94,8 +94,8 @@ TEMPLATES = {
 EQUIVALENT = {
     "templates/firmware/pmpm_link.c.j2:311:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
     "templates/firmware/pmpm_link.c.j2:394:53": "timeout >= max: at equality both leave the maximum",
-    "templates/firmware/pmpm_link.c.j2:371:12": "r < 1: r is 1 or negative there (0 returned before), so r < 1 is r < 0",
-    "templates/firmware/pmpm_link.c.j2:371:10": "r <= 0: r is 1 or negative there (0 returned before), so r <= 0 is r < 0",
+    "templates/firmware/pmpm_link.c.j2:371:12": "r < 1: r is 1 or negative there (0 returned before)",
+    "templates/firmware/pmpm_link.c.j2:371:10": "r <= 0: r is 1 or negative there (0 returned before)",
     "templates/firmware/pmpm_link.c.j2:131:12": "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
     "templates/firmware/pmpm_link.c.j2:45:18": "full = 2: the COBS writer's flag is read only as a truth value",
     "templates/firmware/pmpm_link.c.j2:67:18": "full = 2: the COBS writer's flag is read only as a truth value",
