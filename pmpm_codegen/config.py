@@ -25,6 +25,7 @@ from .errors import ConfigError
 from .fields import (
     Field,
     between,
+    boolean,
     choice,
     integer,
     interval,
@@ -35,6 +36,7 @@ from .fields import (
     parse_toml_text,
     parse_vector,
     positive,
+    validate_keys,
     validate_tables,
     vector,
 )
@@ -193,6 +195,25 @@ SCHEMA: dict[str, dict[str, Field]] = {
 }
 
 
+#: shutoff.position: where the supply shut-off valve sits; "supply": between the supply (its regulator and hose, the
+#: plant's droop) and the three inlet valves, so that closing it cuts the air of every muscle
+SHUTOFF_POSITIONS = ("supply",)
+
+#: Sections a config may leave out (the feature is then absent: generated code and results as without it). A
+#: present one is read as strictly as the others.
+OPTIONAL_SCHEMA: dict[str, dict[str, Field]] = {
+    # the supply shut-off valve (docs/design-notes.md, "The supply shut-off valve"): the controller closes it when
+    # an inlet passes air it was not commanded to (a stuck-open inlet), latched until pmpm_ctrl_init
+    "shutoff": {
+        "position": choice(SHUTOFF_POSITIONS),
+        "response_time": number("s", between(0.0, 1.0)),
+        "vents": boolean(),
+        "line_volume": number("m^3", positive),
+        "flow_resistance": number("Pa s/kg", positive),
+    },
+}
+
+
 @dataclass(frozen=True)
 class Config:
     """A validated configuration: ``raw`` in file units, ``si`` resolved to SI, and its source."""
@@ -235,7 +256,18 @@ def validate(doc: dict) -> dict:
     # the number of task channels decides the shape of several vectors: read it first
     control = doc.get("control") if isinstance(doc, dict) else None
     channels = control.get("channels") if isinstance(control, dict) else None
-    out = validate_tables(doc, SCHEMA, 3 if channels == "roll_pitch_yaw" else 2)
+    n_q = 3 if channels == "roll_pitch_yaw" else 2
+    if isinstance(doc, dict):
+        for sec in doc:
+            if sec not in SCHEMA and sec not in OPTIONAL_SCHEMA:
+                raise ConfigError(sec, f"unknown section (known: {', '.join([*SCHEMA, *OPTIONAL_SCHEMA])})")
+    main = {k: v for k, v in doc.items() if k not in OPTIONAL_SCHEMA} if isinstance(doc, dict) else doc
+    out = validate_tables(main, SCHEMA, n_q)
+    for sec, fields in OPTIONAL_SCHEMA.items():
+        if sec in doc:
+            if not isinstance(doc[sec], dict):
+                raise ConfigError(sec, f"must be a table, got {type(doc[sec]).__name__}")
+            out[sec] = validate_keys(sec, doc[sec], fields, n_q)
     _cross_checks(out)
     return out
 

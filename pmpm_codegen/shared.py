@@ -27,6 +27,7 @@ class Status(enum.IntFlag):
     POSTURE_FAULT = 0x400
     FAULT_HOLD = 0x800
     PARAMS_REJECTED = 0x1000  # returned by pmpm_params_apply, never by pmpm_ctrl_step
+    SUPPLY_CUT = 0x2000  # the supply shut-off valve is commanded shut (config [shutoff] only)
 
 
 #: PMPM_STATUS_REJECTED: the sample's readings were refused (safe command, nothing learnt)

@@ -29,6 +29,8 @@ trajectories on 100 further draws and every stressor.
 
 from __future__ import annotations
 
+import math
+
 from ..design import model_at
 from ..model import actuator, exact
 
@@ -46,6 +48,23 @@ THRESHOLDS = {
     "resume_tau_s": 0.5,  # s, the return from the held posture to the reference after a hold
     "resume_ramp_s": 0.1,  # s, the command's ramp from 0 to the law's after a hold
 }
+
+#: The supply shut-off valve's latch (config [shutoff]; templates/src/pmpm_controller.c.j2 supply_guard): in a hold
+#: (every valve shut) a reading that moves by more than SHUTOFF_CUT_STEP (Pa) in each of SHUTOFF_CUT_COUNT samples in
+#: a row and by SHUTOFF_CUT_RISE (Pa) in all is air passing a shut inlet. The step: 4 x the noise of a reading's
+#: difference (300 Pa RMS each, 244 Pa steps: about 0.5 kPa); the count: a sensor fault's jump (its onset, its
+#: clearing) is one sample; the total: twice p_abs, above a held platform's settling (a few kPa of volume work). A
+#: stuck-open inlet feeding a muscle at 2 bar moves it 10 - 25 kPa a sample.
+SHUTOFF_CUT_STEP = 2.0e3
+SHUTOFF_CUT_COUNT = 3
+SHUTOFF_CUT_RISE = 2.0 * THRESHOLDS["p_abs"]
+
+
+def shutoff_open_samples(si: dict) -> int:
+    """Samples before a hold's end at which the supply shut-off valve reopens (DET_CUT_OPEN): its response time, the
+    loop's one sample of delay and one more, so that the line is at the supply pressure when the law resumes."""
+    ts = si["control"]["sample_time"]
+    return math.ceil(si["shutoff"]["response_time"] / ts - 1e-9) + 2
 
 
 def tau_abs(si: dict) -> float:

@@ -219,7 +219,7 @@ def _pid_law(si):
 
 def _plant_rhs(si):
     g = Graph()
-    x, cmd, d_p, prm = vec("x", plant.N_STATE), vec("cmd", 6), vec("d_p", 3), vec("params", plant.N_PARAMS)
+    x, cmd, d_p, prm = vec("x", plant.n_state(si)), vec("cmd", 6), vec("d_p", 3), vec("params", plant.N_PARAMS)
     return g, [x, cmd, d_p, prm], [plant.plant_rhs(g, x, cmd, d_p, prm, si)]
 
 
@@ -402,12 +402,12 @@ def table(si: dict) -> list[Exported]:
             "pmpm_plant_rhs",
             "Simulator truth: rigid body with Coriolis and gravity, muscle friction, bidirectional flow, spool lags",
             (
-                P("x", plant.N_STATE, 1, "theta[3], theta_dot[3], p[3] gauge, spool_in[3], spool_out[3]"),
+                P("x", plant.n_state(si), 1, "theta[3], theta_dot[3], p[3] gauge, spool_in[3], spool_out[3]"),
                 P("cmd", 6, 1, "valve commands in {0, 1}: inlet[3], outlet[3]"),
                 P("d_p", 3, 1, "N m, external disturbance torque (opposes tau)"),
                 P("params", plant.N_PARAMS, 1, "true parameters, see pmpm_codegen.model.plant.PARAMS"),
             ),
-            (P("x_dot", plant.N_STATE, 1),),
+            (P("x_dot", plant.n_state(si), 1),),
             _plant_rhs,
             group="plant",
         ),

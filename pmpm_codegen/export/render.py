@@ -96,6 +96,23 @@ def reference_program(si: dict) -> dict:
     }
 
 
+def _shutoff_context(si: dict) -> dict | None:
+    """The templates' view of the supply shut-off valve: its config, the plant's state indices and step bound."""
+    if "shutoff" not in si:
+        return None
+    return {
+        **si["shutoff"],
+        "closure": plant.I_CLOSURE,
+        "line": plant.I_LINE,
+        "cut": plant.I_CUT,
+        "dt_max": plant.shutoff_time_step(si),
+        "cut_rise": detection.SHUTOFF_CUT_RISE,
+        "cut_step": detection.SHUTOFF_CUT_STEP,
+        "cut_count": detection.SHUTOFF_CUT_COUNT,
+        "open_samples": detection.shutoff_open_samples(si),
+    }
+
+
 def context(manifest: dict, precision: str) -> dict:
     si = manifest["config"]
     d = si["derived"]
@@ -127,7 +144,9 @@ def context(manifest: dict, precision: str) -> dict:
             si["limits"]["reference_jerk_max"],
         ],
         "reset_after": si["observer"]["reset_after"],
-        "n_state": plant.N_STATE,
+        "n_state": plant.n_state(si),
+        # the supply shut-off valve (config [shutoff]; None: not declared, the code as without it)
+        "shutoff": _shutoff_context(si),
         "n_params": plant.N_PARAMS,
         "plant_index": {"spools": plant.I_SPOOL, **{name: i for i, (name, _, _) in enumerate(plant.PARAMS)}},
         "ws_lo": [lo for lo, _ in ws],

@@ -30,6 +30,20 @@ Differences from the model the controller is designed on (Eq. 1-5):
   dp_sup(0) = 0 the supply is stiff (dp_sup stays 0 exactly).
 The state is x = (theta[3], theta_dot[3], p[3] gauge, s_in[3], s_out[3], z[3], dp_sup): the layout
 of the first 15 entries is unchanged, the new states start at 0 (the runner's initial state).
+
+With a supply shut-off valve declared (config ``[shutoff]``, position "supply": between the supply and the
+three inlets; docs/design-notes.md, "The supply shut-off valve") three states follow, all 0 at the start
+(valve open, line at the supply pressure): the valve's closure c_sh (0 open, 1 shut), the line's pressure
+deficit dp_l = p_s - p_l behind it, and its command u_sh in {0, 1} (1: cut; an input held over the period,
+x' = 0, which the loop sets after each period so that pmpm_plant_period's signature stays the same):
+    c_sh' = (u_sh - c_sh) / tau_sh,                  tau_sh = response_time / 3 (95 % at the response time)
+    q_sh = (1 - c_sh) (p_sup - p_l) / R_sh,          supply -> line through the open valve (kg/s)
+    q_ex = c_sh (p_l - p_atm) / R_sh                 line -> exhaust (a 3/2 valve, ``vents``; else 0)
+    dp_l' = -n R T (q_sh - Q_in - q_ex) / V_l        the line volume V_l, isothermal (n = 1, see below)
+    dp_sup' = (R_sup q_sh - dp_sup) / tau_sup        the supply droop, now under the shut-off's flow
+and the inlet valves see p_l instead of p_sup. The valve's ports are linear resistances R_sh (``flow_resistance``,
+its nominal flow: the line is small and an orifice law would make it stiff at equal pressures); n = 1: the line's
+air is m_l = p_l V_l / (R T), so m_l' = q_sh - Q_in - q_ex exactly (the mass balance tests/test_shutoff.py checks).
 True parameters are inputs (``PARAMS``), so Monte Carlo draws need no regeneration; the geometry is
 the controller's. Sensor offsets and noise are applied by the runner (pmpm_codegen/sim/runner.py).
 """
@@ -72,6 +86,20 @@ N_PARAMS = len(PARAMS)
 N_STATE = 19
 #: where the states start (the C integrator reads these)
 I_SPOOL, I_HYST, I_SUPPLY = 9, 15, 18
+#: with a shut-off valve declared: its closure, the line's pressure deficit, its command (an input kept in the state)
+I_CLOSURE, I_LINE, I_CUT = 19, 20, 21
+
+
+def n_state(si: dict) -> int:
+    """The state's size for a config: N_STATE, and three more with a supply shut-off valve (``[shutoff]``)."""
+    return N_STATE + (3 if "shutoff" in si else 0)
+
+
+def shutoff_time_step(si: dict) -> float:
+    """The line's time constant behind an open shut-off valve, R_sh V_l / (R T) (s): the integrator's step bound
+    with the valve declared (RK4 is then well inside its stability region on the line's linear part)."""
+    sh, air = si["shutoff"], si["air"]
+    return sh["flow_resistance"] * sh["line_volume"] / (air["gas_constant"] * air["temperature"])
 
 
 def _flow(g: Graph, p_hi_abs, p_lo_abs, si: dict, name: str):
@@ -138,6 +166,11 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     rt = air["gas_constant"] * P["temperature"]
     dp_sup = x[I_SUPPLY]
     p_sup = g.define("psup", p_s - dp_sup)  # absolute supply pressure at the inlet valves
+    shutoff = si.get("shutoff")
+    if shutoff is not None:  # the inlets see the line behind the shut-off valve
+        p_line = g.define("pline", p_s - x[I_LINE])
+        p_feed = p_sup
+        p_sup = p_line
     pdot, q_ins = [], []
     for i in range(3):
         Vd = g.define(f"Vd{i}", dV[i] * xm_dot[i])
@@ -148,5 +181,15 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
         q_ins.append(q_in)
     tv = P["spool_time"]
     sdot = [(cmd[i] - x[I_SPOOL + i]) / tv for i in range(6)]
-    supply_dot = (P["supply_resistance"] * (q_ins[0] + q_ins[1] + q_ins[2]) - dp_sup) / P["supply_time"]
-    return sp.Matrix(list(thd) + list(thdd) + pdot + sdot + zdot + [supply_dot])
+    q_total = q_ins[0] + q_ins[1] + q_ins[2]
+    if shutoff is None:
+        supply_dot = (P["supply_resistance"] * q_total - dp_sup) / P["supply_time"]
+        return sp.Matrix(list(thd) + list(thdd) + pdot + sdot + zdot + [supply_dot])
+    closure, cut = x[I_CLOSURE], x[I_CUT]
+    r_sh = shutoff["flow_resistance"]
+    q_sh = g.define("qsh", (1 - closure) * (p_feed - p_line) / r_sh)
+    q_ex = g.define("qex", closure * (p_line - p_atm) / r_sh) if shutoff["vents"] else 0
+    supply_dot = (P["supply_resistance"] * q_sh - dp_sup) / P["supply_time"]
+    closure_dot = (cut - closure) / (shutoff["response_time"] / 3)
+    line_dot = -rt * (q_sh - q_total - q_ex) / shutoff["line_volume"]
+    return sp.Matrix(list(thd) + list(thdd) + pdot + sdot + zdot + [supply_dot, closure_dot, line_dot, 0])

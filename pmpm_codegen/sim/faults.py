@@ -94,6 +94,7 @@ THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = (
 )
 REFERENCE_CLAMPED, OBSERVER_RESET = Status.REFERENCE_CLAMPED, Status.OBSERVER_RESET
 PRESSURE_FAULT, POSTURE_FAULT, FAULT_HOLD = Status.PRESSURE_FAULT, Status.POSTURE_FAULT, Status.FAULT_HOLD
+SUPPLY_CUT = Status.SUPPLY_CUT  # the supply shut-off valve commanded shut (config [shutoff] only)
 DETECTION = PRESSURE_FAULT | POSTURE_FAULT
 SENSOR = THETA_INVALID | PRESSURE_INVALID | DETECTION
 #: the bits that count as detecting each fault
@@ -166,6 +167,7 @@ def run_fault(
     logs = {k: [] for k in ("theta", "theta_dot", "p", "y", "duty", "status", "margin")}
     tau_band = tau_abs(si)
     was_active = False
+    i_cut = getattr(lib, "PMPM_PLANT_SHUTOFF_CUT", None)  # a supply shut-off valve declared (config [shutoff])
     for k in range(n_pre + n):
         t = t_all[k]
         act = fault is not None and fault.active(t)
@@ -230,6 +232,8 @@ def run_fault(
         elif act and name == "leak":
             applied[3] = max(applied[3], LEAK)
         lib.pmpm_plant_period(x, level, applied, d_p, params, pwm)
+        if i_cut is not None:  # the supply shut-off valve's command of this sample acts from the next period
+            x[i_cut] = 1.0 if status & SUPPLY_CUT else 0.0
         for i in range(6):
             applied[i] = duty[i]
     out = {k: np.array(v) for k, v in logs.items()}

@@ -142,7 +142,10 @@ class Simulator:
         n_pre, ref, sensor, dist = inputs(sc, plant, nq, Ts, seed)
         t_all = np.arange(-n_pre, len(ref) - n_pre) * Ts
         t_wall = time.perf_counter()
-        if step is None and self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run"):
+        # the C loop (pmpm_sim.c, a file copied as it is) does not drive a supply shut-off valve: with one declared the
+        # loop runs here (_run_py sets its command, the controller's PMPM_STATUS_SUPPLY_CUT)
+        shutoff = hasattr(lib, "PMPM_PLANT_SHUTOFF_CUT")
+        if step is None and self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run") and not shutoff:
             logs, switches, aborted = self._run_c(
                 ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort
             )
@@ -238,6 +241,8 @@ class Simulator:
         log = {k: [] for k in ("theta", "y", "p", "duty", "status", "beta_p", "beta_tau", "z")}
         switches, aborted = 0, False
         unpack = ffi.unpack
+        i_cut = getattr(lib, "PMPM_PLANT_SHUTOFF_CUT", None)  # the supply shut-off valve's command (config [shutoff])
+        cut_bit = getattr(self.ctrl_lib.lib, "PMPM_STATUS_SUPPLY_CUT", 0)
         for k in range(len(ref)):
             r = ref[k]
             theta = np.array(unpack(x, 3))
@@ -278,6 +283,8 @@ class Simulator:
             for i in range(3):
                 d_p[i] = dist[k, i]
             s = lib.pmpm_plant_period(x, level, duty_applied, d_p, params, pwm)
+            if i_cut is not None:  # this sample's shut-off command acts from the next period, as its duties do
+                x[i_cut] = 1.0 if int(status) & cut_bit else 0.0
             if k >= n_pre:
                 switches += s
             for i in range(6):
