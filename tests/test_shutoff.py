@@ -1,0 +1,318 @@
+"""The supply shut-off valve (config ``[shutoff]``, configs/shutoff.toml; docs/design-notes.md "The supply shut-off
+valve"), checked against references written apart from the generated C:
+
+- the config: a bad ``[shutoff]`` key names ``shutoff.<key>`` and its reason; the default config has no such section
+  (its code and results as before: generated/ is checked byte for byte by test_reproducible / test_generate);
+- the plant: with the inlets shut the supply droop, the valve's closure and the line behind it are a 3-state ODE
+  of their own, integrated by scipy's solve_ivp (DOP853, rtol 1e-11) from the equations of
+  pmpm_codegen/model/plant.py and compared with pmpm_plant_period: RK4 at a 10 us step to 1e-9 of the supply
+  pressure, at the campaign's 0.5 ms (the step bound R_sh V_l / (R T) = 1.2 ms not binding) to 5e-5 (measured 9.5e-6); the line's mass balance, m_l' = q_sh - Q_in - q_ex with Q_in the inlets' flow of the default plant
+  (its droop equation solved for it) at the same inlet pressure: 1e-9 relative; the inlets see the line (the
+  pressure rates equal the default plant's at dp_sup = dp_l): 1e-12;
+- the controller: supply_guard, the cut bit and the latched vent command against the oracle
+  pmpm_codegen/reference/shutoff.py fed the same readings and the C's hold state: bits equal, duties to 1e-12;
+  never a NaN or a duty outside [0, 1], never an inlet open while cut;
+- the closed loop: a stuck-open inlet is cut and vented safely (the campaign's run), a pressure offset (a hold
+  without a moving reading) and a fault-free sine never latch the cut.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from pmpm_codegen.config import load_config_text
+from pmpm_codegen.errors import ConfigError
+from pmpm_codegen.model.plant import I_CLOSURE, I_CUT, I_LINE, I_SUPPLY, N_STATE, PARAMS
+
+from .conftest import ROOT
+
+IDX = {name: i for i, (name, _, _) in enumerate(PARAMS)}
+SHUTOFF = (ROOT / "configs" / "shutoff.toml").read_text()
+DEFAULT = (ROOT / "configs" / "default.toml").read_text()
+
+
+@pytest.fixture(scope="module")
+def shut(tmp_path_factory):
+    """configs/shutoff.toml generated and built for the host: its Library."""
+    from pmpm_codegen.bindings import Library
+    from pmpm_codegen.build import build
+    from pmpm_codegen.pipeline import generate
+
+    tmp = tmp_path_factory.mktemp("shutoff")
+    generate(ROOT / "configs" / "shutoff.toml", tmp / "gen")
+    build(tmp / "gen", tmp / "b", run_tests=True, progress=lambda m: None)
+    return Library.open(tmp / "gen", tmp / "b")
+
+
+def test_shutoff_toml_is_default_plus_the_section():
+    assert SHUTOFF.startswith(DEFAULT)
+    assert "[shutoff]" not in DEFAULT
+    assert load_config_text(SHUTOFF).si["shutoff"]["vents"] is True
+    assert "shutoff" not in load_config_text(DEFAULT).si
+
+
+@pytest.mark.parametrize(
+    "edit, field, reason",
+    [
+        (("response_time = 1.0e-2", "response_time = -1.0"), "shutoff.response_time", "must lie in"),
+        (("response_time = 1.0e-2", "response_time = 2.0"), "shutoff.response_time", "must lie in"),
+        (('position = "supply"', 'position = "inlet0"'), "shutoff.position", "must be one of supply"),
+        (("vents = true", "vents = 1"), "shutoff.vents", "expected true or false"),
+        (("line_volume = 2.0e-5", "line_volume = 0.0"), "shutoff.line_volume", "must be positive"),
+        (("flow_resistance = 5.0e6", "flow_resistance = nan"), "shutoff.flow_resistance", "finite"),
+        (("line_volume = 2.0e-5", "line_volum = 2.0e-5"), "shutoff.line_volum", "unknown key"),
+        (("line_volume = 2.0e-5", ""), "shutoff.line_volume", "missing key (m^3)"),
+    ],
+)
+def test_bad_shutoff_section_names_the_field(edit, field, reason):
+    old, new = edit
+    assert old in SHUTOFF
+    with pytest.raises(ConfigError) as e:
+        load_config_text(SHUTOFF.replace(old, new, 1))
+    assert e.value.field == field, str(e.value)
+    assert reason in str(e.value), str(e.value)
+
+
+def test_shutoff_not_a_table():
+    with pytest.raises(ConfigError) as e:
+        load_config_text("shutoff = 1\n" + DEFAULT)
+    assert e.value.field == "shutoff" and "must be a table" in str(e.value)
+
+
+def test_unknown_section_lists_the_optional_one():
+    with pytest.raises(ConfigError) as e:
+        load_config_text(DEFAULT + "\n[shutof]\nposition = 1\n")
+    assert e.value.field == "shutof" and "shutoff" in str(e.value)
+
+
+# --- the plant --------------------------------------------------------------------------------------------------
+
+
+def _pwm(ffi, si, dt_max):
+    pwm = ffi.new("pmpm_pwm_t *")
+    pwm.period, pwm.resolution, pwm.min_pulse, pwm.dt_max = si["control"]["sample_time"], 5e-6, 2e-4, dt_max
+    return pwm
+
+
+def _line_ode(si, prm, vents):
+    """The droop, the closure and the line with every inlet shut (Q_in = 0), from plant.py's docstring."""
+    sh, air = si["shutoff"], si["air"]
+    rt = air["gas_constant"] * prm[IDX["temperature"]]
+    p_s, p_atm = si["derived"]["supply_pressure_abs"], air["atmospheric_pressure"]
+    r_sh, v_l, tau = sh["flow_resistance"], sh["line_volume"], sh["response_time"] / 3.0
+    r_sup, tau_sup = prm[IDX["supply_resistance"]], prm[IDX["supply_time"]]
+
+    def f(t, y, u):
+        dp_sup, c, dp_l = y
+        p_sup, p_l = p_s - dp_sup, p_s - dp_l
+        q_sh = (1.0 - c) * (p_sup - p_l) / r_sh
+        q_ex = c * (p_l - p_atm) / r_sh if vents else 0.0
+        return [(r_sup * q_sh - dp_sup) / tau_sup, (u - c) / tau, -rt * (q_sh - q_ex) / v_l]
+
+    return f
+
+
+@pytest.mark.parametrize("dt_max, tol", [(1e-5, 1e-9), (5e-4, 5e-5)])  # a fine step; the campaign's (plant.toml)
+def test_line_against_solve_ivp(shut, dt_max, tol):
+    from scipy.integrate import solve_ivp
+
+    from pmpm_codegen.sim.plant_config import load_plant_config
+
+    si = shut.manifest["config"]
+    ffi, lib = shut.ffi, shut.lib
+    assert lib.PMPM_PLANT_NX == N_STATE + 3 and lib.PMPM_PLANT_SHUTOFF_CUT == I_CUT
+    prm = load_plant_config(si=si).params()
+    params = ffi.new("pmpm_real[]", list(prm))
+    x = ffi.new("pmpm_real[]", lib.PMPM_PLANT_NX)
+    for i in range(3):
+        x[6 + i] = 2.0e5
+    level, duty, d_p = ffi.new("pmpm_real[6]"), ffi.new("pmpm_real[6]"), ffi.new("pmpm_real[3]")
+    pwm = _pwm(ffi, si, dt_max)
+    Ts = si["control"]["sample_time"]
+    f = _line_ode(si, prm, si["shutoff"]["vents"])
+    y = np.zeros(3)
+    worst = 0.0
+    p_s = si["air"]["supply_pressure"]
+    # cut for 40 ms (the line vents to atmosphere), then reopened for 40 ms (it refills from the supply)
+    for k, u in enumerate([1.0] * 8 + [0.0] * 8):
+        x[I_CUT] = u
+        lib.pmpm_plant_period(x, level, duty, d_p, params, pwm)
+        y = solve_ivp(f, (0.0, Ts), y, args=(u,), method="DOP853", rtol=1e-11, atol=1e-9).y[:, -1]
+        got = np.array([x[I_SUPPLY], x[I_CLOSURE], x[I_LINE]])
+        worst = max(worst, abs(got[0] - y[0]) / p_s, abs(got[1] - y[1]), abs(got[2] - y[2]) / p_s)
+        if k == 7:
+            assert x[I_LINE] > 0.95 * p_s  # vented: the line near atmosphere
+    print(f"line vs solve_ivp at {dt_max:g} s: {worst:.2e}")
+    assert worst < tol, worst
+    assert abs(x[I_LINE]) < 0.05 * p_s  # refilled
+
+
+def test_line_mass_balance_and_inlets_see_the_line(shut, lib):
+    """The shut-off plant's rhs against the default plant's (``lib``) at the same inlet pressure: the pressure rates
+    equal, the line's m_l' = V_l p_l' / (R T) = q_sh - Q_in - q_ex with Q_in from the default droop equation."""
+    from pmpm_codegen.sim.plant_config import load_plant_config
+
+    si = shut.manifest["config"]
+    sh, air = si["shutoff"], si["air"]
+    prm = load_plant_config(si=si).params()
+    rt = air["gas_constant"] * prm[IDX["temperature"]]
+    p_s, p_atm = si["derived"]["supply_pressure_abs"], air["atmospheric_pressure"]
+    rng = np.random.default_rng(5)
+    worst_p = worst_m = 0.0
+    for _ in range(200):
+        x = np.zeros(N_STATE + 3)
+        x[0:2] = rng.uniform(-0.1, 0.1, 2)
+        x[3:6] = rng.uniform(-0.5, 0.5, 3)
+        x[6:9] = rng.uniform(0.5e5, 4.0e5, 3)
+        x[9:15] = rng.uniform(0, 1, 6)
+        x[I_SUPPLY] = rng.uniform(0, 0.3e5)
+        x[I_CLOSURE] = rng.uniform(0, 1)
+        x[I_LINE] = rng.uniform(0, 0.8e5)
+        x[I_CUT] = rng.integers(0, 2)
+        cmd = rng.integers(0, 2, 6).astype(float)
+        dx = shut.call("pmpm_plant_rhs", x, cmd, np.zeros(3), prm)["x_dot"]
+        x0 = x[:N_STATE].copy()
+        x0[I_SUPPLY] = x[I_LINE]  # the default plant's inlets see p_s - dp_sup: put the line's pressure there
+        dx0 = lib.call("pmpm_plant_rhs", x0, cmd, np.zeros(3), prm)["x_dot"]
+        worst_p = max(worst_p, float(np.max(np.abs(dx[6:9] - dx0[6:9]) / (np.abs(dx0[6:9]) + 1e3))))
+        q_in = (dx0[I_SUPPLY] * prm[IDX["supply_time"]] + x0[I_SUPPLY]) / prm[IDX["supply_resistance"]]
+        p_sup, p_l = p_s - x[I_SUPPLY], p_s - x[I_LINE]
+        q_sh = (1 - x[I_CLOSURE]) * (p_sup - p_l) / sh["flow_resistance"]
+        q_ex = x[I_CLOSURE] * (p_l - p_atm) / sh["flow_resistance"] if sh["vents"] else 0.0
+        m_dot = sh["line_volume"] * (-dx[I_LINE]) / rt
+        worst_m = max(worst_m, abs(m_dot - (q_sh - q_in - q_ex)) / (abs(q_sh) + abs(q_in) + abs(q_ex) + 1e-9))
+        assert dx[I_CUT] == 0.0
+        assert dx[I_SUPPLY] == pytest.approx(
+            (prm[IDX["supply_resistance"]] * q_sh - x[I_SUPPLY]) / prm[IDX["supply_time"]]
+        )
+    print(f"pressure rates {worst_p:.2e}, mass balance {worst_m:.2e}")
+    assert worst_p < 1e-12, worst_p
+    assert worst_m < 1e-9, worst_m
+
+
+# --- the controller ---------------------------------------------------------------------------------------------
+
+
+def _drive(shut, readings, p_op):
+    """The C controller at home (reference 0) fed the pressure readings ``readings`` (n x 3); with the oracle fed the
+    same conditioned readings and the C's hold state: per sample (C status, C duties, oracle bit, oracle duties)."""
+    from pmpm_codegen.reference.shutoff import ReferenceShutoff
+
+    si = shut.manifest["config"]
+    nq = si["derived"]["n_q"]
+    ctrl = shut.controller()
+    orc = ReferenceShutoff(si)
+    cut_bit = shut.lib.PMPM_STATUS_SUPPLY_CUT
+    hold_bit = shut.lib.PMPM_STATUS_FAULT_HOLD
+    p_sup = si["air"]["supply_pressure"]
+    z = np.zeros(nq)
+    out = []
+    for p in readings:
+        was_cut = orc.cut
+        duty, st = ctrl.step(np.zeros(3), p, z, z, z, z)
+        rejected = not np.all(np.isfinite(p))
+        if was_cut:
+            od, ob = orc.command(p, rejected), True
+        elif st & hold_bit and not rejected:
+            orc.guard(np.clip(p, 0.0, p_sup))
+            ob = orc.cut_bit(bool(ctrl.state.holding), int(ctrl.state.hold_clear))
+            od = np.zeros(6)
+        else:
+            if not st & hold_bit:
+                orc.not_holding()
+            ob = orc.cut_bit(bool(ctrl.state.holding), int(ctrl.state.hold_clear)) if st & hold_bit else False
+            od = None
+        out.append((st, duty, ob, od))
+        assert np.all(np.isfinite(duty)) and np.all((duty >= 0) & (duty <= 1)), duty
+        assert not np.any((duty[:3] > 0) & (duty[3:] > 0))
+        if st & cut_bit:
+            assert st & hold_bit and np.all(duty[:3] == 0.0)
+    return out
+
+
+def _check(shut, out):
+    cut_bit = shut.lib.PMPM_STATUS_SUPPLY_CUT
+    for k, (st, duty, ob, od) in enumerate(out):
+        assert bool(st & cut_bit) == ob, (k, hex(st))
+        if od is not None:
+            assert np.max(np.abs(duty - od)) <= 1e-12, (k, duty, od)
+
+
+def _rest(shut, n):
+    p_op = np.asarray(shut.manifest["config"]["design"]["operating_point"]["pressure_gauge"], float)
+    return np.tile(p_op, (n, 1)), p_op
+
+
+def test_stuck_open_signature_latches_and_vents_as_the_oracle(shut):
+    readings, p_op = _rest(shut, 200)
+    # muscle 0 fed by an inlet stuck open from sample 60 (20 kPa a sample) until the cut acts, then emptying into
+    # the vented line (12 kPa a sample) to atmosphere; then a NaN reading while latched
+    p0 = readings[:, 0]
+    p0[60:64] = p_op[0] + 2.0e4 * np.arange(1, 5)
+    p0[64:] = np.maximum(p0[63] - 1.2e4 * np.arange(1, 137), 0.0)
+    readings[150:, 1:] *= np.linspace(1.0, 0.2, 50)[:, None]  # the others vented by the controller
+    readings[170, 2] = math.nan
+    out = _drive(shut, readings, p_op)
+    _check(shut, out)
+    cut = shut.lib.PMPM_STATUS_SUPPLY_CUT
+    bits = [bool(st & cut) for st, *_ in out]
+    assert not any(bits[:60]) and all(bits[61:])  # cut from the detection's sample, latched
+    assert shut.ffi.cast("int", out[-1][0] & shut.lib.PMPM_STATUS_FAULT_HOLD)
+    st170, d170, *_ = out[170]
+    assert np.all(d170[3:] == 1.0) and np.all(d170[:3] == 0.0)  # a rejected reading: every outlet open
+    assert max(out[k][1][4] for k in range(100, 150)) > 0.0  # the others vent toward the emptiest one's fraction
+
+
+def test_sensor_jump_holds_cuts_and_reopens_without_latching(shut):
+    readings, p_op = _rest(shut, 400)
+    readings[60:200, 0] += 3.0e4  # a pressure offset: a jump, then steady; it clears at 200 (a jump back)
+    out = _drive(shut, readings, p_op)
+    _check(shut, out)
+    cut, hold = shut.lib.PMPM_STATUS_SUPPLY_CUT, shut.lib.PMPM_STATUS_FAULT_HOLD
+    bits = np.array([bool(st & cut) for st, *_ in out])
+    held = np.array([bool(st & hold) for st, *_ in out])
+    assert held[60] and bits[60]  # the hold cuts the supply at once
+    assert not bits[-1] and not held[-1]  # not latched: reopened, the law runs again
+    ends = np.nonzero(held[:-1] & ~held[1:])[0]
+    assert ends.size, "the hold never ended"
+    for e in ends:  # reopened DET_CUT_OPEN samples before each hold's end
+        assert not bits[e - 2 : e + 1].any() and bits[e - 20]
+
+
+def test_rearm_reopens_and_restarts(shut):
+    readings, p_op = _rest(shut, 120)
+    readings[60:, 0] = p_op[0] + 2.0e4 * np.arange(1, 61)
+    out = _drive(shut, readings, p_op)
+    ctrl = shut.controller()
+    z = np.zeros(shut.manifest["config"]["derived"]["n_q"])
+    for p in readings:
+        ctrl.step(np.zeros(3), p, z, z, z, z)
+    assert ctrl.state.supply_cut == 1 and out[-1][0] & shut.lib.PMPM_STATUS_SUPPLY_CUT
+    shut.lib.pmpm_ctrl_supply_rearm(ctrl.state)
+    _, st = ctrl.step(np.zeros(3), p_op, z, z, z, z)
+    assert not st & shut.lib.PMPM_STATUS_SUPPLY_CUT and st & shut.lib.PMPM_STATUS_OBSERVER_RESET
+
+
+# --- the closed loop --------------------------------------------------------------------------------------------
+
+
+def test_closed_loop_stuck_open_is_cut_and_safe(shut):
+    from pmpm_codegen.sim import faults as F
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.runner import Simulator
+
+    sim = Simulator.from_library(shut)
+    plant = load_plant_config(si=sim.si)
+    si = sim.si
+    for name, latched in (("valve_stuck_open", True), ("pressure_offset", False), (None, False)):
+        fault = F.Fault(name, 3.0, 1.0) if name else None
+        log = F.run_fault(sim, "arc", plant, fault, 8.0, 1)
+        st = log["status"].astype(int)
+        row = F.assess(log, fault, si, "arc")
+        assert row["safe"], (name, row)
+        assert bool(st[-1] & F.SUPPLY_CUT) == latched, name
+        if name is None:
+            assert not np.any(st & (F.SUPPLY_CUT | F.DETECTION | F.FAULT_HOLD))
