@@ -6,9 +6,9 @@ valve"), checked against references written apart from the generated C:
 - the plant: with the inlets shut the supply droop, the valve's closure and the line behind it are a 3-state ODE
   of their own, integrated by scipy's solve_ivp (DOP853, rtol 1e-11) from the equations of
   pmpm_codegen/model/plant.py and compared with pmpm_plant_period: RK4 at a 10 us step to 1e-9 of the supply
-  pressure, at the campaign's 0.5 ms (the step bound R_sh V_l / (R T) = 1.2 ms not binding) to 5e-5 (measured 9.5e-6); the line's mass balance, m_l' = q_sh - Q_in - q_ex with Q_in the inlets' flow of the default plant
-  (its droop equation solved for it) at the same inlet pressure: 1e-9 relative; the inlets see the line (the
-  pressure rates equal the default plant's at dp_sup = dp_l): 1e-12;
+  pressure, at the campaign's 0.5 ms to 5e-5 (measured 9.5e-6); the line's mass balance, m_l' = q_sh - Q_in - q_ex
+  with Q_in the inlets' flow of the default plant (its droop equation solved for it) at the same inlet pressure:
+  1e-9 relative; the inlets see the line (the pressure rates equal the default plant's at dp_sup = dp_l): 1e-12;
 - the controller: supply_guard, the cut bit and the latched vent command against the oracle
   pmpm_codegen/reference/shutoff.py fed the same readings and the C's hold state: bits equal, duties to 1e-12;
   never a NaN or a duty outside [0, 1], never an inlet open while cut;
@@ -260,8 +260,8 @@ def test_stuck_open_signature_latches_and_vents_as_the_oracle(shut):
     cut = shut.lib.PMPM_STATUS_SUPPLY_CUT
     bits = [bool(st & cut) for st, *_ in out]
     assert not any(bits[:60]) and all(bits[61:])  # cut from the detection's sample, latched
-    assert shut.ffi.cast("int", out[-1][0] & shut.lib.PMPM_STATUS_FAULT_HOLD)
-    st170, d170, *_ = out[170]
+    assert out[-1][0] & shut.lib.PMPM_STATUS_FAULT_HOLD
+    d170 = out[170][1]
     assert np.all(d170[3:] == 1.0) and np.all(d170[:3] == 0.0)  # a rejected reading: every outlet open
     assert max(out[k][1][4] for k in range(100, 150)) > 0.0  # the others vent toward the emptiest one's fraction
 
