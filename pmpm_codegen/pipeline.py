@@ -13,6 +13,7 @@ from pathlib import Path
 
 from . import __version__, design, resources
 from .boardfile import load_board
+from .boardfile.load import check_against_config
 from .config import COMPUTED_SECTIONS, Config, canonical_json, config_hash, load_config
 from .export import codegen, functions, render
 
@@ -115,6 +116,7 @@ def generate(
     t0 = time.perf_counter()
     hw = load_board(board)  # refused before the config's longer checks
     res = resolve(config)
+    check_against_config(hw, res.si)
     timings["check_and_design"] = time.perf_counter() - t0
     say(f"config {res.config.source}: checked over {res.si['checks']['grid_points']} workspace points")
     say(f"board file {hw.source}: {hw.name}, checked against the {hw.data['board']['part']}")

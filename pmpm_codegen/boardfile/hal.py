@@ -91,8 +91,9 @@ def _pin_steps(pins: list[tuple[str, int, int, str]]) -> list[dict]:
     return steps
 
 
-def hal_context(board: dict) -> dict:
-    """The template's ``board`` (a board file as the manifest records it: `Board.manifest`)."""
+def hal_context(board: dict, shutoff: bool = False) -> dict:
+    """The template's ``board`` (a board file as the manifest records it: `Board.manifest`); ``shutoff``: the config
+    declares a supply shut-off valve, driven from the board file's [shutoff] pin."""
     valves = []
     for k, v in enumerate(VALVES):
         d = board["valves"][v]
@@ -166,7 +167,11 @@ def hal_context(board: dict) -> dict:
     for e in encoders:
         for ch, pin in zip(chip.ENCODER_CHANNELS, e["pins"]):
             af_pins.append((*_pin(pin), e["af"], f"{e['timer']} CH{ch}"))
-    ports = sorted({"A"} | {pt for pt, *_ in af_pins} | {m["port"] for m in muscles})
+    cut = None
+    if shutoff:
+        port, pin = _pin(board["shutoff"]["pin"])
+        cut = {"pin": board["shutoff"]["pin"], "port": port, "pin_number": pin}
+    ports = sorted({"A"} | {pt for pt, *_ in af_pins} | {m["port"] for m in muscles} | ({cut["port"]} if cut else set()))
     timers_on = {"APB1": [], "APB2": []}
     for name in sorted({t["name"] for t in pwm} | {e["timer"] for e in encoders}, key=lambda n: int(n[3:])):
         timers_on[chip.TIMERS[name].bus].append(f"RCC_{chip.TIMERS[name].bus}ENR_{name}")
@@ -242,6 +247,7 @@ def hal_context(board: dict) -> dict:
             "offsets": [_float_literal(c) for _, c in scales],
         },
         "encoders": encoders,
+        "shutoff": cut,
         "doc": {
             "valves": _wrap(valve_doc),
             "pressure": _wrap(pressure_doc),

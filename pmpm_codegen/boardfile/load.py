@@ -89,6 +89,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
     "angles": {"interface": choice(INTERFACES)},
 }
 ENCODER_AXES = {"roll": table(ENCODER), "pitch": table(ENCODER), "yaw": table(ENCODER, optional=True)}
+#: sections a board file may leave out: [shutoff], the GPIO output that drives the supply shut-off valve (config
+#: [shutoff]): high energises a normally closed valve (supply open), low (and an undriven pin, from reset to init)
+#: shuts it
+OPTIONAL_SCHEMA: dict[str, dict[str, Field]] = {"shutoff": {"pin": text(_pin)}}
 
 
 @dataclass(frozen=True)
@@ -129,8 +133,8 @@ def parse_board(doc: dict) -> dict:
     if not isinstance(doc, dict):
         raise ConfigError("<board>", "top level must be a table")
     for sec in doc:
-        if sec not in SCHEMA:
-            raise ConfigError(sec, f"unknown section (known: {', '.join(SCHEMA)})")
+        if sec not in SCHEMA and sec not in OPTIONAL_SCHEMA:
+            raise ConfigError(sec, f"unknown section (known: {', '.join([*SCHEMA, *OPTIONAL_SCHEMA])})")
     for sec in SCHEMA:
         if sec not in doc:
             raise ConfigError(sec, "missing section")
@@ -141,6 +145,11 @@ def parse_board(doc: dict) -> dict:
     iface = validate_keys("angles", {k: v for k, v in angles.items() if k == "interface"}, SCHEMA["angles"])
     fields = {**SCHEMA["angles"], **(ENCODER_AXES if iface["interface"] == "encoder" else {})}
     out["angles"] = validate_keys("angles", angles, fields)
+    for sec, keys in OPTIONAL_SCHEMA.items():
+        if sec in doc:
+            if not isinstance(doc[sec], dict):
+                raise ConfigError(sec, f"must be a table, got {type(doc[sec]).__name__}")
+            out[sec] = validate_keys(sec, doc[sec], keys)
     return out
 
 
@@ -210,7 +219,20 @@ def check(b: dict) -> dict:
                 f"{d['counts_per_revolution']:g} counts per revolution overflow {t}'s 16-bit counter within half "
                 f"a turn (read as a signed count: at most {2 * most})",
             )
+    if "shutoff" in b:  # a GPIO output: any free pin of the package
+        take_pin("shutoff.pin", b["shutoff"]["pin"])
     return b
+
+
+def check_against_config(board: Board, si: dict) -> None:
+    """A config that declares a supply shut-off valve ([shutoff]) needs the board file's pin for it; ConfigError
+    naming the board file's field. (A board file's pin without the config's valve is left undriven.)"""
+    if "shutoff" in si and "shutoff" not in board.data:
+        raise ConfigError(
+            f"board file {board.source}: shutoff.pin",
+            "missing: the config declares a supply shut-off valve ([shutoff]); the board file must name the GPIO "
+            "pin that drives it ([shutoff] pin = ..., e.g. configs/boards/netduinoplus2_shutoff.toml)",
+        )
 
 
 def transducer(p: dict, muscle: str) -> tuple[str, dict]:

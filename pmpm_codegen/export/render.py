@@ -176,7 +176,7 @@ def context(manifest: dict, precision: str) -> dict:
         "params_size": params_layout.size(nq, arc.design_size(nq), MULTISINE_MAX),
         "params_fields": params_layout.c_fields(nq, arc.design_size(nq), MULTISINE_MAX),
         # the STM32F4 HAL's board (templates/firmware/stm32f4/hal_stm32f4.c.j2): the board file the manifest records
-        "board": hal_context(manifest["board"]) if "board" in manifest else None,
+        "board": hal_context(manifest["board"], "shutoff" in si) if "board" in manifest else None,
         **detection.context(si),
     }
 
