@@ -31,6 +31,7 @@ from .conftest import ROOT
 
 IDX = {name: i for i, (name, _, _) in enumerate(PARAMS)}
 SHUTOFF = (ROOT / "configs" / "shutoff.toml").read_text()
+BOARD = ROOT / "configs" / "boards" / "netduinoplus2_shutoff.toml"
 DEFAULT = (ROOT / "configs" / "default.toml").read_text()
 
 
@@ -42,7 +43,7 @@ def shut(tmp_path_factory):
     from pmpm_codegen.pipeline import generate
 
     tmp = tmp_path_factory.mktemp("shutoff")
-    generate(ROOT / "configs" / "shutoff.toml", tmp / "gen")
+    generate(ROOT / "configs" / "shutoff.toml", tmp / "gen", board=BOARD)
     build(tmp / "gen", tmp / "b", run_tests=True, progress=lambda m: None)
     return Library.open(tmp / "gen", tmp / "b")
 
@@ -86,6 +87,53 @@ def test_unknown_section_lists_the_optional_one():
     with pytest.raises(ConfigError) as e:
         load_config_text(DEFAULT + "\n[shutof]\nposition = 1\n")
     assert e.value.field == "shutof" and "shutoff" in str(e.value)
+
+
+# --- the board file ---------------------------------------------------------------------------------------------
+
+BOARD_REFUSED = [
+    ("PC6", "shutoff.pin", "PC6 is already valves.inlet_0.pin"),
+    ("PA9", "shutoff.pin", "PA9 is already USART1_TX (the link)"),
+    ("PD5", "shutoff.pin", "PD5 is not a pin of the LQFP64 package"),
+    ("PZ1", "shutoff.pin", "'PZ1' is not a pin name"),
+]
+
+
+@pytest.mark.parametrize("pin, field, reason", BOARD_REFUSED)
+def test_a_bad_shutoff_pin_is_refused_in_one_line(pin, field, reason, tmp_path, capsys):
+    from pmpm_codegen.cli import main
+
+    text = BOARD.read_text()
+    assert 'pin = "PB0"' in text
+    f = tmp_path / "bad.toml"
+    f.write_text(text.replace('pin = "PB0"', f'pin = "{pin}"'))
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "keep.txt").write_text("previous generation")
+    rc = main(["generate", "--config", str(ROOT / "configs" / "shutoff.toml"), "--board", str(f), "--out", str(out)])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert err.startswith(f"pmpm-codegen: config error: board file {f}: {field}"), err
+    assert reason in err, err
+    assert sorted(p.name for p in out.iterdir()) == ["keep.txt"]
+
+
+def test_a_valve_without_its_pin_is_refused(tmp_path, capsys):
+    from pmpm_codegen.cli import main
+
+    out = tmp_path / "out"
+    rc = main(["generate", "--config", str(ROOT / "configs" / "shutoff.toml"), "--out", str(out)])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert "netduinoplus2.toml: shutoff.pin: missing: the config declares a supply shut-off valve" in err, err
+    assert not out.exists()
+
+
+def test_the_board_with_the_pin_is_the_default_plus_it():
+    from pmpm_codegen.boardfile import default_board_path, load_board
+
+    a, b = load_board(default_board_path()).data, load_board(BOARD).data
+    assert b.pop("shutoff") == {"pin": "PB0"} and a == b
 
 
 # --- the plant --------------------------------------------------------------------------------------------------
@@ -292,8 +340,20 @@ def test_rearm_reopens_and_restarts(shut):
         ctrl.step(np.zeros(3), p, z, z, z, z)
     assert ctrl.state.supply_cut == 1 and out[-1][0] & shut.lib.PMPM_STATUS_SUPPLY_CUT
     shut.lib.pmpm_ctrl_supply_rearm(ctrl.state)
-    _, st = ctrl.step(np.zeros(3), p_op, z, z, z, z)
-    assert not st & shut.lib.PMPM_STATUS_SUPPLY_CUT and st & shut.lib.PMPM_STATUS_OBSERVER_RESET
+    assert ctrl.state.supply_cut == 0
+    bits = []
+    for k in range(60):
+        _, st = ctrl.step(np.zeros(3), p_op, z, z, z, z)
+        if k == 0:
+            assert st & shut.lib.PMPM_STATUS_OBSERVER_RESET
+        bits.append((bool(st & shut.lib.PMPM_STATUS_SUPPLY_CUT), bool(st & shut.lib.PMPM_STATUS_FAULT_HOLD)))
+    from pmpm_codegen.export.detection import THRESHOLDS, shutoff_open_samples
+
+    # a hold's end: cut while its clean samples (hold_clear, 1 on the first sample after the re-arm) + DET_CUT_OPEN
+    # are below DET_HOLD_CLEAR, then open; the law runs after it
+    n_open = THRESHOLDS["hold_clear"] - shutoff_open_samples(shut.manifest["config"]) - 1
+    assert [c for c, _ in bits[:n_open]] == [True] * n_open and not any(c for c, _ in bits[n_open:])
+    assert all(h for _, h in bits[:n_open]) and not any(h for _, h in bits[45:])
 
 
 # --- the closed loop --------------------------------------------------------------------------------------------

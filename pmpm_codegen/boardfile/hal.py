@@ -171,7 +171,9 @@ def hal_context(board: dict, shutoff: bool = False) -> dict:
     if shutoff:
         port, pin = _pin(board["shutoff"]["pin"])
         cut = {"pin": board["shutoff"]["pin"], "port": port, "pin_number": pin}
-    ports = sorted({"A"} | {pt for pt, *_ in af_pins} | {m["port"] for m in muscles} | ({cut["port"]} if cut else set()))
+    ports = sorted(
+        {"A"} | {pt for pt, *_ in af_pins} | {m["port"] for m in muscles} | ({cut["port"]} if cut else set())
+    )
     timers_on = {"APB1": [], "APB2": []}
     for name in sorted({t["name"] for t in pwm} | {e["timer"] for e in encoders}, key=lambda n: int(n[3:])):
         timers_on[chip.TIMERS[name].bus].append(f"RCC_{chip.TIMERS[name].bus}ENR_{name}")

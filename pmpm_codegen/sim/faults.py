@@ -121,11 +121,20 @@ def fault_scenario(duration: float):
 
 
 def run_fault(
-    sim, law: str, plant, fault: Fault | None, duration: float, seed: int = 1, hold: bool = True, scenario=None
+    sim,
+    law: str,
+    plant,
+    fault: Fault | None,
+    duration: float,
+    seed: int = 1,
+    hold: bool = True,
+    scenario=None,
+    rearm_s: float | None = None,
 ) -> dict:
     """One closed-loop run with ``fault`` injected (None: fault-free); the logs as arrays. ``hold``: the
     controller's reaction (pmpm_ctrl_t.fault_hold; False: detect and report only); ``scenario``: another
-    reference (default: the sine of ``fault_scenario``)."""
+    reference (default: the sine of ``fault_scenario``); ``rearm_s``: with a supply shut-off valve, the operator's
+    pmpm_ctrl_supply_rearm at that time (its cut is latched until then)."""
     si = sim.si
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
@@ -207,6 +216,8 @@ def run_fault(
             elif name == "reference_beyond":  # + a smooth step of BEYOND_DEG roll
                 r = r + smooth_step(t - fault.onset_s, np.zeros(nq), beyond, BEYOND_RISE_S, 0.0)
         was_active = act
+        if rearm_s is not None and k > 0 and t_all[k - 1] < rearm_s <= t:
+            cl.lib.pmpm_ctrl_supply_rearm(ctrl.state)
         duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
         if k >= n_pre:
             logs["theta"].append(theta)
@@ -314,7 +325,35 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
     tail = t >= t[-1] - RECOVERY_WINDOW_S
     nq = sim.si["derived"]["n_q"]
     clean_tail = float(np.degrees(np.abs(clean["theta"][tail, :nq] - clean["yd"][tail])).max())
-    return assess(run_fault(sim, law, plant, fault, end, seed), fault, sim.si, law, clean_tail)
+    log = run_fault(sim, law, plant, fault, end, seed)
+    row = assess(log, fault, sim.si, law, clean_tail)
+    if "shutoff" in sim.si:
+        row.update(shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail))
+    return row
+
+
+#: s after a fault clears at which the campaign's operator re-arms a latched supply cut (the "recovered" of a run
+#: whose cut latched is False: the cut stays until pmpm_ctrl_init or pmpm_ctrl_supply_rearm, by design)
+REARM_AFTER_S = 0.5
+
+
+def shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail) -> dict:
+    """With a supply shut-off valve declared: how long the supply was cut, whether the cut latched (the run's
+    ``recovered`` is then False), and, if it did, whether the loop recovers once the operator re-arms it
+    REARM_AFTER_S after the fault cleared (the same run again with pmpm_ctrl_supply_rearm then)."""
+    Ts = sim.si["control"]["sample_time"]
+    st = log["status"].astype(int)
+    out = {
+        "supply_cut_s": float(np.sum((st & SUPPLY_CUT) != 0) * Ts),
+        "supply_latched": bool(st[-1] & SUPPLY_CUT),
+        "recovered_after_rearm": None,
+    }
+    if out["supply_latched"] and fault.onset_s + fault.duration_s + REARM_AFTER_S < end - RECOVERY_WINDOW_S:
+        again = run_fault(sim, law, plant, fault, end, seed, rearm_s=fault.onset_s + fault.duration_s + REARM_AFTER_S)
+        r = assess(again, fault, sim.si, law, clean_tail)
+        out["recovered_after_rearm"] = r["recovered"]
+        out["safe_after_rearm"] = r["safe"]
+    return out
 
 
 def _mc_one(gen, build_dir, plant_path, law, scenario, plant_key):
@@ -471,6 +510,12 @@ def campaign(
         ),
         "wall_s": round(time.perf_counter() - t0, 1),
     }
+    shutoff = Manifest.load(gen).si.get("shutoff")
+    if shutoff is not None:  # the supply shut-off valve declared (docs/user-guide/faults.md, "The shut-off valve")
+        out["what"] = out["what"].replace("default plant", "default plant, with the supply shut-off valve")
+        out["shutoff"] = shutoff
+        out["supply_latched"] = sum(r["supply_latched"] for r in runs)
+        out["recovered_after_rearm"] = sum(r["recovered_after_rearm"] is True for r in runs)
     if json_path:
         write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
@@ -490,6 +535,12 @@ def summary_lines(r: dict) -> list[str]:
             f"{x['max_excursion_deg']:8.2f}° {'yes' if x['safe'] else 'NO':>5s} {rec:>9s}"
         )
     mc = r["monte_carlo"]
+    if "shutoff" in r:
+        lines.append(
+            f"supply shut-off valve: the cut latched in {r['supply_latched']} runs (not recovered by design: latched "
+            f"until re-armed); recovered once re-armed {REARM_AFTER_S:g} s after the fault cleared: "
+            f"{r['recovered_after_rearm']} of them"
+        )
     lines.append(
         f"unsafe {r['unsafe']} of {len(r['runs'])}, undetected {r['undetected']}, not recovered {r['not_recovered']}, "
         f"false alarms {r['false_alarms']}"
