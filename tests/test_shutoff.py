@@ -376,3 +376,114 @@ def test_closed_loop_stuck_open_is_cut_and_safe(shut):
         assert bool(st[-1] & F.SUPPLY_CUT) == latched, name
         if name is None:
             assert not np.any(st & (F.SUPPLY_CUT | F.DETECTION | F.FAULT_HOLD))
+
+
+# --- the FMUs ---------------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def shut_fmus(shut, tmp_path_factory):
+    pytest.importorskip("fmpy")
+    from pmpm_codegen.fmu import KINDS, build_fmu
+
+    out = tmp_path_factory.mktemp("shutoff_fmu")
+    return {k: build_fmu(k, out / f"{k}.fmu", shut.gen_dir, progress=lambda m: None) for k in KINDS}
+
+
+def test_fmus_carry_the_valve(shut_fmus):
+    import fmpy
+    from fmpy.validation import validate_fmu
+
+    want = {
+        "controller": {"supply_cut": ("output", "Integer")},
+        "plant": {"supply_cut": ("input", "Integer"), "p_line": ("output", "Real")},
+        "closed-loop": {"supply_cut": ("output", "Integer"), "p_line": ("output", "Real")},
+    }
+    for kind, path in shut_fmus.items():
+        assert validate_fmu(str(path)) == [], kind
+        names = {v.name: v for v in fmpy.read_model_description(str(path)).modelVariables}
+        for name, (causality, typ) in want[kind].items():
+            assert names[name].causality == causality and names[name].type == typ, (kind, name)
+
+
+def test_plant_fmu_line_and_controller_fmu_cut_match_the_c(shut, shut_fmus):
+    """The plant FMU cut then reopened against pmpm_plant_period with the same command (bit for bit expected,
+    1e-6 Pa allowed); the controller FMU fed a stuck-open inlet's readings against pmpm_ctrl_step (equal)."""
+    from pmpm_codegen.sim.plant_config import load_plant_config
+
+    from .test_fmu import TS, _Slave
+
+    si = shut.manifest["config"]
+    ffi, lib = shut.ffi, shut.lib
+    plant = _Slave(shut_fmus["plant"], "plant")
+    vr_cut = plant.vr["supply_cut"]
+    plant.start()
+    with pytest.raises(Exception, match="fmi2SetInteger"):
+        plant.fmu.setInteger([vr_cut], [2])
+    assert any("supply_cut = 2: expected 0 (open) or 1 (shut)" in m for m in plant.messages), plant.messages
+    cfg = load_plant_config(si=si)
+    params = ffi.new("pmpm_real[]", list(cfg.params()))
+    x = ffi.new("pmpm_real[]", lib.PMPM_PLANT_NX)
+    for i in range(3):
+        x[6 + i] = si["design"]["operating_point"]["pressure_gauge"][i]
+    pwm = _pwm(ffi, si, cfg.valves["dt_max"])
+    pwm.resolution, pwm.min_pulse = cfg.valves["resolution"], cfg.valves["min_pulse"]
+    level, duty, d_p = ffi.new("pmpm_real[6]"), ffi.new("pmpm_real[6]"), ffi.new("pmpm_real[3]")
+    worst, lines = 0.0, []
+    for k, u in enumerate([0] * 5 + [1] * 10 + [0] * 10):
+        plant.fmu.setInteger([vr_cut], [u])
+        plant.fmu.doStep(k * TS, TS)
+        x[I_CUT] = float(u)
+        lib.pmpm_plant_period(x, level, duty, d_p, params, pwm)
+        want = si["air"]["supply_pressure"] - x[I_LINE]
+        got = plant.get(["p_line"])[0]
+        lines.append(got)
+        worst = max(worst, abs(got - want))
+    plant.close()
+    assert worst <= 1e-6, worst
+    assert min(lines) < 0.05 * si["air"]["supply_pressure"] and lines[-1] > 0.95 * si["air"]["supply_pressure"]
+
+    ctrl = _Slave(shut_fmus["controller"], "ctrl").start()
+    c = shut.controller()
+    nq = si["derived"]["n_q"]
+    z = np.zeros(nq)
+    readings, p_op = _rest(shut, 90)
+    readings[60:, 0] = p_op[0] + 2.0e4 * np.arange(1, 31)
+    names = [f"theta[{i}]" for i in (1, 2, 3)] + [f"p[{i}]" for i in (1, 2, 3)]
+    cuts = []
+    for k, p in enumerate(readings):
+        ctrl.set(names, np.concatenate([np.zeros(3), p]))
+        ctrl.fmu.doStep(k * TS, TS)
+        _, st = c.step(np.zeros(3), p, z, z, z, z)
+        got = ctrl.fmu.getInteger([ctrl.vr["supply_cut"], ctrl.vr["status"]])
+        assert got[1] == st and got[0] == int(bool(st & lib.PMPM_STATUS_SUPPLY_CUT)), k
+        cuts.append(got[0])
+    ctrl.close()
+    assert cuts[-1] == 1 and cuts[59] == 0
+
+
+def test_closed_loop_fmu_reproduces_the_simulator_with_the_valve(shut, shut_fmus):
+    """The closed-loop FMU (pmpm_sim_sample, then the valve's command) against the simulator's loop with the valve
+    (sim/runner.py's Python loop), the tolerances of tests/test_fmu.py; fault-free: the supply never cut."""
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.runner import Simulator, inputs
+    from pmpm_codegen.sim.scenarios import scenario
+
+    from .test_fmu import ANGLE_TOL, DUTY_TOL, PRESSURE_TOL, TS, run_closed_loop_fmu
+
+    sim = Simulator.from_library(shut)
+    plant = load_plant_config(None, sim.si)
+    sc = scenario("disturbance")
+    log = sim.run(sc, "arc", plant)
+    n_pre, ref, sensor, dist = inputs(sc, plant, sim.si["derived"]["n_q"], TS)
+    res = run_closed_loop_fmu(shut_fmus["closed-loop"], ref, sensor, dist)
+    m = len(log.t)
+    theta = np.stack([res[f"theta[{i}]"] for i in (1, 2, 3)], 1)[n_pre : n_pre + m]
+    p = np.stack([res[f"p[{i}]"] for i in (1, 2, 3)], 1)[n_pre : n_pre + m]
+    duty = np.stack([res[f"duty[{i}]"] for i in range(1, 7)], 1)[n_pre + 1 : n_pre + 1 + m]
+    assert np.max(np.abs(log.theta)) > 0.04
+    assert np.max(np.abs(theta - log.theta)) <= ANGLE_TOL
+    assert np.max(np.abs(duty - log.duty)) <= DUTY_TOL
+    assert np.max(np.abs(p - log.p)) <= PRESSURE_TOL
+    assert np.array_equal(res["status"][n_pre + 1 : n_pre + 1 + m], log.status)
+    assert not np.any(log.status & shut.lib.PMPM_STATUS_SUPPLY_CUT)

@@ -261,6 +261,19 @@ def _plant_vars(si: dict, plant_cfg, closed: bool) -> list[Var]:
         v.append(
             Var(f"d_p[{i + 1}]", "Real", "input", "discrete", 0.0, "N.m", f"disturbance torque, {ANGLES[i]}", "d_p", i)
         )
+    if not closed and "shutoff" in si:  # the supply shut-off valve's command (config [shutoff])
+        v.append(
+            Var(
+                "supply_cut",
+                "Integer",
+                "input",
+                "discrete",
+                0,
+                None,
+                "supply shut-off valve: 1 shut (the controller's supply_cut output), 0 open; held over the step",
+                "supply_cut",
+            )
+        )
     return v
 
 
@@ -339,7 +352,7 @@ def _sensor_vars(plant_cfg) -> list[Var]:
     return v
 
 
-def _outputs(kind: str, nq: int) -> list[Var]:
+def _outputs(kind: str, nq: int, shutoff: bool = False) -> list[Var]:
     v: list[Var] = []
     if kind in ("plant", "closed-loop"):
         var = "continuous" if kind == "plant" else "discrete"
@@ -363,6 +376,19 @@ def _outputs(kind: str, nq: int) -> list[Var]:
         for i in range(3):
             v.append(
                 Var(f"p[{i + 1}]", "Real", "output", var, None, "Pa", f"true gauge pressure of muscle {i + 1}", "p", i)
+            )
+        if shutoff:
+            v.append(
+                Var(
+                    "p_line",
+                    "Real",
+                    "output",
+                    var,
+                    None,
+                    "Pa",
+                    "true gauge pressure of the line behind the supply shut-off valve (what the inlets see)",
+                    "p_line",
+                )
             )
     if kind == "closed-loop":
         for i in range(3):
@@ -421,6 +447,19 @@ def _outputs(kind: str, nq: int) -> list[Var]:
                 "status",
             )
         )
+        if shutoff:
+            v.append(
+                Var(
+                    "supply_cut",
+                    "Integer",
+                    "output",
+                    "discrete",
+                    None,
+                    None,
+                    "supply shut-off valve commanded shut at the last sample (1; PMPM_STATUS_SUPPLY_CUT), else 0",
+                    "supply_cut",
+                )
+            )
     return v
 
 
@@ -434,7 +473,7 @@ def variables(kind: str, si: dict, plant_cfg=None) -> list[Var]:
         v += _plant_vars(si, plant_cfg, closed=kind == "closed-loop")
     if kind == "closed-loop":
         v += _sensor_vars(plant_cfg)
-    v += _outputs(kind, nq)
+    v += _outputs(kind, nq, "shutoff" in si)
     for i, var in enumerate(v):
         var.vr = i
     return v
