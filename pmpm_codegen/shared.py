@@ -30,5 +30,8 @@ class Status(enum.IntFlag):
     SUPPLY_CUT = 0x2000  # the supply shut-off valve is commanded shut (config [shutoff] only)
 
 
+#: the status bits a header has only when the config declares their feature (its section): the default header lacks them
+OPTIONAL_STATUS = {"SUPPLY_CUT": "shutoff"}
+
 #: PMPM_STATUS_REJECTED: the sample's readings were refused (safe command, nothing learnt)
 REJECTED = Status.THETA_INVALID | Status.PRESSURE_INVALID | Status.REFERENCE_INVALID

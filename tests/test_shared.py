@@ -24,13 +24,16 @@ def test_every_python_user_reads_the_one_table():
 
 def test_the_header_has_the_status_bits_of_the_table(build_dir):
     """Every PMPM_STATUS_* single bit of the generated header is shared.Status's, by name and value (the text and the
-    compiled library as the simulator reads it), REJECTED is the three rejections, and the oracle's copy agrees."""
+    compiled library as the simulator reads it), REJECTED is the three rejections, and the oracle's copy agrees. The
+    bits of a feature the default config does not declare (shared.OPTIONAL_STATUS) are absent (tests/test_shutoff.py
+    checks the shut-off's)."""
     from pmpm_codegen import reference
     from pmpm_codegen.bindings import Library
 
     text = (GENERATED / "include" / "pmpm_controller.h").read_text()
     found = {m.group(1): int(m.group(2), 16) for m in re.finditer(r"#define PMPM_STATUS_(\w+) 0x([0-9a-f]+)u", text)}
-    assert found == {s.name: int(s) for s in shared.Status}
+    every = {s.name: int(s) for s in shared.Status if s.name not in shared.OPTIONAL_STATUS}
+    assert found == every
     assert (
         "#define PMPM_STATUS_REJECTED (PMPM_STATUS_THETA_INVALID | PMPM_STATUS_PRESSURE_INVALID | "
         "PMPM_STATUS_REFERENCE_INVALID)" in text
@@ -38,5 +41,5 @@ def test_the_header_has_the_status_bits_of_the_table(build_dir):
     assert shared.REJECTED == 0x7
     sim = runner.Simulator.__new__(runner.Simulator)
     sim.ctrl_lib, sim._status_bits = Library.open(GENERATED, build_dir), None
-    assert sim.status_bits() == {s.name: int(s) for s in shared.Status}
+    assert sim.status_bits() == every
     assert {k: int(shared.Status[k]) for k in reference.STATUS} == reference.STATUS

@@ -359,6 +359,13 @@ def test_rearm_reopens_and_restarts(shut):
 # --- the closed loop --------------------------------------------------------------------------------------------
 
 
+def test_the_header_has_every_status_bit(shut):
+    from pmpm_codegen import shared
+    from pmpm_codegen.sim.runner import Simulator
+
+    assert Simulator.from_library(shut).status_bits() == {s.name: int(s) for s in shared.Status}
+
+
 def test_closed_loop_stuck_open_is_cut_and_safe(shut):
     from pmpm_codegen.sim import faults as F
     from pmpm_codegen.sim.plant_config import load_plant_config
