@@ -102,6 +102,9 @@ EXPECTED = dict.fromkeys(FAULTS, SENSOR)
 EXPECTED["reference_beyond"] = REFERENCE_CLAMPED | REFERENCE_INVALID
 EXPECTED["controller_reset"] = OBSERVER_RESET
 SENSOR_FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset")
+#: the faults no valve command can answer without a supply shut-off valve (config [shutoff]): an inlet stuck open
+#: fills its muscle from the supply whatever the other valves do (docs/user-guide/faults.md, "The shut-off valve")
+NEEDS_SHUTOFF = ("valve_stuck_open",)
 
 
 @dataclass(frozen=True)
@@ -535,6 +538,12 @@ def summary_lines(r: dict) -> list[str]:
             f"{x['max_excursion_deg']:8.2f}° {'yes' if x['safe'] else 'NO':>5s} {rec:>9s}"
         )
     mc = r["monte_carlo"]
+    need = sum(not x["safe"] and x["fault"] in NEEDS_SHUTOFF for x in r["runs"])
+    if "shutoff" not in r and need:
+        lines.append(
+            f"{need} of the unsafe runs are of faults that need a supply shut-off valve ({', '.join(NEEDS_SHUTOFF)}; "
+            "the config's [shutoff], configs/shutoff.toml)"
+        )
     if "shutoff" in r:
         lines.append(
             f"supply shut-off valve: the cut latched in {r['supply_latched']} runs (not recovered by design: latched "
