@@ -134,6 +134,11 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
     import numpy as np
 
     si = manifest["config"]
+    if "shutoff" in si:  # its reference would be pmpm_sim_run, which does not drive the valve
+        raise InputError(
+            "the cross-check's references cover a config without a supply shut-off valve ([shutoff]); the FMUs of one "
+            "with it are checked against the simulator in tests/test_shutoff.py"
+        )
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
     ffi, c = lib.ffi, lib.lib
