@@ -494,3 +494,34 @@ def test_closed_loop_fmu_reproduces_the_simulator_with_the_valve(shut, shut_fmus
     assert np.max(np.abs(p - log.p)) <= PRESSURE_TOL
     assert np.array_equal(res["status"][n_pre + 1 : n_pre + 1 + m], log.status)
     assert not np.any(log.status & shut.lib.PMPM_STATUS_SUPPLY_CUT)
+
+
+def test_the_c_loop_drives_the_valve_as_the_python_loop(shut, monkeypatch):
+    """pmpm_sim.c's sample sets the valve's command from the sample's status after its period, as sim/runner.py's
+    Python loop does: with a pressure reading 30 kPa high on muscle 0 for 1 s (a hold, so a cut) the C loop and the
+    Python loop (the same controller driven through ``step``) give the same logs bit for bit."""
+    from pmpm_codegen.sim import runner
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.scenarios import scenario
+
+    real_inputs = runner.inputs
+
+    def offset_inputs(sc, plant, nq, Ts, seed=None):
+        n_pre, ref, sensor, dist = real_inputs(sc, plant, nq, Ts, seed)
+        sensor = sensor.copy()
+        k0 = n_pre + int(round(3.0 / Ts))
+        sensor[k0 : k0 + int(round(1.0 / Ts)), 3] += 3.0e4
+        return n_pre, ref, sensor, dist
+
+    monkeypatch.setattr(runner, "inputs", offset_inputs)
+    sim = runner.Simulator.from_library(shut)
+    plant = load_plant_config(None, sim.si)
+    sc = scenario("sine")
+    log_c = sim.run(sc, "arc", plant)
+    ctrl = sim.ctrl_lib.controller()
+    sim.ctrl_lib.lib.pmpm_ctrl_set_mode(ctrl.state, runner.MODES["arc"])
+    log_py = sim.run(sc, "arc", plant, step=lambda k, y, p, r: ctrl.step(y, p, r[0], r[1], r[2], r[3]))
+    cut = shut.lib.PMPM_STATUS_SUPPLY_CUT
+    assert np.any(log_c.status.astype(int) & cut)
+    for name in ("theta", "p", "duty", "status"):
+        assert np.array_equal(getattr(log_c, name), getattr(log_py, name)), name

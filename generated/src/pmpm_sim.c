@@ -38,6 +38,10 @@ static int sample(pmpm_ctrl_t *ctrl, pmpm_sim_loop_t *loop, const pmpm_real thet
     for (i = 0; i < PMPM_NDUTY; ++i) {
         loop->applied[i] = duty[i];
     }
+#ifdef PMPM_PLANT_SHUTOFF_CUT
+    /* the supply shut-off valve (config [shutoff]): this sample's command acts from the next period, as its duties do */
+    loop->x[PMPM_PLANT_SHUTOFF_CUT] = (*status & PMPM_STATUS_SUPPLY_CUT) != 0u ? PMPM_R(1.0) : PMPM_R(0.0);
+#endif
     return sw;
 }
 

@@ -134,7 +134,7 @@ def cross_check_cases(manifest: dict, plant_cfg, lib, stop_time: float = XC_STOP
     import numpy as np
 
     si = manifest["config"]
-    if "shutoff" in si:  # its reference would be pmpm_sim_run, which does not drive the valve
+    if "shutoff" in si:  # its plant reference does not feed the plant FMU's supply_cut input
         raise InputError(
             "the cross-check's references cover a config without a supply shut-off valve ([shutoff]); the FMUs of one "
             "with it are checked against the simulator in tests/test_shutoff.py"

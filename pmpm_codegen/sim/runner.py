@@ -142,10 +142,7 @@ class Simulator:
         n_pre, ref, sensor, dist = inputs(sc, plant, nq, Ts, seed)
         t_all = np.arange(-n_pre, len(ref) - n_pre) * Ts
         t_wall = time.perf_counter()
-        # the C loop (pmpm_sim.c, a file copied as it is) does not drive a supply shut-off valve: with one declared the
-        # loop runs here (_run_py sets its command, the controller's PMPM_STATUS_SUPPLY_CUT)
-        shutoff = hasattr(lib, "PMPM_PLANT_SHUTOFF_CUT")
-        if step is None and self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run") and not shutoff:
+        if step is None and self.ctrl_lib is self.plant_lib and hasattr(lib, "pmpm_sim_run"):
             logs, switches, aborted = self._run_c(
                 ctrl, x, params, pwm, ref, sensor, dist, n_pre, q_th, q_p, yaw_measured, abort
             )
