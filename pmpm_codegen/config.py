@@ -49,6 +49,10 @@ DELAY_COMPENSATIONS = ("none", "predict")
 #: the default where the config is silent: gradual
 HOLD_RELEASES = ("immediate", "gradual")
 HOLD_RELEASE_DEFAULT = "gradual"
+#: control.angle_predictor: the posture predicted from the measured pressures (Eq. 1 over one sample) tested against the
+#: angle reading (export/detection.py predictor_band), or not; the default where the config is silent: model
+ANGLE_PREDICTORS = ("none", "model")
+ANGLE_PREDICTOR_DEFAULT = "model"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 
@@ -127,6 +131,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "acceleration": choice(ACCELERATIONS, optional=True),
         "delay_compensation": choice(DELAY_COMPENSATIONS, optional=True),
         "hold_release": choice(HOLD_RELEASES, optional=True),
+        "angle_predictor": choice(ANGLE_PREDICTORS, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),

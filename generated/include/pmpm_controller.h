@@ -82,6 +82,8 @@ typedef struct pmpm_ctrl {
     pmpm_real det_base[PMPM_NQ];          /* channel units, slow baseline of the torque residual */
     pmpm_real det_tau[PMPM_NQ];           /* channel units, torque residual minus its baseline */
     pmpm_real det_env;                    /* channel units, motion part of the torque band (all channels), decaying with the baseline */
+    pmpm_real det_pred[PMPM_NQ];          /* rad, the posture predictor's y_k: 2 y_(k-1) - y_(k-2) + Ts^2 I_c0^-1 (x3 - c_s0 theta_dot^ - baseline) */
+    pmpm_real det_y1[PMPM_NQ];            /* rad, the angle reading of the last accepted sample */
     pmpm_real resume_off[PMPM_NQ];        /* rad, reference offset after a step, a hold or a rejected burst, decaying */
     pmpm_real yd_prev[PMPM_NQ];           /* rad, the reference the law got last sample (its continuity) */
     uint32_t det_n;                       /* accepted samples since the detector (re)started (saturates at the arming time) */

@@ -82,6 +82,11 @@ static const pmpm_real det_cs0[PMPM_NAXES] = { PMPM_R(0.3), PMPM_R(0.3), PMPM_R(
 #define DET_MOTION PMPM_R(6.0)           /* N m, friction + hysteresis + force-model error: d_p + D_f */
 #define DET_MOTION_GAIN PMPM_R(30.000000000000004) /* N m s^2/rad, DET_MOTION / DET_ACC_FULL */
 #define DET_TAU_BETA PMPM_R(0.01)
+/* the posture predicted from the measured pressures (detection.py predictor_band): Ts^2 I_c0^-1, and the band
+ * DET_PRED_GAIN (DET_TAU_ABS + E) + DET_PRED_READING */
+static const pmpm_real det_pred_m[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.0007936507936507938), PMPM_R(0.0), PMPM_R(0.0), PMPM_R(0.0007936507936507938) }; /* s^2/(kg m^2), row-major */
+#define DET_PRED_GAIN PMPM_R(0.0007936507936507938)       /* rad/(N m), Ts^2 ||I_c0^-1||_inf */
+#define DET_PRED_READING PMPM_R(0.0017310460139136133) /* rad, the readings' rounding and noise in 2 y1 - y2 */
 #define DET_TAU_COUNT 3u
 #define DET_ARM 40u                    /* samples after a (re)start with residuals computed, not judged */
 #define DET_HOLD_CLEAR 40u
@@ -330,7 +335,36 @@ static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real thet
     *work = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
     return DET_FLOW * ctrl->det_q[PMPM_NMUSCLES + i] * vinv - *work;
 }
-
+/* The posture predicted from the measured pressures (control.angle_predictor = "model", detection.py predictor_band):
+ * Eq. 1 over one sample, I_c0 theta'' = x3 - c_s0 theta_dot^ - baseline (the measured pressures' torque T F of the
+ * law, less the viscous torque and the disturbance's slow part, the torque residual's baseline), so that the reading
+ * y_k should be 2 y_(k-1) - y_(k-2) + Ts^2 theta''_(k-1) within band = DET_PRED_GAIN torque_band + DET_PRED_READING:
+ * the torque band's declared errors over the second difference, and the readings' rounding and noise. 1: a task
+ * channel's reading parted from it (a frozen or drifting angle faster than band / Ts). At a (re)start the history is the
+ * reading itself (judged after DET_ARM samples). */
+static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real x3[PMPM_NMUSCLES],
+                                  pmpm_real torque_band, int start)
+{
+    const pmpm_real band = DET_PRED_GAIN * torque_band + DET_PRED_READING;
+    pmpm_real u[PMPM_NQ];
+    int parted = 0;
+    int i, j;
+    for (j = 0; j < PMPM_NQ; ++j) {
+        u[j] = x3[j] - det_cs0[j] * ctrl->xe[XE_RATE + j] - ctrl->det_base[j];
+    }
+    for (j = 0; j < PMPM_NQ; ++j) {
+        pmpm_real pred = start ? theta[j] : PMPM_R(2.0) * theta[j] - ctrl->det_y1[j];
+        if (!start && pmpm_fabs(theta[j] - ctrl->det_pred[j]) > band) {
+            parted = 1;
+        }
+        for (i = 0; i < PMPM_NQ; ++i) {
+            pred += det_pred_m[PMPM_NQ * j + i] * u[i];
+        }
+        ctrl->det_pred[j] = pred;
+        ctrl->det_y1[j] = theta[j];
+    }
+    return parted;
+}
 /* Fault detection on an accepted sample, after the law (theta measured, p the conditioned unfiltered
  * pressures, x3 the law's channel outputs T F of this sample). Returns PMPM_STATUS_PRESSURE_FAULT /
  * _POSTURE_FAULT, with PMPM_STATUS_FAULT_HOLD when the fault calls for the hold.
@@ -399,6 +433,7 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], con
         }
     }
     ctrl->det_tau_n = out ? (ctrl->det_tau_n < DET_TAU_COUNT ? ctrl->det_tau_n + 1u : DET_TAU_COUNT) : 0u;
+    const int parted = predict_posture(ctrl, theta, x3, band, start);
     if (ctrl->det_n < DET_ARM) {
         ctrl->det_n++;
         return 0u;
@@ -407,6 +442,9 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], con
         bits = PMPM_STATUS_PRESSURE_FAULT;
     }
     if (ctrl->det_tau_n >= DET_TAU_COUNT) {
+        bits |= PMPM_STATUS_POSTURE_FAULT;
+    }
+    if (parted) { /* a band computed from the declared bounds: no count */
         bits |= PMPM_STATUS_POSTURE_FAULT;
     }
     if ((bits & PMPM_STATUS_POSTURE_FAULT) != 0u || high != 0u || low > 1u) {

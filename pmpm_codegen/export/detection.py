@@ -223,3 +223,85 @@ def context(si: dict) -> dict:
         "det_vdead": si["muscle"]["dead_volume"],
         "det_patm": si["air"]["atmospheric_pressure"],
     }
+
+
+# ---------------------------------------------------------------------------------------------------------------------
+# The posture predicted from the measured pressures (issue 20 item 3): Eq. 1 over one sample, against the angle reading
+
+#: the angle sensor, which the controller config does not declare: engineering estimates (configs/plant.toml [sensors],
+#: [montecarlo]; /work/shared/rig-data.md)
+SENSOR = {
+    "angle_resolution_deg": 0.0055,  # deg, one count of a 16-bit absolute encoder over 360 deg, E
+    "angle_noise_deg": 0.006,  # deg RMS, the most the rig's encoder is taken to show (plant.toml's draws 0.001-0.006)
+    "noise_sigmas": 6.0,  # -, the noise's bound in standard deviations (P = 2e-9 a sample and channel)
+}
+
+
+def predictor_accel_gain(si: dict) -> float:
+    """||I_c0^-1||_inf, 1/(kg m^2): the acceleration error per N m of torque error, the largest over the task channels
+    (I_c0 the task inertia of Eq. 1 at the home posture, as the torque residual uses it)."""
+    m = model_at(si).home()
+    nq = si["derived"]["n_q"]
+    cols = [
+        exact.solve([row[:nq] for row in m["I_p"][:nq]], [1.0 if i == j else 0.0 for i in range(nq)]) for j in range(nq)
+    ]
+    return max(sum(abs(cols[j][i]) for j in range(nq)) for i in range(nq))
+
+
+def predictor_reading_band(si: dict) -> float:
+    """rad, the readings' part of the predictor's band: the prediction of y_k is 2 y_(k-1) - y_(k-2) + Ts^2 a^, a
+    (1, -2, 1) combination of three readings, so a constant offset cancels, each reading's rounding (half a count)
+    adds up to 2 counts and the noise (independent samples) to sqrt(6) sigma, taken at SENSOR's noise_sigmas."""
+    q = exact.mpf(SENSOR["angle_resolution_deg"]) * exact.MP.pi / 180
+    s = exact.mpf(SENSOR["angle_noise_deg"]) * exact.MP.pi / 180
+    return exact.f(2 * q + exact.mpf(SENSOR["noise_sigmas"]) * exact.MP.sqrt(6) * s)
+
+
+def predictor_band(si: dict, torque_band: float) -> float:
+    """rad, the band of |y_k - prediction| with the torque residual's band ``torque_band`` (N m, DET_TAU_ABS + E):
+    Ts^2 ||I_c0^-1|| torque_band + the readings' part. Why the torque band: Eq. 1 gives the acceleration from the
+    measured pressures' torque x3 less the viscous torque c_s0 theta_dot^ and the disturbance's slow part (the torque
+    residual's baseline); what it leaves out, the fast disturbance (friction and hysteresis reversing, d_p_max) and the
+    model errors that pass the baseline at speed (E), is what the torque band declares, over the two samples of the
+    second difference (whose kernel, the triangle of width 2 Ts, integrates to Ts^2)."""
+    Ts = si["control"]["sample_time"]
+    return Ts * Ts * predictor_accel_gain(si) * torque_band + predictor_reading_band(si)
+
+
+def frozen_min_speed(si: dict, torque_band: float | None = None) -> float:
+    """rad/s, the physics limit: the platform's speed (or an angle's drift rate against it) above which a frozen
+    (drifting) reading parts from the prediction beyond the band at the first sample after the fault, v_min = band / Ts
+    (a frozen reading's second difference is -v Ts: its last step undone). Below it the reading is one the declared
+    plant can produce: a platform of inertia I_c0 stopped within one sample by the declared friction d_p_max (or, with a
+    longer horizon n Ts, the model's part grows as n^2 and the reading's as n: n = 1 is the best for
+    Ts^2 ||I_c0^-1|| d_p >= reading band / n^2). ``torque_band``: DET_TAU_ABS (quiet motion) unless given."""
+    tb = tau_abs(si) if torque_band is None else torque_band
+    return predictor_band(si, tb) / si["control"]["sample_time"]
+
+
+def still_platform_torque(si: dict) -> float:
+    """N m, the physics limit while the platform holds still (or moves below frozen_min_speed): a frozen reading of a
+    still platform is the reading of a platform the declared friction holds, until the measured pressures' torque
+    leaves the torque band (DET_TAU_ABS) about the load that held it: the torque residual's test, its time the law's
+    (how fast it builds that torque on the error the frozen reading shows), not the model's; with a reference that holds
+    still too, never (nothing is wrong until the reference moves)."""
+    return tau_abs(si)
+
+
+def predictor_context(si: dict) -> dict:
+    """Template values of the posture predictor (templates/src/pmpm_controller.c.j2, `predict_posture`)."""
+    m = model_at(si).home()
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    Ts2 = exact.mpf(Ts) ** 2
+    cols = [
+        exact.solve([row[:nq] for row in m["I_p"][:nq]], [1.0 if i == j else 0.0 for i in range(nq)]) for j in range(nq)
+    ]
+    big = max(abs(x) for c in cols for x in c)
+    cols = [[0.0 if abs(x) < 1e-9 * big else x for x in c] for c in cols]  # round-off of the largest: exactly 0
+    return {
+        # row-major Ts^2 I_c0^-1: [i][j] = Ts^2 (I_c0^-1)_ij = Ts^2 cols[j][i]
+        "det_pred_m": [exact.f(Ts2 * exact.mpf(cols[j][i])) for i in range(nq) for j in range(nq)],
+        "det_pred_gain": exact.f(Ts2 * exact.mpf(predictor_accel_gain(si))),
+        "det_pred_reading": predictor_reading_band(si),
+    }

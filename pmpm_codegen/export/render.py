@@ -14,7 +14,7 @@ import jinja2
 
 from .. import resources
 from ..boardfile.hal import hal_context
-from ..config import HOLD_RELEASE_DEFAULT
+from ..config import ANGLE_PREDICTOR_DEFAULT, HOLD_RELEASE_DEFAULT
 from ..link import params_layout
 from ..model import arc, plant
 from ..shared import MODES, Status
@@ -132,6 +132,7 @@ def context(manifest: dict, precision: str) -> dict:
         "delay_compensation": si["control"].get("delay_compensation", "none"),
         "pressure_model": si["observer"].get("pressure_model", "none"),
         "hold_release": si["control"].get("hold_release", HOLD_RELEASE_DEFAULT),
+        "angle_predictor": si["control"].get("angle_predictor", ANGLE_PREDICTOR_DEFAULT) == "model",
         "Ts": si["control"]["sample_time"],
         "angle_reject": d["angle_reject"],
         "angle_reject_deg": si["limits"]["angle_reject_deg"],
@@ -178,6 +179,7 @@ def context(manifest: dict, precision: str) -> dict:
         # the STM32F4 HAL's board (templates/firmware/stm32f4/hal_stm32f4.c.j2): the board file the manifest records
         "board": hal_context(manifest["board"], "shutoff" in si) if "board" in manifest else None,
         **detection.context(si),
+        **detection.predictor_context(si),
     }
 
 

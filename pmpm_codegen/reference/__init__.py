@@ -24,12 +24,14 @@ Array functions of the kinematics and of ``tau_d`` accept leading batch dimensio
 shape ``(..., 3)``), which is how all complex-step directions are evaluated in one call.
 
 The parts, one module each: common (status bits, helpers), kinematics, actuator, law, plant, model (the
-``Reference`` object that joins them) and controller (``ReferenceController``).
+``Reference`` object that joins them), controller (``ReferenceController``) and predictor (``PosturePredictor``: the
+posture from the measured pressures, the fault detection's angle check).
 """
 
 from .common import STATUS, sabs
 from .controller import ReferenceController
 from .model import Reference
 from .plant import plant_rk4
+from .predictor import PosturePredictor
 
-__all__ = ["STATUS", "Reference", "ReferenceController", "plant_rk4", "sabs"]
+__all__ = ["STATUS", "PosturePredictor", "Reference", "ReferenceController", "plant_rk4", "sabs"]

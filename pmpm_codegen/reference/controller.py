@@ -148,6 +148,7 @@ class ReferenceController:
                     self.design,
                 )
             finite = all(np.all(np.isfinite(np.asarray(v))) for v in law.values())
+            law["yd_ddot_law"] = refs_c[2]  # the law's reference acceleration (the returning one's): the detector's
         except np.linalg.LinAlgError:
             law, finite = {}, False
         # 5. commit

@@ -8,6 +8,8 @@ with a fault applied between the plant and the controller, each from ``onset_s``
 ==================== =========================================================================
 angle_frozen         the roll reading keeps its value at the onset
 angle_drift          the roll reading drifts away at ``DRIFT_DEG_S``
+angle_drift_fast     the roll reading drifts away at ``DRIFT_FAST_DEG_S``, above the speed the posture predictor
+                     certifies in one sample (export/detection.py frozen_min_speed: 47 deg/s, default config)
 angle_dropout        the roll reading is NaN
 pressure_stuck       muscle 0's reading keeps its value at the onset
 pressure_offset      muscle 0's reading is ``OFFSET_PA`` high
@@ -62,6 +64,7 @@ from .workers import _simulator, dask_client
 FAULTS = (
     "angle_frozen",
     "angle_drift",
+    "angle_drift_fast",
     "angle_dropout",
     "pressure_stuck",
     "pressure_offset",
@@ -74,6 +77,7 @@ FAULTS = (
 )
 LAWS = ("arc", "drc", "pid")
 DRIFT_DEG_S = 2.0
+DRIFT_FAST_DEG_S = 60.0  # a reading that runs away (a slipping coupling, lost counts): above frozen_min_speed
 OFFSET_PA = 3.0e4
 LEAK = 0.3
 BEYOND_DEG = 12.0
@@ -101,7 +105,14 @@ SENSOR = THETA_INVALID | PRESSURE_INVALID | DETECTION
 EXPECTED = dict.fromkeys(FAULTS, SENSOR)
 EXPECTED["reference_beyond"] = REFERENCE_CLAMPED | REFERENCE_INVALID
 EXPECTED["controller_reset"] = OBSERVER_RESET
-SENSOR_FAULTS = ("angle_frozen", "angle_drift", "angle_dropout", "pressure_stuck", "pressure_offset")
+SENSOR_FAULTS = (
+    "angle_frozen",
+    "angle_drift",
+    "angle_drift_fast",
+    "angle_dropout",
+    "pressure_stuck",
+    "pressure_offset",
+)
 #: the faults no valve command can answer without a supply shut-off valve (config [shutoff]): an inlet stuck open
 #: fills its muscle from the supply whatever the other valves do (docs/user-guide/faults.md, "The shut-off valve")
 NEEDS_SHUTOFF = ("valve_stuck_open",)
@@ -210,6 +221,8 @@ def run_fault(
                 y[0] = held_y[0]
             elif name == "angle_drift":
                 y[0] += math.radians(DRIFT_DEG_S) * (t - fault.onset_s)
+            elif name == "angle_drift_fast":
+                y[0] += math.radians(DRIFT_FAST_DEG_S) * (t - fault.onset_s)
             elif name == "angle_dropout":
                 y[0] = np.nan
             elif name == "pressure_stuck":
@@ -494,6 +507,7 @@ def campaign(
         "duration_s": duration,
         "parameters": {
             "drift_deg_s": DRIFT_DEG_S,
+            "drift_fast_deg_s": DRIFT_FAST_DEG_S,
             "offset_pa": OFFSET_PA,
             "leak": LEAK,
             "beyond_deg": BEYOND_DEG,
