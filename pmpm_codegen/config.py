@@ -50,9 +50,11 @@ DELAY_COMPENSATIONS = ("none", "predict")
 HOLD_RELEASES = ("immediate", "gradual")
 HOLD_RELEASE_DEFAULT = "gradual"
 #: control.angle_predictor: the posture predicted from the measured pressures (Eq. 1 over one sample) tested against the
-#: angle reading (export/detection.py predictor_band), or not; the default where the config is silent: model
-ANGLE_PREDICTORS = ("none", "model")
-ANGLE_PREDICTOR_DEFAULT = "model"
+#: angle reading (export/detection.py predictor_band): "report" raises POSTURE_FAULT and nothing else (no hold, no
+#: freeze of the adaptation: the closed loop is the same), "hold" also starts the fault hold, "none": no predictor;
+#: the default where the config is silent: report
+ANGLE_PREDICTORS = ("none", "report", "hold")
+ANGLE_PREDICTOR_DEFAULT = "report"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 

@@ -45,6 +45,7 @@ CONTROLLER_SUITE = (
     "tests/test_hardening.py::test_sanitized_build_ctest_and_equivalence",
     "tests/test_delay_compensation.py",  # the control.delay_compensation = "predict" branch, off by default
     "tests/test_hold_release_immediate.py",  # the control.hold_release = "immediate" branches, off by default
+    "tests/test_angle_predictor.py",  # the posture predictor against its oracle and its bound
 )
 #: the reference generator against Python first (what a trajectory mutant breaks), then the controller's suite
 TRAJECTORY_SUITE = (

@@ -153,3 +153,38 @@ def test_a_fast_drift_is_found_at_its_first_sample(build_dir):
         row = F.assess(F.run_fault(s, law, plant, fault, 5.0), fault, s.si, law)
         assert row["detected"] and row["detect_samples"] <= 1, row
         assert not row["false_alarm"] and row["safe"], row
+
+
+def test_report_raises_the_bit_alone_and_hold_holds_at_once(build_dir, tmp_path_factory):
+    """control.angle_predictor: "report" (the default) raises POSTURE_FAULT at the fast drift's first sample and leaves
+    the command to the other residuals (no FAULT_HOLD there); "hold" (the default config with the option set, generated
+    and built here) also starts the hold at that sample."""
+    from pmpm_codegen.build import ensure_built
+    from pmpm_codegen.config import ANGLE_PREDICTOR_DEFAULT
+    from pmpm_codegen.pipeline import generate
+    from pmpm_codegen.sim import faults as F
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.runner import Simulator
+    from pmpm_codegen.sim.workers import _simulator
+
+    from .conftest import GENERATED, ROOT
+
+    assert ANGLE_PREDICTOR_DEFAULT == "report"
+    tmp = tmp_path_factory.mktemp("hold")
+    text = (
+        (ROOT / "configs" / "default.toml").read_text().replace("[control]\n", '[control]\nangle_predictor = "hold"\n')
+    )
+    (tmp / "hold.toml").write_text(text)
+    generate(tmp / "hold.toml", tmp / "gen")
+    ensure_built(tmp / "gen", tmp / "b", lambda m: None)
+    fault = F.Fault("angle_drift_fast", 3.0, 1.0)
+    for sim, hold in (
+        (_simulator(str(GENERATED), str(build_dir)), False),
+        (Simulator(str(tmp / "gen"), str(tmp / "b")), True),
+    ):
+        plant = load_plant_config(None, sim.si)
+        log = F.run_fault(sim, "arc", plant, fault, 4.5)
+        k = int(np.argmax(log["t"] >= fault.onset_s)) + 1  # the first drifting sample
+        st = int(log["status"][k])
+        assert st & POSTURE_FAULT, hex(st)
+        assert bool(st & F.FAULT_HOLD) == hold, hex(st)

@@ -335,13 +335,13 @@ static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real thet
     *work = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
     return DET_FLOW * ctrl->det_q[PMPM_NMUSCLES + i] * vinv - *work;
 }
-/* The posture predicted from the measured pressures (control.angle_predictor = "model", detection.py predictor_band):
+/* The posture predicted from the measured pressures (control.angle_predictor "report" or "hold", detection.py predictor_band):
  * Eq. 1 over one sample, I_c0 theta'' = x3 - c_s0 theta_dot^ - baseline (the measured pressures' torque T F of the
  * law, less the viscous torque and the disturbance's slow part, the torque residual's baseline), so that the reading
  * y_k should be 2 y_(k-1) - y_(k-2) + Ts^2 theta''_(k-1) within band = DET_PRED_GAIN torque_band + DET_PRED_READING:
  * the torque band's declared errors over the second difference, and the readings' rounding and noise. 1: a task
- * channel's reading parted from it (a frozen or drifting angle faster than band / Ts). At a (re)start the history is the
- * reading itself (judged after DET_ARM samples). */
+ * channel's reading parted from it (a frozen or drifting angle faster than band / Ts): POSTURE_FAULT, with the hold
+ * ("hold") or alone ("report"). At a (re)start the history is the reading itself (judged after DET_ARM samples). */
 static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real x3[PMPM_NMUSCLES],
                                   pmpm_real torque_band, int start)
 {
@@ -380,7 +380,7 @@ static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_
  * air it was not commanded to) or more than one muscle short. One muscle alone short of its prediction
  * is air lost downstream of the valves (a leak, a blocked inlet): reported, and control continues. */
 static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
-                       const pmpm_real x3[PMPM_NMUSCLES], const pmpm_real yd_ddot[PMPM_NQ])
+                       const pmpm_real x3[PMPM_NMUSCLES], const pmpm_real yd_ddot[PMPM_NQ], uint32_t *report)
 {
     uint32_t low = 0u;
     uint32_t high = 0u;
@@ -444,8 +444,8 @@ static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], con
     if (ctrl->det_tau_n >= DET_TAU_COUNT) {
         bits |= PMPM_STATUS_POSTURE_FAULT;
     }
-    if (parted) { /* a band computed from the declared bounds: no count */
-        bits |= PMPM_STATUS_POSTURE_FAULT;
+    if (parted) { /* "report": the status bit alone (pmpm_ctrl_step), no hold, nothing frozen */
+        *report = PMPM_STATUS_POSTURE_FAULT;
     }
     if ((bits & PMPM_STATUS_POSTURE_FAULT) != 0u || high != 0u || low > 1u) {
         bits |= PMPM_STATUS_FAULT_HOLD;
@@ -733,7 +733,11 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     if (!command_finite(ctrl, &s, law_signal)) {
         return safe_command(ctrl, duty, status | PMPM_STATUS_NUMERIC | (ctrl->holding ? PMPM_STATUS_FAULT_HOLD : 0u));
     }
-    fault = detect(ctrl, in->theta, s.p, ctrl->x3, s.yd_ddot);
+    {
+        uint32_t report = 0u; /* the posture predictor's verdict, reported only (control.angle_predictor = "report") */
+        fault = detect(ctrl, in->theta, s.p, ctrl->x3, s.yd_ddot, &report);
+        status |= report;
+    }
     status |= fault & ~PMPM_STATUS_FAULT_HOLD;
     if (held(ctrl, in, fault)) {
         return safe_command(ctrl, duty, status | PMPM_STATUS_FAULT_HOLD);
