@@ -335,6 +335,7 @@ static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real thet
     *work = DET_WORK * (ctrl->det_p_prev[i] + DET_PATM) * (PMPM_R(3.0) * c2 - PMPM_R(1.0)) * eps_dot * vinv;
     return DET_FLOW * ctrl->det_q[PMPM_NMUSCLES + i] * vinv - *work;
 }
+
 /* The posture predicted from the measured pressures (control.angle_predictor "report" or "hold", detection.py predictor_band):
  * Eq. 1 over one sample, I_c0 theta'' = x3 - c_s0 theta_dot^ - baseline (the measured pressures' torque T F of the
  * law, less the viscous torque and the disturbance's slow part, the torque residual's baseline), so that the reading
@@ -365,6 +366,7 @@ static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_
     }
     return parted;
 }
+
 /* Fault detection on an accepted sample, after the law (theta measured, p the conditioned unfiltered
  * pressures, x3 the law's channel outputs T F of this sample). Returns PMPM_STATUS_PRESSURE_FAULT /
  * _POSTURE_FAULT, with PMPM_STATUS_FAULT_HOLD when the fault calls for the hold.
