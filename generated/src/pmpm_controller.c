@@ -380,8 +380,9 @@ static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_
  * (re)start (the observer's and the flow history's start-up transient) the residuals run unjudged.
  * The hold: a posture fault, a pressure above its prediction (a sensor reading high, a valve passing
  * air it was not commanded to) or more than one muscle short. One muscle alone short of its prediction
- * is air lost downstream of the valves (a leak, a blocked inlet): reported, and control continues. */
-static uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
+ * is air lost downstream of the valves (a leak, a blocked inlet): reported, and control continues. With the posture
+ * predictor a stage (always inlined into the step): GCC no longer inlines it on its own then. */
+PMPM_STAGE uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
                        const pmpm_real x3[PMPM_NMUSCLES], const pmpm_real yd_ddot[PMPM_NQ], uint32_t *report)
 {
     uint32_t low = 0u;
