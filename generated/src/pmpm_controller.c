@@ -465,11 +465,19 @@ typedef struct {
     pmpm_real yd_dddot[PMPM_NQ];
     pmpm_real u_in[PMPM_NMUSCLES];           /* the law's inlet and outlet duties, before the guard */
     pmpm_real u_out[PMPM_NMUSCLES];
-    pmpm_real beta_p_step[PMPM_NBETA_P];     /* the estimates' Euler step, clamped at the commit */
-    pmpm_real beta_tau_step[PMPM_NBETA_TAU];
     pmpm_real q_applied[PMPM_NMUSCLES];      /* the flow of this command */
-    pmpm_real integ_next[PMPM_NQ];           /* the PID's integral after this sample */
-    pmpm_real p_target[PMPM_NMUSCLES];       /* the PID's pressure targets */
+    /* the results of one mode's law only (ctrl->mode does not change within a step): the ARC/DRC's and the
+     * PID's share memory (the step's frame under LTO: 576 -> 552 B, the same code) */
+    union {
+        struct {
+            pmpm_real beta_p_step[PMPM_NBETA_P]; /* the estimates' Euler step, clamped at the commit */
+            pmpm_real beta_tau_step[PMPM_NBETA_TAU];
+        } arc;
+        struct {
+            pmpm_real integ_next[PMPM_NQ];     /* the PID's integral after this sample */
+            pmpm_real p_target[PMPM_NMUSCLES]; /* the PID's pressure targets */
+        } pid;
+    } by_mode;
 } pmpm_sample_t;
 
 /* 1. validate: a sample with an impossible reading is rejected as a whole (its status bits; 0: accepted) */
@@ -592,20 +600,21 @@ PMPM_STAGE const pmpm_real *law(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, 
     pmpm_real *x3 = ctrl->x3;
     if (ctrl->mode == PMPM_MODE_PID) {
         (void)pmpm_pid_law_eval(in->theta, ctrl->xe + XE_RATE, ctrl->p_f, s->yd, s->yd_dot, ctrl->integ, ctrl->pid_gains,
-                                s->u_in, s->u_out, s->integ_next, s->p_target, x3, s->q_applied);
-        if (!isfinite(nonfinite(PMPM_R(0.0), s->integ_next, PMPM_NQ))) {
-            copy(s->integ_next, ctrl->integ, PMPM_NQ);
+                                s->u_in, s->u_out, s->by_mode.pid.integ_next, s->by_mode.pid.p_target, x3,
+                                s->q_applied);
+        if (!isfinite(nonfinite(PMPM_R(0.0), s->by_mode.pid.integ_next, PMPM_NQ))) {
+            copy(s->by_mode.pid.integ_next, ctrl->integ, PMPM_NQ);
         }
-        return s->p_target;
+        return s->by_mode.pid.p_target;
     } else {
         const pmpm_real adapt[PMPM_ARC_STEP_ADAPT_SIZE] = {ctrl->mode == PMPM_MODE_ARC ? PMPM_R(1.0) : PMPM_R(0.0)};
         pmpm_real tau_ds2[PMPM_NQ]; /* the robust terms (outputs for the checks; not kept) */
         pmpm_real q_mds2[PMPM_NMUSCLES];
         (void)pmpm_arc_step_call(in->theta, ctrl->xe + XE_RATE, ctrl->xe + XE_ACCEL, ctrl->p_f, s->yd, s->yd_dot, s->yd_ddot,
                                  s->yd_dddot, ctrl->beta_p,
-                                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, s->u_in, s->u_out, s->beta_p_step,
-                                 s->beta_tau_step, ctrl->q_md, s->q_applied, ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d,
-                                 x3, ctrl->tau_dot_dc, tau_ds2, q_mds2);
+                                 ctrl->beta_tau, ctrl->q_prev, adapt, ctrl->design, s->u_in, s->u_out,
+                                 s->by_mode.arc.beta_p_step, s->by_mode.arc.beta_tau_step, ctrl->q_md, s->q_applied,
+                                 ctrl->z1, ctrl->z2, ctrl->z3, ctrl->tau_d, x3, ctrl->tau_dot_dc, tau_ds2, q_mds2);
         return ctrl->q_md;
     }
 }
@@ -688,13 +697,14 @@ PMPM_STAGE uint32_t commit(pmpm_ctrl_t *ctrl, pmpm_sample_t *s, uint32_t fault, 
      * report only) */
     learn = (fault == 0u || !ctrl->fault_hold) && ramp == PMPM_R(1.0); /* nor a command the ramp cut */
     if (learn && ctrl->mode != PMPM_MODE_PID) {
-        at_bound = clamp_commit(ctrl->beta_p, s->beta_p_step, beta_p_min, beta_p_max, PMPM_NBETA_P);
-        at_bound |= clamp_commit(ctrl->beta_tau, s->beta_tau_step, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
+        at_bound = clamp_commit(ctrl->beta_p, s->by_mode.arc.beta_p_step, beta_p_min, beta_p_max, PMPM_NBETA_P);
+        at_bound |=
+            clamp_commit(ctrl->beta_tau, s->by_mode.arc.beta_tau_step, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
     } else {
         at_bound = any_at_bound(ctrl->beta_p, beta_p_min, beta_p_max, PMPM_NBETA_P) ||
                    any_at_bound(ctrl->beta_tau, beta_tau_min, beta_tau_max, PMPM_NBETA_TAU);
         if (learn) {
-            copy(ctrl->integ, s->integ_next, PMPM_NQ);
+            copy(ctrl->integ, s->by_mode.pid.integ_next, PMPM_NQ);
         }
     }
     if (ctrl->mode == PMPM_MODE_PID) {
