@@ -105,14 +105,7 @@ SENSOR = THETA_INVALID | PRESSURE_INVALID | DETECTION
 EXPECTED = dict.fromkeys(FAULTS, SENSOR)
 EXPECTED["reference_beyond"] = REFERENCE_CLAMPED | REFERENCE_INVALID
 EXPECTED["controller_reset"] = OBSERVER_RESET
-SENSOR_FAULTS = (
-    "angle_frozen",
-    "angle_drift",
-    "angle_drift_fast",
-    "angle_dropout",
-    "pressure_stuck",
-    "pressure_offset",
-)
+SENSOR_FAULTS = tuple(f for f in FAULTS if f.startswith(("angle_", "pressure_")))  # the sensors' faults
 #: the faults no valve command can answer without a supply shut-off valve (config [shutoff]): an inlet stuck open
 #: fills its muscle from the supply whatever the other valves do (docs/user-guide/faults.md, "The shut-off valve")
 NEEDS_SHUTOFF = ("valve_stuck_open",)
