@@ -46,6 +46,7 @@ CONTROLLER_SUITE = (
     "tests/test_delay_compensation.py",  # the control.delay_compensation = "predict" branch, off by default
     "tests/test_hold_release_immediate.py",  # the control.hold_release = "immediate" branches, off by default
     "tests/test_angle_predictor.py",  # the posture predictor against its oracle and its bound
+    "tests/test_shutoff.py",  # the [shutoff] branches (the supply shut-off valve), off by default
 )
 #: the reference generator against Python first (what a trajectory mutant breaks), then the controller's suite
 TRAJECTORY_SUITE = (
