@@ -330,6 +330,37 @@ def test_sensor_jump_holds_cuts_and_reopens_without_latching(shut):
         assert not bits[e - 2 : e + 1].any() and bits[e - 20]
 
 
+def test_a_reading_moving_in_bursts_of_two_does_not_latch(shut):
+    """The latch needs DET_CUT_COUNT (3) moves in a row: a reading rising 10 kPa twice, then still, again and again
+    in a hold (a jumpy sensor, 60 kPa in all) holds and cuts, and reopens once it clears; it does not latch."""
+    readings, p_op = _rest(shut, 400)
+    readings[60:100, 0] += 3.0e4  # a jump: the hold and its cut
+    for k in range(64, 82, 3):  # then bursts of two moves
+        readings[k:100, 0] += 1.0e4
+        readings[k + 1 : 100, 0] += 1.0e4
+    out = _drive(shut, readings, p_op)
+    _check(shut, out)
+    cut, hold = shut.lib.PMPM_STATUS_SUPPLY_CUT, shut.lib.PMPM_STATUS_FAULT_HOLD
+    assert out[60][0] & cut and out[80][0] & hold
+    assert not out[-1][0] & cut and not out[-1][0] & hold  # not latched: reopened, the law runs again
+
+
+def test_a_run_starts_from_the_reading_before_its_first_move(shut):
+    """A rise that follows a fall counts from the bottom (the reading before its first move), not from where the
+    fall began: in a hold, 2 falls of 10 kPa then 3 rises of 6 kPa (18 kPa > DET_CUT_RISE from the bottom, 2 kPa
+    from before the fall) latch the cut."""
+    readings, p_op = _rest(shut, 160)
+    readings[60:, 0] += 3.0e4  # a jump: the hold and its cut
+    for k, d in ((70, -1.0e4), (71, -1.0e4), (72, 6.0e3), (73, 6.0e3), (74, 6.0e3)):
+        readings[k:, 0] += d
+    out = _drive(shut, readings, p_op)
+    _check(shut, out)
+    cut = shut.lib.PMPM_STATUS_SUPPLY_CUT
+    assert all(st & cut for st, *_ in out[60:])
+    # held (every valve shut) until the third rise; latched from it: the outlets vent
+    assert not any(duty.any() for _, duty, *_ in out[60:75]) and any(duty[3:].any() for _, duty, *_ in out[75:])
+
+
 def test_rearm_reopens_and_restarts(shut):
     readings, p_op = _rest(shut, 120)
     readings[60:, 0] = p_op[0] + 2.0e4 * np.arange(1, 61)
