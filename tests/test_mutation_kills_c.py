@@ -400,17 +400,23 @@ def test_drc_mode_reports_an_estimate_sitting_on_its_bound(lib, si):
             assert ctrl.field(field)[i] == value
 
 
-@pytest.mark.parametrize("field", ["beta_p", "beta_tau"])
-def test_a_non_finite_law_alone_gives_the_safe_command(lib, si, field):
-    """An estimate made NaN (the observer's state still finite): the law's signal is not finite, so the step returns
-    the safe command (every duty 0) with PMPM_STATUS_NUMERIC (0x020), and restarts the detector (det_n 0), though
-    nothing else is wrong (command_finite: the law's signal, the flows or x3, or the observer's state)."""
+def _settled_at_home(lib, si):
+    """A controller after 5 samples at home (reference 0, the operating point's pressures): (ctrl, p0, ref)."""
     nq = si["derived"]["n_q"]
     ref = [np.zeros(nq)] * 4
     p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
     ctrl = lib.controller()
     for _ in range(5):
         ctrl.step(np.zeros(3), p0, *ref)
+    return ctrl, p0, ref
+
+
+@pytest.mark.parametrize("field", ["beta_p", "beta_tau"])
+def test_a_non_finite_law_alone_gives_the_safe_command(lib, si, field):
+    """An estimate made NaN (the observer's state still finite): the law's signal is not finite, so the step returns
+    the safe command (every duty 0) with PMPM_STATUS_NUMERIC (0x020), and restarts the detector (det_n 0), though
+    nothing else is wrong (command_finite: the law's signal, the flows or x3, or the observer's state)."""
+    ctrl, p0, ref = _settled_at_home(lib, si)
     getattr(ctrl.state, field)[0] = float("nan")
     duty, st = ctrl.step(np.zeros(3), p0, *ref)
     assert np.all(np.isfinite(ctrl.field("xe")))
@@ -420,12 +426,7 @@ def test_a_non_finite_law_alone_gives_the_safe_command(lib, si, field):
 def test_a_non_finite_observer_restarts_from_the_next_measurement(lib, si):
     """The observer's state made NaN: that sample gives the safe command with PMPM_STATUS_NUMERIC, and the next one
     restarts the observer from the measurement (PMPM_STATUS_OBSERVER_RESET 0x040, xe finite again, no NUMERIC)."""
-    nq = si["derived"]["n_q"]
-    ref = [np.zeros(nq)] * 4
-    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
-    ctrl = lib.controller()
-    for _ in range(5):
-        ctrl.step(np.zeros(3), p0, *ref)
+    ctrl, p0, ref = _settled_at_home(lib, si)
     ctrl.state.xe[3] = float("nan")
     duty, st = ctrl.step(np.zeros(3), p0, *ref)
     assert st & 0x020 and np.array_equal(duty, np.zeros(6)), hex(st)
