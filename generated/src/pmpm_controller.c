@@ -343,7 +343,7 @@ static inline pmpm_real eq4_change(const pmpm_ctrl_t *ctrl, const pmpm_real thet
  * the torque band's declared errors over the second difference, and the readings' rounding and noise. 1: a task
  * channel's reading parted from it (a frozen or drifting angle faster than band / Ts): POSTURE_FAULT, with the hold
  * ("hold") or alone ("report"). At a (re)start the history is the reading itself (judged after DET_ARM samples). */
-static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real x3[PMPM_NMUSCLES],
+static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real x3_cs[PMPM_NQ],
                                   pmpm_real torque_band, int start)
 {
     const pmpm_real band = DET_PRED_GAIN * torque_band + DET_PRED_READING;
@@ -351,7 +351,7 @@ static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_
     int parted = 0;
     int i, j;
     for (j = 0; j < PMPM_NQ; ++j) {
-        u[j] = x3[j] - det_cs0[j] * ctrl->xe[XE_RATE + j] - ctrl->det_base[j];
+        u[j] = x3_cs[j] - ctrl->det_base[j];
     }
     for (j = 0; j < PMPM_NQ; ++j) {
         pmpm_real pred = start ? theta[j] : PMPM_R(2.0) * theta[j] - ctrl->det_y1[j];
@@ -424,8 +424,10 @@ PMPM_STAGE uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES],
         ctrl->det_p_prev[i] = p[i];
     }
     const pmpm_real band = DET_TAU_ABS + ctrl->det_env;
+    pmpm_real x3_cs[PMPM_NQ]; /* x3 less the viscous torque c_s0 theta_dot^: the torque residual's and the predictor's */
     for (j = 0; j < PMPM_NQ; ++j) {
         pmpm_real e = x3[j] - det_cs0[j] * ctrl->xe[XE_RATE + j];
+        x3_cs[j] = e; /* the predictor's too */
         for (i = 0; i < PMPM_NQ; ++i) {
             e -= det_ic0[PMPM_NQ * j + i] * ctrl->xe[XE_ACCEL + i];
         }
@@ -436,7 +438,7 @@ PMPM_STAGE uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES],
         }
     }
     ctrl->det_tau_n = out ? (ctrl->det_tau_n < DET_TAU_COUNT ? ctrl->det_tau_n + 1u : DET_TAU_COUNT) : 0u;
-    const int parted = predict_posture(ctrl, theta, x3, band, start);
+    const int parted = predict_posture(ctrl, theta, x3_cs, band, start);
     if (ctrl->det_n < DET_ARM) {
         ctrl->det_n++;
         return 0u;
