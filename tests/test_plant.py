@@ -205,8 +205,8 @@ def _periods(lib, x0, prm, pwm, duties, level0=None):
 
 
 def _old_period(lib, x, duty, prm, pwm):
-    """Port of the integrator before the dead time (RK4 on theta, theta_dot, p; spools exact; the PWM
-    edges at the on-times), on pmpm_plant_rhs."""
+    """Port of the integrator before the dead time (the PWM edges at the on-times; spools exact), with today's
+    stage rule (Kutta's RK3 on theta, theta_dot, p), on pmpm_plant_rhs."""
     T, tau = pwm.period, prm[IDX["spool_time"]]
     t_on = np.array([lib.lib.pmpm_pwm_on_time(u, pwm) for u in duty])
     cmd = (t_on > 0).astype(float)
@@ -228,12 +228,9 @@ def _old_period(lib, x, duty, prm, pwm):
             t[:9] = x[:9] + 0.5 * h * k1
             k2 = f(t, s_half)
             t = x.copy()
-            t[:9] = x[:9] + 0.5 * h * k2
-            k3 = f(t, s_half)
-            t = x.copy()
-            t[:9] = x[:9] + h * k3
-            k4 = f(t, s_end)
-            x[:9] += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+            t[:9] = x[:9] + h * (2.0 * k2 - k1)
+            k3 = f(t, s_end)
+            x[:9] += h / 6.0 * (k1 + 4.0 * k2 + k3)
             x[I_SPOOL : I_SPOOL + 6] = s_end
 
     t = 0.0

@@ -6,8 +6,8 @@
  * commanded open at the start of the carrier period for its quantised on-time and closed after it,
  * pulses shorter than the minimum pulse are rounded to zero or to the minimum; each spool follows its
  * command a pure dead time later (params "dead_time", at most one period: the edges of the previous
- * period's pulse may fall into this one) with a first-order lag (integrated exactly). RK4 with steps
- * of at most dt_max between the (delayed) switching instants.
+ * period's pulse may fall into this one) with a first-order lag (integrated exactly). Kutta's RK3 with
+ * steps of at most dt_max between the (delayed) switching instants.
  */
 #ifndef PMPM_PLANT_H
 #define PMPM_PLANT_H

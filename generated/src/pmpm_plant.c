@@ -4,7 +4,7 @@
 #include "pmpm_plant.h"
 
 #define NX PMPM_PLANT_NX
-#define SPOOL0 9 /* x[SPOOL0 ..]: the PMPM_NDUTY spools, integrated exactly; the others by RK4 */
+#define SPOOL0 9 /* x[SPOOL0 ..]: the PMPM_NDUTY spools, integrated exactly; the others by Kutta's RK3 */
 #define SPOOL_TIME_INDEX 15
 #define DEAD_TIME_INDEX 18
 #define EDGES 3 /* the instants a valve's delayed command can switch at in one period: e_prev, d, e_off */
@@ -54,7 +54,7 @@ static void spools_at(const pmpm_real s0[PMPM_NDUTY], const pmpm_real cmd[PMPM_N
     }
 }
 
-/* x + c dx on the RK4 states (the spools are set exactly, not here) */
+/* x + c dx on the RK3 states (the spools are set exactly, not here) */
 static void axpy(const pmpm_real x[NX], pmpm_real c, const pmpm_real dx[NX], pmpm_real out[NX])
 {
     int i;
@@ -63,8 +63,11 @@ static void axpy(const pmpm_real x[NX], pmpm_real c, const pmpm_real dx[NX], pmp
     }
 }
 
-/* advance x over `duration` with the (effective) valve commands held: RK4 in steps of at most
- * dt_max for the body, pressures, hysteresis and supply; the spools exactly */
+/* advance x over `duration` with the (effective) valve commands held: Kutta's third-order rule in steps of
+ * at most dt_max for the body, pressures, hysteresis and supply; the spools exactly. Three right-hand sides a
+ * step instead of RK4's four: the step's error is set by the flow function's square root at equal pressures
+ * (a valve held open into a muscle at the supply's pressure), not by the order, and is the same for RK3 and RK4
+ * at equal steps (docs/design-notes.md, "The plant's integrator") */
 static void advance(pmpm_real x[NX], const pmpm_real cmd[PMPM_NDUTY], pmpm_real duration,
                     const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
 {
@@ -78,24 +81,26 @@ static void advance(pmpm_real x[NX], const pmpm_real cmd[PMPM_NDUTY], pmpm_real 
     h = duration / (pmpm_real)n;
     for (k = 0; k < n; ++k) {
         pmpm_real s0[PMPM_NDUTY], s_half[PMPM_NDUTY], s_end[PMPM_NDUTY];
-        pmpm_real k1[NX], k2[NX], k3[NX], k4[NX], tmp[NX];
+        pmpm_real k1[NX], k2[NX], k3[NX], tmp[NX];
         for (i = 0; i < PMPM_NDUTY; ++i) {
             s0[i] = x[SPOOL0 + i];
         }
         spools_at(s0, cmd, pmpm_exp(-PMPM_R(0.5) * h / tau), s_half);
         spools_at(s0, cmd, pmpm_exp(-h / tau), s_end);
+        /* Kutta's third-order rule: k2 at h/2 from k1, k3 at h from -k1 + 2 k2 */
         rhs(x, s0, cmd, d_p, params, k1);
         axpy(x, PMPM_R(0.5) * h, k1, tmp);
         rhs(tmp, s_half, cmd, d_p, params, k2);
-        axpy(x, PMPM_R(0.5) * h, k2, tmp);
-        rhs(tmp, s_half, cmd, d_p, params, k3);
+        for (i = 0; i < NX; ++i) {
+            k3[i] = PMPM_R(2.0) * k2[i] - k1[i];
+        }
         axpy(x, h, k3, tmp);
-        rhs(tmp, s_end, cmd, d_p, params, k4);
+        rhs(tmp, s_end, cmd, d_p, params, k3);
         for (i = 0; i < NX; ++i) {
             if (i >= SPOOL0 && i < SPOOL0 + PMPM_NDUTY) {
                 continue;
             }
-            x[i] += h / PMPM_R(6.0) * (k1[i] + PMPM_R(2.0) * k2[i] + PMPM_R(2.0) * k3[i] + k4[i]);
+            x[i] += h / PMPM_R(6.0) * (k1[i] + PMPM_R(4.0) * k2[i] + k3[i]);
         }
         for (i = 0; i < PMPM_NDUTY; ++i) {
             x[SPOOL0 + i] = s_end[i];

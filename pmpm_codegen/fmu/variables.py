@@ -221,7 +221,7 @@ def _plant_vars(si: dict, plant_cfg, closed: bool) -> list[Var]:
         (
             ("resolution", "PWM timer resolution: on-times are multiples of it"),
             ("min_pulse", "shortest pulse or gap the valve driver emits"),
-            ("dt_max", "largest RK4 step of the plant integrator"),
+            ("dt_max", "largest step of the plant integrator (Kutta's RK3)"),
         )
     ):
         v.append(Var(f"pwm.{key}", "Real", "parameter", "fixed", plant_cfg.valves[key], "s", doc, "pwm", i))

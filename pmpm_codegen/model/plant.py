@@ -96,10 +96,12 @@ def n_state(si: dict) -> int:
 
 
 def shutoff_time_step(si: dict) -> float:
-    """The line's time constant behind an open shut-off valve, R_sh V_l / (R T) (s): the integrator's step bound
-    with the valve declared (RK4 is then well inside its stability region on the line's linear part)."""
+    """Half the line's time constant behind an open shut-off valve, R_sh V_l / (2 R T) (s): the integrator's step
+    bound with the valve declared. Kutta's RK3 is stable on the line's linear part up to 2.5 time constants; at
+    half of one its error through a cut and a refill is 7.8e-5 of the supply pressure (40 Pa, a sixth of the ADC's
+    step; 6.0e-4 at a whole time constant), tests/test_shutoff.py."""
     sh, air = si["shutoff"], si["air"]
-    return sh["flow_resistance"] * sh["line_volume"] / (air["gas_constant"] * air["temperature"])
+    return 0.5 * sh["flow_resistance"] * sh["line_volume"] / (air["gas_constant"] * air["temperature"])
 
 
 def _flow(g: Graph, p_hi_abs, p_lo_abs, si: dict, name: str):

@@ -186,6 +186,8 @@ def load_plant_config(path: str | Path | None = None, si: dict | None = None) ->
         ("montecarlo.supply_time", out["montecarlo"]["supply_time"][0]),
     ):
         if v < dt:
-            raise ConfigError(key, f"must be at least valves.dt_max = {dt:g} s (the RK4 step of the supply state)")
+            raise ConfigError(
+                key, f"must be at least valves.dt_max = {dt:g} s (the integrator's step on the supply state)"
+            )
     cs = tuple(si["bounds"]["joint_damping"]) if si is not None else None
     return PlantConfig(out["truth"], out["valves"], out["sensors"], out["montecarlo"], str(path), cs)
