@@ -7,6 +7,8 @@
 - With the polytropic exponents, valve area, temperature and dead volume of the controller's model,
   the plant's pressure rate equals Eq. 4 (pmpm_pressure_rate) with q_m from the flow gains; 1e-10.
 - PWM driver rules (quantisation, minimum pulse) and switching counts of pmpm_plant_period.
+- The shipped integrator step against a 10 us step, one period at a time along a closed loop of the 1 Hz sine: the
+  posture below a fifth of the encoder's step, the pressures below half the ADC's step.
 - The richer truth (valve dead time, Dahl muscle hysteresis, supply droop, sensor offsets), each
   switched off, gives the plant without it: the rhs bit for bit, the period integrator equal to a
   port of the integrator without dead time (1e-10). The dead time delays every valve edge by
@@ -21,6 +23,8 @@
 """
 
 from __future__ import annotations
+
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -262,6 +266,65 @@ def test_zero_dead_time_is_the_old_integrator(lib, si):
         x = _old_period(lib, x, u, prm, pwm)
         assert np.allclose(xs[k][:15], x[:15], rtol=1e-10, atol=1e-12), k
         assert xs[k][I_SUPPLY] == 0.0
+
+
+class _PeriodSpy:
+    """The library with pmpm_sim_run hidden (the runner falls back to its Python loop) and every
+    pmpm_plant_period call recorded: the state, levels, duties, disturbance and parameters it started from."""
+
+    def __init__(self, lib):
+        self._lib, self._ffi, self.calls = lib.lib, lib.ffi, []
+
+    def __getattr__(self, k):
+        if k == "pmpm_sim_run":
+            raise AttributeError(k)
+        return getattr(self._lib, k)
+
+    def pmpm_plant_period(self, x, level, duty, d_p, params, pwm):
+        ffi = self._ffi
+        self.calls.append(
+            [
+                np.array(ffi.unpack(a, n))
+                for a, n in ((x, N_STATE), (level, 6), (duty, 6), (d_p, 3), (params, len(PARAMS)))
+            ]
+        )
+        return self._lib.pmpm_plant_period(x, level, duty, d_p, params, pwm)
+
+
+@pytest.mark.parametrize("law", ["arc", "pid"])
+def test_one_period_error_against_a_fine_step(lib, si, law):
+    """The shipped step (plant.toml's valves.dt_max, Kutta's RK3) against a 10 us step, one period at a time from
+    the states a closed loop passes through (the 1 Hz sine, the largest envelope sine: valves saturated, muscles
+    filled to the supply): the posture below a fifth of the encoder's step (measured 3.7e-3 mrad on 0.096), the
+    pressures below half the ADC's step (measured 79 Pa on 244; docs/design-notes.md "The plant's integrator")."""
+    from pmpm_codegen.sim.runner import Simulator
+    from pmpm_codegen.sim.scenarios import envelope_scenario
+
+    plant = load_plant_config(si=si)
+    sim = Simulator.from_library(lib)
+    spy = _PeriodSpy(lib)
+    sim.plant_lib = SimpleNamespace(lib=spy, ffi=lib.ffi, map_output=lib.map_output)
+    sim.run(envelope_scenario("sine@1", si), law, plant)
+    ffi = lib.ffi
+    shipped = _pwm(ffi, si["control"]["sample_time"], dt_max=plant.valves["dt_max"])
+    fine = _pwm(ffi, si["control"]["sample_time"], dt_max=1e-5)
+    worst = np.zeros(2)
+    for x0, lv, u, dp, prm in spy.calls[::4]:
+        ends = []
+        for pwm in (shipped, fine):
+            x, level = ffi.new("pmpm_real[]", list(x0)), ffi.new("pmpm_real[6]", list(lv))
+            args = (
+                ffi.new("pmpm_real[6]", list(u)),
+                ffi.new("pmpm_real[3]", list(dp)),
+                ffi.new("pmpm_real[]", list(prm)),
+            )
+            lib.lib.pmpm_plant_period(x, level, *args, pwm)
+            ends.append(np.array(ffi.unpack(x, N_STATE)))
+        d = np.abs(ends[0] - ends[1])
+        worst = np.maximum(worst, [d[0:3].max(), d[6:9].max()])
+    q_th = np.radians(plant.sensors["angle_resolution_deg"])
+    print(f"one period, {law}: posture {worst[0]:.2e} rad ({worst[0] / q_th:.3f} steps), pressure {worst[1]:.1f} Pa")
+    assert worst[0] < 0.2 * q_th and worst[1] < 0.5 * plant.sensors["pressure_resolution"]
 
 
 def _lag_through(s0, edges, t0, t1, tau, c0):
