@@ -241,6 +241,22 @@ def test_line_mass_balance_and_inlets_see_the_line(shut, lib):
     assert worst_m < 1e-9, worst_m
 
 
+def test_rhs_equals_the_lagrangian_formulation(shut, monkeypatch):
+    """All 22 derivatives of the shut-off plant's rhs against its old Lagrangian formulation (the Christoffel form
+    through M's tangents, tests/test_plant_coriolis.py) at 200 random states: 1e-12 of each derivative's scale."""
+    from .test_plant_coriolis import TOL_OLD, compare_with_lagrangian, random_states
+
+    si = shut.manifest["config"]
+    rng = np.random.default_rng(22)
+    states = random_states(N_STATE + 3, np.array(si["derived"]["workspace"]), rng)
+    for x, _, _ in states:
+        x[I_CLOSURE], x[I_LINE], x[I_CUT] = rng.uniform(0, 1), rng.uniform(0, 0.8e5), rng.integers(0, 2)
+    err = compare_with_lagrangian(shut, si, monkeypatch, states)
+    assert err.shape[1] == N_STATE + 3
+    print(f"shut-off rhs against the Lagrangian form: worst {err.max():.2e}")
+    assert err.max() < TOL_OLD, np.array2string(err.max(axis=0), precision=2)
+
+
 # --- the controller ---------------------------------------------------------------------------------------------
 
 

@@ -2,8 +2,13 @@
 
 Differences from the model the controller is designed on (Eq. 1-5):
 - full rotational dynamics, M(theta) theta'' + C(theta, theta') theta' = torques, with the
-  gyroscopic/Coriolis term from the Christoffel symbols of M = I_p (Eq. 1 leaves it out):
-  C(theta, theta') theta' = M' theta' - 1/2 grad_theta(theta'^T M theta');
+  gyroscopic/Coriolis term of M = I_p (Eq. 1 leaves it out), the Christoffel form
+  C(theta, theta') theta' = M' theta' - 1/2 grad_theta(theta'^T M theta') computed Newton-Euler style
+  (``coriolis_terms``): Euler's equations in the body frame, omega_b = Gb theta', and the unit masses on
+  x_m' = J_p theta',
+    C theta' = Gb^T (I_b Gb' theta' + omega_b x I_b omega_b) + m_u J_p^T (J_p' theta'),
+  the same vector (the Euler-Lagrange force of T = 1/2 omega_b^T I_b omega_b + 1/2 m_u |x_m'|^2), and
+  theta'' = M^-1 (torques - C theta') by Cramer's rule (Graph.solve);
 - yaw is a state, restored only by the muscle tensions through the geometry (J_p^T F_m);
 - gravity of the moving arm, centre of mass above the ball joint (destabilising);
 - muscles with smooth Coulomb and viscous friction and a Dahl hysteresis force (below),
@@ -122,6 +127,37 @@ def muscle_friction(xm_dot, f_c, v_s, c_v):
     return f_c * sp.tanh(xm_dot / v_s) + c_v * xm_dot
 
 
+def coriolis_terms(g: Graph, kin, thd: sp.Matrix, xm_dot: sp.Matrix, si: dict, inertia_scale, mass_scale):
+    """C(theta, theta') theta' of M = I_p = Gb^T I_b Gb + m_u J_p^T J_p, Newton-Euler style (no derivative of M).
+
+    The kinetic energy is T = 1/2 omega_b^T I_b omega_b + 1/2 m_u |x_m'|^2 with the body rate omega_b = Gb theta'
+    (kinematics.body_rate_map, R^T G: the body frame, where I_b is constant) and x_m' = J_p theta' (``xm_dot``).
+    Its Euler-Lagrange force d/dt dT/dtheta' - dT/dtheta is, term by term,
+      rigid body:  Gb^T (I_b omega_b' + omega_b x I_b omega_b),   omega_b' = Gb theta'' + Gb' theta',
+        Euler's equations pulled back by dT/dtheta' = Gb^T I_b omega_b, through the identity of the body-rate
+        map d(Gb theta')/dtheta - Gb' = [omega_b]x Gb (for the base-frame G it holds with -[omega]x, and the
+        gyroscopic term would change sign: tests/test_plant_coriolis.py checks the whole vector);
+      unit masses: m_u J_p^T (J_p theta'' + J_p' theta'), since d(J_p theta')/dtheta = J_p' (the mixed second
+        derivatives of x_m are symmetric), so that the two terms in J_p'^T J_p theta' cancel.
+    Their theta'' parts make M theta'', so
+      C theta' = Gb^T (I_b Gb' theta' + omega_b x I_b omega_b) + J_p^T m_u J_p' theta',
+    the same vector as the Christoffel form M' theta' - 1/2 grad_theta(theta'^T M theta'), from one tangent of
+    omega_b and one of x_m' along theta -> theta' instead of the tangents of the six entries of M and the gradient
+    of theta'^T M theta' (pmpm_plant_rhs 1,405 -> 820 operations).
+
+    Returns the rigid body's torque Gb^T (...) and the units' inertial forces m_u J_p' theta' (N, along the
+    muscles: the plant subtracts them from the tensions before J_p^T, one product instead of two).
+    """
+    Ib, mu = platform.inertias(si, inertia_scale, mass_scale)
+    seed = {kin.theta[k]: thd[k] for k in range(3)}
+    w_b = g.define_matrix("wb", kin.Gb * thd)
+    h_b = g.define_matrix("hb", Ib * w_b)  # body angular momentum I_b omega_b
+    gbd_thd = sp.Matrix([g.tangent(w_b[i], seed, tag="Gbd") for i in range(3)])  # Gb' theta'
+    jpd_thd = sp.Matrix([g.tangent(xm_dot[i], seed, tag="Jpd") for i in range(3)])  # J_p' theta'
+    body = g.define_matrix("cb", Ib * gbd_thd + w_b.cross(h_b))
+    return kin.Gb.T * body, g.define_matrix("cm", mu * jpd_thd)
+
+
 def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Matrix, si: dict) -> sp.Matrix:
     """x' of the truth model for the state x, valve commands cmd[6] in {0, 1}, torque d_p[3]."""
     P = {name: prm[i] for i, (name, _, _) in enumerate(PARAMS)}
@@ -131,17 +167,14 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     p_atm = air["atmospheric_pressure"]
     p_s = si["derived"]["supply_pressure_abs"]
     kin = kinematics.kinematics(g, th, si)
-    # rotational dynamics: M = I_p with the true inertia and unit mass
+    # rotational dynamics: M = I_p with the true inertia and unit mass, the contraction rates x_m' = J_p theta'
+    # shared by the Coriolis term, the friction and the volume change
     M = platform.inertia_p(g, kin, si, P["inertia_scale"], P["unit_mass_scale"])
-    seed = {th[k]: thd[k] for k in range(3)}
-    Mdot = sp.Matrix(3, 3, lambda i, j: g.tangent(M[i, j], seed, tag="Md"))
-    kinetic2 = (thd.T * M * thd)[0, 0]
-    grad = sp.Matrix([g.diff(g.define("T2", kinetic2), th[k]) for k in range(3)])
-    coriolis = Mdot * thd - grad / 2
+    xm_dot = g.define_matrix("xmd", kin.J_p * thd)
+    cor_b, cor_m = coriolis_terms(g, kin, thd, xm_dot, si, P["inertia_scale"], P["unit_mass_scale"])
     # gravity: U = m g l_c cos(theta_x) cos(theta_y) for the centre of mass on the platform z axis
     tau_g = gravity_torque(th, P["gravity_moment"])
     # muscles: Eq. 2 with scaled pressure and rubber terms, minus friction
-    xm_dot = g.define_matrix("xmd", kin.J_p * thd)
     rubber = actuator.muscle_force(g, kin.eps, sp.zeros(3, 1), si)  # at p = 0: F = F_r, and A_m
     F = []
     z = x[I_HYST : I_HYST + 3, :]
@@ -155,11 +188,10 @@ def plant_rhs(g: Graph, x: sp.Matrix, cmd: sp.Matrix, d_p: sp.Matrix, prm: sp.Ma
     c_s = sp.Matrix([P["c_s0"], P["c_s1"], P["c_s2"]])
     w = kin.G * thd
     damping = kin.G.T * sp.Matrix([w[i] * c_s[i] for i in range(3)])
-    torque = kin.J_p.T * F - coriolis - damping + tau_g - d_p
+    torque = kin.J_p.T * (F - cor_m) - cor_b - damping + tau_g - d_p
     pl = si["platform"]
     torque[2] -= pl["yaw_stiffness"] * th[2] + pl["yaw_preload"]
-    Minv = g.inverse("Minv", M)
-    thdd = Minv * torque
+    thdd = g.solve("thdd", M, torque)
     # pressures
     V, dV = actuator.volume(g, kin.eps, si, P["dead_volume"])
     ae = si["valve"]["effective_area"] * P["area_scale"]

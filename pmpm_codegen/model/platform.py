@@ -15,13 +15,17 @@ from .graph import Graph
 from .kinematics import Kinematics
 
 
+def inertias(si: dict, inertia_scale=1, mass_scale=1):
+    """I_b (inertia about the ball joint, platform frame) and m_u (one driving unit's moving mass), scaled."""
+    return sp.Matrix(si["platform"]["inertia"]) * inertia_scale, si["platform"]["unit_mass"] * mass_scale
+
+
 def inertia_p(g: Graph, kin: Kinematics, si: dict, inertia_scale=1, mass_scale=1) -> sp.Matrix:
     """I_p(theta) of Eq. 1, symmetric; entries named in the graph.
 
     The scales (inputs or numbers) give the simulator's plant its true inertia and unit mass.
     """
-    Ib = sp.Matrix(si["platform"]["inertia"]) * inertia_scale
-    mu = si["platform"]["unit_mass"] * mass_scale
+    Ib, mu = inertias(si, inertia_scale, mass_scale)
     Ip = kin.Gb.T * Ib * kin.Gb + mu * kin.J_p.T * kin.J_p
     upper = {(i, j): g.define(f"Ip{i}{j}", Ip[i, j]) for i in range(3) for j in range(i, 3)}
     return sp.Matrix(3, 3, lambda i, j: upper[(min(i, j), max(i, j))])
