@@ -109,7 +109,8 @@ def compare_with_lagrangian(lib, si, monkeypatch, states) -> np.ndarray:
     return np.abs(got - want) / scale
 
 
-def test_rhs_equals_the_lagrangian_formulation(lib, si, monkeypatch):
+def test_rhs_equals_the_lagrangian_formulation(lib, monkeypatch):
+    si = lib.manifest["config"]  # the generated folder's own config (PMPM_GENERATED may point at another)
     ws = np.array(lib.manifest["config"]["derived"]["workspace"])
     states = random_states(plant.N_STATE, ws, np.random.default_rng(20261225))
     err = compare_with_lagrangian(lib, si, monkeypatch, states)
@@ -118,14 +119,14 @@ def test_rhs_equals_the_lagrangian_formulation(lib, si, monkeypatch):
 
 
 @pytest.fixture(scope="module")
-def coriolis_samples(lib, si):
+def coriolis_samples(lib):
     """(Rig's M, C's C theta', Rig's finite-difference C theta') at random states, damping/friction/hysteresis off."""
     cfg = lib.manifest["config"]
     rig = Rig(cfg)
     ws = np.array(cfg["derived"]["workspace"])
     rng = np.random.default_rng(19)
     out = []
-    for prm in parameter_sets(load_plant_config(si=si).params()):
+    for prm in parameter_sets(load_plant_config(si=cfg).params()):
         prm = prm.copy()
         for name in ("c_s0", "c_s1", "c_s2", "friction_coulomb", "friction_viscous", "hysteresis_force"):
             prm[IDX[name]] = 0.0
