@@ -5,9 +5,8 @@ declared workspace, rates, pressures between 0.02 and 4.6 bar gauge, flows, para
 bounds with some exactly on a bound, references within the limits). For each output the error is
 normwise: max |C - reference| over the samples divided by max |reference| (floored at 1e-12).
 
-The reference covers the model and the controller; the PID baseline and the simulator's plant have
-no counterpart there (tests/test_plant.py checks the plant by identities) and are compared float
-against double only.
+The reference covers the model, the controller and the PID baseline; the simulator's plant has no
+counterpart there (tests/test_plant.py checks it by identities) and is compared float against double only.
 
 Tolerances (stated, per comparison):
   C double vs reference .............. 1e-9 relative (the same equations in double precision)
@@ -43,8 +42,8 @@ TOL_FLOAT_LAW = 5e-4
 #: two correct implementations differ by (tests/test_rpy_option.py measures both against mpmath).
 FLOOR_REL = 1e-5
 LAW_FUNCTIONS = ("pmpm_arc_step", "pmpm_tau_d", "pmpm_adapt", "pmpm_pid_law")
-#: not in the reference: the PID baseline and the simulator's plant (checked by identities in tests/)
-NO_REFERENCE = ("pmpm_pid_law", "pmpm_plant_rhs")
+#: not in the reference: the simulator's plant (checked by identities in tests/)
+NO_REFERENCE = ("pmpm_plant_rhs",)
 
 
 @dataclass

@@ -55,6 +55,11 @@ HOLD_RELEASE_DEFAULT = "gradual"
 #: the default where the config is silent: report
 ANGLE_PREDICTORS = ("none", "report", "hold")
 ANGLE_PREDICTOR_DEFAULT = "report"
+#: control.pid_anti_windup: the PID baseline's anti-windup (model/baseline.py): "conditional" (the integral clamp and
+#: conditional integration: no increment that pushes a saturated muscle further), "clamp" (the clamp alone); the
+#: default where the config is silent: conditional
+PID_ANTI_WINDUPS = ("clamp", "conditional")
+PID_ANTI_WINDUP_DEFAULT = "conditional"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 
@@ -134,6 +139,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "delay_compensation": choice(DELAY_COMPENSATIONS, optional=True),
         "hold_release": choice(HOLD_RELEASES, optional=True),
         "angle_predictor": choice(ANGLE_PREDICTORS, optional=True),
+        "pid_anti_windup": choice(PID_ANTI_WINDUPS, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),

@@ -131,13 +131,19 @@ class Graph:
         The same vector as ``inverse(m) * rhs`` with the division applied once per entry of the
         result instead of once per entry of the inverse.
         """
-        n = m.shape[0]
-        if n == 1:
+        if m.shape[0] == 1:
             return sp.Matrix([self.define(f"{name}0", rhs[0] / m[0, 0])])
+        return self.solve_adjugate(name, m, rhs)[0]
+
+    def solve_adjugate(self, name: str, m: sp.Matrix, rhs: sp.Matrix):
+        """``solve`` and the parts of m^-1 it used (n >= 2): (m^-1 rhs, adj(m), 1 / det(m)), so that a caller
+        can read entries of m^-1 = adj(m) / det(m) (their signs, say) without a second inversion."""
+        n = m.shape[0]
         cof, inv_det = self._adjugate(name, m)
-        return sp.Matrix(
+        x = sp.Matrix(
             [self.define(f"{name}{i}", sum(cof[i, j] * rhs[j] for j in range(n)) * inv_det) for i in range(n)]
         )
+        return x, cof, inv_det
 
     # -- export --------------------------------------------------------------------------------
     def closure(self, outputs: Iterable[sp.Expr]) -> list[tuple[sp.Symbol, sp.Expr]]:

@@ -23,9 +23,9 @@ built from the cross-product formula and ``J_p = J G``; the inertia uses the pap
 Array functions of the kinematics and of ``tau_d`` accept leading batch dimensions (``theta`` of
 shape ``(..., 3)``), which is how all complex-step directions are evaluated in one call.
 
-The parts, one module each: common (status bits, helpers), kinematics, actuator, law, plant, model (the
-``Reference`` object that joins them), controller (``ReferenceController``) and predictor (``PosturePredictor``: the
-posture from the measured pressures, the fault detection's angle check).
+The parts, one module each: common (status bits, helpers), kinematics, actuator, law, pid (the PID baseline), plant,
+model (the ``Reference`` object that joins them), controller (``ReferenceController``) and predictor
+(``PosturePredictor``: the posture from the measured pressures, the fault detection's angle check).
 """
 
 from .common import STATUS, sabs

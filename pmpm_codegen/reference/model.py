@@ -10,11 +10,12 @@ import numpy as np
 from .actuator import Actuator
 from .kinematics import Kinematics
 from .law import Law
+from .pid import Pid
 from .plant import Plant
 
 
-class Reference(Kinematics, Actuator, Law, Plant):
-    """The model and the ARC law of the paper as specified in docs/model.md, in numpy."""
+class Reference(Kinematics, Actuator, Law, Pid, Plant):
+    """The model and the ARC law of the paper (and the PID baseline) as specified in docs/model.md, in numpy."""
 
     def __init__(self, si: dict):
         self.si = si
