@@ -60,6 +60,12 @@ ANGLE_PREDICTOR_DEFAULT = "report"
 #: default where the config is silent: conditional
 PID_ANTI_WINDUPS = ("clamp", "conditional")
 PID_ANTI_WINDUP_DEFAULT = "conditional"
+#: control.fault_reference: the law's reference while one muscle is short (PRESSURE_FAULT without the hold):
+#: "follow" (the measured posture, its derivatives zero; back to the commanded one through the returning reference
+#: when the bit clears: templates/src/pmpm_controller.c.j2 wait_short), "command" (the commanded reference, as
+#: before); the default where the config is silent: follow
+FAULT_REFERENCES = ("follow", "command")
+FAULT_REFERENCE_DEFAULT = "follow"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 
@@ -140,6 +146,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "hold_release": choice(HOLD_RELEASES, optional=True),
         "angle_predictor": choice(ANGLE_PREDICTORS, optional=True),
         "pid_anti_windup": choice(PID_ANTI_WINDUPS, optional=True),
+        "fault_reference": choice(FAULT_REFERENCES, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),

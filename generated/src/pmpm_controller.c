@@ -595,6 +595,31 @@ PMPM_STAGE int continue_reference(pmpm_ctrl_t *ctrl, pmpm_sample_t *s)
     return continued;
 }
 
+/* 3c. one muscle short (control.fault_reference = "follow"; docs/design-notes.md, "The reference waits while a muscle
+ * is short"): while the last sample's detector raised PRESSURE_FAULT without the hold (one muscle alone short of Eq.
+ * 4's prediction: air lost downstream of its valves, a leak, a blocked inlet; control continues, nothing learnt), the
+ * law's reference is the measured posture, its derivatives zero. The platform cannot follow the commanded reference
+ * on two muscles, so an error against it only builds up, and the law's proportional action on that error kicks the
+ * platform when the muscle fills again (the PID's stuck-closed inlet: 1.17 rad/s against the 1 rad/s limit). The
+ * offset to the commanded reference is kept in resume_off: when the bit clears the reference returns to the
+ * commanded one through 3b, its rate within limits.reference_rate_max. POSTURE_FAULT does not wait: it doubts the
+ * angle reading itself, and always holds (or, with the predictor's "report", is not acted on). 1: it waits */
+PMPM_STAGE int wait_short(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_sample_t *s)
+{
+    int i;
+    if ((ctrl->status & PMPM_STATUS_PRESSURE_FAULT) == 0u || !ctrl->fault_hold) {
+        return 0;
+    }
+    for (i = 0; i < PMPM_NQ; ++i) {
+        ctrl->resume_off[i] = in->theta[i] - s->yd[i];
+        ctrl->yd_prev[i] = s->yd[i] = in->theta[i];
+        s->yd_dot[i] = PMPM_R(0.0);
+        s->yd_ddot[i] = PMPM_R(0.0);
+        s->yd_dddot[i] = PMPM_R(0.0);
+    }
+    return 1;
+}
+
 /* 4. the law: tau_d, z3, adaptation, q_md, duties (Eq. 7-25), or the PID baseline. Returns the law's signal
  * (q_md, or the PID's pressure targets), which the guard checks before the saturations */
 PMPM_STAGE const pmpm_real *law(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_sample_t *s)
@@ -741,7 +766,8 @@ uint32_t pmpm_ctrl_step(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_rea
     }
     status = condition(in, &s, &r_clamped);
     status |= observe(ctrl, in, &s);
-    if (continue_reference(ctrl, &s) || r_clamped) {
+    /* one muscle short: the reference waits at the posture (3c), else its continuity (3b) */
+    if ((!wait_short(ctrl, in, &s) && continue_reference(ctrl, &s)) || r_clamped) {
         status |= PMPM_STATUS_REFERENCE_CLAMPED;
     }
     law_signal = law(ctrl, in, &s);

@@ -1,0 +1,123 @@
+"""The reference waits at the measured posture while one muscle is short (control.fault_reference = "follow", the
+default; templates/src/pmpm_controller.c.j2 wait_short; docs/design-notes.md, "The reference waits while a muscle is
+short").
+
+- the stage, on the generated C controller (lib) driven sample by sample: while the last sample's status carries
+  PRESSURE_FAULT (set by hand, as the detector would), the law's reference (pmpm_ctrl_t.yd_prev, the reference the
+  law used) is the measured posture, exactly; when the bit clears it returns to the commanded one, each sample's
+  change within limits.reference_rate_max Ts (the commanded reference constant: exact bound, 1e-15 rad of rounding),
+  and reaches it exactly; with fault_hold = 0 (report only) or POSTURE_FAULT alone it does not wait;
+- closed loop: muscle 0's inlet stuck closed for 1 s from 8 s into the sine, the PID with the hold on: the platform's
+  peak rate below limits.reference_rate_max (measured 1.170 -> 0.117 rad/s, the campaign's one unsafe run before);
+- control.fault_reference is one of FAULT_REFERENCES: another value names the field and exits 2.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pmpm_codegen.sim import faults as F
+
+from .conftest import GENERATED
+
+
+def _rest(si):
+    return list(si["design"]["operating_point"]["pressure_gauge"])
+
+
+def _run(lib, si, bit, fault_hold=1, n_wait=40, n_after=2000):
+    """Samples at rest (the commanded reference 2 deg roll, -1 deg pitch, constant), the posture read drifting
+    0.5 deg/s in roll; ``bit`` forced into the last status before each of n_wait samples, then n_after samples
+    without it, the detector kept unjudged (det_n = 0: the stage alone, no hold). The law's reference (yd_prev) and
+    the reading per sample."""
+    from pmpm_codegen.shared import MODES, Status
+
+    nq = si["derived"]["n_q"]
+    Ts = si["control"]["sample_time"]
+    c = lib.controller()
+    lib.lib.pmpm_ctrl_set_mode(c.state, MODES["pid"])
+    c.state.fault_hold = fault_hold
+    yd = np.radians([2.0, -1.0, 0.0])[:nq]
+    z = np.zeros(nq)
+    p = _rest(si)
+    refs, thetas = [], []
+    theta = np.zeros(3)
+    for _ in range(20):  # settle: the observer started, the reference on the commanded one
+        c.state.det_n = 0
+        c.step(theta, p, yd, z, z, z)
+    for k in range(n_wait + n_after):
+        theta = np.radians([0.5 * Ts * k, 0.2, 0.0])
+        if k < n_wait:
+            c.state.status |= bit
+        c.state.det_n = 0  # the detector unjudged (its start-up): the readings here are not a plant's, no hold
+        _, st = c.step(theta, p, yd, z, z, z)
+        assert not st & int(Status.FAULT_HOLD | Status.OBSERVER_RESET), st
+        refs.append([c.state.yd_prev[j] for j in range(nq)])
+        thetas.append(theta[:nq])
+    return np.array(refs), np.array(thetas), yd
+
+
+def test_the_reference_waits_at_the_posture_and_returns_within_the_rate_limit(lib, si):
+    """PRESSURE_FAULT up: the law's reference is the reading, exactly (its derivatives zero: nothing else moves
+    it); cleared: each sample's change <= reference_rate_max Ts + 1e-15 rad, and the commanded reference reached
+    exactly by the end (10 s: the offset decays with detection.THRESHOLDS resume_tau_s and drops to 0 below 1e-7)."""
+    from pmpm_codegen.shared import Status
+
+    Ts = si["control"]["sample_time"]
+    rate = si["limits"]["reference_rate_max"]
+    refs, thetas, yd = _run(lib, si, int(Status.PRESSURE_FAULT))
+    assert np.array_equal(refs[:40], thetas[:40])
+    steps = np.abs(np.diff(refs[39:], axis=0))
+    assert steps.max() <= rate * Ts + 1e-15, steps.max() / Ts
+    assert steps.max() > 0.0
+    assert np.array_equal(refs[-1], yd), refs[-1] - yd  # the offset below 1e-7 rad drops to 0
+
+
+@pytest.mark.parametrize("case", ["report only", "posture fault"])
+def test_no_wait_without_the_hold_or_on_a_posture_fault(lib, si, case):
+    """fault_hold = 0 (detect and report only: the fault bits change nothing), or POSTURE_FAULT alone (the angle
+    reading itself in doubt): the law's reference stays the commanded one."""
+    from pmpm_codegen.shared import Status
+
+    bit = int(Status.PRESSURE_FAULT if case == "report only" else Status.POSTURE_FAULT)
+    refs, _, yd = _run(lib, si, bit, fault_hold=0 if case == "report only" else 1, n_after=0)
+    assert np.abs(refs - yd).max() < 1e-12, np.abs(refs - yd).max()
+
+
+def test_the_stuck_closed_inlet_stays_within_the_rate_limit(build_dir):
+    """Muscle 0's inlet stuck closed for 1 s from 8 s into the sine under the PID, the hold on (the fault campaign's
+    run): PRESSURE_FAULT raised, no hold while one muscle is short, the peak rate below reference_rate_max (measured
+    0.117 rad/s, 1.170 with the commanded reference: the proportional action on the error built up while muscle 0
+    could not fill), safe and recovered."""
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.workers import _simulator
+
+    s = _simulator(str(GENERATED), str(build_dir))
+    fault = F.Fault("valve_stuck_closed", 8.0, 1.0)
+    log = F.run_fault(s, "pid", load_plant_config(None, s.si), fault, 11.0)
+    row = F.assess(log, fault, s.si, "pid")
+    assert np.any(log["status"].astype(int) & F.PRESSURE_FAULT)
+    assert row["detected"] and row["safe"], row
+    assert row["max_rate_rad_s"] < 0.5 * s.si["limits"]["reference_rate_max"], row
+
+
+def test_a_bad_fault_reference_names_the_field(tmp_path, capsys):
+    """control.fault_reference is one of FAULT_REFERENCES (both accepted): another value exits 2 with one line naming
+    the field, no output written."""
+    from pmpm_codegen.cli import main
+    from pmpm_codegen.config import FAULT_REFERENCES, load_config_text
+
+    from .conftest import ROOT
+
+    text = (ROOT / "configs" / "default.toml").read_text()
+    for v in FAULT_REFERENCES:
+        cfg = load_config_text(text.replace("[control]\n", f'[control]\nfault_reference = "{v}"\n', 1))
+        assert cfg.si["control"]["fault_reference"] == v
+    bad = tmp_path / "bad.toml"
+    bad.write_text(text.replace("[control]\n", '[control]\nfault_reference = "hold"\n', 1))
+    rc = main(["generate", "--config", str(bad), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert err.startswith("pmpm-codegen: config error: control.fault_reference: must be one of follow, command"), err
+    assert not (tmp_path / "o").exists()
