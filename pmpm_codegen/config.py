@@ -61,11 +61,11 @@ ANGLE_PREDICTOR_DEFAULT = "report"
 PID_ANTI_WINDUPS = ("clamp", "conditional")
 PID_ANTI_WINDUP_DEFAULT = "conditional"
 #: control.fault_reference: the law's reference while one muscle is short (PRESSURE_FAULT without the hold):
-#: "follow" (the measured posture, its derivatives zero; back to the commanded one through the returning reference
-#: when the bit clears: templates/src/pmpm_controller.c.j2 wait_short), "command" (the commanded reference, as
-#: before); the default where the config is silent: follow
-FAULT_REFERENCES = ("follow", "command")
-FAULT_REFERENCE_DEFAULT = "follow"
+#: "posture" (it waits at the posture measured when the bit rose, its derivatives zero, and returns to the commanded
+#: one through the returning reference when the bit clears: templates/src/pmpm_controller.c.j2 wait_short),
+#: "command" (the commanded reference, as before); the default where the config is silent: posture
+FAULT_REFERENCES = ("posture", "command")
+FAULT_REFERENCE_DEFAULT = "posture"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 

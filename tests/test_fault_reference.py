@@ -1,14 +1,16 @@
-"""The reference waits at the measured posture while one muscle is short (control.fault_reference = "follow", the
+"""The reference waits at the measured posture while one muscle is short (control.fault_reference = "posture", the
 default; templates/src/pmpm_controller.c.j2 wait_short; docs/design-notes.md, "The reference waits while a muscle is
 short").
 
 - the stage, on the generated C controller (lib) driven sample by sample: while the last sample's status carries
   PRESSURE_FAULT (set by hand, as the detector would), the law's reference (pmpm_ctrl_t.yd_prev, the reference the
-  law used) is the measured posture, exactly; when the bit clears it returns to the commanded one, each sample's
-  change within limits.reference_rate_max Ts (the commanded reference constant: exact bound, 1e-15 rad of rounding),
-  and reaches it exactly; with fault_hold = 0 (report only) or POSTURE_FAULT alone it does not wait;
+  law used) is the posture measured when the bit rose, exactly, however the reading moves on; when the bit clears
+  it returns to the commanded one, each sample's change within limits.reference_rate_max Ts (the commanded
+  reference constant: exact bound, 1e-15 rad of rounding), and reaches it exactly; with fault_hold = 0 (report
+  only) or POSTURE_FAULT alone it does not wait;
 - closed loop: muscle 0's inlet stuck closed for 1 s from 8 s into the sine, the PID with the hold on: the platform's
-  peak rate below limits.reference_rate_max (measured 1.170 -> 0.117 rad/s, the campaign's one unsafe run before);
+  peak rate below half limits.reference_rate_max (measured 1.136 -> 0.162 rad/s with the shut-off valve, the
+  campaign's unsafe run before);
 - control.fault_reference is one of FAULT_REFERENCES: another value names the field and exits 2.
 """
 
@@ -59,15 +61,17 @@ def _run(lib, si, bit, fault_hold=1, n_wait=40, n_after=2000):
 
 
 def test_the_reference_waits_at_the_posture_and_returns_within_the_rate_limit(lib, si):
-    """PRESSURE_FAULT up: the law's reference is the reading, exactly (its derivatives zero: nothing else moves
-    it); cleared: each sample's change <= reference_rate_max Ts + 1e-15 rad, and the commanded reference reached
-    exactly by the end (10 s: the offset decays with detection.THRESHOLDS resume_tau_s and drops to 0 below 1e-7)."""
+    """PRESSURE_FAULT up: the law's reference is the reading of the bit's first sample, exactly, while the reading
+    drifts on (its derivatives zero: nothing moves it); cleared: each sample's change <= reference_rate_max Ts +
+    1e-15 rad, and the commanded reference reached exactly by the end (10 s: the offset decays with
+    detection.THRESHOLDS resume_tau_s and drops to 0 below 1e-7)."""
     from pmpm_codegen.shared import Status
 
     Ts = si["control"]["sample_time"]
     rate = si["limits"]["reference_rate_max"]
     refs, thetas, yd = _run(lib, si, int(Status.PRESSURE_FAULT))
-    assert np.array_equal(refs[:40], thetas[:40])
+    assert np.array_equal(refs[:40], np.broadcast_to(thetas[0], refs[:40].shape))
+    assert np.abs(thetas[39] - thetas[0]).max() > 1e-4  # the reading moved meanwhile
     steps = np.abs(np.diff(refs[39:], axis=0))
     assert steps.max() <= rate * Ts + 1e-15, steps.max() / Ts
     assert steps.max() > 0.0
@@ -87,9 +91,9 @@ def test_no_wait_without_the_hold_or_on_a_posture_fault(lib, si, case):
 
 def test_the_stuck_closed_inlet_stays_within_the_rate_limit(build_dir):
     """Muscle 0's inlet stuck closed for 1 s from 8 s into the sine under the PID, the hold on (the fault campaign's
-    run): PRESSURE_FAULT raised, no hold while one muscle is short, the peak rate below reference_rate_max (measured
-    0.117 rad/s, 1.170 with the commanded reference: the proportional action on the error built up while muscle 0
-    could not fill), safe and recovered."""
+    run): PRESSURE_FAULT raised, safe, the peak rate below half reference_rate_max (measured 0.162 rad/s, 1.136 with
+    the commanded reference: the proportional action on the error built up while muscle 0
+    could not fill)."""
     from pmpm_codegen.sim.plant_config import load_plant_config
     from pmpm_codegen.sim.workers import _simulator
 
@@ -119,5 +123,5 @@ def test_a_bad_fault_reference_names_the_field(tmp_path, capsys):
     rc = main(["generate", "--config", str(bad), "--out", str(tmp_path / "o")])
     err = capsys.readouterr().err.strip()
     assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
-    assert err.startswith("pmpm-codegen: config error: control.fault_reference: must be one of follow, command"), err
+    assert err.startswith("pmpm-codegen: config error: control.fault_reference: must be one of posture, command"), err
     assert not (tmp_path / "o").exists()

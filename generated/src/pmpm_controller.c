@@ -595,28 +595,35 @@ PMPM_STAGE int continue_reference(pmpm_ctrl_t *ctrl, pmpm_sample_t *s)
     return continued;
 }
 
-/* 3c. one muscle short (control.fault_reference = "follow"; docs/design-notes.md, "The reference waits while a muscle
+/* 3c. one muscle short (control.fault_reference = "posture"; docs/design-notes.md, "The reference waits while a muscle
  * is short"): while the last sample's detector raised PRESSURE_FAULT without the hold (one muscle alone short of Eq.
- * 4's prediction: air lost downstream of its valves, a leak, a blocked inlet; control continues, nothing learnt), the
- * law's reference is the measured posture, its derivatives zero. The platform cannot follow the commanded reference
- * on two muscles, so an error against it only builds up, and the law's proportional action on that error kicks the
- * platform when the muscle fills again (the PID's stuck-closed inlet: 1.17 rad/s against the 1 rad/s limit). The
- * offset to the commanded reference is kept in resume_off: when the bit clears the reference returns to the
- * commanded one through 3b, its rate within limits.reference_rate_max. POSTURE_FAULT does not wait: it doubts the
- * angle reading itself, and always holds (or, with the predictor's "report", is not acted on). 1: it waits */
+ * 4's prediction: air lost downstream of its valves, a leak, a blocked inlet, or that muscle's reading stuck; control
+ * continues, nothing learnt), the law's reference waits at the posture measured when the bit rose, its derivatives
+ * zero. The platform cannot follow a moving reference on two muscles: an error against it only builds up, and the
+ * law's proportional action on it kicks the platform when the muscle fills again (the PID's stuck-closed inlet: 1.14
+ * rad/s against the 1 rad/s limit). Held, not following the reading: the posture loop stays closed (a stuck
+ * pressure reading makes the law overfill that muscle; following the posture, nothing would oppose the push). The
+ * offset to the commanded reference is kept in resume_off: when the bit clears, 3b returns to the commanded
+ * reference within limits.reference_rate_max. POSTURE_FAULT does not wait: it doubts the angle reading itself, and
+ * holds (with the predictor's "report": acted on by nothing). 1: it waits */
 PMPM_STAGE int wait_short(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_sample_t *s)
 {
     int i;
     if ((ctrl->status & PMPM_STATUS_PRESSURE_FAULT) == 0u || !ctrl->fault_hold) {
+        ctrl->waiting = 0u;
         return 0;
     }
     for (i = 0; i < PMPM_NQ; ++i) {
-        ctrl->resume_off[i] = in->theta[i] - s->yd[i];
-        ctrl->yd_prev[i] = s->yd[i] = in->theta[i];
+        if (!ctrl->waiting) {
+            ctrl->yd_prev[i] = in->theta[i]; /* the bit rose: the posture the reference waits at */
+        }
+        ctrl->resume_off[i] = ctrl->yd_prev[i] - s->yd[i];
+        s->yd[i] = ctrl->yd_prev[i];
         s->yd_dot[i] = PMPM_R(0.0);
         s->yd_ddot[i] = PMPM_R(0.0);
         s->yd_dddot[i] = PMPM_R(0.0);
     }
+    ctrl->waiting = 1u;
     return 1;
 }
 

@@ -132,7 +132,7 @@ def context(manifest: dict, precision: str) -> dict:
         "delay_compensation": si["control"].get("delay_compensation", "none"),
         "pressure_model": si["observer"].get("pressure_model", "none"),
         "hold_release": si["control"].get("hold_release", HOLD_RELEASE_DEFAULT),
-        "fault_reference_follow": si["control"].get("fault_reference", FAULT_REFERENCE_DEFAULT) == "follow",
+        "fault_reference_posture": si["control"].get("fault_reference", FAULT_REFERENCE_DEFAULT) == "posture",
         "angle_predictor": si["control"].get("angle_predictor", ANGLE_PREDICTOR_DEFAULT) != "none",
         "angle_predictor_hold": si["control"].get("angle_predictor", ANGLE_PREDICTOR_DEFAULT) == "hold",
         "Ts": si["control"]["sample_time"],
