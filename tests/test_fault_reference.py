@@ -9,8 +9,8 @@ short").
   reference constant: exact bound, 1e-15 rad of rounding), and reaches it exactly; with fault_hold = 0 (report
   only) or POSTURE_FAULT alone it does not wait;
 - closed loop: muscle 0's inlet stuck closed for 1 s from 8 s into the sine, the PID with the hold on: the platform's
-  peak rate below half limits.reference_rate_max (measured 1.136 -> 0.162 rad/s with the shut-off valve, the
-  campaign's unsafe run before);
+  peak rate below half limits.reference_rate_max (measured 1.184 -> 0.176 rad/s; 1.136 -> 0.162 with the shut-off
+  valve: the campaign's unsafe run before);
 - control.fault_reference is one of FAULT_REFERENCES: another value names the field and exits 2.
 """
 
@@ -91,7 +91,7 @@ def test_no_wait_without_the_hold_or_on_a_posture_fault(lib, si, case):
 
 def test_the_stuck_closed_inlet_stays_within_the_rate_limit(build_dir):
     """Muscle 0's inlet stuck closed for 1 s from 8 s into the sine under the PID, the hold on (the fault campaign's
-    run): PRESSURE_FAULT raised, safe, the peak rate below half reference_rate_max (measured 0.162 rad/s, 1.136 with
+    run): PRESSURE_FAULT raised, safe, the peak rate below half reference_rate_max (measured 0.176 rad/s, 1.184 with
     the commanded reference: the proportional action on the error built up while muscle 0
     could not fill)."""
     from pmpm_codegen.sim.plant_config import load_plant_config

@@ -8,7 +8,8 @@
   safe (but the PID after the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace
   reference
   seen by their bits, the JSON keys the issue asks for;
-- a leak keeps control (the bit, no hold); a reference step is smoothed within the rate limit;
+- a leak keeps control (the bit, no hold, the reference waiting at the posture); a reference step is smoothed
+  within the rate limit;
 - bad options: one line naming the option, exit 2 (refused where parsed).
 """
 
@@ -207,10 +208,11 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
 
 
 def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
-    """A leak: PRESSURE_FAULT raised, no hold, the loop keeps the posture (measured 0.14 deg ARC, against
-    6.6 deg with the hold before); a reference that jumps back by 6 deg when the beyond-the-workspace
-    fault clears: REFERENCE_CLAMPED and a return within limits.reference_rate_max (measured 2.6 rad/s
-    before the continuity rule)."""
+    """A leak: PRESSURE_FAULT raised, no hold, the loop keeps the posture (measured 0.51 deg ARC against the
+    commanded reference, the reference waiting at the posture while the bit is up: 0.14 deg with the commanded
+    reference, control.fault_reference = "command"; 6.6 deg with the hold before); a reference that jumps back by
+    6 deg when the beyond-the-workspace fault clears: REFERENCE_CLAMPED and a return within
+    limits.reference_rate_max (measured 2.6 rad/s before the continuity rule)."""
     from pmpm_codegen.sim.plant_config import load_plant_config
     from pmpm_codegen.sim.workers import _simulator
 
@@ -220,7 +222,7 @@ def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
     log = F.run_fault(s, "arc", plant, fault, 8.0)
     row = F.assess(log, fault, s.si, "arc")
     st = log["status"].astype(int)
-    assert row["detected"] and row["safe"] and row["max_excursion_deg"] < 0.5, row
+    assert row["detected"] and row["safe"] and row["max_excursion_deg"] < 0.75, row
     assert np.any(st & F.PRESSURE_FAULT) and not np.any(st & F.FAULT_HOLD)
     fault = F.Fault("reference_beyond", 8.0, 1.0)
     log = F.run_fault(s, "pid", plant, fault, 13.0)
