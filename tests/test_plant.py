@@ -295,8 +295,9 @@ class _PeriodSpy:
 def test_one_period_error_against_a_fine_step(lib, si, law):
     """The shipped step (plant.toml's valves.dt_max, Kutta's RK3) against a 10 us step, one period at a time from
     the states a closed loop passes through (the 1 Hz sine, the largest envelope sine: valves saturated, muscles
-    filled to the supply): the posture below a fifth of the encoder's step (measured 3.7e-3 mrad on 0.096), the
-    pressures below half the ADC's step (measured 79 Pa on 244; docs/design-notes.md "The plant's integrator")."""
+    filled to the supply): the posture below a fifth of the encoder's step (measured 5.0e-4 mrad on 0.096), the
+    pressures below half the ADC's step (measured 7 Pa on 244; 3.7e-3 mrad and 79 Pa at a 1 ms step;
+    docs/design-notes.md "The plant's integrator")."""
     from pmpm_codegen.sim.runner import Simulator
     from pmpm_codegen.sim.scenarios import envelope_scenario
 
