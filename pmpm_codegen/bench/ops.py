@@ -3,6 +3,7 @@ generation's time by stage."""
 
 from __future__ import annotations
 
+import signal
 import time
 from pathlib import Path
 
@@ -13,6 +14,14 @@ from ..model import arc, kinematics
 from ..model import platform as plat
 from ..model.graph import Graph, vec
 from ..pipeline import generate
+
+
+class _OutOfTime(Exception):
+    """An expansion that ran past operation_counts' timeout."""
+
+
+def _out_of_time(signum, frame):
+    raise _OutOfTime
 
 
 def operation_counts(si: dict, timeout_s: float = 60.0) -> dict:
@@ -29,19 +38,26 @@ def operation_counts(si: dict, timeout_s: float = 60.0) -> dict:
         defs = g.closure(flat)
         if len(defs) <= 120:  # the expansion of the larger ones does not finish in minutes
             t0 = time.perf_counter()
-            sub = {}
-            for s, e in defs:
-                sub[s] = e.xreplace(sub)
-            expanded = [sp.sympify(e).xreplace(sub) for e in flat]
-            syms = [s for m in ins for s in flat_colmajor(m)]
-            x = ca.SX.sym("x", len(syms))
+            previous = signal.signal(signal.SIGALRM, _out_of_time)
+            signal.alarm(max(1, int(timeout_s)))  # nor does every smaller one (the PID's nested saturations)
             try:
+                sub = {}
+                for s, e in defs:
+                    sub[s] = e.xreplace(sub)
+                expanded = [sp.sympify(e).xreplace(sub) for e in flat]
+                syms = [s for m in ins for s in flat_colmajor(m)]
+                x = ca.SX.sym("x", len(syms))
                 f = sp.lambdify(syms, expanded, [{"Max": ca.fmax, "Min": ca.fmin}, ca])
                 vals = f(*[x[i] for i in range(len(syms))])
                 row["lambdify_casadi_no_cse"] = codegen.operation_count(ca.Function("l", [x], [ca.vertcat(*vals)]))
                 row["lambdify_s"] = round(time.perf_counter() - t0, 3)
             except (RuntimeError, TypeError, NameError):  # Piecewise does not lambdify into CasADi
                 pass
+            except _OutOfTime:
+                row["lambdify_s"] = f"over {timeout_s:g} s"
+            finally:
+                signal.alarm(0)
+                signal.signal(signal.SIGALRM, previous)
         out[spec.name] = row
     out.update(casadi_ad_counts(si))
     return out
