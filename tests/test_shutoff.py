@@ -6,8 +6,8 @@ valve"), checked against references written apart from the generated C:
 - the plant: with the inlets shut the supply droop, the valve's closure and the line behind it are a 3-state ODE
   of their own, integrated by scipy's solve_ivp (DOP853, rtol 1e-11) from the equations of
   pmpm_codegen/model/plant.py and compared with pmpm_plant_period: Kutta's RK3 at a 10 us step to 1e-9 of the
-  supply pressure (measured 3.8e-10), at plant.toml's 0.5 ms to 1e-4 (measured 5.5e-5) and at 1 ms (bounded to 0.6 ms by the
-  line) to 2e-4 (measured 7.8e-5); the line's mass balance, m_l' = q_sh - Q_in - q_ex
+  supply pressure (measured 3.8e-10), at plant.toml's 0.5 ms to 1e-4 (measured 5.5e-5) and at 1 ms (bounded to
+  0.6 ms by the line) to 2e-4 (measured 7.8e-5); the line's mass balance, m_l' = q_sh - Q_in - q_ex
   with Q_in the inlets' flow of the default plant (its droop equation solved for it) at the same inlet pressure:
   1e-9 relative; the inlets see the line (the pressure rates equal the default plant's at dp_sup = dp_l): 1e-12;
 - the controller: supply_guard, the cut bit and the latched vent command against the oracle
