@@ -237,14 +237,21 @@ SENSOR = {
 }
 
 
-def predictor_accel_gain(si: dict) -> float:
-    """||I_c0^-1||_inf, 1/(kg m^2): the acceleration error per N m of torque error, the largest over the task channels
-    (I_c0 the task inertia of Eq. 1 at the home posture, as the torque residual uses it)."""
+def _ic0_inverse_columns(si: dict) -> list:
+    """The columns of I_c0^-1 (I_c0 the task inertia of Eq. 1 at the home posture, as the torque residual uses it):
+    cols[j][i] = (I_c0^-1)_ij, exact."""
     m = model_at(si).home()
     nq = si["derived"]["n_q"]
-    cols = [
+    return [
         exact.solve([row[:nq] for row in m["I_p"][:nq]], [1.0 if i == j else 0.0 for i in range(nq)]) for j in range(nq)
     ]
+
+
+def predictor_accel_gain(si: dict) -> float:
+    """||I_c0^-1||_inf, 1/(kg m^2): the acceleration error per N m of torque error, the largest over the task
+    channels."""
+    cols = _ic0_inverse_columns(si)
+    nq = len(cols)
     return max(sum(abs(cols[j][i]) for j in range(nq)) for i in range(nq))
 
 
@@ -279,24 +286,11 @@ def frozen_min_speed(si: dict, torque_band: float | None = None) -> float:
     return predictor_band(si, tb) / si["control"]["sample_time"]
 
 
-def still_platform_torque(si: dict) -> float:
-    """N m, the physics limit while the platform holds still (or moves below frozen_min_speed): a frozen reading of a
-    still platform is the reading of a platform the declared friction holds, until the measured pressures' torque
-    leaves the torque band (DET_TAU_ABS) about the load that held it: the torque residual's test, its time the law's
-    (how fast it builds that torque on the error the frozen reading shows), not the model's; with a reference that holds
-    still too, never (nothing is wrong until the reference moves)."""
-    return tau_abs(si)
-
-
 def predictor_context(si: dict) -> dict:
     """Template values of the posture predictor (templates/src/pmpm_controller.c.j2, `predict_posture`)."""
-    m = model_at(si).home()
     nq = si["derived"]["n_q"]
-    Ts = si["control"]["sample_time"]
-    Ts2 = exact.mpf(Ts) ** 2
-    cols = [
-        exact.solve([row[:nq] for row in m["I_p"][:nq]], [1.0 if i == j else 0.0 for i in range(nq)]) for j in range(nq)
-    ]
+    Ts2 = exact.mpf(si["control"]["sample_time"]) ** 2
+    cols = _ic0_inverse_columns(si)
     big = max(abs(x) for c in cols for x in c)
     cols = [[0.0 if abs(x) < 1e-9 * big else x for x in c] for c in cols]  # round-off of the largest: exactly 0
     return {
