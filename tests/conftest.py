@@ -52,16 +52,21 @@ def ref(lib):
     return Reference(lib.manifest["config"])
 
 
-def variant_library(tmp_path_factory, name: str, setting: str):
+def variant_library(tmp_path_factory, name: str, setting: str, section: str | None = None):
     """The default config with one of its commented-out settings switched on (``setting``, e.g.
-    ``'hold_release = "immediate"'``: the line ``# setting`` in configs/default.toml), generated and built for the
-    host; its Library. For the variants whose branches the default config does not render."""
+    ``'hold_release = "immediate"'``: the line ``# setting`` in configs/default.toml), or, with ``section``, the
+    setting added at the top of that section (a key the file does not mention), generated and built for the host;
+    its Library. For the variants whose branches the default config does not render."""
     from pmpm_codegen.bindings import Library
     from pmpm_codegen.build import build
     from pmpm_codegen.pipeline import generate
 
     tmp = tmp_path_factory.mktemp(name)
-    text = (ROOT / "configs" / "default.toml").read_text().replace(f"# {setting}", setting)
+    text = (ROOT / "configs" / "default.toml").read_text()
+    if section is None:
+        text = text.replace(f"# {setting}", setting)
+    else:
+        text = text.replace(f"[{section}]\n", f"[{section}]\n{setting}\n", 1)
     assert setting in text
     (tmp / f"{name}.toml").write_text(text)
     generate(tmp / f"{name}.toml", tmp / "gen")

@@ -17,7 +17,7 @@ import pytest
 from pmpm_codegen import check
 from pmpm_codegen.model.baseline import GAIN_NAMES
 
-from .conftest import GENERATED, ROOT
+from .conftest import ROOT, variant_library
 
 
 def _gains(si):
@@ -105,35 +105,23 @@ def test_the_integral_holds_while_its_muscle_cannot_follow(lib, si, ref):
 @pytest.fixture(scope="module")
 def clamp_only(tmp_path_factory):
     """The default config with control.pid_anti_windup = "clamp" (the integral clamp alone, the law before the
-    conditional integration), generated and built for the host: (gen, build) folders."""
-    from pmpm_codegen.build import build
-    from pmpm_codegen.pipeline import generate
-
-    tmp = tmp_path_factory.mktemp("clamp_only")
-    text = (
-        (ROOT / "configs" / "default.toml")
-        .read_text()
-        .replace("[control]\n", '[control]\npid_anti_windup = "clamp"\n', 1)
-    )
-    (tmp / "clamp.toml").write_text(text)
-    generate(tmp / "clamp.toml", tmp / "gen")
-    build(tmp / "gen", tmp / "b", run_tests=False, progress=lambda m: None)
-    return str(tmp / "gen"), str(tmp / "b")
+    conditional integration), generated and built for the host: its Library."""
+    return variant_library(tmp_path_factory, "clamp_only", 'pid_anti_windup = "clamp"', section="control")
 
 
-def test_a_stuck_closed_inlet_winds_the_integral_less(build_dir, clamp_only):
+def test_a_stuck_closed_inlet_winds_the_integral_less(lib, clamp_only):
     """Muscle 0's inlet stuck closed for 1 s from 8 s into the sine under the PID, report only (fault_hold = 0:
     the fault bits freeze nothing, so the integral is the anti-windup's alone), to 11 s. Once the inlet command
     saturates, the channels it drives stop integrating; against the same run with the clamp alone the platform
     moves less when the inlet frees (measured: excursion 3.92 -> 2.41 deg, peak rate 2.26 -> 1.96 rad/s)."""
     from pmpm_codegen.sim import faults as F
     from pmpm_codegen.sim.plant_config import load_plant_config
-    from pmpm_codegen.sim.workers import _simulator
+    from pmpm_codegen.sim.runner import Simulator
 
     fault = F.Fault("valve_stuck_closed", 8.0, 1.0)
     rows = {}
-    for name, (gen, b) in (("conditional", (str(GENERATED), str(build_dir))), ("clamp", clamp_only)):
-        s = _simulator(gen, b)
+    for name, library in (("conditional", lib), ("clamp", clamp_only)):
+        s = Simulator.from_library(library)
         assert s.si["control"].get("pid_anti_windup", "conditional") == name
         log = F.run_fault(s, "pid", load_plant_config(None, s.si), fault, 11.0, hold=False)
         rows[name] = F.assess(log, fault, s.si, "pid")

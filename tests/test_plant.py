@@ -29,6 +29,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from pmpm_codegen.bench.loop import _Without
 from pmpm_codegen.config import ConfigError
 from pmpm_codegen.model.plant import I_HYST, I_SPOOL, I_SUPPLY, N_STATE, PARAMS
 from pmpm_codegen.sim.plant_config import SENSOR_DRAWN, load_plant_config
@@ -268,17 +269,13 @@ def test_zero_dead_time_is_the_old_integrator(lib, si):
         assert xs[k][I_SUPPLY] == 0.0
 
 
-class _PeriodSpy:
+class _PeriodSpy(_Without):
     """The library with pmpm_sim_run hidden (the runner falls back to its Python loop) and every
     pmpm_plant_period call recorded: the state, levels, duties, disturbance and parameters it started from."""
 
     def __init__(self, lib):
-        self._lib, self._ffi, self.calls = lib.lib, lib.ffi, []
-
-    def __getattr__(self, k):
-        if k == "pmpm_sim_run":
-            raise AttributeError(k)
-        return getattr(self._lib, k)
+        super().__init__(lib.lib, "pmpm_sim_run")
+        self._ffi, self.calls = lib.ffi, []
 
     def pmpm_plant_period(self, x, level, duty, d_p, params, pwm):
         ffi = self._ffi
