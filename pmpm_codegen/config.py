@@ -66,6 +66,11 @@ PID_ANTI_WINDUP_DEFAULT = "conditional"
 #: "command" (the commanded reference, as before); the default where the config is silent: posture
 FAULT_REFERENCES = ("posture", "command")
 FAULT_REFERENCE_DEFAULT = "posture"
+#: control.short_draining: one muscle short (PRESSURE_FAULT) whose reading also fell by more than the residual's band in
+#: its window (air leaving a muscle the law feeds: its inlet open on a lost supply): "hold" starts the fault hold,
+#: "report" keeps control as for any one short muscle (as before); the default where the config is silent: hold
+SHORT_DRAININGS = ("hold", "report")
+SHORT_DRAINING_DEFAULT = "hold"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 
@@ -147,6 +152,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "angle_predictor": choice(ANGLE_PREDICTORS, optional=True),
         "pid_anti_windup": choice(PID_ANTI_WINDUPS, optional=True),
         "fault_reference": choice(FAULT_REFERENCES, optional=True),
+        "short_draining": choice(SHORT_DRAININGS, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),
         "condition_limit": number("-", lambda x: None if x > 1.0 else "must exceed 1"),

@@ -9,7 +9,7 @@
   reference
   seen by their bits, the JSON keys the issue asks for;
 - a leak keeps control (the bit, no hold, the reference waiting at the posture); a reference step is smoothed
-  within the rate limit;
+  within the rate limit; a short muscle that drains (the PID's inlet open on a lost supply) is held;
 - bad options: one line naming the option, exit 2 (refused where parsed).
 """
 
@@ -205,6 +205,27 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
             stop = np.argmin(free) if not free.all() else n
             assert np.all(seg[:stop].max(axis=1) <= k[:stop] / n + 1e-12), (law, e)
         assert np.any(log["duty"][ends[0] : ends[0] + n].max(axis=1) > 0), law
+
+
+def test_a_draining_muscle_is_held(build_dir):
+    """control.short_draining = "hold" (the default): the supply lost at 6 s while the PID feeds muscle 1 alone, its
+    inlet wide open: that muscle alone is short and its air leaves through the inlet. Held within 0.25 s of the onset
+    (measured 0.155 s), the platform within 3 deg of the reference and 0.5 rad/s (measured 1.9 deg, 0.19 rad/s); as one
+    short muscle that keeps control (the behaviour before, "report") it drained to atmosphere: the hold came 1.02 s
+    after the onset, at 11.0 deg and 4.2 rad/s when the supply returned into the open inlet."""
+    from pmpm_codegen.config import SHORT_DRAINING_DEFAULT
+    from pmpm_codegen.sim.plant_config import load_plant_config
+    from pmpm_codegen.sim.workers import _simulator
+
+    s = _simulator(str(GENERATED), str(build_dir))
+    assert s.si["control"].get("short_draining", SHORT_DRAINING_DEFAULT) == "hold"
+    plant = load_plant_config(None, s.si)
+    fault = F.Fault("supply_lost", 6.0, 1.0)
+    log = F.run_fault(s, "pid", plant, fault, 9.0)
+    row = F.assess(log, fault, s.si, "pid")
+    held = np.nonzero((log["status"].astype(int) & F.FAULT_HOLD) != 0)[0]
+    assert held.size and log["t"][held[0]] - fault.onset_s <= 0.25, log["t"][held[:1]]
+    assert row["safe"] and row["max_excursion_deg"] < 3.0 and row["max_rate_rad_s"] < 0.5, row
 
 
 def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):

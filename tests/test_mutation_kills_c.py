@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from pmpm_codegen.export import detection
 from pmpm_codegen.model.arc import design_layout, design_vector
 from pmpm_codegen.reference import ReferenceController
 
@@ -153,7 +154,8 @@ def test_detector_pressure_residual_follows_eq4(lib, si, ref):
     with the model's constants at home (export/detection.context, each checked against the model in
     tests/test_faults.py): in closed loop on the controller's own model with a moving reference, at every sample
     after the first, from the state the step started from, R' = P_LEAK R + (p - p_prev) - pred and
-    S' = P_LEAK S + P_REL |pred| + (P_WORK_QUIET + P_WORK_GAIN E) |w|, where
+    S' = P_LEAK S + P_REL |pred| + (P_WORK_QUIET + P_WORK_GAIN E) |w|, M' = P_LEAK M + (p - p_prev) (the measured
+    changes' sum a short muscle's draining is judged by), where
     pred = (FLOW q_(k-2) - WORK (p_prev + p_atm)(3 c2 - 1) eps_dot) / V, eps_dot = J_p0 theta_dot^ / L0 (the
     observer's rate of this sample), c2 = (1 - eps)^2 cos^2 a0, V = VK (1 - eps)(1 - c2) + V_dead; relative 1e-9
     of the largest term. The volume work's part must matter (it reaches 10 % of the flow's)."""
@@ -173,7 +175,7 @@ def test_detector_pressure_residual_follows_eq4(lib, si, ref):
     for k in range(int(1.5 / Ts)):
         r = smooth_step(k * Ts, np.zeros(nq), np.radians([4.0, -3.0, 0.0][:nq]), 0.2, 0.5)
         theta, p = x[0:3].copy(), x[6:9].copy()
-        before = {f: ctrl.field(f).copy() for f in ("det_r", "det_s", "det_q", "det_p_prev")}
+        before = {f: ctrl.field(f).copy() for f in ("det_r", "det_s", "det_m", "det_q", "det_p_prev")}
         n0 = int(ctrl.state.det_n)
         duty, st = ctrl.step(theta, p, *r)
         if n0 > 0 and st & 0x7 == 0:
@@ -190,6 +192,8 @@ def test_detector_pressure_residual_follows_eq4(lib, si, ref):
             scale = max(1.0, np.abs(before["det_r"]).max(), np.abs(p - before["det_p_prev"]).max(), np.abs(pred).max())
             worst = max(worst, np.abs(ctrl.field("det_r") - r_want).max() / scale)
             worst = max(worst, np.abs(ctrl.field("det_s") - s_want).max() / max(1.0, np.abs(s_want).max()))
+            m_want = c["det_p_leak"] * before["det_m"] + (p - before["det_p_prev"])
+            worst = max(worst, np.abs(ctrl.field("det_m") - m_want).max() / max(1.0, np.abs(m_want).max()))
             work_max, flow_max = max(work_max, np.abs(w).max()), max(flow_max, np.abs(flow).max())
             checked += 1
         for _ in range(10):
@@ -200,11 +204,13 @@ def test_detector_pressure_residual_follows_eq4(lib, si, ref):
 
 
 @pytest.mark.parametrize("short", [(0,), (0, 1), (0, 1, 2)])
-def test_more_than_one_muscle_short_is_held_one_is_a_leak(lib, si, short):
+def test_short_muscles_are_held_when_more_than_one_or_draining(lib, si, short):
     """After the arming time, the muscles of ``short`` read 0.5 bar less than a moment ago with no flow to explain it:
     on the first sample that raises PMPM_STATUS_PRESSURE_FAULT (before the torque residual's count can raise the
-    posture fault), the hold (PMPM_STATUS_FAULT_HOLD) is set exactly when more than one muscle is short (detect's
-    rule: one muscle alone short is air lost downstream of its valves, and control continues)."""
+    posture fault), the hold (PMPM_STATUS_FAULT_HOLD) is set: by detect's rule "more than one muscle short" for two
+    and three, and for one alone because its reading fell by more than P_ABS in the residual's window (it drains;
+    control.short_draining = "hold"). One muscle short that keeps its pressure (the law feeds a leak, a blocked inlet)
+    keeps control: tests/test_faults.py, the leak."""
     nq = si["derived"]["n_q"]
     ctrl = lib.controller()
     p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
@@ -221,7 +227,8 @@ def test_more_than_one_muscle_short_is_held_one_is_a_leak(lib, si, short):
             first = st
             break
     assert first is not None and first & 0x400 == 0, hex(first or 0)
-    assert bool(first & 0x800) == (len(short) > 1), (short, hex(first))
+    assert first & 0x800, (short, hex(first))
+    assert (len(short) > 1) or ctrl.field("det_m")[short[0]] < -detection.THRESHOLDS["p_abs"], ctrl.field("det_m")
 
 
 def test_observer_restarts_after_more_than_reset_after_rejected_samples(lib, si):
@@ -343,8 +350,8 @@ def test_smoothstep7_writes_every_order_outside_its_ramp(lib):
 
 
 def test_the_detector_starts_from_zero_sums(lib, si):
-    """At a (re)start (the first accepted sample, and the first after a rejected one) the detector's leaky sums R and
-    S are 0 (pmpm_controller.c detect: the residuals run from there) and its baseline is the residual itself."""
+    """At a (re)start (the first accepted sample, and the first after a rejected one) the detector's leaky sums R,
+    S and M are 0 (pmpm_controller.c detect: the residuals run from there) and its baseline is the residual itself."""
     nq = si["derived"]["n_q"]
     ref = [np.zeros(nq)] * 4
     p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
@@ -355,6 +362,7 @@ def test_the_detector_starts_from_zero_sums(lib, si):
         if k in (0, 7):
             assert np.array_equal(ctrl.field("det_r"), np.zeros(3)), (k, ctrl.field("det_r"))
             assert np.array_equal(ctrl.field("det_s"), np.zeros(3)), (k, ctrl.field("det_s"))
+            assert np.array_equal(ctrl.field("det_m"), np.zeros(3)), (k, ctrl.field("det_m"))
             assert np.array_equal(ctrl.field("det_tau")[:nq], np.zeros(nq)), (k, ctrl.field("det_tau"))
         elif k != 6:
             assert np.any(ctrl.field("det_r") != 0.0), k  # the sums do move once running

@@ -79,6 +79,7 @@ typedef struct pmpm_ctrl {
     pmpm_real det_q[2 * PMPM_NMUSCLES];   /* kg/s, flow of the last command [0..2] and of the one before [3..5] */
     pmpm_real det_r[PMPM_NMUSCLES];       /* Pa, leaky sum of the pressure residuals */
     pmpm_real det_s[PMPM_NMUSCLES];       /* Pa, the prediction's band: leaky sum of p_rel |prediction| + p_work |its volume work's part| */
+    pmpm_real det_m[PMPM_NMUSCLES];       /* Pa, leaky sum of the measured pressure changes (the residual's window) */
     pmpm_real det_base[PMPM_NQ];          /* channel units, slow baseline of the torque residual */
     pmpm_real det_tau[PMPM_NQ];           /* channel units, torque residual minus its baseline */
     pmpm_real det_env;                    /* channel units, motion part of the torque band (all channels), decaying with the baseline */

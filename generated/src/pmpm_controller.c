@@ -379,14 +379,19 @@ static inline int predict_posture(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_
  * at theta = 0 (eps = eps0 + J_p0 theta / L0); V(eps) is the model's. For DET_ARM samples after a
  * (re)start (the observer's and the flow history's start-up transient) the residuals run unjudged.
  * The hold: a posture fault, a pressure above its prediction (a sensor reading high, a valve passing
- * air it was not commanded to) or more than one muscle short. One muscle alone short of its prediction
- * is air lost downstream of the valves (a leak, a blocked inlet): reported, and control continues. With the posture
+ * air it was not commanded to) or more than one muscle short, or one short muscle whose reading fell by more
+ * than P_ABS in the residual's window (leaky sum M of the measured changes; control.short_draining = "hold"):
+ * air leaving a muscle the law feeds, through its open inlet when the supply is lost (the PID's inlet wide
+ * open drained its muscle to atmosphere and left the workspace). One muscle alone short of its
+ * prediction and keeping its pressure is air lost downstream of the valves (a leak the law makes up, a blocked
+ * inlet): reported, and control continues. With the posture
  * predictor a stage (always inlined into the step): GCC no longer inlines it on its own then. */
 PMPM_STAGE uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES], const pmpm_real p[PMPM_NMUSCLES],
                        const pmpm_real x3[PMPM_NMUSCLES], const pmpm_real yd_ddot[PMPM_NQ], uint32_t *report)
 {
     uint32_t low = 0u;
     uint32_t high = 0u;
+    uint32_t falling = 0u;
     uint32_t bits = 0u;
     int out = 0;
     int i, j;
@@ -408,14 +413,20 @@ PMPM_STAGE uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES],
         if (start) {
             ctrl->det_r[i] = PMPM_R(0.0);
             ctrl->det_s[i] = PMPM_R(0.0);
+            ctrl->det_m[i] = PMPM_R(0.0);
         } else {
             pmpm_real w; /* the volume work's part (its speed the observer's, so its own band) */
             const pmpm_real pred = eq4_change(ctrl, theta, i, &w);
-            ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + (p[i] - ctrl->det_p_prev[i]) - pred;
+            const pmpm_real dp = p[i] - ctrl->det_p_prev[i];
+            ctrl->det_r[i] = DET_P_LEAK * ctrl->det_r[i] + dp - pred;
             ctrl->det_s[i] = DET_P_LEAK * ctrl->det_s[i] + DET_P_REL * pmpm_fabs(pred) + p_work * pmpm_fabs(w);
+            ctrl->det_m[i] = DET_P_LEAK * ctrl->det_m[i] + dp;
             if (pmpm_fabs(ctrl->det_r[i]) > DET_P_ABS + ctrl->det_s[i]) {
                 if (ctrl->det_r[i] < PMPM_R(0.0)) {
                     low++;
+                    if (ctrl->det_m[i] < -DET_P_ABS) {
+                        falling++; /* short, and draining (control.short_draining = "hold") */
+                    }
                 } else {
                     high++;
                 }
@@ -452,7 +463,7 @@ PMPM_STAGE uint32_t detect(pmpm_ctrl_t *ctrl, const pmpm_real theta[PMPM_NAXES],
     if (parted) { /* "report": the status bit alone (pmpm_ctrl_step), no hold, nothing frozen */
         *report = PMPM_STATUS_POSTURE_FAULT;
     }
-    if ((bits & PMPM_STATUS_POSTURE_FAULT) != 0u || high != 0u || low > 1u) {
+    if ((bits & PMPM_STATUS_POSTURE_FAULT) != 0u || high != 0u || low > 1u || falling != 0u) {
         bits |= PMPM_STATUS_FAULT_HOLD;
     }
     return bits;
