@@ -82,7 +82,9 @@ OFFSET_PA = 3.0e4
 LEAK = 0.3
 BEYOND_DEG = 12.0
 BEYOND_RISE_S = 2.0
-ONSETS_S = (3.0, 8.0)
+#: s, the fault onsets of the campaign: eight phases of the fault runs' sine (period 20 s), the platform rising, at its
+#: turn and falling (two onsets, 3 and 8 s, hid 4 of the PID's 5 unsafe runs); 3 s first: the quick campaign's
+ONSETS_S = (3.0, 2.0, 4.5, 6.0, 7.0, 8.0, 9.5, 11.0)
 DURATION_S = 1.0
 AFTER_S = 4.0  # simulated after the fault clears
 SINE_PERIOD = 20.0
