@@ -60,11 +60,17 @@ SHUTOFF_CUT_COUNT = 3
 SHUTOFF_CUT_RISE = 2.0 * THRESHOLDS["p_abs"]
 
 
+def shutoff_stroke_samples(si: dict) -> int:
+    """Samples the supply shut-off valve takes to move (DET_CUT_STROKE): its response time (95 % of the stroke) in
+    samples, rounded up. From the hold's first sample (the cut commanded) the line behind a venting valve is vented
+    this many samples later: a reading that falls from then on is a muscle emptying into the line."""
+    return math.ceil(si["shutoff"]["response_time"] / si["control"]["sample_time"] - 1e-9)
+
+
 def shutoff_open_samples(si: dict) -> int:
-    """Samples before a hold's end at which the supply shut-off valve reopens (DET_CUT_OPEN): its response time, the
+    """Samples before a hold's end at which the supply shut-off valve reopens (DET_CUT_OPEN): its stroke, the
     loop's one sample of delay and one more, so that the line is at the supply pressure when the law resumes."""
-    ts = si["control"]["sample_time"]
-    return math.ceil(si["shutoff"]["response_time"] / ts - 1e-9) + 2
+    return shutoff_stroke_samples(si) + 2
 
 
 def tau_abs(si: dict) -> float:

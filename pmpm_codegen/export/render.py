@@ -110,6 +110,7 @@ def _shutoff_context(si: dict) -> dict | None:
         "cut_step": detection.SHUTOFF_CUT_STEP,
         "cut_count": detection.SHUTOFF_CUT_COUNT,
         "open_samples": detection.shutoff_open_samples(si),
+        "stroke_samples": detection.shutoff_stroke_samples(si),
     }
 
 

@@ -4,7 +4,8 @@ shut-off valve"), not from the C.
 
 The guard runs on the samples that hold (the detector's hold: every valve shut) with the conditioned readings p
 (clamped to [0, supply]). It keeps, per muscle, the run of held samples in a row whose reading moved by more than
-``step`` (rising; or, a venting valve, falling once ``open_samples`` held samples passed) and the reading the run
+``step`` (rising; or, a venting valve, falling once ``stroke_samples`` held samples passed: the valve's response
+time, the line vented from then) and the reading the run
 started from; a run of ``count`` samples that moved by more than ``rise`` in all latches the cut. The cut bit: latched,
 or holding with fewer than ``hold_clear - open_samples`` clean samples. Latched, the command shuts every inlet; a
 venting valve's opens each outlet by ``(p_i - r (p0_i + rise)) / rise`` in [0, 1], r = min(1, min_j p_j / (p0_j +
@@ -18,7 +19,14 @@ import math
 
 import numpy as np
 
-from ..export.detection import SHUTOFF_CUT_COUNT, SHUTOFF_CUT_RISE, SHUTOFF_CUT_STEP, THRESHOLDS, shutoff_open_samples
+from ..export.detection import (
+    SHUTOFF_CUT_COUNT,
+    SHUTOFF_CUT_RISE,
+    SHUTOFF_CUT_STEP,
+    THRESHOLDS,
+    shutoff_open_samples,
+    shutoff_stroke_samples,
+)
 
 
 class ReferenceShutoff:
@@ -27,6 +35,7 @@ class ReferenceShutoff:
     def __init__(self, si: dict):
         self.vents = bool(si["shutoff"]["vents"])
         self.open_samples = shutoff_open_samples(si)
+        self.stroke_samples = shutoff_stroke_samples(si)
         self.hold_clear = int(THRESHOLDS["hold_clear"])
         self.step_pa, self.count, self.rise = SHUTOFF_CUT_STEP, SHUTOFF_CUT_COUNT, SHUTOFF_CUT_RISE
         self.reset()
@@ -53,7 +62,7 @@ class ReferenceShutoff:
                 r = 0
             elif d > self.step_pa:
                 r = r + 1 if r > 0 else 1
-            elif self.vents and d < -self.step_pa and self.n > self.open_samples:
+            elif self.vents and d < -self.step_pa and self.n > self.stroke_samples:
                 r = r - 1 if r < 0 else -1
             else:
                 r = 0
