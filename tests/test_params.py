@@ -541,3 +541,33 @@ def test_a_program_on_the_workspace_edge_is_accepted_one_ulp_beyond_refused(lib_
         below[j] = np.nextafter(lo[j], np.float32(-np.inf))
         above[j] = np.nextafter(hi[j], np.float32(np.inf))
         assert result(below, hi) == REJECTED and result(lo, above) == REJECTED, j
+
+
+def test_a_block_for_a_board_holding_fewer_sines(si):
+    """params.for_board (the host's block in the layout a board declares in HELLO_REPLY, e.g. the STM32F4 link image
+    without the multisine's sines): equal, byte for byte, to the block packed in that layout; a CRC fault and a
+    wrong length field carried over; a multisine of more sines than the board holds refused."""
+    nq = si["derived"]["n_q"]
+    design = arc.design_vector(si["design"], nq)
+    prog = {"kind": "smooth_step", "start": [0.0, 0.0], "goal": [0.02, -0.01], "rise_time": 2.0, "t0": 1.0}
+    full = params.pack(design, si["pid"], prog, "drc", nq)
+    for s in (0, 3, params.MAX_SINES):
+        want = params.pack(design, si["pid"], prog, "drc", nq, max_sines=s)
+        assert params.board_sines(nq, len(design), len(want)) == s
+        assert params.for_board(full, len(want)) == want
+        bad = full[:-1] + bytes([full[-1] ^ 0x01])  # a CRC bit flipped: still one bit off in the board's layout
+        got = params.for_board(bad, len(want))
+        assert got[:-2] == want[:-2] and struct.unpack("<H", got[-2:])[0] ^ struct.unpack("<H", want[-2:])[0] == 0x0100
+    off = bytearray(full)
+    struct.pack_into("<H", off, 2, 1234)  # a wrong length field stays wrong
+    assert struct.unpack_from("<H", params.for_board(bytes(off), params.size(nq, len(design), 0)), 2)[0] == 1234
+    ms = {"kind": "multisine", "period": 20.0, "fade": 2.0, "n_sines": 1, "harmonic": [1]}
+    ms.update(sine_amplitude=[[0.01, 0.0]], sine_phase=[[0.0, 0.0]])
+    block = params.pack(design, si["pid"], ms, "arc", nq)
+    with pytest.raises(ValueError, match="at most 0 sines"):
+        params.for_board(block, params.size(nq, len(design), 0))
+    assert params.for_board(block, params.size(nq, len(design), 1)) == params.pack(
+        design, si["pid"], ms, "arc", nq, max_sines=1
+    )
+    with pytest.raises(ValueError, match="fits no multisine"):
+        params.for_board(block, params.size(nq, len(design), 0) + 1)

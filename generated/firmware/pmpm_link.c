@@ -333,7 +333,9 @@ static void reply_hello(pmpm_link_board_t *b)
     *o++ = b->reset_cause;
     *o++ = b->reset_flags;
     *o++ = (uint8_t)(watchdog_ms & 0xFFu);
-    *o = (uint8_t)(watchdog_ms >> 8);
+    *o++ = (uint8_t)(watchdog_ms >> 8);
+    *o++ = (uint8_t)(PMPM_LINK_PARAMS_BODY & 0xFFu);
+    *o = (uint8_t)(PMPM_LINK_PARAMS_BODY >> 8);
     b->reply_len = pmpm_link_frame(PMPM_LINK_HELLO_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
 }
 

@@ -20,7 +20,8 @@
  *                                        u32 calibration ticks, u32 calibration instructions,
  *                                        u32 sample time us, u8 config sha256[8], u8 reset cause (PMPM_LINK_RESET_*),
  *                                        u8 reset flags (the board's own: STM32F4 RCC_CSR bits 31..24 at start),
- *                                        u16 watchdog timeout ms of this session (0: no watchdog)
+ *                                        u16 watchdog timeout ms of this session (0: no watchdog),
+ *                                        u16 bytes of the parameter block it takes (PMPM_LINK_PARAMS_BODY)
  *   COMMAND      0x82      board->host   u32 sample, f32 duty[6], u32 controller status, u32 link status,
  *                                        u32 profile ticks of pmpm_ctrl_step, u32 frame errors so far
  *   STOP_REPLY   0x83      board->host   u32 frame errors, u32 stack bytes used
@@ -48,7 +49,8 @@
  * watchdog must outlast it, pmpm_watchdog.h). The reset cause is the board's last reset's, the same in
  * every HELLO_REPLY until the next reset (a watchdog reset: the firmware hung and the board restarted with
  * every valve closed).
- * Version 4 sends the parameter block in pieces (PARAMS: offset and data; PIECE_REPLY; PMPM_LINK_E_PIECE);
+ * Version 5 adds the parameter block's size to HELLO_REPLY (an image may hold fewer multisine sines, so a shorter
+ * block: the STM32F4 link image holds none); version 4 sends the parameter block in pieces (PARAMS: offset and data; PIECE_REPLY; PMPM_LINK_E_PIECE);
  * version 3 added the reset cause, the reset flags and the watchdog timeout to HELLO_REPLY; version 2 added
  * PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
  * Everything is static: the parser holds one frame buffer (the longest host->board frame, SENSORS) and
@@ -65,7 +67,7 @@
 extern "C" {
 #endif
 
-#define PMPM_LINK_VERSION 4u
+#define PMPM_LINK_VERSION 5u
 #define PMPM_LINK_NQ 2
 #define PMPM_LINK_SAMPLE_US 5000u
 #define PMPM_LINK_CONFIG_SHA "f8fcbcbf0ecad18b" /* first PMPM_LINK_CONFIG_SHA_BYTES bytes of the config sha256, hex */
@@ -94,11 +96,16 @@ extern "C" {
 #define PMPM_LINK_HEADER 4u
 #define PMPM_LINK_HELLO_BODY 4u
 #define PMPM_LINK_SENSORS_BODY (4u + 4u * (PMPM_LINK_NAXES + PMPM_LINK_NMUSCLES + PMPM_LINK_NREF * PMPM_LINK_NQ)) /* 4 + 4 PMPM_LINK_NSENSORS */
-#define PMPM_LINK_HELLO_REPLY_BODY 32u
+#define PMPM_LINK_HELLO_REPLY_BODY 34u
 #define PMPM_LINK_COMMAND_BODY 44u
 #define PMPM_LINK_STOP_REPLY_BODY 8u
 #define PMPM_LINK_ERROR_BODY 4u
-#define PMPM_LINK_PARAMS_BODY 466u /* PMPM_PARAMS_SIZE */
+#ifndef PMPM_TRAJ_MAX_SINES /* the sines of a multisine the image's reference program holds (pmpm_trajectory.h) */
+#define PMPM_TRAJ_MAX_SINES 12
+#endif
+/* PMPM_PARAMS_SIZE: the block's bytes without sines and those of each sine (harmonic, amplitudes, phases); 466
+ * with 12 sines. HELLO_REPLY tells the host, which lays its blocks out to match (link/params.py for_board). */
+#define PMPM_LINK_PARAMS_BODY (226u + 20u * (unsigned)PMPM_TRAJ_MAX_SINES)
 #define PMPM_LINK_PARAMS_REPLY_BODY 8u
 #define PMPM_LINK_PIECE_REPLY_BODY 4u
 /* the longest piece of a block in one PARAMS frame: its frame (offset and data) no longer than a SENSORS frame */

@@ -21,7 +21,10 @@ extern "C" {
 #define PMPM_TRAJ_SINUSOID 2u    /* start + amplitude sin(2 pi t / period + phase) */
 #define PMPM_TRAJ_MULTISINE 3u   /* start + w(t) sum_h sine_amplitude[h] sin(2 pi harmonic[h] t / period + sine_phase[h]),
                                     w = smoothstep7(t / fade): the identification excitation */
+#ifndef PMPM_TRAJ_MAX_SINES /* an image may hold fewer (the STM32F4 link image none: cmake/PmpmFirmware.cmake); the
+                              * parameter block's layout follows (pmpm_params.h, PMPM_LINK_PARAMS_BODY) */
 #define PMPM_TRAJ_MAX_SINES 12
+#endif
 #define PMPM_TRAJ_NORDERS 4 /* a reference and its derivatives: y_d, y_d', y_d'', y_d''' (ref[PMPM_TRAJ_NORDERS * PMPM_NQ]) */
 
 typedef struct pmpm_traj {
@@ -36,9 +39,11 @@ typedef struct pmpm_traj {
     /* multisine (the fields above: start, period) */
     pmpm_real fade;                 /* s, > 0: fade-in time */
     uint32_t n_sines;               /* <= PMPM_TRAJ_MAX_SINES */
+#if PMPM_TRAJ_MAX_SINES > 0 /* (none: a multisine program is refused by pmpm_params_apply) */
     pmpm_real harmonic[PMPM_TRAJ_MAX_SINES];                 /* integer multiples of 1/period */
     pmpm_real sine_amplitude[PMPM_TRAJ_MAX_SINES][PMPM_NQ];  /* rad */
     pmpm_real sine_phase[PMPM_TRAJ_MAX_SINES][PMPM_NQ];      /* rad */
+#endif
 } pmpm_traj_t;
 
 /* f(s) = 35 s^4 - 84 s^5 + 70 s^6 - 20 s^7 on [0, 1] (0 before, 1 after) and df/ds, d2f/ds2, d3f/ds3. */

@@ -96,7 +96,7 @@ static int program_valid(const uint8_t *block)
     pmpm_real r[PMPM_NQ];
     uint32_t kind = u32_at(block, PMPM_PARAMS_OFF_KIND), ns = u32_at(block, PMPM_PARAMS_OFF_N_SINES), off, h;
     int j;
-    if (kind > PMPM_TRAJ_MULTISINE || ns > NS) {
+    if (kind > PMPM_TRAJ_MULTISINE || ns > NS || (NS == 0 && kind == PMPM_TRAJ_MULTISINE)) { /* (no sines: no multisine) */
         return 0;
     }
     for (off = PMPM_PARAMS_OFF_START; off < PMPM_PARAMS_OFF_CRC; off += 4u) {
@@ -134,11 +134,15 @@ static void program_at(const uint8_t *block, pmpm_traj_t *t)
     reals_at(block, PMPM_PARAMS_OFF_PHASE, t->phase, PMPM_NQ);
     t->fade = real_at(block, PMPM_PARAMS_OFF_FADE);
     t->n_sines = u32_at(block, PMPM_PARAMS_OFF_N_SINES);
+#if NS > 0
     reals_at(block, PMPM_PARAMS_OFF_HARMONIC, t->harmonic, NS);
     for (h = 0; h < NS; ++h) {
         reals_at(block, PMPM_PARAMS_OFF_SINE_AMPLITUDE + 4u * h * PMPM_NQ, t->sine_amplitude[h], PMPM_NQ);
         reals_at(block, PMPM_PARAMS_OFF_SINE_PHASE + 4u * h * PMPM_NQ, t->sine_phase[h], PMPM_NQ);
     }
+#else
+    (void)h;
+#endif
 }
 
 uint32_t pmpm_params_apply(pmpm_ctrl_t *ctrl, pmpm_traj_t *program, const uint8_t *block, uint32_t len)

@@ -73,12 +73,13 @@ void pmpm_traj_multisine(const pmpm_traj_t *traj, pmpm_real t, pmpm_real ref[PMP
     pmpm_real f[PMPM_TRAJ_NORDERS];
     pmpm_real s[PMPM_TRAJ_NORDERS * PMPM_NQ];
     const pmpm_real T = traj->fade;
-    uint32_t h;
-    uint32_t n = traj->n_sines < PMPM_TRAJ_MAX_SINES ? traj->n_sines : PMPM_TRAJ_MAX_SINES;
     int j;
     for (j = 0; j < PMPM_TRAJ_NORDERS * PMPM_NQ; ++j) {
         s[j] = PMPM_R(0.0);
     }
+#if PMPM_TRAJ_MAX_SINES > 0 /* (none: the fade of a zero sum) */
+    uint32_t h;
+    uint32_t n = traj->n_sines < PMPM_TRAJ_MAX_SINES ? traj->n_sines : PMPM_TRAJ_MAX_SINES;
     for (h = 0u; h < n; ++h) {
         const pmpm_real w = PMPM_TWO_PI * traj->harmonic[h] / traj->period;
         for (j = 0; j < PMPM_NQ; ++j) {
@@ -92,6 +93,7 @@ void pmpm_traj_multisine(const pmpm_traj_t *traj, pmpm_real t, pmpm_real ref[PMP
             s[3 * PMPM_NQ + j] += -a * w * w * w * cs;
         }
     }
+#endif
     pmpm_traj_smoothstep7(t / T, f);
     f[1] /= T;
     f[2] /= T * T;

@@ -178,6 +178,10 @@ def context(manifest: dict, precision: str) -> dict:
         # the runtime parameter block (pmpm_params.h), from link/params_layout.FIELDS
         "params_size": params_layout.size(nq, arc.design_size(nq), MULTISINE_MAX),
         "params_fields": params_layout.c_fields(nq, arc.design_size(nq), MULTISINE_MAX),
+        # the link's block size of an image holding fewer sines (pmpm_link.h): that of none and the bytes a sine adds
+        "params_size_no_sines": params_layout.size(nq, arc.design_size(nq), 0),
+        "params_per_sine": params_layout.size(nq, arc.design_size(nq), 1)
+        - params_layout.size(nq, arc.design_size(nq), 0),
         # the STM32F4 HAL's board (templates/firmware/stm32f4/hal_stm32f4.c.j2): the board file the manifest records
         "board": hal_context(manifest["board"], "shutoff" in si) if "board" in manifest else None,
         **detection.context(si),

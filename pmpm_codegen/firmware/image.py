@@ -60,7 +60,7 @@ def map_breakdown(map_path: Path) -> dict:
 
 def _component(origin: str) -> str:
     # with PMPM_FIRMWARE_LTO only the controller library is link-time optimised: its code comes from ltrans objects
-    if "libpmpm_controller.a" in origin or ".ltrans" in origin:
+    if "libpmpm_controller.a" in origin or "libpmpm_controller_link.a" in origin or ".ltrans" in origin:
         return "controller+model (libpmpm_controller.a)"
     for lib, name in (("libm.a", "libm"), ("libc", "libc"), ("libgcc.a", "libgcc")):
         if lib in origin:

@@ -14,6 +14,7 @@ import struct
 from ..model import arc
 from ..shared import MODES
 from .params_layout import BODY, FIELDS, KINDS, MAX_SINES, PID_KEYS, VERSION, Field, count, dims, struct_format
+from .params_layout import offsets as params_layout_offsets
 from .protocol import crc16
 
 __all__ = [
@@ -23,7 +24,9 @@ __all__ = [
     "MODES",
     "PID_KEYS",
     "VERSION",
+    "board_sines",
     "crc16",
+    "for_board",
     "from_config",
     "layout",
     "pack",
@@ -165,3 +168,45 @@ def with_program(block: bytes, program: dict, n_design: int, max_sines: int = MA
     """The same block with another reference program (re-sealed)."""
     u = unpack(block, n_design, max_sines)
     return pack(u["design"], u["pid_gains"], program, u["mode"], u["n_q"], max_sines, u["version"])
+
+
+def board_sines(nq: int, n_design: int, board_bytes: int) -> int | None:
+    """The multisine sines of a board whose parameter block is ``board_bytes`` (HELLO_REPLY params_bytes), None
+    when no count up to MAX_SINES gives that size."""
+    return next((s for s in range(MAX_SINES + 1) if size(nq, n_design, s) == board_bytes), None)
+
+
+def for_board(block: bytes, board_bytes: int) -> bytes:
+    """A block of this layout (MAX_SINES sines) in the layout of a board whose block is ``board_bytes`` (an image
+    holding fewer sines: pmpm_trajectory.h PMPM_TRAJ_MAX_SINES, the STM32F4 link image none): the same fields, the
+    sines' arrays cut to the board's rows, the length field and the CRC rewritten. Every fault of the block is
+    kept (so the board rejects what the host build rejects): a length field that was wrong stays as it was, a
+    CRC that did not match misses by the same bits. A block of another size than this layout's goes unchanged.
+    ValueError when a value cut is not zero (a multisine of more sines than the board holds) or the board's size
+    fits no sine count."""
+    if len(block) < 4 or len(block) == board_bytes:
+        return bytes(block)
+    nq = block[1]
+    n_design = next((n for n in range(256) if size(nq, n, MAX_SINES) == len(block)), None)
+    if n_design is None:
+        return bytes(block)
+    s = board_sines(nq, n_design, board_bytes)
+    if s is None:
+        raise ValueError(
+            f"the board's parameter block of {board_bytes} bytes fits no multisine of 0..{MAX_SINES} sines"
+        )
+    src, dst = params_layout_offsets(nq, n_design, MAX_SINES), params_layout_offsets(nq, n_design, s)
+    out, at = bytearray(block[: src["harmonic"]]), src["harmonic"]
+    for name, row in (("harmonic", 4), ("sine_amplitude", 4 * nq), ("sine_phase", 4 * nq)):
+        kept, cut = block[at : at + row * s], block[at + row * s : at + row * MAX_SINES]
+        if any(cut):
+            raise ValueError(
+                f"the board holds a multisine of at most {s} sines: this block's {name} has values past them"
+            )
+        out += kept
+        at += row * MAX_SINES
+    old_len = struct.unpack_from("<H", block, 2)[0]
+    if old_len == len(block):
+        struct.pack_into("<H", out, 2, dst["size"])
+    miss = crc16(block[: src["crc"]]) ^ struct.unpack_from("<H", block, src["crc"])[0]
+    return bytes(out) + struct.pack("<H", crc16(bytes(out)) ^ miss)

@@ -121,10 +121,12 @@ def c_fields(nq: int, n_design: int, max_sines: int = MAX_SINES) -> list[dict]:
     """The fields as the templates render them (pmpm_params.h's comment and offsets, pmpm_params.c's check):
     ``macro`` (PMPM_PARAMS_OFF_<NAME>), ``offset`` (this block's), ``size`` (the C expression of the field's
     bytes in ``DIMS``' macros, e.g. ``4u * PMPM_TRAJ_MAX_SINES * PMPM_NQ``), ``decl`` (its type, e.g.
-    ``f32[PMPM_TRAJ_MAX_SINES][PMPM_NQ]``) and ``meaning``."""
+    ``f32[PMPM_TRAJ_MAX_SINES][PMPM_NQ]``), ``meaning`` and ``expr`` (the C of its offset: the number, or past a
+    field sized by max_sines the offset and size of the field before it in the macros)."""
     off = offsets(nq, n_design, max_sines)
-    return [
-        {
+    out = []
+    for f in FIELDS:
+        c = {
             "name": f.name,
             "macro": "PMPM_PARAMS_OFF_" + f.name.upper(),
             "offset": off[f.name],
@@ -132,5 +134,10 @@ def c_fields(nq: int, n_design: int, max_sines: int = MAX_SINES) -> list[dict]:
             "decl": f.type + "".join(f"[{DIMS[s]}]" for s in f.shape),
             "meaning": f.meaning,
         }
-        for f in FIELDS
-    ]
+        # past a field sized by max_sines, an offset is the C expression of the one before (an image may hold
+        # fewer sines: PMPM_TRAJ_MAX_SINES); before it, the number
+        prev = out[-1] if out else None
+        sized = any("max_sines" in g.shape for g in FIELDS[: len(out)])
+        c["expr"] = f"({prev['macro']} + {prev['size']})" if sized else f"{off[f.name]}u"
+        out.append(c)
+    return out

@@ -17,10 +17,11 @@ from cobs import cobs
 
 from ..shared import Status
 
-#: 4: the parameter block in pieces (PARAMS: offset and data, PIECE_REPLY, error 11); 3: the reset cause, reset
+#: 5: the parameter block's size in HELLO_REPLY (an image may hold fewer multisine sines: a shorter block); 4: the
+#: parameter block in pieces (PARAMS: offset and data, PIECE_REPLY, error 11); 3: the reset cause, reset
 #: flags and watchdog timeout added to HELLO_REPLY; 2: PARAMS / PARAMS_REPLY added (1: HELLO, SENSORS, STOP and
 #: their replies)
-VERSION = 4
+VERSION = 5
 
 HELLO, SENSORS, STOP, PARAMS = 0x01, 0x02, 0x03, 0x04
 HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, PIECE_REPLY, ERROR = 0x81, 0x82, 0x83, 0x84, 0x85, 0xEE
@@ -77,8 +78,9 @@ RESET_CAUSES = {
 
 HEADER = struct.Struct("<BBH")
 HELLO_BODY = struct.Struct("<BBH")  # mode, n_q, timeout ms
-#: n_q, board, timeout ms, clock Hz, cal ticks, cal insns, Ts us, sha, reset cause, reset flags, watchdog ms
-HELLO_REPLY_BODY = struct.Struct("<BBHIIII8sBBH")
+#: n_q, board, timeout ms, clock Hz, cal ticks, cal insns, Ts us, sha, reset cause, reset flags, watchdog ms,
+#: parameter block bytes (PMPM_LINK_PARAMS_BODY)
+HELLO_REPLY_BODY = struct.Struct("<BBHIIII8sBBHH")
 COMMAND_BODY = struct.Struct("<I6fIIII")  # sample, duty[6], status, link status, profile ticks, frame errors
 STOP_REPLY_BODY = struct.Struct("<II")  # frame errors, stack bytes
 ERROR_BODY = struct.Struct("<BBH")  # code, offending type, offending seq
@@ -146,6 +148,7 @@ class HelloReply:
     reset_cause: str = "unknown"  #: why the board last started (RESET_CAUSES)
     reset_flags: int = 0  #: the board's own reset flags (STM32F4: RCC_CSR bits 31..24 at start)
     watchdog_ms: int = 0  #: the board's watchdog timeout in this session (0: none)
+    params_bytes: int = 0  #: the bytes of the parameter block the board takes (link/params.py for_board)
 
     @property
     def instructions_per_tick(self) -> float:
@@ -168,7 +171,7 @@ def decode(msg_type: int, body: bytes, n_q: int):
         if msg_type == HELLO_REPLY:
             v = HELLO_REPLY_BODY.unpack(body)
             board, cause = BOARDS.get(v[1], f"board {v[1]}"), RESET_CAUSES.get(v[8], f"cause {v[8]}")
-            return HelloReply(v[0], board, v[2], v[3], v[4], v[5], v[6], v[7].hex(), cause, v[9], v[10])
+            return HelloReply(v[0], board, v[2], v[3], v[4], v[5], v[6], v[7].hex(), cause, v[9], v[10], v[11])
         if msg_type == COMMAND:
             v = COMMAND_BODY.unpack(body)
             return Command(v[0], tuple(v[1:7]), v[7], v[8], v[9], v[10])

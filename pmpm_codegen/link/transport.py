@@ -15,6 +15,7 @@ from __future__ import annotations
 import socket
 import time
 
+from . import params as PB
 from . import protocol as P
 
 
@@ -215,7 +216,14 @@ class Session:
         "applied": blocks applied since HELLO}. The block goes in pieces (P.pieces), each answered before the
         next: PIECE_REPLY with the bytes received so far, the last PARAMS_REPLY. After a piece without a valid
         answer the whole block is sent again from offset 0 (the board drops a partial block at any other
-        frame, so a retry after a lost PARAMS_REPLY applies the same block again); LinkError after the last try."""
+        frame, so a retry after a lost PARAMS_REPLY applies the same block again); LinkError after the last try.
+        A block of this host's layout goes in the board's (HELLO_REPLY params_bytes: PB.for_board, e.g. without the
+        multisine's sines on the STM32F4 link image); LinkError when it does not fit it."""
+        if self.hello_reply is not None and self.hello_reply.params_bytes:
+            try:
+                block = PB.for_board(block, self.hello_reply.params_bytes)
+            except ValueError as e:
+                raise LinkError(f"PARAMS: {e}") from None
         parts = P.pieces(block, self.n_q)
         for attempt in range(self.retries):
             for i, (offset, data) in enumerate(parts):

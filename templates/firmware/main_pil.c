@@ -18,6 +18,9 @@
 #include "pmpm_params.h"
 #include "pmpm_trajectory.h"
 
+#include <stddef.h>
+#include <stdint.h>
+
 int pmpm_hal_link_restart(uint8_t *mode);
 const pmpm_link_msg_t *pmpm_hal_link_message(void);
 uint32_t pmpm_link_params(const uint8_t *block, uint32_t len);
@@ -49,32 +52,58 @@ uint32_t pmpm_link_params(const uint8_t *block, uint32_t len)
 __attribute__((noinline)) /* the input and the duties live on the stack only during the sample, not under the wait
                            * for the next one (pmpm_hal_wait_tick's frame holds a parameter block's staging buffer) */
 #endif
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && PMPM_USE_FLOAT
+/* the SENSORS frame's values (theta, p, then the reference by order) are a pmpm_ctrl_input_t as they lie in the
+ * receive buffer (float32, little-endian, 4-byte aligned after the header and the sample): the sample reads
+ * them there, with no copy on its stack (the image's RAM, issue 20). Read and written only between the
+ * frame and the next byte fed (the HAL's readings and the board's program overwrite their fields). */
+#define PMPM_INPUT_IN_FRAME 1
+struct pmpm_link_board_align { char c; pmpm_link_board_t b; }; /* the receive buffer's alignment, C99 */
+typedef char pmpm_input_in_frame_check[(sizeof(pmpm_ctrl_input_t) == 4u * PMPM_LINK_NSENSORS && sizeof(pmpm_real) == 4u &&
+                                        offsetof(pmpm_ctrl_input_t, p) == 4u * PMPM_LINK_SENSOR_P(0) &&
+                                        offsetof(pmpm_ctrl_input_t, yd) == 4u * PMPM_LINK_SENSOR_REF(0, 0) &&
+                                        offsetof(pmpm_ctrl_input_t, yd_dddot) == 4u * PMPM_LINK_SENSOR_REF(3, 0) &&
+                                        offsetof(struct pmpm_link_board_align, b) % 4u == 0u &&
+                                        offsetof(pmpm_link_board_t, rx.buf) % 4u == 0u &&
+                                        (PMPM_LINK_HEADER + 4u) % 4u == 0u) ? 1 : -1];
+#else
+#define PMPM_INPUT_IN_FRAME 0
+#endif
+
 static void run_sample(void)
 {
     const pmpm_link_msg_t *m = pmpm_hal_link_message();
-    pmpm_ctrl_input_t in;
+#if PMPM_INPUT_IN_FRAME
+    pmpm_ctrl_input_t *in = (pmpm_ctrl_input_t *)(void *)(uintptr_t)m->sensors;
+#else
+    pmpm_ctrl_input_t input;
+    pmpm_ctrl_input_t *in = &input;
+    int j;
+#endif
     pmpm_real duty[PMPM_NDUTY];
     uint32_t status;
     uint32_t profile;
-    int j;
     take_restart();
-    pmpm_hal_read_posture(in.theta);
-    pmpm_hal_read_pressures(in.p);
+    pmpm_hal_read_posture(in->theta);
+    pmpm_hal_read_pressures(in->p);
     if (board_program) {
-        pmpm_traj_to_input(&program, (pmpm_real)m->sample * PMPM_SAMPLE_TIME, &in);
-    } else {
+        pmpm_traj_to_input(&program, (pmpm_real)m->sample * PMPM_SAMPLE_TIME, in);
+    }
+#if !PMPM_INPUT_IN_FRAME
+    else {
         for (j = 0; j < PMPM_NQ; ++j) {
-            in.yd[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(0u, (unsigned)j));
-            in.yd_dot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(1u, (unsigned)j));
-            in.yd_ddot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(2u, (unsigned)j));
-            in.yd_dddot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(3u, (unsigned)j));
+            in->yd[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(0u, (unsigned)j));
+            in->yd_dot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(1u, (unsigned)j));
+            in->yd_ddot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(2u, (unsigned)j));
+            in->yd_dddot[j] = (pmpm_real)pmpm_link_sensor(m, PMPM_LINK_SENSOR_REF(3u, (unsigned)j));
         }
     }
+#endif
     pmpm_hal_profile_begin();
-    status = pmpm_ctrl_step(&controller, &in, duty);
+    status = pmpm_ctrl_step(&controller, in, duty);
     profile = pmpm_hal_profile_end();
     pmpm_hal_write_duties(duty);
-    pmpm_hal_report(m->sample, in.theta, in.p, duty, status, profile);
+    pmpm_hal_report(m->sample, in->theta, in->p, duty, status, profile);
 }
 
 int main(void)
