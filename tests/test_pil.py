@@ -290,16 +290,18 @@ def test_c_cobs_and_frame_respect_the_capacity(tmp_path, gen):
 
 
 #: a board as pmpm_link_board_init leaves it (no watchdog: max_timeout_ms and watchdog_margin_ms 0), fed the frame
-#: bytes of argv[1] (hex): the hex of every reply
+#: bytes of argv[1] (hex), its replies in a buffer lent (no staging buffer): the hex of every reply
 BARE_BOARD_C = r"""
 #include <stdio.h>
 #include "pmpm_link.h"
 static pmpm_link_board_t board;
+static uint8_t out[PMPM_LINK_MAX_TX_ENCODED];
 int main(int argc, char **argv)
 {
     const char *s = argc > 1 ? argv[1] : "";
     size_t i;
     pmpm_link_board_init(&board, 7u, 100u);
+    pmpm_link_board_stage(&board, NULL, out);
     for (; s[0] && s[1]; s += 2) {
         unsigned v;
         sscanf(s, "%2x", &v);

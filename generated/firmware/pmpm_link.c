@@ -298,10 +298,18 @@ void pmpm_link_board_init(pmpm_link_board_t *b, uint8_t board_id, uint16_t defau
     b->timeout_ms = default_timeout_ms;
 }
 
-void pmpm_link_board_stage(pmpm_link_board_t *b, uint8_t *block)
+void pmpm_link_board_stage(pmpm_link_board_t *b, uint8_t *block, uint8_t *out)
 {
     b->block = block;
     b->block_n = 0u;
+    b->out = out;
+}
+
+/* a reply (not the COMMAND) into the caller's buffer out; none without one (pmpm_link_frame: 0 for no room) */
+static void reply_frame(pmpm_link_board_t *b, uint8_t type, uint16_t seq, const uint8_t *body, size_t n)
+{
+    b->reply = b->out;
+    b->reply_len = (uint16_t)pmpm_link_frame(type, seq, body, n, b->out, b->out != NULL ? PMPM_LINK_MAX_TX_ENCODED : 0u);
 }
 
 static void reply_error(pmpm_link_board_t *b, uint8_t code, uint8_t type, uint16_t seq)
@@ -311,7 +319,7 @@ static void reply_error(pmpm_link_board_t *b, uint8_t code, uint8_t type, uint16
     body[1] = type;
     body[2] = (uint8_t)(seq & 0xFFu);
     body[3] = (uint8_t)(seq >> 8);
-    b->reply_len = pmpm_link_frame(PMPM_LINK_ERROR, seq, body, sizeof body, b->reply, sizeof b->reply);
+    reply_frame(b, PMPM_LINK_ERROR, seq, body, sizeof body);
 }
 
 static void reply_hello(pmpm_link_board_t *b)
@@ -336,7 +344,7 @@ static void reply_hello(pmpm_link_board_t *b)
     *o++ = (uint8_t)(watchdog_ms >> 8);
     *o++ = (uint8_t)(PMPM_LINK_PARAMS_BODY & 0xFFu);
     *o = (uint8_t)(PMPM_LINK_PARAMS_BODY >> 8);
-    b->reply_len = pmpm_link_frame(PMPM_LINK_HELLO_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
+    reply_frame(b, PMPM_LINK_HELLO_REPLY, b->msg.seq, body, sizeof body);
 }
 
 /* a piece of a block that did not complete it: the bytes received so far */
@@ -347,7 +355,7 @@ static void reply_piece(pmpm_link_board_t *b)
     body[1] = (uint8_t)(b->block_n >> 8);
     body[2] = (uint8_t)(PMPM_LINK_PARAMS_BODY & 0xFFu);
     body[3] = (uint8_t)(PMPM_LINK_PARAMS_BODY >> 8);
-    b->reply_len = pmpm_link_frame(PMPM_LINK_PIECE_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
+    reply_frame(b, PMPM_LINK_PIECE_REPLY, b->msg.seq, body, sizeof body);
 }
 
 /* a valid PARAMS piece: into the staging buffer when it starts a block (offset 0) or continues the one so far */
@@ -419,7 +427,7 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte)
             return PMPM_LINK_EV_REPLY;
         }
         if (b->have_command && b->msg.sample == b->sample) {
-            memcpy(b->reply, b->command, b->command_len); /* a retry: the same answer, no second step */
+            b->reply = b->command; /* a retry: the same answer, no second step */
             b->reply_len = b->command_len;
             return PMPM_LINK_EV_REPLY;
         }
@@ -450,8 +458,8 @@ void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[PMPM_LINK_ND
     o = put_u32(o, b->link_status);
     o = put_u32(o, profile);
     (void)put_u32(o, b->frame_errors);
-    b->command_len = pmpm_link_frame(PMPM_LINK_COMMAND, b->msg.seq, body, sizeof body, b->command, sizeof b->command);
-    memcpy(b->reply, b->command, b->command_len);
+    b->command_len = (uint16_t)pmpm_link_frame(PMPM_LINK_COMMAND, b->msg.seq, body, sizeof body, b->command, sizeof b->command);
+    b->reply = b->command;
     b->reply_len = b->command_len;
     b->sample = b->msg.sample;
     b->have_command = 1;
@@ -462,7 +470,7 @@ void pmpm_link_board_stop_reply(pmpm_link_board_t *b)
 {
     uint8_t body[PMPM_LINK_STOP_REPLY_BODY];
     (void)put_u32(put_u32(body, b->frame_errors), b->stack_bytes);
-    b->reply_len = pmpm_link_frame(PMPM_LINK_STOP_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
+    reply_frame(b, PMPM_LINK_STOP_REPLY, b->msg.seq, body, sizeof body);
 }
 
 void pmpm_link_board_params_reply(pmpm_link_board_t *b, uint32_t result)
@@ -475,5 +483,5 @@ void pmpm_link_board_params_reply(pmpm_link_board_t *b, uint32_t result)
         b->link_status |= PMPM_LINK_ST_PARAMS_REJECTED;
     }
     (void)put_u32(put_u32(body, result), b->params_applied);
-    b->reply_len = pmpm_link_frame(PMPM_LINK_PARAMS_REPLY, b->msg.seq, body, sizeof body, b->reply, sizeof b->reply);
+    reply_frame(b, PMPM_LINK_PARAMS_REPLY, b->msg.seq, body, sizeof body);
 }

@@ -55,7 +55,8 @@
  * PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
  * Everything is static: the parser holds one frame buffer (the longest host->board frame, SENSORS) and
  * decodes in place (a SENSORS message's values are read where they lie, pmpm_link_sensor), no malloc; the
- * block's staging buffer is the caller's.
+ * block's staging buffer and the buffer of the replies are the caller's (pmpm_link_board_stage), only the
+ * last COMMAND is kept in the session.
  */
 #ifndef PMPM_LINK_H
 #define PMPM_LINK_H
@@ -182,8 +183,8 @@ typedef struct pmpm_link_msg {
 
 typedef struct pmpm_link_rx {
     uint8_t buf[PMPM_LINK_MAX_ENCODED]; /* the encoded frame, then (in place) the decoded message */
-    size_t n;
-    int overflow;
+    uint16_t n;
+    uint8_t overflow;
     uint8_t last_type; /* header of the last rejected frame, when it could be read (for ERROR) */
     uint16_t last_seq;
 } pmpm_link_rx_t;
@@ -205,34 +206,35 @@ int pmpm_link_feed(pmpm_link_rx_t *rx, uint8_t byte, pmpm_link_msg_t *msg);
 
 /* The board's side of a session, board independent (the HAL moves bytes, closes valves on timeout). */
 typedef struct pmpm_link_board {
-    pmpm_link_rx_t rx;
     pmpm_link_msg_t msg;         /* the last valid message */
-    int running;                 /* a HELLO was accepted */
-    int restart;                 /* a HELLO was accepted and main has not taken it yet */
-    uint8_t mode;
+    pmpm_link_rx_t rx;           /* (the bytes and flags below are packed in a row: the session's static RAM, issue 20) */
     uint16_t timeout_ms;
-    int have_command;            /* reply holds the COMMAND of sample `sample` */
-    uint32_t sample;             /* the last sample run */
-    uint32_t link_status;        /* PMPM_LINK_ST_* to report with the next COMMAND */
-    uint32_t frame_errors;
+    uint16_t block_n;            /* bytes of the block received so far, from consecutive valid pieces */
+    uint16_t reply_len;          /* bytes of reply to send (0: nothing) */
+    uint16_t command_len;
+    uint8_t running;             /* a HELLO was accepted */
+    uint8_t restart;             /* a HELLO was accepted and main has not taken it yet */
+    uint8_t mode;
+    uint8_t have_command;        /* command holds the COMMAND of sample `sample` */
+    uint8_t link_status;         /* PMPM_LINK_ST_* to report with the next COMMAND */
     /* HELLO_REPLY contents, set by the HAL at init */
     uint8_t board_id;
-    uint16_t default_timeout_ms;
-    uint32_t clock_hz, cal_ticks, cal_instructions, stack_bytes;
     uint8_t reset_cause, reset_flags; /* PMPM_LINK_RESET_*, the board's own flags */
+    uint16_t default_timeout_ms;
     uint16_t watchdog_margin_ms; /* the watchdog's timeout beyond the link's (0: no watchdog) */
     uint16_t max_timeout_ms;     /* the longest link timeout granted (0: any) */
+    uint32_t clock_hz, cal_ticks, cal_instructions, stack_bytes;
+    uint32_t sample;             /* the last sample run */
+    uint32_t frame_errors;
     uint32_t params_applied;     /* blocks applied since HELLO */
     uint8_t *block;              /* the staging buffer of a block (PMPM_LINK_PARAMS_BODY bytes, the caller's; NULL: none) */
-    uint16_t block_n;            /* bytes of the block received so far, from consecutive valid pieces */
-    uint8_t reply[PMPM_LINK_MAX_TX_ENCODED];
-    size_t reply_len;            /* bytes of reply to send (0: nothing) */
-    uint8_t command[PMPM_LINK_MAX_TX_ENCODED]; /* the last COMMAND frame (for a repeated sample) */
-    size_t command_len;
+    uint8_t *out;                /* the buffer of a reply (PMPM_LINK_MAX_TX_ENCODED bytes, the caller's; NULL: none) */
+    const uint8_t *reply;        /* the reply to send: in out, or the kept COMMAND */
+    uint8_t command[PMPM_LINK_MAX_TX_ENCODED]; /* the last COMMAND frame (kept for a repeated sample) */
 } pmpm_link_board_t;
 
 #define PMPM_LINK_EV_NONE 0    /* nothing to do */
-#define PMPM_LINK_EV_REPLY 1   /* send reply[0..reply_len) */
+#define PMPM_LINK_EV_REPLY 1   /* send reply[0..reply_len) (reply: in out, or the kept COMMAND of a repeat) */
 #define PMPM_LINK_EV_SENSORS 2 /* a new sample in msg: run the step, then pmpm_link_board_command */
 #define PMPM_LINK_EV_STOP 3    /* close every valve, then send reply (STOP_REPLY; the HAL fills stack_bytes first) */
 #define PMPM_LINK_EV_PARAMS 4  /* a complete parameter block in block[0..PMPM_LINK_PARAMS_BODY): apply it
@@ -241,14 +243,18 @@ typedef struct pmpm_link_board {
 
 void pmpm_link_board_init(pmpm_link_board_t *b, uint8_t board_id, uint16_t default_timeout_ms);
 int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte);
-/* The staging buffer of the blocks to come (PMPM_LINK_PARAMS_BODY bytes; NULL: none, every piece is refused),
- * with no bytes received: a partial block is abandoned. Valid until the next call. */
-void pmpm_link_board_stage(pmpm_link_board_t *b, uint8_t *block);
-/* The COMMAND of the sample in msg, into reply (and kept for a repeat); clears the sticky link status. */
+/* The caller's buffers of the bytes to come, valid until the next call: block, the staging buffer of a parameter
+ * block (PMPM_LINK_PARAMS_BODY bytes; NULL: none, every piece is refused), with no bytes received (a partial
+ * block is abandoned); out, the buffer of every reply but the COMMAND (PMPM_LINK_MAX_TX_ENCODED bytes; NULL: no
+ * reply is written, reply_len 0). The STM32F4's wait loop lends both from its stack frame, so neither costs
+ * static RAM: only the kept COMMAND (the answer to a repeat) is the session's own. */
+void pmpm_link_board_stage(pmpm_link_board_t *b, uint8_t *block, uint8_t *out);
+/* The COMMAND of the sample in msg, into command (kept for a repeat; reply points to it); clears the sticky link
+ * status. Needs no buffer of the caller's (the HAL builds it after the wait loop's frame is gone). */
 void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[PMPM_LINK_NDUTY], uint32_t status, uint32_t profile);
-/* The STOP_REPLY into reply (after the HAL set stack_bytes). */
+/* The STOP_REPLY into out (after the HAL set stack_bytes). */
 void pmpm_link_board_stop_reply(pmpm_link_board_t *b);
-/* The PARAMS_REPLY of the block in msg into reply: result 0 (applied) or PMPM_STATUS_PARAMS_REJECTED. */
+/* The PARAMS_REPLY of the block in msg into out: result 0 (applied) or PMPM_STATUS_PARAMS_REJECTED. */
 void pmpm_link_board_params_reply(pmpm_link_board_t *b, uint32_t result);
 
 #ifdef __cplusplus

@@ -3,7 +3,8 @@
  * The fuzz input is a byte stream fed to one board session, as the USART would deliver it; a SENSORS
  * event is answered (pmpm_link_board_command), a STOP and a PARAMS too. After every event: the reply is a
  * well-formed frame (COBS decodes, CRC holds, this version, a board->host type); an accepted message re-framed by
- * pmpm_link_frame parses back to the same fields; the buffers never overflow (ASan). The parameter block's
+ * pmpm_link_frame parses back to the same fields; a COMMAND is sent from the session's kept one, every other reply
+ * from the buffer lent (pmpm_link_board_stage); the buffers never overflow (ASan). The parameter block's
  * assembly against a model of the rule (pmpm_link.h): a piece is taken (PIECE_REPLY, or the PARAMS event at the
  * block's last byte) only when it starts at 0 or where the block so far ends, and only after consecutive taken
  * pieces; at the PARAMS event the staging buffer holds exactly the model's block. A violation aborts.
@@ -112,9 +113,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static pmpm_link_board_t b;
     static uint8_t staging[PMPM_LINK_PARAMS_BODY], model[PMPM_LINK_PARAMS_BODY];
+    static uint8_t out[PMPM_LINK_MAX_TX_ENCODED]; /* the buffer of the replies (the HAL's wait loop lends its own) */
     size_t model_n = 0, i; /* the model: the block so far from consecutive taken pieces */
     pmpm_link_board_init(&b, PMPM_LINK_BOARD_HOST, 100u);
-    pmpm_link_board_stage(&b, size > 0u && data[0] == 0xA5u ? NULL : staging); /* now and then, no staging buffer */
+    pmpm_link_board_stage(&b, size > 0u && data[0] == 0xA5u ? NULL : staging, out); /* now and then, no staging buffer */
     if (b.block_n != 0u) {
         abort(); /* a buffer lent holds no block yet */
     }
@@ -176,6 +178,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             abort();
         }
         check_reply(b.reply, b.reply_len);
+        /* a COMMAND (a step's, or the kept one answering a repeat) is sent from the session's command, every other
+         * reply from the buffer lent */
+        if ((b.reply == b.command) != (reply_type(&b) == PMPM_LINK_COMMAND) || (b.reply != b.command && b.reply != out)) {
+            abort();
+        }
     }
     return 0;
 }

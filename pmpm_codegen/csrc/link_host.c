@@ -9,7 +9,7 @@
  *                   status = sample, profile = 1000 + sample; a PARAMS event (the piece that completed a
  *                   block) with result = the assembled block's first four bytes (little-endian u32); then "END"
  *   staged           -> "HEX"      the staging buffer (the last block assembled, or the pieces so far)
- *   stage            -> "OK"       the staging buffer lent again (pmpm_link_board_stage, as the HAL's wait loop does)
+ *   stage            -> "OK"       the staging and reply buffers lent again (pmpm_link_board_stage, as the HAL's wait loop does)
  * The board grants a link timeout up to 30000 ms, reports a watchdog 20 ms beyond it and the reset cause
  * power-on with the flags 0x0e (an STM32F4's after a power-on reset), as a board with a watchdog would.
  * Every output line ends with a newline; the program flushes after each.
@@ -22,6 +22,7 @@
 
 static pmpm_link_board_t board;
 static uint8_t staging[PMPM_LINK_PARAMS_BODY]; /* the board's staging buffer of a parameter block (the HAL's) */
+static uint8_t reply[PMPM_LINK_MAX_TX_ENCODED]; /* and of its replies */
 
 static size_t unhex(const char *s, uint8_t *out, size_t cap)
 {
@@ -57,7 +58,7 @@ int main(void)
     board.watchdog_margin_ms = 20u;
     board.reset_cause = PMPM_LINK_RESET_POWER_ON;
     board.reset_flags = 0x0Eu;
-    pmpm_link_board_stage(&board, staging);
+    pmpm_link_board_stage(&board, staging, reply);
     while (fgets(line, sizeof line, stdin)) {
         char *arg = strchr(line, ' ');
         size_t n;
@@ -110,7 +111,7 @@ int main(void)
             }
             printf("END\n");
         } else if (strcmp(line, "stage\n") == 0 || strcmp(line, "stage") == 0) {
-            pmpm_link_board_stage(&board, staging);
+            pmpm_link_board_stage(&board, staging, reply);
             printf("OK\n");
         } else if (strcmp(line, "staged\n") == 0 || strcmp(line, "staged") == 0) {
             puthex(staging, sizeof staging);

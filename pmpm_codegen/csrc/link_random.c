@@ -10,7 +10,8 @@
  * any byte replaced, bytes dropped, bytes inserted, the frame cut short and run into the next one.
  * After a corrupted frame, the next intact frame must be accepted (resynchronisation at the delimiter).
  * false_accepts counts corrupted frames that were accepted (a CRC-16 collision: about 2^-16 of the
- * structural corruptions); a non-zero bitflip_escapes, resync_failures or violations fails the test.
+ * structural corruptions); a non-zero bitflip_escapes, resync_failures or violations fails the test (violations
+ * also counts, in the blocks' session, an event left unanswered or a reply outside the buffer lent and the COMMAND).
  * Blocks: N / 10 random parameter blocks sent to one board session in their pieces (the host's order), either
  * intact (the PARAMS event must come at the last piece, the staged block equal to the one sent, byte for byte) or
  * disturbed one of six ways: a piece lost, a piece repeated, two pieces swapped, one bit of a piece's data flipped,
@@ -135,6 +136,7 @@ static int feed(pmpm_link_rx_t *rx, const uint8_t *f, size_t n, pmpm_link_msg_t 
 
 static pmpm_link_board_t board;
 static uint8_t staging[PMPM_LINK_PARAMS_BODY];
+static uint8_t out[PMPM_LINK_MAX_TX_ENCODED]; /* the buffer of the replies (the HAL's wait loop lends its own) */
 static uint16_t board_seq;
 static uint32_t board_sample;
 
@@ -154,6 +156,12 @@ static int board_feed(const uint8_t *f, size_t n, long *violations)
             pmpm_link_board_params_reply(&board, 0u);
         }
         if (board.block_n > PMPM_LINK_PARAMS_BODY || board.rx.n > sizeof board.rx.buf) {
+            ++*violations;
+        }
+        /* every event is answered: a COMMAND from the session's kept frame, any other reply in the buffer lent */
+        if (ev != PMPM_LINK_EV_NONE && ev != PMPM_LINK_EV_STOP &&
+            (board.reply_len == 0u || board.reply_len > sizeof out || (board.reply != board.command && board.reply != out) ||
+             (ev == PMPM_LINK_EV_SENSORS && board.reply != board.command))) {
             ++*violations;
         }
     }
@@ -240,7 +248,7 @@ static void blocks_test(long rounds, long *violations)
     size_t i, n;
     uint8_t hello[4] = { 0u, (uint8_t)PMPM_LINK_NQ, 0u, 0u };
     pmpm_link_board_init(&board, PMPM_LINK_BOARD_HOST, 100u);
-    pmpm_link_board_stage(&board, staging);
+    pmpm_link_board_stage(&board, staging, out);
     n = pmpm_link_frame(PMPM_LINK_HELLO, board_seq++, hello, sizeof hello, f, sizeof f);
     (void)board_feed(f, n, violations);
     board_sample = 0u;

@@ -304,13 +304,15 @@ void pmpm_hal_init(void)
 
 int pmpm_hal_wait_tick(void)
 {
-    /* a parameter block's pieces are assembled here, in this frame: the wait never overlaps the control step,
-     * so the block costs no static RAM (a block not complete when the sample comes is abandoned) */
+    /* a parameter block's pieces are assembled here, in this frame, and the replies written: the wait never
+     * overlaps the control step, so neither costs static RAM (a block not complete when the sample comes is
+     * abandoned; the COMMAND, sent after the step, is the session's own) */
     uint8_t block[PMPM_LINK_PARAMS_BODY];
+    uint8_t reply[PMPM_LINK_MAX_TX_ENCODED];
     uint32_t last = SYST_CVR;
     uint32_t idle_ticks = 0u; /* since the last valid frame */
     int timed_out = 0;
-    pmpm_link_board_stage(&link, block);
+    pmpm_link_board_stage(&link, block, reply);
     for (;;) {
         uint32_t sr = USART_SR(USART1_BASE);
         uint8_t byte;
@@ -348,7 +350,7 @@ int pmpm_hal_wait_tick(void)
             link.link_status |= PMPM_LINK_ST_CLOCK_FALLBACK;
         }
         if (ev == PMPM_LINK_EV_SENSORS) {
-            pmpm_link_board_stage(&link, NULL); /* the buffer ends with this frame */
+            pmpm_link_board_stage(&link, NULL, NULL); /* the buffers end with this frame */
             return 1;
         }
         if (ev == PMPM_LINK_EV_STOP) {
