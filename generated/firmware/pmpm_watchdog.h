@@ -61,13 +61,13 @@ extern "C" {
 #define PMPM_WDG_CSR_FLAGS 0xFE000000u
 
 typedef struct pmpm_wdg {
-    int started;           /* the watchdog runs (a control step started it) */
-    int live;              /* the valves carry a control step's duties, not the safe command */
     uint32_t sample_us;    /* the sample time */
     uint32_t sample_ticks; /* ticks of the wait loop's clock in a sample period */
     uint32_t safe_ticks;   /* ticks since the last safe step */
     uint32_t timeout_ms;   /* the timeout programmed (0: none yet) */
     uint32_t pr, rlr;      /* its prescaler and reload */
+    uint8_t started;       /* the watchdog runs (a control step started it) */
+    uint8_t live;          /* the valves carry a control step's duties, not the safe command */
 } pmpm_wdg_t;
 
 void pmpm_wdg_init(pmpm_wdg_t *w, uint32_t sample_us, uint32_t sample_ticks);

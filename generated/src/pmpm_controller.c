@@ -309,7 +309,10 @@ PMPM_COLD int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMP
  * Its flow (zero) is the detector's: det_q holds the flow of the last command and of the one before. */
 PMPM_COLD static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_NDUTY], uint32_t status)
 {
-    zero(ctrl->duty, PMPM_NDUTY);
+    /* the inlets', then the outlets' (loops of three stores, unrolled: one of six is a call of memset in this cold
+     * code, which made the deepest stack of the image, issue 20) */
+    zero(ctrl->duty, PMPM_NMUSCLES);
+    zero(ctrl->duty + PMPM_NMUSCLES, PMPM_NMUSCLES);
     zero(ctrl->q_prev, PMPM_NMUSCLES);
     copy(ctrl->det_q + PMPM_NMUSCLES, ctrl->det_q, PMPM_NMUSCLES);
     zero(ctrl->det_q, PMPM_NMUSCLES);

@@ -48,10 +48,6 @@ uint32_t pmpm_link_params(const uint8_t *block, uint32_t len)
     return pmpm_params_apply(&controller, &program, block, len);
 }
 
-#if defined(__GNUC__)
-__attribute__((noinline)) /* the input and the duties live on the stack only during the sample, not under the wait
-                           * for the next one (pmpm_hal_wait_tick's frame holds a parameter block's staging buffer) */
-#endif
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && PMPM_USE_FLOAT
 /* the SENSORS frame's values (theta, p, then the reference by order) are a pmpm_ctrl_input_t as they lie in the
  * receive buffer (float32, little-endian, 4-byte aligned after the header and the sample): the sample reads
@@ -70,6 +66,11 @@ typedef char pmpm_input_in_frame_check[(sizeof(pmpm_ctrl_input_t) == 4u * PMPM_L
 #define PMPM_INPUT_IN_FRAME 0
 #endif
 
+#if defined(__GNUC__)
+__attribute__((noinline)) /* the duties (and without PMPM_INPUT_IN_FRAME the input) live on the stack only during the
+                           * sample, not under the wait for the next one (pmpm_hal_wait_tick's frame holds a parameter
+                           * block's staging buffer and the reply buffer) */
+#endif
 static void run_sample(void)
 {
     const pmpm_link_msg_t *m = pmpm_hal_link_message();

@@ -81,10 +81,10 @@ uint32_t pmpm_link_params(const uint8_t *block, uint32_t len); /* main_pil.c */
 
 static pmpm_link_board_t link;
 static pmpm_wdg_t wdg;
-static uint32_t core_hz = HSI_HZ;
-static uint32_t apb1_hz = HSI_HZ;
-static uint32_t apb2_hz = HSI_HZ;
-static int clock_fallback = 1;
+static uint32_t core_hz = HSI_HZ; /* PLL_HZ once the PLL runs (clock_init), else the HSI: the buses' clocks follow */
+#define CLOCK_FALLBACK (core_hz != PLL_HZ)
+#define APB1_HZ (CLOCK_FALLBACK ? HSI_HZ : PLL_HZ / 4u)
+#define APB2_HZ (CLOCK_FALLBACK ? HSI_HZ : PLL_HZ / 2u)
 static uint32_t profile_start;
 static uint32_t adc_timeouts;
 
@@ -123,10 +123,7 @@ static void clock_init(void)
         RCC_CFGR &= ~3u;
         return;
     }
-    core_hz = PLL_HZ;
-    apb1_hz = PLL_HZ / 4u;
-    apb2_hz = PLL_HZ / 2u;
-    clock_fallback = 0;
+    core_hz = PLL_HZ; /* APB1 PLL_HZ / 4, APB2 PLL_HZ / 2 */
 }
 
 static void gpio_af(uint32_t base, uint32_t pin, uint32_t af)
@@ -161,7 +158,7 @@ static void usart_init(void)
 {
     RCC_APB2ENR |= RCC_APB2ENR_USART1;
     USART_CR1(USART1_BASE) = 0u;
-    USART_BRR(USART1_BASE) = (apb2_hz + PMPM_STM32_BAUD / 2u) / PMPM_STM32_BAUD; /* 16x oversampling */
+    USART_BRR(USART1_BASE) = (APB2_HZ + PMPM_STM32_BAUD / 2u) / PMPM_STM32_BAUD; /* 16x oversampling */
     USART_CR2(USART1_BASE) = 0u;
     USART_CR3(USART1_BASE) = 0u;
     USART_CR1(USART1_BASE) = USART_CR1_UE | USART_CR1_TE | USART_CR1_RE;
@@ -179,7 +176,7 @@ static void send(const uint8_t *b, size_t n)
 
 static void timer_pwm_init(uint32_t base, int channels)
 {
-    uint32_t timer_hz = (apb1_hz == core_hz) ? apb1_hz : 2u * apb1_hz; /* x2 when APB1 is divided */
+    uint32_t timer_hz = (APB1_HZ == core_hz) ? APB1_HZ : 2u * APB1_HZ; /* x2 when APB1 is divided */
     int ch;
     TIM_CR1(base) = 0u;
     TIM_PSC(base) = timer_hz / (PWM_STEPS * PMPM_HAL_TICK_HZ) - 1u;
@@ -290,7 +287,7 @@ void pmpm_hal_init(void)
     link.clock_hz = core_hz;
     link.cal_ticks = loop;
     link.cal_instructions = 2u * CAL_LOOPS; /* subs + bne per pass */
-    if (clock_fallback) {
+    if (CLOCK_FALLBACK) {
         link.link_status |= PMPM_LINK_ST_CLOCK_FALLBACK;
     }
 }
@@ -339,7 +336,7 @@ int pmpm_hal_wait_tick(void)
             idle_ticks = 0u; /* a frame with a valid CRC */
             timed_out = 0;
         }
-        if (clock_fallback) {
+        if (CLOCK_FALLBACK) {
             link.link_status |= PMPM_LINK_ST_CLOCK_FALLBACK;
         }
         if (ev == PMPM_LINK_EV_SENSORS) {
