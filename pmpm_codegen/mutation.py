@@ -94,10 +94,10 @@ TEMPLATES = {
 
 #: mutants argued equivalent in docs/mutation.md (no input can observe them), by id: what they change
 EQUIVALENT = {
-    "templates/firmware/pmpm_link.c.j2:311:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
-    "templates/firmware/pmpm_link.c.j2:394:53": "timeout >= max: at equality both leave the maximum",
-    "templates/firmware/pmpm_link.c.j2:371:12": "r < 1: r is 1 or negative there (0 returned before)",
-    "templates/firmware/pmpm_link.c.j2:371:10": "r <= 0: r is 1 or negative there (0 returned before)",
+    "templates/firmware/pmpm_link.c.j2:319:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
+    "templates/firmware/pmpm_link.c.j2:404:53": "timeout >= max: at equality both leave the maximum",
+    "templates/firmware/pmpm_link.c.j2:381:12": "r < 1: r is 1 or negative there (0 returned before)",
+    "templates/firmware/pmpm_link.c.j2:381:10": "r <= 0: r is 1 or negative there (0 returned before)",
     "templates/firmware/pmpm_link.c.j2:131:12": "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
     "templates/firmware/pmpm_link.c.j2:45:18": "full = 2: the COBS writer's flag is read only as a truth value",
     "templates/firmware/pmpm_link.c.j2:67:18": "full = 2: the COBS writer's flag is read only as a truth value",
@@ -105,7 +105,7 @@ EQUIVALENT = {
     "templates/src/pmpm_controller.c.j2:149:17": "at = 2: clamp_commit's result is read only as a truth value",
     "templates/src/pmpm_controller.c.j2:152:17": "at = 2: clamp_commit's result is read only as a truth value",
     "templates/src/pmpm_controller.c.j2:595:24": "holding = 2: the flag is read only as a truth value",
-    "templates/src/pmpm_trajectory.c.j2:77:31": "n <= MAX ? n : MAX: a minimum, the same value at equality",
+    "templates/src/pmpm_trajectory.c.j2:82:31": "n <= MAX ? n : MAX: a minimum, the same value at equality",
     "templates/src/pmpm_controller.c.j2:17:38": "__GNUC__ >= 9: only which compilers get the unroll pragmas",
     "templates/src/pmpm_controller.c.j2:18:40": "GCC unroll 2, not 1: a loop's unrolling, never what it computes",
     "templates/src/pmpm_controller.c.j2:17:40": "__GNUC__ >= 8 && clang: only which compilers get the unroll pragmas",

@@ -289,10 +289,12 @@ def test_c_cobs_and_frame_respect_the_capacity(tmp_path, gen):
     assert len(got) == len(want) and not bad, bad[:5]
 
 
-#: a board as pmpm_link_board_init leaves it (no watchdog: max_timeout_ms and watchdog_margin_ms 0), fed the frame
-#: bytes of argv[1] (hex), its replies in a buffer lent (no staging buffer): the hex of every reply
+#: a board as pmpm_link_board_init leaves it (no watchdog: max_timeout_ms and watchdog_margin_ms 0; argv[2]: a
+#: watchdog margin), fed the frame bytes of argv[1] (hex), its replies in a buffer lent (no staging buffer): the hex
+#: of every reply
 BARE_BOARD_C = r"""
 #include <stdio.h>
+#include <stdlib.h>
 #include "pmpm_link.h"
 static pmpm_link_board_t board;
 static uint8_t out[PMPM_LINK_MAX_TX_ENCODED];
@@ -302,6 +304,9 @@ int main(int argc, char **argv)
     size_t i;
     pmpm_link_board_init(&board, 7u, 100u);
     pmpm_link_board_stage(&board, NULL, out);
+    if (argc > 2) {
+        board.watchdog_margin_ms = (uint16_t)atoi(argv[2]); /* a watchdog, but no longest timeout */
+    }
     for (; s[0] && s[1]; s += 2) {
         unsigned v;
         sscanf(s, "%2x", &v);
@@ -318,7 +323,9 @@ int main(int argc, char **argv)
 def test_c_board_without_a_watchdog_grants_the_asked_timeout(tmp_path, gen, nq):
     """A board with no watchdog (max_timeout_ms 0: no longest timeout, as pmpm_link_board_init leaves it) grants
     the link timeout HELLO asks for, whatever it is (250 ms, 60 s), or its default (100 ms) for 0, and reports no
-    watchdog (0); exact values of the HELLO_REPLY decoded by the Python protocol."""
+    watchdog (0); with a watchdog margin (20 ms) the watchdog timeout it reports is the link's + 20 ms, saturated
+    at 65,535 ms (also for 65,536: the mutant `wd > 0x10000u` would report 0, "no watchdog"); exact values of the
+    HELLO_REPLY decoded by the Python protocol."""
     (tmp_path / "bare.c").write_text(BARE_BOARD_C)
     exe = tmp_path / "bare"
     cmd = [
@@ -337,6 +344,16 @@ def test_c_board_without_a_watchdog_grants_the_asked_timeout(tmp_path, gen, nq):
         typ, _, body = P.unframe(bytes.fromhex(line))
         r = P.decode(typ, body, nq)
         assert typ == P.HELLO_REPLY and (r.timeout_ms, r.watchdog_ms, r.n_q) == (granted, 0, nq), (asked, r)
+    # with a watchdog margin and no longest timeout: the watchdog's timeout, link timeout + margin, saturates at the
+    # u16 field's 65535 ms (at 65536 too: not the 0 of "no watchdog"); exact values
+    for asked, watchdog in ((60000, 60020), (65515, 65535), (65516, 65535), (65535, 65535)):
+        out = subprocess.run(
+            [str(exe), P.hello(1, 0, nq, asked).hex(), "20"], capture_output=True, text=True, timeout=10
+        )
+        (line,) = out.stdout.split()
+        typ, _, body = P.unframe(bytes.fromhex(line))
+        r = P.decode(typ, body, nq)
+        assert typ == P.HELLO_REPLY and (r.timeout_ms, r.watchdog_ms) == (asked, watchdog), (asked, r)
 
 
 def _replies(events, nq):
