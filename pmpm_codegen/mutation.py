@@ -92,26 +92,71 @@ TEMPLATES = {
     "params": ("templates/src/pmpm_params.c.j2", PARAMS_SUITE),
 }
 
-#: mutants argued equivalent in docs/mutation.md (no input can observe them), by id: what they change
+#: the templates' paths, for EQUIVALENT
+_CTRL, _LINK, _TRAJ = (TEMPLATES[t][0] for t in ("controller", "link", "trajectory"))
+#: mutants argued equivalent in docs/mutation.md (no input can observe them), by the line they mutate (file, its text
+#: stripped, the column of the mutated token), so that lines moved by other changes keep their verdict; what they change
 EQUIVALENT = {
-    "templates/firmware/pmpm_link.c.j2:319:41": "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
-    "templates/firmware/pmpm_link.c.j2:404:53": "timeout >= max: at equality both leave the maximum",
-    "templates/firmware/pmpm_link.c.j2:381:12": "r < 1: r is 1 or negative there (0 returned before)",
-    "templates/firmware/pmpm_link.c.j2:381:10": "r <= 0: r is 1 or negative there (0 returned before)",
-    "templates/firmware/pmpm_link.c.j2:131:12": "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
-    "templates/firmware/pmpm_link.c.j2:45:18": "full = 2: the COBS writer's flag is read only as a truth value",
-    "templates/firmware/pmpm_link.c.j2:67:18": "full = 2: the COBS writer's flag is read only as a truth value",
-    "templates/src/pmpm_controller.c.j2:360:18": "out = 2: out is read only as a truth value",
-    "templates/src/pmpm_controller.c.j2:149:17": "at = 2: clamp_commit's result is read only as a truth value",
-    "templates/src/pmpm_controller.c.j2:152:17": "at = 2: clamp_commit's result is read only as a truth value",
-    "templates/src/pmpm_controller.c.j2:595:24": "holding = 2: the flag is read only as a truth value",
-    "templates/src/pmpm_trajectory.c.j2:82:31": "n <= MAX ? n : MAX: a minimum, the same value at equality",
-    "templates/src/pmpm_controller.c.j2:17:38": "__GNUC__ >= 9: only which compilers get the unroll pragmas",
-    "templates/src/pmpm_controller.c.j2:18:40": "GCC unroll 2, not 1: a loop's unrolling, never what it computes",
-    "templates/src/pmpm_controller.c.j2:17:40": "__GNUC__ >= 8 && clang: only which compilers get the unroll pragmas",
-    "templates/src/pmpm_controller.c.j2:329:22": "m >= decayed ? m : decayed: at equality both arms are the same value",
-    "templates/src/pmpm_controller.c.j2:577:55": "nonfinite from 1, not 0: the sum is only tested by isfinite",
+    (
+        _LINK,
+        "uint16_t watchdog_ms = (uint16_t)(wd > 0xFFFFu ? 0xFFFFu : wd);",
+        41,
+    ): "wd >= 0xFFFF: at wd == 0xFFFF both give 0xFFFF",
+    (
+        _LINK,
+        "if (b->max_timeout_ms != 0u && b->timeout_ms > b->max_timeout_ms) {",
+        53,
+    ): "timeout >= max: at equality both leave the maximum",
+    (
+        _LINK,
+        "if (r < 0 || b->msg.type != PMPM_LINK_PARAMS) {",
+        12,
+    ): "r < 1: r is 1 or negative there (0 returned before)",
+    (
+        _LINK,
+        "if (r < 0 || b->msg.type != PMPM_LINK_PARAMS) {",
+        10,
+    ): "r <= 0: r is 1 or negative there (0 returned before)",
+    (_LINK, "if (cap < 1u) {", 12): "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
+    (_LINK, "w->full = 1;", 18): "full = 2: the COBS writer's flag is read only as a truth value",
+    (_CTRL, "out = 1;", 18): "out = 2: out is read only as a truth value",
+    (_CTRL, "at = 1;", 17): "at = 2: clamp_commit's result is read only as a truth value",
+    (_CTRL, "ctrl->holding = 1u;", 24): "holding = 2: the flag is read only as a truth value",
+    (
+        _TRAJ,
+        "uint32_t n = traj->n_sines < PMPM_TRAJ_MAX_SINES ? traj->n_sines : PMPM_TRAJ_MAX_SINES;",
+        31,
+    ): "n <= MAX ? n : MAX: a minimum, the same value at equality",
+    (
+        _CTRL,
+        "#if defined(__GNUC__) && (__GNUC__ >= 8 || defined(__clang__))",
+        38,
+    ): "__GNUC__ >= 9: only which compilers get the unroll pragmas",
+    (
+        _CTRL,
+        '#define PMPM_ROLLED _Pragma("GCC unroll 1")',
+        40,
+    ): "GCC unroll 2, not 1: a loop's unrolling, never what it computes",
+    (_CTRL, "#if defined(__GNUC__) && (__GNUC__ >= 8 || defined(__clang__))", 40): "__GNUC__ >= 8 && clang: only which "
+    "compilers get the unroll pragmas",
+    (
+        _CTRL,
+        "ctrl->det_env = m > decayed ? m : decayed;",
+        22,
+    ): "m >= decayed ? m : decayed: at equality both arms are the same value",
+    (
+        _CTRL,
+        "if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, PMPM_NMUSCLES), s->q_applied, "
+        "PMPM_NMUSCLES),",
+        55,
+    ): "nonfinite from 1, not 0: the sum is only tested by isfinite",
 }
+
+
+def equivalence_key(m: dict) -> tuple[str, str, int]:
+    """A mutant's (or a result's) key in `EQUIVALENT`: its file, the stripped line before, the column of its id."""
+    return (m["file"], m["before"], int(m["id"].rsplit(":", 1)[1]))
+
 
 #: what a checkout must hold for the engine and the kill suites
 NEEDED = ("templates", "tests/conftest.py", "tests/test_params.py", "pyproject.toml")
@@ -301,7 +346,7 @@ def run_one(m: dict, work: Path, suite=None, timeout: float = 600.0, basetemp: P
     out = {k: m[k] for k in ("id", "file", "line", "before", "after")}
     return out | {
         "status": status,
-        "equivalent": status == "survived" and m["id"] in EQUIVALENT,
+        "equivalent": status == "survived" and equivalence_key(m) in EQUIVALENT,
         "by": by,
         "seconds": round(time.perf_counter() - t0, 1),
     }
@@ -423,9 +468,9 @@ def merge(first: dict, *reruns: dict) -> dict:
             by_id[r["id"]] = dict(r, when_drawn=by_id[r["id"]]["when_drawn"])
     results = sorted(by_id.values(), key=lambda r: r["id"])
     for r in results:
-        r["equivalent"] = r["status"] == "survived" and r["id"] in EQUIVALENT
+        r["equivalent"] = r["status"] == "survived" and equivalence_key(r) in EQUIVALENT
         if r["equivalent"]:
-            r["why_equivalent"] = EQUIVALENT[r["id"]]
+            r["why_equivalent"] = EQUIVALENT[equivalence_key(r)]
     head = {k: v for k, v in first.items() if k not in ("results", "by_file") and k not in summary([])}
     drawn_killed = sum(r["when_drawn"]["status"] != "survived" for r in results)
     return head | summary(results) | {"killed_when_drawn": drawn_killed, "results": results}

@@ -28,7 +28,7 @@ def test_seeded_link_and_params_mutants_are_killed(tmp_path):
     files = [mutation.TEMPLATES[t][0] for t in TEMPLATES]
     mutants = mutation.enumerate_mutants(work, files)
     assert len(mutants) > 300
-    drawn = [m for m in mutation.draw(mutants, 3, SEED) if m["id"] not in mutation.EQUIVALENT]
+    drawn = [m for m in mutation.draw(mutants, 3, SEED) if mutation.equivalence_key(m) not in mutation.EQUIVALENT]
     assert len(drawn) == 3  # the seed draws none of the equivalent ones
     results = [mutation.run_one(m, work, timeout=300.0, basetemp=tmp_path / "pytest") for m in drawn]
     for f in files:
@@ -90,19 +90,36 @@ def test_the_operators_on_known_lines():
 def test_merge_folds_reruns_in_and_judges_the_equivalents():
     """merge: a rerun replaces its mutant's first result (kept as when_drawn); a survivor listed in EQUIVALENT counts
     apart; the score is killed / (run - equivalent). Counted by hand on four made-up results."""
-    eq = next(iter(mutation.EQUIVALENT))
+    eq_file, eq_before, eq_col = next(iter(mutation.EQUIVALENT))
 
-    def res(i, status):
-        return {"id": i, "file": "f", "line": 1, "before": "", "after": "", "status": status, "by": "", "seconds": 1}
+    def res(i, status, file="f", before=""):
+        return {
+            "id": i,
+            "file": file,
+            "line": 1,
+            "before": before,
+            "after": "",
+            "status": status,
+            "by": "",
+            "seconds": 1,
+        }
 
-    first = {
-        "seed": 1,
-        "results": [res("a", "killed"), res("b", "survived"), res("c", "survived"), res(eq, "survived")],
-    }
-    doc = mutation.merge(first, {"results": [res("b", "killed")]})
+    eq = res(f"{eq_file}:1:{eq_col}", "survived", eq_file, eq_before)  # on any line: its text and column name it
+    first = {"seed": 1, "results": [res("a:1:0", "killed"), res("b:1:0", "survived"), res("c:1:0", "survived"), eq]}
+    doc = mutation.merge(first, {"results": [res("b:1:0", "killed")]})
     assert (doc["run"], doc["killed"], doc["equivalent"], doc["survived"]) == (4, 2, 1, 1)
     assert doc["killed_when_drawn"] == 1 and doc["score_non_equivalent"] == round(2 / 3, 4)
-    b = next(r for r in doc["results"] if r["id"] == "b")
+    b = next(r for r in doc["results"] if r["id"] == "b:1:0")
     assert b["status"] == "killed" and b["when_drawn"]["status"] == "survived"
     with pytest.raises(mutation.InputError, match="not in the first run"):
-        mutation.merge(first, {"results": [res("z", "killed")]})
+        mutation.merge(first, {"results": [res("z:1:0", "killed")]})
+
+
+def test_every_equivalent_mutant_is_one_of_todays():
+    """Each entry of EQUIVALENT (file, the stripped line, the mutated token's column) names at least one mutant of
+    today's templates: a line whose text changed must be argued again (docs/mutation.md), not silently dropped. Moving
+    lines does not unkey them (the ids' line numbers did: 7 of 17 named other mutants or none before this key)."""
+    files = sorted({f for f, _, _ in mutation.EQUIVALENT})
+    keys = {mutation.equivalence_key(m) for m in mutation.enumerate_mutants(ROOT, files)}
+    missing = [k for k in mutation.EQUIVALENT if k not in keys]
+    assert not missing, missing
