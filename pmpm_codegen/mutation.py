@@ -144,6 +144,10 @@ EQUIVALENT = {
         "ctrl->det_env = m > decayed ? m : decayed;",
         22,
     ): "m >= decayed ? m : decayed: at equality both arms are the same value",
+    (_CTRL, "if (ctrl->det_m[i] < -DET_P_ABS) {", 39): "det_m <= -P_ABS: differs only where the leaky sum of the "
+    "readings' changes equals the band to the last bit",
+    (_CTRL, "} else if (d < -DET_CUT_STEP && ctrl->cut_n > DET_CUT_STROKE) {", 21): "d <= -STEP: differs only where a "
+    "reading's change equals the step to the last bit",
     (
         _CTRL,
         "if (!isfinite(nonfinite(nonfinite(nonfinite(PMPM_R(0.0), law_signal, PMPM_NMUSCLES), s->q_applied, "

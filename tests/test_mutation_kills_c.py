@@ -231,6 +231,37 @@ def test_short_muscles_are_held_when_more_than_one_or_draining(lib, si, short):
     assert (len(short) > 1) or ctrl.field("det_m")[short[0]] < -detection.THRESHOLDS["p_abs"], ctrl.field("det_m")
 
 
+@pytest.mark.parametrize("short", [(0,), (0, 1)])
+def test_short_muscles_that_keep_their_pressure_hold_when_more_than_one(lib, si, short):
+    """Blocked inlets: after the arming time the flow history says the muscles of ``short`` were fed (det_q written
+    before each step: Eq. 4 predicts a 30 kPa rise a sample) while their readings stay where they were, so they are
+    short of the prediction and not draining (det_m stays 0): detect's hold comes from its count alone, exactly when
+    more than one muscle is short; one alone keeps control (PRESSURE_FAULT without FAULT_HOLD)."""
+    c = detection.context(si)
+    nq = si["derived"]["n_q"]
+    ctrl = lib.controller()
+    p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
+    ref = [np.zeros(nq)] * 4
+    one = np.array(c["det_one0"])
+    c2 = one * one * c["det_cos2"]
+    v = c["det_vk"] * one * (1.0 - c2) + c["det_vdead"]
+    q = 3.0e4 * v / c["det_flow"]  # kg/s: the flow Eq. 4 turns into a 30 kPa rise over a sample, at home
+    first = None
+    for k in range(100):
+        if k >= 80:
+            for i in short:
+                ctrl.state.det_q[i] = ctrl.state.det_q[3 + i] = q[i]
+        _, st = ctrl.step(np.zeros(3), p0, *ref)
+        if k < 80:
+            assert st & 0xE00 == 0, (k, hex(st))
+        elif st & 0x200:
+            first = st
+            break
+    assert first is not None and first & 0x400 == 0, hex(first or 0)
+    assert np.all(np.abs(ctrl.field("det_m")) < detection.THRESHOLDS["p_abs"]), ctrl.field("det_m")
+    assert bool(first & 0x800) == (len(short) > 1), (short, hex(first))
+
+
 def test_observer_restarts_after_more_than_reset_after_rejected_samples(lib, si):
     """observer.reset_after N: after N rejected samples in a row (a NaN angle) the observer runs on; after N + 1 it
     restarts from the measurement (PMPM_STATUS_OBSERVER_RESET, 0x040, on the next accepted sample). invalid_count

@@ -379,6 +379,24 @@ def test_a_run_starts_from_the_reading_before_its_first_move(shut):
     assert not any(duty.any() for _, duty, *_ in out[60:75]) and any(duty[3:].any() for _, duty, *_ in out[75:])
 
 
+def test_a_fall_before_the_valve_has_moved_does_not_count(shut):
+    """A falling reading counts toward the latch only from DET_CUT_STROKE held samples in (the valve's response time:
+    the line is vented from then): in a hold from sample 60, falls of 10 kPa at its samples 2, 3 and 4 are a run of two
+    (the first is before the stroke), so nothing latches; the hold ends and the law runs again."""
+    from pmpm_codegen.export.detection import SHUTOFF_CUT_COUNT, shutoff_stroke_samples
+
+    stroke = shutoff_stroke_samples(shut.manifest["config"])
+    readings, p_op = _rest(shut, 300)
+    readings[60:, 0] += 3.0e4  # a jump: the hold and its cut
+    for k in range(SHUTOFF_CUT_COUNT):
+        readings[60 + stroke + k :, 0] -= 1.0e4
+    out = _drive(shut, readings, p_op)
+    _check(shut, out)
+    cut, hold = shut.lib.PMPM_STATUS_SUPPLY_CUT, shut.lib.PMPM_STATUS_FAULT_HOLD
+    assert out[60][0] & hold and out[60][0] & cut
+    assert not out[-1][0] & cut and not out[-1][0] & hold  # not latched: reopened, the law runs again
+
+
 def test_rearm_reopens_and_restarts(shut):
     readings, p_op = _rest(shut, 120)
     readings[60:, 0] = p_op[0] + 2.0e4 * np.arange(1, 61)
