@@ -121,8 +121,9 @@ def c_fields(nq: int, n_design: int, max_sines: int = MAX_SINES) -> list[dict]:
     """The fields as the templates render them (pmpm_params.h's comment and offsets, pmpm_params.c's check):
     ``macro`` (PMPM_PARAMS_OFF_<NAME>), ``offset`` (this block's), ``size`` (the C expression of the field's
     bytes in ``DIMS``' macros, e.g. ``4u * PMPM_TRAJ_MAX_SINES * PMPM_NQ``), ``decl`` (its type, e.g.
-    ``f32[PMPM_TRAJ_MAX_SINES][PMPM_NQ]``), ``meaning`` and ``expr`` (the C of its offset: the number, or past a
-    field sized by max_sines the offset and size of the field before it in the macros)."""
+    ``f32[PMPM_TRAJ_MAX_SINES][PMPM_NQ]``), ``meaning``, ``by_sines`` (past a field sized by max_sines: its offset
+    depends on the image's PMPM_TRAJ_MAX_SINES) and ``expr`` (the C of its offset: the number, or with ``by_sines``
+    the offset and size of the field before it in the macros)."""
     off = offsets(nq, n_design, max_sines)
     out = []
     for f in FIELDS:
@@ -138,6 +139,7 @@ def c_fields(nq: int, n_design: int, max_sines: int = MAX_SINES) -> list[dict]:
         # fewer sines: PMPM_TRAJ_MAX_SINES); before it, the number
         prev = out[-1] if out else None
         sized = any("max_sines" in g.shape for g in FIELDS[: len(out)])
+        c["by_sines"] = sized
         c["expr"] = f"({prev['macro']} + {prev['size']})" if sized else f"{off[f.name]}u"
         out.append(c)
     return out
