@@ -159,7 +159,6 @@ def test_detector_pressure_residual_follows_eq4(lib, si, ref):
     pred = (FLOW q_(k-2) - WORK (p_prev + p_atm)(3 c2 - 1) eps_dot) / V, eps_dot = J_p0 theta_dot^ / L0 (the
     observer's rate of this sample), c2 = (1 - eps)^2 cos^2 a0, V = VK (1 - eps)(1 - c2) + V_dead; relative 1e-9
     of the largest term. The volume work's part must matter (it reaches 10 % of the flow's)."""
-    from pmpm_codegen.export import detection
     from pmpm_codegen.reference import plant_rk4
     from pmpm_codegen.sim.trajectory import smooth_step
 
@@ -203,6 +202,23 @@ def test_detector_pressure_residual_follows_eq4(lib, si, ref):
     assert worst < 1e-9, worst
 
 
+def _first_pressure_fault(lib, si, readings, before_step=lambda ctrl, k: None):
+    """The C controller at home (reference 0) fed ``readings(k)`` for 100 samples: no fault bit in the first 80 (the
+    arming time and a quiet start), then the status of the first sample that raises PRESSURE_FAULT (None if none
+    does) and the controller; ``before_step(ctrl, k)`` may write its state before each step."""
+    nq = si["derived"]["n_q"]
+    ctrl = lib.controller()
+    ref = [np.zeros(nq)] * 4
+    for k in range(100):
+        before_step(ctrl, k)
+        _, st = ctrl.step(np.zeros(3), readings(k), *ref)
+        if k < 80:
+            assert st & 0xE00 == 0, (k, hex(st))
+        elif st & 0x200:
+            return st, ctrl
+    return None, ctrl
+
+
 @pytest.mark.parametrize("short", [(0,), (0, 1), (0, 1, 2)])
 def test_short_muscles_are_held_when_more_than_one_or_draining(lib, si, short):
     """After the arming time, the muscles of ``short`` read 0.5 bar less than a moment ago with no flow to explain it:
@@ -211,21 +227,15 @@ def test_short_muscles_are_held_when_more_than_one_or_draining(lib, si, short):
     and three, and for one alone because its reading fell by more than P_ABS in the residual's window (it drains;
     control.short_draining = "hold"). One muscle short that keeps its pressure (the law feeds a leak, a blocked inlet)
     keeps control: tests/test_faults.py, the leak."""
-    nq = si["derived"]["n_q"]
-    ctrl = lib.controller()
     p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
-    ref = [np.zeros(nq)] * 4
-    first = None
-    for k in range(100):
+
+    def readings(k):
         p = p0.copy()
         if k >= 80:
             p[list(short)] -= 5e4
-        _, st = ctrl.step(np.zeros(3), p, *ref)
-        if k < 80:
-            assert st & 0xE00 == 0, (k, hex(st))
-        elif st & 0x200:
-            first = st
-            break
+        return p
+
+    first, ctrl = _first_pressure_fault(lib, si, readings)
     assert first is not None and first & 0x400 == 0, hex(first or 0)
     assert first & 0x800, (short, hex(first))
     assert (len(short) > 1) or ctrl.field("det_m")[short[0]] < -detection.THRESHOLDS["p_abs"], ctrl.field("det_m")
@@ -238,25 +248,18 @@ def test_short_muscles_that_keep_their_pressure_hold_when_more_than_one(lib, si,
     short of the prediction and not draining (det_m stays 0): detect's hold comes from its count alone, exactly when
     more than one muscle is short; one alone keeps control (PRESSURE_FAULT without FAULT_HOLD)."""
     c = detection.context(si)
-    nq = si["derived"]["n_q"]
-    ctrl = lib.controller()
     p0 = np.array(si["design"]["operating_point"]["pressure_gauge"], float)
-    ref = [np.zeros(nq)] * 4
     one = np.array(c["det_one0"])
     c2 = one * one * c["det_cos2"]
     v = c["det_vk"] * one * (1.0 - c2) + c["det_vdead"]
     q = 3.0e4 * v / c["det_flow"]  # kg/s: the flow Eq. 4 turns into a 30 kPa rise over a sample, at home
-    first = None
-    for k in range(100):
+
+    def feed(ctrl, k):
         if k >= 80:
             for i in short:
                 ctrl.state.det_q[i] = ctrl.state.det_q[3 + i] = q[i]
-        _, st = ctrl.step(np.zeros(3), p0, *ref)
-        if k < 80:
-            assert st & 0xE00 == 0, (k, hex(st))
-        elif st & 0x200:
-            first = st
-            break
+
+    first, ctrl = _first_pressure_fault(lib, si, lambda k: p0, feed)
     assert first is not None and first & 0x400 == 0, hex(first or 0)
     assert np.all(np.abs(ctrl.field("det_m")) < detection.THRESHOLDS["p_abs"]), ctrl.field("det_m")
     assert bool(first & 0x800) == (len(short) > 1), (short, hex(first))
@@ -318,7 +321,6 @@ def test_detector_torque_residual_is_the_measured_minus_the_models(lib, si, ref)
     b' = b + TAU_BETA (e - b) (b = e at a (re)start) and det_tau = e - b', in numpy from the state the step started
     from, in closed loop on a moving reference with three samples of a wrong angle reading; relative 1e-9 of the largest
     term; and det_tau_n, the count of consecutive samples out of band, by its rule (exact)."""
-    from pmpm_codegen.export import detection
     from pmpm_codegen.reference import plant_rk4
     from pmpm_codegen.sim.trajectory import smooth_step
 
