@@ -124,6 +124,9 @@ NAMES = ("step", "sine", "dither", "disturbance")
 
 #: the envelope scenarios beside the paper's: fast motion the reference limits allow
 FAST_NAMES = ("fast-step", "multisine", "chirp")
+#: fast-step: at rest until FAST_STEP_START_S, a smooth step over its rise time (default FAST_STEP_RISE_S), then held
+FAST_STEP_START_S = 1.0
+FAST_STEP_RISE_S = 0.5
 #: multisine: harmonics of BASE_HZ from 0.25 to 2 Hz, Schroeder phases (low crest factor), faded in over FADE_S
 MULTISINE_BASE_HZ = 0.25
 MULTISINE_HARMONICS = tuple(range(1, 9))
@@ -175,7 +178,7 @@ def _direction(si: dict, amplitude_deg) -> np.ndarray:
     return amp / peak, peak
 
 
-def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.5) -> Scenario:
+def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = FAST_STEP_RISE_S) -> Scenario:
     """The envelope's scenarios, each at the largest size within ``amplitude_deg`` (default (6, -4) deg)
     and limits.reference_*_max:
 
@@ -187,16 +190,17 @@ def fast_scenario(name: str, si: dict, amplitude_deg=None, rise_time: float = 0.
     u, peak = _direction(si, amplitude_deg)
     nq = len(u)
     if name == "fast-step":
-        duration = 1.0 + rise_time + 2.5
-        k = _scale_to_limits(lambda t: smooth_step(t, np.zeros(nq), u, rise_time, 1.0), duration, si, peak)
+        t0 = FAST_STEP_START_S
+        duration = t0 + rise_time + 2.5
+        k = _scale_to_limits(lambda t: smooth_step(t, np.zeros(nq), u, rise_time, t0), duration, si, peak)
         goal = u * k
         return Scenario(
             "fast-step",
             duration,
-            lambda t: smooth_step(t, np.zeros(nq), goal, rise_time, 1.0),
+            lambda t: smooth_step(t, np.zeros(nq), goal, rise_time, t0),
             description=f"smooth step (0, 0) -> ({', '.join(f'{math.degrees(g):.3g}' for g in goal)}) deg, "
             f"rise time {rise_time:g} s",
-            program=_step_program(goal, rise_time, 1.0),
+            program=_step_program(goal, rise_time, t0),
         )
     if name == "multisine":
         h = np.array(MULTISINE_HARMONICS, float)
