@@ -118,6 +118,19 @@ def names(choices, *, allow_all: bool = False, allow_none: bool = False):
     return parse
 
 
+def names_list(text: str) -> list[str]:
+    """A non-empty comma-separated list of distinct names whose meaning the command checks (it needs the config)."""
+    items = [s.strip() for s in str(text).split(",")]
+    if not str(text).strip() or any(not s for s in items):
+        raise argparse.ArgumentTypeError(f"expected comma-separated names, got {text!r}")
+    if len(set(items)) != len(items):
+        raise argparse.ArgumentTypeError(f"a name is given twice in {text!r}")
+    return items
+
+
+names_list.__name__ = "names"
+
+
 def _writable_folder(p: Path) -> None:
     parent = p.parent if str(p.parent) else Path(".")
     if not parent.is_dir():

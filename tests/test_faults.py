@@ -10,6 +10,8 @@
   seen by their bits, the JSON keys the issue asks for;
 - a leak keeps control (the bit, no hold, the reference waiting at the posture); a reference step is smoothed
   within the rate limit; a short muscle that drains (the PID's inlet open on a lost supply) is held;
+- the fault runs on the envelope's fast trajectories (`--trajectories`): the false-alarm check's reference run on,
+  the default onsets at the phases they name; a trajectory outside the envelope refused in one line;
 - bad options: one line naming the option, exit 2 (refused where parsed).
 """
 
@@ -165,6 +167,7 @@ def test_hold_beats_no_reaction_on_a_frozen_sensor(build_dir):
         (("--duration", "nan"), "--duration"),
         (("--draws", "-3"), "--draws"),
         (("--gen", "/nonexistent"), "--gen"),
+        (("--trajectories", "sine,sine"), "--trajectories"),
     ],
 )
 def test_bad_options_one_line(argv, what, capsys):
@@ -250,3 +253,46 @@ def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):
     row = F.assess(log, fault, s.si, "pid")
     assert row["detected"] and row["safe"], row
     assert row["max_rate_rad_s"] <= s.si["limits"]["reference_rate_max"], row
+
+
+def test_fault_runs_on_the_envelope_trajectories(build_dir):
+    """`--trajectories sine@F` / `fast-step`: the reference is the envelope's (the false-alarm check's, to the bit) run
+    on for the run's length, and the default onsets are the phases they are said to be: on the 2 Hz sine rising through
+    zero, at the top, falling through zero, at the bottom; on the fast step its start, its fastest instant (the middle
+    of the rise), its end. A run on it names its trajectory."""
+    from pmpm_codegen.sim.scenarios import envelope_scenario
+
+    si = json.loads((GENERATED / "manifest.json").read_text())["config"]
+    env = envelope_scenario("sine@2", si)
+    sc = F.trajectory_scenario("sine@2", si, 7.5)
+    assert sc.duration == 7.5 and sc.name == "sine@2"
+    for t in np.linspace(0.0, env.duration, 101):
+        assert np.array_equal(sc.reference(t), env.reference(t))
+    on = F.default_onsets("sine@2", si)
+    ref = [sc.reference(t) for t in on]
+    amp = max(abs(sc.reference(t)[0, 0]) for t in np.linspace(2.0, 3.0, 401))
+    assert abs(ref[0][0, 0]) < 1e-9 and ref[0][1, 0] > 0  # rising through zero
+    assert ref[1][0, 0] == pytest.approx(amp, rel=1e-6) and abs(ref[1][1, 0]) < 1e-6  # at the top
+    assert abs(ref[2][0, 0]) < 1e-9 and ref[2][1, 0] < 0  # falling through zero
+    assert ref[3][0, 0] == pytest.approx(-amp, rel=1e-6)  # at the bottom
+    step = F.trajectory_scenario("fast-step", si, 8.0)
+    t0, mid, end, _settled = F.default_onsets("fast-step", si)
+    rates = [abs(step.reference(t)[1, 0]) for t in np.linspace(0.0, 8.0, 1601)]
+    assert abs(step.reference(mid)[1, 0]) == pytest.approx(max(rates), rel=1e-9)
+    assert step.reference(t0)[1, 0] == 0.0 and step.reference(end)[1, 0] == pytest.approx(0.0, abs=1e-12)
+    assert np.array_equal(step.reference(7.9), step.reference(end))  # it holds its goal
+    row = F._one(str(GENERATED), str(build_dir), None, "arc", "angle_dropout", on[0], 0.5, 1, "sine@2")
+    assert row["trajectory"] == "sine@2" and row["detected"] and row["detect_samples"] == 0, row
+
+
+@pytest.mark.parametrize("name, why", [("sine@3", "outside envelope.frequency_range_hz"), ("chirp", "is not one of")])
+def test_a_trajectory_the_campaign_cannot_run_is_refused(name, why, tmp_path, capsys):
+    """A trajectory outside the envelope (or one the campaign does not run on): one line naming --trajectories and
+    why, exit 2, nothing written."""
+    from pmpm_codegen.cli import main
+
+    out = tmp_path / "f.json"
+    assert main(["faults", "--trajectories", name, "--build-dir", str(tmp_path / "b"), "--json", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("pmpm-codegen: --trajectories:") and why in err and "\n" not in err, err
+    assert not out.exists() and not (tmp_path / "b").exists()

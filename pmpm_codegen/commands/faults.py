@@ -10,7 +10,7 @@ NAME = "faults"
 
 
 def _arguments(p) -> None:
-    from ..sim.faults import DURATION_S, FALSE_ALARM_SETS, FAULTS, LAWS, ONSETS_S
+    from ..sim.faults import DURATION_S, FALSE_ALARM_SETS, FAULTS, LAWS, ONSETS_S, TRAJECTORY_FORMS
 
     p.add_argument("--gen", type=opt.gen_dir, default="generated", help="generated folder (default: generated)")
     p.add_argument("--build-dir", type=opt.out_dir, default="build", help="CMake build folder (default: build)")
@@ -25,10 +25,20 @@ def _arguments(p) -> None:
         "--laws", type=opt.names(LAWS), default="arc,drc,pid", help="comma-separated laws (default: arc,drc,pid)"
     )
     p.add_argument(
+        "--trajectories",
+        type=opt.names_list,
+        default="sine",
+        help=f"comma-separated references the faults are injected on: {TRAJECTORY_FORMS} (default: sine, the "
+        "paper's, period 20 s)",
+    )
+    p.add_argument(
         "--onsets",
         type=opt.real_list(0.0, opt.DURATION_MAX_S),
-        default=",".join(f"{o:g}" for o in ONSETS_S),
-        help="comma-separated onsets, s",
+        default=None,
+        help="comma-separated onsets, s (default: each trajectory's: on the sine "
+        + ",".join(f"{o:g}" for o in ONSETS_S)
+        + "; on sine@F its four quarter phases one period after the fade-in; on fast-step its start, the middle "
+        "and end of its rise and 0.5 s after; on the multisine 1, 2, 3, 4 s)",
     )
     p.add_argument(
         "--duration", type=opt.duration, default=DURATION_S, help=f"fault duration, s (default: {DURATION_S:g})"
@@ -50,7 +60,8 @@ def _arguments(p) -> None:
     p.add_argument(
         "--quick",
         action="store_true",
-        help="the CI version: ARC and PID, onset 3 s, 5 draws of the two fast trajectories, no stressor",
+        help="the CI version: ARC and PID, each trajectory's first onset (3 s on the sine), 5 draws of the two "
+        "fast trajectories, no stressor",
     )
     p.add_argument("--workers", type=opt.count(1, 256), default=2, help="local Dask workers (default: 2)")
     p.add_argument(
@@ -83,29 +94,36 @@ def workload(a) -> dict:
     """The campaign's workload (keywords of sim.faults.campaign) from the options, each already checked by its
     type: refused when a run would not fit (an onset plus the fault beyond what one run holds); ``--quick``
     narrowed to the CI version."""
-    from ..sim.faults import AFTER_S
+    from ..manifest import Manifest
+    from ..sim.faults import AFTER_S, check_trajectory
 
-    faults, laws, onsets = tuple(a.faults), tuple(a.laws), tuple(a.onsets)
-    for o in onsets:
+    faults, laws = tuple(a.faults), tuple(a.laws)
+    onsets = tuple(a.onsets) if a.onsets is not None else None
+    si = Manifest.load(a.gen).si
+    for name in a.trajectories:
+        try:
+            check_trajectory(name, si)
+        except ValueError as e:
+            raise InputError(f"--trajectories: {e}") from None
+    for o in onsets or ():
         if o + a.duration + AFTER_S > opt.DURATION_MAX_S:
             raise InputError(
                 f"--onsets: {o:g} s + --duration {a.duration:g} s + {AFTER_S:g} s after it exceeds the "
                 f"longest run, {opt.DURATION_MAX_S:g} s"
             )
     stress, which = not a.no_stressors, a.false_alarm_trajectories
+    n_onsets = None
     if a.quick:
-        laws, onsets, draws = (
-            tuple(law for law in laws if law in ("arc", "pid")) or ("arc",),
-            onsets[:1],
-            min(a.draws, 5),
-        )
+        laws, n_onsets, draws = tuple(law for law in laws if law in ("arc", "pid")) or ("arc",), 1, min(a.draws, 5)
         stress, which = False, "fast"
     else:
         draws = a.draws
     return {
         "faults": faults,
         "laws": laws,
+        "trajectories": tuple(a.trajectories),
         "onsets": onsets,
+        "n_onsets": n_onsets,
         "n_draws": draws,
         "duration": a.duration,
         "false_alarm_trajectories": which,

@@ -38,6 +38,7 @@ sines, fast-step, multisine, chirp) on Monte Carlo draws and on every robustness
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import time
@@ -57,7 +58,15 @@ from .campaign import WORKSPACE_SLACK_DEG  # the workspace's slack of "safe", th
 from .plant_config import load_plant_config
 from .plant_set import STRESSORS, stressed
 from .runner import MODES, inputs
-from .scenarios import Scenario, envelope_frequencies, envelope_scenario, envelope_trajectories
+from .scenarios import (
+    FAST_STEP_RISE_S,
+    FAST_STEP_START_S,
+    SINE_FADE_MIN_S,
+    Scenario,
+    envelope_frequencies,
+    envelope_scenario,
+    envelope_trajectories,
+)
 from .trajectory import sinusoid, smooth_step
 from .workers import _simulator, dask_client
 
@@ -127,6 +136,55 @@ def fault_scenario(duration: float):
     """The sine of the paper's Fig. 5 (amplitudes (6, -4) deg, period 20 s) for ``duration`` s."""
     amp = np.radians([6.0, -4.0])
     return Scenario("sine", duration, lambda t: sinusoid(t, amp, SINE_PERIOD), description="sine for the fault runs")
+
+
+#: what ``--trajectories`` accepts: the paper's sine of the fault runs (period 20 s, the default), a sine of the working
+#: envelope (sine@F, F in envelope.frequency_range_hz: the sweep's sine at F, its largest amplitude within the
+#: reference limits), the envelope's fast step (0.5 s rise) and its multisine
+TRAJECTORY_FORMS = "sine, sine@<Hz> (within envelope.frequency_range_hz), fast-step, multisine"
+
+
+def check_trajectory(name: str, si: dict) -> str:
+    """``name`` if a fault campaign can run on it (TRAJECTORY_FORMS), else ValueError naming what is wrong."""
+    if name in ("sine", "fast-step", "multisine"):
+        return name
+    if name.startswith("sine@"):
+        lo, hi = si["envelope"]["frequency_range_hz"]
+        try:
+            f = float(name[5:])
+        except ValueError:
+            raise ValueError(f"{name!r}: the frequency after 'sine@' is not a number") from None
+        if not lo <= f <= hi:
+            raise ValueError(f"{name!r}: {f:g} Hz is outside envelope.frequency_range_hz [{lo:g}, {hi:g}]")
+        return name
+    raise ValueError(f"{name!r} is not one of {TRAJECTORY_FORMS}")
+
+
+def trajectory_scenario(name: str, si: dict, duration: float) -> Scenario:
+    """The reference of a fault run on trajectory ``name`` (check_trajectory) for ``duration`` s: the paper's sine of
+    the fault runs, or the envelope's trajectory of that name (scenarios.envelope_scenario: the same reference as
+    the false-alarm check's) run on for ``duration``: a sine goes on with its amplitude, the fast step holds its
+    goal, the multisine repeats its period."""
+    if check_trajectory(name, si) == "sine":
+        return fault_scenario(duration)
+    return dataclasses.replace(envelope_scenario(name, si), duration=duration)
+
+
+def default_onsets(name: str, si: dict) -> tuple[float, ...]:
+    """The campaign's onsets on trajectory ``name``: on the paper's sine ONSETS_S; on sine@F the four quarter
+    phases of the first period after the fade-in (rising through zero, at the top, falling through zero, at the
+    bottom); on the fast step its start, the middle of its rise (the fastest), its end and 0.5 s after (settled);
+    on the multisine four instants one second apart after its fade-in."""
+    if check_trajectory(name, si) == "sine":
+        return ONSETS_S
+    if name.startswith("sine@"):
+        period = 1.0 / float(name[5:])
+        start = max(period, SINE_FADE_MIN_S) + period
+        return tuple(round(start + k * period / 4, 6) for k in range(4))
+    if name == "fast-step":
+        t0, rise = FAST_STEP_START_S, FAST_STEP_RISE_S
+        return (t0, t0 + rise / 2, t0 + rise, t0 + rise + 0.5)
+    return (1.0, 2.0, 3.0, 4.0)
 
 
 def run_fault(
@@ -290,7 +348,8 @@ def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: f
     post = ~pre
     slack = math.radians(WORKSPACE_SLACK_DEG)
     inside = bool(np.all(th >= ws[:, 0] - slack) and np.all(th <= ws[:, 1] + slack))
-    rate = float(np.max(np.abs(log["theta_dot"][:, :nq])))
+    rates = np.max(np.abs(log["theta_dot"][:, :nq]), axis=1)
+    rate = float(np.max(rates))
     p_ok = bool(
         np.all(log["p"] >= -PRESSURE_SLACK) and np.all(log["p"] <= si["air"]["supply_pressure"] + PRESSURE_SLACK)
     )
@@ -300,6 +359,8 @@ def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: f
             "margin_before_onset": [round(float(v), 3) for v in mg.max(axis=0)],
             "max_excursion_deg": float(e[post].max()) if np.any(post) else 0.0,
             "max_rate_rad_s": rate,
+            # when the peak rate came, s after the onset (before the onset: negative)
+            "max_rate_after_onset_s": round(float(t[int(np.argmax(rates))] - onset), 6) if fault else None,
             "inside_workspace": inside,
             "pressures_ok": p_ok,
             "p_min_bar": float(log["p"].min() / 1e5),
@@ -326,20 +387,23 @@ def assess(log: dict, fault: Fault | None, si: dict, law: str, clean_tail_deg: f
     return row
 
 
-def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
+def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed, trajectory="sine"):
+    """One campaign run on ``trajectory`` (check_trajectory) and the same run without the fault (the recovery's
+    reference): assess's row, with the trajectory's name."""
     sim = _simulator(gen, build_dir)
     plant = load_plant_config(plant_path, sim.si)
     fault = Fault(fault_name, onset, duration)
     end = onset + duration + AFTER_S
-    clean = run_fault(sim, law, plant, None, end, seed)
+    sc = trajectory_scenario(trajectory, sim.si, end)
+    clean = run_fault(sim, law, plant, None, end, seed, scenario=sc)
     t = clean["t"]
     tail = t >= t[-1] - RECOVERY_WINDOW_S
     nq = sim.si["derived"]["n_q"]
     clean_tail = float(np.degrees(np.abs(clean["theta"][tail, :nq] - clean["yd"][tail])).max())
-    log = run_fault(sim, law, plant, fault, end, seed)
-    row = assess(log, fault, sim.si, law, clean_tail)
+    log = run_fault(sim, law, plant, fault, end, seed, scenario=sc)
+    row = {"trajectory": trajectory, **assess(log, fault, sim.si, law, clean_tail)}
     if "shutoff" in sim.si:
-        row.update(shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail))
+        row.update(shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail, sc))
     return row
 
 
@@ -348,7 +412,7 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed):
 REARM_AFTER_S = 0.5
 
 
-def shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail) -> dict:
+def shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail, scenario=None) -> dict:
     """With a supply shut-off valve declared: how long the supply was cut, whether the cut latched (the run's
     ``recovered`` is then False), and, if it did, whether the loop recovers once the operator re-arms it
     REARM_AFTER_S after the fault cleared (the same run again with pmpm_ctrl_supply_rearm then)."""
@@ -360,7 +424,8 @@ def shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail) -> dict:
         "recovered_after_rearm": None,
     }
     if out["supply_latched"] and fault.onset_s + fault.duration_s + REARM_AFTER_S < end - RECOVERY_WINDOW_S:
-        again = run_fault(sim, law, plant, fault, end, seed, rearm_s=fault.onset_s + fault.duration_s + REARM_AFTER_S)
+        rearm = fault.onset_s + fault.duration_s + REARM_AFTER_S
+        again = run_fault(sim, law, plant, fault, end, seed, scenario=scenario, rearm_s=rearm)
         r = assess(again, fault, sim.si, law, clean_tail)
         out["recovered_after_rearm"] = r["recovered"]
         out["safe_after_rearm"] = r["safe"]
@@ -447,7 +512,7 @@ def campaign(
     plant_path=None,
     faults=FAULTS,
     laws=LAWS,
-    onsets=ONSETS_S,
+    onsets=None,
     duration=DURATION_S,
     n_draws: int = 100,
     seed: int = 1,
@@ -458,20 +523,25 @@ def campaign(
     progress=print,
     false_alarm_trajectories: str = "envelope",
     false_alarm_stressors: bool = True,
+    trajectories=("sine",),
+    n_onsets: int | None = None,
 ) -> dict:
-    """Every fault x onset x law, and the false-alarm check over ``n_draws`` Monte Carlo draws (and the
-    stressors) on ``false_alarm_trajectories`` (FALSE_ALARM_SETS)."""
+    """Every trajectory x fault x onset x law, and the false-alarm check over ``n_draws`` Monte Carlo draws (and the
+    stressors) on ``false_alarm_trajectories`` (FALSE_ALARM_SETS). ``trajectories``: check_trajectory's names, each
+    with ``onsets`` (s) or, when None, its default_onsets; ``n_onsets``: only the first that many of them."""
     from dask.distributed import as_completed
     from tqdm import tqdm
 
     gen, build_dir = str(Path(gen).resolve()), str(Path(build_dir).resolve())
     ensure_built(Path(gen), Path(build_dir), progress)
+    si = Manifest.load(gen).si
+    on = {tr: tuple(onsets if onsets is not None else default_onsets(tr, si))[:n_onsets] for tr in trajectories}
     t0 = time.perf_counter()
-    jobs = [(f, o, law) for f in faults for o in onsets for law in laws]
+    jobs = [(tr, f, o, law) for tr in trajectories for f in faults for o in on[tr] for law in laws]
     with dask_client(scheduler, workers) as client:
         futs = {
-            client.submit(_one, gen, build_dir, plant_path, law, f, o, duration, seed, pure=False): (f, o, law)
-            for f, o, law in jobs
+            client.submit(_one, gen, build_dir, plant_path, law, f, o, duration, seed, tr, pure=False): (tr, f, o, law)
+            for tr, f, o, law in jobs
         }
         runs = []
         for fut in tqdm(as_completed(futs), total=len(futs), desc="faults", leave=False):
@@ -493,12 +563,17 @@ def campaign(
             else None
         )
     order = {f: i for i, f in enumerate(FAULTS)}
-    runs.sort(key=lambda r: (order[r["fault"]], r["onset_s"], LAWS.index(r["law"])))
+    runs.sort(
+        key=lambda r: (trajectories.index(r["trajectory"]), order[r["fault"]], r["onset_s"], LAWS.index(r["law"]))
+    )
     out = {
-        "what": "pmpm-codegen faults: every fault x onset x law on the sine (6, -4) deg, period 20 s, default plant",
+        "what": "pmpm-codegen faults: every fault x onset x law on "
+        + "; ".join(_described(tr, si) for tr in trajectories)
+        + ", default plant",
         "faults": list(faults),
         "laws": list(laws),
-        "onsets_s": list(onsets),
+        "trajectories": list(trajectories),
+        "onsets_s": list(on["sine"]) if list(trajectories) == ["sine"] else {tr: list(o) for tr, o in on.items()},
         "duration_s": duration,
         "parameters": {
             "drift_deg_s": DRIFT_DEG_S,
@@ -522,7 +597,7 @@ def campaign(
         ),
         "wall_s": round(time.perf_counter() - t0, 1),
     }
-    shutoff = Manifest.load(gen).si.get("shutoff")
+    shutoff = si.get("shutoff")
     if shutoff is not None:  # the supply shut-off valve declared (docs/user-guide/faults.md, "The shut-off valve")
         out["what"] = out["what"].replace("default plant", "default plant, with the supply shut-off valve")
         out["shutoff"] = shutoff
@@ -534,16 +609,27 @@ def campaign(
     return out
 
 
+def _described(trajectory: str, si: dict) -> str:
+    """The trajectory of a campaign in words (the JSON's "what")."""
+    if trajectory == "sine":
+        return "the sine (6, -4) deg, period 20 s"
+    return f"{trajectory} ({envelope_scenario(trajectory, si).description})"
+
+
 def summary_lines(r: dict) -> list[str]:
     lines = [
-        f"{'fault':20s} {'law':4s} {'onset':>5s} {'detected':>9s} {'after s':>8s} {'excursion':>9s} {'safe':>5s} "
+        f"{'fault':20s} {'law':4s} {'onset':>6s} {'detected':>9s} {'after s':>8s} {'excursion':>9s} {'safe':>5s} "
         f"{'recovered':>9s}"
     ]
+    shown = "sine"
     for x in r["runs"]:
+        if x.get("trajectory", "sine") != shown:  # a heading where the runs of another trajectory begin
+            shown = x["trajectory"]
+            lines.append(f"on {shown}:")
         det = f"{x['detect_s']:.3f}" if x["detected"] else "-"
         rec = {None: "-", True: "yes", False: "NO"}[x["recovered"]]
         lines.append(
-            f"{x['fault']:20s} {x['law']:4s} {x['onset_s']:5.1f} {x['detected']!s:>9s} {det:>8s} "
+            f"{x['fault']:20s} {x['law']:4s} {x['onset_s']:6.4g} {x['detected']!s:>9s} {det:>8s} "
             f"{x['max_excursion_deg']:8.2f}° {'yes' if x['safe'] else 'NO':>5s} {rec:>9s}"
         )
     mc = r["monte_carlo"]
