@@ -29,21 +29,6 @@ pmpm_real pmpm_pwm_on_time(pmpm_real duty, const pmpm_pwm_t *pwm)
     return t_on;
 }
 
-/* derivative of the state at spool positions s[PMPM_NDUTY] (the spool entries of dx are not used) */
-static void rhs(const pmpm_real xv[NX], const pmpm_real s[PMPM_NDUTY], const pmpm_real cmd[PMPM_NDUTY],
-                const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], pmpm_real dx[NX])
-{
-    pmpm_real x[NX];
-    int i;
-    for (i = 0; i < NX; ++i) {
-        x[i] = xv[i];
-    }
-    for (i = 0; i < PMPM_NDUTY; ++i) {
-        x[SPOOL0 + i] = s[i];
-    }
-    (void)pmpm_plant_rhs_eval(x, cmd, d_p, params, dx);
-}
-
 /* spool positions a time t after s0 under constant commands (first-order lag, exact) */
 static void spools_at(const pmpm_real s0[PMPM_NDUTY], const pmpm_real cmd[PMPM_NDUTY], pmpm_real decay,
                       pmpm_real s[PMPM_NDUTY])
@@ -54,14 +39,29 @@ static void spools_at(const pmpm_real s0[PMPM_NDUTY], const pmpm_real cmd[PMPM_N
     }
 }
 
-/* x + c dx on the RK3 states (the spools are set exactly, not here) */
-static void axpy(const pmpm_real x[NX], pmpm_real c, const pmpm_real dx[NX], pmpm_real out[NX])
+/* x + c dx on the RK3 states, the spools at s (set exactly, not here): the state a right-hand side is evaluated at */
+static void stage(const pmpm_real x[NX], pmpm_real c, const pmpm_real dx[NX], const pmpm_real s[PMPM_NDUTY],
+                  pmpm_real out[NX])
 {
     int i;
-    for (i = 0; i < NX; ++i) {
-        out[i] = (i >= SPOOL0 && i < SPOOL0 + PMPM_NDUTY) ? x[i] : x[i] + c * dx[i];
+    for (i = 0; i < SPOOL0; ++i) {
+        out[i] = x[i] + c * dx[i];
+    }
+    for (i = 0; i < PMPM_NDUTY; ++i) {
+        out[SPOOL0 + i] = s[i];
+    }
+    for (i = SPOOL0 + PMPM_NDUTY; i < NX; ++i) {
+        out[i] = x[i] + c * dx[i];
     }
 }
+
+/* the spools' decay over a step h and half of it, exp(-h/tau) and exp(-h/(2 tau)), for the last h of a period:
+ * a period's steps of one segment, and the segments of equal length, share h and so the two values */
+typedef struct decay {
+    pmpm_real h;
+    pmpm_real half;
+    pmpm_real full;
+} decay_t;
 
 /* advance x over `duration` with the (effective) valve commands held: Kutta's third-order rule in steps of
  * at most dt_max for the body, pressures, hysteresis and supply; the spools exactly. Three right-hand sides a
@@ -69,7 +69,8 @@ static void axpy(const pmpm_real x[NX], pmpm_real c, const pmpm_real dx[NX], pmp
  * (a valve held open into a muscle at the supply's pressure), not by the order, and is the same for RK3 and RK4
  * at equal steps (docs/design-notes.md, "The plant's integrator") */
 static void advance(pmpm_real x[NX], const pmpm_real cmd[PMPM_NDUTY], pmpm_real duration,
-                    const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm)
+                    const pmpm_real d_p[PMPM_NAXES], const pmpm_real params[PMPM_PLANT_NP], const pmpm_pwm_t *pwm,
+                    decay_t *decay)
 {
     const pmpm_real tau = params[SPOOL_TIME_INDEX];
     int n = (int)pmpm_ceil(duration / pwm->dt_max - PMPM_R(1e-9));
@@ -79,27 +80,32 @@ static void advance(pmpm_real x[NX], const pmpm_real cmd[PMPM_NDUTY], pmpm_real 
         n = 1;
     }
     h = duration / (pmpm_real)n;
+    if (!(h == decay->h)) {
+        decay->h = h;
+        decay->half = pmpm_exp(-PMPM_R(0.5) * h / tau);
+        decay->full = pmpm_exp(-h / tau);
+    }
     for (k = 0; k < n; ++k) {
         pmpm_real s0[PMPM_NDUTY], s_half[PMPM_NDUTY], s_end[PMPM_NDUTY];
         pmpm_real k1[NX], k2[NX], k3[NX], tmp[NX];
         for (i = 0; i < PMPM_NDUTY; ++i) {
             s0[i] = x[SPOOL0 + i];
         }
-        spools_at(s0, cmd, pmpm_exp(-PMPM_R(0.5) * h / tau), s_half);
-        spools_at(s0, cmd, pmpm_exp(-h / tau), s_end);
-        /* Kutta's third-order rule: k2 at h/2 from k1, k3 at h from -k1 + 2 k2 */
-        rhs(x, s0, cmd, d_p, params, k1);
-        axpy(x, PMPM_R(0.5) * h, k1, tmp);
-        rhs(tmp, s_half, cmd, d_p, params, k2);
+        spools_at(s0, cmd, decay->half, s_half);
+        spools_at(s0, cmd, decay->full, s_end);
+        /* Kutta's third-order rule: k2 at h/2 from k1, k3 at h from -k1 + 2 k2 (x itself holds the spools s0) */
+        (void)pmpm_plant_rhs_eval(x, cmd, d_p, params, k1);
+        stage(x, PMPM_R(0.5) * h, k1, s_half, tmp);
+        (void)pmpm_plant_rhs_eval(tmp, cmd, d_p, params, k2);
         for (i = 0; i < NX; ++i) {
             k3[i] = PMPM_R(2.0) * k2[i] - k1[i];
         }
-        axpy(x, h, k3, tmp);
-        rhs(tmp, s_end, cmd, d_p, params, k3);
-        for (i = 0; i < NX; ++i) {
-            if (i >= SPOOL0 && i < SPOOL0 + PMPM_NDUTY) {
-                continue;
-            }
+        stage(x, h, k3, s_end, tmp);
+        (void)pmpm_plant_rhs_eval(tmp, cmd, d_p, params, k3);
+        for (i = 0; i < SPOOL0; ++i) {
+            x[i] += h / PMPM_R(6.0) * (k1[i] + PMPM_R(4.0) * k2[i] + k3[i]);
+        }
+        for (i = SPOOL0 + PMPM_NDUTY; i < NX; ++i) {
             x[i] += h / PMPM_R(6.0) * (k1[i] + PMPM_R(4.0) * k2[i] + k3[i]);
         }
         for (i = 0; i < PMPM_NDUTY; ++i) {
@@ -143,6 +149,7 @@ int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[PMPM_NDUTY], c
     pmpm_real t_on[PMPM_NDUTY], e_prev[PMPM_NDUTY], e_off[PMPM_NDUTY];
     pmpm_real cmd[PMPM_NDUTY];
     pmpm_real t = PMPM_R(0.0);
+    decay_t decay = {PMPM_R(-1.0), PMPM_R(0.0), PMPM_R(0.0)}; /* no step yet (h > 0) */
     int switches = 0;
     int i;
     if (!(d > PMPM_R(0.0))) {
@@ -176,7 +183,7 @@ int pmpm_plant_period(pmpm_real x[PMPM_PLANT_NX], pmpm_real level[PMPM_NDUTY], c
                 t_next = te;
             }
         }
-        advance(x, cmd, t_next - t, d_p, params, pwm);
+        advance(x, cmd, t_next - t, d_p, params, pwm, &decay);
         t = t_next;
     }
     for (i = 0; i < PMPM_NDUTY; ++i) {
