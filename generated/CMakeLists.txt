@@ -39,6 +39,7 @@ function(pmpm_add_controller name kind use_float)
   if(NOT CMAKE_CROSSCOMPILING)
     target_link_libraries(${name} PUBLIC m)
   endif()
+  pmpm_apply_host_flags(${name})
   pmpm_apply_sanitizers(${name})
 endfunction()
 

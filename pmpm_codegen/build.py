@@ -11,7 +11,9 @@ installed. ``compile_object`` compiles one C file outside CMake (the FMU's binar
 
 from __future__ import annotations
 
+import functools
 import json
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -27,6 +29,25 @@ PRESETS = "CMakePresets.json"
 #: position independent, hidden symbols, double precision (never -ffast-math: the controller's input checks
 #: use isfinite); the warnings are the caller's
 OBJECT_CFLAGS = ["-std=c99", "-O2", "-fPIC", "-fvisibility=hidden", "-DPMPM_USE_FLOAT=0"]
+
+#: flags of the host's code that cannot change a value (cmake/PmpmOptions.cmake's PMPM_HOST_FLAGS, which the CMake
+#: host build applies): sqrt inline without its errno branch; with GCC, the scheduling pass before register
+#: allocation (off by default on x86-64). The plant's numbers are pinned bit for bit (tests/test_plant_identical.py):
+#: never -ffast-math, -march=native or -ffp-contract=fast
+HOST_CFLAGS = ["-fno-math-errno"]
+HOST_GCC_CFLAGS = ["-fschedule-insns", "-fsched-pressure"]
+
+
+@functools.cache
+def host_cflags(cc: str = "cc") -> tuple[str, ...]:
+    """HOST_CFLAGS, and HOST_GCC_CFLAGS when ``cc`` is GCC (clang rejects -fsched-pressure): the CMake rule."""
+    try:
+        proc = subprocess.run([cc, "-dM", "-E", "-x", "c", os.devnull], capture_output=True, text=True)
+    except OSError:  # no such compiler: the caller's own call reports it
+        return tuple(HOST_CFLAGS)
+    macros = proc.stdout if proc.returncode == 0 else ""
+    gcc = "__GNUC__" in macros and "__clang__" not in macros and "__INTEL_COMPILER" not in macros
+    return tuple(HOST_CFLAGS + (HOST_GCC_CFLAGS if gcc else []))
 
 
 def run(cmd: list[str], what: str) -> None:
@@ -120,7 +141,7 @@ def ensure_built(gen: Path, build_dir: Path, progress=print) -> None:
 
 
 def compile_object(cc: str, src: Path, obj: Path, include: Path, warnings=()) -> subprocess.CompletedProcess:
-    """Compile the C file ``src`` to ``obj`` with ``cc``, OBJECT_CFLAGS, ``warnings`` and ``-I include`` (the
-    folder of the generated headers); the process, its output (stdout and stderr together) for the caller."""
-    cmd = [cc, *OBJECT_CFLAGS, *warnings, "-I", str(include), "-c", str(src), "-o", str(obj)]
+    """Compile the C file ``src`` to ``obj`` with ``cc``, OBJECT_CFLAGS, host_cflags, ``warnings`` and ``-I include``
+    (the folder of the generated headers); the process, its output (stdout and stderr together) for the caller."""
+    cmd = [cc, *OBJECT_CFLAGS, *host_cflags(cc), *warnings, "-I", str(include), "-c", str(src), "-o", str(obj)]
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

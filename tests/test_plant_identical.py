@@ -115,14 +115,32 @@ def test_random_duty_replay_bit_identical(lib, lib_before):
     assert bad.size == 0, f"first period that differs: {bad[:1]}"
 
 
-def test_host_build_has_no_fused_multiply_add(build_dir):
-    """The host libraries never contract a * b + c into one rounding (which would change the plant's numbers on
-    a machine with FMA): no vfmadd/vfmsub/vfnmadd in their code."""
+def _disassembly(build_dir):
     objdump = shutil.which("objdump")
     if objdump is None:
         pytest.skip("objdump not installed")
     libs = sorted(build_dir.glob("libpmpm_*.so"))
     assert libs, "no shared library in the host build"
     for so in libs:
-        text = subprocess.run([objdump, "-d", "--no-show-raw-insn", str(so)], capture_output=True, text=True).stdout
+        yield so, subprocess.run([objdump, "-d", "--no-show-raw-insn", str(so)], capture_output=True, text=True).stdout
+
+
+def test_host_build_has_no_fused_multiply_add(build_dir):
+    """The host libraries never contract a * b + c into one rounding (which would change the plant's numbers on
+    a machine with FMA): no vfmadd/vfmsub/vfnmadd in their code."""
+    for so, text in _disassembly(build_dir):
         assert "vfm" not in text and "vfnm" not in text, so.name
+
+
+def test_host_build_applies_the_host_flags(build_dir):
+    """CMake's host flags are build.py's (the bench's library is compiled with those), and the host build has them:
+    its plant's right-hand side takes its square roots inline, with no call to libm's sqrt (the errno branch)."""
+    from pmpm_codegen.build import HOST_CFLAGS, HOST_GCC_CFLAGS
+
+    options = (ROOT / "cmake" / "PmpmOptions.cmake").read_text()
+    for flag in HOST_CFLAGS + HOST_GCC_CFLAGS:
+        assert flag in options, flag
+    for so, text in _disassembly(build_dir):
+        body = text.split("<pmpm_plant_rhs>:", 1)[1].split("\n\n", 1)[0]
+        assert "sqrtsd" in body or "sqrtss" in body, so.name
+        assert "sqrt@plt" not in body and "sqrtf@plt" not in body, so.name

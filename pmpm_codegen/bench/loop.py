@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from ..bindings import Library
+from ..build import host_cflags
 from ..shared import MODES
 from ..sim.plant_config import load_plant_config
 from ..sim.runner import Simulator, inputs
@@ -47,13 +48,14 @@ uint32_t bench_ctrl_replay(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, int32
 
 def bench_library(gen: Path, out_dir: Path):
     """The generated sources and csrc/bench_plant.c in one shared library, compiled with the flags of
-    the CMake Release build (-O3 -DNDEBUG), opened as a bindings.Library; the two replay functions are
-    in its ``bench`` attribute."""
+    the CMake Release host build (-O3 -DNDEBUG and build.host_cflags), opened as a bindings.Library; the two
+    replay functions are in its ``bench`` attribute."""
     gen, out_dir = Path(gen), Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     src = Path(__file__).resolve().parent.parent / "csrc" / "bench_plant.c"
     so = out_dir / "libpmpm_bench.so"
-    cmd = ["cc", "-O3", "-DNDEBUG", "-std=c99", "-fPIC", "-shared", "-DPMPM_USE_FLOAT=0", f"-I{gen / 'include'}"]
+    cmd = ["cc", "-O3", "-DNDEBUG", *host_cflags("cc"), "-std=c99", "-fPIC", "-shared", "-DPMPM_USE_FLOAT=0"]
+    cmd.append(f"-I{gen / 'include'}")
     cmd += [str(src), *map(str, sorted((gen / "src").glob("*.c"))), "-lm", "-o", str(so)]
     subprocess.run(cmd, check=True, capture_output=True)
     lib = Library(gen, so, "double")
