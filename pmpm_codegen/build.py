@@ -33,7 +33,8 @@ OBJECT_CFLAGS = ["-std=c99", "-O2", "-fPIC", "-fvisibility=hidden", "-DPMPM_USE_
 #: flags of the host's code that cannot change a value (cmake/PmpmOptions.cmake's PMPM_HOST_FLAGS, which the CMake
 #: host build applies): sqrt inline without its errno branch; with GCC, the scheduling pass before register
 #: allocation (off by default on x86-64). The plant's numbers are pinned bit for bit (tests/test_plant_identical.py):
-#: never -ffast-math, -march=native or -ffp-contract=fast
+#: never -ffast-math, -march=native or -ffp-contract=fast. The bench's library uses them; the FMU's objects keep
+#: OBJECT_CFLAGS (the command they had: tests/test_build.py pins their bytes; no campaign runs through the FMU)
 HOST_CFLAGS = ["-fno-math-errno"]
 HOST_GCC_CFLAGS = ["-fschedule-insns", "-fsched-pressure"]
 
@@ -141,7 +142,7 @@ def ensure_built(gen: Path, build_dir: Path, progress=print) -> None:
 
 
 def compile_object(cc: str, src: Path, obj: Path, include: Path, warnings=()) -> subprocess.CompletedProcess:
-    """Compile the C file ``src`` to ``obj`` with ``cc``, OBJECT_CFLAGS, host_cflags, ``warnings`` and ``-I include``
-    (the folder of the generated headers); the process, its output (stdout and stderr together) for the caller."""
-    cmd = [cc, *OBJECT_CFLAGS, *host_cflags(cc), *warnings, "-I", str(include), "-c", str(src), "-o", str(obj)]
+    """Compile the C file ``src`` to ``obj`` with ``cc``, OBJECT_CFLAGS, ``warnings`` and ``-I include`` (the
+    folder of the generated headers); the process, its output (stdout and stderr together) for the caller."""
+    cmd = [cc, *OBJECT_CFLAGS, *warnings, "-I", str(include), "-c", str(src), "-o", str(obj)]
     return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
