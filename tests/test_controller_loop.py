@@ -47,34 +47,42 @@ def test_c_step_matches_reference_step_in_closed_loop(lib, ref):
     assert np.all(np.abs(err) < 0.1), err
 
 
-def test_a_reference_jump_returns_at_the_rate_limit_in_c_and_in_numpy(lib, ref):
-    """The reference's continuity (step 3b) where it matters: a reference moving at 0.95 rad/s jumps by 0.1 rad, so the
-    return (0.2 rad/s) and the commanded rate together would pass limits.reference_rate_max. The returning reference's
-    own rate, y_d' - v, stays within the limit (before, the two added up to 1.15 rad/s here); the C and the numpy
-    reference agree on every duty (1e-9) and status. Inside the workspace and before the detector arms (0.2 s)."""
+def test_a_reference_jump_returns_from_rest_in_c_and_in_numpy(lib, ref):
+    """The reference's continuity (step 3b): a constant reference jumps by 0.08 rad. The law's reference stays where
+    it was and returns from rest: j samples after the jump its change over the last sample is within the return's
+    rate limit, which grows by limits.reference_rate_max / DET_RETURN_RAMP a sample from 0 at the jump ((j - 1) of
+    those steps, exactly, while the exponential return, 0.08 rad / resume_tau = 0.16 rad/s, would be faster), and it
+    moves towards the commanded reference; the C and the numpy reference agree on every duty (1e-9) and status.
+    Inside the workspace and before the detector arms (0.2 s)."""
+    from pmpm_codegen.export.detection import return_ramp_samples
+
     si = lib.manifest["config"]
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
-    rate_max = si["limits"]["reference_rate_max"]
+    step = si["limits"]["reference_rate_max"] / return_ramp_samples(si)
     c_ctrl = lib.controller()
     r_ctrl = ReferenceController(si)
     p = np.array(si["design"]["operating_point"]["pressure_gauge"])
     theta = np.zeros(3)
     sign = np.array([1.0, -1.0, 1.0])[:nq]
-    worst, clamped, prev, fastest = 0.0, 0, None, 0.0
-    for k in range(34):
-        t = k * Ts
-        yd = sign * (-0.12 + 0.95 * t + (0.1 if k >= 20 else 0.0))
-        r = (yd, sign * 0.95, np.zeros(nq), np.zeros(nq))
+    worst, clamped, prev, binding = 0.0, 0, None, 0
+    for k in range(38):
+        yd = sign * (0.01 + (0.08 if k >= 2 else 0.0))
+        r = (yd, np.zeros(nq), np.zeros(nq), np.zeros(nq))
         duty_c, st_c = c_ctrl.step(theta, p, *r)
         out_r = r_ctrl.step(theta, p, *r)
         assert st_c == out_r["status"], (k, st_c, out_r["status"])
         worst = max(worst, float(np.max(np.abs(duty_c - out_r["duty"]))))
         clamped += bool(st_c & 0x10)
         law_ref = c_ctrl.field("yd_prev")[:nq].copy()  # the reference the law got (the returning one)
-        if prev is not None and k > 20:
-            fastest = max(fastest, float(np.max(np.abs(law_ref - prev))) / Ts)
+        if k >= 2:
+            j = k - 2  # samples since the jump
+            change = (law_ref - prev) * sign  # towards the commanded reference: positive
+            assert np.all(change >= -1e-15) and np.all(change <= max(j - 1, 0) * step * Ts + 1e-15), (j, change)
+            if (j - 1) * step < 0.12:  # the ramp binds: the limit itself
+                assert np.all(np.abs(change - max(j - 1, 0) * step * Ts) <= 1e-12), (j, change)
+                binding += 1
         prev = law_ref
     assert worst < 1e-9, worst
     assert clamped >= 1  # the jump (REFERENCE_CLAMPED)
-    assert 0.9 * rate_max < fastest <= rate_max * (1 + 1e-6), fastest
+    assert binding >= 10

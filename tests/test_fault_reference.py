@@ -5,8 +5,9 @@ short").
 - the stage, on the generated C controller (lib) driven sample by sample: while the last sample's status carries
   PRESSURE_FAULT (set by hand, as the detector would), the law's reference (pmpm_ctrl_t.yd_prev, the reference the
   law used) is the posture measured when the bit rose, exactly, however the reading moves on; when the bit clears
-  it returns to the commanded one, each sample's change within limits.reference_rate_max Ts (the commanded
-  reference constant: exact bound, 1e-15 rad of rounding), and reaches it exactly; with fault_hold = 0 (report
+  it returns to the commanded one from rest, each sample's change within the return's limit growing from 0 to
+  limits.reference_rate_max Ts (the commanded reference constant: exact bound, 1e-15 rad of rounding), and reaches
+  it exactly; with fault_hold = 0 (report
   only) or POSTURE_FAULT alone it does not wait;
 - closed loop: muscle 0's inlet stuck closed for 1 s from 8 s into the sine, the PID with the hold on: the platform's
   peak rate below half limits.reference_rate_max (measured 1.184 -> 0.176 rad/s; 1.136 -> 0.162 with the shut-off
@@ -62,17 +63,23 @@ def _run(lib, si, bit, fault_hold=1, n_wait=40, n_after=2000):
 
 def test_the_reference_waits_at_the_posture_and_returns_within_the_rate_limit(lib, si):
     """PRESSURE_FAULT up: the law's reference is the reading of the bit's first sample, exactly, while the reading
-    drifts on (its derivatives zero: nothing moves it); cleared: each sample's change <= reference_rate_max Ts +
-    1e-15 rad, and the commanded reference reached exactly by the end (10 s: the offset decays with
-    detection.THRESHOLDS resume_tau_s and drops to 0 below 1e-7)."""
+    drifts on (its derivatives zero: nothing moves it); cleared: it returns from rest, the j-th sample's change
+    <= min(j - 1, DET_RETURN_RAMP) reference_rate_max / DET_RETURN_RAMP Ts + 1e-15 rad (the return's limit growing
+    from 0, detection.return_ramp_samples), at most reference_rate_max Ts, and the commanded reference reached exactly
+    by the end (10 s: the offset decays with detection.THRESHOLDS resume_tau_s and drops to 0 below 1e-7)."""
+    from pmpm_codegen.export.detection import return_ramp_samples
     from pmpm_codegen.shared import Status
 
     Ts = si["control"]["sample_time"]
     rate = si["limits"]["reference_rate_max"]
+    n_ramp = return_ramp_samples(si)
     refs, thetas, yd = _run(lib, si, int(Status.PRESSURE_FAULT))
     assert np.array_equal(refs[:40], np.broadcast_to(thetas[0], refs[:40].shape))
     assert np.abs(thetas[39] - thetas[0]).max() > 1e-4  # the reading moved meanwhile
     steps = np.abs(np.diff(refs[39:], axis=0))
+    j = np.arange(len(steps))
+    ramp = np.minimum(np.maximum(j - 1, 0), n_ramp) * (rate / n_ramp) * Ts
+    assert np.all(steps <= ramp[:, None] + 1e-15), (steps / Ts)[:5]
     assert steps.max() <= rate * Ts + 1e-15, steps.max() / Ts
     assert steps.max() > 0.0
     assert np.array_equal(refs[-1], yd), refs[-1] - yd  # the offset below 1e-7 rad drops to 0

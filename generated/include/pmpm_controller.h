@@ -90,6 +90,7 @@ typedef struct pmpm_ctrl {
     uint32_t det_n;                       /* accepted samples since the detector (re)started (saturates at the arming time) */
     uint32_t det_tau_n;                   /* consecutive samples the torque residual was out of band */
     uint32_t hold_clear;                  /* samples of the hold with both residuals in band */
+    uint32_t ret_n;                       /* samples since the returning reference started (saturates at DET_RETURN_RAMP) */
     uint32_t holding;                     /* the fault hold is active */
     uint32_t waiting;                     /* the last sample's reference waited at the posture (yd_prev): one muscle short */
     uint32_t fault_hold;                  /* 1 (init): a detected fault starts the hold; 0: detect and report only */

@@ -96,6 +96,8 @@ static const pmpm_real det_pred_m[PMPM_NQ * PMPM_NQ] = { PMPM_R(0.00079365079365
 #define RAMPING(c) ((c)->hold_clear - DET_HOLD_CLEAR < DET_RESUME_RAMP)
 #define DET_RESUME_RATE PMPM_R(2.0) /* 1/s, of the return from the held posture */
 #define DET_RESUME_DECAY PMPM_R(0.9900498337491681) /* exp(-Ts rate) */
+#define DET_RETURN_RAMP 100u /* samples over which a returning reference's rate limit grows from 0 */
+#define DET_RETURN_RATE_STEP PMPM_R(0.01) /* rad/s a sample: PMPM_REF_RATE_MAX / DET_RETURN_RAMP */
 #define DET_JUMP PMPM_R(0.01)         /* rad, a reference step beyond this in one sample is smoothed */
 
 /* acc + sum of x[i] * 0: NaN as soon as one x[i] is NaN or infinite (x * 0 is NaN exactly then; no
@@ -580,22 +582,33 @@ PMPM_STAGE uint32_t observe(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, cons
  * the workspace edge, a new program; the held posture after a hold or a rejected burst) starts
  * from where the last one was, and returns to the commanded one as y_d + o exp(-t r) with its
  * derivatives, its rate o r limited so that the returning reference's own, y_d' - o r, stays within
- * limits.reference_rate_max (linear while at the limit) */
+ * lim (linear while at it). A return starts from rest: lim is 0 on the channel that steps, and from the next sample
+ * grows by DET_RETURN_RATE_STEP a sample to limits.reference_rate_max (as after a wait at the posture, 3c), so that
+ * the law's transient as it resumes does not ride on a reference already at the platform's rate limit */
 PMPM_STAGE int continue_reference(pmpm_ctrl_t *ctrl, pmpm_sample_t *s)
 {
     int continued = 0;
     int i;
-    const pmpm_real lim = RAMPING(ctrl) ? PMPM_R(0.0) : PMPM_REF_RATE_MAX; /* it waits while the command ramps up */
+    if (RAMPING(ctrl)) {
+        ctrl->ret_n = 0u; /* it waits while the command ramps up */
+    }
+    pmpm_real lim = PMPM_REF_RATE_MAX;
+    if (ctrl->ret_n < DET_RETURN_RAMP) {
+        lim = (pmpm_real)ctrl->ret_n * DET_RETURN_RATE_STEP;
+        ctrl->ret_n++;
+    }
     for (i = 0; i < PMPM_NQ; ++i) {
         pmpm_real o = ctrl->resume_off[i];
+        pmpm_real lim_i = lim;
         if (pmpm_fabs(s->yd[i] + o - ctrl->yd_prev[i]) > DET_JUMP) {
             o = ctrl->yd_prev[i] - s->yd[i];
             continued = 1;
+            lim_i = PMPM_R(0.0); /* its return starts from rest */
         }
         if (o != PMPM_R(0.0)) {
             const pmpm_real r = DET_RESUME_RATE;
             int lin = 0;
-            const pmpm_real v = s->yd_dot[i] + clamp_sym(o * r - s->yd_dot[i], lim, &lin);
+            const pmpm_real v = s->yd_dot[i] + clamp_sym(o * r - s->yd_dot[i], lim_i, &lin);
             const pmpm_real w = lin ? PMPM_R(0.0) : r;
             s->yd[i] += o;
             s->yd_dot[i] -= v;
@@ -605,6 +618,9 @@ PMPM_STAGE int continue_reference(pmpm_ctrl_t *ctrl, pmpm_sample_t *s)
         }
         ctrl->resume_off[i] = o;
         ctrl->yd_prev[i] = s->yd[i];
+    }
+    if (continued) {
+        ctrl->ret_n = 1u; /* every channel's limit grows from the next sample */
     }
     return continued;
 }
@@ -638,6 +654,7 @@ PMPM_STAGE int wait_short(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, pmpm_s
         s->yd_dddot[i] = PMPM_R(0.0);
     }
     ctrl->waiting = 1u;
+    ctrl->ret_n = 0u; /* its return (3b) starts from rest when the bit clears */
     return 1;
 }
 

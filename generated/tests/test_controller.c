@@ -86,13 +86,14 @@ int main(void)
 
     pmpm_ctrl_init(&ctrl);
     home_input(&in);
+    /* a positive roll error: the reference at the roll edge from the first sample (a reference that steps there later
+     * returns from the last one, starting from rest: 3b), the posture at home */
+    in.yd[0] = PMPM_R(0.13962634015954636);
     st = pmpm_ctrl_step(&ctrl, &in, duty);
     CHECK((st & PMPM_STATUS_OBSERVER_RESET) != 0u, "observer starts on the first sample");
     CHECK((st & PMPM_STATUS_REJECTED) == 0u, "nominal sample accepted");
     check_command(duty);
 
-    /* a positive roll error: the reference at the roll edge, the posture at home */
-    in.yd[0] = PMPM_R(0.13962634015954636);
     for (k = 0; k < STEP_SAMPLES; ++k) {
         st = pmpm_ctrl_step(&ctrl, &in, duty);
         CHECK((st & (PMPM_STATUS_REJECTED | PMPM_STATUS_NUMERIC | PMPM_STATUS_FAULT_HOLD)) == 0u, "reference step accepted");

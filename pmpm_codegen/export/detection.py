@@ -47,6 +47,7 @@ THRESHOLDS = {
     "arm_s": 0.2,  # s, after a (re)start: residuals computed, not judged (observer and flow-history transient)
     "resume_tau_s": 0.5,  # s, the return from the held posture to the reference after a hold
     "resume_ramp_s": 0.1,  # s, the command's ramp from 0 to the law's after a hold
+    "return_ramp_s": 0.5,  # s, a returning reference's rate limit grows from 0 to limits.reference_rate_max over it
 }
 
 #: The supply shut-off valve's latch (config [shutoff]; templates/src/pmpm_controller.c.j2 supply_guard): in a hold
@@ -71,6 +72,14 @@ def shutoff_open_samples(si: dict) -> int:
     """Samples before a hold's end at which the supply shut-off valve reopens (DET_CUT_OPEN): its stroke, the
     loop's one sample of delay and one more, so that the line is at the supply pressure when the law resumes."""
     return shutoff_stroke_samples(si) + 2
+
+
+def return_ramp_samples(si: dict) -> int:
+    """Samples over which a returning reference's rate limit grows from 0 to limits.reference_rate_max
+    (DET_RETURN_RAMP, THRESHOLDS["return_ramp_s"]): a return (after a reference step, a hold, a wait at the posture, a
+    rejected burst) starts from rest, so that the law's transient as it resumes does not ride on a reference already
+    moving at the platform's rate limit."""
+    return max(1, int(round(THRESHOLDS["return_ramp_s"] / si["control"]["sample_time"])))
 
 
 def tau_abs(si: dict) -> float:
@@ -220,6 +229,8 @@ def context(si: dict) -> dict:
         "det_resume_tau": t["resume_tau_s"],
         "det_resume_ramp": max(1, int(round(t["resume_ramp_s"] / Ts))),
         "det_resume_decay": exact.exp(-Ts / t["resume_tau_s"]),
+        "det_return_ramp": return_ramp_samples(si),
+        "det_return_rate_step": exact.f(exact.mpf(si["limits"]["reference_rate_max"]) / return_ramp_samples(si)),
         # Eq. 2 and the volume, the model's (docs/model.md): F = p (a (1 - k eps)^2 - b) + c0 + c1 eps + c2 eps^2,
         # V = vk (1 - eps) (1 - (1 - eps)^2 cos^2 a0) + V_dead with vk = pi r0^2 L0 / sin^2 a0
         "det_vk": vk,

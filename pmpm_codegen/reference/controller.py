@@ -36,6 +36,9 @@ class ReferenceController:
         self.resume_tau = float(THRESHOLDS["resume_tau_s"])
         self.resume_decay = float(np.exp(-self.Ts / self.resume_tau))
         self.jump = 2.0 * self.rate_max * self.Ts
+        # a return starts from rest: its rate limit grows from 0 by rate_max / return_ramp a sample
+        self.return_ramp = max(1, int(round(float(THRESHOLDS["return_ramp_s"]) / self.Ts)))
+        self.return_step = self.rate_max / self.return_ramp
         self.reset()
 
     def reset(self):
@@ -51,6 +54,7 @@ class ReferenceController:
         self.initialised = False
         self.resume_off = np.zeros(self.n_q)
         self.yd_prev = np.zeros(self.n_q)
+        self.ret_n = 0
 
     def _out(self, extra=None):
         o = {
@@ -117,15 +121,23 @@ class ReferenceController:
         pc = self.p_f.copy()
         # the reference's continuity: a step beyond `jump` starts from the last reference and returns as
         # y_d + o e^(-t/tau) with its derivatives, the rate o/tau limited so that the returning reference's own,
-        # y_d' - o/tau, stays within rate_max (linear there)
+        # y_d' - o/tau, stays within lim (linear there): 0 on a channel that steps, then growing to rate_max
         o = self.resume_off.copy()
         step = np.abs(refs_c[0] + o - self.yd_prev) > self.jump
         o = np.where(step, self.yd_prev - refs_c[0], o)
         clamped = clamped or bool(np.any(step))
+        lim = self.rate_max
+        if self.ret_n < self.return_ramp:
+            lim = self.ret_n * self.return_step
+            self.ret_n += 1
+        lim = np.where(step, 0.0, lim)  # a channel that steps returns from rest
+        if np.any(step):
+            self.ret_n = 1  # and every channel's limit grows from the next sample
         w = 1.0 / self.resume_tau
         u = o * w - refs_c[1]
-        lin = np.abs(u) > self.rate_max
-        v = refs_c[1] + np.where(lin, np.sign(u) * self.rate_max, u)
+        returning = o != 0.0  # a channel without an offset is the commanded reference as it is
+        lin = returning & (np.abs(u) > lim)
+        v = np.where(returning, refs_c[1] + np.where(lin, np.sign(u) * lim, u), 0.0)
         vi = np.where(lin, 0.0, v)
         refs_c = [refs_c[0] + o, refs_c[1] - v, refs_c[2] + vi * w, refs_c[3] - vi * w**2]
         self.resume_off = np.where(lin, o - v * self.Ts, np.where(np.abs(o) > 1e-7, o * self.resume_decay, 0.0))
