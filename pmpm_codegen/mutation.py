@@ -39,6 +39,7 @@ CONTROLLER_SUITE = (
     "tests/test_controller_loop.py",
     "tests/test_mutation_kills_c.py",
     "tests/test_faults.py",
+    "tests/test_fault_reference.py",  # the wait at the posture (3c) and its return from rest
     "tests/test_firmware.py::test_c_trajectory_matches_python",
     "tests/test_ident.py::test_multisine_program_in_c_matches_python",
     "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",
@@ -97,6 +98,13 @@ _CTRL, _LINK, _TRAJ = (TEMPLATES[t][0] for t in ("controller", "link", "trajecto
 #: mutants argued equivalent in docs/mutation.md (no input can observe them), by the line they mutate (file, its text
 #: stripped, the column of the mutated token), so that lines moved by other changes keep their verdict; what they change
 EQUIVALENT = {
+    (
+        _CTRL,
+        "if (ctrl->ret_n < DET_RETURN_RAMP) {",
+        20,
+    ): "ret_n <= DET_RETURN_RAMP: at ret_n == DET_RETURN_RAMP the limit is DET_RETURN_RAMP x DET_RETURN_RATE_STEP, "
+    "the double (float) nearest to rate_max / N times N, which rounds to rate_max in binary64 and binary32 for the "
+    "configs' 100 samples and 1 rad/s: the limit the else branch gives; ret_n then stays one higher, above both tests",
     (
         _LINK,
         "uint16_t watchdog_ms = (uint16_t)(wd > 0xFFFFu ? 0xFFFFu : wd);",

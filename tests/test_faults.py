@@ -181,9 +181,12 @@ def test_bad_options_one_line(argv, what, capsys):
 
 def test_the_gradual_release_ramps_the_command_up(build_dir):
     """control.hold_release = "gradual" (the default): after a hold the k-th of DET_RESUME_RAMP samples commands at
-    most k / DET_RESUME_RAMP of a full duty, and the returning reference waits: a pressure offset (the law resumes with
-    a reading 0.5 bar off) stays within limits.reference_rate_max for the ARC and the PID (measured 0.74 and 0.90 rad/s;
-    1.01 and 1.37 with the immediate release)."""
+    most k / DET_RESUME_RAMP of a full duty, and the returning reference waits (the law's reference moves by no more
+    than the commanded one's curvature, max |y_d''| Ts^2 / 2 a sample), then returns from rest: j samples after the ramp
+    its change is within j reference_rate_max / DET_RETURN_RAMP Ts and that (a frozen angle on the 1 Hz sine, held
+    far from the moving reference; the paper's sine's holds end within DET_JUMP of it: the law takes the commanded one
+    at once); a pressure offset (the law resumes with a reading 0.5 bar off) stays within limits.reference_rate_max for
+    the ARC and the PID (measured 0.74 and 0.90 rad/s; 1.01 and 1.37 with the immediate release)."""
     from pmpm_codegen.export import detection
     from pmpm_codegen.sim.plant_config import load_plant_config
     from pmpm_codegen.sim.workers import _simulator
@@ -192,12 +195,41 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
     assert s.si["control"].get("hold_release", HOLD_RELEASE_DEFAULT) == "gradual"
     n = detection.context(s.si)["det_resume_ramp"]
     assert n == round(detection.THRESHOLDS["resume_ramp_s"] / s.si["control"]["sample_time"]) == 20
+    Ts, nq = s.si["control"]["sample_time"], s.si["derived"]["n_q"]
+    step = s.si["limits"]["reference_rate_max"] / detection.return_ramp_samples(s.si)
     plant = load_plant_config(None, s.si)
-    fault = F.Fault("pressure_offset", 3.0, 1.0)
-    for law in ("arc", "pid"):
-        log = F.run_fault(s, law, plant, fault, 8.0)
+    offset = F.Fault("pressure_offset", 3.0, 1.0)
+    controller = s.ctrl_lib.controller
+    returns = 0
+    # the pressure offset on the paper's sine: its holds end within DET_JUMP of the moving reference; a frozen angle
+    # on the 1 Hz sine: held far from it, the law's reference returns
+    fast = F.trajectory_scenario("sine@1", s.si, 8.0)
+    for law, fault, sc in (("arc", offset, None), ("pid", offset, None), ("arc", F.Fault("angle_frozen", 2.25), fast)):
+        refs = []  # the law's reference (pmpm_ctrl_t.yd_prev) after every step, the pre-roll included
+
+        def recording(refs=refs):
+            c = controller()
+            step_c = c.step
+
+            def stepped(*a):
+                out = step_c(*a)
+                refs.append([c.state.yd_prev[j] for j in range(nq)])
+                return out
+
+            c.step = stepped
+            return c
+
+        s.ctrl_lib.controller = recording
+        try:
+            log = F.run_fault(s, law, plant, fault, 8.0, scenario=sc)
+        finally:
+            s.ctrl_lib.controller = controller
+        change = np.abs(np.diff(np.array(refs)[len(refs) - len(log["t"]) - 1 :], axis=0)).max(axis=1)
+        ref = sc if sc is not None else F.fault_scenario(8.0)
+        a_max = max(np.abs(ref.reference(t)[2]).max() for t in log["t"])
         row = F.assess(log, fault, s.si, law)
-        assert row["safe"] and row["max_rate_rad_s"] <= s.si["limits"]["reference_rate_max"], row
+        if sc is None:
+            assert row["safe"] and row["max_rate_rad_s"] <= s.si["limits"]["reference_rate_max"], row
         held = (log["status"].astype(int) & F.FAULT_HOLD) != 0
         ends = np.nonzero(held[:-1] & ~held[1:])[0] + 1  # the first sample after each hold
         assert ends.size >= 1
@@ -207,7 +239,19 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
             free = ~held[e : e + n]  # until a new hold
             stop = np.argmin(free) if not free.all() else n
             assert np.all(seg[:stop].max(axis=1) <= k[:stop] / n + 1e-12), (law, e)
+            # the law resumes from the posture held: a step to the commanded reference within DET_JUMP is taken at
+            # once (the law's reference is the commanded one from then), a larger one returns (3b), from rest
+            assert change[e] <= detection.context(s.si)["det_jump"] + 1e-12, (law, e)
+            if change[e] < 1e-12:
+                free = ~held[e : e + 3 * n]
+                stop = np.argmin(free) if not free.all() else 3 * n
+                j = np.arange(1, stop) - n  # samples after the command's ramp
+                # the waiting offset integrates the commanded rate: off by the curvature, a_max Ts^2 / 2 a sample
+                curv = 0.5 * a_max * Ts * Ts
+                assert np.all(change[e + 1 : e + stop] <= np.maximum(j, 0) * step * Ts + curv + 1e-12), (law, e)
+                returns += 1
         assert np.any(log["duty"][ends[0] : ends[0] + n].max(axis=1) > 0), law
+    assert returns >= 1  # a hold that ended beyond DET_JUMP from the commanded reference
 
 
 def test_a_draining_muscle_is_held(build_dir):
