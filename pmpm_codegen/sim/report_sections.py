@@ -69,6 +69,38 @@ def faults_section(f: dict | None) -> list[str]:
     return L
 
 
+def envelope_faults_section(campaigns: dict) -> list[str]:
+    """The fault campaign on the envelope's fast references (docs/faults_envelope.json, and with the supply shut-off
+    valve docs/faults_envelope_shutoff.json; ``campaigns``: {label: its JSON}): unsafe runs per trajectory and law."""
+    if not campaigns:
+        return []
+    first = next(iter(campaigns.values()))
+    trajectories, laws = first["trajectories"], first["laws"]
+    n = {tr: sum(1 for r in first["runs"] if r["trajectory"] == tr and r["law"] == laws[0]) for tr in trajectories}
+    L = [f"## Faults in fast motion ({len(first['runs'])} runs a config)\n"]
+    L.append(
+        "From docs/faults_envelope.json"
+        + (" and docs/faults_envelope_shutoff.json" if len(campaigns) > 1 else "")
+        + " (`pmpm-codegen faults --trajectories sine@0.5,sine@1,sine@2,fast-step --draws 0`): every fault at four "
+        "onsets of each of the envelope's fast references (a sine's four quarter phases, the step's start, fastest "
+        "instant, end and settled), the same criterion of safe as above. Unsafe runs per trajectory and law, "
+        + " / ".join(campaigns)
+        + "; why, and what is left: docs/design-notes.md, 'Faults over the working envelope'.\n"
+    )
+    L.append("| trajectory | runs a law | " + " | ".join(law.upper() for law in laws) + " |")
+    L.append("|---|---|" + "---|" * len(laws))
+
+    def unsafe(doc, tr, law):
+        return sum(not r["safe"] for r in doc["runs"] if (tr is None or r["trajectory"] == tr) and r["law"] == law)
+
+    for tr in [*trajectories, None]:
+        cells = [" / ".join(str(unsafe(doc, tr, law)) for doc in campaigns.values()) for law in laws]
+        name, runs = ("**all**", sum(n.values())) if tr is None else (tr, n[tr])
+        L.append(f"| {name} | {runs} | " + " | ".join(cells) + " |")
+    L.append("")
+    return L
+
+
 def _sum_l2(row: dict, s: str) -> float:
     """L2[e] of trajectory ``s`` summed over roll and pitch, deg."""
     return sum(row[s][ax]["L2_deg"] for ax in ("roll", "pitch"))
