@@ -95,8 +95,10 @@ def real_list(lo: float | None = None, hi: float | None = None, *, lo_open: bool
 
 def names(choices, *, allow_all: bool = False, allow_none: bool = False):
     """A non-empty comma-separated list of distinct names from ``choices`` (in the order given);
-    'all' (where allowed) is every choice, 'none' (where allowed) the empty list."""
-    choices = tuple(choices)
+    'all' (where allowed) is every choice, 'none' (where allowed) the empty list. ``choices`` None: any names, whose
+    meaning the command checks (where it needs the config)."""
+    choices = tuple(choices) if choices is not None else None
+    expected = f"names from {', '.join(choices)}" if choices is not None else "names"
 
     def parse(text: str) -> list[str]:
         t = str(text).strip()
@@ -106,8 +108,8 @@ def names(choices, *, allow_all: bool = False, allow_none: bool = False):
             return []
         items = [s.strip() for s in t.split(",")]
         if not t or any(not s for s in items):
-            raise argparse.ArgumentTypeError(f"expected comma-separated names from {', '.join(choices)}, got {text!r}")
-        bad = [s for s in items if s not in choices]
+            raise argparse.ArgumentTypeError(f"expected comma-separated {expected}, got {text!r}")
+        bad = [s for s in items if choices is not None and s not in choices]
         if bad:
             raise argparse.ArgumentTypeError(f"unknown {', '.join(map(repr, bad))} (known: {', '.join(choices)})")
         if len(set(items)) != len(items):
@@ -116,19 +118,6 @@ def names(choices, *, allow_all: bool = False, allow_none: bool = False):
 
     parse.__name__ = "names"
     return parse
-
-
-def names_list(text: str) -> list[str]:
-    """A non-empty comma-separated list of distinct names whose meaning the command checks (it needs the config)."""
-    items = [s.strip() for s in str(text).split(",")]
-    if not str(text).strip() or any(not s for s in items):
-        raise argparse.ArgumentTypeError(f"expected comma-separated names, got {text!r}")
-    if len(set(items)) != len(items):
-        raise argparse.ArgumentTypeError(f"a name is given twice in {text!r}")
-    return items
-
-
-names_list.__name__ = "names"
 
 
 def _writable_folder(p: Path) -> None:

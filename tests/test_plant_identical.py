@@ -21,6 +21,7 @@ import subprocess
 import numpy as np
 import pytest
 
+from pmpm_codegen.bench.loop import _pwm_params
 from pmpm_codegen.bindings import Library
 from pmpm_codegen.sim.plant_config import load_plant_config
 from pmpm_codegen.sim.runner import Simulator
@@ -97,12 +98,7 @@ def test_random_duty_replay_bit_identical(lib, lib_before):
         for i, v in enumerate(si["design"]["operating_point"]["pressure_gauge"]):
             x[6 + i] = v
         level = ffi.new("pmpm_real[6]")
-        params = ffi.new("pmpm_real[]", list(plant.params()))
-        pwm = ffi.new("pmpm_pwm_t *")
-        pwm.period = si["control"]["sample_time"]
-        pwm.resolution = plant.valves["resolution"]
-        pwm.min_pulse = plant.valves["min_pulse"]
-        pwm.dt_max = plant.valves["dt_max"]
+        params, pwm = _pwm_params(L, plant, si)
         cd, cp = ffi.new("pmpm_real[6]"), ffi.new("pmpm_real[3]")
         out = np.empty((n, L.lib.PMPM_PLANT_NX + 7))
         for k in range(n):

@@ -26,7 +26,7 @@ def _arguments(p) -> None:
     )
     p.add_argument(
         "--trajectories",
-        type=opt.names_list,
+        type=opt.names(None),
         default="sine",
         help=f"comma-separated references the faults are injected on: {TRAJECTORY_FORMS} (default: sine, the "
         "paper's, period 20 s)",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..export.detection import THRESHOLDS
+from ..export.detection import THRESHOLDS, return_ramp_samples
 from .common import STATUS, _f
 from .model import Reference
 
@@ -37,7 +37,7 @@ class ReferenceController:
         self.resume_decay = float(np.exp(-self.Ts / self.resume_tau))
         self.jump = 2.0 * self.rate_max * self.Ts
         # a return starts from rest: its rate limit grows from 0 by rate_max / return_ramp a sample
-        self.return_ramp = max(1, int(round(float(THRESHOLDS["return_ramp_s"]) / self.Ts)))
+        self.return_ramp = return_ramp_samples(si)
         self.return_step = self.rate_max / self.return_ramp
         self.reset()
 

@@ -38,11 +38,10 @@ sines, fast-step, multisine, chirp) on Monte Carlo draws and on every robustness
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -167,7 +166,7 @@ def trajectory_scenario(name: str, si: dict, duration: float) -> Scenario:
     goal, the multisine repeats its period."""
     if check_trajectory(name, si) == "sine":
         return fault_scenario(duration)
-    return dataclasses.replace(envelope_scenario(name, si), duration=duration)
+    return replace(envelope_scenario(name, si), duration=duration)
 
 
 def default_onsets(name: str, si: dict) -> tuple[float, ...]:
