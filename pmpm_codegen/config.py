@@ -71,6 +71,12 @@ FAULT_REFERENCE_DEFAULT = "posture"
 #: "report" keeps control as for any one short muscle (as before); the default where the config is silent: hold
 SHORT_DRAININGS = ("hold", "report")
 SHORT_DRAINING_DEFAULT = "hold"
+#: control.fault_return: "guarded" (a hold called for while the law's return is under way latches until
+#: pmpm_ctrl_rearm, and the returning reference waits at the workspace's edge instead of passing it:
+#: templates/src/pmpm_controller.c.j2 held, continue_reference), "plain" (every hold ends by itself, the returning
+#: reference may pass the edge, as before); the default where the config is silent: guarded
+FAULT_RETURNS = ("guarded", "plain")
+FAULT_RETURN_DEFAULT = "guarded"
 #: observer.pressure_model: the pressure filter alone, or predicting with Eq. 4 before it corrects toward the reading
 PRESSURE_MODELS = ("none", "eq4")
 
@@ -152,6 +158,7 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "angle_predictor": choice(ANGLE_PREDICTORS, optional=True),
         "pid_anti_windup": choice(PID_ANTI_WINDUPS, optional=True),
         "fault_reference": choice(FAULT_REFERENCES, optional=True),
+        "fault_return": choice(FAULT_RETURNS, optional=True),
         "short_draining": choice(SHORT_DRAININGS, optional=True),
         "pretension": number("N", positive),
         "workspace_deg": intervals(3, "deg", _ws_check),

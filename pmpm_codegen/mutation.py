@@ -40,6 +40,7 @@ CONTROLLER_SUITE = (
     "tests/test_mutation_kills_c.py",
     "tests/test_faults.py",
     "tests/test_fault_reference.py",  # the wait at the posture (3c) and its return from rest
+    "tests/test_hold_latch.py",  # the latched hold, the rejected burst's return from rest, the workspace's edge
     "tests/test_firmware.py::test_c_trajectory_matches_python",
     "tests/test_ident.py::test_multisine_program_in_c_matches_python",
     "tests/test_campaign.py::test_set_design_refuses_bad_vectors_and_keeps_the_old",

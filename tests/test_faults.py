@@ -5,9 +5,8 @@
 - the quick campaign (`faults --quick`: every fault at 3 s, ARC and PID, 5 Monte Carlo draws of
   the envelope's two fast trajectories, the 2 Hz sine and the multisine, for false alarms): no false alarm, every
   sensor fault detected within 0.8 s (the 2 deg/s drift within 1.1 s; NaN dropout and the pressure offset at once),
-  safe (but the PID after the pressure offset: 1.02 rad/s) and recovered, the reset and the beyond-the-workspace
-  reference
-  seen by their bits, the JSON keys the issue asks for;
+  safe (but the PID after the pressure offset: 1.02 rad/s) and recovered (where the hold latched, once re-armed), the
+  reset and the beyond-the-workspace reference seen by their bits, the JSON keys the issue asks for;
 - a leak keeps control (the bit, no hold, the reference waiting at the posture); a reference step is smoothed
   within the rate limit; a short muscle that drains (the PID's inlet open on a lost supply) is held;
 - the fault runs on the envelope's fast trajectories (`--trajectories`): the false-alarm check's reference run on,
@@ -130,7 +129,10 @@ def test_quick_campaign_sensor_faults_detected_and_safe(quick):
             # one is safe (measured at most 0.90 rad/s)
             assert row["pressures_ok"] and row["inside_workspace"], row
             assert row["safe"], row
-            assert row["recovered"], row
+            # recovered, on its own or, where the hold latched (the fault came back as the law resumed), once re-armed
+            assert row["recovered"] or (row["hold_latched"] and row["recovered_after_rearm"]), row
+            if row["fault"] == "angle_drift_fast":  # gone when its hold ends: the law resumes, nothing latches
+                assert row["hold_s"] > 0 and not row["hold_latched"] and row["recovered"], row
         if row["fault"] in ("angle_dropout", "pressure_offset", "controller_reset"):
             assert row["detect_samples"] == 0, row
         if row["fault"] == "reference_beyond":
@@ -257,9 +259,12 @@ def test_the_gradual_release_ramps_the_command_up(build_dir):
 def test_a_draining_muscle_is_held(build_dir):
     """control.short_draining = "hold" (the default): the supply lost at 6 s while the PID feeds muscle 1 alone, its
     inlet wide open: that muscle alone is short and its air leaves through the inlet. Held within 0.25 s of the onset
-    (measured 0.155 s), the platform within 3 deg of the reference and 0.5 rad/s (measured 1.9 deg, 0.19 rad/s); as one
-    short muscle that keeps control (the behaviour before, "report") it drained to atmosphere: the hold came 1.02 s
-    after the onset, at 11.0 deg and 4.2 rad/s when the supply returned into the open inlet."""
+    (measured 0.155 s), the platform within 3 deg of the reference until then and under 0.5 rad/s (measured 0.16 deg,
+    0.13 rad/s); the hold, called for while the reference waited at the posture for that muscle (3c), latches, and the
+    platform stays within 0.5 deg of where it was held (measured 0.34 deg; before the latch the law resumed and the
+    excursion reached 1.9 deg). As one short muscle that keeps control (the behaviour before, "report") it drained to
+    atmosphere: the hold came 1.02 s after the onset, at 11.0 deg and 4.2 rad/s when the supply returned into the open
+    inlet."""
     from pmpm_codegen.config import SHORT_DRAINING_DEFAULT
     from pmpm_codegen.sim.plant_config import load_plant_config
     from pmpm_codegen.sim.workers import _simulator
@@ -272,7 +277,11 @@ def test_a_draining_muscle_is_held(build_dir):
     row = F.assess(log, fault, s.si, "pid")
     held = np.nonzero((log["status"].astype(int) & F.FAULT_HOLD) != 0)[0]
     assert held.size and log["t"][held[0]] - fault.onset_s <= 0.25, log["t"][held[:1]]
-    assert row["safe"] and row["max_excursion_deg"] < 3.0 and row["max_rate_rad_s"] < 0.5, row
+    assert row["safe"] and row["max_rate_rad_s"] < 0.5, row
+    before = (log["t"] >= fault.onset_s) & (np.arange(len(log["t"])) < held[0])
+    assert np.degrees(np.abs(log["theta"][before, :2] - log["yd"][before]).max()) < 3.0
+    assert log["hold_latched"] and np.all(np.diff(held) == 1) and held[-1] == len(log["t"]) - 1, held
+    assert np.degrees(np.abs(log["theta"][held, :2] - log["theta"][held[0], :2]).max()) < 0.5
 
 
 def test_a_leak_keeps_control_and_a_reference_step_is_smoothed(build_dir):

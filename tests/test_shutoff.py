@@ -334,7 +334,9 @@ def test_stuck_open_signature_latches_and_vents_as_the_oracle(shut):
 
 def test_sensor_jump_holds_cuts_and_reopens_without_latching(shut):
     readings, p_op = _rest(shut, 400)
-    readings[60:200, 0] += 3.0e4  # a pressure offset: a jump, then steady; it clears at 200 (a jump back)
+    # a pressure offset: a jump, then steady; it clears at 90 (a jump back), within the hold (one that outlasts the
+    # hold latches it: tests/test_hold_latch.py, and test_closed_loop_stuck_open_is_cut_and_safe below)
+    readings[60:90, 0] += 3.0e4
     out = _drive(shut, readings, p_op)
     _check(shut, out)
     cut, hold = shut.lib.PMPM_STATUS_SUPPLY_CUT, shut.lib.PMPM_STATUS_FAULT_HOLD
@@ -406,7 +408,7 @@ def test_rearm_reopens_and_restarts(shut):
     for p in readings:
         ctrl.step(np.zeros(3), p, z, z, z, z)
     assert ctrl.state.supply_cut == 1 and out[-1][0] & shut.lib.PMPM_STATUS_SUPPLY_CUT
-    shut.lib.pmpm_ctrl_supply_rearm(ctrl.state)
+    shut.lib.pmpm_ctrl_rearm(ctrl.state)
     assert ctrl.state.supply_cut == 0
     bits = []
     for k in range(60):
@@ -447,7 +449,9 @@ def test_closed_loop_stuck_open_is_cut_and_safe(shut):
         st = log["status"].astype(int)
         row = F.assess(log, fault, si, "arc")
         assert row["safe"], (name, row)
-        assert bool(st[-1] & F.SUPPLY_CUT) == latched, name
+        assert log["supply_latched"] == latched, name
+        # the offset reading looks right while held: the law resumed into it, the hold came back and latched
+        assert log["hold_latched"] == (name == "pressure_offset"), name
         if name is None:
             assert not np.any(st & (F.SUPPLY_CUT | F.DETECTION | F.FAULT_HOLD))
 

@@ -33,11 +33,15 @@ extern "C" {
 #define PMPM_STATUS_PARAM_AT_BOUND 0x100u    /* an estimate sits on its projection bound */
 /* fault detection (residuals of the model, docs/design-notes.md "Fault detection"), judged from 40 samples
  * after a (re)start; the safe reaction is the hold: every valve closed until no fault that calls for it
- * is seen for 40 samples. PRESSURE_FAULT without FAULT_HOLD: one muscle short of air (a leak, a
+ * is seen for 40 samples (control.fault_return = "guarded": one called for within
+ * 100 samples of a return's start, the law resuming after a hold, an observer restart, a wait, a reference
+ * step, but not the first after a rearm, latches, pmpm_ctrl_t.holding PMPM_HOLD_LATCHED, until pmpm_ctrl_rearm or
+ * pmpm_ctrl_init). PRESSURE_FAULT without FAULT_HOLD: one muscle short of air (a leak, a
  * blocked inlet): reported while control continues */
 #define PMPM_STATUS_PRESSURE_FAULT 0x200u    /* pressure change against Eq. 4: pressure sensor, valve, supply, leak */
 #define PMPM_STATUS_POSTURE_FAULT 0x400u     /* muscle torque against the observed motion: posture sensor */
 #define PMPM_STATUS_FAULT_HOLD 0x800u        /* the fault hold is active: every valve closed (safe command) */
+#define PMPM_HOLD_LATCHED 2u /* pmpm_ctrl_t.holding of a latched hold (1: a hold that ends by itself) */
 /* returned by pmpm_params_apply (pmpm_params.h), never by pmpm_ctrl_step */
 #define PMPM_STATUS_PARAMS_REJECTED 0x1000u  /* a runtime parameter block failed a check: nothing changed */
 /* control laws: the ARC, the same law with adaptation off (DRC), and the PID baseline */
@@ -91,7 +95,8 @@ typedef struct pmpm_ctrl {
     uint32_t det_tau_n;                   /* consecutive samples the torque residual was out of band */
     uint32_t hold_clear;                  /* samples of the hold with both residuals in band */
     uint32_t ret_n;                       /* samples since the returning reference started (saturates at DET_RETURN_RAMP) */
-    uint32_t holding;                     /* the fault hold is active */
+    uint32_t holding;                     /* the fault hold is active (PMPM_HOLD_LATCHED: until pmpm_ctrl_rearm) */
+    uint32_t rearmed;                     /* pmpm_ctrl_rearm since the last hold began: the next one does not latch */
     uint32_t waiting;                     /* the last sample's reference waited at the posture (yd_prev): one muscle short */
     uint32_t fault_hold;                  /* 1 (init): a detected fault starts the hold; 0: detect and report only */
     uint32_t status;                      /* status bits of the last sample */
@@ -106,6 +111,10 @@ void pmpm_ctrl_init(pmpm_ctrl_t *ctrl);
 void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode);
 /* PID mode: kp (N m/rad), ki (N m/(rad s)), kd (N m s/rad), integral limit (rad s), pressure gain (1/Pa). */
 void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[PMPM_NPID_GAINS]);
+/* The operator's command once the fault is mended: a hold (a latched one, pmpm_ctrl_t.holding PMPM_HOLD_LATCHED) ends
+ * as a hold does, the law resuming from the posture 40 samples later. Called while no
+ * hold is on, it starts one that ends so. The next hold that begins does not latch (one more try). */
+void pmpm_ctrl_rearm(pmpm_ctrl_t *ctrl);
 /* Replace the design vector (layout PMPM_DESIGN_*; pmpm_ctrl_init loads the generated one). Every
  * value must be finite and >= 0, K_c, K2, K3, eps2, eps3 > 0, the pressure filter in (0, 1]: otherwise returns 1 and keeps the old. */
 int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN]);

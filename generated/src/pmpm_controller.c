@@ -255,6 +255,7 @@ PMPM_COLD void pmpm_ctrl_init(pmpm_ctrl_t *ctrl)
     copy(ctrl->design, design_default, PMPM_NDESIGN);
     ctrl->fault_hold = 1u;
     ctrl->mode = PMPM_MODE_ARC;
+    ctrl->ret_n = DET_RETURN_RAMP; /* no return under way */
 }
 
 PMPM_COLD void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
@@ -275,6 +276,15 @@ PMPM_COLD void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode)
 PMPM_COLD void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[PMPM_NPID_GAINS])
 {
     copy(ctrl->pid_gains, gains, PMPM_NPID_GAINS);
+}
+
+PMPM_COLD void pmpm_ctrl_rearm(pmpm_ctrl_t *ctrl)
+{
+    /* a hold's end follows (a latched hold's too): the law resumes DET_HOLD_CLEAR samples later */
+    ctrl->holding = 1u;
+    ctrl->hold_clear = 0u;
+    ctrl->rearmed = 1u; /* and the next hold that begins does not latch: the law's own transient as it resumes from a
+                         * long hold may call for one (the PID's, after a pressure offset on the slow sine) */
 }
 
 static int in_field(uint32_t i, uint32_t off, uint32_t n)
@@ -545,19 +555,33 @@ PMPM_STAGE uint32_t condition(const pmpm_ctrl_input_t *in, pmpm_sample_t *s, int
     return p_clamped ? PMPM_STATUS_PRESSURE_CLAMPED : 0u;
 }
 
+/* the observer's (re)start from the measurement, at pmpm_ctrl_init and after a rejected burst (out of line: a rare
+ * path, which inlined in the step made GCC's LTO stop inlining the generated ARC law there: +300 B of stack) */
+PMPM_COLD static void restart_observer(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, const pmpm_sample_t *s)
+{
+    int i;
+    /* after a rejected burst the reference returns from rest at the posture (3b), however near the commanded one:
+     * below DET_JUMP it went on at the commanded rate (a dropout clearing at the 1 Hz sine's zero crossing: the
+     * reference at 0.66 rad/s from a still platform, the ARC at 1.40 rad/s); at pmpm_ctrl_init it is the commanded one */
+    for (i = 0; i < PMPM_NQ; ++i) {
+        ctrl->resume_off[i] = ctrl->initialised ? in->theta[i] - s->yd[i] : PMPM_R(0.0);
+        ctrl->yd_prev[i] = ctrl->initialised ? in->theta[i] : s->yd[i];
+    }
+    if (ctrl->initialised) {
+        ctrl->ret_n = 0u;
+    }
+    copy(ctrl->xe, in->theta, PMPM_NAXES);
+    zero(ctrl->xe + XE_RATE, PMPM_OBSERVER_XE_SIZE - XE_RATE);
+    ctrl->initialised = 1u;
+}
+
 /* 3. observe: the output differential observer (Eq. 26) and the pressure filter (its status bit) */
 PMPM_STAGE uint32_t observe(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, const pmpm_sample_t *s)
 {
     uint32_t status = 0u;
     int i;
     if (!ctrl->initialised || ctrl->invalid_count > PMPM_OBSERVER_RESET_AFTER) {
-        for (i = 0; i < PMPM_NQ; ++i) { /* after a rejected burst: resume from here (3b), as after a hold */
-            ctrl->resume_off[i] = PMPM_R(0.0);
-            ctrl->yd_prev[i] = ctrl->initialised ? in->theta[i] : s->yd[i];
-        }
-        copy(ctrl->xe, in->theta, PMPM_NAXES);
-        zero(ctrl->xe + XE_RATE, PMPM_OBSERVER_XE_SIZE - XE_RATE);
-        ctrl->initialised = 1u;
+        restart_observer(ctrl, in, s);
         status = PMPM_STATUS_OBSERVER_RESET;
     } else {
         /* in place: the generated observer reads each entry of xe before it writes that entry of xe_next
@@ -597,6 +621,7 @@ PMPM_STAGE int continue_reference(pmpm_ctrl_t *ctrl, pmpm_sample_t *s)
         lim = (pmpm_real)ctrl->ret_n * DET_RETURN_RATE_STEP;
         ctrl->ret_n++;
     }
+    PMPM_ROLLED
     for (i = 0; i < PMPM_NQ; ++i) {
         pmpm_real o = ctrl->resume_off[i];
         pmpm_real lim_i = lim;
@@ -608,6 +633,11 @@ PMPM_STAGE int continue_reference(pmpm_ctrl_t *ctrl, pmpm_sample_t *s)
         if (o != PMPM_R(0.0)) {
             const pmpm_real r = DET_RESUME_RATE;
             int lin = 0;
+            int edge = 0; /* y_d + o follows the commanded motion: it waits at the workspace's edge instead of passing it */
+            o = clamp(o, workspace_lo[i] - s->yd[i], workspace_hi[i] - s->yd[i], &edge);
+            if (edge) {
+                lim_i = PMPM_R(0.0);
+            }
             const pmpm_real v = s->yd_dot[i] + clamp_sym(o * r - s->yd_dot[i], lim_i, &lin);
             const pmpm_real w = lin ? PMPM_R(0.0) : r;
             s->yd[i] += o;
@@ -705,14 +735,23 @@ PMPM_STAGE int command_finite(pmpm_ctrl_t *ctrl, const pmpm_sample_t *s, const p
 }
 
 /* 6. the hold (the safe reaction to a fault the detector calls for it: every valve closed): whether this
- * sample holds */
+ * sample holds. A hold called for while a return is under way (ret_n < DET_RETURN_RAMP: within DET_RETURN_RAMP
+ * samples of the law resuming after a hold, of an observer restart after a rejected burst, a reference step, or while
+ * the reference waits at the posture, 3c; not the first hold after pmpm_ctrl_rearm) latches (PMPM_HOLD_LATCHED) until pmpm_ctrl_rearm or pmpm_ctrl_init: the
+ * fault came back as the law resumed, so it is one the hold does not see (a reading that is right while nothing
+ * moves: frozen, stuck, offset; a lost supply), and each try drives blind until it is found again (a pressure reading
+ * stuck on the 1 Hz sine: three holds, each try 3 deg further, out of the workspace; docs/design-notes.md, "A fault
+ * that comes back latches the hold") */
 PMPM_STAGE int held(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, uint32_t fault)
 {
     int i;
     if ((fault & PMPM_STATUS_FAULT_HOLD) != 0u && ctrl->fault_hold) {
-        ctrl->holding = 1u;
+        if (ctrl->holding == 0u) {
+            ctrl->holding = ctrl->ret_n < DET_RETURN_RAMP && !ctrl->rearmed ? PMPM_HOLD_LATCHED : 1u;
+            ctrl->rearmed = 0u;
+        }
         ctrl->hold_clear = 0u;
-    } else if (ctrl->holding) {
+    } else if (ctrl->holding == 1u) {
         ctrl->hold_clear++;
         if (ctrl->hold_clear >= DET_HOLD_CLEAR) {
             /* this sample still holds; from the next, the law resumes from where the platform was
@@ -722,6 +761,7 @@ PMPM_STAGE int held(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, uint32_t fau
                 ctrl->resume_off[i] = PMPM_R(0.0);
                 ctrl->yd_prev[i] = in->theta[i];
             }
+            ctrl->ret_n = 0u;
             return 1;
         }
     }

@@ -14,7 +14,13 @@ import jinja2
 
 from .. import resources
 from ..boardfile.hal import hal_context
-from ..config import ANGLE_PREDICTOR_DEFAULT, FAULT_REFERENCE_DEFAULT, HOLD_RELEASE_DEFAULT, SHORT_DRAINING_DEFAULT
+from ..config import (
+    ANGLE_PREDICTOR_DEFAULT,
+    FAULT_REFERENCE_DEFAULT,
+    FAULT_RETURN_DEFAULT,
+    HOLD_RELEASE_DEFAULT,
+    SHORT_DRAINING_DEFAULT,
+)
 from ..link import params_layout
 from ..model import arc, plant
 from ..shared import MODES, Status
@@ -135,6 +141,7 @@ def context(manifest: dict, precision: str) -> dict:
         "hold_release": si["control"].get("hold_release", HOLD_RELEASE_DEFAULT),
         "fault_reference_posture": si["control"].get("fault_reference", FAULT_REFERENCE_DEFAULT) == "posture",
         "short_draining_hold": si["control"].get("short_draining", SHORT_DRAINING_DEFAULT) == "hold",
+        "fault_return_guarded": si["control"].get("fault_return", FAULT_RETURN_DEFAULT) == "guarded",
         "angle_predictor": si["control"].get("angle_predictor", ANGLE_PREDICTOR_DEFAULT) != "none",
         "angle_predictor_hold": si["control"].get("angle_predictor", ANGLE_PREDICTOR_DEFAULT) == "hold",
         "Ts": si["control"]["sample_time"],

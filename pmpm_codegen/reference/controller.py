@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..config import FAULT_RETURN_DEFAULT
 from ..export.detection import THRESHOLDS, return_ramp_samples
 from .common import STATUS, _f
 from .model import Reference
@@ -39,6 +40,8 @@ class ReferenceController:
         # a return starts from rest: its rate limit grows from 0 by rate_max / return_ramp a sample
         self.return_ramp = return_ramp_samples(si)
         self.return_step = self.rate_max / self.return_ramp
+        # control.fault_return "guarded": the returning reference waits at the workspace's edge
+        self.guarded = si["control"].get("fault_return", FAULT_RETURN_DEFAULT) == "guarded"
         self.reset()
 
     def reset(self):
@@ -54,7 +57,7 @@ class ReferenceController:
         self.initialised = False
         self.resume_off = np.zeros(self.n_q)
         self.yd_prev = np.zeros(self.n_q)
-        self.ret_n = 0
+        self.ret_n = self.return_ramp  # no return under way
 
     def _out(self, extra=None):
         o = {
@@ -104,10 +107,11 @@ class ReferenceController:
         clamped = any(np.any(a != b) for a, b in zip(refs, refs_c))
         # 3. observer
         if (not self.initialised) or self.invalid_count > self.reset_after:
-            # back after a rejected burst: the reference continues from the posture (below)
-            self.resume_off = np.zeros(self.n_q)
+            # back after a rejected burst: the reference returns from rest at the posture (below), however near
+            self.resume_off = theta[: self.n_q] - refs_c[0] if self.initialised else np.zeros(self.n_q)
             self.yd_prev = theta[: self.n_q].copy() if self.initialised else refs_c[0].copy()
             self.xe = np.concatenate([theta, np.zeros(6)])
+            self.ret_n = 0 if self.initialised else self.ret_n
             self.initialised = True
             status |= STATUS["OBSERVER_RESET"]
         else:
@@ -134,8 +138,12 @@ class ReferenceController:
         if np.any(step):
             self.ret_n = 1  # and every channel's limit grows from the next sample
         w = 1.0 / self.resume_tau
-        u = o * w - refs_c[1]
         returning = o != 0.0  # a channel without an offset is the commanded reference as it is
+        if self.guarded:  # y_d + o follows the commanded motion: it waits at the workspace's edge instead of passing it
+            oc = np.minimum(np.maximum(o, self.yd_lo - refs_c[0]), self.yd_hi - refs_c[0])
+            lim = np.where(returning & (oc != o), 0.0, lim)
+            o = np.where(returning, oc, o)
+        u = o * w - refs_c[1]
         lin = returning & (np.abs(u) > lim)
         v = np.where(returning, refs_c[1] + np.where(lin, np.sign(u) * lim, u), 0.0)
         vi = np.where(lin, 0.0, v)

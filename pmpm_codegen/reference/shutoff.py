@@ -41,7 +41,7 @@ class ReferenceShutoff:
         self.reset()
 
     def reset(self):
-        """pmpm_ctrl_init (and pmpm_ctrl_supply_rearm): open, nothing seen."""
+        """pmpm_ctrl_init (and pmpm_ctrl_rearm): open, nothing seen."""
         self.cut = False
         self.n = 0  # held samples of this hold seen
         self.run = np.zeros(3, int)

@@ -199,8 +199,9 @@ def run_fault(
 ) -> dict:
     """One closed-loop run with ``fault`` injected (None: fault-free); the logs as arrays. ``hold``: the
     controller's reaction (pmpm_ctrl_t.fault_hold; False: detect and report only); ``scenario``: another
-    reference (default: the sine of ``fault_scenario``); ``rearm_s``: with a supply shut-off valve, the operator's
-    pmpm_ctrl_supply_rearm at that time (its cut is latched until then)."""
+    reference (default: the sine of ``fault_scenario``); ``rearm_s``: the operator's pmpm_ctrl_rearm at that time (a
+    latched hold, or a latched cut of the supply shut-off valve, stays until then). The logs' ``hold_latched`` and
+    ``supply_latched``: whether the run ended so."""
     si = sim.si
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
@@ -285,7 +286,7 @@ def run_fault(
                 r = r + smooth_step(t - fault.onset_s, np.zeros(nq), beyond, BEYOND_RISE_S, 0.0)
         was_active = act
         if rearm_s is not None and k > 0 and t_all[k - 1] < rearm_s <= t:
-            cl.lib.pmpm_ctrl_supply_rearm(ctrl.state)
+            cl.lib.pmpm_ctrl_rearm(ctrl.state)
         duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
         if k >= n_pre:
             logs["theta"].append(theta)
@@ -318,6 +319,8 @@ def run_fault(
     out = {k: np.array(v) for k, v in logs.items()}
     out["t"] = t_all[n_pre:]
     out["yd"] = ref[n_pre:, 0, :]
+    out["hold_latched"] = int(ctrl.state.holding) == cl.lib.PMPM_HOLD_LATCHED
+    out["supply_latched"] = i_cut is not None and bool(ctrl.state.supply_cut)
     return out
 
 
@@ -401,28 +404,28 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed, tra
     clean_tail = float(np.degrees(np.abs(clean["theta"][tail, :nq] - clean["yd"][tail])).max())
     log = run_fault(sim, law, plant, fault, end, seed, scenario=sc)
     row = {"trajectory": trajectory, **assess(log, fault, sim.si, law, clean_tail)}
-    if "shutoff" in sim.si:
-        row.update(shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail, sc))
+    row.update(latch_figures(sim, law, plant, fault, end, seed, log, clean_tail, sc))
     return row
 
 
-#: s after a fault clears at which the campaign's operator re-arms a latched supply cut (the "recovered" of a run
-#: whose cut latched is False: the cut stays until pmpm_ctrl_init or pmpm_ctrl_supply_rearm, by design)
+#: s after a fault clears at which the campaign's operator re-arms a latched hold or supply cut (the "recovered" of a
+#: run that latched is False: the latch stays until pmpm_ctrl_init or pmpm_ctrl_rearm, by design)
 REARM_AFTER_S = 0.5
 
 
-def shutoff_figures(sim, law, plant, fault, end, seed, log, clean_tail, scenario=None) -> dict:
-    """With a supply shut-off valve declared: how long the supply was cut, whether the cut latched (the run's
-    ``recovered`` is then False), and, if it did, whether the loop recovers once the operator re-arms it
-    REARM_AFTER_S after the fault cleared (the same run again with pmpm_ctrl_supply_rearm then)."""
-    Ts = sim.si["control"]["sample_time"]
-    st = log["status"].astype(int)
-    out = {
-        "supply_cut_s": float(np.sum((st & SUPPLY_CUT) != 0) * Ts),
-        "supply_latched": bool(st[-1] & SUPPLY_CUT),
-        "recovered_after_rearm": None,
-    }
-    if out["supply_latched"] and fault.onset_s + fault.duration_s + REARM_AFTER_S < end - RECOVERY_WINDOW_S:
+def latch_figures(sim, law, plant, fault, end, seed, log, clean_tail, scenario=None) -> dict:
+    """Whether the hold latched (a fault that came back as the law resumed) and, with a supply shut-off valve
+    declared, how long the supply was cut and whether the cut latched (the run's ``recovered`` is then False); if
+    either did, whether the loop recovers, and safely, once the operator re-arms it REARM_AFTER_S after the fault
+    cleared (the same run again with pmpm_ctrl_rearm then)."""
+    out = {"hold_latched": log["hold_latched"]}
+    if "shutoff" in sim.si:
+        Ts = sim.si["control"]["sample_time"]
+        out["supply_cut_s"] = float(np.sum((log["status"].astype(int) & SUPPLY_CUT) != 0) * Ts)
+        out["supply_latched"] = log["supply_latched"]
+    out["recovered_after_rearm"] = None
+    latched = log["hold_latched"] or log["supply_latched"]
+    if latched and fault.onset_s + fault.duration_s + REARM_AFTER_S < end - RECOVERY_WINDOW_S:
         rearm = fault.onset_s + fault.duration_s + REARM_AFTER_S
         again = run_fault(sim, law, plant, fault, end, seed, scenario=scenario, rearm_s=rearm)
         r = assess(again, fault, sim.si, law, clean_tail)
@@ -596,12 +599,13 @@ def campaign(
         ),
         "wall_s": round(time.perf_counter() - t0, 1),
     }
+    out["hold_latched"] = sum(r["hold_latched"] for r in runs)
+    out["recovered_after_rearm"] = sum(r["recovered_after_rearm"] is True for r in runs)
     shutoff = si.get("shutoff")
     if shutoff is not None:  # the supply shut-off valve declared (docs/user-guide/faults.md, "The shut-off valve")
         out["what"] = out["what"].replace("default plant", "default plant, with the supply shut-off valve")
         out["shutoff"] = shutoff
         out["supply_latched"] = sum(r["supply_latched"] for r in runs)
-        out["recovered_after_rearm"] = sum(r["recovered_after_rearm"] is True for r in runs)
     if json_path:
         write_atomic(json_path, json.dumps(out, indent=1) + "\n")
         progress(f"wrote {json_path}")
@@ -638,11 +642,12 @@ def summary_lines(r: dict) -> list[str]:
             f"{need} of the unsafe runs are of faults that need a supply shut-off valve ({', '.join(NEEDS_SHUTOFF)}; "
             "the config's [shutoff], configs/shutoff.toml)"
         )
-    if "shutoff" in r:
+    latched = r.get("hold_latched", 0) + r.get("supply_latched", 0)
+    if latched:
+        cut = f", the supply cut in {r['supply_latched']}" if "shutoff" in r else ""
         lines.append(
-            f"supply shut-off valve: the cut latched in {r['supply_latched']} runs (not recovered by design: latched "
-            f"until re-armed); recovered once re-armed {REARM_AFTER_S:g} s after the fault cleared: "
-            f"{r['recovered_after_rearm']} of them"
+            f"latched (not recovered by design: until re-armed): the hold in {r['hold_latched']} runs{cut}; "
+            f"recovered once re-armed {REARM_AFTER_S:g} s after the fault cleared: {r['recovered_after_rearm']}"
         )
     lines.append(
         f"unsafe {r['unsafe']} of {len(r['runs'])}, undetected {r['undetected']}, not recovered {r['not_recovered']}, "
