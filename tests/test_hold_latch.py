@@ -11,6 +11,8 @@ the hold").
   pmpm_ctrl_rearm 0.5 s after the fault cleared: the hold ends exactly DET_HOLD_CLEAR samples later, and the run
   recovers, safely (faults.assess; before the returning reference waited at the workspace's edge, it followed the
   commanded sine 12 deg above it to 11.4 deg, and the platform left the workspace);
+- the same run with control.fault_return = "plain" (a built variant): every hold ends by itself, three or more, and
+  the platform leaves the workspace;
 - the slow sine's quick campaign (tests/test_faults.py) checks that a fault gone when its hold ends does not latch;
 - a rejected burst longer than observer.reset_after while the commanded reference moves slower than DET_JUMP over
   the burst: the law's reference (yd_prev) restarts at the reading exactly and returns from rest, each sample's
@@ -41,9 +43,9 @@ from .conftest import GENERATED
 ONSET_S = 2.0  # on the 1 Hz sine: the stuck reading's onset whose retries left the workspace
 
 
-def _stuck_run(build_dir, rearm_s=None):
+def _stuck_run(build_dir, rearm_s=None, sim=None):
     """The stuck pressure reading on the 1 Hz sine, ARC: the logs, and pmpm_ctrl_t.holding after each sample."""
-    sim = F._simulator(str(GENERATED), str(build_dir))
+    sim = sim or F._simulator(str(GENERATED), str(build_dir))
     plant = load_plant_config(None, sim.si)
     make = sim.ctrl_lib.controller
     holding = []
@@ -89,6 +91,22 @@ def test_a_fault_that_comes_back_as_the_law_resumes_latches_the_hold(build_dir):
     th = log["theta"][:, :2]
     slack = math.radians(WORKSPACE_SLACK_DEG)
     assert np.all(th >= ws[:, 0] - slack) and np.all(th <= ws[:, 1] + slack), np.degrees(np.abs(th).max(axis=0))
+
+
+def test_with_plain_returns_every_hold_ends_and_the_platform_leaves_the_workspace(tmp_path_factory):
+    """control.fault_return = "plain" (configs/twisted_rpy.toml's), the same run: no hold latches, the law tries
+    again after each (three or more holds), and the platform leaves the workspace, as before the latch."""
+    from pmpm_codegen.sim.runner import Simulator
+
+    from .conftest import variant_library
+
+    lib = variant_library(tmp_path_factory, "plain", 'fault_return = "plain"', section="control")
+    sim, log, holding = _stuck_run(None, sim=Simulator.from_library(lib))
+    assert sim.si["control"]["fault_return"] == "plain"
+    assert len(_episodes(log["status"])) >= 3 and not np.any(holding == lib.lib.PMPM_HOLD_LATCHED)
+    assert not log["hold_latched"]
+    ws = np.asarray(sim.si["derived"]["workspace"], float)[:2]
+    assert np.any(np.abs(log["theta"][:, :2]) > ws[:, 1] + math.radians(WORKSPACE_SLACK_DEG))
 
 
 def test_the_operators_rearm_ends_a_latched_hold(build_dir):
