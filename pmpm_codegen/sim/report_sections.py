@@ -38,7 +38,14 @@ def faults_section(f: dict | None) -> list[str]:
     )
     L.append(
         f"**{f['unsafe']} of {len(runs)} runs unsafe**, {f['undetected']} undetected, {f['not_recovered']} not "
-        f"recovered; false alarms {f['false_alarms']}"
+        f"recovered"
+        + (
+            f" ({f['hold_latched'] + f.get('supply_latched', 0)} of them latched until the operator's re-arm; "
+            f"{f['recovered_after_rearm']} recovered once re-armed 0.5 s after the fault cleared)"
+            if f.get("hold_latched", 0) + f.get("supply_latched", 0)
+            else ""
+        )
+        + f"; false alarms {f['false_alarms']}"
         + (
             f" (fault-free: {mc['false_alarms']} of {mc['runs']} runs over the envelope's "
             f"{len(mc.get('trajectories', ['step', 'sine']))} trajectories on {mc['draws']} Monte Carlo draws"
@@ -61,6 +68,8 @@ def faults_section(f: dict | None) -> list[str]:
     for r in runs:
         det = f"{r['detect_s']:.3f}" if r["detected"] else "not detected"
         rec = {None: "-", True: "yes", False: "no"}[r["recovered"]]
+        if r.get("hold_latched") or r.get("supply_latched"):  # latched until the operator's re-arm, by design
+            rec = "latched; re-armed: " + {None: "-", True: "yes", False: "no"}[r["recovered_after_rearm"]]
         L.append(
             f"| {r['fault']} | {r['law']} | {r['onset_s']:g} | {det} | {r['hold_s']:.2f} | "
             f"{r['max_excursion_deg']:.2f} | {r['max_rate_rad_s']:.2f} | {'yes' if r['safe'] else '**no**'} | {rec} |"
@@ -85,7 +94,8 @@ def envelope_faults_section(campaigns: dict) -> list[str]:
         "onsets of each of the envelope's fast references (a sine's four quarter phases, the step's start, fastest "
         "instant, end and settled), the same criterion of safe as above. Unsafe runs per trajectory and law, "
         + " / ".join(campaigns)
-        + "; why, and what is left: docs/design-notes.md, 'Faults over the working envelope'.\n"
+        + "; why, and what is left: docs/design-notes.md, 'Faults over the working envelope' and 'A fault that comes "
+        "back latches the hold'.\n"
     )
     L.append("| trajectory | runs a law | " + " | ".join(law.upper() for law in laws) + " |")
     L.append("|---|---|" + "---|" * len(laws))
