@@ -130,7 +130,6 @@ EQUIVALENT = {
     (_LINK, "w->full = 1;", 18): "full = 2: the COBS writer's flag is read only as a truth value",
     (_CTRL, "out = 1;", 18): "out = 2: out is read only as a truth value",
     (_CTRL, "at = 1;", 17): "at = 2: clamp_commit's result is read only as a truth value",
-    (_CTRL, "ctrl->holding = 1u;", 24): "holding = 2: the flag is read only as a truth value",
     (
         _TRAJ,
         "uint32_t n = traj->n_sines < PMPM_TRAJ_MAX_SINES ? traj->n_sines : PMPM_TRAJ_MAX_SINES;",

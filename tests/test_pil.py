@@ -905,9 +905,10 @@ def test_firmware_replay_over_the_link_on_netduinoplus2(stm32_elf, fw_dir, gen, 
         r["size"]["per_component"]["flash"]
     )
     ips = r["instructions_per_step"]
-    assert (
-        1000 < ips["typical"] <= ips["worst"] < 20000 and r["stack_bytes"] > r["stack"]["measured_high_water_bytes"] > 0
-    )
+    # the static bound is an upper bound of the measured high water; it is reached exactly where the replay runs the
+    # deepest path (the observer's restart after a rejected burst, out of line: 644 of 644 B)
+    assert 1000 < ips["typical"] <= ips["worst"] < 20000
+    assert r["stack_bytes"] >= r["stack"]["measured_high_water_bytes"] > 0
 
 
 def test_pil_board_program_matches_the_host_reference(stm32_elf, gen, host_build):

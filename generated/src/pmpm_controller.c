@@ -579,7 +579,6 @@ PMPM_COLD static void restart_observer(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_
 PMPM_STAGE uint32_t observe(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, const pmpm_sample_t *s)
 {
     uint32_t status = 0u;
-    int i;
     if (!ctrl->initialised || ctrl->invalid_count > PMPM_OBSERVER_RESET_AFTER) {
         restart_observer(ctrl, in, s);
         status = PMPM_STATUS_OBSERVER_RESET;
@@ -594,6 +593,7 @@ PMPM_STAGE uint32_t observe(pmpm_ctrl_t *ctrl, const pmpm_ctrl_input_t *in, cons
         copy(ctrl->p_f, s->p, PMPM_NMUSCLES);
     } else {
         const pmpm_real a = ctrl->design[PMPM_DESIGN_PRESSURE_FILTER];
+        int i;
         PMPM_ROLLED
         for (i = 0; i < PMPM_NMUSCLES; ++i) {
             ctrl->p_f[i] += a * (s->p[i] - ctrl->p_f[i]);
