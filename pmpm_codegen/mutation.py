@@ -105,7 +105,8 @@ EQUIVALENT = {
         20,
     ): "ret_n <= DET_RETURN_RAMP: at ret_n == DET_RETURN_RAMP the limit is DET_RETURN_RAMP x DET_RETURN_RATE_STEP, "
     "the double (float) nearest to rate_max / N times N, which rounds to rate_max in binary64 and binary32 for the "
-    "configs' 100 samples and 1 rad/s: the limit the else branch gives; ret_n then stays one higher, above both tests",
+    "configs' 100 samples and 1 rad/s: the limit the else branch gives; ret_n then stays one higher, above every test "
+    "of it (the two here, held()'s latch window ret_n < DET_RETURN_RAMP)",
     (
         _LINK,
         "uint16_t watchdog_ms = (uint16_t)(wd > 0xFFFFu ? 0xFFFFu : wd);",
@@ -129,6 +130,14 @@ EQUIVALENT = {
     (_LINK, "if (cap < 1u) {", 12): "cap <= 1: with cap 1 the writer has no room and 0 is returned too",
     (_LINK, "w->full = 1;", 18): "full = 2: the COBS writer's flag is read only as a truth value",
     (_CTRL, "out = 1;", 18): "out = 2: out is read only as a truth value",
+    (
+        _CTRL,
+        "ctrl->rearmed = 1u; /* and the next hold that begins does not latch: the law's own transient as it resumes "
+        "from a",
+        20,
+    ): "rearmed = 2: read only as a truth value (held()'s !ctrl->rearmed), by no binding or harness",
+    (_CTRL, "ctrl->initialised = 1u;", 24): "initialised = 2: read only as a truth value (!ctrl->initialised, "
+    "ctrl->initialised ?), by no binding or harness",
     (_CTRL, "at = 1;", 17): "at = 2: clamp_commit's result is read only as a truth value",
     (
         _TRAJ,
