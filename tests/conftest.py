@@ -72,3 +72,22 @@ def variant_library(tmp_path_factory, name: str, setting: str, section: str | No
     generate(tmp / f"{name}.toml", tmp / "gen")
     build(tmp / "gen", tmp / "b", run_tests=False, progress=lambda m: None)
     return Library.open(tmp / "gen", tmp / "b")
+
+
+def check_control_choice(field: str, choices, bad: str, tmp_path, capsys) -> None:
+    """control.``field`` accepts each of ``choices``; ``bad`` makes `generate` exit 2 with one line naming the field
+    and the choices, no traceback, no output written."""
+    from pmpm_codegen.cli import main
+    from pmpm_codegen.config import load_config_text
+
+    text = (ROOT / "configs" / "default.toml").read_text()
+    for v in choices:
+        cfg = load_config_text(text.replace("[control]\n", f'[control]\n{field} = "{v}"\n', 1))
+        assert cfg.si["control"][field] == v
+    conf = tmp_path / "bad.toml"
+    conf.write_text(text.replace("[control]\n", f'[control]\n{field} = "{bad}"\n', 1))
+    rc = main(["generate", "--config", str(conf), "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err.strip()
+    assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert err.startswith(f"pmpm-codegen: config error: control.{field}: must be one of {', '.join(choices)}"), err
+    assert not (tmp_path / "o").exists()

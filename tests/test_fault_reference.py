@@ -116,19 +116,8 @@ def test_the_stuck_closed_inlet_stays_within_the_rate_limit(build_dir):
 def test_a_bad_fault_reference_names_the_field(tmp_path, capsys):
     """control.fault_reference is one of FAULT_REFERENCES (both accepted): another value exits 2 with one line naming
     the field, no output written."""
-    from pmpm_codegen.cli import main
-    from pmpm_codegen.config import FAULT_REFERENCES, load_config_text
+    from pmpm_codegen.config import FAULT_REFERENCES
 
-    from .conftest import ROOT
+    from .conftest import check_control_choice
 
-    text = (ROOT / "configs" / "default.toml").read_text()
-    for v in FAULT_REFERENCES:
-        cfg = load_config_text(text.replace("[control]\n", f'[control]\nfault_reference = "{v}"\n', 1))
-        assert cfg.si["control"]["fault_reference"] == v
-    bad = tmp_path / "bad.toml"
-    bad.write_text(text.replace("[control]\n", '[control]\nfault_reference = "hold"\n', 1))
-    rc = main(["generate", "--config", str(bad), "--out", str(tmp_path / "o")])
-    err = capsys.readouterr().err.strip()
-    assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
-    assert err.startswith("pmpm-codegen: config error: control.fault_reference: must be one of posture, command"), err
-    assert not (tmp_path / "o").exists()
+    check_control_choice("fault_reference", FAULT_REFERENCES, "hold", tmp_path, capsys)

@@ -214,19 +214,8 @@ def test_the_returning_reference_waits_at_the_workspace_edge_like_the_numpy_cont
 def test_a_bad_fault_return_names_the_field(tmp_path, capsys):
     """control.fault_return is one of FAULT_RETURNS (both accepted; configs/twisted_rpy.toml builds "plain"): another
     value exits 2 with one line naming the field, no output written."""
-    from pmpm_codegen.cli import main
-    from pmpm_codegen.config import FAULT_RETURNS, load_config_text
+    from pmpm_codegen.config import FAULT_RETURNS
 
-    from .conftest import ROOT
+    from .conftest import check_control_choice
 
-    text = (ROOT / "configs" / "default.toml").read_text()
-    for v in FAULT_RETURNS:
-        cfg = load_config_text(text.replace("[control]\n", f'[control]\nfault_return = "{v}"\n', 1))
-        assert cfg.si["control"]["fault_return"] == v
-    bad = tmp_path / "bad.toml"
-    bad.write_text(text.replace("[control]\n", '[control]\nfault_return = "latch"\n', 1))
-    rc = main(["generate", "--config", str(bad), "--out", str(tmp_path / "o")])
-    err = capsys.readouterr().err.strip()
-    assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
-    assert err.startswith("pmpm-codegen: config error: control.fault_return: must be one of guarded, plain"), err
-    assert not (tmp_path / "o").exists()
+    check_control_choice("fault_return", FAULT_RETURNS, "latch", tmp_path, capsys)

@@ -111,7 +111,8 @@ class ReferenceController:
             self.resume_off = theta[: self.n_q] - refs_c[0] if self.initialised else np.zeros(self.n_q)
             self.yd_prev = theta[: self.n_q].copy() if self.initialised else refs_c[0].copy()
             self.xe = np.concatenate([theta, np.zeros(6)])
-            self.ret_n = 0 if self.initialised else self.ret_n
+            if self.initialised:
+                self.ret_n = 0  # a return starts (not at init)
             self.initialised = True
             status |= STATUS["OBSERVER_RESET"]
         else:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from ..design import coupling_weights, transient_bound
 from .campaign import E_MAX_DEG, HELD_OUT, TRAJECTORIES, _cost_of
+from .faults import REARM_AFTER_S
 
 #: the paper's experimental indexes (Sec. 4; ../shared/rig-data.md), deg
 PAPER = {
@@ -14,6 +15,7 @@ PAPER = {
     ("sine", "eM_deg"): (0.3688, 0.3033),
 }
 CONTROLLERS = ("arc", "drc", "pid")
+_YES_NO = {None: "-", True: "yes", False: "no"}  # a run's recovered (None: a fault that does not clear)
 
 
 def _fmt(x: float) -> str:
@@ -36,13 +38,14 @@ def faults_section(f: dict | None) -> list[str]:
         "over the last second, no fault bit. Why each unsafe run is unsafe: docs/design-notes.md, 'Fault "
         "detection and the safe reaction'.\n"
     )
+    latched = f.get("hold_latched", 0) + f.get("supply_latched", 0)
     L.append(
         f"**{f['unsafe']} of {len(runs)} runs unsafe**, {f['undetected']} undetected, {f['not_recovered']} not "
         f"recovered"
         + (
-            f" ({f['hold_latched'] + f.get('supply_latched', 0)} of them latched until the operator's re-arm; "
-            f"{f['recovered_after_rearm']} recovered once re-armed 0.5 s after the fault cleared)"
-            if f.get("hold_latched", 0) + f.get("supply_latched", 0)
+            f" ({latched} of them latched until the operator's re-arm; {f['recovered_after_rearm']} recovered once "
+            f"re-armed {REARM_AFTER_S:g} s after the fault cleared)"
+            if latched
             else ""
         )
         + f"; false alarms {f['false_alarms']}"
@@ -67,9 +70,9 @@ def faults_section(f: dict | None) -> list[str]:
     L.append("|---|---|---|---|---|---|---|---|---|")
     for r in runs:
         det = f"{r['detect_s']:.3f}" if r["detected"] else "not detected"
-        rec = {None: "-", True: "yes", False: "no"}[r["recovered"]]
+        rec = _YES_NO[r["recovered"]]
         if r.get("hold_latched") or r.get("supply_latched"):  # latched until the operator's re-arm, by design
-            rec = "latched; re-armed: " + {None: "-", True: "yes", False: "no"}[r["recovered_after_rearm"]]
+            rec = "latched; re-armed: " + _YES_NO[r["recovered_after_rearm"]]
         L.append(
             f"| {r['fault']} | {r['law']} | {r['onset_s']:g} | {det} | {r['hold_s']:.2f} | "
             f"{r['max_excursion_deg']:.2f} | {r['max_rate_rad_s']:.2f} | {'yes' if r['safe'] else '**no**'} | {rec} |"
