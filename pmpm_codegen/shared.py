@@ -28,6 +28,7 @@ class Status(enum.IntFlag):
     FAULT_HOLD = 0x800
     PARAMS_REJECTED = 0x1000  # returned by pmpm_params_apply, never by pmpm_ctrl_step
     SUPPLY_CUT = 0x2000  # the supply shut-off valve is commanded shut (config [shutoff] only)
+    HOLD_LATCHED = 0x4000  # the hold waits for the operator's re-arm (pmpm_ctrl_rearm; the link's REARM)
 
 
 #: the status bits a header has only when the config declares their feature (its section): the default header lacks them

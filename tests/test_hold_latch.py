@@ -43,8 +43,9 @@ from .conftest import GENERATED
 ONSET_S = 2.0  # on the 1 Hz sine: the stuck reading's onset whose retries left the workspace
 
 
-def _stuck_run(build_dir, rearm_s=None, sim=None):
-    """The stuck pressure reading on the 1 Hz sine, ARC: the logs, and pmpm_ctrl_t.holding after each sample."""
+def _stuck_run(build_dir, rearm_s=None, sim=None, inputs=None):
+    """The stuck pressure reading on the 1 Hz sine, ARC: the logs, and pmpm_ctrl_t.holding after each sample (and
+    each step's inputs appended to ``inputs``)."""
     sim = sim or F._simulator(str(GENERATED), str(build_dir))
     plant = load_plant_config(None, sim.si)
     make = sim.ctrl_lib.controller
@@ -55,6 +56,8 @@ def _stuck_run(build_dir, rearm_s=None, sim=None):
         step = c.step
 
         def logged(*a):
+            if inputs is not None:
+                inputs.append([np.array(v, float) for v in a])
             out = step(*a)
             holding.append(int(c.state.holding))
             return out
@@ -132,6 +135,36 @@ def test_the_operators_rearm_ends_a_latched_hold(build_dir):
     clean_tail = float(np.degrees(np.abs(clean["theta"][tail, :2] - clean["yd"][tail])).max())
     row = F.assess(log, F.Fault("pressure_stuck", ONSET_S, 1.0), si, "arc", clean_tail)
     assert row["recovered"] and row["safe"], row
+
+
+def test_the_status_says_latched_and_a_rearm_ends_only_a_latch(build_dir):
+    """PMPM_STATUS_HOLD_LATCHED (what the board's COMMAND reports) is set on exactly the samples whose hold is latched
+    (pmpm_ctrl_t.holding PMPM_HOLD_LATCHED), always with FAULT_HOLD. pmpm_ctrl_rearm, replayed on the stuck run's
+    inputs: while the law runs and while a hold that ends by itself is on, it returns 0 and leaves every byte of the
+    controller's state as it was (the hold and the law go on: an operator's re-arm never interrupts control); on the
+    latched hold it returns 1 and ends it (a hold that ends by itself: test_the_operators_rearm_ends_a_latched_hold),
+    and a second re-arm returns 0."""
+    inputs = []
+    sim, log, holding = _stuck_run(build_dir, inputs=inputs)
+    lib = sim.ctrl_lib.lib
+    st = log["status"].astype(int)
+    latched = (st & int(Status.HOLD_LATCHED)) != 0
+    assert np.array_equal(latched, holding == lib.PMPM_HOLD_LATCHED) and latched.any()
+    assert np.all(st[latched] & int(Status.FAULT_HOLD))
+    (a0, _), (b0, _) = _episodes(log["status"])
+    n_pre = len(inputs) - len(st)  # the pre-roll's samples, before the log's
+    ctrl = sim.ctrl_lib.controller()
+    ffi = sim.ctrl_lib.ffi
+    for k, a in enumerate(inputs[: n_pre + b0 + 5]):
+        if k - n_pre in (a0 - 50, a0 + 2):  # the law running; the first hold (it ends by itself)
+            before = bytes(ffi.buffer(ctrl.state))
+            assert lib.pmpm_ctrl_rearm(ctrl.state) == 0
+            assert bytes(ffi.buffer(ctrl.state)) == before, k
+        _, s_k = ctrl.step(*a)
+        assert k < n_pre or s_k == st[k - n_pre], (k, hex(s_k), hex(st[k - n_pre]))
+    assert ctrl.state.holding == lib.PMPM_HOLD_LATCHED
+    assert lib.pmpm_ctrl_rearm(ctrl.state) == 1 and ctrl.state.holding == 1
+    assert lib.pmpm_ctrl_rearm(ctrl.state) == 0  # once: a second re-arm finds nothing latched
 
 
 def test_a_rejected_burst_returns_from_rest_at_the_posture_like_the_numpy_controller(lib, si, ref):

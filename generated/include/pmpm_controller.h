@@ -41,6 +41,9 @@ extern "C" {
 #define PMPM_STATUS_PRESSURE_FAULT 0x200u    /* pressure change against Eq. 4: pressure sensor, valve, supply, leak */
 #define PMPM_STATUS_POSTURE_FAULT 0x400u     /* muscle torque against the observed motion: posture sensor */
 #define PMPM_STATUS_FAULT_HOLD 0x800u        /* the fault hold is active: every valve closed (safe command) */
+/* the hold waits for the operator: a latched hold, until pmpm_ctrl_rearm (the link's
+ * REARM) or pmpm_ctrl_init; with FAULT_HOLD */
+#define PMPM_STATUS_HOLD_LATCHED 0x4000u
 #define PMPM_HOLD_LATCHED 2u /* pmpm_ctrl_t.holding of a latched hold (1: a hold that ends by itself) */
 /* returned by pmpm_params_apply (pmpm_params.h), never by pmpm_ctrl_step */
 #define PMPM_STATUS_PARAMS_REJECTED 0x1000u  /* a runtime parameter block failed a check: nothing changed */
@@ -112,9 +115,11 @@ void pmpm_ctrl_set_mode(pmpm_ctrl_t *ctrl, uint32_t mode);
 /* PID mode: kp (N m/rad), ki (N m/(rad s)), kd (N m s/rad), integral limit (rad s), pressure gain (1/Pa). */
 void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[PMPM_NPID_GAINS]);
 /* The operator's command once the fault is mended: a hold (a latched one, pmpm_ctrl_t.holding PMPM_HOLD_LATCHED) ends
- * as a hold does, the law resuming from the posture 40 samples later. Called while no
- * hold is on, it starts one that ends so. The next hold that begins does not latch (one more try). */
-void pmpm_ctrl_rearm(pmpm_ctrl_t *ctrl);
+ * as a hold does, the law resuming from the posture 40 samples later. The next hold
+ * that begins does not latch (one more try). Returns 1 when it ended a latch (the status said
+ * PMPM_STATUS_HOLD_LATCHED), 0 when nothing was latched: then nothing changes (a hold that ends by itself goes on, and
+ * a running law is not interrupted). */
+uint32_t pmpm_ctrl_rearm(pmpm_ctrl_t *ctrl);
 /* Replace the design vector (layout PMPM_DESIGN_*; pmpm_ctrl_init loads the generated one). Every
  * value must be finite and >= 0, K_c, K2, K3, eps2, eps3 > 0, the pressure filter in (0, 1]: otherwise returns 1 and keeps the old. */
 int pmpm_ctrl_set_design(pmpm_ctrl_t *ctrl, const pmpm_real design[PMPM_NDESIGN]);

@@ -278,13 +278,23 @@ PMPM_COLD void pmpm_ctrl_set_pid_gains(pmpm_ctrl_t *ctrl, const pmpm_real gains[
     copy(ctrl->pid_gains, gains, PMPM_NPID_GAINS);
 }
 
-PMPM_COLD void pmpm_ctrl_rearm(pmpm_ctrl_t *ctrl)
+/* the hold waits for pmpm_ctrl_rearm (PMPM_STATUS_HOLD_LATCHED): a latched hold */
+static int latched(const pmpm_ctrl_t *ctrl)
 {
+    return ctrl->holding == PMPM_HOLD_LATCHED;
+}
+
+PMPM_COLD uint32_t pmpm_ctrl_rearm(pmpm_ctrl_t *ctrl)
+{
+    if (!latched(ctrl)) {
+        return 0u; /* nothing latched: nothing changes */
+    }
     /* a hold's end follows (a latched hold's too): the law resumes DET_HOLD_CLEAR samples later */
     ctrl->holding = 1u;
     ctrl->hold_clear = 0u;
     ctrl->rearmed = 1u; /* and the next hold that begins does not latch: the law's own transient as it resumes from a
                          * long hold may call for one (the PID's, after a pressure offset on the slow sine) */
+    return 1u;
 }
 
 static int in_field(uint32_t i, uint32_t off, uint32_t n)
@@ -329,6 +339,9 @@ PMPM_COLD static uint32_t safe_command(pmpm_ctrl_t *ctrl, pmpm_real duty[PMPM_ND
     copy(ctrl->det_q + PMPM_NMUSCLES, ctrl->det_q, PMPM_NMUSCLES);
     zero(ctrl->det_q, PMPM_NMUSCLES);
     copy(duty, ctrl->duty, PMPM_NDUTY);
+    if (latched(ctrl)) {
+        status |= PMPM_STATUS_HOLD_LATCHED;
+    }
     ctrl->status = status;
     return status;
 }

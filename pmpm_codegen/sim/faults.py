@@ -109,6 +109,7 @@ THETA_INVALID, PRESSURE_INVALID, REFERENCE_INVALID = (
 REFERENCE_CLAMPED, OBSERVER_RESET = Status.REFERENCE_CLAMPED, Status.OBSERVER_RESET
 PRESSURE_FAULT, POSTURE_FAULT, FAULT_HOLD = Status.PRESSURE_FAULT, Status.POSTURE_FAULT, Status.FAULT_HOLD
 SUPPLY_CUT = Status.SUPPLY_CUT  # the supply shut-off valve commanded shut (config [shutoff] only)
+HOLD_LATCHED = Status.HOLD_LATCHED  # the hold waits for the operator's re-arm
 DETECTION = PRESSURE_FAULT | POSTURE_FAULT
 SENSOR = THETA_INVALID | PRESSURE_INVALID | DETECTION
 #: the bits that count as detecting each fault
@@ -199,9 +200,10 @@ def run_fault(
 ) -> dict:
     """One closed-loop run with ``fault`` injected (None: fault-free); the logs as arrays. ``hold``: the
     controller's reaction (pmpm_ctrl_t.fault_hold; False: detect and report only); ``scenario``: another
-    reference (default: the sine of ``fault_scenario``); ``rearm_s``: the operator's pmpm_ctrl_rearm at that time (a
-    latched hold, or a latched cut of the supply shut-off valve, stays until then). The logs' ``hold_latched`` and
-    ``supply_latched``: whether the run ended so."""
+    reference (default: the sine of ``fault_scenario``); ``rearm_s``: the operator's pmpm_ctrl_rearm, once, at the
+    first sample from that time on whose status says HOLD_LATCHED (a latched hold, or a latched cut of the supply
+    shut-off valve, stays until then; a re-arm while nothing is latched would change nothing). The logs'
+    ``hold_latched`` and ``supply_latched``: whether the run ended so."""
     si = sim.si
     nq = si["derived"]["n_q"]
     Ts = si["control"]["sample_time"]
@@ -244,6 +246,7 @@ def run_fault(
     tau_band = tau_abs(si)
     was_active = False
     i_cut = getattr(lib, "PMPM_PLANT_SHUTOFF_CUT", None)  # a supply shut-off valve declared (config [shutoff])
+    rearm_pending = rearm_s is not None
     for k in range(n_pre + n):
         t = t_all[k]
         act = fault is not None and fault.active(t)
@@ -285,8 +288,8 @@ def run_fault(
             elif name == "reference_beyond":  # + a smooth step of BEYOND_DEG roll
                 r = r + smooth_step(t - fault.onset_s, np.zeros(nq), beyond, BEYOND_RISE_S, 0.0)
         was_active = act
-        if rearm_s is not None and k > 0 and t_all[k - 1] < rearm_s <= t:
-            cl.lib.pmpm_ctrl_rearm(ctrl.state)
+        if rearm_pending and t >= rearm_s and ctrl.state.status & HOLD_LATCHED:  # the operator sees the latch
+            rearm_pending = cl.lib.pmpm_ctrl_rearm(ctrl.state) != 1
         duty, status = ctrl.step(y, pm, r[0], r[1], r[2], r[3])
         if k >= n_pre:
             logs["theta"].append(theta)
@@ -408,7 +411,7 @@ def _one(gen, build_dir, plant_path, law, fault_name, onset, duration, seed, tra
     return row
 
 
-#: s after a fault clears at which the campaign's operator re-arms a latched hold or supply cut (the "recovered" of a
+#: s after a fault clears from which the campaign's operator re-arms a latched hold or supply cut (the "recovered" of a
 #: run that latched is False: the latch stays until pmpm_ctrl_init or pmpm_ctrl_rearm, by design)
 REARM_AFTER_S = 0.5
 
@@ -417,7 +420,7 @@ def latch_figures(sim, law, plant, fault, end, seed, log, clean_tail, scenario=N
     """Whether the hold latched (a fault that came back as the law resumed) and, with a supply shut-off valve
     declared, how long the supply was cut and whether the cut latched (the run's ``recovered`` is then False); if
     either did, whether the loop recovers, and safely, once the operator re-arms it REARM_AFTER_S after the fault
-    cleared (the same run again with pmpm_ctrl_rearm then)."""
+    cleared, or when it latches if that is later (the same run again with pmpm_ctrl_rearm then)."""
     out = {"hold_latched": log["hold_latched"]}
     if "shutoff" in sim.si:
         Ts = sim.si["control"]["sample_time"]
@@ -647,7 +650,8 @@ def summary_lines(r: dict) -> list[str]:
         cut = f", the supply cut in {r['supply_latched']}" if "shutoff" in r else ""
         lines.append(
             f"latched (not recovered by design: until re-armed): the hold in {r['hold_latched']} runs{cut}; "
-            f"recovered once re-armed {REARM_AFTER_S:g} s after the fault cleared: {r['recovered_after_rearm']}"
+            f"recovered once re-armed {REARM_AFTER_S:g} s after the fault cleared (or when it latched, if later): "
+            f"{r['recovered_after_rearm']}"
         )
     lines.append(
         f"unsafe {r['unsafe']} of {len(r['runs'])}, undetected {r['undetected']}, not recovered {r['not_recovered']}, "

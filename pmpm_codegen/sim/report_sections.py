@@ -44,7 +44,7 @@ def faults_section(f: dict | None) -> list[str]:
         f"recovered"
         + (
             f" ({latched} of them latched until the operator's re-arm; {f['recovered_after_rearm']} recovered once "
-            f"re-armed {REARM_AFTER_S:g} s after the fault cleared)"
+            f"re-armed {REARM_AFTER_S:g} s after the fault cleared, or when it latched if later)"
             if latched
             else ""
         )
