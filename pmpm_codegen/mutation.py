@@ -68,6 +68,7 @@ LINK_SUITE = (
     "tests/test_pil.py::test_c_board_link_status_reports_each_event_once",
     "tests/test_pil.py::test_c_board_without_a_watchdog_grants_the_asked_timeout",
     "tests/test_pil.py::test_c_board_names_each_malformed_frame_exactly",
+    "tests/test_pil.py::test_c_board_rearm",
     "tests/test_pil.py::test_link_parser_seeded_random",
     "tests/test_pil.py::test_link_parser_libfuzzer",
 )

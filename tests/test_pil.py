@@ -528,6 +528,34 @@ def test_c_board_link_status_reports_each_event_once(host, nq, params_size):
     host.board(P.stop(32))
 
 
+def test_c_board_rearm(host, nq):
+    """REARM (protocol v6): refused before HELLO (E_NOT_RUNNING, naming the frame) and with a body (E_LENGTH); in a
+    session answered by REARM_REPLY with the HAL's result (link_host.c: the frame's sequence number's low bit), and
+    ST_REARMED on the next COMMAND only when a latch ended (result 1), once; a REARM that ended nothing sets nothing."""
+    ref = [[0.0] * nq] * 4
+
+    def status(seq, sample):
+        (r,) = _replies(host.board(P.sensors(seq, sample, [0, 0, 0], [0, 0, 0], ref)), nq)
+        assert r[1] == P.COMMAND and r[3].sample == sample, r
+        return r[3].link_status
+
+    host.board(P.stop(1))
+    (r,) = _replies(host.board(P.rearm(3)), nq)
+    assert r[1] == P.ERROR and (r[3]["code"], r[3]["type"], r[3]["seq"]) == (P.E_NOT_RUNNING, P.REARM, 3)
+    assert _replies(host.board(P.hello(4, 0, nq)), nq)[0][1] == P.HELLO_REPLY
+    (r,) = _replies(host.board(P.frame(P.REARM, 5, b"x")), nq)
+    assert r[1] == P.ERROR and (r[3]["code"], r[3]["type"]) == (6, P.REARM)
+    assert status(6, 0) == P.ST_RESTART | P.ST_FRAME_ERROR
+    events = host.board(P.rearm(7))
+    assert [e for e, _ in events] == [5] and _replies(events, nq)[0][1:] == (P.REARM_REPLY, 7, {"result": 1})
+    assert status(8, 1) == P.ST_REARMED
+    assert status(9, 2) == 0
+    (r,) = _replies(host.board(P.rearm(10)), nq)
+    assert (r[1], r[3]) == (P.REARM_REPLY, {"result": 0})
+    assert status(11, 3) == 0
+    host.board(P.stop(12))
+
+
 def test_c_board_names_each_malformed_frame_exactly(host, nq):
     """The parser's error code (pmpm_link.h PMPM_LINK_E_*) for each way a frame can be malformed, exactly: a zero
     inside a COBS block (E_COBS 2), frames that decode to 0, 1 and header + 1 bytes (E_LENGTH 6: shorter than a
@@ -578,6 +606,9 @@ def test_link_parser_libfuzzer(tmp_path, gen, params_size):
         P.hello(1, 0, 2)
         + P.params_frames(2, bytes(params_size), 2)
         + P.sensors(30, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
+    )
+    (corpus / "rearm").write_bytes(
+        P.rearm(1) + P.hello(2, 0, 2) + P.rearm(3) + P.rearm(4) + P.sensors(5, 0, [0, 0, 0], [0, 0, 0], [[0, 0]] * 4)
     )
     run_libfuzzer(exe, corpus, 300_000, 1200, 3, tmp_path, 300)
 
@@ -886,6 +917,55 @@ def test_board_rejects_a_bad_block_and_runs_on(stm32_elf, gen, host_build, nq):
         assert worst <= pil.DUTY_TOL, worst
         assert ses.params(good) == {"result": 0, "applied": 1}
         assert ses.step(4, y, p, ref).link_status & P.ST_PARAMS
+        assert ses.stop()["frame_errors"] == 0
+    finally:
+        b.close()
+
+
+def test_board_rearms_a_latched_hold_over_the_link(stm32_elf, gen, host_build, nq):
+    """The stuck pressure reading on the 1 Hz sine that latches the hold (tests/test_hold_latch.py), its controller
+    inputs replayed to the board (SENSORS) and to the host float build side by side, with the same statuses on every
+    sample and duties within the tolerance: the board's COMMAND says HOLD_LATCHED (with FAULT_HOLD, every duty 0)
+    from the host's latched sample on; a REARM between two samples (Session.rearm) ends it, True, and the next
+    COMMAND has ST_REARMED and no HOLD_LATCHED, as the host's after pmpm_ctrl_rearm; a second REARM is False and
+    changes nothing (the host re-armed once). REARM before HELLO is refused (E_NOT_RUNNING)."""
+    from pmpm_codegen.bindings import Library
+    from pmpm_codegen.shared import Status
+
+    from .test_hold_latch import _stuck_run
+
+    inputs = []
+    _stuck_run(host_build, inputs=inputs)
+    lib = Library.open(gen, host_build, "float")
+    host_ctrl = lib.controller()
+    latched, hold = int(Status.HOLD_LATCHED), int(Status.FAULT_HOLD)
+    b = pil.Board(stm32_elf)
+    try:
+        ses = Session(b.transport, nq, timeout=2.0)
+        with pytest.raises(LinkError, match="REARM"):
+            Session(b.transport, nq, timeout=0.5, retries=1).rearm()
+        ses.hello(0, 0)
+        worst, k_latch, k = 0.0, None, 0
+        for k, (theta, p, *ref) in enumerate(inputs):
+            c = ses.step(k, theta, p, [r[:nq] for r in ref])
+            d, st = host_ctrl.step(theta, p, *ref)
+            assert c.status == st, (k, hex(c.status), hex(st))
+            worst = max(worst, float(np.max(np.abs(np.array(c.duty) - d))))
+            if st & latched:
+                assert st & hold and not any(c.duty)
+                k_latch = k if k_latch is None else k_latch
+                if k >= k_latch + 20:
+                    break
+        assert k_latch is not None, "the host float build did not latch on these inputs"
+        assert ses.rearm() is True and lib.lib.pmpm_ctrl_rearm(host_ctrl.state) == 1
+        assert ses.rearm() is False
+        for j, (theta, p, *ref) in enumerate(inputs[k + 1 : k + 40], start=k + 1):
+            c = ses.step(j, theta, p, [r[:nq] for r in ref])
+            d, st = host_ctrl.step(theta, p, *ref)
+            assert c.status == st and not st & latched, (j, hex(c.status), hex(st))
+            assert bool(c.link_status & P.ST_REARMED) == (j == k + 1)
+            worst = max(worst, float(np.max(np.abs(np.array(c.duty) - d))))
+        assert worst <= pil.DUTY_TOL, worst
         assert ses.stop()["frame_errors"] == 0
     finally:
         b.close()

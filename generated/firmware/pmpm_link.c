@@ -244,6 +244,7 @@ static int parse_frame(pmpm_link_rx_t *rx, pmpm_link_msg_t *msg)
         msg->sensors = p + 4; /* theta, p, ref: read where they lie (pmpm_link_sensor) */
         return 1;
     case PMPM_LINK_STOP:
+    case PMPM_LINK_REARM:
         if (body != 0u) {
             return -(int)PMPM_LINK_E_LENGTH;
         }
@@ -438,6 +439,12 @@ int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte)
         return PMPM_LINK_EV_SENSORS;
     case PMPM_LINK_PARAMS:
         return take_piece(b);
+    case PMPM_LINK_REARM:
+        if (!b->running) {
+            reply_error(b, PMPM_LINK_E_NOT_RUNNING, b->msg.type, b->msg.seq);
+            return PMPM_LINK_EV_REPLY;
+        }
+        return PMPM_LINK_EV_REARM;
     default: /* PMPM_LINK_STOP (the parser accepts no other type) */
         b->running = 0;
         b->have_command = 0;
@@ -484,4 +491,14 @@ void pmpm_link_board_params_reply(pmpm_link_board_t *b, uint32_t result)
     }
     (void)put_u32(put_u32(body, result), b->params_applied);
     reply_frame(b, PMPM_LINK_PARAMS_REPLY, b->msg.seq, body, sizeof body);
+}
+
+void pmpm_link_board_rearm_reply(pmpm_link_board_t *b, uint32_t result)
+{
+    uint8_t body[PMPM_LINK_REARM_REPLY_BODY];
+    if (result != 0u) {
+        b->link_status |= PMPM_LINK_ST_REARMED;
+    }
+    (void)put_u32(body, result);
+    reply_frame(b, PMPM_LINK_REARM_REPLY, b->msg.seq, body, sizeof body);
 }

@@ -16,6 +16,8 @@
  *   PARAMS       0x04      host->board   a piece of the runtime parameter block (pmpm_params.h; PMPM_LINK_PARAMS_BODY
  *                                        bytes, its own version, length and CRC inside), after HELLO: u16 offset
  *                                        of the piece in the block, u8 data[1..PMPM_LINK_PIECE_MAX] (see below)
+ *   REARM        0x05      host->board   (empty) the operator's re-arm of a latched hold, after HELLO, between two
+ *                                        samples: pmpm_ctrl_rearm (pmpm_controller.h)
  *   HELLO_REPLY  0x81      board->host   u8 n_q, u8 board id, u16 timeout ms, u32 profile clock Hz,
  *                                        u32 calibration ticks, u32 calibration instructions,
  *                                        u32 sample time us, u8 config sha256[8], u8 reset cause (PMPM_LINK_RESET_*),
@@ -30,6 +32,8 @@
  *                                        (the answer to the piece that completed the block)
  *   PIECE_REPLY  0x85      board->host   u16 bytes of the block received so far, u16 PMPM_LINK_PARAMS_BODY
  *                                        (the answer to a piece that did not complete it)
+ *   REARM_REPLY  0x86      board->host   u32 result (1: a latched hold ended, the law resumes as after a hold; 0:
+ *                                        nothing was latched, nothing changed)
  *   ERROR        0xEE      board->host   u8 code (PMPM_LINK_E_*), u8 offending type, u16 offending seq
  * A reply carries the sequence number of the request. A SENSORS frame that repeats the last sample
  * (the host retrying after a lost reply) is answered with the same COMMAND, without a second step.
@@ -49,7 +53,9 @@
  * watchdog must outlast it, pmpm_watchdog.h). The reset cause is the board's last reset's, the same in
  * every HELLO_REPLY until the next reset (a watchdog reset: the firmware hung and the board restarted with
  * every valve closed).
- * Version 5 adds the parameter block's size to HELLO_REPLY (an image may hold fewer multisine sines, so a shorter
+ * A REARM repeated (the host retrying after a lost REARM_REPLY) finds nothing latched and answers 0: the next
+ * COMMAND's status (PMPM_STATUS_HOLD_LATCHED clear) and link status (PMPM_LINK_ST_REARMED) say what happened.
+ * Version 6 adds REARM / REARM_REPLY and PMPM_LINK_ST_REARMED; version 5 adds the parameter block's size to HELLO_REPLY (an image may hold fewer multisine sines, so a shorter
  * block: the STM32F4 link image holds none); version 4 sends the parameter block in pieces (PARAMS: offset and data; PIECE_REPLY; PMPM_LINK_E_PIECE);
  * version 3 added the reset cause, the reset flags and the watchdog timeout to HELLO_REPLY; version 2 added
  * PARAMS / PARAMS_REPLY (version 1: HELLO, SENSORS, STOP and their replies).
@@ -68,7 +74,7 @@
 extern "C" {
 #endif
 
-#define PMPM_LINK_VERSION 5u
+#define PMPM_LINK_VERSION 6u
 #define PMPM_LINK_NQ 2
 #define PMPM_LINK_SAMPLE_US 5000u
 #define PMPM_LINK_CONFIG_SHA "f8fcbcbf0ecad18b" /* first PMPM_LINK_CONFIG_SHA_BYTES bytes of the config sha256, hex */
@@ -83,11 +89,13 @@ extern "C" {
 #define PMPM_LINK_SENSORS 0x02u
 #define PMPM_LINK_STOP 0x03u
 #define PMPM_LINK_PARAMS 0x04u
+#define PMPM_LINK_REARM 0x05u
 #define PMPM_LINK_HELLO_REPLY 0x81u
 #define PMPM_LINK_COMMAND 0x82u
 #define PMPM_LINK_STOP_REPLY 0x83u
 #define PMPM_LINK_PARAMS_REPLY 0x84u
 #define PMPM_LINK_PIECE_REPLY 0x85u
+#define PMPM_LINK_REARM_REPLY 0x86u
 #define PMPM_LINK_ERROR 0xEEu
 
 /* HELLO mode flag: the board evaluates its reference program (hold at home, or the program of the last
@@ -109,6 +117,7 @@ extern "C" {
 #define PMPM_LINK_PARAMS_BODY (226u + 20u * (unsigned)PMPM_TRAJ_MAX_SINES)
 #define PMPM_LINK_PARAMS_REPLY_BODY 8u
 #define PMPM_LINK_PIECE_REPLY_BODY 4u
+#define PMPM_LINK_REARM_REPLY_BODY 4u
 /* the longest piece of a block in one PARAMS frame: its frame (offset and data) no longer than a SENSORS frame */
 #define PMPM_LINK_PIECE_MAX (PMPM_LINK_SENSORS_BODY - 2u)
 /* COBS of n message bytes (CRC included) with the delimiter: at most n + n / 254 + 2 */
@@ -128,7 +137,7 @@ extern "C" {
 #define PMPM_LINK_E_VERSION 4u    /* protocol version is not PMPM_LINK_VERSION */
 #define PMPM_LINK_E_TYPE 5u       /* unknown message type (or a board->host type sent to the board) */
 #define PMPM_LINK_E_LENGTH 6u     /* body length wrong for the type (or a frame shorter than a header) */
-#define PMPM_LINK_E_NOT_RUNNING 7u  /* SENSORS or PARAMS before HELLO */
+#define PMPM_LINK_E_NOT_RUNNING 7u  /* SENSORS, PARAMS or REARM before HELLO */
 #define PMPM_LINK_E_NQ 8u         /* HELLO with another n_q than the firmware's */
 #define PMPM_LINK_E_MODE 9u       /* HELLO with an unknown control law */
 #define PMPM_LINK_E_SAMPLE 10u    /* SENSORS sample index neither the next nor a repeat of the last */
@@ -145,6 +154,7 @@ extern "C" {
 #define PMPM_LINK_ST_ADC_TIMEOUT 0x10u /* a pressure conversion did not finish in time (its reading is stale) */
 #define PMPM_LINK_ST_PARAMS 0x20u      /* a parameter block was applied before this sample */
 #define PMPM_LINK_ST_PARAMS_REJECTED 0x40u /* a parameter block was rejected (nothing changed) */
+#define PMPM_LINK_ST_REARMED 0x80u     /* a REARM ended a latched hold before this sample */
 
 /* board ids (HELLO_REPLY) */
 #define PMPM_LINK_BOARD_HOST 0u
@@ -240,6 +250,8 @@ typedef struct pmpm_link_board {
 #define PMPM_LINK_EV_PARAMS 4  /* a complete parameter block in block[0..PMPM_LINK_PARAMS_BODY): apply it
                                 * (pmpm_params_apply), then pmpm_link_board_params_reply with the result, then
                                 * send reply (a piece that did not complete a block: PMPM_LINK_EV_REPLY) */
+#define PMPM_LINK_EV_REARM 5   /* the operator's re-arm: pmpm_ctrl_rearm, then pmpm_link_board_rearm_reply with its
+                                * result, then send reply */
 
 void pmpm_link_board_init(pmpm_link_board_t *b, uint8_t board_id, uint16_t default_timeout_ms);
 int pmpm_link_board_byte(pmpm_link_board_t *b, uint8_t byte);
@@ -256,6 +268,8 @@ void pmpm_link_board_command(pmpm_link_board_t *b, const float duty[PMPM_LINK_ND
 void pmpm_link_board_stop_reply(pmpm_link_board_t *b);
 /* The PARAMS_REPLY of the block in msg into out: result 0 (applied) or PMPM_STATUS_PARAMS_REJECTED. */
 void pmpm_link_board_params_reply(pmpm_link_board_t *b, uint32_t result);
+/* The REARM_REPLY into out: result 1 (pmpm_ctrl_rearm ended a latch; PMPM_LINK_ST_REARMED on the next COMMAND) or 0. */
+void pmpm_link_board_rearm_reply(pmpm_link_board_t *b, uint32_t result);
 
 #ifdef __cplusplus
 }

@@ -1,7 +1,8 @@
 /* fuzz_link.c: libFuzzer target of the link's frame parser and the board's session (firmware/pmpm_link.c).
  *
  * The fuzz input is a byte stream fed to one board session, as the USART would deliver it; a SENSORS
- * event is answered (pmpm_link_board_command), a STOP and a PARAMS too. After every event: the reply is a
+ * event is answered (pmpm_link_board_command), a STOP, a PARAMS and a REARM too (a REARM only in a session, answered
+ * with result = its sequence number's low bit; PMPM_LINK_ST_REARMED then set exactly when the result is 1). After every event: the reply is a
  * well-formed frame (COBS decodes, CRC holds, this version, a board->host type); an accepted message re-framed by
  * pmpm_link_frame parses back to the same fields; a COMMAND is sent from the session's kept one, every other reply
  * from the buffer lent (pmpm_link_board_stage); the buffers never overflow (ASan). The parameter block's
@@ -173,6 +174,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 abort();
             }
             pmpm_link_board_params_reply(&b, b.block[0] == 0u ? 0x1000u : 0u);
+        } else if (ev == PMPM_LINK_EV_REARM) {
+            const uint32_t result = b.msg.seq & 1u;
+            const uint8_t before = b.link_status;
+            check_roundtrip(&b.msg);
+            if (!b.running) {
+                abort();
+            }
+            pmpm_link_board_rearm_reply(&b, result);
+            if (b.link_status != (uint8_t)(before | (result ? PMPM_LINK_ST_REARMED : 0u))) {
+                abort();
+            }
         }
         if (b.reply_len == 0u) {
             abort();

@@ -7,7 +7,8 @@
  *   board HEX    -> the bytes fed to one board session: per event "EV <n> <reply HEX>"; a SENSORS event
  *                   is answered with duty[i] = theta/p of the frame (i < 3: theta[i], else p[i-3] / 1e6),
  *                   status = sample, profile = 1000 + sample; a PARAMS event (the piece that completed a
- *                   block) with result = the assembled block's first four bytes (little-endian u32); then "END"
+ *                   block) with result = the assembled block's first four bytes (little-endian u32), a REARM
+ *                   event with result = the frame's sequence number's low bit; then "END"
  *   staged           -> "HEX"      the staging buffer (the last block assembled, or the pieces so far)
  *   stage            -> "OK"       the staging and reply buffers lent again (pmpm_link_board_stage, as the HAL's wait loop does)
  * The board grants a link timeout up to 30000 ms, reports a watchdog 20 ms beyond it and the reset cause
@@ -104,6 +105,8 @@ int main(void)
                     const uint8_t *k = board.block;
                     pmpm_link_board_params_reply(&board, (uint32_t)k[0] | ((uint32_t)k[1] << 8) |
                                                              ((uint32_t)k[2] << 16) | ((uint32_t)k[3] << 24));
+                } else if (ev == PMPM_LINK_EV_REARM) {
+                    pmpm_link_board_rearm_reply(&board, board.msg.seq & 1u);
                 }
                 printf("EV %d ", ev);
                 puthex(board.reply, board.reply_len);

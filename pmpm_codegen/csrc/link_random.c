@@ -3,7 +3,7 @@
  *   ./link_random N SEED  -> one line "frames .. accepted .. corrupted .. rejected .. false_accepts .. bitflip_escapes
  *                            .. resync_failures .. violations .. blocks .. blocks_intact .. blocks_disturbed
  *                            .. disturbed_applied .. block_mismatches .. block_resync_failures .."
- * Parser: each round builds a random valid host->board frame (HELLO, SENSORS with random float bits, STOP, a
+ * Parser: each round builds a random valid host->board frame (HELLO, SENSORS with random float bits, STOP or REARM, a
  * PARAMS piece with a random offset, length and bytes), then
  * either sends it intact (must be accepted with the same fields) or corrupted one of five ways: one bit
  * flipped in a data byte of the encoding (a one-bit error of the message: the CRC must catch every one),
@@ -85,7 +85,7 @@ static size_t make_frame(uint8_t *f, size_t cap, pmpm_link_msg_t *want)
         body[3] = (uint8_t)(want->timeout_ms >> 8);
         n = 4u;
     } else if (kind == 1u) {
-        want->type = PMPM_LINK_STOP;
+        want->type = (want->seq & 1u) != 0u ? PMPM_LINK_REARM : PMPM_LINK_STOP; /* both empty */
     } else if (kind == 2u) {
         want->type = PMPM_LINK_PARAMS;
         want->piece_len = (uint16_t)(1u + rnd() % PMPM_LINK_PIECE_MAX);

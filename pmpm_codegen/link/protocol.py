@@ -17,24 +17,28 @@ from cobs import cobs
 
 from ..shared import Status
 
-#: 5: the parameter block's size in HELLO_REPLY (an image may hold fewer multisine sines: a shorter block); 4: the
+#: 6: REARM / REARM_REPLY (the operator's re-arm of a latched hold) and the link status ST_REARMED; 5: the parameter
+#: block's size in HELLO_REPLY (an image may hold fewer multisine sines: a shorter block); 4: the
 #: parameter block in pieces (PARAMS: offset and data, PIECE_REPLY, error 11); 3: the reset cause, reset
 #: flags and watchdog timeout added to HELLO_REPLY; 2: PARAMS / PARAMS_REPLY added (1: HELLO, SENSORS, STOP and
 #: their replies)
-VERSION = 5
+VERSION = 6
 
-HELLO, SENSORS, STOP, PARAMS = 0x01, 0x02, 0x03, 0x04
-HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, PIECE_REPLY, ERROR = 0x81, 0x82, 0x83, 0x84, 0x85, 0xEE
+HELLO, SENSORS, STOP, PARAMS, REARM = 0x01, 0x02, 0x03, 0x04, 0x05
+HELLO_REPLY, COMMAND, STOP_REPLY, PARAMS_REPLY, PIECE_REPLY, REARM_REPLY = 0x81, 0x82, 0x83, 0x84, 0x85, 0x86
+ERROR = 0xEE
 TYPE_NAMES = {
     HELLO: "HELLO",
     SENSORS: "SENSORS",
     STOP: "STOP",
     PARAMS: "PARAMS",
+    REARM: "REARM",
     HELLO_REPLY: "HELLO_REPLY",
     COMMAND: "COMMAND",
     STOP_REPLY: "STOP_REPLY",
     PARAMS_REPLY: "PARAMS_REPLY",
     PIECE_REPLY: "PIECE_REPLY",
+    REARM_REPLY: "REARM_REPLY",
     ERROR: "ERROR",
 }
 
@@ -45,20 +49,21 @@ ERROR_NAMES = {
     4: "protocol version",
     5: "unknown message type",
     6: "wrong body length",
-    7: "SENSORS or PARAMS before HELLO",
+    7: "SENSORS, PARAMS or REARM before HELLO",
     8: "n_q differs from the firmware's",
     9: "unknown control law",
     10: "sample index out of order",
     11: "parameter piece out of order",
 }
 
-#: the ERROR code of a SENSORS or PARAMS before HELLO: after a HELLO, the board restarted (PMPM_LINK_E_NOT_RUNNING)
+#: the ERROR code of a SENSORS, PARAMS or REARM before HELLO: after a HELLO, the board restarted
+#: (PMPM_LINK_E_NOT_RUNNING)
 E_NOT_RUNNING = 7
 #: the ERROR code of a PARAMS piece neither at offset 0 nor where the block so far ends (PMPM_LINK_E_PIECE)
 E_PIECE = 11
 #: link status bits of COMMAND (PMPM_LINK_ST_*)
 ST_TIMEOUT, ST_FRAME_ERROR, ST_RESTART, ST_CLOCK_FALLBACK, ST_ADC_TIMEOUT = 0x01, 0x02, 0x04, 0x08, 0x10
-ST_PARAMS, ST_PARAMS_REJECTED = 0x20, 0x40
+ST_PARAMS, ST_PARAMS_REJECTED, ST_REARMED = 0x20, 0x40, 0x80
 #: HELLO mode flag: the board runs its own reference program (PMPM_LINK_HELLO_BOARD_PROGRAM)
 HELLO_BOARD_PROGRAM = 0x80
 #: PARAMS_REPLY result of a block that failed a check (PMPM_STATUS_PARAMS_REJECTED)
@@ -86,6 +91,7 @@ STOP_REPLY_BODY = struct.Struct("<II")  # frame errors, stack bytes
 ERROR_BODY = struct.Struct("<BBH")  # code, offending type, offending seq
 PARAMS_REPLY_BODY = struct.Struct("<II")  # result (0 or PARAMS_REJECTED), blocks applied since HELLO
 PIECE_REPLY_BODY = struct.Struct("<HH")  # bytes of the block received so far, bytes of the block
+REARM_REPLY_BODY = struct.Struct("<I")  # result: 1 a latched hold ended, 0 nothing was latched (nothing changed)
 PIECE_OFFSET = struct.Struct("<H")  # PARAMS: the piece's offset in the block, then its bytes
 
 crc16 = crcmod.predefined.mkCrcFun("crc-ccitt-false")
@@ -181,6 +187,8 @@ def decode(msg_type: int, body: bytes, n_q: int):
             return dict(zip(("result", "applied"), PARAMS_REPLY_BODY.unpack(body)))
         if msg_type == PIECE_REPLY:
             return dict(zip(("received", "size"), PIECE_REPLY_BODY.unpack(body)))
+        if msg_type == REARM_REPLY:
+            return {"result": REARM_REPLY_BODY.unpack(body)[0]}
         if msg_type == ERROR:
             code, t, s = ERROR_BODY.unpack(body)
             return {"code": code, "reason": ERROR_NAMES.get(code, f"error {code}"), "type": t, "seq": s}
@@ -207,6 +215,11 @@ def sensors(seq: int, sample: int, theta, p, ref) -> bytes:
 
 def stop(seq: int) -> bytes:
     return frame(STOP, seq)
+
+
+def rearm(seq: int) -> bytes:
+    """A REARM frame: the operator's re-arm of a latched hold (pmpm_ctrl_rearm on the board)."""
+    return frame(REARM, seq)
 
 
 def params(seq: int, offset: int, data: bytes) -> bytes:

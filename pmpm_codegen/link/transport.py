@@ -211,6 +211,13 @@ class Session:
         self.in_session = False
         return r
 
+    def rearm(self) -> bool:
+        """The operator's re-arm between two samples, once the fault is mended: True when it ended a latched hold (the
+        board's status said PMPM_STATUS_HOLD_LATCHED; the law resumes as after a hold, and the next COMMAND's link
+        status has ST_REARMED), False when nothing was latched (nothing changed; also the answer to a retry after a
+        lost REARM_REPLY, whose first try ended the latch: the next COMMAND tells)."""
+        return self.request(P.rearm, P.REARM_REPLY, "REARM")["result"] == 1
+
     def params(self, block: bytes) -> dict:
         """Send a runtime parameter block between two samples: {"result": 0 (applied) or P.PARAMS_REJECTED,
         "applied": blocks applied since HELLO}. The block goes in pieces (P.pieces), each answered before the

@@ -10,7 +10,8 @@
  * HAL's link loop calls; a block that fails a check changes nothing. The reference comes with every
  * SENSORS frame, unless the HELLO set PMPM_LINK_HELLO_BOARD_PROGRAM: then the board evaluates its own
  * program at t = sample * Ts (hold at home until a block brings another; a block's program is kept either
- * way). The HAL (e.g. stm32f4/hal_stm32f4.c) provides pmpm_hal.h and the two link accessors below.
+ * way). A REARM frame between two samples is the operator's re-arm of a latched hold (pmpm_link_rearm below, which the
+ * HAL's link loop calls). The HAL (e.g. stm32f4/hal_stm32f4.c) provides pmpm_hal.h and the two link accessors below.
  */
 #include "pmpm_controller.h"
 #include "pmpm_hal.h"
@@ -24,6 +25,7 @@
 int pmpm_hal_link_restart(uint8_t *mode);
 const pmpm_link_msg_t *pmpm_hal_link_message(void);
 uint32_t pmpm_link_params(const uint8_t *block, uint32_t len);
+uint32_t pmpm_link_rearm(void);
 
 static pmpm_ctrl_t controller;
 static pmpm_traj_t program; /* zero: PMPM_TRAJ_HOLD at home */
@@ -46,6 +48,14 @@ uint32_t pmpm_link_params(const uint8_t *block, uint32_t len)
 {
     take_restart();
     return pmpm_params_apply(&controller, &program, block, len);
+}
+
+/* Called by the HAL between samples for a REARM frame: pmpm_ctrl_rearm's result, 1 (a latch ended) or 0 (nothing
+ * latched, nothing changed). A HELLO not yet taken is taken first (a fresh controller: nothing latched). */
+uint32_t pmpm_link_rearm(void)
+{
+    take_restart();
+    return pmpm_ctrl_rearm(&controller);
 }
 
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && PMPM_USE_FLOAT

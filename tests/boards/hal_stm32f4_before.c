@@ -78,6 +78,7 @@ void pmpm_fault_handler(void);
 int pmpm_hal_link_restart(uint8_t *mode);
 const pmpm_link_msg_t *pmpm_hal_link_message(void);
 uint32_t pmpm_link_params(const uint8_t *block, uint32_t len); /* main_pil.c */
+uint32_t pmpm_link_rearm(void); /* main_pil.c */
 
 static pmpm_link_board_t link;
 static pmpm_wdg_t wdg;
@@ -351,6 +352,9 @@ int pmpm_hal_wait_tick(void)
         }
         if (ev == PMPM_LINK_EV_PARAMS) {
             pmpm_link_board_params_reply(&link, pmpm_link_params(block, PMPM_LINK_PARAMS_BODY));
+        }
+        if (ev == PMPM_LINK_EV_REARM) {
+            pmpm_link_board_rearm_reply(&link, pmpm_link_rearm());
         }
         send(link.reply, link.reply_len);
     }
