@@ -12,7 +12,7 @@ the hold").
   recovers, safely (faults.assess; before the returning reference waited at the workspace's edge, it followed the
   commanded sine 12 deg above it to 11.4 deg, and the platform left the workspace);
 - the same run with control.fault_return = "plain" (a built variant): every hold ends by itself, three or more, and
-  the platform leaves the workspace;
+  the platform leaves the workspace, and pmpm_ctrl_rearm there returns 0 (nothing to end);
 - the slow sine's quick campaign (tests/test_faults.py) checks that a fault gone when its hold ends does not latch;
 - a rejected burst longer than observer.reset_after while the commanded reference moves slower than DET_JUMP over
   the burst: the law's reference (yd_prev) restarts at the reading exactly and returns from rest, each sample's
@@ -110,6 +110,7 @@ def test_with_plain_returns_every_hold_ends_and_the_platform_leaves_the_workspac
     assert not log["hold_latched"]
     ws = np.asarray(sim.si["derived"]["workspace"], float)[:2]
     assert np.any(np.abs(log["theta"][:, :2]) > ws[:, 1] + math.radians(WORKSPACE_SLACK_DEG))
+    assert lib.lib.pmpm_ctrl_rearm(lib.controller().state) == 0  # nothing ever latches: a re-arm ends nothing
 
 
 def test_the_operators_rearm_ends_a_latched_hold(build_dir):
