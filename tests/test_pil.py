@@ -364,6 +364,13 @@ def _replies(events, nq):
     return out
 
 
+def _link_status(host, nq, seq, sample):
+    """The link status of the COMMAND that answers a SENSORS frame of ``sample`` (at rest, zero reference)."""
+    (r,) = _replies(host.board(P.sensors(seq, sample, [0, 0, 0], [0, 0, 0], [[0.0] * nq] * 4)), nq)
+    assert r[1] == P.COMMAND and r[3].sample == sample, r
+    return r[3].link_status
+
+
 def test_c_board_session(host, nq):
     ref = [[0.0] * nq] * 4
     # SENSORS before HELLO: ERROR "SENSORS before HELLO"
@@ -504,12 +511,9 @@ def test_c_board_link_status_reports_each_event_once(host, nq, params_size):
     """COMMAND's link status (protocol.ST_*, pmpm_link.h) names what happened since the COMMAND before, once
     (exact bit sets, no tolerance): ST_RESTART on the first sample after HELLO and on no later one, a rejected
     frame's ST_FRAME_ERROR and an applied block's ST_PARAMS on the next COMMAND only; nothing else set."""
-    ref = [[0.0] * nq] * 4
 
     def status(seq, sample):
-        (r,) = _replies(host.board(P.sensors(seq, sample, [0, 0, 0], [0, 0, 0], ref)), nq)
-        assert r[1] == P.COMMAND and r[3].sample == sample, r
-        return r[3].link_status
+        return _link_status(host, nq, seq, sample)
 
     host.board(P.stop(1))
     assert _replies(host.board(P.hello(2, 0, nq, 250)), nq)[0][1] == P.HELLO_REPLY
@@ -532,12 +536,9 @@ def test_c_board_rearm(host, nq):
     """REARM (protocol v6): refused before HELLO (E_NOT_RUNNING, naming the frame) and with a body (E_LENGTH); in a
     session answered by REARM_REPLY with the HAL's result (link_host.c: the frame's sequence number's low bit), and
     ST_REARMED on the next COMMAND only when a latch ended (result 1), once; a REARM that ended nothing sets nothing."""
-    ref = [[0.0] * nq] * 4
 
     def status(seq, sample):
-        (r,) = _replies(host.board(P.sensors(seq, sample, [0, 0, 0], [0, 0, 0], ref)), nq)
-        assert r[1] == P.COMMAND and r[3].sample == sample, r
-        return r[3].link_status
+        return _link_status(host, nq, seq, sample)
 
     host.board(P.stop(1))
     (r,) = _replies(host.board(P.rearm(3)), nq)
